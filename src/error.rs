@@ -1,0 +1,61 @@
+//! The one error type of the kernel. Every fallible entry point returns
+//! `Result<_, Error>`; an `Err` leaves the caller's state untouched.
+
+use core::fmt;
+
+/// What went wrong. Each variant is one kind of failure; the C ABI maps each to
+/// its own status code.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Error {
+    /// The number of collocation points per particle is odd or below 8.
+    BadPointCount { n: usize },
+    /// A configuration with no particles.
+    NoParticles,
+    /// Arrays that describe the same particles have different lengths.
+    LengthMismatch { expected: usize, found: usize },
+    /// A coordinate, angle or parameter is NaN or infinite.
+    NonFinite { what: &'static str, index: usize },
+    /// A radius, length or modulus that must be positive is not.
+    NonPositive { what: &'static str, index: usize },
+    /// A parameter outside its admissible range (the name says which).
+    InvalidParameter { what: &'static str },
+    /// Disks `i` and `j` overlap or touch.
+    Overlap { i: usize, j: usize },
+    /// An iterative solve stopped before reaching its tolerance.
+    NoConvergence { iterations: usize, residual: f64 },
+    /// A caller-provided workspace is smaller than the size query asked for.
+    WorkspaceTooSmall { needed: usize, given: usize },
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            Error::BadPointCount { n } => write!(
+                f,
+                "points per particle must be even and at least 8 (got {n})"
+            ),
+            Error::NoParticles => write!(f, "the configuration has no particles"),
+            Error::LengthMismatch { expected, found } => {
+                write!(f, "array length {found} does not match {expected}")
+            }
+            Error::NonFinite { what, index } => write!(f, "{what}[{index}] is not finite"),
+            Error::NonPositive { what, index } => write!(f, "{what}[{index}] must be positive"),
+            Error::InvalidParameter { what } => write!(f, "invalid parameter: {what}"),
+            Error::Overlap { i, j } => write!(f, "particles {i} and {j} overlap"),
+            Error::NoConvergence {
+                iterations,
+                residual,
+            } => write!(
+                f,
+                "GMRES did not converge: relative residual {residual:e} after {iterations} iterations"
+            ),
+            Error::WorkspaceTooSmall { needed, given } => write!(
+                f,
+                "workspace too small: {needed} values needed, {given} given"
+            ),
+        }
+    }
+}
+
+#[cfg(feature = "std")]
+impl std::error::Error for Error {}

@@ -1,0 +1,160 @@
+//! A borrowed view of `Nb` disks as separate coordinate arrays (the layout the
+//! C ABI uses too), and the checks every solver runs before touching them.
+
+use crate::Error;
+
+/// `Nb` disks: centres `(x[i], y[i])`, director angles `theta[i]`, radii
+/// `radius[i]`. All slices have the same length.
+#[derive(Debug, Clone, Copy)]
+pub struct Disks<'a> {
+    pub x: &'a [f64],
+    pub y: &'a [f64],
+    pub theta: &'a [f64],
+    pub radius: &'a [f64],
+}
+
+impl Disks<'_> {
+    /// Number of disks.
+    pub fn len(&self) -> usize {
+        self.x.len()
+    }
+
+    /// True when there are no disks.
+    pub fn is_empty(&self) -> bool {
+        self.x.is_empty()
+    }
+
+    /// Centre of disk `i`.
+    pub fn center(&self, i: usize) -> [f64; 2] {
+        [self.x[i], self.y[i]]
+    }
+
+    /// Position of node `k` of `n` on disk `i`, given the node angle tables.
+    pub fn node(&self, i: usize, cos_k: f64, sin_k: f64) -> [f64; 2] {
+        let (s, c) = libm::sincos(self.theta[i]);
+        let r = self.radius[i];
+        [
+            self.x[i] + r * (c * cos_k - s * sin_k),
+            self.y[i] + r * (s * cos_k + c * sin_k),
+        ]
+    }
+
+    /// Checks lengths, finiteness, positive radii and that no two disks
+    /// overlap or touch.
+    pub fn validate(&self) -> Result<(), Error> {
+        let n = self.x.len();
+        if n == 0 {
+            return Err(Error::NoParticles);
+        }
+        for s in [self.y, self.theta, self.radius] {
+            if s.len() != n {
+                return Err(Error::LengthMismatch {
+                    expected: n,
+                    found: s.len(),
+                });
+            }
+        }
+        for (what, s) in [
+            ("x", self.x),
+            ("y", self.y),
+            ("theta", self.theta),
+            ("radius", self.radius),
+        ] {
+            if let Some(index) = s.iter().position(|v| !v.is_finite()) {
+                return Err(Error::NonFinite { what, index });
+            }
+        }
+        if let Some(index) = self.radius.iter().position(|&r| r <= 0.0) {
+            return Err(Error::NonPositive {
+                what: "radius",
+                index,
+            });
+        }
+        for i in 0..n {
+            for j in i + 1..n {
+                if self.gap(i, j) <= 0.0 {
+                    return Err(Error::Overlap { i, j });
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Distance between the centres of disks `i` and `j`.
+    pub fn distance(&self, i: usize, j: usize) -> f64 {
+        libm::hypot(self.x[i] - self.x[j], self.y[i] - self.y[j])
+    }
+
+    /// Surface-to-surface gap between disks `i` and `j` (negative if they
+    /// overlap).
+    pub fn gap(&self, i: usize, j: usize) -> f64 {
+        self.distance(i, j) - self.radius[i] - self.radius[j]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn two(x1: f64) -> ([f64; 2], [f64; 2], [f64; 2], [f64; 2]) {
+        ([0.0, x1], [0.0, 0.0], [0.0, 0.0], [1.25, 1.25])
+    }
+
+    #[test]
+    fn accepts_separated_disks() {
+        let (x, y, t, r) = two(2.6);
+        let d = Disks {
+            x: &x,
+            y: &y,
+            theta: &t,
+            radius: &r,
+        };
+        assert!(d.validate().is_ok());
+        assert!((d.gap(0, 1) - 0.1).abs() < 1e-15);
+    }
+
+    #[test]
+    fn rejects_overlap_nan_and_bad_radius() {
+        let (x, y, t, r) = two(2.4);
+        let d = Disks {
+            x: &x,
+            y: &y,
+            theta: &t,
+            radius: &r,
+        };
+        assert_eq!(d.validate(), Err(Error::Overlap { i: 0, j: 1 }));
+        let x = [0.0, f64::NAN];
+        let d = Disks { x: &x, ..d };
+        assert_eq!(
+            d.validate(),
+            Err(Error::NonFinite {
+                what: "x",
+                index: 1
+            })
+        );
+        let (x, y, t, _) = two(5.0);
+        let r = [1.0, -1.0];
+        let d = Disks {
+            x: &x,
+            y: &y,
+            theta: &t,
+            radius: &r,
+        };
+        assert_eq!(
+            d.validate(),
+            Err(Error::NonPositive {
+                what: "radius",
+                index: 1
+            })
+        );
+        let t = [0.0];
+        let d = Disks { theta: &t, ..d };
+        assert_eq!(
+            d.validate(),
+            Err(Error::LengthMismatch {
+                expected: 2,
+                found: 1
+            })
+        );
+    }
+}

@@ -1,0 +1,1 @@
+//! Special functions the kernels need, written for `no_std`.
