@@ -27,7 +27,7 @@ pub struct Fourier {
 impl Fourier {
     /// Tables for `n` nodes; `n` must be even and at least 8.
     pub fn new(n: usize) -> Result<Self, Error> {
-        if n < 8 || n % 2 != 0 {
+        if n < 8 || !n.is_multiple_of(2) {
             return Err(Error::BadPointCount { n });
         }
         let (sin, cos) = (0..n)
