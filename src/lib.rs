@@ -24,10 +24,15 @@ extern crate alloc;
 #[cfg(feature = "std")]
 extern crate std;
 
+pub mod config;
+pub mod diagnostics;
 pub mod error;
 pub mod geometry;
 pub mod params;
+pub mod solve;
 pub mod special;
+pub mod stokes;
+pub mod yukawa;
 
 pub use error::Error;
 pub use params::Params;

@@ -1,0 +1,1 @@
+//! Initial configurations: random boxes, vesicles, lattices.

@@ -1,0 +1,1 @@
+//! Diagnostics of a configuration: order parameters, strain, areas.

@@ -1,0 +1,1 @@
+//! The Stokes mobility problem of rigid disks in a viscous solvent.

@@ -1,0 +1,1 @@
+//! The screened Laplace (Yukawa) problem of the hydrophobic attraction potential.
