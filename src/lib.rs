@@ -28,6 +28,7 @@ pub mod config;
 pub mod diagnostics;
 pub mod error;
 pub mod geometry;
+pub mod parallel;
 pub mod params;
 pub mod solve;
 pub mod special;
