@@ -1,0 +1,91 @@
+//! `gmres` takes all its storage from the caller's workspace: a counting
+//! global allocator sees no allocation during a converging solve, a restarted
+//! one, or one that fails to converge.
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+
+use janus::solve::{gmres, gmres_scratch, FnOp, GmresParams};
+use janus::Error;
+
+/// The system allocator, counting the allocations made by the current thread
+/// (other test threads do not disturb the count).
+struct Counting;
+
+thread_local! {
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn count() {
+    // `try_with` fails only during thread teardown, when nothing is measured.
+    let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
+}
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        count();
+        unsafe { System.alloc(layout) }
+    }
+
+    unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
+        count();
+        unsafe { System.alloc_zeroed(layout) }
+    }
+
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        count();
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn allocations() -> usize {
+    ALLOCATIONS.with(Cell::get)
+}
+
+#[test]
+fn gmres_allocates_nothing() {
+    let n = 64;
+    // A tridiagonal nonsymmetric operator 3 I + shift up - 0.5 shift down.
+    let apply = |out: &mut [f64], x: &[f64]| {
+        for i in 0..n {
+            let up = if i + 1 < n { x[i + 1] } else { 0.0 };
+            let down = if i > 0 { x[i - 1] } else { 0.0 };
+            out[i] = 3.0 * x[i] + up - 0.5 * down;
+        }
+    };
+    let b: Vec<f64> = (0..n).map(|i| 1.0 + (i % 7) as f64).collect();
+    let converging = GmresParams::default();
+    let restarted = GmresParams {
+        restart: 4,
+        ..converging
+    };
+    let failing = GmresParams {
+        max_iters: 3,
+        ..converging
+    };
+    // The counter sees an allocation made here.
+    let probe = allocations();
+    drop(std::hint::black_box(Vec::<f64>::with_capacity(1)));
+    assert_eq!(allocations() - probe, 1);
+    for (params, converges) in [(converging, true), (restarted, true), (failing, false)] {
+        let mut op = FnOp { dim: n, f: apply };
+        let mut x = vec![0.0; n];
+        let mut work = vec![0.0; gmres_scratch(n, params.restart)];
+        let before = allocations();
+        let result = gmres(&mut op, &b, &mut x, &params, &mut work);
+        assert_eq!(allocations() - before, 0, "{params:?}: {result:?}");
+        match result {
+            Ok(info) => assert!(converges && info.residual <= params.tol),
+            Err(e) => {
+                assert!(!converges && matches!(e, Error::NoConvergence { iterations: 3, .. }))
+            }
+        }
+    }
+}
