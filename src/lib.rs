@@ -27,12 +27,15 @@ extern crate std;
 pub mod config;
 pub mod diagnostics;
 pub mod error;
+pub mod flow;
 pub mod geometry;
 pub mod parallel;
 pub mod params;
+pub mod repulsion;
 pub mod solve;
 pub mod special;
 pub mod stokes;
+pub mod timestep;
 pub mod yukawa;
 
 pub use error::Error;

@@ -1,0 +1,127 @@
+//! Background flows `u_inf` (paper section V).
+//!
+//! - linear shear `u_inf = (gdot y, 0)`;
+//! - Taylor–Green (eq. tg_flow) `u_inf = V0 (-cos(x/l) sin(y/l), sin(x/l) cos(y/l))`;
+//! - a field supplied by the caller ([`VelocityField`]).
+//!
+//! A flow is sampled only at the collocation nodes of the mobility problem, and
+//! only when the scene has one; [`Flow::None`] is never sampled.
+
+use alloc::boxed::Box;
+
+use crate::Error;
+
+/// A caller-supplied background velocity field.
+pub trait VelocityField: Send {
+    /// The velocity `(u, v)` at `(x, y)`.
+    fn velocity(&mut self, x: f64, y: f64) -> [f64; 2];
+}
+
+/// The background flow of a scene.
+pub enum Flow {
+    /// Quiescent solvent.
+    None,
+    /// `u_inf = (rate * y, 0)`, `rate` = `gdot` in 1/ns.
+    Shear { rate: f64 },
+    /// `u_inf = V0 (-cos(x/l) sin(y/l), sin(x/l) cos(y/l))`, `amplitude` = `V0`
+    /// in nm/ns, `length` = `l` in nm (the paper's default `l = 2`).
+    TaylorGreen { amplitude: f64, length: f64 },
+    /// A caller's field.
+    Custom(Box<dyn VelocityField>),
+}
+
+impl core::fmt::Debug for Flow {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self {
+            Flow::None => write!(f, "None"),
+            Flow::Shear { rate } => write!(f, "Shear {{ rate: {rate} }}"),
+            Flow::TaylorGreen { amplitude, length } => {
+                write!(
+                    f,
+                    "TaylorGreen {{ amplitude: {amplitude}, length: {length} }}"
+                )
+            }
+            Flow::Custom(_) => write!(f, "Custom"),
+        }
+    }
+}
+
+impl Flow {
+    /// Checks the flow's parameters: finite, and `length > 0` for Taylor–Green.
+    pub fn validate(&self) -> Result<(), Error> {
+        match *self {
+            Flow::Shear { rate } if !rate.is_finite() => Err(Error::NonFinite {
+                what: "shear rate",
+                index: 0,
+            }),
+            Flow::TaylorGreen { amplitude, length } => {
+                if !amplitude.is_finite() || !length.is_finite() {
+                    Err(Error::NonFinite {
+                        what: "Taylor-Green parameters",
+                        index: 0,
+                    })
+                } else if length <= 0.0 {
+                    Err(Error::NonPositive {
+                        what: "Taylor-Green cell length",
+                        index: 0,
+                    })
+                } else {
+                    Ok(())
+                }
+            }
+            _ => Ok(()),
+        }
+    }
+
+    /// True for [`Flow::None`].
+    pub fn is_none(&self) -> bool {
+        matches!(self, Flow::None)
+    }
+
+    /// The velocity at `(x, y)`.
+    pub fn velocity(&mut self, x: f64, y: f64) -> [f64; 2] {
+        match self {
+            Flow::None => [0.0, 0.0],
+            Flow::Shear { rate } => [*rate * y, 0.0],
+            Flow::TaylorGreen { amplitude, length } => {
+                let (sx, cx) = libm::sincos(x / *length);
+                let (sy, cy) = libm::sincos(y / *length);
+                [-*amplitude * cx * sy, *amplitude * sx * cy]
+            }
+            Flow::Custom(f) => f.velocity(x, y),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn taylor_green_is_divergence_free_and_matches_formula() {
+        let mut f = Flow::TaylorGreen {
+            amplitude: 0.1,
+            length: 2.0,
+        };
+        let (x, y, h) = (0.7, -1.3, 1e-5);
+        let [u, v] = f.velocity(x, y);
+        assert!((u + 0.1 * libm::cos(0.35) * libm::sin(-0.65)).abs() < 1e-16);
+        assert!((v - 0.1 * libm::sin(0.35) * libm::cos(-0.65)).abs() < 1e-16);
+        let du = (f.velocity(x + h, y)[0] - f.velocity(x - h, y)[0]) / (2.0 * h);
+        let dv = (f.velocity(x, y + h)[1] - f.velocity(x, y - h)[1]) / (2.0 * h);
+        assert!((du + dv).abs() < 1e-10);
+    }
+
+    #[test]
+    fn validation() {
+        assert!(Flow::Shear { rate: f64::NAN }.validate().is_err());
+        assert!(Flow::TaylorGreen {
+            amplitude: 0.1,
+            length: 0.0
+        }
+        .validate()
+        .is_err());
+        assert!(Flow::Shear { rate: 0.05 }.validate().is_ok());
+        assert_eq!(Flow::Shear { rate: 2.0 }.velocity(1.0, 3.0), [6.0, 0.0]);
+    }
+}

@@ -1,0 +1,327 @@
+//! The exterior Dirichlet problem `-rho^2 Lap u + u = 0` outside the disks,
+//! `u = g` on them, `u -> 0` at infinity (paper eqs. SL, SLbc).
+//!
+//! Representation: `u = sum_j D_j[sigma_j]`, the double layer of a density on
+//! each circle (eq. SL_BIE), with the boundary equation `g = (1/2 + D)[sigma]`
+//! (eq. SL_BIE2). Each density is a trigonometric polynomial of degree `N/2`
+//! (the interpolant of its values at the `N` nodes); its own double layer is the
+//! diagonal multiplier `lambda_n` of [`super::layer`] on the exterior basis of
+//! [`super::basis`], and its field on every other circle is the exact
+//! Fourier–Bessel series, however close the circles are (no quadrature).
+//!
+//! Preconditioning: the block-diagonal self-interaction is inverted exactly
+//! (right preconditioning, `w_j = lambda . sigma_j`). The unknown is then the
+//! trace `w_j` of each disk's own field at its nodes, and the collocated system
+//!
+//! ```text
+//! w_i(x_k) + sum_{j != i} u_j[w_j](x_k) = g_i(x_k),   x_k node k of disk i,
+//! ```
+//!
+//! is identity plus the interactions, solved by GMRES; its iteration count does
+//! not grow with `N` and stays bounded as `rho / c` grows (mode 0 of
+//! `1/2 + D` is no longer small after preconditioning).
+
+use alloc::vec;
+use alloc::vec::Vec;
+
+use super::basis::{bessel_k_ratios, field, FieldValue, SourceDisk};
+use super::boundary_data::hydrophobicity;
+use crate::geometry::{Disks, Fourier};
+use crate::parallel::for_each_chunk;
+use crate::solve::{gmres, gmres_scratch, GmresInfo, GmresParams, LinOp};
+use crate::Error;
+
+/// Workspace and result of one screened-Laplace solve for `Nb` disks with `N`
+/// nodes each. All memory is allocated by [`ScreenedLaplace::new`]; a solve
+/// allocates nothing.
+#[derive(Debug, Clone)]
+pub struct ScreenedLaplace {
+    fourier: Fourier,
+    nb: usize,
+    rho: f64,
+    gmres: GmresParams,
+    sources: Vec<SourceDisk>,
+    /// `q_n(z_j)` for `n = 1..=N/2 + 1`, disk after disk.
+    qz: Vec<f64>,
+    /// The unknown `w`: node values of each disk's own field, disk after disk.
+    trace: Vec<f64>,
+    /// Fourier coefficients of `trace` (real layout), disk after disk.
+    coeffs: Vec<f64>,
+    rhs: Vec<f64>,
+    work: Vec<f64>,
+}
+
+impl ScreenedLaplace {
+    /// A workspace for `nb` disks with `n` nodes each (`n` even, `>= 8`).
+    pub fn new(n: usize, nb: usize, gmres: GmresParams) -> Result<Self, Error> {
+        let fourier = Fourier::new(n)?;
+        if nb == 0 {
+            return Err(Error::NoParticles);
+        }
+        Ok(ScreenedLaplace {
+            fourier,
+            nb,
+            rho: 1.0,
+            gmres,
+            sources: vec![SourceDisk::default(); nb],
+            qz: vec![0.0; nb * (n / 2 + 1)],
+            trace: vec![0.0; nb * n],
+            coeffs: vec![0.0; nb * n],
+            rhs: vec![0.0; nb * n],
+            work: vec![0.0; gmres_scratch(nb * n, gmres.restart)],
+        })
+    }
+
+    /// Points per disk `N`.
+    pub fn points(&self) -> usize {
+        self.fourier.len()
+    }
+
+    /// Number of disks `Nb`.
+    pub fn disks(&self) -> usize {
+        self.nb
+    }
+
+    /// Screening length of the last solve.
+    pub fn rho(&self) -> f64 {
+        self.rho
+    }
+
+    /// Solves for the disks `disks` with shifts `b` (eq. bc-type) and screening
+    /// length `rho`. On error the previous solution is lost but nothing else
+    /// changes.
+    pub fn solve(&mut self, disks: &Disks, b: &[f64], rho: f64) -> Result<GmresInfo, Error> {
+        disks.validate()?;
+        if disks.len() != self.nb {
+            return Err(Error::LengthMismatch {
+                expected: self.nb,
+                found: disks.len(),
+            });
+        }
+        if b.len() != self.nb {
+            return Err(Error::LengthMismatch {
+                expected: self.nb,
+                found: b.len(),
+            });
+        }
+        if let Some(index) = b.iter().position(|v| !v.is_finite()) {
+            return Err(Error::NonFinite { what: "b", index });
+        }
+        if !rho.is_finite() {
+            return Err(Error::NonFinite {
+                what: "rho",
+                index: 0,
+            });
+        }
+        if rho <= 0.0 {
+            return Err(Error::NonPositive {
+                what: "rho",
+                index: 0,
+            });
+        }
+        let n = self.fourier.len();
+        let h1 = n / 2 + 1;
+        self.rho = rho;
+        let per_disk = self
+            .sources
+            .iter_mut()
+            .zip(self.qz.chunks_mut(h1))
+            .zip(self.rhs.chunks_mut(n))
+            .zip(b);
+        for (i, (((source, qz), rhs), &b)) in per_disk.enumerate() {
+            let s = SourceDisk::new(disks.x[i], disks.y[i], disks.theta[i], disks.radius[i], rho);
+            bessel_k_ratios(s.z, qz);
+            *source = s;
+            for (k, g) in rhs.iter_mut().enumerate() {
+                let (cos_k, _) = self.fourier.node(k);
+                *g = hydrophobicity(b, s.radius, cos_k);
+            }
+        }
+        self.trace.copy_from_slice(&self.rhs);
+        let mut op = Interactions {
+            fourier: &self.fourier,
+            sources: &self.sources,
+            qz: &self.qz,
+            rho,
+            coeffs: &mut self.coeffs,
+        };
+        let info = gmres(
+            &mut op,
+            &self.rhs,
+            &mut self.trace,
+            &self.gmres,
+            &mut self.work,
+        )?;
+        op.analyze(&self.trace);
+        Ok(info)
+    }
+
+    /// The field of disk `j` alone at `(px, py)` (outside disk `j`).
+    fn own_field<const GRAD: bool>(&self, j: usize, px: f64, py: f64) -> FieldValue {
+        source_field::<GRAD>(
+            &self.fourier,
+            &self.sources,
+            &self.qz,
+            self.rho,
+            &self.coeffs,
+            j,
+            px,
+            py,
+        )
+    }
+
+    /// `u` and its gradient at `(px, py)`, the sum of every disk's field.
+    /// The point must not lie inside a disk (on a boundary is fine).
+    pub fn field_at(&self, px: f64, py: f64) -> FieldValue {
+        let mut total = FieldValue::default();
+        for j in 0..self.nb {
+            let f = self.own_field::<true>(j, px, py);
+            total.u += f.u;
+            total.gx += f.gx;
+            total.gy += f.gy;
+        }
+        total
+    }
+
+    /// `u` and its gradient on the boundary of disk `i` at angle `psi` from its
+    /// director, with the outward normal there.
+    pub fn boundary_field(&self, i: usize, psi: f64) -> (FieldValue, [f64; 2], [f64; 2]) {
+        let s = &self.sources[i];
+        let (sp, cp) = libm::sincos(psi);
+        let nx = s.cos_theta * cp - s.sin_theta * sp;
+        let ny = s.sin_theta * cp + s.cos_theta * sp;
+        let p = [s.x + s.radius * nx, s.y + s.radius * ny];
+        (self.field_at(p[0], p[1]), p, [nx, ny])
+    }
+
+    /// Disk `i` as the solve saw it.
+    pub fn source(&self, i: usize) -> &SourceDisk {
+        &self.sources[i]
+    }
+
+    /// `u` at targets `(tx[k], ty[k])` outside the disks, and optionally its
+    /// gradient. A target inside a disk is an error (nothing is written).
+    pub fn evaluate(
+        &self,
+        tx: &[f64],
+        ty: &[f64],
+        u: &mut [f64],
+        mut grad: Option<(&mut [f64], &mut [f64])>,
+    ) -> Result<(), Error> {
+        let m = tx.len();
+        for len in [ty.len(), u.len()] {
+            if len != m {
+                return Err(Error::LengthMismatch {
+                    expected: m,
+                    found: len,
+                });
+            }
+        }
+        if let Some((gx, gy)) = &grad {
+            for len in [gx.len(), gy.len()] {
+                if len != m {
+                    return Err(Error::LengthMismatch {
+                        expected: m,
+                        found: len,
+                    });
+                }
+            }
+        }
+        for (k, (&x, &y)) in tx.iter().zip(ty).enumerate() {
+            if !x.is_finite() || !y.is_finite() {
+                return Err(Error::NonFinite {
+                    what: "target",
+                    index: k,
+                });
+            }
+            if self
+                .sources
+                .iter()
+                .any(|s| libm::hypot(x - s.x, y - s.y) < s.radius)
+            {
+                return Err(Error::InvalidParameter {
+                    what: "target point inside a particle",
+                });
+            }
+        }
+        for k in 0..m {
+            let f = self.field_at(tx[k], ty[k]);
+            u[k] = f.u;
+            if let Some((gx, gy)) = &mut grad {
+                gx[k] = f.gx;
+                gy[k] = f.gy;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The field of disk `j` with coefficients `coeffs[j*N..]` at `(px, py)`.
+#[allow(clippy::too_many_arguments)]
+fn source_field<const GRAD: bool>(
+    fourier: &Fourier,
+    sources: &[SourceDisk],
+    qz: &[f64],
+    rho: f64,
+    coeffs: &[f64],
+    j: usize,
+    px: f64,
+    py: f64,
+) -> FieldValue {
+    let n = fourier.len();
+    let h1 = n / 2 + 1;
+    field::<GRAD>(
+        &coeffs[j * n..(j + 1) * n],
+        &sources[j],
+        &qz[j * h1..(j + 1) * h1],
+        rho,
+        px,
+        py,
+    )
+}
+
+/// The preconditioned operator `w -> w + sum_{j != i} u_j[w_j]` at the nodes.
+struct Interactions<'a> {
+    fourier: &'a Fourier,
+    sources: &'a [SourceDisk],
+    qz: &'a [f64],
+    rho: f64,
+    coeffs: &'a mut [f64],
+}
+
+impl Interactions<'_> {
+    /// Fourier coefficients of every disk's trace.
+    fn analyze(&mut self, trace: &[f64]) {
+        let n = self.fourier.len();
+        let fourier = self.fourier;
+        for_each_chunk(self.coeffs, n, |j, c| {
+            fourier.analyze_real(&trace[j * n..(j + 1) * n], c)
+        });
+    }
+}
+
+impl LinOp for Interactions<'_> {
+    fn dim(&self) -> usize {
+        self.coeffs.len()
+    }
+
+    fn apply(&mut self, out: &mut [f64], x: &[f64]) {
+        self.analyze(x);
+        let n = self.fourier.len();
+        let (fourier, sources, qz, rho) = (self.fourier, self.sources, self.qz, self.rho);
+        let coeffs: &[f64] = self.coeffs;
+        for_each_chunk(out, n, |i, out_i| {
+            let s = &sources[i];
+            for (k, o) in out_i.iter_mut().enumerate() {
+                let (ck, sk) = fourier.node(k);
+                let px = s.x + s.radius * (s.cos_theta * ck - s.sin_theta * sk);
+                let py = s.y + s.radius * (s.sin_theta * ck + s.cos_theta * sk);
+                let mut sum = x[i * n + k];
+                for j in (0..sources.len()).filter(|&j| j != i) {
+                    sum += source_field::<false>(fourier, sources, qz, rho, coeffs, j, px, py).u;
+                }
+                *o = sum;
+            }
+        });
+    }
+}
