@@ -1,1 +1,52 @@
-//! Initial configurations: random boxes, vesicles, lattices.
+//! Initial configurations: random boxes ([`random_box`]), bilayer vesicles
+//! ([`vesicle`]) and square lattices ([`lattice`]), built from a small seeded
+//! generator ([`rng`]). Each builder returns an owned [`Configuration`] that
+//! passes [`Disks::validate`].
+
+use crate::geometry::Disks;
+use alloc::vec::Vec;
+
+pub mod lattice;
+pub mod random_box;
+pub mod rng;
+pub mod vesicle;
+
+/// `Nb` particles as separate arrays: centres `(x[i], y[i])`, director angles
+/// `theta[i]`, radii `radius[i]`.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Configuration {
+    pub x: Vec<f64>,
+    pub y: Vec<f64>,
+    pub theta: Vec<f64>,
+    pub radius: Vec<f64>,
+}
+
+impl Configuration {
+    /// Number of particles.
+    pub fn len(&self) -> usize {
+        self.x.len()
+    }
+
+    /// True when there are no particles.
+    pub fn is_empty(&self) -> bool {
+        self.x.is_empty()
+    }
+
+    /// A borrowed [`Disks`] view of the particles.
+    pub fn disks(&self) -> Disks<'_> {
+        Disks {
+            x: &self.x,
+            y: &self.y,
+            theta: &self.theta,
+            radius: &self.radius,
+        }
+    }
+
+    /// Appends one particle.
+    fn push(&mut self, center: [f64; 2], theta: f64, radius: f64) {
+        self.x.push(center[0]);
+        self.y.push(center[1]);
+        self.theta.push(theta);
+        self.radius.push(radius);
+    }
+}
