@@ -7,8 +7,10 @@
 //! inner count `n_in`, `R` is set so that inner neighbours have surface gap
 //! `gap`: the chord `2 R_in sin(pi/n_in) = 2d`, i.e. `R_in = d / sin(pi/n_in)`.
 //! `n_in` is the integer for which the counts are closest to the ratio of
-//! the circumferences, `n_in / n ~ R_in / (R_in + R_out)`. The outer
-//! spacing then differs from the inner one by the rounding of `n_in` only.
+//! the circumferences, `n_in / n ~ R_in / (R_in + R_out)`, with at least
+//! three particles a leaflet. The outer spacing then differs from the inner
+//! one by the rounding of `n_in` only (paper's radius and gap 0.5: outer gap
+//! 0.527 for `n = 60`, 0.508 for `n = 200`).
 
 use super::Configuration;
 use crate::diagnostics::check::positive;
@@ -43,11 +45,10 @@ pub fn vesicle(n: usize, radius: f64, gap: f64, center: [f64; 2]) -> Result<Conf
         let r_in = inner_radius(n_in);
         (n_in as f64 - n as f64 * r_in / (2.0 * r_in + 2.0 * d)).abs()
     };
+    // n >= 6, so the range is not empty and the fallback never applies
     let n_in = (3..=n - 3)
         .min_by(|&a, &b| mismatch(a).total_cmp(&mismatch(b)))
-        .ok_or(Error::InvalidParameter {
-            what: "vesicle: needs at least 6 particles (3 a leaflet)",
-        })?;
+        .unwrap_or(3);
     let r_in = inner_radius(n_in);
     let mut c = Configuration::default();
     for (count, r, turn) in [(n_in, r_in, 0.0), (n - n_in, r_in + 2.0 * d, PI)] {

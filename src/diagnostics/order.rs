@@ -19,7 +19,6 @@
 
 use super::check::{finite_slice, finite_slices, positive};
 use crate::Error;
-use alloc::vec::Vec;
 
 /// `(C, S) = (sum cos 2 theta_i, sum sin 2 theta_i)` over `theta`.
 fn double_angle_sums(theta: impl Iterator<Item = f64>) -> (f64, f64) {
@@ -74,15 +73,15 @@ pub fn local_s2(x: &[f64], y: &[f64], theta: &[f64], cutoff: f64) -> Result<Opti
     let mut sum = 0.0;
     let mut kept = 0usize;
     for i in 0..n {
-        let near: Vec<usize> = (0..n)
-            .filter(|&j| libm::hypot(x[i] - x[j], y[i] - y[j]) < cutoff)
-            .collect();
-        if near.len() < 2 {
+        let near = (0..n).filter(|&j| libm::hypot(x[i] - x[j], y[i] - y[j]) < cutoff);
+        let (count, (c, s)) = (
+            near.clone().count(),
+            double_angle_sums(near.map(|j| theta[j])),
+        );
+        if count < 2 {
             continue;
         }
-        let (c, s) = double_angle_sums(near.iter().map(|&j| theta[j]));
-        let axis = 0.5 * libm::atan2(s, c);
-        let cos = libm::cos(theta[i] - axis);
+        let cos = libm::cos(theta[i] - 0.5 * libm::atan2(s, c));
         sum += 0.5 * (3.0 * cos * cos - 1.0);
         kept += 1;
     }
@@ -92,6 +91,7 @@ pub fn local_s2(x: &[f64], y: &[f64], theta: &[f64], cutoff: f64) -> Result<Opti
 #[cfg(test)]
 mod tests {
     use super::*;
+    use alloc::vec::Vec;
     use core::f64::consts::PI;
 
     const EPS: f64 = f64::EPSILON;

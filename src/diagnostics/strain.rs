@@ -184,13 +184,16 @@ mod tests {
     }
 
     #[test]
-    fn far_neighbours_do_not_underflow() {
-        // two clusters 1e4 apart: exp(-1e4 / 5) underflows without rescaling
-        let x0 = [0.0, 2.6, 0.0, 1e4];
-        let y0 = [0.0, 0.0, 2.6, 0.0];
-        let (x, y) = map([[1.0, 0.5], [0.0, 1.0]], [0.0, 0.0], &x0, &y0);
-        let f = deformation_gradient(3, &x0, &y0, &x, &y, 5.0).unwrap();
-        assert!((f[0][1] - 0.5).abs() < 1e-9);
+    fn tiny_weight_length_does_not_underflow() {
+        // length 1e-3 at spacing 2.6: every weight exp(-2.6 / 1e-3) underflows
+        // to 0 unless rescaled; rescaled, the nearest neighbours (weight 1)
+        // alone fix F; the diagonal ones (relative weight
+        // exp(-(sqrt 2 - 1) 2.6 / 1e-3) = exp(-1077) = 0) drop out.
+        let (x0, y0) = lattice(0.2);
+        let s = 0.3;
+        let (x, y) = map([[1.0, s], [0.0, 1.0]], [0.0, 0.0], &x0, &y0);
+        let e = strain(&x0, &y0, &x, &y, 1e-3).unwrap();
+        assert!((e - libm::sqrt(2.0 * s * s + s.powi(4)) / 2.0).abs() < 1e-12);
     }
 
     #[test]
