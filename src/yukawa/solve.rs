@@ -49,6 +49,9 @@ pub struct ScreenedLaplace {
     coeffs: Vec<f64>,
     rhs: Vec<f64>,
     work: Vec<f64>,
+    /// Screened-Laplace kernel evaluations (one exterior-basis field at one
+    /// point) since the workspace was made.
+    evaluations: u64,
 }
 
 impl ScreenedLaplace {
@@ -69,6 +72,7 @@ impl ScreenedLaplace {
             coeffs: vec![0.0; nb * n],
             rhs: vec![0.0; nb * n],
             work: vec![0.0; gmres_scratch(nb * n, gmres.restart)],
+            evaluations: 0,
         })
     }
 
@@ -80,6 +84,12 @@ impl ScreenedLaplace {
     /// Number of disks `Nb`.
     pub fn disks(&self) -> usize {
         self.nb
+    }
+
+    /// Screened-Laplace kernel evaluations by solves so far (forces count
+    /// theirs separately, see [`super::hydrophobic_forces`]).
+    pub fn evaluations(&self) -> u64 {
+        self.evaluations
     }
 
     /// Screening length of the last solve.
@@ -144,16 +154,18 @@ impl ScreenedLaplace {
             qz: &self.qz,
             rho,
             coeffs: &mut self.coeffs,
+            evaluations: 0,
         };
-        let info = gmres(
+        let result = gmres(
             &mut op,
             &self.rhs,
             &mut self.trace,
             &self.gmres,
             &mut self.work,
-        )?;
+        );
         op.analyze(&self.trace);
-        Ok(info)
+        self.evaluations += op.evaluations;
+        result
     }
 
     /// The field of disk `j` alone at `(px, py)` (outside disk `j`).
@@ -287,6 +299,7 @@ struct Interactions<'a> {
     qz: &'a [f64],
     rho: f64,
     coeffs: &'a mut [f64],
+    evaluations: u64,
 }
 
 impl Interactions<'_> {
@@ -310,6 +323,8 @@ impl LinOp for Interactions<'_> {
         let n = self.fourier.len();
         let (fourier, sources, qz, rho) = (self.fourier, self.sources, self.qz, self.rho);
         let coeffs: &[f64] = self.coeffs;
+        let nb = sources.len() as u64;
+        self.evaluations += nb * (nb - 1) * n as u64;
         for_each_chunk(out, n, |i, out_i| {
             let s = &sources[i];
             for (k, o) in out_i.iter_mut().enumerate() {

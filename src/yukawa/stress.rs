@@ -77,8 +77,8 @@ pub fn quadrature_points(solver: &ScreenedLaplace, i: usize) -> usize {
 
 /// Hydrophobic force `(fx, fy)`, torque and energy share of every disk.
 /// `out` has 4 values a disk: `fx, fy, torque, energy` (sum of the last is
-/// `F_hyd`).
-pub fn hydrophobic_forces(solver: &ScreenedLaplace, gamma: f64, out: &mut [f64]) {
+/// `F_hyd`). Returns the number of screened-Laplace kernel evaluations.
+pub fn hydrophobic_forces(solver: &ScreenedLaplace, gamma: f64, out: &mut [f64]) -> u64 {
     let rho = solver.rho();
     for_each_chunk(out, 4, |i, o| {
         let m = quadrature_points(solver, i);
@@ -99,4 +99,8 @@ pub fn hydrophobic_forces(solver: &ScreenedLaplace, gamma: f64, out: &mut [f64])
         }
         o.copy_from_slice(&[fx, fy, t, e]);
     });
+    let nb = solver.disks() as u64;
+    (0..solver.disks())
+        .map(|i| quadrature_points(solver, i) as u64 * nb)
+        .sum()
 }
