@@ -1,0 +1,56 @@
+//! The Stokeslet and the rotlet of a disk, centred at the disk's centre
+//! (paper eq. velocity, after Power and Miranda 1987), in complex form with
+//! `zeta = x - a` and velocity `U = u + i v`:
+//!
+//! - Stokeslet of force `F = F_x + i F_y`:
+//!   `S F = (1 / (4 pi mu)) [ -F log|zeta| + (F + conj(F) zeta / conj(zeta)) / 2 ]`,
+//!   the complex form of `(1/(4 pi mu)) (-log|r| I + r r^T / |r|^2) F`;
+//!   its pressure is `F . r / (2 pi |r|^2)`;
+//! - rotlet of torque `T`: `R T = (T / (4 pi mu)) i zeta / |zeta|^2`, the complex
+//!   form of `(T/(4 pi mu)) r^perp / |r|^2`; its pressure is zero.
+//!
+//! The fluid outside a circle around the centre pulls on what is inside with
+//! force `-F` and torque `-T` (the traction integrals; tested in
+//! [`super::exterior`]): a disk that carries these fields is held in balance by
+//! an applied force `F` and torque `T`.
+
+use super::complex::Complex;
+use core::f64::consts::PI;
+
+/// Stokeslet velocity at `zeta = x - a` for force `f` in a fluid of viscosity `mu`.
+pub fn stokeslet(f: Complex, mu: f64, zeta: Complex) -> Complex {
+    let unit = zeta.scale(1.0 / zeta.abs());
+    // zeta / conj(zeta) = unit^2
+    let dyad = (f + f.conj() * unit * unit).scale(0.5);
+    (dyad - f.scale(libm::log(zeta.abs()))).scale(1.0 / (4.0 * PI * mu))
+}
+
+/// Rotlet velocity at `zeta = x - a` for torque `t` in a fluid of viscosity `mu`.
+pub fn rotlet(t: f64, mu: f64, zeta: Complex) -> Complex {
+    (Complex::I * zeta.conj().recip()).scale(t / (4.0 * PI * mu))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn matches_the_tensor_forms() {
+        let mu = 0.7;
+        let (fx, fy, t) = (0.3, -1.1, 0.45);
+        for (x, y) in [(1.3, 0.2), (-0.4, 2.5), (-3.0, -1.0)] {
+            let r2: f64 = x * x + y * y;
+            let lr = 0.5 * libm::log(r2);
+            let rf = x * fx + y * fy;
+            let s = 1.0 / (4.0 * PI * mu);
+            let u = s * (-lr * fx + x * rf / r2);
+            let v = s * (-lr * fy + y * rf / r2);
+            let z = Complex::new(x, y);
+            let got = stokeslet(Complex::new(fx, fy), mu, z);
+            assert!((got.re - u).abs() < 1e-15 && (got.im - v).abs() < 1e-15);
+            let got = rotlet(t, mu, z);
+            assert!((got.re + s * t * y / r2).abs() < 1e-15);
+            assert!((got.im - s * t * x / r2).abs() < 1e-15);
+        }
+    }
+}
