@@ -14,8 +14,12 @@
 //! [`super::exterior`]): a disk that carries these fields is held in balance by
 //! an applied force `F` and torque `T`.
 
-use super::complex::Complex;
+use alloc::vec;
+use alloc::vec::Vec;
 use core::f64::consts::PI;
+
+use super::complex::Complex;
+use super::frames::Frames;
 
 /// Stokeslet velocity at `zeta = x - a` for force `f` in a fluid of viscosity `mu`.
 pub fn stokeslet(f: Complex, mu: f64, zeta: Complex) -> Complex {
@@ -28,6 +32,46 @@ pub fn stokeslet(f: Complex, mu: f64, zeta: Complex) -> Complex {
 /// Rotlet velocity at `zeta = x - a` for torque `t` in a fluid of viscosity `mu`.
 pub fn rotlet(t: f64, mu: f64, zeta: Complex) -> Complex {
     (Complex::I * zeta.conj().recip()).scale(t / (4.0 * PI * mu))
+}
+
+/// The forces and torques applied to `Nb` disks and the viscosity: the
+/// strengths of their Stokeslets and rotlets.
+#[derive(Debug, Clone)]
+pub struct Loads {
+    pub force: Vec<Complex>,
+    pub torque: Vec<f64>,
+    pub mu: f64,
+}
+
+impl Loads {
+    /// Zero loads on `n_disks` disks, `mu = 1`.
+    pub fn new(n_disks: usize) -> Self {
+        Loads {
+            force: vec![Complex::ZERO; n_disks],
+            torque: vec![0.0; n_disks],
+            mu: 1.0,
+        }
+    }
+
+    /// Copies the loads (slices of the size given to [`Loads::new`]).
+    pub fn set(&mut self, fx: &[f64], fy: &[f64], torque: &[f64], mu: f64) {
+        for (j, f) in self.force.iter_mut().enumerate() {
+            *f = Complex::new(fx[j], fy[j]);
+        }
+        self.torque.copy_from_slice(torque);
+        self.mu = mu;
+    }
+
+    /// Velocity at `x` of the Stokeslets and rotlets of all disks, centred at
+    /// the centres of `frames`.
+    pub fn velocity(&self, frames: &Frames, x: Complex) -> Complex {
+        let mut u = Complex::ZERO;
+        for j in 0..self.force.len() {
+            let zeta = frames.offset(j, x);
+            u += stokeslet(self.force[j], self.mu, zeta) + rotlet(self.torque[j], self.mu, zeta);
+        }
+        u
+    }
 }
 
 #[cfg(test)]
