@@ -68,3 +68,63 @@ pub fn fluid_velocity(
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::mobility::{solve_mobility, MobilityInput};
+    use super::*;
+    use crate::geometry::Disks;
+    use crate::solve::GmresParams;
+    use core::f64::consts::PI;
+
+    #[test]
+    fn translating_disk_field_inside_and_out() {
+        // A disk under force F alone translates with v = F (1/2 - ln c)/(4 pi mu);
+        // outside, u = S F + (F c^2 / (8 pi mu)) (I / r^2 - 2 r r^T / r^4), whose
+        // complex form is S F - conj(F) c^2 / (8 pi mu conj(zeta)^2).
+        let (c, mu) = (1.25, 0.6);
+        let (x, y, t, r) = ([0.4], [-0.3], [1.1], [c]);
+        let disks = Disks {
+            x: &x,
+            y: &y,
+            theta: &t,
+            radius: &r,
+        };
+        let f = Complex::new(0.9, 0.4);
+        let input = MobilityInput {
+            disks,
+            mu,
+            fx: &[f.re],
+            fy: &[f.im],
+            torque: &[0.0],
+            background: None,
+        };
+        let mut ws = MobilityWorkspace::new(16, 1, GmresParams::default()).unwrap();
+        let (mut ux, mut uy) = ([0.0; 3], [0.0; 3]);
+        let (tx, ty) = ([0.9, 2.0, -5.0], [0.0, 1.5, 3.0]);
+        assert!(matches!(
+            fluid_velocity(&ws, &tx, &ty, None, &mut ux, &mut uy),
+            Err(Error::InvalidParameter { .. })
+        ));
+        let (mut vx, mut vy, mut om) = ([0.0], [0.0], [0.0]);
+        solve_mobility(&mut ws, &input, &mut vx, &mut vy, &mut om).unwrap();
+        fluid_velocity(&ws, &tx, &ty, None, &mut ux, &mut uy).unwrap();
+        assert!((ux[0] - vx[0]).abs() < 1e-15 && (uy[0] - vy[0]).abs() < 1e-15);
+        for m in 1..3 {
+            let zeta = Complex::new(tx[m] - x[0], ty[m] - y[0]);
+            let s = super::super::singularity::stokeslet(f, mu, zeta);
+            let want = s - f.conj()
+                * (zeta.conj() * zeta.conj())
+                    .recip()
+                    .scale(c * c / (8.0 * PI * mu));
+            assert!((ux[m] - want.re).abs() < 1e-15 && (uy[m] - want.im).abs() < 1e-15);
+        }
+        assert_eq!(
+            fluid_velocity(&ws, &tx, &ty[1..], None, &mut ux, &mut uy),
+            Err(Error::LengthMismatch {
+                expected: 3,
+                found: 2
+            })
+        );
+    }
+}
