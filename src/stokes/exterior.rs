@@ -15,9 +15,9 @@
 //! trace of exactly one field decaying at infinity that carries neither force
 //! nor torque, once its rigid modes are set aside:
 //!
-//! - `m = -n <= -1`: `Y_m [w^n] + n conj(Y_m) conj(w)^{n+1} (1 - |w|^2) / w`
-//!   (the `phi` field plus the `chi = w^{n+2}` field that cancels its trace in
-//!   mode `n + 2`);
+//! - `m = -n <= -1`: `Y_m w^n + n conj(Y_m) conj(w)^{n+1} (1 - |w|^2) / w`
+//!   (`phi = Y_m w^n` plus `chi = n Y_m w^{n+2}`, which cancels the trace of the
+//!   `phi` field in mode `n + 2`);
 //! - `m = n >= 2`: `Y_m conj(w)^n` (a `chi` field);
 //! - `m = 1`: only `Re(Y_1) conj(w)`, a 2D source (force- and torque-free,
 //!   nonzero flux); `i Im(Y_1) conj(w)` is the rotlet, which carries torque;
