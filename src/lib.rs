@@ -24,6 +24,7 @@ extern crate alloc;
 #[cfg(feature = "std")]
 extern crate std;
 
+pub mod clock;
 pub mod config;
 pub mod diagnostics;
 pub mod error;
@@ -32,11 +33,15 @@ pub mod geometry;
 pub mod parallel;
 pub mod params;
 pub mod repulsion;
+pub mod simulation;
 pub mod solve;
 pub mod special;
+pub mod step;
 pub mod stokes;
 pub mod timestep;
 pub mod yukawa;
 
 pub use error::Error;
 pub use params::Params;
+pub use simulation::{Effects, Options, Particles, Simulation, State};
+pub use step::StepReport;

@@ -22,6 +22,9 @@ pub struct Interaction<'a> {
     pub fourier: &'a Fourier,
     pub frames: &'a Frames,
     pub modes: &'a mut [f64],
+    /// Free fields evaluated at a point so far (one disk's Laurent series at
+    /// one target).
+    pub evaluations: u64,
 }
 
 /// Fills `modes` (per disk `[Re, Im]` of the `N` complex modes, FFT order) with
@@ -63,6 +66,8 @@ impl LinOp for Interaction<'_> {
         let n = fourier.len();
         analyze_traces(fourier, x, self.modes);
         let modes = &*self.modes;
+        let nb = frames.len() as u64;
+        self.evaluations += nb * (nb - 1) * n as u64;
         for_each_chunk(out, 2 * n, |i, o| {
             let xi = &x[2 * n * i..2 * n * (i + 1)];
             let to_local = frames.phase[i].conj();

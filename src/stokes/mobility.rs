@@ -90,6 +90,10 @@ pub struct MobilityInfo {
     pub iterations: usize,
     /// True relative residual of the second-kind system.
     pub residual: f64,
+    /// Stokes kernel evaluations (one disk's field at one point): the
+    /// Stokeslets and rotlets of the right-hand side and the free fields of
+    /// every operator application.
+    pub evaluations: u64,
 }
 
 /// `Err(LengthMismatch)` unless `s` has length `n`, `Err(NonFinite)` on a NaN
@@ -188,14 +192,17 @@ pub fn solve_mobility(
         fourier: &ws.fourier,
         frames: &ws.frames,
         modes: &mut ws.modes,
+        evaluations: 0,
     };
-    let info = gmres(
+    let result = gmres(
         &mut op,
         &ws.rhs,
         &mut ws.traces,
         &ws.params,
         &mut ws.gmres_work,
-    )?;
+    );
+    let evaluations = op.evaluations + (nb * nb * ws.n_points()) as u64;
+    let info = result?;
     analyze_traces(&ws.fourier, &ws.traces, &mut ws.modes);
     let n = ws.n_points();
     for i in 0..nb {
@@ -210,6 +217,7 @@ pub fn solve_mobility(
     Ok(MobilityInfo {
         iterations: info.iterations,
         residual: info.residual,
+        evaluations,
     })
 }
 

@@ -51,9 +51,11 @@ pub mod exterior;
 pub mod field;
 pub mod frames;
 pub mod interaction;
+pub mod isolated;
 pub mod mobility;
 pub mod singularity;
 
 pub use field::fluid_velocity;
 pub use frames::node_positions;
+pub use isolated::isolated_mobility;
 pub use mobility::{solve_mobility, MobilityInfo, MobilityInput, MobilityWorkspace};

@@ -1,0 +1,431 @@
+//! A simulation: the particles, the physics switched on, the time-stepping
+//! state, and every buffer a step needs, allocated once by
+//! [`Simulation::new`]. [`Simulation::step`] (in [`crate::step`]) allocates
+//! nothing.
+
+use alloc::vec;
+use alloc::vec::Vec;
+
+use crate::flow::Flow;
+use crate::geometry::{Disks, Fourier};
+use crate::solve::GmresParams;
+use crate::stokes::MobilityWorkspace;
+use crate::yukawa::ScreenedLaplace;
+use crate::{Error, Params};
+
+/// Which physics a step simulates. An effect that is off costs nothing: its
+/// kernels are never evaluated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Effects {
+    /// Hydrophobic attraction: the screened-Laplace solve and its forces.
+    pub hydrophobic: bool,
+    /// Steric repulsion between near particles.
+    pub repulsion: bool,
+    /// Hydrodynamic interactions: the many-body Stokes mobility solve. When
+    /// off, each particle moves with the exact mobility of an isolated disk
+    /// (free draining), still advected by the background flow.
+    pub hydrodynamics: bool,
+}
+
+impl Default for Effects {
+    fn default() -> Self {
+        Effects {
+            hydrophobic: true,
+            repulsion: true,
+            hydrodynamics: true,
+        }
+    }
+}
+
+/// Numerical options.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Options {
+    /// Collocation points per particle `N` (even, `>= 8`); the paper used 16.
+    pub points: usize,
+    /// GMRES parameters of both solves.
+    pub gmres: GmresParams,
+    /// The physics switched on.
+    pub effects: Effects,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            points: 16,
+            gmres: GmresParams::default(),
+            effects: Effects::default(),
+        }
+    }
+}
+
+/// The particles a simulation starts from: centres, director angles, boundary
+/// shifts `b` (eq. bc-type) and radii, one entry per particle.
+#[derive(Debug, Clone, Copy)]
+pub struct Particles<'a> {
+    pub x: &'a [f64],
+    pub y: &'a [f64],
+    pub theta: &'a [f64],
+    pub b: &'a [f64],
+    pub radius: &'a [f64],
+}
+
+impl Particles<'_> {
+    /// The geometric part.
+    pub fn disks(&self) -> Disks<'_> {
+        Disks {
+            x: self.x,
+            y: self.y,
+            theta: self.theta,
+            radius: self.radius,
+        }
+    }
+}
+
+/// Everything that evolves: positions, angles, time, and what AB2 needs from
+/// the previous step. Saving a `State` after step `k` and restoring it
+/// continues the run bit for bit.
+#[derive(Debug, Clone, PartialEq)]
+pub struct State {
+    pub time: f64,
+    pub steps: u64,
+    pub x: Vec<f64>,
+    pub y: Vec<f64>,
+    pub theta: Vec<f64>,
+    /// Velocities of the previous step and its `dt`; `None` before the first
+    /// step (which is then forward Euler).
+    pub previous: Option<Previous>,
+}
+
+/// The previous step's rates, for Adams–Bashforth 2.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Previous {
+    pub dt: f64,
+    pub vx: Vec<f64>,
+    pub vy: Vec<f64>,
+    pub omega: Vec<f64>,
+}
+
+/// The free energy at the current state (eq. free_energy), pN (= pN nm / nm:
+/// the energy of a 2D system is a force).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Energy {
+    pub hydrophobic: f64,
+    pub repulsion: f64,
+}
+
+impl Energy {
+    /// `hydrophobic + repulsion`.
+    pub fn total(&self) -> f64 {
+        self.hydrophobic + self.repulsion
+    }
+}
+
+/// Forces, torques and velocities at the current state.
+#[derive(Debug, Clone)]
+pub struct Dynamics {
+    pub fx: Vec<f64>,
+    pub fy: Vec<f64>,
+    pub torque: Vec<f64>,
+    pub vx: Vec<f64>,
+    pub vy: Vec<f64>,
+    pub omega: Vec<f64>,
+    pub energy: Energy,
+}
+
+impl Dynamics {
+    fn zeros(nb: usize) -> Self {
+        Dynamics {
+            fx: vec![0.0; nb],
+            fy: vec![0.0; nb],
+            torque: vec![0.0; nb],
+            vx: vec![0.0; nb],
+            vy: vec![0.0; nb],
+            omega: vec![0.0; nb],
+            energy: Energy::default(),
+        }
+    }
+}
+
+/// The state as the simulation holds it: every vector allocated once, the
+/// previous rates valid when `previous_dt` is `Some`.
+#[derive(Debug, Clone)]
+pub(crate) struct StateBuffers {
+    pub time: f64,
+    pub steps: u64,
+    pub x: Vec<f64>,
+    pub y: Vec<f64>,
+    pub theta: Vec<f64>,
+    pub previous_dt: Option<f64>,
+    pub vx: Vec<f64>,
+    pub vy: Vec<f64>,
+    pub omega: Vec<f64>,
+}
+
+impl StateBuffers {
+    fn new(particles: &Particles) -> Self {
+        let nb = particles.x.len();
+        StateBuffers {
+            time: 0.0,
+            steps: 0,
+            x: particles.x.to_vec(),
+            y: particles.y.to_vec(),
+            theta: particles.theta.to_vec(),
+            previous_dt: None,
+            vx: vec![0.0; nb],
+            vy: vec![0.0; nb],
+            omega: vec![0.0; nb],
+        }
+    }
+
+    fn to_state(&self) -> State {
+        State {
+            time: self.time,
+            steps: self.steps,
+            x: self.x.clone(),
+            y: self.y.clone(),
+            theta: self.theta.clone(),
+            previous: self.previous_dt.map(|dt| Previous {
+                dt,
+                vx: self.vx.clone(),
+                vy: self.vy.clone(),
+                omega: self.omega.clone(),
+            }),
+        }
+    }
+
+    fn copy_from(&mut self, s: &State) {
+        self.time = s.time;
+        self.steps = s.steps;
+        self.x.copy_from_slice(&s.x);
+        self.y.copy_from_slice(&s.y);
+        self.theta.copy_from_slice(&s.theta);
+        self.previous_dt = s.previous.as_ref().map(|p| p.dt);
+        if let Some(p) = &s.previous {
+            self.vx.copy_from_slice(&p.vx);
+            self.vy.copy_from_slice(&p.vy);
+            self.omega.copy_from_slice(&p.omega);
+        }
+    }
+}
+
+/// Buffers of one step.
+#[derive(Debug, Clone)]
+pub(crate) struct Scratch {
+    /// `fx, fy, torque, energy` per disk from the hydrophobic stage.
+    pub hydrophobic: Vec<f64>,
+    pub repulsion_x: Vec<f64>,
+    pub repulsion_y: Vec<f64>,
+    /// Background velocity at the nodes, index `i N + k`.
+    pub flow_x: Vec<f64>,
+    pub flow_y: Vec<f64>,
+    /// The state after the step, before it is accepted.
+    pub next: StateBuffers,
+}
+
+/// A suspension of Janus particles and the means to advance it.
+pub struct Simulation {
+    pub(crate) params: Params,
+    pub(crate) options: Options,
+    pub(crate) flow: Flow,
+    pub(crate) b: Vec<f64>,
+    pub(crate) radius: Vec<f64>,
+    pub(crate) state: StateBuffers,
+    /// Forces and velocities at `state`, when `fresh`.
+    pub(crate) dynamics: Dynamics,
+    pub(crate) fresh: bool,
+    /// The report of the computation behind `dynamics`.
+    pub(crate) last_report: crate::step::StepReport,
+    pub(crate) fourier: Fourier,
+    pub(crate) yukawa: Option<ScreenedLaplace>,
+    pub(crate) mobility: Option<MobilityWorkspace>,
+    pub(crate) scratch: Scratch,
+}
+
+impl Simulation {
+    /// A simulation of `particles` under `params`, `options` and `flow`,
+    /// allocating every buffer its steps need. Checks everything: the
+    /// particles (finite, positive radii, no overlap), the parameters, the
+    /// point count and the flow.
+    pub fn new(
+        params: Params,
+        options: Options,
+        flow: Flow,
+        particles: Particles,
+    ) -> Result<Self, Error> {
+        params.validate()?;
+        flow.validate()?;
+        let fourier = Fourier::new(options.points)?;
+        let disks = particles.disks();
+        disks.validate()?;
+        let nb = disks.len();
+        for s in [particles.b] {
+            if s.len() != nb {
+                return Err(Error::LengthMismatch {
+                    expected: nb,
+                    found: s.len(),
+                });
+            }
+        }
+        if let Some(index) = particles.b.iter().position(|v| !v.is_finite()) {
+            return Err(Error::NonFinite { what: "b", index });
+        }
+        let n = options.points;
+        let effects = options.effects;
+        let yukawa = match effects.hydrophobic {
+            true => Some(ScreenedLaplace::new(n, nb, options.gmres)?),
+            false => None,
+        };
+        let mobility = match effects.hydrodynamics {
+            true => Some(MobilityWorkspace::new(n, nb, options.gmres)?),
+            false => None,
+        };
+        let flow_len = if flow.is_none() { 0 } else { nb * n };
+        let state = StateBuffers::new(&particles);
+        let next = state.clone();
+        Ok(Simulation {
+            params,
+            options,
+            flow,
+            b: particles.b.to_vec(),
+            radius: particles.radius.to_vec(),
+            state,
+            dynamics: Dynamics::zeros(nb),
+            fresh: false,
+            last_report: Default::default(),
+            fourier,
+            yukawa,
+            mobility,
+            scratch: Scratch {
+                hydrophobic: vec![0.0; 4 * nb],
+                repulsion_x: vec![0.0; nb],
+                repulsion_y: vec![0.0; nb],
+                flow_x: vec![0.0; flow_len],
+                flow_y: vec![0.0; flow_len],
+                next,
+            },
+        })
+    }
+
+    /// Number of particles.
+    pub fn len(&self) -> usize {
+        self.b.len()
+    }
+
+    /// Always false: a simulation has at least one particle.
+    pub fn is_empty(&self) -> bool {
+        self.b.is_empty()
+    }
+
+    /// The physical parameters.
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    /// The numerical options.
+    pub fn options(&self) -> &Options {
+        &self.options
+    }
+
+    /// The background flow.
+    pub fn flow(&self) -> &Flow {
+        &self.flow
+    }
+
+    /// Boundary shifts `b`.
+    pub fn shifts(&self) -> &[f64] {
+        &self.b
+    }
+
+    /// Radii.
+    pub fn radii(&self) -> &[f64] {
+        &self.radius
+    }
+
+    /// A copy of the current state (allocates; not for inner loops).
+    pub fn state(&self) -> State {
+        self.state.to_state()
+    }
+
+    /// Time of the current state.
+    pub fn time(&self) -> f64 {
+        self.state.time
+    }
+
+    /// Steps taken.
+    pub fn steps(&self) -> u64 {
+        self.state.steps
+    }
+
+    /// The disks at the current state.
+    pub fn disks(&self) -> Disks<'_> {
+        Disks {
+            x: &self.state.x,
+            y: &self.state.y,
+            theta: &self.state.theta,
+            radius: &self.radius,
+        }
+    }
+
+    /// Replaces the state (e.g. from a checkpoint). Checked first: lengths,
+    /// finite values, no overlap, a positive previous `dt`; on error nothing
+    /// changes.
+    pub fn set_state(&mut self, state: &State) -> Result<(), Error> {
+        let nb = self.len();
+        let disks = Disks {
+            x: &state.x,
+            y: &state.y,
+            theta: &state.theta,
+            radius: &self.radius,
+        };
+        for len in [state.x.len(), state.y.len(), state.theta.len()] {
+            if len != nb {
+                return Err(Error::LengthMismatch {
+                    expected: nb,
+                    found: len,
+                });
+            }
+        }
+        disks.validate()?;
+        if !state.time.is_finite() {
+            return Err(Error::NonFinite {
+                what: "time",
+                index: 0,
+            });
+        }
+        if let Some(p) = &state.previous {
+            if !(p.dt.is_finite() && p.dt > 0.0) {
+                return Err(Error::NonPositive {
+                    what: "previous dt",
+                    index: 0,
+                });
+            }
+            for (what, v) in [
+                ("previous vx", &p.vx),
+                ("previous vy", &p.vy),
+                ("previous omega", &p.omega),
+            ] {
+                if v.len() != nb {
+                    return Err(Error::LengthMismatch {
+                        expected: nb,
+                        found: v.len(),
+                    });
+                }
+                if let Some(index) = v.iter().position(|x| !x.is_finite()) {
+                    return Err(Error::NonFinite { what, index });
+                }
+            }
+        }
+        self.state.copy_from(state);
+        self.fresh = false;
+        Ok(())
+    }
+
+    /// Forces, torques, velocities and energy at the current state, computing
+    /// them if the state changed since they were last computed.
+    pub fn dynamics(&mut self) -> Result<&Dynamics, Error> {
+        if !self.fresh {
+            self.compute(None)?;
+        }
+        Ok(&self.dynamics)
+    }
+}

@@ -1,0 +1,283 @@
+//! One time step of the HAP mobility problem (paper section II), composed of
+//! only the stages the scene switched on:
+//!
+//! 1. hydrophobic: screened-Laplace solve, forces, torques, energy (eqs. SL–FandTdef);
+//! 2. repulsion: pair forces and energy;
+//! 3. background flow: sampled at the collocation nodes;
+//! 4. mobility: rigid velocities from forces, torques and flow (eqs. stokes–force),
+//!    the many-body solve with hydrodynamics on, the isolated-disk mobility off;
+//! 5. advance: Adams–Bashforth 2 on positions and angles (Euler on the first step).
+//!
+//! A step whose solve fails, or whose new positions would overlap, returns the
+//! error and leaves the state exactly as it was: the caller may retry with a
+//! smaller `dt`.
+
+use crate::clock::Clock;
+use crate::repulsion::repulsion;
+use crate::simulation::Simulation;
+use crate::stokes::{isolated_mobility, solve_mobility, MobilityInput};
+use crate::timestep::adams_bashforth2;
+use crate::yukawa::hydrophobic_forces;
+use crate::{Error, Params};
+
+/// Iterations and final relative residual of one GMRES solve.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct SolveReport {
+    pub iterations: usize,
+    pub residual: f64,
+}
+
+/// Seconds spent in each stage, when a clock was available.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct StageTimes {
+    pub hydrophobic: f64,
+    pub repulsion: f64,
+    pub flow: f64,
+    pub mobility: f64,
+    pub advance: f64,
+}
+
+/// Counts of kernel evaluations in one step: a stage that did not run counts
+/// zero.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct KernelCounts {
+    /// Screened-Laplace exterior fields evaluated at a point.
+    pub screened_laplace: u64,
+    /// Stokes exterior fields evaluated at a point.
+    pub stokes: u64,
+    /// Background-flow samples.
+    pub flow_samples: u64,
+}
+
+/// What a step did.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct StepReport {
+    /// The hydrophobic solve, if it ran.
+    pub hydrophobic: Option<SolveReport>,
+    /// Whether the repulsion stage ran.
+    pub repulsion: bool,
+    /// Whether a background flow was sampled.
+    pub flow: bool,
+    /// The many-body Stokes solve, if it ran (`None` with hydrodynamics off
+    /// or nothing to move the particles).
+    pub mobility: Option<SolveReport>,
+    pub counts: KernelCounts,
+    /// Per-stage wall time, if a clock was available.
+    pub seconds: Option<StageTimes>,
+}
+
+/// Times stages against an optional clock.
+struct Stopwatch<'a> {
+    clock: Option<&'a dyn Clock>,
+    last: f64,
+}
+
+impl<'a> Stopwatch<'a> {
+    fn new(clock: Option<&'a dyn Clock>) -> Self {
+        let last = clock.map_or(0.0, |c| c.seconds());
+        Stopwatch { clock, last }
+    }
+
+    /// Seconds since the previous lap.
+    fn lap(&mut self) -> f64 {
+        match self.clock {
+            Some(c) => {
+                let now = c.seconds();
+                let dt = now - self.last;
+                self.last = now;
+                dt
+            }
+            None => 0.0,
+        }
+    }
+}
+
+impl Simulation {
+    /// Advances the suspension by `dt` (ns), timing the stages with the
+    /// standard clock when the `std` feature is on.
+    pub fn step(&mut self, dt: f64) -> Result<StepReport, Error> {
+        #[cfg(feature = "std")]
+        {
+            let clock = crate::clock::StdClock::default();
+            self.step_with_clock(dt, Some(&clock))
+        }
+        #[cfg(not(feature = "std"))]
+        {
+            self.step_with_clock(dt, None)
+        }
+    }
+
+    /// Advances the suspension by `dt`, timing the stages with `clock`.
+    pub fn step_with_clock(
+        &mut self,
+        dt: f64,
+        clock: Option<&dyn Clock>,
+    ) -> Result<StepReport, Error> {
+        if !dt.is_finite() {
+            return Err(Error::NonFinite {
+                what: "dt",
+                index: 0,
+            });
+        }
+        if dt <= 0.0 {
+            return Err(Error::NonPositive {
+                what: "dt",
+                index: 0,
+            });
+        }
+        let mut report = match self.fresh {
+            true => self.last_report,
+            false => self.compute(clock)?,
+        };
+        let mut watch = Stopwatch::new(clock);
+        self.advance(dt)?;
+        if let Some(s) = &mut report.seconds {
+            s.advance = watch.lap();
+        }
+        Ok(report)
+    }
+
+    /// Proposes the AB2 update into the scratch state, checks it, and accepts it.
+    fn advance(&mut self, dt: f64) -> Result<(), Error> {
+        let (cur, next, d) = (&self.state, &mut self.scratch.next, &self.dynamics);
+        next.x.copy_from_slice(&cur.x);
+        next.y.copy_from_slice(&cur.y);
+        next.theta.copy_from_slice(&cur.theta);
+        let step = |y: &mut [f64], f: &[f64], prev: &[f64]| {
+            adams_bashforth2(y, f, cur.previous_dt.map(|p| (prev, p)), dt)
+        };
+        step(&mut next.x, &d.vx, &cur.vx);
+        step(&mut next.y, &d.vy, &cur.vy);
+        step(&mut next.theta, &d.omega, &cur.omega);
+        let disks = crate::geometry::Disks {
+            x: &next.x,
+            y: &next.y,
+            theta: &next.theta,
+            radius: &self.radius,
+        };
+        disks.validate()?;
+        next.vx.copy_from_slice(&d.vx);
+        next.vy.copy_from_slice(&d.vy);
+        next.omega.copy_from_slice(&d.omega);
+        next.previous_dt = Some(dt);
+        next.time = cur.time + dt;
+        next.steps = cur.steps + 1;
+        core::mem::swap(&mut self.state, &mut self.scratch.next);
+        self.fresh = false;
+        Ok(())
+    }
+
+    /// Forces, torques, energy and velocities at the current state. On error
+    /// the state is unchanged and the results are marked stale.
+    pub(crate) fn compute(&mut self, clock: Option<&dyn Clock>) -> Result<StepReport, Error> {
+        self.fresh = false;
+        let mut report = StepReport::default();
+        let mut times = StageTimes::default();
+        let mut watch = Stopwatch::new(clock);
+        let Params {
+            rho,
+            gamma,
+            repulsion_modulus,
+            repulsion_distance,
+            mu,
+        } = self.params;
+        let nb = self.len();
+        let n = self.options.points;
+        let disks = crate::geometry::Disks {
+            x: &self.state.x,
+            y: &self.state.y,
+            theta: &self.state.theta,
+            radius: &self.radius,
+        };
+        let d = &mut self.dynamics;
+        d.fx.fill(0.0);
+        d.fy.fill(0.0);
+        d.torque.fill(0.0);
+        d.energy = Default::default();
+
+        if let Some(solver) = &mut self.yukawa {
+            let before = solver.evaluations();
+            let info = solver.solve(&disks, &self.b, rho)?;
+            let out = &mut self.scratch.hydrophobic;
+            let force_evaluations = hydrophobic_forces(solver, gamma, out);
+            for i in 0..nb {
+                d.fx[i] = out[4 * i];
+                d.fy[i] = out[4 * i + 1];
+                d.torque[i] = out[4 * i + 2];
+                d.energy.hydrophobic += out[4 * i + 3];
+            }
+            report.hydrophobic = Some(SolveReport {
+                iterations: info.iterations,
+                residual: info.residual,
+            });
+            report.counts.screened_laplace = solver.evaluations() - before + force_evaluations;
+        }
+        times.hydrophobic = watch.lap();
+
+        if self.options.effects.repulsion {
+            let (rx, ry) = (&mut self.scratch.repulsion_x, &mut self.scratch.repulsion_y);
+            d.energy.repulsion = repulsion(&disks, repulsion_modulus, repulsion_distance, rx, ry);
+            for i in 0..nb {
+                d.fx[i] += rx[i];
+                d.fy[i] += ry[i];
+            }
+            report.repulsion = true;
+        }
+        times.repulsion = watch.lap();
+
+        let background = if self.flow.is_none() {
+            None
+        } else {
+            let (bx, by) = (&mut self.scratch.flow_x, &mut self.scratch.flow_y);
+            for i in 0..nb {
+                for k in 0..n {
+                    let (c, s) = self.fourier.node(k);
+                    let [px, py] = disks.node(i, c, s);
+                    let [u, v] = self.flow.velocity(px, py);
+                    bx[i * n + k] = u;
+                    by[i * n + k] = v;
+                }
+            }
+            report.flow = true;
+            report.counts.flow_samples = (nb * n) as u64;
+            Some((&bx[..], &by[..]))
+        };
+        times.flow = watch.lap();
+
+        let input = MobilityInput {
+            disks,
+            mu,
+            fx: &d.fx,
+            fy: &d.fy,
+            torque: &d.torque,
+            background,
+        };
+        let forced =
+            background.is_some() || d.fx.iter().chain(&d.fy).chain(&d.torque).any(|&f| f != 0.0);
+        match (&mut self.mobility, forced) {
+            (_, false) => {
+                d.vx.fill(0.0);
+                d.vy.fill(0.0);
+                d.omega.fill(0.0);
+            }
+            (Some(ws), true) => {
+                let info = solve_mobility(ws, &input, &mut d.vx, &mut d.vy, &mut d.omega)?;
+                report.mobility = Some(SolveReport {
+                    iterations: info.iterations,
+                    residual: info.residual,
+                });
+                report.counts.stokes = info.evaluations;
+            }
+            (None, true) => {
+                isolated_mobility(&input, &self.fourier, &mut d.vx, &mut d.vy, &mut d.omega)?
+            }
+        }
+        times.mobility = watch.lap();
+        if clock.is_some() {
+            report.seconds = Some(times);
+        }
+        self.fresh = true;
+        self.last_report = report;
+        Ok(report)
+    }
+}

@@ -1,0 +1,75 @@
+//! The mobility of isolated disks ("free draining"): the velocities when
+//! hydrodynamic interactions between particles are switched off. Each disk
+//! moves as if alone in the background flow (DESIGN.md's single-disk laws):
+//!
+//! ```text
+//! v_i     = F_i (1/2 - ln c_i) / (4 pi mu) + <u_inf>_i,
+//! omega_i = T_i / (4 pi mu c_i^2) + <(x - a_i)^perp . u_inf>_i / c_i^2,
+//! ```
+//!
+//! `<.>_i` the mean over the circle, taken by the trapezoid rule on the `N`
+//! nodes: exactly what the many-body solve gives for one disk. No Stokes kernel
+//! is evaluated.
+
+use core::f64::consts::PI;
+
+use super::mobility::{check_array, MobilityInput};
+use crate::geometry::Fourier;
+use crate::Error;
+
+/// Writes the isolated-disk velocities for `input`, whose background flow (if
+/// any) is sampled at the nodes of `fourier` on each disk.
+pub fn isolated_mobility(
+    input: &MobilityInput,
+    fourier: &Fourier,
+    vx: &mut [f64],
+    vy: &mut [f64],
+    omega: &mut [f64],
+) -> Result<(), Error> {
+    let disks = &input.disks;
+    disks.validate()?;
+    let nb = disks.len();
+    if !(input.mu.is_finite() && input.mu > 0.0) {
+        return Err(Error::NonPositive {
+            what: "mu",
+            index: 0,
+        });
+    }
+    for (what, s) in [("fx", input.fx), ("fy", input.fy), ("torque", input.torque)] {
+        check_array(what, s, nb)?;
+    }
+    for s in [&*vx, &*vy, &*omega] {
+        if s.len() != nb {
+            return Err(Error::LengthMismatch {
+                expected: nb,
+                found: s.len(),
+            });
+        }
+    }
+    let n = fourier.len();
+    if let Some((bx, by)) = input.background {
+        check_array("background x", bx, nb * n)?;
+        check_array("background y", by, nb * n)?;
+    }
+    let mu4pi = 4.0 * PI * input.mu;
+    for i in 0..nb {
+        let c = disks.radius[i];
+        let (mut u, mut v, mut w) = (0.0, 0.0, 0.0);
+        if let Some((bx, by)) = input.background {
+            for k in 0..n {
+                let (ck, sk) = fourier.node(k);
+                let [px, py] = disks.node(i, ck, sk);
+                let (ux, uy) = (bx[i * n + k], by[i * n + k]);
+                u += ux;
+                v += uy;
+                w += (px - disks.x[i]) * uy - (py - disks.y[i]) * ux;
+            }
+        }
+        let mean = 1.0 / n as f64;
+        let mobility = (0.5 - libm::log(c)) / mu4pi;
+        vx[i] = input.fx[i] * mobility + u * mean;
+        vy[i] = input.fy[i] * mobility + v * mean;
+        omega[i] = input.torque[i] / (mu4pi * c * c) + w * mean / (c * c);
+    }
+    Ok(())
+}
