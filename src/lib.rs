@@ -30,6 +30,7 @@ pub mod diagnostics;
 pub mod error;
 pub mod flow;
 pub mod geometry;
+pub mod observe;
 pub mod parallel;
 pub mod params;
 pub mod repulsion;

@@ -230,6 +230,9 @@ pub struct Simulation {
     pub(crate) b: Vec<f64>,
     pub(crate) radius: Vec<f64>,
     pub(crate) state: StateBuffers,
+    /// Reference positions of the strain parameter.
+    pub(crate) reference_x: Vec<f64>,
+    pub(crate) reference_y: Vec<f64>,
     /// Forces and velocities at `state`, when `fresh`.
     pub(crate) dynamics: Dynamics,
     pub(crate) fresh: bool,
@@ -288,6 +291,8 @@ impl Simulation {
             flow,
             b: particles.b.to_vec(),
             radius: particles.radius.to_vec(),
+            reference_x: particles.x.to_vec(),
+            reference_y: particles.y.to_vec(),
             state,
             dynamics: Dynamics::zeros(nb),
             fresh: false,

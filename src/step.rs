@@ -58,8 +58,7 @@ pub struct StepReport {
     pub repulsion: bool,
     /// Whether a background flow was sampled.
     pub flow: bool,
-    /// The many-body Stokes solve, if it ran (`None` with hydrodynamics off
-    /// or nothing to move the particles).
+    /// The many-body Stokes solve, if it ran (`None` with hydrodynamics off).
     pub mobility: Option<SolveReport>,
     pub counts: KernelCounts,
     /// Per-stage wall time, if a clock was available.
@@ -252,15 +251,8 @@ impl Simulation {
             torque: &d.torque,
             background,
         };
-        let forced =
-            background.is_some() || d.fx.iter().chain(&d.fy).chain(&d.torque).any(|&f| f != 0.0);
-        match (&mut self.mobility, forced) {
-            (_, false) => {
-                d.vx.fill(0.0);
-                d.vy.fill(0.0);
-                d.omega.fill(0.0);
-            }
-            (Some(ws), true) => {
+        match &mut self.mobility {
+            Some(ws) => {
                 let info = solve_mobility(ws, &input, &mut d.vx, &mut d.vy, &mut d.omega)?;
                 report.mobility = Some(SolveReport {
                     iterations: info.iterations,
@@ -268,9 +260,7 @@ impl Simulation {
                 });
                 report.counts.stokes = info.evaluations;
             }
-            (None, true) => {
-                isolated_mobility(&input, &self.fourier, &mut d.vx, &mut d.vy, &mut d.omega)?
-            }
+            None => isolated_mobility(&input, &self.fourier, &mut d.vx, &mut d.vy, &mut d.omega)?,
         }
         times.mobility = watch.lap();
         if clock.is_some() {

@@ -1,0 +1,113 @@
+//! What a caller reads off a simulation besides positions: the fields at
+//! arbitrary points and the diagnostics of paper section IV.
+
+use crate::diagnostics::{area, order, strain};
+use crate::simulation::{Energy, Simulation};
+use crate::stokes::fluid_velocity;
+use crate::Error;
+
+/// Diagnostics of the current state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Diagnostics {
+    /// Free energy, hydrophobic and repulsion parts (eq. free_energy).
+    pub energy: Energy,
+    /// Orientational order `S2` (eq. S2, as printed: 1/4 for isotropic directors).
+    pub s2: f64,
+    /// Local order `S2~` with neighbours within `4c` (eq. localS2); `None`
+    /// when every particle is isolated.
+    pub local_s2: Option<f64>,
+    /// Strain parameter `E` (eq. SP) against the reference configuration,
+    /// weights with length `4c`; `None` when it is undefined (fewer than
+    /// three particles, or collinear neighbours).
+    pub strain: Option<f64>,
+    /// Solid area fraction of the assembly.
+    pub area_fraction: f64,
+    /// Centre of mass (equal weights).
+    pub center_of_mass: [f64; 2],
+}
+
+impl Simulation {
+    /// The length `c` of the diagnostics' cut-offs: the largest radius.
+    fn diagnostic_radius(&self) -> f64 {
+        self.radius.iter().copied().fold(0.0, f64::max)
+    }
+
+    /// Makes the current positions the reference configuration of the strain
+    /// parameter `E` (by default, the initial positions).
+    pub fn set_reference(&mut self) {
+        self.reference_x.copy_from_slice(&self.state.x);
+        self.reference_y.copy_from_slice(&self.state.y);
+    }
+
+    /// The diagnostics of the current state (computing the energy if needed).
+    pub fn diagnostics(&mut self) -> Result<Diagnostics, Error> {
+        let energy = self.dynamics()?.energy;
+        let c = self.diagnostic_radius();
+        let s = &self.state;
+        Ok(Diagnostics {
+            energy,
+            s2: order::s2(&s.theta)?,
+            local_s2: order::local_s2(&s.x, &s.y, &s.theta, 4.0 * c)?,
+            strain: strain::strain(&self.reference_x, &self.reference_y, &s.x, &s.y, 4.0 * c).ok(),
+            area_fraction: area::solid_area_fraction(&s.x, &s.y, &self.radius)?,
+            center_of_mass: area::center_of_mass(&s.x, &s.y)?,
+        })
+    }
+
+    /// The water order parameter `u` at targets outside the particles, for the
+    /// current state. Errors: hydrophobic attraction switched off
+    /// (`InvalidParameter`), a target inside a particle, length mismatch.
+    pub fn order_parameter(&mut self, tx: &[f64], ty: &[f64], u: &mut [f64]) -> Result<(), Error> {
+        if self.yukawa.is_none() {
+            return Err(Error::InvalidParameter {
+                what: "the order parameter needs hydrophobic attraction switched on",
+            });
+        }
+        self.dynamics()?;
+        match &self.yukawa {
+            Some(solver) => solver.evaluate(tx, ty, u, None),
+            None => unreachable!("checked above"),
+        }
+    }
+
+    /// The fluid velocity at targets, for the current state; a target inside a
+    /// particle gets its rigid velocity. Errors: hydrodynamics switched off
+    /// (`InvalidParameter`), length mismatch, non-finite targets.
+    pub fn fluid_velocity(
+        &mut self,
+        tx: &[f64],
+        ty: &[f64],
+        ux: &mut [f64],
+        uy: &mut [f64],
+    ) -> Result<(), Error> {
+        if self.mobility.is_none() {
+            return Err(Error::InvalidParameter {
+                what: "the fluid velocity needs hydrodynamics switched on",
+            });
+        }
+        self.dynamics()?;
+        let m = tx.len();
+        for len in [ty.len(), ux.len(), uy.len()] {
+            if len != m {
+                return Err(Error::LengthMismatch {
+                    expected: m,
+                    found: len,
+                });
+            }
+        }
+        // Background at the targets, written into the outputs first.
+        for k in 0..m {
+            [ux[k], uy[k]] = self.flow.velocity(tx[k], ty[k]);
+        }
+        let (bx, by) = (ux.to_vec(), uy.to_vec());
+        let background = if self.flow.is_none() {
+            None
+        } else {
+            Some((&bx[..], &by[..]))
+        };
+        match &self.mobility {
+            Some(ws) => fluid_velocity(ws, tx, ty, background, ux, uy),
+            None => unreachable!("checked above"),
+        }
+    }
+}
