@@ -6,6 +6,7 @@
 pub mod basis;
 pub mod boundary_data;
 pub mod layer;
+pub mod potential;
 pub mod solve;
 pub mod stress;
 

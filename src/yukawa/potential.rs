@@ -1,0 +1,319 @@
+//! The screened-Laplace layer potentials of densities on a set of circles,
+//! evaluated at arbitrary targets on or outside the circles (the building
+//! block the C ABI exposes):
+//!
+//! ```text
+//! S[sigma](x) = sum_j int_{Gamma_j} G(x - y) sigma_j(y) ds_y                 (eq. SLP)
+//! D[sigma](x) = sum_j int_{Gamma_j} dG(x - y)/dnu_y sigma_j(y) ds_y          (eq. SL_BIE)
+//! G(x) = K_0(|x|/rho) / (2 pi),
+//! ```
+//!
+//! each `sigma_j` the trigonometric interpolant of its values at the `N` nodes
+//! of disk `j`. Both are exact Fourier–Bessel series ([`super::layer`]), so a
+//! target may sit arbitrarily close to a circle; on circle `j` itself the value
+//! is the exterior limit (for `D`: `sigma/2 + PV D[sigma]`, eq. SL_BIE2; `S` is
+//! continuous). Targets strictly inside a disk are an error.
+
+use alloc::vec;
+
+use super::basis::{bessel_k_ratios, field, FieldValue, SourceDisk};
+use super::layer::multipliers;
+use crate::geometry::{Disks, Fourier};
+use crate::Error;
+
+/// Which layer potential.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Layer {
+    /// The single layer `S`.
+    Single,
+    /// The double layer `D` (exterior limit on the circles).
+    Double,
+}
+
+/// Multiplies real Fourier coefficients (layout of [`crate::geometry::fourier`])
+/// by the mode multipliers `m[n]`.
+pub fn scale_modes(coeffs: &mut [f64], m: &[f64]) {
+    let n = coeffs.len();
+    coeffs[0] *= m[0];
+    for k in 1..n / 2 {
+        coeffs[2 * k - 1] *= m[k];
+        coeffs[2 * k] *= m[k];
+    }
+    coeffs[n - 1] *= m[n / 2];
+}
+
+/// `S[sigma]` or `D[sigma]` (see the module doc) at the targets `(tx, ty)`,
+/// written to `out`, and its gradient if `grad` is given. `density` holds
+/// `sigma_j` at node `k` of disk `j` at index `j N + k`. Allocates `O(N Nb)`
+/// temporaries.
+#[allow(clippy::too_many_arguments)]
+pub fn layer_potential(
+    layer: Layer,
+    disks: &Disks,
+    rho: f64,
+    n: usize,
+    density: &[f64],
+    tx: &[f64],
+    ty: &[f64],
+    out: &mut [f64],
+    mut grad: Option<(&mut [f64], &mut [f64])>,
+) -> Result<(), Error> {
+    let fourier = Fourier::new(n)?;
+    disks.validate()?;
+    if !rho.is_finite() {
+        return Err(Error::NonFinite {
+            what: "rho",
+            index: 0,
+        });
+    }
+    if rho <= 0.0 {
+        return Err(Error::NonPositive {
+            what: "rho",
+            index: 0,
+        });
+    }
+    let nb = disks.len();
+    if density.len() != nb * n {
+        return Err(Error::LengthMismatch {
+            expected: nb * n,
+            found: density.len(),
+        });
+    }
+    if let Some(index) = density.iter().position(|v| !v.is_finite()) {
+        return Err(Error::NonFinite {
+            what: "density",
+            index,
+        });
+    }
+    let m = tx.len();
+    let mut lens = vec![ty.len(), out.len()];
+    if let Some((gx, gy)) = &grad {
+        lens.extend([gx.len(), gy.len()]);
+    }
+    if let Some(&len) = lens.iter().find(|&&l| l != m) {
+        return Err(Error::LengthMismatch {
+            expected: m,
+            found: len,
+        });
+    }
+    for (k, (&x, &y)) in tx.iter().zip(ty).enumerate() {
+        if !x.is_finite() || !y.is_finite() {
+            return Err(Error::NonFinite {
+                what: "target",
+                index: k,
+            });
+        }
+        let inside = (0..nb).any(|j| libm::hypot(x - disks.x[j], y - disks.y[j]) < disks.radius[j]);
+        if inside {
+            return Err(Error::InvalidParameter {
+                what: "target point inside a particle",
+            });
+        }
+    }
+
+    let h1 = n / 2 + 1;
+    let mut coeffs = vec![0.0; nb * n];
+    let mut qz = vec![0.0; nb * h1];
+    let mut sources = vec![SourceDisk::default(); nb];
+    let (mut lambda, mut mu, mut scratch) = (vec![0.0; h1], vec![0.0; h1], vec![0.0; 2 * h1 + 2]);
+    for j in 0..nb {
+        let s = SourceDisk::new(disks.x[j], disks.y[j], disks.theta[j], disks.radius[j], rho);
+        bessel_k_ratios(s.z, &mut qz[j * h1..(j + 1) * h1]);
+        multipliers(s.radius, rho, &mut lambda, &mut mu, &mut scratch);
+        let c = &mut coeffs[j * n..(j + 1) * n];
+        fourier.analyze_real(&density[j * n..(j + 1) * n], c);
+        scale_modes(c, if layer == Layer::Single { &mu } else { &lambda });
+        sources[j] = s;
+    }
+    for k in 0..m {
+        let mut total = FieldValue::default();
+        for j in 0..nb {
+            let f = field::<true>(
+                &coeffs[j * n..(j + 1) * n],
+                &sources[j],
+                &qz[j * h1..(j + 1) * h1],
+                rho,
+                tx[k],
+                ty[k],
+            );
+            total.u += f.u;
+            total.gx += f.gx;
+            total.gy += f.gy;
+        }
+        out[k] = total.u;
+        if let Some((gx, gy)) = &mut grad {
+            gx[k] = total.gx;
+            gy[k] = total.gy;
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::special::{k0, k1};
+    use alloc::vec::Vec;
+    use core::f64::consts::PI;
+
+    /// Direct trapezoid rule (`m` points a circle) of the pointwise kernels;
+    /// exponentially accurate for targets well away from the circles.
+    fn quadrature(
+        layer: Layer,
+        disks: &Disks,
+        rho: f64,
+        sigma: &dyn Fn(usize, f64) -> f64,
+        x: f64,
+        y: f64,
+    ) -> f64 {
+        let m = 2048;
+        let mut s = 0.0;
+        for j in 0..disks.len() {
+            let c = disks.radius[j];
+            for k in 0..m {
+                let psi = 2.0 * PI * k as f64 / m as f64;
+                let a = disks.theta[j] + psi;
+                let (nx, ny) = (libm::cos(a), libm::sin(a));
+                let (px, py) = (disks.x[j] + c * nx, disks.y[j] + c * ny);
+                let (dx, dy) = (x - px, y - py);
+                let r = libm::hypot(dx, dy);
+                let kernel = match layer {
+                    Layer::Single => k0(r / rho) / (2.0 * PI),
+                    Layer::Double => k1(r / rho) / (2.0 * PI * rho) * (dx * nx + dy * ny) / r,
+                };
+                s += kernel * sigma(j, psi) * 2.0 * PI * c / m as f64;
+            }
+        }
+        s
+    }
+
+    #[test]
+    fn matches_quadrature_of_the_kernels_away_from_the_circles() {
+        let (x, y, t, r) = ([0.0, 4.0], [0.0, 1.0], [0.4, -1.2], [1.25, 0.9]);
+        let disks = Disks {
+            x: &x,
+            y: &y,
+            theta: &t,
+            radius: &r,
+        };
+        let rho = 2.0;
+        let n = 16;
+        // A trigonometric polynomial of degree 5 per disk: exact at N = 16.
+        let sigma = |j: usize, psi: f64| {
+            1.0 + j as f64 + 0.5 * libm::cos(psi) - 0.3 * libm::sin(2.0 * psi)
+                + 0.2 * libm::cos(5.0 * psi + j as f64)
+        };
+        let density: Vec<f64> = (0..2)
+            .flat_map(|j| (0..n).map(move |k| sigma(j, 2.0 * PI * k as f64 / n as f64)))
+            .collect();
+        let (tx, ty) = ([2.0, -3.0, 6.5, 1.0], [3.0, 0.5, -1.0, -2.5]);
+        for layer in [Layer::Single, Layer::Double] {
+            let mut out = [0.0; 4];
+            layer_potential(layer, &disks, rho, n, &density, &tx, &ty, &mut out, None).unwrap();
+            for k in 0..4 {
+                let q = quadrature(layer, &disks, rho, &sigma, tx[k], ty[k]);
+                assert!(
+                    (out[k] - q).abs() <= 1e-13 * q.abs().max(1e-3),
+                    "{layer:?} target {k}: {} vs {q}",
+                    out[k]
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn double_layer_of_a_constant_on_one_circle() {
+        // D[1] outside a circle is lambda_0 K0(r/rho)/K0(z) (mode 0 only); its
+        // exterior limit is lambda_0 = z I1(z) K0(z) -> 0 as z -> 0.
+        let (x, y, t, r) = ([0.0], [0.0], [0.0], [1.25]);
+        let disks = Disks {
+            x: &x,
+            y: &y,
+            theta: &t,
+            radius: &r,
+        };
+        let rho = 5.0;
+        let z = 1.25 / rho;
+        let density = [1.0; 16];
+        let mut out = [0.0; 2];
+        layer_potential(
+            Layer::Double,
+            &disks,
+            rho,
+            16,
+            &density,
+            &[1.25, 3.0],
+            &[0.0, 0.0],
+            &mut out,
+            None,
+        )
+        .unwrap();
+        let lambda0 = z * crate::special::i1(z) * k0(z);
+        assert!((out[0] - lambda0).abs() < 1e-15, "{} vs {lambda0}", out[0]);
+        assert!((out[1] - lambda0 * k0(3.0 / rho) / k0(z)).abs() < 1e-15);
+        // DESIGN.md quotes three digits: 0.0486 (lambda_0 = 0.048549...).
+        assert!((lambda0 - 0.0486).abs() < 1e-4, "{lambda0}");
+    }
+
+    #[test]
+    fn rejects_targets_inside_and_bad_sizes() {
+        let (x, y, t, r) = ([0.0], [0.0], [0.0], [1.25]);
+        let disks = Disks {
+            x: &x,
+            y: &y,
+            theta: &t,
+            radius: &r,
+        };
+        let mut out = [0.0];
+        let d = [1.0; 16];
+        assert!(layer_potential(
+            Layer::Single,
+            &disks,
+            5.0,
+            16,
+            &d,
+            &[0.5],
+            &[0.0],
+            &mut out,
+            None
+        )
+        .is_err());
+        assert!(layer_potential(
+            Layer::Single,
+            &disks,
+            5.0,
+            15,
+            &d[..15],
+            &[3.0],
+            &[0.0],
+            &mut out,
+            None
+        )
+        .is_err());
+        assert!(layer_potential(
+            Layer::Single,
+            &disks,
+            5.0,
+            16,
+            &d[..8],
+            &[3.0],
+            &[0.0],
+            &mut out,
+            None
+        )
+        .is_err());
+        assert!(layer_potential(
+            Layer::Single,
+            &disks,
+            0.0,
+            16,
+            &d,
+            &[3.0],
+            &[0.0],
+            &mut out,
+            None
+        )
+        .is_err());
+        assert_eq!(out[0], 0.0);
+    }
+}
