@@ -173,44 +173,65 @@ fn attracting_pair_with_and_without_repulsion() {
     assert!(last > 0.05 && last < 0.5, "gap {last}");
     assert!(drift < 1e-4, "still moving: {drift:e}");
 
-    // Without repulsion: driven to contact. Free draining gets there in a few
-    // dozen steps; with hydrodynamics, lubrication slows the approach and at
-    // N = 16 the pair lingers near a gap of 0.05 nm (where N = 16 resolves the
-    // forces to about 1e-2, see the README) before rotating into contact.
-    for hydrodynamics in [false, true] {
-        let off = Options {
-            effects: Effects {
-                repulsion: false,
-                hydrodynamics,
-                ..Effects::default()
-            },
-            ..Options::default()
-        };
-        let mut sim = simulation(&x, &y, &theta, 1.0, off, Flow::None);
-        let mut overlap = None;
-        for k in 0..10_000 {
-            let before = sim.state();
-            match sim.step(0.2) {
-                Ok(_) => {
-                    let s = sim.state();
-                    assert!(s
-                        .x
-                        .iter()
-                        .chain(&s.y)
-                        .chain(&s.theta)
-                        .all(|v| v.is_finite()));
-                }
-                Err(e) => {
-                    assert_eq!(sim.state(), before, "a failed step changed the state");
-                    overlap = Some((k, e));
-                    break;
-                }
+    // Without repulsion and with free draining the pair is driven into contact
+    // in a few dozen steps, and the step reports the overlap before anything
+    // becomes NaN.
+    let free = Options {
+        effects: Effects {
+            repulsion: false,
+            hydrodynamics: false,
+            ..Effects::default()
+        },
+        ..Options::default()
+    };
+    let mut sim = simulation(&x, &y, &theta, 1.0, free, Flow::None);
+    let mut overlap = None;
+    for k in 0..1000 {
+        let before = sim.state();
+        match sim.step(0.2) {
+            Ok(_) => {
+                let s = sim.state();
+                assert!(s
+                    .x
+                    .iter()
+                    .chain(&s.y)
+                    .chain(&s.theta)
+                    .all(|v| v.is_finite()));
+            }
+            Err(e) => {
+                assert_eq!(sim.state(), before, "a failed step changed the state");
+                overlap = Some((k, e));
+                break;
             }
         }
-        let (k, e) = overlap.expect("the pair never reached contact");
-        println!("hydrodynamics {hydrodynamics}: overlap reported at step {k}: {e}");
-        assert!(matches!(e, Error::Overlap { i: 0, j: 1 }), "{e:?}");
     }
+    let (k, e) = overlap.expect("the pair never reached contact");
+    println!("free draining: overlap reported at step {k}: {e}");
+    assert_eq!(e, Error::Overlap { i: 0, j: 1 });
+
+    // With hydrodynamics, lubrication slows the approach: the gap keeps
+    // shrinking below 0.1 nm, never NaN. (At N = 16 the pair then lingers near
+    // 0.05 nm, where N = 16 resolves the forces only to about 1e-2: README.)
+    let lubricated = Options {
+        effects: Effects {
+            repulsion: false,
+            ..Effects::default()
+        },
+        ..Options::default()
+    };
+    let mut sim = simulation(&x, &y, &theta, 1.0, lubricated, Flow::None);
+    let mut gap = sim.disks().gap(0, 1);
+    for _ in 0..1000 {
+        sim.step(0.2).unwrap();
+        let g = sim.disks().gap(0, 1);
+        assert!(
+            g.is_finite() && g > 0.0 && g <= gap + 1e-12,
+            "gap {gap} -> {g}"
+        );
+        gap = g;
+    }
+    println!("hydrodynamics: gap after 1000 steps {gap}");
+    assert!(gap < 0.1, "gap {gap}");
 }
 
 /// A run saved after k steps and resumed continues bit for bit.

@@ -76,6 +76,66 @@ pub struct FieldValue {
     pub gy: f64,
 }
 
+/// Visits every basis function of one disk at `(px, py)`, `r >= c`: calls
+/// `visit(index, value, d_dx, d_dpsi)` for each real-layout index (`cos` and
+/// `sin` of each mode, `N` in all), with `x = r/rho`; the derivatives are
+/// computed only if `GRAD`. Returns `(r, e^{i psi})` as `(r, cos psi, sin psi)`.
+/// `n` is the number of basis functions `N`; `qz` holds `q_m(z)`,
+/// `m = 1..=N/2 + 1`.
+#[inline(always)]
+fn visit_modes<const GRAD: bool>(
+    n: usize,
+    disk: &SourceDisk,
+    qz: &[f64],
+    rho: f64,
+    px: f64,
+    py: f64,
+    mut visit: impl FnMut(usize, f64, f64, f64),
+) -> (f64, f64, f64) {
+    let h = n / 2;
+    let (dx, dy) = (px - disk.x, py - disk.y);
+    let r = libm::hypot(dx, dy);
+    let x = r / rho;
+    // Angle from the director: e^{i psi} = (dx + i dy) e^{-i theta} / r.
+    let c1 = (dx * disk.cos_theta + dy * disk.sin_theta) / r;
+    let s1 = (dy * disk.cos_theta - dx * disk.sin_theta) / r;
+
+    let inv_x = 1.0 / x;
+    let k0e_x = k0e(x);
+    let mut ratio = libm::exp(disk.z - x) * k0e_x / disk.k0e_z;
+    let mut q = k1e(x) / k0e_x; // q_1(x)
+    let (mut c, mut s) = (1.0, 0.0);
+    // Mode 0: d/dx K_0(x)/K_0(z) = -ratio q_1.
+    visit(0, ratio, -ratio * q, 0.0);
+    for m in 1..=h {
+        // Here q = q_m(x); ratio_m = ratio_{m-1} q_m(x) / q_m(z).
+        ratio *= q / qz[m - 1];
+        let inv_q = 1.0 / q;
+        let q_next = 2.0 * m as f64 * inv_x + inv_q; // q_{m+1}(x)
+        (c, s) = (c * c1 - s * s1, s * c1 + c * s1);
+        let dratio = if GRAD {
+            -0.5 * ratio * (inv_q + q_next)
+        } else {
+            0.0
+        };
+        let mf = m as f64;
+        if m < h {
+            visit(2 * m - 1, ratio * c, dratio * c, -mf * ratio * s);
+            visit(2 * m, ratio * s, dratio * s, mf * ratio * c);
+        } else {
+            visit(n - 1, ratio * c, dratio * c, -mf * ratio * s);
+        }
+        q = q_next;
+    }
+    (r, c1, s1)
+}
+
+/// The `N` basis functions of one disk at `(px, py)`, `r >= c`, in the real
+/// layout: `out[2m-1] = K_m(r/rho)/K_m(z) cos m psi`, and so on.
+pub fn basis_values(disk: &SourceDisk, qz: &[f64], rho: f64, px: f64, py: f64, out: &mut [f64]) {
+    visit_modes::<false>(out.len(), disk, qz, rho, px, py, |i, v, _, _| out[i] = v);
+}
+
 /// The field `u(x) = sum_n w_n K_n(r/rho)/K_n(z) e^{i n psi}` of one disk at
 /// `(px, py)`, `r >= c`, and (if `GRAD`) its gradient.
 ///
@@ -89,52 +149,24 @@ pub fn field<const GRAD: bool>(
     px: f64,
     py: f64,
 ) -> FieldValue {
-    let n = coeffs.len();
-    let h = n / 2;
-    let (dx, dy) = (px - disk.x, py - disk.y);
-    let r = libm::hypot(dx, dy);
-    let x = r / rho;
-    // Angle from the director: e^{i psi} = (dx + i dy) e^{-i theta} / r.
-    let c1 = (dx * disk.cos_theta + dy * disk.sin_theta) / r;
-    let s1 = (dy * disk.cos_theta - dx * disk.sin_theta) / r;
-
-    let k0e_x = k0e(x);
-    let mut ratio = libm::exp(disk.z - x) * k0e_x / disk.k0e_z;
-    let mut q = k1e(x) / k0e_x; // q_1(x)
-    let (mut c, mut s) = (1.0, 0.0);
-
-    // Mode 0.
-    let mut u = coeffs[0] * ratio;
-    let mut ur = -coeffs[0] * ratio * q; // d/dx of K_0(x)/K_0(z)
-    let mut upsi = 0.0;
-    for m in 1..=h {
-        // Advance to mode m: ratio_m = ratio_{m-1} q_m(x) / q_m(z); q holds q_m(x).
-        if m > 1 {
-            q = 2.0 * (m - 1) as f64 / x + 1.0 / q;
-        }
-        ratio *= q / qz[m - 1];
-        (c, s) = (c * c1 - s * s1, s * c1 + c * s1);
-        let (a, b) = if m < h {
-            (coeffs[2 * m - 1], coeffs[2 * m])
-        } else {
-            (coeffs[n - 1], 0.0)
-        };
-        u += (a * c + b * s) * ratio;
+    let (mut u, mut ur, mut upsi) = (0.0, 0.0, 0.0);
+    let (r, c1, s1) = visit_modes::<GRAD>(coeffs.len(), disk, qz, rho, px, py, |i, v, dv, dpsi| {
+        u += coeffs[i] * v;
         if GRAD {
-            let q_next = 2.0 * m as f64 / x + 1.0 / q;
-            let dratio = -0.5 * ratio * (1.0 / q + q_next);
-            ur += (a * c + b * s) * dratio;
-            upsi += m as f64 * (b * c - a * s) * ratio;
+            ur += coeffs[i] * dv;
+            upsi += coeffs[i] * dpsi;
         }
-    }
+    });
     if !GRAD {
         return FieldValue {
             u,
             ..FieldValue::default()
         };
     }
-    // du/dr = ur / rho, (1/r) du/dpsi = upsi / r; e_r and e_psi in the lab frame.
-    let (er_x, er_y) = (dx / r, dy / r);
+    // du/dr = ur / rho, (1/r) du/dpsi = upsi / r; e_r and e_psi in the lab
+    // frame, e_r = e^{i theta} e^{i psi}.
+    let er_x = disk.cos_theta * c1 - disk.sin_theta * s1;
+    let er_y = disk.sin_theta * c1 + disk.cos_theta * s1;
     let dudr = ur / rho;
     let dudt = upsi / r;
     FieldValue {

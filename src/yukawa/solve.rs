@@ -20,11 +20,17 @@
 //! is identity plus the interactions, solved by GMRES; its iteration count does
 //! not grow with `N` and stays bounded as `rho / c` grows (mode 0 of
 //! `1/2 + D` is no longer small after preconditioning).
+//!
+//! The interactions are assembled once per solve into a dense matrix `E`
+//! (`N Nb x N Nb`, zero diagonal blocks): row `(i, k)`, column `(j, m)` holds
+//! basis function `m` of disk `j` at node `k` of disk `i`. A GMRES iteration is
+//! then a Fourier analysis of each disk's trace and one matrix-vector product.
+//! Memory: `8 (N Nb)^2` bytes (7.4 MB for 60 disks at `N = 16`).
 
 use alloc::vec;
 use alloc::vec::Vec;
 
-use super::basis::{bessel_k_ratios, field, FieldValue, SourceDisk};
+use super::basis::{basis_values, bessel_k_ratios, field, FieldValue, SourceDisk};
 use super::boundary_data::hydrophobicity;
 use crate::geometry::{Disks, Fourier};
 use crate::parallel::for_each_chunk;
@@ -48,6 +54,8 @@ pub struct ScreenedLaplace {
     /// Fourier coefficients of `trace` (real layout), disk after disk.
     coeffs: Vec<f64>,
     rhs: Vec<f64>,
+    /// The interaction matrix `E` (module doc), row-major.
+    matrix: Vec<f64>,
     work: Vec<f64>,
     /// Screened-Laplace kernel evaluations (one exterior-basis field at one
     /// point) since the workspace was made.
@@ -71,6 +79,7 @@ impl ScreenedLaplace {
             trace: vec![0.0; nb * n],
             coeffs: vec![0.0; nb * n],
             rhs: vec![0.0; nb * n],
+            matrix: vec![0.0; (nb * n) * (nb * n)],
             work: vec![0.0; gmres_scratch(nb * n, gmres.restart)],
             evaluations: 0,
         })
@@ -148,13 +157,11 @@ impl ScreenedLaplace {
             }
         }
         self.trace.copy_from_slice(&self.rhs);
+        self.assemble();
         let mut op = Interactions {
             fourier: &self.fourier,
-            sources: &self.sources,
-            qz: &self.qz,
-            rho,
+            matrix: &self.matrix,
             coeffs: &mut self.coeffs,
-            evaluations: 0,
         };
         let result = gmres(
             &mut op,
@@ -164,8 +171,32 @@ impl ScreenedLaplace {
             &mut self.work,
         );
         op.analyze(&self.trace);
-        self.evaluations += op.evaluations;
         result
+    }
+
+    /// Fills the interaction matrix `E` for the current sources.
+    fn assemble(&mut self) {
+        let n = self.fourier.len();
+        let nb = self.nb;
+        let dim = n * nb;
+        let h1 = n / 2 + 1;
+        let (fourier, sources, qz, rho) = (&self.fourier, &self.sources, &self.qz, self.rho);
+        for_each_chunk(&mut self.matrix, n * dim, |i, rows| {
+            let s = &sources[i];
+            for (k, row) in rows.chunks_mut(dim).enumerate() {
+                let (ck, sk) = fourier.node(k);
+                let px = s.x + s.radius * (s.cos_theta * ck - s.sin_theta * sk);
+                let py = s.y + s.radius * (s.sin_theta * ck + s.cos_theta * sk);
+                for (j, block) in row.chunks_mut(n).enumerate() {
+                    if j == i {
+                        block.fill(0.0);
+                    } else {
+                        basis_values(&sources[j], &qz[j * h1..(j + 1) * h1], rho, px, py, block);
+                    }
+                }
+            }
+        });
+        self.evaluations += (nb * (nb - 1) * n) as u64;
     }
 
     /// The field of disk `j` alone at `(px, py)` (outside disk `j`).
@@ -204,6 +235,12 @@ impl ScreenedLaplace {
         let ny = s.sin_theta * cp + s.cos_theta * sp;
         let p = [s.x + s.radius * nx, s.y + s.radius * ny];
         (self.field_at(p[0], p[1]), p, [nx, ny])
+    }
+
+    /// Fourier coefficients (real layout) of disk `j`'s own field on its circle.
+    pub fn coefficients(&self, j: usize) -> &[f64] {
+        let n = self.fourier.len();
+        &self.coeffs[j * n..(j + 1) * n]
     }
 
     /// Disk `i` as the solve saw it.
@@ -292,14 +329,12 @@ fn source_field<const GRAD: bool>(
     )
 }
 
-/// The preconditioned operator `w -> w + sum_{j != i} u_j[w_j]` at the nodes.
+/// The preconditioned operator `w -> w + E F w` at the nodes, `F` the Fourier
+/// analysis of each disk's trace.
 struct Interactions<'a> {
     fourier: &'a Fourier,
-    sources: &'a [SourceDisk],
-    qz: &'a [f64],
-    rho: f64,
+    matrix: &'a [f64],
     coeffs: &'a mut [f64],
-    evaluations: u64,
 }
 
 impl Interactions<'_> {
@@ -320,22 +355,14 @@ impl LinOp for Interactions<'_> {
 
     fn apply(&mut self, out: &mut [f64], x: &[f64]) {
         self.analyze(x);
-        let n = self.fourier.len();
-        let (fourier, sources, qz, rho) = (self.fourier, self.sources, self.qz, self.rho);
-        let coeffs: &[f64] = self.coeffs;
-        let nb = sources.len() as u64;
-        self.evaluations += nb * (nb - 1) * n as u64;
-        for_each_chunk(out, n, |i, out_i| {
-            let s = &sources[i];
+        let dim = self.coeffs.len();
+        let (matrix, coeffs): (&[f64], &[f64]) = (self.matrix, self.coeffs);
+        for_each_chunk(out, self.fourier.len(), |i, out_i| {
+            let n = out_i.len();
             for (k, o) in out_i.iter_mut().enumerate() {
-                let (ck, sk) = fourier.node(k);
-                let px = s.x + s.radius * (s.cos_theta * ck - s.sin_theta * sk);
-                let py = s.y + s.radius * (s.sin_theta * ck + s.cos_theta * sk);
-                let mut sum = x[i * n + k];
-                for j in (0..sources.len()).filter(|&j| j != i) {
-                    sum += source_field::<false>(fourier, sources, qz, rho, coeffs, j, px, py).u;
-                }
-                *o = sum;
+                let r = i * n + k;
+                let row = &matrix[r * dim..(r + 1) * dim];
+                *o = x[r] + row.iter().zip(coeffs).map(|(a, c)| a * c).sum::<f64>();
             }
         });
     }

@@ -17,13 +17,15 @@
 //! `nu` the disk's outward normal. The computed `u` is an exact solution of
 //! eq. SL in the fluid (a sum of exact exterior fields), so `div T = 0` there
 //! and the forces sum to zero up to the quadrature of these circle integrals.
-//! The integrands hold every disk's field. Mode `n` of disk `j`'s field,
-//! `(c_j/zeta)^n` to leading order with `zeta = d_ij + c_i e^{i phi}` on circle `i`,
-//! has Fourier coefficients `binom(n+m-1, m) (c_j/d_ij)^n (c_i/d_ij)^m` in `phi`:
-//! with `q = max_j c_i/d_ij` and `m*` the first `m` past the peak where
-//! `binom(N/2+m-1, m) q^m < 1e-17`, the integrand (a product of two such fields)
-//! has no content above `2 m*`, and the trapezoid rule with
-//! `M_i = max(2N, 2 m*)` points is exact to round-off.
+//! The integrands hold every disk's field. Mode `n` of disk `j`'s field is
+//! bounded by `(c_j/|zeta|)^n` (since `x^n K_n(x)` decreases), and on circle `i`,
+//! `zeta = d_ij + c_i e^{i phi}`, `(c_j/zeta)^n` has Fourier coefficients
+//! `binom(n+m-1, m) (c_j/d_ij)^n (c_i/d_ij)^m` in `phi`. With the solved
+//! coefficients `w_jn`, the neighbours' field on circle `i` thus has no content
+//! above the first `m1` where `sum_j sum_n |w_jn| (c_j/d_ij)^max(n,1)
+//! binom(n+m-1, m) (c_i/d_ij)^m < 1e-17 max|w|`. The integrands are products of
+//! that field and the circle's own (band-limited to `N/2`), so the trapezoid
+//! rule with `M_i = max(N + 2, m1 + N/2)` points (even) is exact to round-off.
 
 use super::solve::ScreenedLaplace;
 use crate::parallel::for_each_chunk;
@@ -44,35 +46,55 @@ pub fn stress_tensor(u: f64, gx: f64, gy: f64, gamma: f64, rho: f64) -> [[f64; 2
     ]
 }
 
-/// Number of trapezoid points for circle `i` (see the module doc).
+/// Number of trapezoid points for circle `i` (see the module doc). Each term
+/// `t_jn(m)` is driven below `1e-17 max|w| / (Nb (N/2 + 1))`, so their sum is
+/// below `1e-17 max|w|`.
 pub fn quadrature_points(solver: &ScreenedLaplace, i: usize) -> usize {
-    const LN_EPS: f64 = -39.143_946_580_898_78; // ln(1e-17)
+    const EPS: f64 = 1e-17;
     const MAX_POINTS: usize = 1 << 14;
+    let n = solver.points();
+    let h = n / 2;
+    let nb = solver.disks();
     let si = solver.source(i);
-    let q = (0..solver.disks())
-        .filter(|&j| j != i)
-        .map(|j| {
-            let sj = solver.source(j);
-            si.radius / libm::hypot(si.x - sj.x, si.y - sj.y)
-        })
-        .fold(0.0, f64::max);
-    let h = solver.points() / 2;
-    let mut m_star = 0;
-    if q > 0.0 {
-        let ln_q = libm::log(q);
-        let mut ln_term = 0.0;
-        let mut m = 0;
-        while m < MAX_POINTS / 2 {
-            m += 1;
-            let step = libm::log((h + m - 1) as f64 / m as f64) + ln_q;
-            ln_term += step;
-            if step < 0.0 && ln_term < LN_EPS {
-                break;
+    let scale = (0..nb)
+        .flat_map(|j| solver.coefficients(j).iter())
+        .fold(0.0, |a: f64, w| a.max(w.abs()));
+    let threshold = EPS * scale / (nb * (h + 1)) as f64;
+    let mut m1 = 0;
+    for j in (0..nb).filter(|&j| j != i) {
+        let sj = solver.source(j);
+        let d = libm::hypot(si.x - sj.x, si.y - sj.y);
+        let (p, q) = (sj.radius / d, si.radius / d);
+        let w = solver.coefficients(j);
+        let mut pk = p;
+        for k in 0..=h {
+            let wk = match k {
+                0 => w[0].abs(),
+                _ if k == h => w[n - 1].abs(),
+                _ => w[2 * k - 1].abs() + w[2 * k].abs(),
+            };
+            if k > 1 {
+                pk *= p;
             }
+            // t(m) = wk p^k' binom(k'+m-1, m) q^m, k' = max(k, 1), by
+            // t(m) = t(m-1) (k'+m-1)/m q, until past its peak and below threshold.
+            let kk = k.max(1) as f64;
+            let mut t = wk * pk;
+            let mut m = 0;
+            while m < MAX_POINTS {
+                let ratio = (kk + m as f64) / (m + 1) as f64 * q;
+                if t < threshold && ratio < 1.0 {
+                    break;
+                }
+                t *= ratio;
+                m += 1;
+            }
+            m1 = m1.max(m);
         }
-        m_star = m;
     }
-    (2 * m_star).clamp(2 * solver.points(), MAX_POINTS)
+    let mut points = (m1 + h).max(n + 2).min(MAX_POINTS);
+    points += points % 2;
+    points
 }
 
 /// Hydrophobic force `(fx, fy)`, torque and energy share of every disk.
