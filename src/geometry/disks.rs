@@ -3,6 +3,16 @@
 
 use crate::Error;
 
+/// Relative distance inside a circle below which a point still counts as on
+/// the circle: the rounding of a point computed as `a + c e^{i phi}`.
+pub const ON_CIRCLE: f64 = 1e-12;
+
+/// True if `(px, py)` lies inside the circle of centre `(cx, cy)` and radius
+/// `radius` by more than the rounding [`ON_CIRCLE`].
+pub fn strictly_inside(px: f64, py: f64, cx: f64, cy: f64, radius: f64) -> bool {
+    libm::hypot(px - cx, py - cy) < radius * (1.0 - ON_CIRCLE)
+}
+
 /// `Nb` disks: centres `(x[i], y[i])`, director angles `theta[i]`, radii
 /// `radius[i]`. All slices have the same length.
 #[derive(Debug, Clone, Copy)]
@@ -78,6 +88,11 @@ impl Disks<'_> {
             }
         }
         Ok(())
+    }
+
+    /// The first disk that strictly contains `(px, py)`, if any.
+    pub fn containing(&self, px: f64, py: f64) -> Option<usize> {
+        (0..self.len()).find(|&j| strictly_inside(px, py, self.x[j], self.y[j], self.radius[j]))
     }
 
     /// Distance between the centres of disks `i` and `j`.

@@ -103,8 +103,7 @@ pub fn layer_potential(
                 index: k,
             });
         }
-        let inside = (0..nb).any(|j| libm::hypot(x - disks.x[j], y - disks.y[j]) < disks.radius[j]);
-        if inside {
+        if disks.containing(x, y).is_some() {
             return Err(Error::InvalidParameter {
                 what: "target point inside a particle",
             });

@@ -32,6 +32,7 @@ use alloc::vec::Vec;
 
 use super::basis::{basis_values, bessel_k_ratios, field, FieldValue, SourceDisk};
 use super::boundary_data::hydrophobicity;
+use crate::geometry::disks::strictly_inside;
 use crate::geometry::{Disks, Fourier};
 use crate::parallel::for_each_chunk;
 use crate::solve::{gmres, gmres_scratch, GmresInfo, GmresParams, LinOp};
@@ -286,7 +287,7 @@ impl ScreenedLaplace {
             if self
                 .sources
                 .iter()
-                .any(|s| libm::hypot(x - s.x, y - s.y) < s.radius)
+                .any(|s| strictly_inside(x, y, s.x, s.y, s.radius))
             {
                 return Err(Error::InvalidParameter {
                     what: "target point inside a particle",
