@@ -250,7 +250,7 @@ fn near_contact_pair_converges() {
     println!("gap 0.05 nm: N  rel. error");
     let mut prev = f64::INFINITY;
     let mut first_1e6 = None;
-    for n in [16, 32, 48, 64, 96, 128] {
+    for n in [16, 32, 48, 64, 80, 96, 128] {
         let e = max_rel_diff(&hydrophobic(&cfg, n, &p, tight()), &reference);
         println!("{n:4} {e:10.2e}");
         assert!(e < prev || e < 1e-12, "N = {n}: {e:e} after {prev:e}");

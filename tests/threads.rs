@@ -1,0 +1,56 @@
+//! With the `rayon` feature, results do not depend on the thread count: the
+//! kernel's parallel loops fill disjoint outputs, each by the same sequence of
+//! operations, so one and two threads agree bit for bit.
+#![cfg(feature = "rayon")]
+
+use janus::config::random_box::random_box;
+use janus::flow::Flow;
+use janus::simulation::{Options, Particles, Simulation};
+use janus::Params;
+
+fn run(threads: usize) -> Vec<u64> {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap();
+    pool.install(|| {
+        let c = random_box(12, 16.0, 16.0, 1.25, 0.5, 21).unwrap();
+        let (b, r) = (vec![1.0; 12], vec![1.25; 12]);
+        let particles = Particles {
+            x: &c.x,
+            y: &c.y,
+            theta: &c.theta,
+            b: &b,
+            radius: &r,
+        };
+        let mut sim = Simulation::new(
+            Params::default(),
+            Options::default(),
+            Flow::Shear { rate: 0.05 },
+            particles,
+        )
+        .unwrap();
+        for _ in 0..5 {
+            sim.step(0.2).unwrap();
+        }
+        let d = sim.dynamics().unwrap().clone();
+        let s = sim.state();
+        s.x.iter()
+            .chain(&s.y)
+            .chain(&s.theta)
+            .chain(&d.fx)
+            .chain(&d.fy)
+            .chain(&d.torque)
+            .chain(&d.vx)
+            .chain(&d.vy)
+            .chain(&d.omega)
+            .chain([d.energy.hydrophobic, d.energy.repulsion].iter())
+            .map(|v| v.to_bits())
+            .collect()
+    })
+}
+
+#[test]
+fn one_and_two_threads_agree_bit_for_bit() {
+    assert_eq!(run(1), run(2));
+}
