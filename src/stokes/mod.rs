@@ -43,6 +43,11 @@
 //! divergence-free) and is kept so the system stays square; its amplitude
 //! measures truncation.
 //!
+//! The layer potentials themselves, the paper's double layer and the
+//! Stokeslet single layer of any trigonometric density on the circles, are
+//! evaluated in the same closed form by [`layer`] (building blocks for callers;
+//! the solve does not need them).
+//!
 //! Cost of one operator application: `O(Nb^2 N^2)` (every pair, every node,
 //! every mode).
 
@@ -52,6 +57,7 @@ pub mod field;
 pub mod frames;
 pub mod interaction;
 pub mod isolated;
+pub mod layer;
 pub mod mobility;
 pub mod singularity;
 
