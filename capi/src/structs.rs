@@ -1,0 +1,550 @@
+//! The C structs of the ABI and their versioning.
+//!
+//! Every struct begins with `size_t struct_size`. A caller sets it (the
+//! `janus_*_default` functions set it to the `sizeof` of the struct in the
+//! header the caller was compiled with). The library accepts the size of
+//! every prefix of the fields, as an older and shorter header would have
+//! declared it: fields beyond `struct_size` take their defaults on input, and
+//! are not written on output. A size that is not a field boundary of a prefix
+//! (smaller than `struct_size` plus the first field, cutting a field, or
+//! larger than the library knows) is `JANUS_STATUS_BAD_STRUCT_SIZE`.
+//! New fields are only ever appended.
+
+use core::ffi::c_void;
+use core::mem::{offset_of, size_of};
+
+use crate::boundary::non_null;
+use crate::status::{fail, janus_status};
+
+/// A struct that starts with `struct_size` and may be read or written as a
+/// prefix.
+///
+/// # Safety
+/// `Self` is `#[repr(C)]`, its first field is `struct_size: usize`, every bit
+/// pattern of its fields is valid, and [`Versioned::BOUNDARIES`] lists the
+/// offsets of its fields after the first (the sizes of its prefixes
+/// with at least one field) followed by its size.
+pub(crate) unsafe trait Versioned: Copy {
+    /// Every accepted `struct_size`, increasing.
+    const BOUNDARIES: &'static [usize];
+    /// The defaults, with `struct_size` = `size_of::<Self>()`.
+    fn defaults() -> Self;
+    fn set_size(&mut self, size: usize);
+}
+
+/// Declares the accepted sizes of a struct from the names of its fields after
+/// `struct_size`, in order.
+macro_rules! boundaries {
+    ($t:ty; $first:ident $(, $field:ident)*) => {
+        &[$(offset_of!($t, $field),)* size_of::<$t>()]
+    };
+}
+
+/// `Ok` when `size` is an accepted `struct_size` of `T`.
+fn check_size<T: Versioned>(size: usize, what: &str) -> Result<(), janus_status> {
+    match T::BOUNDARIES.contains(&size) {
+        true => Ok(()),
+        false => Err(fail(
+            janus_status::BadStructSize,
+            format_args!(
+                "{what}.struct_size = {size} is not one of {:?}",
+                T::BOUNDARIES
+            ),
+        )),
+    }
+}
+
+/// `Ok` when the caller's struct at `p` has an accepted `struct_size`.
+///
+/// # Safety
+/// `p` must be NULL or point to a readable `size_t`.
+pub(crate) unsafe fn check<T: Versioned>(p: *const T, what: &str) -> Result<(), janus_status> {
+    non_null(p, what)?;
+    // SAFETY: every accepted struct starts with a size_t.
+    check_size::<T>(unsafe { p.cast::<usize>().read_unaligned() }, what)
+}
+
+/// Reads the caller's struct at `p`: its `struct_size` bytes over the defaults.
+///
+/// # Safety
+/// `p` must be NULL or point to at least `struct_size` readable bytes that
+/// start with a `size_t`.
+pub(crate) unsafe fn read<T: Versioned>(p: *const T, what: &str) -> Result<T, janus_status> {
+    non_null(p, what)?;
+    // SAFETY: every accepted struct starts with a size_t.
+    let size = unsafe { p.cast::<usize>().read_unaligned() };
+    check_size::<T>(size, what)?;
+    let mut value = T::defaults();
+    // SAFETY: the caller provides `size <= size_of::<T>()` bytes, each field
+    // accepts any bit pattern, and `value` is a distinct local.
+    unsafe {
+        core::ptr::copy_nonoverlapping(p.cast::<u8>(), (&mut value as *mut T).cast::<u8>(), size)
+    };
+    value.set_size(size_of::<T>());
+    Ok(value)
+}
+
+/// Writes the prefix of `value` that the caller's struct at `p` holds.
+///
+/// # Safety
+/// `p` must be NULL or point to at least `struct_size` writable bytes that
+/// start with a `size_t`.
+pub(crate) unsafe fn write<T: Versioned>(
+    p: *mut T,
+    mut value: T,
+    what: &str,
+) -> Result<(), janus_status> {
+    non_null(p, what)?;
+    // SAFETY: every accepted struct starts with a size_t.
+    let size = unsafe { p.cast::<usize>().read_unaligned() };
+    check_size::<T>(size, what)?;
+    value.set_size(size);
+    // SAFETY: the caller provides `size <= size_of::<T>()` writable bytes.
+    unsafe {
+        core::ptr::copy_nonoverlapping((&value as *const T).cast::<u8>(), p.cast::<u8>(), size)
+    };
+    Ok(())
+}
+
+/// Fills the caller's struct at `p` with the defaults (the whole struct of
+/// the library's version: the caller's header must be this library's).
+///
+/// # Safety
+/// `p` must be NULL or point to a writable `T`.
+pub(crate) unsafe fn fill_defaults<T: Versioned>(
+    p: *mut T,
+    what: &str,
+) -> Result<(), janus_status> {
+    non_null(p, what)?;
+    // SAFETY: non-NULL and writable by the caller's contract.
+    unsafe { p.write(T::defaults()) };
+    Ok(())
+}
+
+macro_rules! versioned {
+    ($t:ty, $defaults:expr; $($field:ident),+) => {
+        // SAFETY: `#[repr(C)]`, first field `struct_size`, fields are numbers,
+        // nullable function pointers or raw pointers, listed in order.
+        unsafe impl Versioned for $t {
+            const BOUNDARIES: &'static [usize] = boundaries!($t; $($field),+);
+            fn defaults() -> Self {
+                $defaults
+            }
+            fn set_size(&mut self, size: usize) {
+                self.struct_size = size;
+            }
+        }
+    };
+}
+
+/// Physical parameters (paper section III). Units: nm, ns, pN.
+#[repr(C)]
+#[derive(Debug, Clone, Copy)]
+pub struct janus_params {
+    /// `sizeof(janus_params)` of the caller's header.
+    pub struct_size: usize,
+    /// Screening length `rho` of the water order parameter, nm (> 0). Default 5.
+    pub rho: f64,
+    /// Interfacial tension `gamma`, pN/nm (> 0). Default 4.1.
+    pub gamma: f64,
+    /// Repulsion modulus `M`, pN (>= 0). Default 2.
+    pub repulsion_modulus: f64,
+    /// Repulsion distance `rho0`, nm (> 0). Default 0.5.
+    pub repulsion_distance: f64,
+    /// Solvent viscosity `mu`, pN ns / nm^2 (> 0). Default 1 (water).
+    pub mu: f64,
+}
+
+versioned!(janus_params, {
+    let p = kernel::Params::default();
+    janus_params {
+        struct_size: size_of::<janus_params>(),
+        rho: p.rho,
+        gamma: p.gamma,
+        repulsion_modulus: p.repulsion_modulus,
+        repulsion_distance: p.repulsion_distance,
+        mu: p.mu,
+    }
+}; rho, gamma, repulsion_modulus, repulsion_distance, mu);
+
+impl janus_params {
+    pub(crate) fn to_kernel(self) -> kernel::Params {
+        kernel::Params {
+            rho: self.rho,
+            gamma: self.gamma,
+            repulsion_modulus: self.repulsion_modulus,
+            repulsion_distance: self.repulsion_distance,
+            mu: self.mu,
+        }
+    }
+}
+
+/// A background velocity field supplied by the caller: writes the velocity
+/// `(*u, *v)` in nm/ns at the point `(x, y)` in nm. `user` is the
+/// `flow_user` pointer of the options, passed through untouched. NULL when
+/// there is none.
+pub type janus_velocity_fn =
+    Option<unsafe extern "C" fn(x: f64, y: f64, u: *mut f64, v: *mut f64, user: *mut c_void)>;
+
+/// The kind of background flow, for `janus_options.flow`.
+#[repr(i64)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum janus_flow {
+    /// Quiescent solvent.
+    None = 0,
+    /// Linear shear `u_inf = (shear_rate * y, 0)`.
+    Shear = 1,
+    /// Taylor–Green `u_inf = V0 (-cos(x/l) sin(y/l), sin(x/l) cos(y/l))` with
+    /// `V0 = taylor_green_amplitude`, `l = taylor_green_length`.
+    TaylorGreen = 2,
+    /// The caller's `flow_callback(x, y, &u, &v, flow_user)`.
+    Callback = 3,
+}
+
+/// Numerical options, physics switches, background flow and threads.
+#[repr(C)]
+#[derive(Debug, Clone, Copy)]
+pub struct janus_options {
+    /// `sizeof(janus_options)` of the caller's header.
+    pub struct_size: usize,
+    /// Collocation points per particle `N`, even and >= 8. Default 16.
+    pub points: i64,
+    /// GMRES relative residual tolerance of both solves (> 0). Default 1e-13.
+    pub gmres_tol: f64,
+    /// GMRES restart length (>= 1). Default 40.
+    pub gmres_restart: i64,
+    /// GMRES maximum number of iterations (>= 0). Default 1000.
+    pub gmres_max_iters: i64,
+    /// Hydrophobic attraction on (nonzero) or off (0). Default on.
+    pub hydrophobic: i64,
+    /// Steric repulsion on (nonzero) or off (0). Default on.
+    pub repulsion: i64,
+    /// Many-body hydrodynamics on (nonzero) or off (0: each particle moves
+    /// with the exact mobility of an isolated disk). Default on.
+    pub hydrodynamics: i64,
+    /// A `janus_flow` value. Default `JANUS_FLOW_NONE`.
+    pub flow: i64,
+    /// Shear rate `gdot`, 1/ns, for `JANUS_FLOW_SHEAR`. Default 0.
+    pub shear_rate: f64,
+    /// Taylor–Green amplitude `V0`, nm/ns. Default 0.
+    pub taylor_green_amplitude: f64,
+    /// Taylor–Green cell length `l`, nm (> 0). Default 2.
+    pub taylor_green_length: f64,
+    /// The velocity field for `JANUS_FLOW_CALLBACK`; NULL otherwise. It is
+    /// called from the handle's worker thread during steps and field
+    /// evaluations, one call at a time, and must neither unwind nor
+    /// `longjmp` out. Default NULL.
+    pub flow_callback: janus_velocity_fn,
+    /// Passed to `flow_callback` untouched; must stay valid while the handle
+    /// lives. Default NULL.
+    pub flow_user: *mut c_void,
+    /// Threads of the handle's own pool: 1 runs serially, 0 lets the pool
+    /// choose (RAYON_NUM_THREADS or the number of CPUs), k > 1 uses k.
+    /// Results are bit for bit the same for every count. Default 1.
+    pub threads: i64,
+}
+
+versioned!(janus_options, {
+    let o = kernel::Options::default();
+    janus_options {
+        struct_size: size_of::<janus_options>(),
+        points: o.points as i64,
+        gmres_tol: o.gmres.tol,
+        gmres_restart: o.gmres.restart as i64,
+        gmres_max_iters: o.gmres.max_iters as i64,
+        hydrophobic: o.effects.hydrophobic as i64,
+        repulsion: o.effects.repulsion as i64,
+        hydrodynamics: o.effects.hydrodynamics as i64,
+        flow: janus_flow::None as i64,
+        shear_rate: 0.0,
+        taylor_green_amplitude: 0.0,
+        taylor_green_length: 2.0,
+        flow_callback: None,
+        flow_user: core::ptr::null_mut(),
+        threads: 1,
+    }
+}; points, gmres_tol, gmres_restart, gmres_max_iters, hydrophobic, repulsion,
+   hydrodynamics, flow, shear_rate, taylor_green_amplitude, taylor_green_length,
+   flow_callback, flow_user, threads);
+
+/// Parameters of `janus_gmres`.
+#[repr(C)]
+#[derive(Debug, Clone, Copy)]
+pub struct janus_gmres_params {
+    /// `sizeof(janus_gmres_params)` of the caller's header.
+    pub struct_size: usize,
+    /// Stop when `||b - A x|| <= tol ||b||` (> 0). Default 1e-13.
+    pub tol: f64,
+    /// Krylov dimension before restart (>= 1). Default 40.
+    pub restart: i64,
+    /// Maximum number of inner iterations over all cycles (>= 0). Default 1000.
+    pub max_iters: i64,
+}
+
+versioned!(janus_gmres_params, {
+    let g = kernel::solve::GmresParams::default();
+    janus_gmres_params {
+        struct_size: size_of::<janus_gmres_params>(),
+        tol: g.tol,
+        restart: g.restart as i64,
+        max_iters: g.max_iters as i64,
+    }
+}; tol, restart, max_iters);
+
+/// The outcome of `janus_gmres`, written also when it did not converge.
+#[repr(C)]
+#[derive(Debug, Clone, Copy)]
+pub struct janus_gmres_info {
+    /// `sizeof(janus_gmres_info)` of the caller's header.
+    pub struct_size: usize,
+    /// Inner (Arnoldi) iterations over all cycles.
+    pub iterations: i64,
+    /// True relative residual `||b - A x|| / ||b||` of the returned `x`.
+    pub residual: f64,
+}
+
+versioned!(janus_gmres_info, janus_gmres_info {
+    struct_size: size_of::<janus_gmres_info>(),
+    iterations: 0,
+    residual: 0.0,
+}; iterations, residual);
+
+/// What one `janus_simulation_step` did.
+#[repr(C)]
+#[derive(Debug, Clone, Copy)]
+pub struct janus_step_report {
+    /// `sizeof(janus_step_report)` of the caller's header.
+    pub struct_size: usize,
+    /// GMRES iterations of the screened-Laplace solve; -1 if it did not run.
+    pub hydrophobic_iterations: i64,
+    /// Its final relative residual; 0 if it did not run.
+    pub hydrophobic_residual: f64,
+    /// GMRES iterations of the many-body Stokes solve; -1 if it did not run.
+    pub mobility_iterations: i64,
+    /// Its final relative residual; 0 if it did not run.
+    pub mobility_residual: f64,
+    /// 1 if the repulsion stage ran, else 0.
+    pub repulsion: i64,
+    /// 1 if a background flow was sampled, else 0.
+    pub flow: i64,
+    /// Screened-Laplace exterior fields evaluated at a point.
+    pub screened_laplace_evaluations: i64,
+    /// Stokes exterior fields evaluated at a point.
+    pub stokes_evaluations: i64,
+    /// Background-flow samples (calls of a callback flow).
+    pub flow_samples: i64,
+    /// Wall time of the hydrophobic stage, s.
+    pub seconds_hydrophobic: f64,
+    /// Wall time of the repulsion stage, s.
+    pub seconds_repulsion: f64,
+    /// Wall time of the flow sampling, s.
+    pub seconds_flow: f64,
+    /// Wall time of the mobility stage, s.
+    pub seconds_mobility: f64,
+    /// Wall time of the Adams–Bashforth update, s.
+    pub seconds_advance: f64,
+}
+
+versioned!(janus_step_report, janus_step_report::from_kernel(&Default::default());
+    hydrophobic_iterations, hydrophobic_residual, mobility_iterations, mobility_residual,
+    repulsion, flow, screened_laplace_evaluations, stokes_evaluations, flow_samples,
+    seconds_hydrophobic, seconds_repulsion, seconds_flow, seconds_mobility, seconds_advance);
+
+impl janus_step_report {
+    pub(crate) fn from_kernel(r: &kernel::StepReport) -> Self {
+        let solve = |s: Option<kernel::step::SolveReport>| {
+            s.map_or((-1, 0.0), |s| (s.iterations as i64, s.residual))
+        };
+        let (hi, hr) = solve(r.hydrophobic);
+        let (mi, mr) = solve(r.mobility);
+        let t = r.seconds.unwrap_or_default();
+        janus_step_report {
+            struct_size: size_of::<janus_step_report>(),
+            hydrophobic_iterations: hi,
+            hydrophobic_residual: hr,
+            mobility_iterations: mi,
+            mobility_residual: mr,
+            repulsion: r.repulsion as i64,
+            flow: r.flow as i64,
+            screened_laplace_evaluations: r.counts.screened_laplace as i64,
+            stokes_evaluations: r.counts.stokes as i64,
+            flow_samples: r.counts.flow_samples as i64,
+            seconds_hydrophobic: t.hydrophobic,
+            seconds_repulsion: t.repulsion,
+            seconds_flow: t.flow,
+            seconds_mobility: t.mobility,
+            seconds_advance: t.advance,
+        }
+    }
+}
+
+/// Diagnostics of the current state (paper section IV).
+#[repr(C)]
+#[derive(Debug, Clone, Copy)]
+pub struct janus_diagnostics {
+    /// `sizeof(janus_diagnostics)` of the caller's header.
+    pub struct_size: usize,
+    /// Hydrophobic free energy (eq. free_energy), pN (energy per unit length).
+    pub energy_hydrophobic: f64,
+    /// Repulsion energy, pN.
+    pub energy_repulsion: f64,
+    /// Orientational order `S2` (eq. S2; 1/4 for isotropic directors).
+    pub s2: f64,
+    /// Local order `S2~` with neighbours within `4c` (eq. localS2), `c` the
+    /// largest radius; NaN when every particle is isolated.
+    pub local_s2: f64,
+    /// Strain parameter `E` (eq. SP) against the reference configuration;
+    /// NaN when undefined (fewer than three particles, collinear neighbours).
+    pub strain: f64,
+    /// Solid area fraction of the assembly.
+    pub area_fraction: f64,
+    /// Centre of mass, x, nm.
+    pub center_x: f64,
+    /// Centre of mass, y, nm.
+    pub center_y: f64,
+}
+
+versioned!(janus_diagnostics, janus_diagnostics {
+    struct_size: size_of::<janus_diagnostics>(),
+    energy_hydrophobic: 0.0,
+    energy_repulsion: 0.0,
+    s2: 0.0,
+    local_s2: f64::NAN,
+    strain: f64::NAN,
+    area_fraction: 0.0,
+    center_x: 0.0,
+    center_y: 0.0,
+}; energy_hydrophobic, energy_repulsion, s2, local_s2, strain, area_fraction, center_x, center_y);
+
+impl janus_diagnostics {
+    pub(crate) fn from_kernel(d: &kernel::observe::Diagnostics) -> Self {
+        janus_diagnostics {
+            struct_size: size_of::<janus_diagnostics>(),
+            energy_hydrophobic: d.energy.hydrophobic,
+            energy_repulsion: d.energy.repulsion,
+            s2: d.s2,
+            local_s2: d.local_s2.unwrap_or(f64::NAN),
+            strain: d.strain.unwrap_or(f64::NAN),
+            area_fraction: d.area_fraction,
+            center_x: d.center_of_mass[0],
+            center_y: d.center_of_mass[1],
+        }
+    }
+}
+
+/// Fills `*params` with the paper's parameters (struct_size included).
+///
+/// # Safety
+/// `params` must be NULL or point to a writable `janus_params`.
+#[no_mangle]
+pub unsafe extern "C" fn janus_params_default(params: *mut janus_params) -> janus_status {
+    crate::boundary::guard(|| unsafe { fill_defaults(params, "params") })
+}
+
+/// Fills `*options` with the defaults (struct_size included).
+///
+/// # Safety
+/// `options` must be NULL or point to a writable `janus_options`.
+#[no_mangle]
+pub unsafe extern "C" fn janus_options_default(options: *mut janus_options) -> janus_status {
+    crate::boundary::guard(|| unsafe { fill_defaults(options, "options") })
+}
+
+/// Fills `*params` with the GMRES defaults (struct_size included).
+///
+/// # Safety
+/// `params` must be NULL or point to a writable `janus_gmres_params`.
+#[no_mangle]
+pub unsafe extern "C" fn janus_gmres_params_default(
+    params: *mut janus_gmres_params,
+) -> janus_status {
+    crate::boundary::guard(|| unsafe { fill_defaults(params, "params") })
+}
+
+/// Prepares `*info` for `janus_gmres` (struct_size set, values zero).
+///
+/// # Safety
+/// `info` must be NULL or point to a writable `janus_gmres_info`.
+#[no_mangle]
+pub unsafe extern "C" fn janus_gmres_info_default(info: *mut janus_gmres_info) -> janus_status {
+    crate::boundary::guard(|| unsafe { fill_defaults(info, "info") })
+}
+
+/// Prepares `*report` for `janus_simulation_step` (struct_size set).
+///
+/// # Safety
+/// `report` must be NULL or point to a writable `janus_step_report`.
+#[no_mangle]
+pub unsafe extern "C" fn janus_step_report_default(report: *mut janus_step_report) -> janus_status {
+    crate::boundary::guard(|| unsafe { fill_defaults(report, "report") })
+}
+
+/// Prepares `*diagnostics` for `janus_simulation_diagnostics` (struct_size set).
+///
+/// # Safety
+/// `diagnostics` must be NULL or point to a writable `janus_diagnostics`.
+#[no_mangle]
+pub unsafe extern "C" fn janus_diagnostics_default(
+    diagnostics: *mut janus_diagnostics,
+) -> janus_status {
+    crate::boundary::guard(|| unsafe { fill_defaults(diagnostics, "diagnostics") })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn boundaries_are_the_prefix_sizes() {
+        assert_eq!(janus_params::BOUNDARIES, &[16, 24, 32, 40, 48]);
+        assert_eq!(janus_gmres_info::BOUNDARIES, &[16, 24]);
+        assert_eq!(
+            *janus_options::BOUNDARIES.last().unwrap(),
+            size_of::<janus_options>()
+        );
+    }
+
+    #[test]
+    fn a_prefix_is_read_over_the_defaults() {
+        let mut old = janus_params::defaults();
+        old.rho = 7.0;
+        old.gamma = 1.0;
+        old.struct_size = offset_of!(janus_params, repulsion_modulus);
+        // What lies beyond struct_size must not be read.
+        old.repulsion_modulus = f64::NAN;
+        let got = unsafe { read(&old, "params") }.unwrap();
+        assert_eq!((got.rho, got.gamma), (7.0, 1.0));
+        assert_eq!(
+            got.repulsion_modulus,
+            janus_params::defaults().repulsion_modulus
+        );
+        assert_eq!(got.struct_size, size_of::<janus_params>());
+    }
+
+    #[test]
+    fn bad_sizes_are_refused_and_output_prefixes_respected() {
+        let mut p = janus_params::defaults();
+        for size in [0, 8, 20, 56, usize::MAX] {
+            p.struct_size = size;
+            assert_eq!(
+                unsafe { read(&p, "params") }.unwrap_err(),
+                janus_status::BadStructSize
+            );
+        }
+        let mut info = janus_gmres_info {
+            struct_size: 16,
+            iterations: 0,
+            residual: -1.0,
+        };
+        let full = janus_gmres_info {
+            struct_size: 24,
+            iterations: 9,
+            residual: 0.5,
+        };
+        unsafe { write(&mut info, full, "info") }.unwrap();
+        assert_eq!(
+            (info.struct_size, info.iterations, info.residual),
+            (16, 9, -1.0)
+        );
+    }
+}
