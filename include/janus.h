@@ -24,7 +24,8 @@
  *   freed with janus_simulation_free. One handle must not be used by two
  *   threads at once; distinct handles are independent.
  * - Threads: each handle owns a pool of options.threads threads (default 1)
- *   and runs its steps there. Results are bit for bit the same for every
+ *   and runs its work there (one worker serves the handle's calls; the
+ *   caller's thread waits). Results are bit for bit the same for every
  *   thread count.
  *
  * Memory

@@ -20,6 +20,7 @@
 pub mod arena;
 mod blocks;
 mod boundary;
+mod executor;
 mod flow;
 mod simulation;
 pub mod status;

@@ -9,6 +9,7 @@ use kernel::{Effects, Options, Particles, Simulation, State};
 
 use crate::arena;
 use crate::boundary::{count, guard, input, non_null, output, positive_count, store};
+use crate::executor::Executor;
 use crate::flow::flow_of;
 use crate::status::{fail, fail_with, janus_status};
 use crate::structs::{self, janus_diagnostics, janus_options, janus_params, janus_step_report};
@@ -20,7 +21,7 @@ use crate::structs::{self, janus_diagnostics, janus_options, janus_params, janus
 /// once; distinct handles are independent and may be stepped concurrently.
 pub struct janus_simulation {
     sim: Simulation,
-    pool: rayon::ThreadPool,
+    exec: Executor,
     /// The caller's buffer, for a handle made by `janus_simulation_create_in`.
     region: Option<arena::Carved>,
     /// Set while an operation runs; stays set if it panicked.
@@ -137,12 +138,11 @@ impl Recipe {
             .map_err(fail_with)
     }
 
-    /// The handle's pool, always on the system heap: its threads outlive any
-    /// single call.
-    fn pool(&self) -> Result<rayon::ThreadPool, janus_status> {
+    /// The handle's thread pool, always on the system heap: its threads
+    /// outlive any single call.
+    fn executor(&self) -> Result<Executor, janus_status> {
         // `threads` was checked non-negative by `read`.
-        let threads = self.options.threads as usize;
-        arena::on_system_heap(|| rayon::ThreadPoolBuilder::new().num_threads(threads).build())
+        Executor::new(self.options.threads as usize)
             .map_err(|e| fail(janus_status::ThreadPool, format_args!("{e}")))
     }
 
@@ -230,11 +230,11 @@ pub unsafe extern "C" fn janus_simulation_create(
         let recipe = unsafe { Recipe::read(params, options)? };
         let arrays = unsafe { Arrays::from_raw(nb, x, y, theta, b, radius)? };
         let sim = arena::on_system_heap(|| recipe.simulation(&arrays))?;
-        let pool = recipe.pool()?;
+        let exec = recipe.executor()?;
         let handle = arena::on_system_heap(|| {
             Box::new(janus_simulation {
                 sim,
-                pool,
+                exec,
                 region: None,
                 poisoned: false,
             })
@@ -305,7 +305,7 @@ pub unsafe extern "C" fn janus_simulation_create_in(
         // SAFETY: the caller's contract, forwarded.
         let recipe = unsafe { Recipe::read(params, options)? };
         let arrays = unsafe { Arrays::from_raw(nb, x, y, theta, b, radius)? };
-        let pool = recipe.pool()?;
+        let exec = recipe.executor()?;
         let too_small = |recipe: &Recipe| {
             let needed = recipe.bytes_needed(arrays.x.len())?;
             Err(fail(
@@ -319,7 +319,7 @@ pub unsafe extern "C" fn janus_simulation_create_in(
                 recipe.simulation(&arrays).map(|sim| {
                     Box::new(janus_simulation {
                         sim,
-                        pool,
+                        exec,
                         region: None,
                         poisoned: false,
                     })
@@ -412,8 +412,8 @@ pub unsafe extern "C" fn janus_simulation_step(
                 // Refuse a bad struct_size before stepping.
                 structs::check(report, "report")?;
             }
-            let (pool, sim) = (&h.pool, &mut h.sim);
-            let r = pool.install(|| sim.step(dt)).map_err(fail_with)?;
+            let (exec, sim) = (&h.exec, &mut h.sim);
+            let r = exec.run(|| sim.step(dt)).map_err(fail_with)?;
             if !report.is_null() {
                 structs::write(report, janus_step_report::from_kernel(&r), "report")?;
             }
@@ -581,8 +581,8 @@ pub unsafe extern "C" fn janus_simulation_dynamics(
             ];
             non_null(energy_hydrophobic, "energy_hydrophobic")?;
             non_null(energy_repulsion, "energy_repulsion")?;
-            let (pool, sim) = (&h.pool, &mut h.sim);
-            let d = pool.install(|| sim.dynamics()).map_err(fail_with)?;
+            let (exec, sim) = (&h.exec, &mut h.sim);
+            let d = exec.run(|| sim.dynamics()).map_err(fail_with)?;
             let [ofx, ofy, otq, ovx, ovy, oom] = outputs;
             for (o, v) in [
                 (ofx, &d.fx),
@@ -619,8 +619,8 @@ pub unsafe extern "C" fn janus_simulation_diagnostics(
     unsafe {
         on_handle(simulation, |h| {
             structs::check(diagnostics, "diagnostics")?;
-            let (pool, sim) = (&h.pool, &mut h.sim);
-            let d = pool.install(|| sim.diagnostics()).map_err(fail_with)?;
+            let (exec, sim) = (&h.exec, &mut h.sim);
+            let d = exec.run(|| sim.diagnostics()).map_err(fail_with)?;
             structs::write(
                 diagnostics,
                 janus_diagnostics::from_kernel(&d),
@@ -670,8 +670,8 @@ pub unsafe extern "C" fn janus_simulation_order_parameter(
         on_handle(simulation, |h| {
             let m = count(m, "m")?;
             let (tx, ty, u) = (input(tx, m, "tx")?, input(ty, m, "ty")?, output(u, m, "u")?);
-            let (pool, sim) = (&h.pool, &mut h.sim);
-            pool.install(|| sim.order_parameter(tx, ty, u))
+            let (exec, sim) = (&h.exec, &mut h.sim);
+            exec.run(|| sim.order_parameter(tx, ty, u))
                 .map_err(fail_with)
         })
     }
@@ -701,8 +701,8 @@ pub unsafe extern "C" fn janus_simulation_fluid_velocity(
             let m = count(m, "m")?;
             let (tx, ty) = (input(tx, m, "tx")?, input(ty, m, "ty")?);
             let (ux, uy) = (output(ux, m, "ux")?, output(uy, m, "uy")?);
-            let (pool, sim) = (&h.pool, &mut h.sim);
-            pool.install(|| sim.fluid_velocity(tx, ty, ux, uy))
+            let (exec, sim) = (&h.exec, &mut h.sim);
+            exec.run(|| sim.fluid_velocity(tx, ty, ux, uy))
                 .map_err(fail_with)
         })
     }
@@ -769,12 +769,12 @@ mod tests {
         unsafe { janus_simulation_free(sim) };
     }
 
-    /// A panic inside the handle's thread pool crosses back to the caller's
+    /// A panic on the handle's worker crosses back to the caller's
     /// thread and is caught there.
     #[test]
-    fn a_panic_on_the_pool_is_caught() {
+    fn a_panic_on_the_worker_is_caught() {
         let sim = pair();
-        let s = unsafe { on_handle(sim, |h| h.pool.install(|| panic!("on a worker"))) };
+        let s = unsafe { on_handle(sim, |h| h.exec.run(|| panic!("on a worker"))) };
         assert_eq!(s, janus_status::Panic);
         unsafe { janus_simulation_free(sim) };
     }

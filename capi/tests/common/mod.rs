@@ -1,0 +1,148 @@
+//! A small scene shared by the tests, run through the C entries and through
+//! the kernel's Rust API.
+#![allow(dead_code)]
+
+use std::ptr::null_mut;
+
+use janus::*;
+use kernel::flow::Flow;
+
+/// Three particles of the paper's radius, close enough to interact.
+pub const X: [f64; 3] = [0.0, 3.0, 1.4];
+pub const Y: [f64; 3] = [0.0, 0.2, 2.6];
+pub const THETA: [f64; 3] = [0.3, 2.0, -1.2];
+pub const B: [f64; 3] = [0.0, 0.2, -0.1];
+pub const R: [f64; 3] = [1.25; 3];
+pub const SHEAR: f64 = 0.05;
+pub const DT: f64 = 0.01;
+
+pub fn params() -> janus_params {
+    let mut p = unsafe { std::mem::zeroed() };
+    assert_eq!(unsafe { janus_params_default(&mut p) }, janus_status::Ok);
+    p
+}
+
+/// Default options with `threads` threads, a shear flow and the given effects.
+pub fn options(threads: i64, hydrodynamics: bool) -> janus_options {
+    let mut o = unsafe { std::mem::zeroed() };
+    assert_eq!(unsafe { janus_options_default(&mut o) }, janus_status::Ok);
+    o.threads = threads;
+    o.flow = janus_flow::Shear as i64;
+    o.shear_rate = SHEAR;
+    o.hydrodynamics = hydrodynamics as i64;
+    o
+}
+
+pub fn create(o: &janus_options) -> *mut janus_simulation {
+    let mut sim = null_mut();
+    let s = unsafe {
+        janus_simulation_create(
+            &params(),
+            o,
+            3,
+            X.as_ptr(),
+            Y.as_ptr(),
+            THETA.as_ptr(),
+            B.as_ptr(),
+            R.as_ptr(),
+            &mut sim,
+        )
+    };
+    assert_eq!(s, janus_status::Ok);
+    sim
+}
+
+/// The same scene through the Rust API.
+pub fn native(hydrodynamics: bool) -> kernel::Simulation {
+    let options = kernel::Options {
+        effects: kernel::Effects {
+            hydrodynamics,
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    let particles = kernel::Particles {
+        x: &X,
+        y: &Y,
+        theta: &THETA,
+        b: &B,
+        radius: &R,
+    };
+    kernel::Simulation::new(
+        kernel::Params::default(),
+        options,
+        Flow::Shear { rate: SHEAR },
+        particles,
+    )
+    .unwrap()
+}
+
+/// Forces, torques, velocities, energies, and positions, as one vector.
+pub fn observe(sim: *mut janus_simulation) -> Vec<f64> {
+    let mut v = vec![0.0; 9 * 3 + 2];
+    let (d, rest) = v.split_at_mut(18);
+    let (e, pos) = rest.split_at_mut(2);
+    let p = d.as_mut_ptr();
+    let s = unsafe {
+        janus_simulation_dynamics(
+            sim,
+            p,
+            p.add(3),
+            p.add(6),
+            p.add(9),
+            p.add(12),
+            p.add(15),
+            &mut e[0],
+            &mut e[1],
+        )
+    };
+    assert_eq!(s, janus_status::Ok);
+    let (mut time, mut steps, mut has, mut pdt) = (0.0, 0, 0, 0.0);
+    let mut prev = [0.0; 9];
+    let q = pos.as_mut_ptr();
+    let pp = prev.as_mut_ptr();
+    let s = unsafe {
+        janus_simulation_get_state(
+            sim,
+            &mut time,
+            &mut steps,
+            q,
+            q.add(3),
+            q.add(6),
+            &mut has,
+            &mut pdt,
+            pp,
+            pp.add(3),
+            pp.add(6),
+        )
+    };
+    assert_eq!(s, janus_status::Ok);
+    v
+}
+
+/// The same observation of the Rust API.
+pub fn observe_native(sim: &mut kernel::Simulation) -> Vec<f64> {
+    let d = sim.dynamics().unwrap().clone();
+    let s = sim.state();
+    [d.fx, d.fy, d.torque, d.vx, d.vy, d.omega]
+        .concat()
+        .into_iter()
+        .chain([d.energy.hydrophobic, d.energy.repulsion])
+        .chain([s.x, s.y, s.theta].concat())
+        .collect()
+}
+
+pub fn step(sim: *mut janus_simulation) {
+    assert_eq!(
+        unsafe { janus_simulation_step(sim, DT, null_mut()) },
+        janus_status::Ok
+    );
+}
+
+/// Bitwise equality, with a message naming the first difference.
+pub fn assert_bits(a: &[f64], b: &[f64]) {
+    assert_eq!(a.len(), b.len());
+    for (k, (x, y)) in a.iter().zip(b).enumerate() {
+        assert_eq!(x.to_bits(), y.to_bits(), "entry {k}: {x:e} vs {y:e}");
+    }
+}

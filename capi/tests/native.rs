@@ -1,0 +1,240 @@
+//! The C entries against the kernel's Rust API: same results bit for bit,
+//! for every thread count, across checkpoints, concurrently, and for old
+//! callers.
+
+mod common;
+
+use std::ptr::null_mut;
+
+use common::*;
+use janus::*;
+
+const STEPS: usize = 4;
+
+/// Steps through the C entries and the Rust API agree bit for bit after every
+/// step, with one thread, two threads, and with hydrodynamics off.
+#[test]
+fn matches_the_rust_api_bit_for_bit() {
+    for (threads, hydrodynamics) in [(1, true), (2, true), (1, false)] {
+        let sim = create(&options(threads, hydrodynamics));
+        let mut native = native(hydrodynamics);
+        for _ in 0..STEPS {
+            assert_bits(&observe(sim), &observe_native(&mut native));
+            step(sim);
+            native.step(DT).unwrap();
+        }
+        assert_bits(&observe(sim), &observe_native(&mut native));
+        unsafe { janus_simulation_free(sim) };
+    }
+}
+
+/// A checkpoint written by get_state after two steps and read by set_state
+/// into a fresh handle continues the run bit for bit (AB2 included).
+#[test]
+fn checkpoint_and_resume_bit_for_bit() {
+    let a = create(&options(1, true));
+    step(a);
+    step(a);
+    let (mut time, mut steps, mut has, mut pdt) = (0.0, 0, 0, 0.0);
+    let mut s = [0.0; 18];
+    let p = s.as_mut_ptr();
+    let status = unsafe {
+        janus_simulation_get_state(
+            a,
+            &mut time,
+            &mut steps,
+            p,
+            p.add(3),
+            p.add(6),
+            &mut has,
+            &mut pdt,
+            p.add(9),
+            p.add(12),
+            p.add(15),
+        )
+    };
+    assert_eq!(status, janus_status::Ok);
+    assert_eq!((steps, has, pdt), (2, 1, DT));
+    let b = create(&options(1, true));
+    let status = unsafe {
+        janus_simulation_set_state(
+            b,
+            time,
+            steps,
+            p,
+            p.add(3),
+            p.add(6),
+            has,
+            pdt,
+            p.add(9),
+            p.add(12),
+            p.add(15),
+        )
+    };
+    assert_eq!(status, janus_status::Ok);
+    for _ in 0..2 {
+        step(a);
+        step(b);
+    }
+    assert_bits(&observe(a), &observe(b));
+    unsafe {
+        janus_simulation_free(a);
+        janus_simulation_free(b);
+    }
+}
+
+/// Two handles stepped at the same time from two threads end exactly where
+/// they end when stepped one after the other.
+#[test]
+fn concurrent_handles_match_sequential_ones() {
+    let run = |threads: i64| {
+        let sim = create(&options(threads, true));
+        for _ in 0..STEPS {
+            step(sim);
+        }
+        let out = observe(sim);
+        unsafe { janus_simulation_free(sim) };
+        out
+    };
+    let sequential = [run(1), run(2)];
+    let concurrent = std::thread::scope(|s| {
+        let a = s.spawn(|| run(1));
+        let b = s.spawn(|| run(2));
+        [a.join().unwrap(), b.join().unwrap()]
+    });
+    for (c, s) in concurrent.iter().zip(&sequential) {
+        assert_bits(c, s);
+    }
+}
+
+/// An options struct from a shorter, older header (no flow, no threads
+/// fields) is accepted: the missing fields take their defaults. A size
+/// between fields, too small or too large is refused.
+#[test]
+fn an_old_caller_gets_defaults_for_missing_fields() {
+    #[repr(C)]
+    struct OldOptions {
+        struct_size: usize,
+        points: i64,
+        gmres_tol: f64,
+        gmres_restart: i64,
+        gmres_max_iters: i64,
+        hydrophobic: i64,
+        repulsion: i64,
+        hydrodynamics: i64,
+    }
+    let old = OldOptions {
+        struct_size: std::mem::size_of::<OldOptions>(),
+        points: 16,
+        gmres_tol: 1e-13,
+        gmres_restart: 40,
+        gmres_max_iters: 1000,
+        hydrophobic: 1,
+        repulsion: 1,
+        hydrodynamics: 1,
+    };
+    let create_with = |o: *const janus_options| {
+        let mut sim = null_mut();
+        let s = unsafe {
+            janus_simulation_create(
+                &params(),
+                o,
+                3,
+                X.as_ptr(),
+                Y.as_ptr(),
+                THETA.as_ptr(),
+                B.as_ptr(),
+                R.as_ptr(),
+                &mut sim,
+            )
+        };
+        (s, sim)
+    };
+    let (s, sim) = create_with((&old as *const OldOptions).cast());
+    assert_eq!(s, janus_status::Ok);
+    let mut quiescent = options(1, true);
+    quiescent.flow = janus_flow::None as i64;
+    let reference = create(&quiescent);
+    step(sim);
+    step(reference);
+    assert_bits(&observe(sim), &observe(reference));
+    for size in [
+        0,
+        8,
+        std::mem::size_of::<OldOptions>() + 4,
+        std::mem::size_of::<janus_options>() + 8,
+    ] {
+        let mut o = options(1, true);
+        o.struct_size = size;
+        assert_eq!(
+            create_with(&o).0,
+            janus_status::BadStructSize,
+            "size {size}"
+        );
+    }
+    unsafe {
+        janus_simulation_free(sim);
+        janus_simulation_free(reference);
+    }
+}
+
+/// A handle in caller memory lies in the caller's buffer and gives the same
+/// results as one on the heap; a too small buffer (half the query, or less
+/// than its header) and NULL memory are refused; after the free the buffer
+/// holds a new handle.
+#[test]
+fn caller_memory_handle_matches_the_heap_handle() {
+    let o = options(1, true);
+    let mut bytes = 0;
+    assert_eq!(
+        unsafe { janus_simulation_workspace_size(&params(), &o, 3, &mut bytes) },
+        janus_status::Ok
+    );
+    let mut memory = vec![0u8; bytes];
+    let create_in = |memory: *mut u8, bytes: usize| {
+        let mut sim = null_mut();
+        let s = unsafe {
+            janus_simulation_create_in(
+                &params(),
+                &o,
+                3,
+                X.as_ptr(),
+                Y.as_ptr(),
+                THETA.as_ptr(),
+                B.as_ptr(),
+                R.as_ptr(),
+                memory.cast(),
+                bytes,
+                &mut sim,
+            )
+        };
+        (s, sim)
+    };
+    assert_eq!(
+        create_in(memory.as_mut_ptr(), bytes / 2).0,
+        janus_status::BufferTooSmall
+    );
+    assert_eq!(
+        create_in(memory.as_mut_ptr(), 8).0,
+        janus_status::BufferTooSmall
+    );
+    assert_eq!(create_in(null_mut(), bytes).0, janus_status::NullPointer);
+    let (s, carved) = create_in(memory.as_mut_ptr(), bytes);
+    assert_eq!(s, janus_status::Ok);
+    let range = memory.as_ptr() as usize..memory.as_ptr() as usize + bytes;
+    assert!(range.contains(&(carved as usize)));
+    let heap = create(&o);
+    for _ in 0..STEPS {
+        step(carved);
+        step(heap);
+    }
+    assert_bits(&observe(carved), &observe(heap));
+    unsafe {
+        janus_simulation_free(carved);
+        janus_simulation_free(heap);
+    }
+    // The buffer is the caller's again: a second handle fits in it.
+    let (s, again) = create_in(memory.as_mut_ptr(), bytes);
+    assert_eq!(s, janus_status::Ok);
+    unsafe { janus_simulation_free(again) };
+}

@@ -1,0 +1,67 @@
+//! A step allocates nothing, for a handle on the heap and one in caller
+//! memory, with one and with two threads. The library's allocator counts
+//! every allocation on every thread; this binary holds one test so that
+//! nothing else allocates meanwhile.
+
+mod common;
+
+use std::ptr::null_mut;
+
+use common::*;
+use janus::*;
+
+#[test]
+fn steps_allocate_nothing() {
+    for threads in [1, 2] {
+        let o = options(threads, true);
+        let heap = create(&o);
+        let mut bytes = 0;
+        assert_eq!(
+            unsafe { janus_simulation_workspace_size(&params(), &o, 3, &mut bytes) },
+            janus_status::Ok
+        );
+        let mut memory = vec![0u8; bytes];
+        let mut carved = null_mut();
+        let s = unsafe {
+            janus_simulation_create_in(
+                &params(),
+                &o,
+                3,
+                X.as_ptr(),
+                Y.as_ptr(),
+                THETA.as_ptr(),
+                B.as_ptr(),
+                R.as_ptr(),
+                memory.as_mut_ptr().cast(),
+                bytes,
+                &mut carved,
+            )
+        };
+        assert_eq!(s, janus_status::Ok);
+        let mut report = unsafe { std::mem::zeroed() };
+        assert_eq!(
+            unsafe { janus_step_report_default(&mut report) },
+            janus_status::Ok
+        );
+        for sim in [heap, carved] {
+            step(sim); // the first step may warm the pool up
+            let before = janus::arena::allocations();
+            for _ in 0..200 {
+                assert_eq!(
+                    unsafe { janus_simulation_step(sim, 1e-4, &mut report) },
+                    janus_status::Ok
+                );
+            }
+            let during = janus::arena::allocations() - before;
+            assert_eq!(
+                during, 0,
+                "{threads} threads: {during} allocations in 200 steps"
+            );
+            assert!(report.mobility_iterations > 0 && report.hydrophobic_iterations > 0);
+        }
+        unsafe {
+            janus_simulation_free(heap);
+            janus_simulation_free(carved);
+        }
+    }
+}
