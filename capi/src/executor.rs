@@ -8,11 +8,14 @@
 //! variable, and waits until it is done. The job runs on a worker, so the
 //! kernel's parallel loops split over the pool through the worker's own
 //! deque, without the injector. The pool and the channel live on the system
-//! heap, outside any caller memory: the pool's threads outlive calls.
+//! heap, outside any caller memory: the pool's threads outlive calls. The
+//! pool's threads are spawned here and joined when the executor is dropped,
+//! so no thread of a freed handle is left running.
 
 use std::any::Any;
 use std::panic::{catch_unwind, resume_unwind, AssertUnwindSafe};
 use std::sync::{Arc, Condvar, Mutex, MutexGuard};
+use std::thread::JoinHandle;
 
 use crate::arena;
 
@@ -80,9 +83,10 @@ impl Channel {
 
 /// A thread pool with one worker serving jobs.
 pub(crate) struct Executor {
-    /// Owned only: dropped (the pool winds down) after `drop` has stopped
-    /// the serving loop.
-    _pool: rayon::ThreadPool,
+    /// Dropped (the pool winds down) after `drop` has stopped the serving loop.
+    pool: Option<rayon::ThreadPool>,
+    /// The pool's threads, joined last.
+    threads: Vec<JoinHandle<()>>,
     channel: Arc<Channel>,
 }
 
@@ -90,8 +94,13 @@ impl Executor {
     /// A pool of `threads` threads (0: rayon's default), on the system heap.
     pub(crate) fn new(threads: usize) -> Result<Self, rayon::ThreadPoolBuildError> {
         arena::on_system_heap(|| {
+            let mut handles = Vec::new();
             let pool = rayon::ThreadPoolBuilder::new()
                 .num_threads(threads)
+                .spawn_handler(|thread| {
+                    handles.push(std::thread::Builder::new().spawn(|| thread.run())?);
+                    Ok(())
+                })
                 .build()?;
             let channel = Arc::new(Channel {
                 slot: Mutex::new(Slot::Idle),
@@ -100,7 +109,8 @@ impl Executor {
             let served = Arc::clone(&channel);
             pool.spawn(move || served.serve());
             Ok(Executor {
-                _pool: pool,
+                pool: Some(pool),
+                threads: handles,
                 channel,
             })
         })
@@ -140,19 +150,24 @@ impl Executor {
     /// The number of threads of the pool.
     #[cfg(test)]
     pub(crate) fn threads(&self) -> usize {
-        self._pool.current_num_threads()
+        self.threads.len()
     }
 }
 
 impl Drop for Executor {
     /// Stops the serving loop and waits for it, so that no job of this
-    /// handle can run afterwards; the pool then winds down.
+    /// handle can run afterwards, then stops the pool and joins its threads.
     fn drop(&mut self) {
         let c = &self.channel;
         let mut slot = c.wait_while(c.lock(), |s| !matches!(s, Slot::Idle));
         *slot = Slot::Quit;
         c.changed.notify_all();
-        let _exited = c.wait_while(slot, |s| !matches!(s, Slot::Exited));
+        drop(c.wait_while(slot, |s| !matches!(s, Slot::Exited)));
+        drop(self.pool.take());
+        for t in self.threads.drain(..) {
+            // A worker's panic was already reported by its job; nothing to add.
+            let _ = t.join();
+        }
     }
 }
 

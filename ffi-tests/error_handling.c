@@ -1,0 +1,232 @@
+/* Each bad input through the C ABI returns its documented status, and the
+ * handle stays usable: after every failed call below, the handle steps to
+ * exactly where a handle that never saw a bad call steps (compared with
+ * memcmp). Run by capi/tests/ffi.rs under valgrind. Exit status 0 on
+ * success; each failure prints its line. (After FINUFFT's error_handling.c.) */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "janus.h"
+
+#define NB 3
+
+static int failures = 0;
+
+#define EXPECT(call, status)                                                              \
+    do {                                                                                  \
+        janus_status got_ = (call);                                                       \
+        if (got_ != (status)) {                                                           \
+            fprintf(stderr, "line %d: %s gave %d (%s), expected %s\n", __LINE__, #call,   \
+                    (int)got_, janus_status_message(got_), #status);                      \
+            failures++;                                                                   \
+        }                                                                                 \
+    } while (0)
+
+static const double X[NB] = {0.0, 3.0, 1.4}, Y[NB] = {0.0, 0.2, 2.6};
+static const double THETA[NB] = {0.3, 2.0, -1.2}, B[NB] = {0.0, 0.2, -0.1};
+static const double R[NB] = {1.25, 1.25, 1.25};
+
+static void identity(int64_t n, const double *x, double *y, void *user) {
+    (void)user;
+    for (int64_t k = 0; k < n; k++) y[k] = 2.0 * x[k];
+}
+
+static janus_simulation *make(const janus_params *p, const janus_options *o) {
+    janus_simulation *sim = NULL;
+    EXPECT(janus_simulation_create(p, o, NB, X, Y, THETA, B, R, &sim), JANUS_STATUS_OK);
+    return sim;
+}
+
+static void state(janus_simulation *sim, double *s, double *time, int64_t *steps) {
+    double prev[3 * NB], pdt;
+    int64_t has;
+    EXPECT(janus_simulation_get_state(sim, time, steps, s, s + NB, s + 2 * NB, &has, &pdt, prev,
+                                      prev + NB, prev + 2 * NB),
+           JANUS_STATUS_OK);
+}
+
+int main(void) {
+    janus_params p;
+    janus_options o;
+    EXPECT(janus_params_default(&p), JANUS_STATUS_OK);
+    EXPECT(janus_options_default(&o), JANUS_STATUS_OK);
+    EXPECT(janus_params_default(NULL), JANUS_STATUS_NULL_POINTER);
+    if (janus_abi_version() != JANUS_ABI_VERSION) {
+        fprintf(stderr, "ABI version %u, header %d\n", janus_abi_version(), JANUS_ABI_VERSION);
+        failures++;
+    }
+    janus_simulation *sim = make(&p, &o), *reference = make(&p, &o), *out = NULL;
+    double x[NB], y[NB], s[3 * NB], zero[NB] = {0};
+
+    /* NULL pointers. */
+    EXPECT(janus_simulation_create(NULL, &o, NB, X, Y, THETA, B, R, &out), JANUS_STATUS_NULL_POINTER);
+    EXPECT(janus_simulation_create(&p, NULL, NB, X, Y, THETA, B, R, &out), JANUS_STATUS_NULL_POINTER);
+    EXPECT(janus_simulation_create(&p, &o, NB, NULL, Y, THETA, B, R, &out), JANUS_STATUS_NULL_POINTER);
+    EXPECT(janus_simulation_create(&p, &o, NB, X, Y, THETA, B, NULL, &out), JANUS_STATUS_NULL_POINTER);
+    EXPECT(janus_simulation_create(&p, &o, NB, X, Y, THETA, B, R, NULL), JANUS_STATUS_NULL_POINTER);
+    EXPECT(janus_simulation_step(NULL, 0.01, NULL), JANUS_STATUS_NULL_POINTER);
+    EXPECT(janus_simulation_dynamics(sim, NULL, s, s, s, s, s, s, s), JANUS_STATUS_NULL_POINTER);
+    EXPECT(janus_simulation_set_state(sim, 0.0, 0, NULL, Y, THETA, 0, 0.0, NULL, NULL, NULL),
+           JANUS_STATUS_NULL_POINTER);
+    EXPECT(janus_simulation_set_state(sim, 0.0, 0, X, Y, THETA, 1, 0.01, NULL, zero, zero),
+           JANUS_STATUS_NULL_POINTER);
+    EXPECT(janus_simulation_diagnostics(sim, NULL), JANUS_STATUS_NULL_POINTER);
+    EXPECT(janus_simulation_fluid_velocity(sim, 1, X, Y, NULL, x), JANUS_STATUS_NULL_POINTER);
+    {
+        janus_options cb = o;
+        cb.flow = JANUS_FLOW_CALLBACK; /* without a callback */
+        EXPECT(janus_simulation_create(&p, &cb, NB, X, Y, THETA, B, R, &out), JANUS_STATUS_NULL_POINTER);
+    }
+    janus_simulation_free(NULL);
+
+    /* Wrong or too small struct_size. */
+    {
+        janus_options bad = o;
+        size_t sizes[] = {0, 4, sizeof(size_t), 20, sizeof(janus_options) + 8};
+        for (size_t k = 0; k < sizeof sizes / sizeof sizes[0]; k++) {
+            bad.struct_size = sizes[k];
+            EXPECT(janus_simulation_create(&p, &bad, NB, X, Y, THETA, B, R, &out),
+                   JANUS_STATUS_BAD_STRUCT_SIZE);
+        }
+        janus_params badp = p;
+        badp.struct_size = 1;
+        EXPECT(janus_simulation_create(&badp, &o, NB, X, Y, THETA, B, R, &out),
+               JANUS_STATUS_BAD_STRUCT_SIZE);
+        janus_step_report report;
+        EXPECT(janus_step_report_default(&report), JANUS_STATUS_OK);
+        report.struct_size = 3;
+        EXPECT(janus_simulation_step(sim, 0.01, &report), JANUS_STATUS_BAD_STRUCT_SIZE);
+        janus_diagnostics d;
+        EXPECT(janus_diagnostics_default(&d), JANUS_STATUS_OK);
+        d.struct_size = sizeof d + 8;
+        EXPECT(janus_simulation_diagnostics(sim, &d), JANUS_STATUS_BAD_STRUCT_SIZE);
+    }
+
+    /* Nb <= 0. */
+    EXPECT(janus_simulation_create(&p, &o, 0, X, Y, THETA, B, R, &out), JANUS_STATUS_NO_PARTICLES);
+    EXPECT(janus_simulation_create(&p, &o, -2, X, Y, THETA, B, R, &out), JANUS_STATUS_NO_PARTICLES);
+
+    /* Odd or too small N. */
+    {
+        janus_options bad = o;
+        bad.points = 15;
+        EXPECT(janus_simulation_create(&p, &bad, NB, X, Y, THETA, B, R, &out), JANUS_STATUS_BAD_POINT_COUNT);
+        bad.points = 6;
+        EXPECT(janus_simulation_create(&p, &bad, NB, X, Y, THETA, B, R, &out), JANUS_STATUS_BAD_POINT_COUNT);
+        bad.points = -16;
+        EXPECT(janus_simulation_create(&p, &bad, NB, X, Y, THETA, B, R, &out), JANUS_STATUS_INVALID_PARAMETER);
+    }
+
+    /* Other bad options and parameters. */
+    {
+        janus_options bad = o;
+        bad.flow = 99;
+        EXPECT(janus_simulation_create(&p, &bad, NB, X, Y, THETA, B, R, &out), JANUS_STATUS_INVALID_PARAMETER);
+        bad = o;
+        bad.threads = -1;
+        EXPECT(janus_simulation_create(&p, &bad, NB, X, Y, THETA, B, R, &out), JANUS_STATUS_INVALID_PARAMETER);
+        bad = o;
+        bad.gmres_tol = 0.0;
+        EXPECT(janus_simulation_create(&p, &bad, NB, X, Y, THETA, B, R, &out), JANUS_STATUS_INVALID_PARAMETER);
+        janus_params badp = p;
+        badp.rho = -1.0;
+        EXPECT(janus_simulation_create(&badp, &o, NB, X, Y, THETA, B, R, &out), JANUS_STATUS_NON_POSITIVE);
+        badp = p;
+        badp.mu = NAN;
+        EXPECT(janus_simulation_create(&badp, &o, NB, X, Y, THETA, B, R, &out), JANUS_STATUS_NON_FINITE);
+    }
+
+    /* NaN or infinite coordinates, overlapping particles: at creation and in set_state. */
+    memcpy(x, X, sizeof x);
+    memcpy(y, Y, sizeof y);
+    x[1] = NAN;
+    EXPECT(janus_simulation_create(&p, &o, NB, x, Y, THETA, B, R, &out), JANUS_STATUS_NON_FINITE);
+    EXPECT(janus_simulation_set_state(sim, 0.0, 0, x, Y, THETA, 0, 0.0, NULL, NULL, NULL), JANUS_STATUS_NON_FINITE);
+    y[2] = INFINITY;
+    EXPECT(janus_simulation_create(&p, &o, NB, X, y, THETA, B, R, &out), JANUS_STATUS_NON_FINITE);
+    EXPECT(janus_simulation_set_state(sim, 0.0, 0, X, y, THETA, 0, 0.0, NULL, NULL, NULL), JANUS_STATUS_NON_FINITE);
+    x[1] = 1.0; /* 1 nm from particle 0: the disks of radius 1.25 overlap */
+    EXPECT(janus_simulation_create(&p, &o, NB, x, Y, THETA, B, R, &out), JANUS_STATUS_OVERLAP);
+    EXPECT(janus_simulation_set_state(sim, 0.0, 0, x, Y, THETA, 0, 0.0, NULL, NULL, NULL), JANUS_STATUS_OVERLAP);
+    {
+        char detail[128];
+        size_t n = janus_last_error_message(detail, sizeof detail);
+        if (n == 0 || strstr(detail, "overlap") == NULL) {
+            fprintf(stderr, "overlap detail: '%s'\n", detail);
+            failures++;
+        }
+    }
+    EXPECT(janus_simulation_set_state(sim, 0.0, -1, X, Y, THETA, 0, 0.0, NULL, NULL, NULL), JANUS_STATUS_INVALID_PARAMETER);
+    EXPECT(janus_simulation_set_state(sim, 0.0, 0, X, Y, THETA, 1, -0.01, zero, zero, zero), JANUS_STATUS_NON_POSITIVE);
+
+    /* dt <= 0, or not finite. */
+    EXPECT(janus_simulation_step(sim, 0.0, NULL), JANUS_STATUS_NON_POSITIVE);
+    EXPECT(janus_simulation_step(sim, -0.01, NULL), JANUS_STATUS_NON_POSITIVE);
+    EXPECT(janus_simulation_step(sim, NAN, NULL), JANUS_STATUS_NON_FINITE);
+    EXPECT(janus_simulation_step(sim, INFINITY, NULL), JANUS_STATUS_NON_FINITE);
+
+    /* Field evaluation: a target inside a particle. */
+    {
+        double tx = 0.1, ty = 0.0, u;
+        EXPECT(janus_simulation_order_parameter(sim, 1, &tx, &ty, &u), JANUS_STATUS_INVALID_PARAMETER);
+        EXPECT(janus_simulation_order_parameter(sim, -1, &tx, &ty, &u), JANUS_STATUS_INVALID_PARAMETER);
+    }
+
+    /* Too small workspaces. */
+    {
+        size_t bytes;
+        EXPECT(janus_simulation_workspace_size(&p, &o, NB, &bytes), JANUS_STATUS_OK);
+        EXPECT(janus_simulation_workspace_size(&p, &o, 0, &bytes), JANUS_STATUS_NO_PARTICLES);
+        void *memory = malloc(bytes);
+        EXPECT(janus_simulation_create_in(&p, &o, NB, X, Y, THETA, B, R, memory, bytes / 2, &out),
+               JANUS_STATUS_BUFFER_TOO_SMALL);
+        EXPECT(janus_simulation_create_in(&p, &o, NB, X, Y, THETA, B, R, memory, 16, &out),
+               JANUS_STATUS_BUFFER_TOO_SMALL);
+        EXPECT(janus_simulation_create_in(&p, &o, NB, X, Y, THETA, B, R, NULL, bytes, &out),
+               JANUS_STATUS_NULL_POINTER);
+        free(memory);
+
+        int64_t len;
+        EXPECT(janus_gmres_workspace_size(4, 4, &len), JANUS_STATUS_OK);
+        EXPECT(janus_gmres_workspace_size(0, 4, &len), JANUS_STATUS_NO_PARTICLES);
+        EXPECT(janus_gmres_workspace_size(4, 0, &len), JANUS_STATUS_INVALID_PARAMETER);
+        double bvec[4] = {1, 2, 3, 4}, xvec[4] = {0}, work[64];
+        janus_gmres_params gp;
+        janus_gmres_info info;
+        EXPECT(janus_gmres_params_default(&gp), JANUS_STATUS_OK);
+        EXPECT(janus_gmres_info_default(&info), JANUS_STATUS_OK);
+        EXPECT(janus_gmres(4, identity, NULL, bvec, xvec, &gp, work, len - 1, &info),
+               JANUS_STATUS_BUFFER_TOO_SMALL);
+        EXPECT(janus_gmres(4, NULL, NULL, bvec, xvec, &gp, work, len, &info), JANUS_STATUS_NULL_POINTER);
+        EXPECT(janus_gmres(4, identity, NULL, bvec, xvec, &gp, work, len, &info), JANUS_STATUS_OK);
+        if (info.iterations != 1 || fabs(xvec[3] - 2.0) > 1e-14) {
+            fprintf(stderr, "gmres: %lld iterations, x[3] = %g\n", (long long)info.iterations, xvec[3]);
+            failures++;
+        }
+        double yv[2] = {1, 1}, f[2] = {1, 2};
+        EXPECT(janus_adams_bashforth2(2, yv, f, NULL, 0.0, 0.0), JANUS_STATUS_NON_POSITIVE);
+        EXPECT(janus_adams_bashforth2(2, yv, f, f, -1.0, 0.1), JANUS_STATUS_NON_POSITIVE);
+        EXPECT(janus_adams_bashforth2(0, yv, f, NULL, 0.0, 0.1), JANUS_STATUS_NO_PARTICLES);
+    }
+
+    /* The handle is usable and unchanged: one step lands where the reference's does. */
+    {
+        double s_ref[3 * NB], t, t_ref;
+        int64_t k, k_ref;
+        EXPECT(janus_simulation_step(sim, 0.01, NULL), JANUS_STATUS_OK);
+        EXPECT(janus_simulation_step(reference, 0.01, NULL), JANUS_STATUS_OK);
+        state(sim, s, &t, &k);
+        state(reference, s_ref, &t_ref, &k_ref);
+        if (k != 1 || k_ref != 1 || t != t_ref || memcmp(s, s_ref, sizeof s) != 0) {
+            fprintf(stderr, "the handle changed under bad input\n");
+            failures++;
+        }
+    }
+    if (strcmp(janus_status_message(1000), "unknown status") != 0) failures++;
+    janus_simulation_free(sim);
+    janus_simulation_free(reference);
+    if (failures == 0) printf("error_handling: all statuses as documented\n");
+    return failures != 0;
+}

@@ -1,0 +1,64 @@
+! The reference scene of scene.c through the Fortran module janus: the same
+! values in the same order, each as 17 significant digits.
+!
+! usage: scene_f90 THREADS
+program scene
+  use, intrinsic :: iso_c_binding
+  use janus
+  implicit none
+  integer(c_int64_t), parameter :: nb = 3
+  real(c_double) :: x(nb) = [0.0d0, 3.0d0, 1.4d0], y(nb) = [0.0d0, 0.2d0, 2.6d0]
+  real(c_double) :: theta(nb) = [0.3d0, 2.0d0, -1.2d0], b(nb) = [0.0d0, 0.2d0, -0.1d0]
+  real(c_double) :: radius(nb) = 1.25d0
+  type(janus_params) :: params
+  type(janus_options) :: options
+  type(janus_step_report) :: report
+  type(c_ptr) :: sim
+  character(len=16) :: arg
+  integer :: k, threads
+
+  call get_command_argument(1, arg)
+  read (arg, *) threads
+  call check(janus_params_default(params), "params_default")
+  call check(janus_options_default(options), "options_default")
+  options%threads = threads
+  options%flow = JANUS_FLOW_SHEAR
+  options%shear_rate = 0.05d0
+  call check(janus_simulation_create(params, options, nb, x, y, theta, b, radius, sim), "create")
+  call check(janus_step_report_default(report), "step_report_default")
+  call show(sim)
+  do k = 1, 4
+    call check(janus_simulation_step(sim, 0.01d0, report), "step")
+    call show(sim)
+  end do
+  call janus_simulation_free(sim)
+
+contains
+
+  subroutine check(status, what)
+    integer(c_int32_t), intent(in) :: status
+    character(len=*), intent(in) :: what
+    if (status /= JANUS_STATUS_OK) then
+      write (0, '(a, ": ", a)') what, janus_string(janus_status_message(status))
+      stop 1
+    end if
+  end subroutine
+
+  subroutine show(sim)
+    type(c_ptr), intent(in) :: sim
+    real(c_double) :: d(6 * nb), e(2), s(3 * nb), prev(3 * nb), time, pdt
+    integer(c_int64_t) :: steps, has
+    integer :: k
+    call check(janus_simulation_dynamics(sim, d(1:), d(nb + 1:), d(2 * nb + 1:), d(3 * nb + 1:), &
+        d(4 * nb + 1:), d(5 * nb + 1:), e(1), e(2)), "dynamics")
+    call check(janus_simulation_get_state(sim, time, steps, s(1:), s(nb + 1:), s(2 * nb + 1:), &
+        has, pdt, prev(1:), prev(nb + 1:), prev(2 * nb + 1:)), "get_state")
+    do k = 1, size(d)
+      write (*, '(es25.17e3)') d(k)
+    end do
+    write (*, '(es25.17e3)') e
+    do k = 1, size(s)
+      write (*, '(es25.17e3)') s(k)
+    end do
+  end subroutine
+end program scene
