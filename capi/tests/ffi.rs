@@ -21,11 +21,12 @@ fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
 }
 
-/// The directory with this build's libjanus.a and libjanus.so: the target
-/// profile directory, parent of the test executable's `deps`.
+/// The directory with the libjanus.a and libjanus.so cargo built for this
+/// test run: the test executable's own `deps` directory (cargo copies them
+/// up to the profile directory only for `cargo build`).
 fn lib_dir() -> PathBuf {
     let exe = std::env::current_exe().unwrap();
-    let dir = exe.parent().and_then(Path::parent).unwrap().to_path_buf();
+    let dir = exe.parent().unwrap().to_path_buf();
     for lib in ["libjanus.a", "libjanus.so"] {
         assert!(
             dir.join(lib).exists(),
@@ -38,7 +39,7 @@ fn lib_dir() -> PathBuf {
 
 /// A fresh scratch directory for one test.
 fn scratch(name: &str) -> PathBuf {
-    let dir = lib_dir().join("ffi-tests").join(name);
+    let dir = lib_dir().join("../ffi-tests").join(name);
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     dir
