@@ -9,11 +9,28 @@
 //!
 //! 1. [`yukawa`]: the screened Laplace problem `-rho^2 Lap u + u = 0` outside the
 //!    disks, `u = g` on them (paper eqs. SL, SLbc), as a second-kind double-layer
-//!    equation (eq. SL_BIE2), solved by [`solve::gmres`];
+//!    equation (eq. SL_BIE2), solved by [`solve::gmres()`];
 //! 2. hydrophobic forces and torques from the stress tensor (eq. FandTdef) and
 //!    the steric [`repulsion`];
 //! 3. [`stokes`]: the rigid-body mobility problem (eqs. stokes–force);
 //! 4. time integration by Adams–Bashforth 2.
+//!
+//! ```
+//! use janus::flow::Flow;
+//! use janus::simulation::{Options, Particles, Simulation};
+//! use janus::Params;
+//!
+//! // Two amphiphilic particles (b = 1), tails facing, in a shear flow.
+//! let (x, y, theta) = ([0.0, 3.5], [0.0, 0.0], [0.0, core::f64::consts::PI]);
+//! let (b, radius) = ([1.0, 1.0], [1.25, 1.25]);
+//! let particles = Particles { x: &x, y: &y, theta: &theta, b: &b, radius: &radius };
+//! let mut sim = Simulation::new(Params::default(), Options::default(), Flow::Shear { rate: 0.05 }, particles)?;
+//! let report = sim.step(0.2)?;
+//! assert!(report.hydrophobic.is_some() && report.mobility.is_some());
+//! let d = sim.dynamics()?;
+//! assert!(d.fx[0] > 0.0 && d.fx[1] < 0.0); // they attract
+//! # Ok::<(), janus::Error>(())
+//! ```
 //!
 //! The crate is `#![no_std]` with `alloc`; the `std` feature adds clocks and
 //! `std::error::Error`, the `rayon` feature parallel operator application.

@@ -1,6 +1,6 @@
 //! Iterative solvers for the boundary integral equations.
 //!
-//! [`gmres`]: restarted GMRES(m) for `A x = b`, `x` minimising `||b - A x||`
+//! [`gmres()`]: restarted GMRES(m) for `A x = b`, `x` minimising `||b - A x||`
 //! over `x0 + K_k(A, r0)`, `K_k = span{r0, A r0, .., A^{k-1} r0}`, with the
 //! Krylov basis and the Hessenberg least-squares problem stored in a
 //! workspace of [`gmres_scratch`] values.
