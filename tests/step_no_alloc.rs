@@ -1,9 +1,11 @@
-//! After setup, a step performs no heap allocation (serial build): a counting
-//! global allocator proves it. With the `rayon` feature the kernel's own code
-//! still allocates nothing, but rayon's scheduler may, so the test is serial.
-#![cfg(not(feature = "rayon"))]
+//! After setup, a step performs no heap allocation: a counting global
+//! allocator proves it. It counts the allocations of the threads that run
+//! the kernel: the test's own thread in the serial build; with the `rayon`
+//! feature, the worker of a one-thread pool the steps run in (`install`), so
+//! that neither pool start-up nor the test harness's other threads count.
 
 use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use janus::config::random_box::random_box;
@@ -15,16 +17,27 @@ struct Counting;
 
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
 
+thread_local! {
+    /// Whether this thread's allocations are counted.
+    static COUNTED: Cell<bool> = const { Cell::new(false) };
+}
+
+fn count() {
+    if COUNTED.with(|c| c.get()) {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+    }
+}
+
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        count();
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
         unsafe { System.dealloc(ptr, layout) }
     }
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        count();
         unsafe { System.realloc(ptr, layout, new_size) }
     }
 }
@@ -43,6 +56,14 @@ fn steps_do_not_allocate() {
         b: &b,
         radius: &r,
     };
+    #[cfg(feature = "rayon")]
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .start_handler(|_| COUNTED.with(|c| c.set(true)))
+        .build()
+        .unwrap();
+    #[cfg(not(feature = "rayon"))]
+    COUNTED.with(|c| c.set(true));
     for flow in [
         Flow::None,
         Flow::Shear { rate: 0.05 },
@@ -53,13 +74,23 @@ fn steps_do_not_allocate() {
     ] {
         let mut sim =
             Simulation::new(Params::default(), Options::default(), flow, particles).unwrap();
-        sim.step(0.2).unwrap();
-        let before = ALLOCATIONS.load(Ordering::SeqCst);
-        for _ in 0..3 {
-            let report = sim.step(0.2).unwrap();
-            assert!(report.hydrophobic.is_some() && report.mobility.is_some());
-        }
-        let after = ALLOCATIONS.load(Ordering::SeqCst);
-        assert_eq!(after - before, 0, "allocations during steps");
+        let mut steps = || {
+            // The counter sees this thread's allocations.
+            let probe = ALLOCATIONS.load(Ordering::SeqCst);
+            drop(std::hint::black_box(vec![0u8; 8]));
+            assert!(ALLOCATIONS.load(Ordering::SeqCst) > probe);
+            sim.step(0.2).unwrap();
+            let before = ALLOCATIONS.load(Ordering::SeqCst);
+            for _ in 0..3 {
+                let report = sim.step(0.2).unwrap();
+                assert!(report.hydrophobic.is_some() && report.mobility.is_some());
+            }
+            ALLOCATIONS.load(Ordering::SeqCst) - before
+        };
+        #[cfg(feature = "rayon")]
+        let allocations = pool.install(steps);
+        #[cfg(not(feature = "rayon"))]
+        let allocations = steps();
+        assert_eq!(allocations, 0, "allocations during steps");
     }
 }
