@@ -45,6 +45,11 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
+#[cfg(not(feature = "rayon"))]
+fn run<R>(f: impl FnOnce() -> R) -> R {
+    f()
+}
+
 #[test]
 fn steps_do_not_allocate() {
     let c = random_box(8, 14.0, 14.0, 1.25, 0.5, 11).unwrap();
@@ -74,7 +79,7 @@ fn steps_do_not_allocate() {
     ] {
         let mut sim =
             Simulation::new(Params::default(), Options::default(), flow, particles).unwrap();
-        let mut steps = || {
+        let steps = || {
             // The counter sees this thread's allocations.
             let probe = ALLOCATIONS.load(Ordering::SeqCst);
             drop(std::hint::black_box(vec![0u8; 8]));
@@ -90,7 +95,7 @@ fn steps_do_not_allocate() {
         #[cfg(feature = "rayon")]
         let allocations = pool.install(steps);
         #[cfg(not(feature = "rayon"))]
-        let allocations = steps();
+        let allocations = run(steps);
         assert_eq!(allocations, 0, "allocations during steps");
     }
 }
