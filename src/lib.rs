@@ -41,6 +41,7 @@ extern crate alloc;
 #[cfg(feature = "std")]
 extern crate std;
 
+mod check;
 pub mod clock;
 pub mod config;
 pub mod diagnostics;

@@ -1,6 +1,7 @@
 //! Physical parameters of the HAP mobility problem (paper section III).
 //! Units: nm, ns, pN; `mu = 1 mPa s = 1 pN ns / nm^2`.
 
+use crate::check::positive;
 use crate::Error;
 
 /// The paper's parameters. `Default` gives the paper's values.
@@ -36,20 +37,10 @@ impl Default for Params {
 impl Params {
     /// Checks that every parameter is finite and positive (`M >= 0` allowed).
     pub fn validate(&self) -> Result<(), Error> {
-        let positive = [
-            ("rho", self.rho),
-            ("gamma", self.gamma),
-            ("repulsion_distance", self.repulsion_distance),
-            ("mu", self.mu),
-        ];
-        for (what, v) in positive {
-            if !v.is_finite() {
-                return Err(Error::NonFinite { what, index: 0 });
-            }
-            if v <= 0.0 {
-                return Err(Error::NonPositive { what, index: 0 });
-            }
-        }
+        positive("rho", self.rho)?;
+        positive("gamma", self.gamma)?;
+        positive("repulsion_distance", self.repulsion_distance)?;
+        positive("mu", self.mu)?;
         if !self.repulsion_modulus.is_finite() {
             return Err(Error::NonFinite {
                 what: "repulsion_modulus",

@@ -6,6 +6,7 @@
 use alloc::vec;
 use alloc::vec::Vec;
 
+use crate::check::{finite_of_length, length, positive};
 use crate::flow::Flow;
 use crate::geometry::{Disks, Fourier};
 use crate::solve::GmresParams;
@@ -261,17 +262,7 @@ impl Simulation {
         let disks = particles.disks();
         disks.validate()?;
         let nb = disks.len();
-        for s in [particles.b] {
-            if s.len() != nb {
-                return Err(Error::LengthMismatch {
-                    expected: nb,
-                    found: s.len(),
-                });
-            }
-        }
-        if let Some(index) = particles.b.iter().position(|v| !v.is_finite()) {
-            return Err(Error::NonFinite { what: "b", index });
-        }
+        finite_of_length("b", particles.b, nb)?;
         let n = options.points;
         let effects = options.effects;
         let yukawa = match effects.hydrophobic {
@@ -383,12 +374,7 @@ impl Simulation {
             radius: &self.radius,
         };
         for len in [state.x.len(), state.y.len(), state.theta.len()] {
-            if len != nb {
-                return Err(Error::LengthMismatch {
-                    expected: nb,
-                    found: len,
-                });
-            }
+            length(nb, len)?;
         }
         disks.validate()?;
         if !state.time.is_finite() {
@@ -398,27 +384,10 @@ impl Simulation {
             });
         }
         if let Some(p) = &state.previous {
-            if !(p.dt.is_finite() && p.dt > 0.0) {
-                return Err(Error::NonPositive {
-                    what: "previous dt",
-                    index: 0,
-                });
-            }
-            for (what, v) in [
-                ("previous vx", &p.vx),
-                ("previous vy", &p.vy),
-                ("previous omega", &p.omega),
-            ] {
-                if v.len() != nb {
-                    return Err(Error::LengthMismatch {
-                        expected: nb,
-                        found: v.len(),
-                    });
-                }
-                if let Some(index) = v.iter().position(|x| !x.is_finite()) {
-                    return Err(Error::NonFinite { what, index });
-                }
-            }
+            positive("previous dt", p.dt)?;
+            finite_of_length("previous vx", &p.vx, nb)?;
+            finite_of_length("previous vy", &p.vy, nb)?;
+            finite_of_length("previous omega", &p.omega, nb)?;
         }
         self.state.copy_from(state);
         self.fresh = false;

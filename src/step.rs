@@ -12,6 +12,7 @@
 //! error and leaves the state exactly as it was: the caller may retry with a
 //! smaller `dt`.
 
+use crate::check::positive;
 use crate::clock::Clock;
 use crate::repulsion::repulsion;
 use crate::simulation::Simulation;
@@ -112,18 +113,7 @@ impl Simulation {
         dt: f64,
         clock: Option<&dyn Clock>,
     ) -> Result<StepReport, Error> {
-        if !dt.is_finite() {
-            return Err(Error::NonFinite {
-                what: "dt",
-                index: 0,
-            });
-        }
-        if dt <= 0.0 {
-            return Err(Error::NonPositive {
-                what: "dt",
-                index: 0,
-            });
-        }
+        positive("dt", dt)?;
         let mut report = match self.fresh {
             true => self.last_report,
             false => self.compute(clock)?,

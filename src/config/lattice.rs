@@ -4,7 +4,7 @@
 //! with alternating sign, e.g. by row: `|_, iy| if iy % 2 == 0 { t } else { t + PI }`.
 
 use super::Configuration;
-use crate::diagnostics::check::positive;
+use crate::check::positive;
 use crate::Error;
 
 /// `nx * ny` disks of radius `radius` at spacing `spacing > 2 radius`, the

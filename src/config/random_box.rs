@@ -6,7 +6,7 @@
 
 use super::rng::Rng;
 use super::Configuration;
-use crate::diagnostics::check::positive;
+use crate::check::positive;
 use crate::Error;
 use core::f64::consts::PI;
 

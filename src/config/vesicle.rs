@@ -13,7 +13,7 @@
 //! 0.527 for `n = 60`, 0.508 for `n = 200`).
 
 use super::Configuration;
-use crate::diagnostics::check::positive;
+use crate::check::positive;
 use crate::Error;
 use core::f64::consts::PI;
 

@@ -8,9 +8,9 @@
 //! `|H| + perimeter(H) c + pi c^2` (Steiner's formula). For unequal radii we
 //! offset by the largest radius, a region that contains every disk.
 
-use super::check::finite_slices;
 use super::hull::convex_hull;
 use super::polygon::{perimeter, signed_area};
+use crate::check::finite_slices;
 use crate::Error;
 use core::f64::consts::PI;
 

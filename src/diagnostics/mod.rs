@@ -6,7 +6,6 @@
 //! particles' centres and director angles.
 
 pub mod area;
-pub(crate) mod check;
 pub mod hull;
 pub mod order;
 pub mod polygon;

@@ -17,7 +17,7 @@
 //! [`local_s2`] evaluate the equations as printed; [`nematic_order`] is the
 //! quantity that is `0` for complete disorder.
 
-use super::check::{finite_slice, finite_slices, positive};
+use crate::check::{finite_slice, finite_slices, positive};
 use crate::Error;
 
 /// `(C, S) = (sum cos 2 theta_i, sum sin 2 theta_i)` over `theta`.

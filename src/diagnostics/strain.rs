@@ -11,7 +11,7 @@
 //! scaled by `exp(min_j |r_j| / l)`, which leaves `F_i` unchanged and keeps
 //! the nearest weight 1 however large the distances are.
 
-use super::check::{finite_slices, positive};
+use crate::check::{finite_slices, positive};
 use crate::Error;
 
 /// The error for a reference neighbourhood that does not determine `F_i`.

@@ -11,8 +11,8 @@
 //! `m`, as a vesicle near its circular shape is.
 
 use super::area::center_of_mass;
-use super::check::finite_slices;
 use super::polygon::{perimeter, signed_area};
+use crate::check::finite_slices;
 use crate::Error;
 use alloc::vec::Vec;
 

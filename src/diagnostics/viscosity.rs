@@ -2,7 +2,7 @@
 //! `mu_asm = gdot mu / E'`, where `E'` is the slope of a least-squares line
 //! through the strain curve `E(t)` (eq. SP).
 
-use super::check::{finite_slices, positive};
+use crate::check::{finite_slices, positive};
 use crate::Error;
 
 /// Least-squares line `y ~ intercept + slope t`, returned as

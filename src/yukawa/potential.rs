@@ -18,6 +18,7 @@ use alloc::vec;
 
 use super::basis::{bessel_k_ratios, field, FieldValue, SourceDisk};
 use super::layer::multipliers;
+use crate::check::{finite_of_length, length, positive};
 use crate::geometry::{Disks, Fourier};
 use crate::Error;
 
@@ -60,54 +61,25 @@ pub fn layer_potential(
 ) -> Result<(), Error> {
     let fourier = Fourier::new(n)?;
     disks.validate()?;
-    if !rho.is_finite() {
-        return Err(Error::NonFinite {
-            what: "rho",
-            index: 0,
-        });
-    }
-    if rho <= 0.0 {
-        return Err(Error::NonPositive {
-            what: "rho",
-            index: 0,
-        });
-    }
+    positive("rho", rho)?;
     let nb = disks.len();
-    if density.len() != nb * n {
-        return Err(Error::LengthMismatch {
-            expected: nb * n,
-            found: density.len(),
-        });
-    }
-    if let Some(index) = density.iter().position(|v| !v.is_finite()) {
-        return Err(Error::NonFinite {
-            what: "density",
-            index,
-        });
-    }
+    finite_of_length("density", density, nb * n)?;
     let m = tx.len();
-    let mut lens = vec![ty.len(), out.len()];
+    finite_of_length("target x", tx, m)?;
+    finite_of_length("target y", ty, m)?;
+    length(m, out.len())?;
     if let Some((gx, gy)) = &grad {
-        lens.extend([gx.len(), gy.len()]);
+        length(m, gx.len())?;
+        length(m, gy.len())?;
     }
-    if let Some(&len) = lens.iter().find(|&&l| l != m) {
-        return Err(Error::LengthMismatch {
-            expected: m,
-            found: len,
+    if tx
+        .iter()
+        .zip(ty)
+        .any(|(&x, &y)| disks.containing(x, y).is_some())
+    {
+        return Err(Error::InvalidParameter {
+            what: "target point inside a particle",
         });
-    }
-    for (k, (&x, &y)) in tx.iter().zip(ty).enumerate() {
-        if !x.is_finite() || !y.is_finite() {
-            return Err(Error::NonFinite {
-                what: "target",
-                index: k,
-            });
-        }
-        if disks.containing(x, y).is_some() {
-            return Err(Error::InvalidParameter {
-                what: "target point inside a particle",
-            });
-        }
     }
 
     let h1 = n / 2 + 1;

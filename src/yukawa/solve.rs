@@ -32,6 +32,7 @@ use alloc::vec::Vec;
 
 use super::basis::{basis_values, bessel_k_ratios, field, FieldValue, SourceDisk};
 use super::boundary_data::hydrophobicity;
+use crate::check::{finite_of_length, length, positive};
 use crate::geometry::disks::strictly_inside;
 use crate::geometry::{Disks, Fourier};
 use crate::parallel::for_each_chunk;
@@ -112,33 +113,9 @@ impl ScreenedLaplace {
     /// changes.
     pub fn solve(&mut self, disks: &Disks, b: &[f64], rho: f64) -> Result<GmresInfo, Error> {
         disks.validate()?;
-        if disks.len() != self.nb {
-            return Err(Error::LengthMismatch {
-                expected: self.nb,
-                found: disks.len(),
-            });
-        }
-        if b.len() != self.nb {
-            return Err(Error::LengthMismatch {
-                expected: self.nb,
-                found: b.len(),
-            });
-        }
-        if let Some(index) = b.iter().position(|v| !v.is_finite()) {
-            return Err(Error::NonFinite { what: "b", index });
-        }
-        if !rho.is_finite() {
-            return Err(Error::NonFinite {
-                what: "rho",
-                index: 0,
-            });
-        }
-        if rho <= 0.0 {
-            return Err(Error::NonPositive {
-                what: "rho",
-                index: 0,
-            });
-        }
+        length(self.nb, disks.len())?;
+        finite_of_length("b", b, self.nb)?;
+        positive("rho", rho)?;
         let n = self.fourier.len();
         let h1 = n / 2 + 1;
         self.rho = rho;
@@ -259,40 +236,22 @@ impl ScreenedLaplace {
         mut grad: Option<(&mut [f64], &mut [f64])>,
     ) -> Result<(), Error> {
         let m = tx.len();
-        for len in [ty.len(), u.len()] {
-            if len != m {
-                return Err(Error::LengthMismatch {
-                    expected: m,
-                    found: len,
-                });
-            }
-        }
+        finite_of_length("target x", tx, m)?;
+        finite_of_length("target y", ty, m)?;
+        length(m, u.len())?;
         if let Some((gx, gy)) = &grad {
-            for len in [gx.len(), gy.len()] {
-                if len != m {
-                    return Err(Error::LengthMismatch {
-                        expected: m,
-                        found: len,
-                    });
-                }
-            }
+            length(m, gx.len())?;
+            length(m, gy.len())?;
         }
-        for (k, (&x, &y)) in tx.iter().zip(ty).enumerate() {
-            if !x.is_finite() || !y.is_finite() {
-                return Err(Error::NonFinite {
-                    what: "target",
-                    index: k,
-                });
-            }
-            if self
-                .sources
+        let inside = tx.iter().zip(ty).any(|(&x, &y)| {
+            self.sources
                 .iter()
                 .any(|s| strictly_inside(x, y, s.x, s.y, s.radius))
-            {
-                return Err(Error::InvalidParameter {
-                    what: "target point inside a particle",
-                });
-            }
+        });
+        if inside {
+            return Err(Error::InvalidParameter {
+                what: "target point inside a particle",
+            });
         }
         for k in 0..m {
             let f = self.field_at(tx[k], ty[k]);

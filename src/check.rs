@@ -1,5 +1,6 @@
-//! Input checks shared by the diagnostics and the configuration builders: each
-//! returns the kernel's [`Error`] for the first offending value.
+//! Input checks shared by every entry point of the kernel: each returns the
+//! kernel's [`Error`] for the first offending value, before anything is
+//! written.
 
 use crate::Error;
 
@@ -30,6 +31,23 @@ pub(crate) fn finite_slices(
         finite_slice(what, s)?;
     }
     Ok(n)
+}
+
+/// `s` has length `n` and every entry finite.
+pub(crate) fn finite_of_length(what: &'static str, s: &[f64], n: usize) -> Result<(), Error> {
+    length(n, s.len())?;
+    match s.iter().position(|v| !v.is_finite()) {
+        Some(index) => Err(Error::NonFinite { what, index }),
+        None => Ok(()),
+    }
+}
+
+/// `found == expected`.
+pub(crate) fn length(expected: usize, found: usize) -> Result<(), Error> {
+    match found == expected {
+        true => Ok(()),
+        false => Err(Error::LengthMismatch { expected, found }),
+    }
 }
 
 /// A scalar that must be finite and strictly positive.
