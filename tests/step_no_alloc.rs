@@ -1,49 +1,16 @@
 //! After setup, a step performs no heap allocation: a counting global
-//! allocator proves it. It counts the allocations of the threads that run
-//! the kernel: the test's own thread in the serial build; with the `rayon`
+//! allocator proves it. It counts the allocations of the thread that runs the
+//! kernel: the test's own thread in the serial build; with the `rayon`
 //! feature, the worker of a one-thread pool the steps run in (`install`), so
-//! that neither pool start-up nor the test harness's other threads count.
+//! that neither pool start-up nor other threads count.
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-use std::sync::atomic::{AtomicUsize, Ordering};
+mod counting;
 
+use counting::allocations_in;
 use janus::config::random_box::random_box;
 use janus::flow::Flow;
 use janus::simulation::{Options, Particles, Simulation};
 use janus::Params;
-
-struct Counting;
-
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-
-thread_local! {
-    /// Whether this thread's allocations are counted.
-    static COUNTED: Cell<bool> = const { Cell::new(false) };
-}
-
-fn count() {
-    if COUNTED.with(|c| c.get()) {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
-    }
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        count();
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        count();
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
 
 #[cfg(not(feature = "rayon"))]
 fn run<R>(f: impl FnOnce() -> R) -> R {
@@ -64,11 +31,8 @@ fn steps_do_not_allocate() {
     #[cfg(feature = "rayon")]
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(1)
-        .start_handler(|_| COUNTED.with(|c| c.set(true)))
         .build()
         .unwrap();
-    #[cfg(not(feature = "rayon"))]
-    COUNTED.with(|c| c.set(true));
     for flow in [
         Flow::None,
         Flow::Shear { rate: 0.05 },
@@ -80,17 +44,14 @@ fn steps_do_not_allocate() {
         let mut sim =
             Simulation::new(Params::default(), Options::default(), flow, particles).unwrap();
         let steps = || {
-            // The counter sees this thread's allocations.
-            let probe = ALLOCATIONS.load(Ordering::SeqCst);
-            drop(std::hint::black_box(vec![0u8; 8]));
-            assert!(ALLOCATIONS.load(Ordering::SeqCst) > probe);
             sim.step(0.2).unwrap();
-            let before = ALLOCATIONS.load(Ordering::SeqCst);
-            for _ in 0..3 {
-                let report = sim.step(0.2).unwrap();
-                assert!(report.hydrophobic.is_some() && report.mobility.is_some());
-            }
-            ALLOCATIONS.load(Ordering::SeqCst) - before
+            allocations_in(|| {
+                for _ in 0..3 {
+                    let report = sim.step(0.2).unwrap();
+                    assert!(report.hydrophobic.is_some() && report.mobility.is_some());
+                }
+            })
+            .0
         };
         #[cfg(feature = "rayon")]
         let allocations = pool.install(steps);

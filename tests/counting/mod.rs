@@ -1,0 +1,62 @@
+//! The counting global allocator of the no-allocation tests: the system
+//! allocator, counting the allocations made by the current thread (other
+//! threads — the test harness's, rayon's start-up — do not disturb the count).
+#![allow(dead_code)] // each test binary uses part of this module
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+
+pub struct Counting;
+
+thread_local! {
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn count() {
+    // `try_with` fails only during thread teardown, when nothing is measured.
+    let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
+}
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        count();
+        unsafe { System.alloc(layout) }
+    }
+
+    unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
+        count();
+        unsafe { System.alloc_zeroed(layout) }
+    }
+
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        count();
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+/// Allocations made by this thread so far.
+pub fn allocations() -> usize {
+    ALLOCATIONS.with(Cell::get)
+}
+
+/// The number of allocations `f` makes on this thread, after checking that
+/// the counter sees an allocation made here.
+pub fn allocations_in<R>(f: impl FnOnce() -> R) -> (usize, R) {
+    let probe = allocations();
+    drop(std::hint::black_box(Vec::<f64>::with_capacity(1)));
+    assert_eq!(
+        allocations() - probe,
+        1,
+        "the counter does not see this thread"
+    );
+    let before = allocations();
+    let r = f();
+    (allocations() - before, r)
+}
