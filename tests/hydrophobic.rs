@@ -14,9 +14,14 @@ use janus::{Error, Params};
 #[test]
 fn isolated_disk_matches_closed_form() {
     let p = Params::default();
-    let c = 1.25;
-    let z = c / p.rho;
-    for b in [0.0, 1.0, 2.0] {
+    for (c, b) in [
+        (1.25, 0.0),
+        (1.25, 1.0),
+        (1.25, 2.0),
+        (0.8, 1.0),
+        (3.0, 0.5),
+    ] {
+        let z = c / p.rho;
         let cfg = Config {
             x: vec![0.3],
             y: vec![-0.2],
@@ -38,11 +43,11 @@ fn isolated_disk_matches_closed_form() {
         s.solve(&cfg.disks(), &cfg.b, p.rho).unwrap();
         let a = 1.0 / (std::f64::consts::PI * c * (2.0 * b * b + 1.0)).sqrt();
         for (r, alpha) in [
-            (1.25, 0.4),
-            (1.3, 2.0),
-            (2.0, -1.0),
-            (5.0, 3.0),
-            (40.0, 1.0),
+            (c, 0.4),
+            (1.04 * c, 2.0),
+            (1.6 * c, -1.0),
+            (4.0 * c, 3.0),
+            (32.0 * c, 1.0),
         ] {
             let phi = alpha + 0.7;
             let (tx, ty) = (0.3 + r * f64::cos(phi), -0.2 + r * f64::sin(phi));
@@ -63,10 +68,9 @@ fn derivative(f: impl Fn(f64) -> f64, h: f64) -> f64 {
     (-f(2.0 * h) + 8.0 * f(h) - 8.0 * f(-h) + f(-2.0 * h)) / (12.0 * h)
 }
 
-/// `F_i = -dF/da_i` and `T_i = -dF/dtheta_i`, 1e-7 relative at N = 32.
-fn check_energy_gradient(cfg: &Config) {
+/// `F_i = -dF/da_i` and `T_i = -dF/dtheta_i`, 1e-7 relative at `n` points.
+fn check_energy_gradient(cfg: &Config, n: usize) {
     let p = Params::default();
-    let n = 32;
     let h0 = hydrophobic(cfg, n, &p, tight());
     let fscale = h0
         .fx
@@ -122,13 +126,21 @@ fn pair_forces_are_minus_energy_gradient() {
         (1.5, -0.3, 0.4, 0.0),
         (2.5, 2.0, 1.0, 1.0),
     ] {
-        check_energy_gradient(&pair(gap, t0, t1, b));
+        check_energy_gradient(&pair(gap, t0, t1, b), 32);
     }
+    // Radius and shift per particle: a small disk (c = 0.8, b = 2) at gap 0.7
+    // from a large one (c = 1.6, b = 0.5). The large disk sees its neighbour at
+    // c/d = 0.52, so N = 32 matches the gradient to 4e-7 only; N = 48 within 1e-7.
+    let mut unequal = pair(0.7, 0.5, -2.0, 0.5);
+    unequal.radius = vec![1.6, 0.8];
+    unequal.b = vec![0.5, 2.0];
+    unequal.x[1] = 1.6 + 0.8 + 0.7;
+    check_energy_gradient(&unequal, 48);
 }
 
 #[test]
 fn six_cluster_forces_are_minus_energy_gradient() {
-    check_energy_gradient(&six_cluster());
+    check_energy_gradient(&six_cluster(), 32);
 }
 
 #[test]
