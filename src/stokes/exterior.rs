@@ -29,39 +29,84 @@
 //! `v = -Y_0`, `omega = -Im(Y_1) / c` (the rigid motion enters `Y` with a minus
 //! sign: `Y = M - v - omega (x - a)^perp` on the circle).
 //!
-//! The sums are evaluated by Horner's rule in `w` and `conj(w)`: every power has
-//! modulus at most 1, nothing overflows for any `N`.
+//! The sums are evaluated by Horner's rule in `w` and `conj(w)`, from a table
+//! of the trace's coefficients prepared once: every power has modulus at most
+//! 1, nothing overflows for any `N`.
 
 use super::complex::Complex;
 
-/// The force- and torque-free field with trace `Y` (modes `re + i im`, FFT
-/// order) at `z = zeta / c`, `|z| >= 1`, in the disk's frame.
-pub fn exterior_velocity(re: &[f64], im: &[f64], z: Complex) -> Complex {
+/// Length of the Horner table of a trace of `n` modes: `3 (n/2 - 1) + 1`.
+pub fn horner_len(n: usize) -> usize {
+    3 * (n / 2) - 2
+}
+
+/// The Horner table of the force- and torque-free field with trace `Y`
+/// (modes `re + i im`, FFT order): `Y_h`, then for `k = h-1` down to `1` the
+/// triple `Y_{-k}`, `k conj(Y_{-k})`, and `Y_k` (`Re Y_1` for `k = 1`): the
+/// coefficients of `P(w) = sum_{k=1}^{h-1} Y_{-k} w^k`,
+/// `Q(wb) = sum_{k=1}^{h-1} k conj(Y_{-k}) wb^k` and
+/// `R(wb) = Re Y_1 wb + sum_{k=2}^h Y_k wb^k` in the order Horner's rule uses
+/// them. `out` has length [`horner_len`].
+pub fn horner_table(re: &[f64], im: &[f64], out: &mut [Complex]) {
     let n = re.len();
     let h = n / 2;
-    let w = z.recip();
-    let wb = w.conj();
     let mode = |m: usize| Complex::new(re[m], im[m]);
-    // P(w) = sum_{n=1}^{h-1} Y_{-n} w^n
-    let mut p = Complex::ZERO;
-    for k in (1..h).rev() {
-        p = p * w + mode(n - k);
+    out[0] = mode(h);
+    for (t, k) in out[1..].chunks_exact_mut(3).zip((1..h).rev()) {
+        t[0] = mode(n - k);
+        t[1] = mode(n - k).conj().scale(k as f64);
+        t[2] = if k == 1 {
+            Complex::new(re[1], 0.0)
+        } else {
+            mode(k)
+        };
     }
-    // Q(wb) = sum_{n=1}^{h-1} n conj(Y_{-n}) wb^n, R(wb) = Re Y_1 wb + sum_{n=2}^h Y_n wb^n
-    let mut q = Complex::ZERO;
-    let mut r = mode(h);
-    for k in (1..h).rev() {
-        q = q * wb + mode(n - k).conj().scale(k as f64);
-        r = r * wb
-            + if k == 1 {
-                Complex::new(re[1], 0.0)
-            } else {
-                mode(k)
-            };
+}
+
+/// The force- and torque-free field with Horner table `table`
+/// ([`horner_table`]) at `L` points `z = zeta / c`, `|z| >= 1`, in the disk's
+/// frame. The `L` Horner recurrences are independent and interleave; each
+/// point's value does not depend on `L`.
+pub fn exterior_velocities<const L: usize>(table: &[Complex], z: [Complex; L]) -> [Complex; L] {
+    let w = z.map(Complex::recip);
+    // the recurrences on separate real and imaginary arrays, so the `L`
+    // points vectorise; the operations are those of `Complex` arithmetic
+    let (wr, wi) = (w.map(|w| w.re), w.map(|w| w.im));
+    let (mut pr, mut pi, mut qr, mut qi) = ([0.0; L], [0.0; L], [0.0; L], [0.0; L]);
+    let (mut rr, mut ri) = ([table[0].re; L], [table[0].im; L]);
+    for t in table[1..].chunks_exact(3) {
+        for l in 0..L {
+            // p w + t0, q conj(w) + t1, r conj(w) + t2
+            (pr[l], pi[l]) = (
+                (pr[l] * wr[l] - pi[l] * wi[l]) + t[0].re,
+                (pr[l] * wi[l] + pi[l] * wr[l]) + t[0].im,
+            );
+            (qr[l], qi[l]) = (
+                (qr[l] * wr[l] - qi[l] * -wi[l]) + t[1].re,
+                (qr[l] * -wi[l] + qi[l] * wr[l]) + t[1].im,
+            );
+            (rr[l], ri[l]) = (
+                (rr[l] * wr[l] - ri[l] * -wi[l]) + t[2].re,
+                (rr[l] * -wi[l] + ri[l] * wr[l]) + t[2].im,
+            );
+        }
     }
-    // conj(w) / w = z / conj(z), a unit phase
-    let phase = z * z.scale(1.0 / z.norm_sqr());
-    p * w + phase * q * wb.scale(1.0 - w.norm_sqr()) + r * wb
+    core::array::from_fn(|l| {
+        let (p, q, r) = (
+            Complex::new(pr[l], pi[l]),
+            Complex::new(qr[l], qi[l]),
+            Complex::new(rr[l], ri[l]),
+        );
+        let (w, wb) = (w[l], w[l].conj());
+        // conj(w) / w = z / conj(z), a unit phase
+        let phase = z[l] * z[l].scale(1.0 / z[l].norm_sqr());
+        p * w + phase * q * wb.scale(1.0 - w.norm_sqr()) + r * wb
+    })
+}
+
+/// [`exterior_velocities`] at one point.
+pub fn exterior_velocity(table: &[Complex], z: Complex) -> Complex {
+    exterior_velocities(table, [z])[0]
 }
 
 /// The rigid motion encoded in a trace: `(v, omega)` with `v = -Y_0` (disk's
@@ -145,6 +190,12 @@ mod tests {
         (force, torque)
     }
 
+    fn table(re: &[f64], im: &[f64]) -> Vec<Complex> {
+        let mut t = alloc::vec![Complex::ZERO; horner_len(re.len())];
+        horner_table(re, im, &mut t);
+        t
+    }
+
     /// A trace with the single mode `m` (FFT index) of value `value`.
     fn single_mode(n: usize, m: usize, value: Complex) -> (Vec<f64>, Vec<f64>) {
         let (mut re, mut im) = (alloc::vec![0.0; n], alloc::vec![0.0; n]);
@@ -181,7 +232,7 @@ mod tests {
                 };
                 want += Complex::new(re[m], im[m]) * Complex::expi(k * psi);
             }
-            let got = exterior_velocity(&re, &im, Complex::expi(psi));
+            let got = exterior_velocity(&table(&re, &im), Complex::expi(psi));
             assert!((got - want).abs() < 1e-13, "psi {psi}: {got:?} vs {want:?}");
         }
         let (v, omega) = rigid_motion(&re, &im, C);
@@ -190,12 +241,27 @@ mod tests {
     }
 
     #[test]
+    fn points_evaluated_together_get_their_own_values_exactly() {
+        let n = 16;
+        let re: Vec<f64> = (0..n).map(|m| libm::sin(0.3 + 2.0 * m as f64)).collect();
+        let im: Vec<f64> = (0..n).map(|m| libm::cos(1.0 + m as f64)).collect();
+        let table = table(&re, &im);
+        let z: [Complex; 4] =
+            core::array::from_fn(|l| Complex::expi(l as f64).scale(1.0 + 0.7 * l as f64));
+        let together = exterior_velocities(&table, z);
+        for l in 0..4 {
+            assert_eq!(together[l], exterior_velocity(&table, z[l]));
+        }
+    }
+
+    #[test]
     fn every_mode_solves_stokes_and_is_force_and_torque_free() {
         let n = 16;
         let value = Complex::new(0.6, -0.35);
         for m in [1, 2, 3, 8, 15, 14, 11, 9] {
             let (re, im) = single_mode(n, m, value);
-            let u = |x: Complex| exterior_velocity(&re, &im, x.scale(1.0 / C));
+            let table = table(&re, &im);
+            let u = |x: Complex| exterior_velocity(&table, x.scale(1.0 / C));
             let p = |x: Complex| pressure(&re, &im, x);
             let order = if m <= n / 2 { m } else { n - m + 2 };
             let residual = stokes_residual((&u, &p), order);

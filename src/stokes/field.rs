@@ -56,7 +56,7 @@ pub fn fluid_velocity(
                 frames.phase[i] * v + Complex::I * frames.offset(i, x).scale(omega)
             }
             None => {
-                let u = ws.loads.velocity(frames, x) + free_field(frames, &ws.modes, n, x, None);
+                let u = ws.loads.velocity(frames, x) + free_field(frames, &ws.tables, n, x);
                 match background {
                     Some((bx, by)) => u + Complex::new(bx[m], by[m]),
                     None => u,

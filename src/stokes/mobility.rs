@@ -11,7 +11,7 @@ use alloc::vec;
 use alloc::vec::Vec;
 
 use super::complex::Complex;
-use super::exterior::rigid_motion;
+use super::exterior::{horner_len, rigid_motion};
 use super::frames::Frames;
 use super::interaction::{analyze_traces, Interaction};
 use super::singularity::Loads;
@@ -30,6 +30,8 @@ pub struct MobilityWorkspace {
     pub(super) params: GmresParams,
     /// Per disk `[Re, Im]` of the `N` modes of the solved traces.
     pub(super) modes: Vec<f64>,
+    /// Per disk the Horner table of the solved traces' free field.
+    pub(super) tables: Vec<Complex>,
     pub(super) loads: Loads,
     pub(super) solved: bool,
     rhs: Vec<f64>,
@@ -51,6 +53,7 @@ impl MobilityWorkspace {
             frames: Frames::new(n_points, n_disks),
             params: gmres,
             modes: vec![0.0; dim],
+            tables: vec![Complex::ZERO; n_disks * horner_len(n_points)],
             loads: Loads::new(n_disks),
             solved: false,
             rhs: vec![0.0; dim],
@@ -68,6 +71,20 @@ impl MobilityWorkspace {
     pub fn n_disks(&self) -> usize {
         self.frames.len()
     }
+}
+
+/// Approximate size in bytes of the buffers of
+/// `MobilityWorkspace::new(n_points, n_disks, gmres)` with
+/// `gmres.restart == restart`: `O(N Nb restart)`.
+pub fn mobility_workspace_bytes(n_points: usize, n_disks: usize, restart: usize) -> usize {
+    let dim = 2 * n_points * n_disks;
+    let reals = 2 * n_points // Fourier tables
+        + 5 * n_disks + 2 * n_points * n_disks // frames
+        + 3 * n_disks // loads
+        + 3 * dim // modes, right-hand side, traces
+        + 2 * n_disks * horner_len(n_points)
+        + gmres_scratch(dim, restart);
+    reals * core::mem::size_of::<f64>()
 }
 
 /// One mobility problem. Forces `F_i = (fx[i], fy[i])` and torques `torque[i]`
@@ -192,6 +209,7 @@ pub fn solve_mobility(
         fourier: &ws.fourier,
         frames: &ws.frames,
         modes: &mut ws.modes,
+        tables: &mut ws.tables,
         evaluations: 0,
     };
     let result = gmres(
@@ -203,7 +221,7 @@ pub fn solve_mobility(
     );
     let evaluations = op.evaluations + (nb * nb * ws.n_points()) as u64;
     let info = result?;
-    analyze_traces(&ws.fourier, &ws.traces, &mut ws.modes);
+    analyze_traces(&ws.fourier, &ws.traces, &mut ws.modes, &mut ws.tables);
     let n = ws.n_points();
     for i in 0..nb {
         let m = &ws.modes[2 * n * i..2 * n * (i + 1)];
@@ -338,6 +356,28 @@ mod tests {
         let want = [j0(k * C) * ux, j0(k * C) * uy, spin];
         let got = one_disk(32, (x, y, 2.2), 1.0, ([0.0; 2], 0.0), Some(&tg));
         close(got, want, 1e-14);
+    }
+
+    #[test]
+    fn size_query_counts_every_buffer() {
+        let (n, nb, restart) = (16, 5, 30);
+        let ws = MobilityWorkspace::new(
+            n,
+            nb,
+            GmresParams {
+                restart,
+                ..GmresParams::default()
+            },
+        )
+        .unwrap();
+        let f = &ws.frames;
+        let reals = 2 * n // Fourier tables
+            + 2 * (f.center.len() + f.phase.len() + f.nodes.len()) + f.radius.len()
+            + 2 * ws.loads.force.len() + ws.loads.torque.len()
+            + ws.modes.len() + ws.rhs.len() + ws.traces.len()
+            + 2 * ws.tables.len()
+            + ws.gmres_work.len();
+        assert_eq!(mobility_workspace_bytes(n, nb, restart), 8 * reals);
     }
 
     #[test]
