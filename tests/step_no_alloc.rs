@@ -1,8 +1,5 @@
 //! After setup, a step performs no heap allocation: a counting global
-//! allocator proves it. It counts the allocations of the thread that runs the
-//! kernel: the test's own thread in the serial build; with the `rayon`
-//! feature, the worker of a one-thread pool the steps run in (`install`), so
-//! that neither pool start-up nor other threads count.
+//! allocator proves it (see `counting` for how it counts under `rayon`).
 
 mod counting;
 
@@ -11,11 +8,6 @@ use janus::config::random_box::random_box;
 use janus::flow::Flow;
 use janus::simulation::{Options, Particles, Simulation};
 use janus::Params;
-
-#[cfg(not(feature = "rayon"))]
-fn run<R>(f: impl FnOnce() -> R) -> R {
-    f()
-}
 
 #[test]
 fn steps_do_not_allocate() {
@@ -28,11 +20,6 @@ fn steps_do_not_allocate() {
         b: &b,
         radius: &r,
     };
-    #[cfg(feature = "rayon")]
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(1)
-        .build()
-        .unwrap();
     for flow in [
         Flow::None,
         Flow::Shear { rate: 0.05 },
@@ -43,20 +30,13 @@ fn steps_do_not_allocate() {
     ] {
         let mut sim =
             Simulation::new(Params::default(), Options::default(), flow, particles).unwrap();
-        let steps = || {
-            sim.step(0.2).unwrap();
-            allocations_in(|| {
-                for _ in 0..3 {
-                    let report = sim.step(0.2).unwrap();
-                    assert!(report.hydrophobic.is_some() && report.mobility.is_some());
-                }
-            })
-            .0
-        };
-        #[cfg(feature = "rayon")]
-        let allocations = pool.install(steps);
-        #[cfg(not(feature = "rayon"))]
-        let allocations = run(steps);
+        sim.step(0.2).unwrap();
+        let (allocations, ()) = allocations_in(|| {
+            for _ in 0..3 {
+                let report = sim.step(0.2).unwrap();
+                assert!(report.hydrophobic.is_some() && report.mobility.is_some());
+            }
+        });
         assert_eq!(allocations, 0, "allocations during steps");
     }
 }

@@ -5,7 +5,8 @@
 use super::complex::Complex;
 use super::exterior::rigid_motion;
 use super::interaction::free_field;
-use super::mobility::{check_array, MobilityWorkspace};
+use super::mobility::MobilityWorkspace;
+use crate::check::finite_of_length;
 use crate::Error;
 
 /// Fluid velocity `(ux[m], uy[m])` at the targets `(tx[m], ty[m])` for the
@@ -30,11 +31,11 @@ pub fn fluid_velocity(
         });
     }
     let len = tx.len();
-    check_array("target x", tx, len)?;
-    check_array("target y", ty, len)?;
+    finite_of_length("target x", tx, len)?;
+    finite_of_length("target y", ty, len)?;
     if let Some((bx, by)) = background {
-        check_array("background x", bx, len)?;
-        check_array("background y", by, len)?;
+        finite_of_length("background x", bx, len)?;
+        finite_of_length("background y", by, len)?;
     }
     for out in [&*ux, &*uy] {
         if out.len() != len {

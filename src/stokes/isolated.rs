@@ -13,7 +13,8 @@
 
 use core::f64::consts::PI;
 
-use super::mobility::{check_array, MobilityInput};
+use super::mobility::MobilityInput;
+use crate::check::length;
 use crate::geometry::Fourier;
 use crate::Error;
 
@@ -26,31 +27,13 @@ pub fn isolated_mobility(
     vy: &mut [f64],
     omega: &mut [f64],
 ) -> Result<(), Error> {
+    input.validate(fourier.len())?;
     let disks = &input.disks;
-    disks.validate()?;
     let nb = disks.len();
-    if !(input.mu.is_finite() && input.mu > 0.0) {
-        return Err(Error::NonPositive {
-            what: "mu",
-            index: 0,
-        });
-    }
-    for (what, s) in [("fx", input.fx), ("fy", input.fy), ("torque", input.torque)] {
-        check_array(what, s, nb)?;
-    }
     for s in [&*vx, &*vy, &*omega] {
-        if s.len() != nb {
-            return Err(Error::LengthMismatch {
-                expected: nb,
-                found: s.len(),
-            });
-        }
+        length(nb, s.len())?;
     }
     let n = fourier.len();
-    if let Some((bx, by)) = input.background {
-        check_array("background x", bx, nb * n)?;
-        check_array("background y", by, nb * n)?;
-    }
     let mu4pi = 4.0 * PI * input.mu;
     for i in 0..nb {
         let c = disks.radius[i];

@@ -76,7 +76,7 @@
 use alloc::vec;
 
 use super::complex::Complex;
-use super::mobility::check_array;
+use crate::check::{finite_of_length, positive};
 use crate::geometry::{Disks, Fourier};
 use crate::Error;
 
@@ -122,18 +122,7 @@ pub fn single_layer(
     ux: &mut [f64],
     uy: &mut [f64],
 ) -> Result<(), Error> {
-    if !mu.is_finite() {
-        return Err(Error::NonFinite {
-            what: "mu",
-            index: 0,
-        });
-    }
-    if mu <= 0.0 {
-        return Err(Error::NonPositive {
-            what: "mu",
-            index: 0,
-        });
-    }
+    positive("mu", mu)?;
     let targets = Targets { tx, ty, ux, uy };
     evaluate(disks, n, Layer::Single { mu }, (f_x, f_y), targets)
 }
@@ -165,11 +154,11 @@ fn evaluate(
 ) -> Result<(), Error> {
     let fourier = Fourier::new(n)?;
     disks.validate()?;
-    check_array("density x", dx, n * disks.len())?;
-    check_array("density y", dy, n * disks.len())?;
+    finite_of_length("density x", dx, n * disks.len())?;
+    finite_of_length("density y", dy, n * disks.len())?;
     let len = t.tx.len();
-    check_array("target x", t.tx, len)?;
-    check_array("target y", t.ty, len)?;
+    finite_of_length("target x", t.tx, len)?;
+    finite_of_length("target y", t.ty, len)?;
     for out in [&*t.ux, &*t.uy] {
         if out.len() != len {
             return Err(Error::LengthMismatch {

@@ -15,6 +15,7 @@ use super::exterior::{horner_len, rigid_motion};
 use super::frames::Frames;
 use super::interaction::{analyze_traces, Interaction};
 use super::singularity::Loads;
+use crate::check::{finite_of_length, length, positive};
 use crate::geometry::{Disks, Fourier};
 use crate::parallel::for_each_chunk;
 use crate::solve::{gmres, gmres_scratch, GmresParams};
@@ -113,50 +114,27 @@ pub struct MobilityInfo {
     pub evaluations: u64,
 }
 
-/// `Err(LengthMismatch)` unless `s` has length `n`, `Err(NonFinite)` on a NaN
-/// or infinite entry.
-pub(super) fn check_array(what: &'static str, s: &[f64], n: usize) -> Result<(), Error> {
-    if s.len() != n {
-        return Err(Error::LengthMismatch {
-            expected: n,
-            found: s.len(),
-        });
-    }
-    match s.iter().position(|v| !v.is_finite()) {
-        Some(index) => Err(Error::NonFinite { what, index }),
-        None => Ok(()),
+impl MobilityInput<'_> {
+    /// Checks the disks, `mu`, the loads and a background sampled at `n`
+    /// nodes per disk.
+    pub fn validate(&self, n: usize) -> Result<(), Error> {
+        self.disks.validate()?;
+        let nb = self.disks.len();
+        positive("mu", self.mu)?;
+        finite_of_length("fx", self.fx, nb)?;
+        finite_of_length("fy", self.fy, nb)?;
+        finite_of_length("torque", self.torque, nb)?;
+        if let Some((bx, by)) = self.background {
+            finite_of_length("background x", bx, nb * n)?;
+            finite_of_length("background y", by, nb * n)?;
+        }
+        Ok(())
     }
 }
 
 fn validate(ws: &MobilityWorkspace, input: &MobilityInput) -> Result<(), Error> {
-    let nb = ws.n_disks();
-    input.disks.validate()?;
-    if input.disks.len() != nb {
-        return Err(Error::LengthMismatch {
-            expected: nb,
-            found: input.disks.len(),
-        });
-    }
-    if !input.mu.is_finite() {
-        return Err(Error::NonFinite {
-            what: "mu",
-            index: 0,
-        });
-    }
-    if input.mu <= 0.0 {
-        return Err(Error::NonPositive {
-            what: "mu",
-            index: 0,
-        });
-    }
-    check_array("fx", input.fx, nb)?;
-    check_array("fy", input.fy, nb)?;
-    check_array("torque", input.torque, nb)?;
-    if let Some((bx, by)) = input.background {
-        check_array("background x", bx, nb * ws.n_points())?;
-        check_array("background y", by, nb * ws.n_points())?;
-    }
-    Ok(())
+    length(ws.n_disks(), input.disks.len())?;
+    input.validate(ws.n_points())
 }
 
 /// Right-hand side `-e^{-i theta_i} [u_inf + sum_j (S F_j + R T_j)](x_k)`.

@@ -1,6 +1,10 @@
 //! The counting global allocator of the no-allocation tests: the system
 //! allocator, counting the allocations made by the current thread (other
 //! threads — the test harness's, rayon's start-up — do not disturb the count).
+//! With the `rayon` feature the measured code runs on the worker of a
+//! one-thread pool (`install`), so that the kernel's parallel loops run on
+//! the thread being counted and rayon's job injection from outside a pool
+//! (which allocates) stays out of the count.
 #![allow(dead_code)] // each test binary uses part of this module
 
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -46,9 +50,9 @@ pub fn allocations() -> usize {
     ALLOCATIONS.with(Cell::get)
 }
 
-/// The number of allocations `f` makes on this thread, after checking that
-/// the counter sees an allocation made here.
-pub fn allocations_in<R>(f: impl FnOnce() -> R) -> (usize, R) {
+/// The number of allocations `f` makes on the thread that runs it, after
+/// checking that the counter sees an allocation made there.
+fn measure<R>(f: impl FnOnce() -> R) -> (usize, R) {
     let probe = allocations();
     drop(std::hint::black_box(Vec::<f64>::with_capacity(1)));
     assert_eq!(
@@ -59,4 +63,20 @@ pub fn allocations_in<R>(f: impl FnOnce() -> R) -> (usize, R) {
     let before = allocations();
     let r = f();
     (allocations() - before, r)
+}
+
+/// The number of allocations `f` makes (see the module doc).
+#[cfg(not(feature = "rayon"))]
+pub fn allocations_in<R>(f: impl FnOnce() -> R) -> (usize, R) {
+    measure(f)
+}
+
+/// The number of allocations `f` makes (see the module doc).
+#[cfg(feature = "rayon")]
+pub fn allocations_in<R: Send>(f: impl FnOnce() -> R + Send) -> (usize, R) {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
+    pool.install(|| measure(f))
 }
