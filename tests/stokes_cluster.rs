@@ -30,6 +30,26 @@ fn grand_mobility_matrix_is_symmetric() {
     }
 }
 
+/// The same six disks spread to surface gaps >= 1 nm (centres scaled about
+/// disk 0): the asymmetry, a discretisation error, is below 1e-10 at N = 32.
+#[test]
+fn grand_mobility_matrix_of_a_looser_cluster_is_symmetric_at_32_points() {
+    let mut spread = cluster();
+    let scale = 3.5 / 3.1; // the closest pairs move from gap 0.6 to gap >= 1.0
+    for k in 0..spread.len() {
+        spread.x[k] *= scale;
+        spread.y[k] *= scale;
+    }
+    assert!(
+        spread.min_gap() >= 1.0 - 1e-9,
+        "min gap {}",
+        spread.min_gap()
+    );
+    let asym = asymmetry(&spread, 32);
+    println!("gaps >= 1.0 nm, N = 32: max |M - M^T| / max |M| = {asym:.2e}");
+    assert!(asym <= 1e-10, "N = 32: {asym:e}");
+}
+
 /// `max |M - M^T| / max |M|` of the grand mobility matrix `M` (3 Nb x 3 Nb,
 /// (F, T) -> (v, omega)) of `base` at `n` points per disk.
 fn asymmetry(base: &Scene, n: usize) -> f64 {
