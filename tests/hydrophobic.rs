@@ -305,6 +305,34 @@ fn large_screening_length_converges() {
     );
 }
 
+/// GMRES iterations stay flat as the number of disks grows (random clusters at
+/// one density), for the paper's rho and for rho/c = 100: the exact block
+/// inverse and the coarse space of modes 0, 1 (module doc of `yukawa::solve`).
+#[test]
+fn iterations_stay_flat_as_the_cluster_grows() {
+    for rho in [5.0, 125.0] {
+        let mut iters = Vec::new();
+        for nb in [6, 20, 60, 120] {
+            let side = (nb as f64 * 16.0).sqrt();
+            let c = janus::config::random_box::random_box(nb, side, side, 1.25, 0.5, 7).unwrap();
+            let cfg = Config {
+                x: c.x,
+                y: c.y,
+                theta: c.theta,
+                radius: c.radius,
+                b: vec![1.0; nb],
+            };
+            let mut s = ScreenedLaplace::new(16, nb, tight()).unwrap();
+            iters.push(s.solve(&cfg.disks(), &cfg.b, rho).unwrap().iterations);
+        }
+        println!("rho = {rho}: iterations for 6, 20, 60, 120 disks: {iters:?}");
+        assert!(
+            iters.iter().max().unwrap() - iters.iter().min().unwrap() <= 4,
+            "{iters:?}"
+        );
+    }
+}
+
 #[test]
 fn gmres_non_convergence_is_an_error() {
     let cfg = six_cluster();

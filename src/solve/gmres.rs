@@ -16,6 +16,7 @@
 //! Stokes mobility problem) with this method.
 
 use super::givens::Givens;
+use super::vector::{axpy, dot, norm};
 use crate::Error;
 
 /// A real linear operator y = A x of dimension `dim()`.
@@ -347,21 +348,6 @@ impl<'a> Krylov<'a> {
 
 fn first_non_finite(v: &[f64]) -> Option<usize> {
     v.iter().position(|t| !t.is_finite())
-}
-
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(s, t)| s * t).sum()
-}
-
-fn norm(v: &[f64]) -> f64 {
-    libm::sqrt(dot(v, v))
-}
-
-/// `y += a x`.
-fn axpy(y: &mut [f64], a: f64, x: &[f64]) {
-    for (yi, xi) in y.iter_mut().zip(x) {
-        *yi += a * xi;
-    }
 }
 
 fn scale(v: &mut [f64], a: f64) {

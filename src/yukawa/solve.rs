@@ -21,6 +21,14 @@
 //! not grow with `N` and stays bounded as `rho / c` grows (mode 0 of
 //! `1/2 + D` is no longer small after preconditioning).
 //!
+//! A second level makes the iteration count nearly independent of the number
+//! of disks too: the slowest error components are each disk's lowest Fourier
+//! modes (0 and 1: its charge and dipole, which every neighbour feels), so
+//! GMRES is also right-preconditioned with an exact solve in that coarse space,
+//! `B = (I - P R) + P A_c^{-1} R`, `R` taking each disk's modes 0, 1 and `P`
+//! putting them back, `A_c = R A P` (`3 Nb x 3 Nb`, LU-factored once per solve).
+//! GMRES solves `A B y = g` and `w = B y`.
+//!
 //! The interactions are assembled once per solve into a dense matrix `E`
 //! (`N Nb x N Nb`, zero diagonal blocks): row `(i, k)`, column `(j, m)` holds
 //! basis function `m` of disk `j` at node `k` of disk `i`. A GMRES iteration is
@@ -36,7 +44,8 @@ use crate::check::{finite_of_length, length, positive};
 use crate::geometry::disks::strictly_inside;
 use crate::geometry::{Disks, Fourier};
 use crate::parallel::for_each_chunk;
-use crate::solve::{gmres, gmres_scratch, GmresInfo, GmresParams, LinOp};
+use crate::solve::vector::dot;
+use crate::solve::{gmres, gmres_scratch, lu_factor, lu_solve, GmresInfo, GmresParams, LinOp};
 use crate::Error;
 
 /// Workspace and result of one screened-Laplace solve for `Nb` disks with `N`
@@ -58,6 +67,11 @@ pub struct ScreenedLaplace {
     rhs: Vec<f64>,
     /// The interaction matrix `E` (module doc), row-major.
     matrix: Vec<f64>,
+    /// LU factors of the coarse matrix `A_c` and its pivots.
+    coarse: Vec<f64>,
+    pivots: Vec<usize>,
+    /// Coarse-space scratch (`3 Nb`).
+    coarse_work: Vec<f64>,
     work: Vec<f64>,
     /// Screened-Laplace kernel evaluations (one exterior-basis field at one
     /// point) since the workspace was made.
@@ -82,6 +96,9 @@ impl ScreenedLaplace {
             coeffs: vec![0.0; nb * n],
             rhs: vec![0.0; nb * n],
             matrix: vec![0.0; (nb * n) * (nb * n)],
+            coarse: vec![0.0; (COARSE * nb) * (COARSE * nb)],
+            pivots: vec![0; COARSE * nb],
+            coarse_work: vec![0.0; COARSE * nb],
             work: vec![0.0; gmres_scratch(nb * n, gmres.restart)],
             evaluations: 0,
         })
@@ -136,9 +153,13 @@ impl ScreenedLaplace {
         }
         self.trace.copy_from_slice(&self.rhs);
         self.assemble();
+        self.assemble_coarse()?;
         let mut op = Interactions {
             fourier: &self.fourier,
             matrix: &self.matrix,
+            coarse: &self.coarse,
+            pivots: &self.pivots,
+            delta: &mut self.coarse_work,
             coeffs: &mut self.coeffs,
         };
         let result = gmres(
@@ -148,8 +169,43 @@ impl ScreenedLaplace {
             &self.gmres,
             &mut self.work,
         );
-        op.analyze(&self.trace);
+        // w = B y, and the coefficients of w.
+        op.correct(&self.trace);
+        let n = self.fourier.len();
+        for (i, w) in self.trace.chunks_mut(n).enumerate() {
+            for (k, v) in w.iter_mut().enumerate() {
+                *v = op.lifted(*v, i, k);
+            }
+        }
         result
+    }
+
+    /// Fills and factors the coarse matrix
+    /// `A_c[(i,m),(j,m')] = delta + sum_k F_i[m,k] E[(i,k),(j,m')]`, `F_i` the
+    /// analysis weights of modes 0, 1 (`1/N`, `2/N cos`, `2/N sin`).
+    fn assemble_coarse(&mut self) -> Result<(), Error> {
+        let n = self.fourier.len();
+        let nb = self.nb;
+        let dim = n * nb;
+        let nc = COARSE * nb;
+        for i in 0..nb {
+            for m in 0..COARSE {
+                let row = &mut self.coarse[(COARSE * i + m) * nc..(COARSE * i + m + 1) * nc];
+                row.fill(0.0);
+                row[COARSE * i + m] = 1.0;
+                for k in 0..n {
+                    let (c, s) = self.fourier.node(k);
+                    let weight = [1.0, 2.0 * c, 2.0 * s][m] / n as f64;
+                    let e = &self.matrix[(i * n + k) * dim..(i * n + k + 1) * dim];
+                    for j in (0..nb).filter(|&j| j != i) {
+                        for mp in 0..COARSE {
+                            row[COARSE * j + mp] += weight * e[j * n + mp];
+                        }
+                    }
+                }
+            }
+        }
+        lu_factor(&mut self.coarse, nc, &mut self.pivots)
     }
 
     /// Fills the interaction matrix `E` for the current sources.
@@ -289,22 +345,47 @@ fn source_field<const GRAD: bool>(
     )
 }
 
-/// The preconditioned operator `w -> w + E F w` at the nodes, `F` the Fourier
-/// analysis of each disk's trace.
+/// Modes 0, 1 of each disk (real layout indices 0, 1, 2) span the coarse space.
+const COARSE: usize = 3;
+
+/// The operator `y -> A B y` (module doc), `A w = w + E F w` at the nodes, `F`
+/// the Fourier analysis of each disk's trace, `B` the coarse correction.
 struct Interactions<'a> {
     fourier: &'a Fourier,
     matrix: &'a [f64],
+    coarse: &'a [f64],
+    pivots: &'a [usize],
+    /// The coarse correction `A_c^{-1} R y - R y` of the last argument.
+    delta: &'a mut [f64],
+    /// Fourier coefficients of `B y`.
     coeffs: &'a mut [f64],
 }
 
 impl Interactions<'_> {
-    /// Fourier coefficients of every disk's trace.
-    fn analyze(&mut self, trace: &[f64]) {
+    /// Sets `coeffs = F B y` and `delta` (module doc) for the argument `y`.
+    fn correct(&mut self, y: &[f64]) {
         let n = self.fourier.len();
         let fourier = self.fourier;
         for_each_chunk(self.coeffs, n, |j, c| {
-            fourier.analyze_real(&trace[j * n..(j + 1) * n], c)
+            fourier.analyze_real(&y[j * n..(j + 1) * n], c)
         });
+        for (j, d) in self.delta.chunks_mut(COARSE).enumerate() {
+            d.copy_from_slice(&self.coeffs[j * n..j * n + COARSE]);
+        }
+        lu_solve(self.coarse, self.delta.len(), self.pivots, self.delta);
+        for (j, d) in self.delta.chunks_mut(COARSE).enumerate() {
+            for (m, dm) in d.iter_mut().enumerate() {
+                *dm -= self.coeffs[j * n + m];
+                self.coeffs[j * n + m] += *dm;
+            }
+        }
+    }
+
+    /// `(B y)` at node `k` of disk `i`, given `y` there (after [`Self::correct`]).
+    fn lifted(&self, y: f64, i: usize, k: usize) -> f64 {
+        let (c, s) = self.fourier.node(k);
+        let d = &self.delta[COARSE * i..COARSE * (i + 1)];
+        y + d[0] + d[1] * c + d[2] * s
     }
 }
 
@@ -313,16 +394,17 @@ impl LinOp for Interactions<'_> {
         self.coeffs.len()
     }
 
-    fn apply(&mut self, out: &mut [f64], x: &[f64]) {
-        self.analyze(x);
+    fn apply(&mut self, out: &mut [f64], y: &[f64]) {
+        self.correct(y);
         let dim = self.coeffs.len();
-        let (matrix, coeffs): (&[f64], &[f64]) = (self.matrix, self.coeffs);
-        for_each_chunk(out, self.fourier.len(), |i, out_i| {
+        let this = &*self;
+        for_each_chunk(out, this.fourier.len(), |i, out_i| {
             let n = out_i.len();
             for (k, o) in out_i.iter_mut().enumerate() {
                 let r = i * n + k;
-                let row = &matrix[r * dim..(r + 1) * dim];
-                *o = x[r] + row.iter().zip(coeffs).map(|(a, c)| a * c).sum::<f64>();
+                let row = &this.matrix[r * dim..(r + 1) * dim];
+                let ey = dot(row, this.coeffs);
+                *o = this.lifted(y[r], i, k) + ey;
             }
         });
     }
