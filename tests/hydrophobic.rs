@@ -63,6 +63,47 @@ fn isolated_disk_matches_closed_form() {
     }
 }
 
+/// `u` evaluated right up to the circles: at off-node boundary points of a
+/// cluster it equals the boundary data `g` to the pointwise truncation error,
+/// which decays like `q^{N/2}` with `q = 0.507` for the closest pairs (gap 0.6;
+/// the images converge to points at that relative distance from the centres),
+/// and just outside (1e-9 nm) it joins continuously.
+#[test]
+fn field_is_accurate_up_to_the_boundaries() {
+    for n in [64, 96] {
+        let worst = boundary_error(n);
+        // Floor: round-off of the N/2-term ratio recurrences, ~N eps ~ 1e-14.
+        let bound = 0.507f64.powi(n as i32 / 2).max(1e-13);
+        println!("max |u - g| / a on the circles, N = {n}: {worst:.2e} (q^(N/2) = {bound:.2e})");
+        assert!(worst < bound, "N = {n}: {worst:e}");
+    }
+}
+
+fn boundary_error(n: usize) -> f64 {
+    let p = Params::default();
+    let cfg = six_cluster();
+    let mut s = ScreenedLaplace::new(n, cfg.len(), tight()).unwrap();
+    s.solve(&cfg.disks(), &cfg.b, p.rho).unwrap();
+    let mut worst: f64 = 0.0;
+    for i in 0..cfg.len() {
+        let (c, b) = (cfg.radius[i], cfg.b[i]);
+        let a = 1.0 / (std::f64::consts::PI * c * (2.0 * b * b + 1.0)).sqrt();
+        for k in 0..97 {
+            let alpha = 2.0 * std::f64::consts::PI * (k as f64 + 0.37) / 97.0;
+            let phi = cfg.theta[i] + alpha;
+            let mut u = [0.0; 2];
+            let r = [c, c + 1e-9];
+            let tx: Vec<f64> = r.iter().map(|r| cfg.x[i] + r * phi.cos()).collect();
+            let ty: Vec<f64> = r.iter().map(|r| cfg.y[i] + r * phi.sin()).collect();
+            s.evaluate(&tx, &ty, &mut u, None).unwrap();
+            let g = a * (b + alpha.cos());
+            worst = worst.max((u[0] - g).abs() / a);
+            assert!((u[1] - u[0]).abs() < 1e-8 * a, "jump off the circle");
+        }
+    }
+    worst
+}
+
 /// Fourth-order central difference of `f` at step `h`.
 fn derivative(f: impl Fn(f64) -> f64, h: f64) -> f64 {
     (-f(2.0 * h) + 8.0 * f(h) - 8.0 * f(-h) + f(-2.0 * h)) / (12.0 * h)
