@@ -14,9 +14,14 @@ use janus::{Error, Params};
 #[test]
 fn isolated_disk_matches_closed_form() {
     let p = Params::default();
-    let c = 1.25;
-    let z = c / p.rho;
-    for b in [0.0, 1.0, 2.0] {
+    for (c, b) in [
+        (1.25, 0.0),
+        (1.25, 1.0),
+        (1.25, 2.0),
+        (0.8, 1.0),
+        (3.0, 0.5),
+    ] {
+        let z = c / p.rho;
         let cfg = Config {
             x: vec![0.3],
             y: vec![-0.2],
@@ -38,11 +43,11 @@ fn isolated_disk_matches_closed_form() {
         s.solve(&cfg.disks(), &cfg.b, p.rho).unwrap();
         let a = 1.0 / (std::f64::consts::PI * c * (2.0 * b * b + 1.0)).sqrt();
         for (r, alpha) in [
-            (1.25, 0.4),
-            (1.3, 2.0),
-            (2.0, -1.0),
-            (5.0, 3.0),
-            (40.0, 1.0),
+            (c, 0.4),
+            (1.04 * c, 2.0),
+            (1.6 * c, -1.0),
+            (4.0 * c, 3.0),
+            (32.0 * c, 1.0),
         ] {
             let phi = alpha + 0.7;
             let (tx, ty) = (0.3 + r * f64::cos(phi), -0.2 + r * f64::sin(phi));
@@ -58,15 +63,55 @@ fn isolated_disk_matches_closed_form() {
     }
 }
 
+/// `u` evaluated right up to the circles: at off-node boundary points of a
+/// cluster it equals the boundary data `g` to the pointwise truncation error,
+/// which decays like `q^{N/2}` with `q = 0.507` for the closest pairs (gap 0.6;
+/// the images converge to points at that relative distance from the centres),
+/// and just outside (1e-9 nm) it joins continuously.
+#[test]
+fn field_is_accurate_up_to_the_boundaries() {
+    for n in [64, 96] {
+        let worst = boundary_error(n);
+        // Floor: round-off of the N/2-term ratio recurrences, ~N eps ~ 1e-14.
+        let bound = 0.507f64.powi(n as i32 / 2).max(1e-13);
+        println!("max |u - g| / a on the circles, N = {n}: {worst:.2e} (q^(N/2) = {bound:.2e})");
+        assert!(worst < bound, "N = {n}: {worst:e}");
+    }
+}
+
+fn boundary_error(n: usize) -> f64 {
+    let p = Params::default();
+    let cfg = six_cluster();
+    let mut s = ScreenedLaplace::new(n, cfg.len(), tight()).unwrap();
+    s.solve(&cfg.disks(), &cfg.b, p.rho).unwrap();
+    let mut worst: f64 = 0.0;
+    for i in 0..cfg.len() {
+        let (c, b) = (cfg.radius[i], cfg.b[i]);
+        let a = 1.0 / (std::f64::consts::PI * c * (2.0 * b * b + 1.0)).sqrt();
+        for k in 0..97 {
+            let alpha = 2.0 * std::f64::consts::PI * (k as f64 + 0.37) / 97.0;
+            let phi = cfg.theta[i] + alpha;
+            let mut u = [0.0; 2];
+            let r = [c, c + 1e-9];
+            let tx: Vec<f64> = r.iter().map(|r| cfg.x[i] + r * phi.cos()).collect();
+            let ty: Vec<f64> = r.iter().map(|r| cfg.y[i] + r * phi.sin()).collect();
+            s.evaluate(&tx, &ty, &mut u, None).unwrap();
+            let g = a * (b + alpha.cos());
+            worst = worst.max((u[0] - g).abs() / a);
+            assert!((u[1] - u[0]).abs() < 1e-8 * a, "jump off the circle");
+        }
+    }
+    worst
+}
+
 /// Fourth-order central difference of `f` at step `h`.
 fn derivative(f: impl Fn(f64) -> f64, h: f64) -> f64 {
     (-f(2.0 * h) + 8.0 * f(h) - 8.0 * f(-h) + f(-2.0 * h)) / (12.0 * h)
 }
 
-/// `F_i = -dF/da_i` and `T_i = -dF/dtheta_i`, 1e-7 relative at N = 32.
-fn check_energy_gradient(cfg: &Config) {
+/// `F_i = -dF/da_i` and `T_i = -dF/dtheta_i`, 1e-7 relative at `n` points.
+fn check_energy_gradient(cfg: &Config, n: usize) {
     let p = Params::default();
-    let n = 32;
     let h0 = hydrophobic(cfg, n, &p, tight());
     let fscale = h0
         .fx
@@ -122,13 +167,21 @@ fn pair_forces_are_minus_energy_gradient() {
         (1.5, -0.3, 0.4, 0.0),
         (2.5, 2.0, 1.0, 1.0),
     ] {
-        check_energy_gradient(&pair(gap, t0, t1, b));
+        check_energy_gradient(&pair(gap, t0, t1, b), 32);
     }
+    // Radius and shift per particle: a small disk (c = 0.8, b = 2) at gap 0.7
+    // from a large one (c = 1.6, b = 0.5). The large disk sees its neighbour at
+    // c/d = 0.52, so N = 32 matches the gradient to 4e-7 only; N = 48 within 1e-7.
+    let mut unequal = pair(0.7, 0.5, -2.0, 0.5);
+    unequal.radius = vec![1.6, 0.8];
+    unequal.b = vec![0.5, 2.0];
+    unequal.x[1] = 1.6 + 0.8 + 0.7;
+    check_energy_gradient(&unequal, 48);
 }
 
 #[test]
 fn six_cluster_forces_are_minus_energy_gradient() {
-    check_energy_gradient(&six_cluster());
+    check_energy_gradient(&six_cluster(), 32);
 }
 
 #[test]
@@ -291,6 +344,34 @@ fn large_screening_length_converges() {
         iters.iter().max().unwrap() - iters.iter().min().unwrap() <= 3,
         "{iters:?}"
     );
+}
+
+/// GMRES iterations stay flat as the number of disks grows (random clusters at
+/// one density), for the paper's rho and for rho/c = 100: the exact block
+/// inverse and the coarse space of modes 0, 1 (module doc of `yukawa::solve`).
+#[test]
+fn iterations_stay_flat_as_the_cluster_grows() {
+    for rho in [5.0, 125.0] {
+        let mut iters = Vec::new();
+        for nb in [6, 20, 60, 120] {
+            let side = (nb as f64 * 16.0).sqrt();
+            let c = janus::config::random_box::random_box(nb, side, side, 1.25, 0.5, 7).unwrap();
+            let cfg = Config {
+                x: c.x,
+                y: c.y,
+                theta: c.theta,
+                radius: c.radius,
+                b: vec![1.0; nb],
+            };
+            let mut s = ScreenedLaplace::new(16, nb, tight()).unwrap();
+            iters.push(s.solve(&cfg.disks(), &cfg.b, rho).unwrap().iterations);
+        }
+        println!("rho = {rho}: iterations for 6, 20, 60, 120 disks: {iters:?}");
+        assert!(
+            iters.iter().max().unwrap() - iters.iter().min().unwrap() <= 4,
+            "{iters:?}"
+        );
+    }
 }
 
 #[test]

@@ -1,36 +1,13 @@
-//! After setup, a step performs no heap allocation (serial build): a counting
-//! global allocator proves it. With the `rayon` feature the kernel's own code
-//! still allocates nothing, but rayon's scheduler may, so the test is serial.
-#![cfg(not(feature = "rayon"))]
+//! After setup, a step performs no heap allocation: a counting global
+//! allocator proves it (see `counting` for how it counts under `rayon`).
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+mod counting;
 
+use counting::allocations_in;
 use janus::config::random_box::random_box;
 use janus::flow::Flow;
 use janus::simulation::{Options, Particles, Simulation};
 use janus::Params;
-
-struct Counting;
-
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
 
 #[test]
 fn steps_do_not_allocate() {
@@ -54,12 +31,12 @@ fn steps_do_not_allocate() {
         let mut sim =
             Simulation::new(Params::default(), Options::default(), flow, particles).unwrap();
         sim.step(0.2).unwrap();
-        let before = ALLOCATIONS.load(Ordering::SeqCst);
-        for _ in 0..3 {
-            let report = sim.step(0.2).unwrap();
-            assert!(report.hydrophobic.is_some() && report.mobility.is_some());
-        }
-        let after = ALLOCATIONS.load(Ordering::SeqCst);
-        assert_eq!(after - before, 0, "allocations during steps");
+        let (allocations, ()) = allocations_in(|| {
+            for _ in 0..3 {
+                let report = sim.step(0.2).unwrap();
+                assert!(report.hydrophobic.is_some() && report.mobility.is_some());
+            }
+        });
+        assert_eq!(allocations, 0, "allocations during steps");
     }
 }

@@ -11,10 +11,11 @@ use alloc::vec;
 use alloc::vec::Vec;
 
 use super::complex::Complex;
-use super::exterior::rigid_motion;
+use super::exterior::{horner_len, rigid_motion};
 use super::frames::Frames;
 use super::interaction::{analyze_traces, Interaction};
 use super::singularity::Loads;
+use crate::check::{finite_of_length, length, positive};
 use crate::geometry::{Disks, Fourier};
 use crate::parallel::for_each_chunk;
 use crate::solve::{gmres, gmres_scratch, GmresParams};
@@ -30,6 +31,8 @@ pub struct MobilityWorkspace {
     pub(super) params: GmresParams,
     /// Per disk `[Re, Im]` of the `N` modes of the solved traces.
     pub(super) modes: Vec<f64>,
+    /// Per disk the Horner table of the solved traces' free field.
+    pub(super) tables: Vec<Complex>,
     pub(super) loads: Loads,
     pub(super) solved: bool,
     rhs: Vec<f64>,
@@ -51,6 +54,7 @@ impl MobilityWorkspace {
             frames: Frames::new(n_points, n_disks),
             params: gmres,
             modes: vec![0.0; dim],
+            tables: vec![Complex::ZERO; n_disks * horner_len(n_points)],
             loads: Loads::new(n_disks),
             solved: false,
             rhs: vec![0.0; dim],
@@ -68,6 +72,20 @@ impl MobilityWorkspace {
     pub fn n_disks(&self) -> usize {
         self.frames.len()
     }
+}
+
+/// Approximate size in bytes of the buffers of
+/// `MobilityWorkspace::new(n_points, n_disks, gmres)` with
+/// `gmres.restart == restart`: `O(N Nb restart)`.
+pub fn mobility_workspace_bytes(n_points: usize, n_disks: usize, restart: usize) -> usize {
+    let dim = 2 * n_points * n_disks;
+    let reals = 2 * n_points // Fourier tables
+        + 5 * n_disks + 2 * n_points * n_disks // frames
+        + 3 * n_disks // loads
+        + 3 * dim // modes, right-hand side, traces
+        + 2 * n_disks * horner_len(n_points)
+        + gmres_scratch(dim, restart);
+    reals * core::mem::size_of::<f64>()
 }
 
 /// One mobility problem. Forces `F_i = (fx[i], fy[i])` and torques `torque[i]`
@@ -96,50 +114,27 @@ pub struct MobilityInfo {
     pub evaluations: u64,
 }
 
-/// `Err(LengthMismatch)` unless `s` has length `n`, `Err(NonFinite)` on a NaN
-/// or infinite entry.
-pub(super) fn check_array(what: &'static str, s: &[f64], n: usize) -> Result<(), Error> {
-    if s.len() != n {
-        return Err(Error::LengthMismatch {
-            expected: n,
-            found: s.len(),
-        });
-    }
-    match s.iter().position(|v| !v.is_finite()) {
-        Some(index) => Err(Error::NonFinite { what, index }),
-        None => Ok(()),
+impl MobilityInput<'_> {
+    /// Checks the disks, `mu`, the loads and a background sampled at `n`
+    /// nodes per disk.
+    pub fn validate(&self, n: usize) -> Result<(), Error> {
+        self.disks.validate()?;
+        let nb = self.disks.len();
+        positive("mu", self.mu)?;
+        finite_of_length("fx", self.fx, nb)?;
+        finite_of_length("fy", self.fy, nb)?;
+        finite_of_length("torque", self.torque, nb)?;
+        if let Some((bx, by)) = self.background {
+            finite_of_length("background x", bx, nb * n)?;
+            finite_of_length("background y", by, nb * n)?;
+        }
+        Ok(())
     }
 }
 
 fn validate(ws: &MobilityWorkspace, input: &MobilityInput) -> Result<(), Error> {
-    let nb = ws.n_disks();
-    input.disks.validate()?;
-    if input.disks.len() != nb {
-        return Err(Error::LengthMismatch {
-            expected: nb,
-            found: input.disks.len(),
-        });
-    }
-    if !input.mu.is_finite() {
-        return Err(Error::NonFinite {
-            what: "mu",
-            index: 0,
-        });
-    }
-    if input.mu <= 0.0 {
-        return Err(Error::NonPositive {
-            what: "mu",
-            index: 0,
-        });
-    }
-    check_array("fx", input.fx, nb)?;
-    check_array("fy", input.fy, nb)?;
-    check_array("torque", input.torque, nb)?;
-    if let Some((bx, by)) = input.background {
-        check_array("background x", bx, nb * ws.n_points())?;
-        check_array("background y", by, nb * ws.n_points())?;
-    }
-    Ok(())
+    length(ws.n_disks(), input.disks.len())?;
+    input.validate(ws.n_points())
 }
 
 /// Right-hand side `-e^{-i theta_i} [u_inf + sum_j (S F_j + R T_j)](x_k)`.
@@ -192,6 +187,7 @@ pub fn solve_mobility(
         fourier: &ws.fourier,
         frames: &ws.frames,
         modes: &mut ws.modes,
+        tables: &mut ws.tables,
         evaluations: 0,
     };
     let result = gmres(
@@ -203,7 +199,7 @@ pub fn solve_mobility(
     );
     let evaluations = op.evaluations + (nb * nb * ws.n_points()) as u64;
     let info = result?;
-    analyze_traces(&ws.fourier, &ws.traces, &mut ws.modes);
+    analyze_traces(&ws.fourier, &ws.traces, &mut ws.modes, &mut ws.tables);
     let n = ws.n_points();
     for i in 0..nb {
         let m = &ws.modes[2 * n * i..2 * n * (i + 1)];
@@ -338,6 +334,28 @@ mod tests {
         let want = [j0(k * C) * ux, j0(k * C) * uy, spin];
         let got = one_disk(32, (x, y, 2.2), 1.0, ([0.0; 2], 0.0), Some(&tg));
         close(got, want, 1e-14);
+    }
+
+    #[test]
+    fn size_query_counts_every_buffer() {
+        let (n, nb, restart) = (16, 5, 30);
+        let ws = MobilityWorkspace::new(
+            n,
+            nb,
+            GmresParams {
+                restart,
+                ..GmresParams::default()
+            },
+        )
+        .unwrap();
+        let f = &ws.frames;
+        let reals = 2 * n // Fourier tables
+            + 2 * (f.center.len() + f.phase.len() + f.nodes.len()) + f.radius.len()
+            + 2 * ws.loads.force.len() + ws.loads.torque.len()
+            + ws.modes.len() + ws.rhs.len() + ws.traces.len()
+            + 2 * ws.tables.len()
+            + ws.gmres_work.len();
+        assert_eq!(mobility_workspace_bytes(n, nb, restart), 8 * reals);
     }
 
     #[test]
