@@ -238,3 +238,198 @@ fn caller_memory_handle_matches_the_heap_handle() {
     assert_eq!(s, janus_status::Ok);
     unsafe { janus_simulation_free(again) };
 }
+
+/// The layer potentials through the C entries equal the kernel's bit for
+/// bit; an unknown layer kind and a target inside a disk are refused.
+#[test]
+fn layer_potentials_match_the_kernel() {
+    use kernel::geometry::Disks;
+    let n = 16;
+    let disks = Disks {
+        x: &X,
+        y: &Y,
+        theta: &THETA,
+        radius: &R,
+    };
+    let density: Vec<f64> = (0..3 * n).map(|k| (0.37 * k as f64).sin()).collect();
+    let other: Vec<f64> = (0..3 * n).map(|k| (0.11 * k as f64).cos()).collect();
+    let (tx, ty) = ([5.0, -2.0, 1.4], [1.0, 0.5, 4.0]);
+    for (kind, layer) in [
+        (0, kernel::yukawa::potential::Layer::Single),
+        (1, kernel::yukawa::potential::Layer::Double),
+    ] {
+        let (mut want, mut gx, mut gy) = ([0.0; 3], [0.0; 3], [0.0; 3]);
+        kernel::yukawa::potential::layer_potential(
+            layer,
+            &disks,
+            5.0,
+            n,
+            &density,
+            &tx,
+            &ty,
+            &mut want,
+            Some((&mut gx, &mut gy)),
+        )
+        .unwrap();
+        let (mut got, mut hx, mut hy) = ([0.0; 3], [0.0; 3], [0.0; 3]);
+        let s = unsafe {
+            janus_screened_laplace_layer(
+                kind,
+                3,
+                X.as_ptr(),
+                Y.as_ptr(),
+                THETA.as_ptr(),
+                R.as_ptr(),
+                5.0,
+                n as i64,
+                density.as_ptr(),
+                3,
+                tx.as_ptr(),
+                ty.as_ptr(),
+                got.as_mut_ptr(),
+                hx.as_mut_ptr(),
+                hy.as_mut_ptr(),
+            )
+        };
+        assert_eq!(s, janus_status::Ok);
+        assert_bits(&[got, hx, hy].concat(), &[want, gx, gy].concat());
+    }
+    let (mut wx, mut wy, mut ux, mut uy) = ([0.0; 3], [0.0; 3], [0.0; 3], [0.0; 3]);
+    kernel::stokes::layer::double_layer(&disks, n, &density, &other, &tx, &ty, &mut wx, &mut wy)
+        .unwrap();
+    let s = unsafe {
+        janus_stokes_double_layer(
+            3,
+            X.as_ptr(),
+            Y.as_ptr(),
+            THETA.as_ptr(),
+            R.as_ptr(),
+            n as i64,
+            density.as_ptr(),
+            other.as_ptr(),
+            3,
+            tx.as_ptr(),
+            ty.as_ptr(),
+            ux.as_mut_ptr(),
+            uy.as_mut_ptr(),
+        )
+    };
+    assert_eq!(s, janus_status::Ok);
+    assert_bits(&[ux, uy].concat(), &[wx, wy].concat());
+    kernel::stokes::layer::single_layer(
+        &disks, n, 1.0, &density, &other, &tx, &ty, &mut wx, &mut wy,
+    )
+    .unwrap();
+    let s = unsafe {
+        janus_stokes_single_layer(
+            3,
+            X.as_ptr(),
+            Y.as_ptr(),
+            THETA.as_ptr(),
+            R.as_ptr(),
+            n as i64,
+            1.0,
+            density.as_ptr(),
+            other.as_ptr(),
+            3,
+            tx.as_ptr(),
+            ty.as_ptr(),
+            ux.as_mut_ptr(),
+            uy.as_mut_ptr(),
+        )
+    };
+    assert_eq!(s, janus_status::Ok);
+    assert_bits(&[ux, uy].concat(), &[wx, wy].concat());
+    let inside = [0.1];
+    let mut one = [0.0];
+    let bad = |kind: i64, t: &[f64; 1], out: &mut [f64; 1]| unsafe {
+        janus_screened_laplace_layer(
+            kind,
+            3,
+            X.as_ptr(),
+            Y.as_ptr(),
+            THETA.as_ptr(),
+            R.as_ptr(),
+            5.0,
+            n as i64,
+            density.as_ptr(),
+            1,
+            t.as_ptr(),
+            t.as_ptr(),
+            out.as_mut_ptr(),
+            null_mut(),
+            null_mut(),
+        )
+    };
+    assert_eq!(bad(2, &[9.0], &mut one), janus_status::InvalidParameter);
+    assert_eq!(bad(0, &inside, &mut one), janus_status::InvalidParameter);
+}
+
+/// Fields at targets and the diagnostics through the C entries equal the
+/// Rust API's bit for bit, after two steps.
+#[test]
+fn fields_and_diagnostics_match_the_rust_api() {
+    let sim = create(&options(2, true));
+    let mut native = native(true);
+    for _ in 0..2 {
+        step(sim);
+        native.step(DT).unwrap();
+    }
+    let (tx, ty) = ([5.0, -2.5, 1.4, 0.0], [1.0, 0.5, 4.5, 0.1]);
+    let (mut u, mut ux, mut uy) = ([0.0; 3], [0.0; 4], [0.0; 4]);
+    let s = unsafe {
+        janus_simulation_order_parameter(sim, 3, tx.as_ptr(), ty.as_ptr(), u.as_mut_ptr())
+    };
+    assert_eq!(s, janus_status::Ok);
+    let mut want = [0.0; 3];
+    native
+        .order_parameter(&tx[..3], &ty[..3], &mut want)
+        .unwrap();
+    assert_bits(&u, &want);
+    let s = unsafe {
+        janus_simulation_fluid_velocity(
+            sim,
+            4,
+            tx.as_ptr(),
+            ty.as_ptr(),
+            ux.as_mut_ptr(),
+            uy.as_mut_ptr(),
+        )
+    };
+    assert_eq!(s, janus_status::Ok);
+    let (mut wx, mut wy) = ([0.0; 4], [0.0; 4]);
+    native.fluid_velocity(&tx, &ty, &mut wx, &mut wy).unwrap();
+    assert_bits(&[ux, uy].concat(), &[wx, wy].concat());
+    let mut d = unsafe { std::mem::zeroed() };
+    assert_eq!(
+        unsafe { janus_diagnostics_default(&mut d) },
+        janus_status::Ok
+    );
+    assert_eq!(
+        unsafe { janus_simulation_diagnostics(sim, &mut d) },
+        janus_status::Ok
+    );
+    let n = native.diagnostics().unwrap();
+    let got = [
+        d.energy_hydrophobic,
+        d.energy_repulsion,
+        d.s2,
+        d.area_fraction,
+        d.center_x,
+        d.center_y,
+    ];
+    let want = [
+        n.energy.hydrophobic,
+        n.energy.repulsion,
+        n.s2,
+        n.area_fraction,
+        n.center_of_mass[0],
+        n.center_of_mass[1],
+    ];
+    assert_bits(&got, &want);
+    assert_eq!(
+        d.local_s2.to_bits(),
+        n.local_s2.unwrap_or(f64::NAN).to_bits()
+    );
+    unsafe { janus_simulation_free(sim) };
+}
