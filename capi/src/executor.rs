@@ -102,6 +102,11 @@ impl Executor {
                     Ok(())
                 })
                 .build()?;
+            // Register every worker with crossbeam's epoch collector now: a
+            // worker's first steal from another's deque pins the epoch, and the
+            // first pin on a thread allocates its record. Without this, that
+            // allocation could fall inside a step.
+            pool.broadcast(|_| drop(crossbeam_epoch::pin()));
             let channel = Arc::new(Channel {
                 slot: Mutex::new(Slot::Idle),
                 changed: Condvar::new(),
