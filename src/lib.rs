@@ -62,5 +62,5 @@ pub mod yukawa;
 
 pub use error::Error;
 pub use params::Params;
-pub use simulation::{Effects, Options, Particles, Simulation, State};
+pub use simulation::{Effects, Options, Particles, Simulation, State, StateView};
 pub use step::StepReport;

@@ -97,6 +97,28 @@ pub struct State {
     pub previous: Option<Previous>,
 }
 
+/// The state borrowed from a simulation, without copying (see
+/// [`Simulation::state_view`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StateView<'a> {
+    pub time: f64,
+    pub steps: u64,
+    pub x: &'a [f64],
+    pub y: &'a [f64],
+    pub theta: &'a [f64],
+    /// The previous step's `dt` and rates, if any.
+    pub previous: Option<PreviousView<'a>>,
+}
+
+/// The previous step's rates, borrowed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PreviousView<'a> {
+    pub dt: f64,
+    pub vx: &'a [f64],
+    pub vy: &'a [f64],
+    pub omega: &'a [f64],
+}
+
 /// The previous step's rates, for Adams–Bashforth 2.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Previous {
@@ -178,18 +200,18 @@ impl StateBuffers {
         }
     }
 
-    fn to_state(&self) -> State {
-        State {
+    fn view(&self) -> StateView<'_> {
+        StateView {
             time: self.time,
             steps: self.steps,
-            x: self.x.clone(),
-            y: self.y.clone(),
-            theta: self.theta.clone(),
-            previous: self.previous_dt.map(|dt| Previous {
+            x: &self.x,
+            y: &self.y,
+            theta: &self.theta,
+            previous: self.previous_dt.map(|dt| PreviousView {
                 dt,
-                vx: self.vx.clone(),
-                vy: self.vy.clone(),
-                omega: self.omega.clone(),
+                vx: &self.vx,
+                vy: &self.vy,
+                omega: &self.omega,
             }),
         }
     }
@@ -257,6 +279,7 @@ impl Simulation {
         particles: Particles,
     ) -> Result<Self, Error> {
         params.validate()?;
+        options.gmres.validate()?;
         flow.validate()?;
         let fourier = Fourier::new(options.points)?;
         let disks = particles.disks();
@@ -339,7 +362,25 @@ impl Simulation {
 
     /// A copy of the current state (allocates; not for inner loops).
     pub fn state(&self) -> State {
-        self.state.to_state()
+        let v = self.state.view();
+        State {
+            time: v.time,
+            steps: v.steps,
+            x: v.x.to_vec(),
+            y: v.y.to_vec(),
+            theta: v.theta.to_vec(),
+            previous: v.previous.map(|p| Previous {
+                dt: p.dt,
+                vx: p.vx.to_vec(),
+                vy: p.vy.to_vec(),
+                omega: p.omega.to_vec(),
+            }),
+        }
+    }
+
+    /// The current state, borrowed (allocates nothing).
+    pub fn state_view(&self) -> StateView<'_> {
+        self.state.view()
     }
 
     /// Time of the current state.

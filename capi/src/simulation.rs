@@ -28,20 +28,9 @@ pub struct janus_simulation {
     poisoned: bool,
 }
 
-/// The kernel's options for the C options, checked.
+/// The kernel's options for the C options (counts checked here; the kernel
+/// checks the rest when the simulation is made).
 fn kernel_options(o: &janus_options) -> Result<Options, janus_status> {
-    let invalid = |what: &str| {
-        Err(fail(
-            janus_status::InvalidParameter,
-            format_args!("options.{what}"),
-        ))
-    };
-    if !(o.gmres_tol.is_finite() && o.gmres_tol > 0.0) {
-        return invalid("gmres_tol must be finite and positive");
-    }
-    if o.gmres_restart < 1 {
-        return invalid("gmres_restart must be at least 1");
-    }
     Ok(Options {
         points: count(o.points, "options.points")?,
         gmres: GmresParams {
@@ -464,16 +453,16 @@ pub unsafe extern "C" fn janus_simulation_get_state(
             for p in [steps, has_previous] {
                 non_null(p, "steps or has_previous")?;
             }
-            let s = h.sim.state();
+            let s = h.sim.state_view();
             let [ox, oy, ot, pvx, pvy, pom] = outputs;
-            ox.copy_from_slice(&s.x);
-            oy.copy_from_slice(&s.y);
-            ot.copy_from_slice(&s.theta);
-            let (dt, ok) = match &s.previous {
+            ox.copy_from_slice(s.x);
+            oy.copy_from_slice(s.y);
+            ot.copy_from_slice(s.theta);
+            let (dt, ok) = match s.previous {
                 Some(p) => {
-                    pvx.copy_from_slice(&p.vx);
-                    pvy.copy_from_slice(&p.vy);
-                    pom.copy_from_slice(&p.omega);
+                    pvx.copy_from_slice(p.vx);
+                    pvy.copy_from_slice(p.vy);
+                    pom.copy_from_slice(p.omega);
                     (p.dt, 1)
                 }
                 None => {

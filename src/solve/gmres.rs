@@ -63,6 +63,23 @@ impl Default for GmresParams {
     }
 }
 
+impl GmresParams {
+    /// Checks the parameters: `tol` finite and positive, `restart >= 1`.
+    pub fn validate(&self) -> Result<(), Error> {
+        if !(self.tol.is_finite() && self.tol > 0.0) {
+            return Err(Error::InvalidParameter {
+                what: "GMRES tol must be finite and positive",
+            });
+        }
+        if self.restart == 0 {
+            return Err(Error::InvalidParameter {
+                what: "GMRES restart must be at least 1",
+            });
+        }
+        Ok(())
+    }
+}
+
 /// The outcome of a converged solve.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct GmresInfo {
@@ -167,16 +184,7 @@ fn validate(
             });
         }
     }
-    if !(params.tol.is_finite() && params.tol > 0.0) {
-        return Err(Error::InvalidParameter {
-            what: "GMRES tol must be finite and positive",
-        });
-    }
-    if params.restart == 0 {
-        return Err(Error::InvalidParameter {
-            what: "GMRES restart must be at least 1",
-        });
-    }
+    params.validate()?;
     let needed = gmres_scratch(n, params.restart);
     if work_len < needed {
         return Err(Error::WorkspaceTooSmall {

@@ -44,6 +44,7 @@ impl MobilityWorkspace {
     /// Workspace for `n_disks` disks of `n_points` nodes (even, at least 8),
     /// solved with the GMRES parameters `gmres`.
     pub fn new(n_points: usize, n_disks: usize, gmres: GmresParams) -> Result<Self, Error> {
+        gmres.validate()?;
         let fourier = Fourier::new(n_points)?;
         if n_disks == 0 {
             return Err(Error::NoParticles);

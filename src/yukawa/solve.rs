@@ -81,6 +81,7 @@ pub struct ScreenedLaplace {
 impl ScreenedLaplace {
     /// A workspace for `nb` disks with `n` nodes each (`n` even, `>= 8`).
     pub fn new(n: usize, nb: usize, gmres: GmresParams) -> Result<Self, Error> {
+        gmres.validate()?;
         let fourier = Fourier::new(n)?;
         if nb == 0 {
             return Err(Error::NoParticles);
