@@ -30,7 +30,7 @@
  *
  * Memory
  * - A simulation allocates everything it needs when it is created; a step
- *   allocates nothing. get/set state, field evaluation and the layer
+ *   allocates nothing, nor do get/set state. Field evaluation and the layer
  *   potentials allocate short-lived temporaries.
  * - Caller memory: janus_simulation_workspace_size(params, options, nb, &bytes)
  *   then janus_simulation_create_in(..., memory, bytes, &sim). While the

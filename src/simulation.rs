@@ -97,6 +97,25 @@ pub struct State {
     pub previous: Option<Previous>,
 }
 
+impl State {
+    /// The state, borrowed.
+    pub fn view(&self) -> StateView<'_> {
+        StateView {
+            time: self.time,
+            steps: self.steps,
+            x: &self.x,
+            y: &self.y,
+            theta: &self.theta,
+            previous: self.previous.as_ref().map(|p| PreviousView {
+                dt: p.dt,
+                vx: &p.vx,
+                vy: &p.vy,
+                omega: &p.omega,
+            }),
+        }
+    }
+}
+
 /// The state borrowed from a simulation, without copying (see
 /// [`Simulation::state_view`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -216,17 +235,17 @@ impl StateBuffers {
         }
     }
 
-    fn copy_from(&mut self, s: &State) {
+    fn copy_from(&mut self, s: StateView) {
         self.time = s.time;
         self.steps = s.steps;
-        self.x.copy_from_slice(&s.x);
-        self.y.copy_from_slice(&s.y);
-        self.theta.copy_from_slice(&s.theta);
-        self.previous_dt = s.previous.as_ref().map(|p| p.dt);
-        if let Some(p) = &s.previous {
-            self.vx.copy_from_slice(&p.vx);
-            self.vy.copy_from_slice(&p.vy);
-            self.omega.copy_from_slice(&p.omega);
+        self.x.copy_from_slice(s.x);
+        self.y.copy_from_slice(s.y);
+        self.theta.copy_from_slice(s.theta);
+        self.previous_dt = s.previous.map(|p| p.dt);
+        if let Some(p) = s.previous {
+            self.vx.copy_from_slice(p.vx);
+            self.vy.copy_from_slice(p.vy);
+            self.omega.copy_from_slice(p.omega);
         }
     }
 }
@@ -407,16 +426,21 @@ impl Simulation {
     /// finite values, no overlap, a positive previous `dt`; on error nothing
     /// changes.
     pub fn set_state(&mut self, state: &State) -> Result<(), Error> {
+        self.set_state_view(state.view())
+    }
+
+    /// [`Simulation::set_state`] from borrowed arrays (allocates nothing).
+    pub fn set_state_view(&mut self, state: StateView) -> Result<(), Error> {
         let nb = self.len();
-        let disks = Disks {
-            x: &state.x,
-            y: &state.y,
-            theta: &state.theta,
-            radius: &self.radius,
-        };
         for len in [state.x.len(), state.y.len(), state.theta.len()] {
             length(nb, len)?;
         }
+        let disks = Disks {
+            x: state.x,
+            y: state.y,
+            theta: state.theta,
+            radius: &self.radius,
+        };
         disks.validate()?;
         if !state.time.is_finite() {
             return Err(Error::NonFinite {
@@ -426,9 +450,9 @@ impl Simulation {
         }
         if let Some(p) = &state.previous {
             positive("previous dt", p.dt)?;
-            finite_of_length("previous vx", &p.vx, nb)?;
-            finite_of_length("previous vy", &p.vy, nb)?;
-            finite_of_length("previous omega", &p.omega, nb)?;
+            finite_of_length("previous vx", p.vx, nb)?;
+            finite_of_length("previous vy", p.vy, nb)?;
+            finite_of_length("previous omega", p.omega, nb)?;
         }
         self.state.copy_from(state);
         self.fresh = false;

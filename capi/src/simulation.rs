@@ -3,9 +3,9 @@
 
 use core::mem::MaybeUninit;
 
-use kernel::simulation::Previous;
+use kernel::simulation::PreviousView;
 use kernel::solve::GmresParams;
-use kernel::{Effects, Options, Particles, Simulation, State};
+use kernel::{Effects, Options, Particles, Simulation, StateView};
 
 use crate::arena;
 use crate::boundary::{count, guard, input, non_null, output, positive_count, store};
@@ -511,22 +511,22 @@ pub unsafe extern "C" fn janus_simulation_set_state(
             let steps = count(steps, "steps")? as u64;
             let previous = match has_previous {
                 0 => None,
-                _ => Some(Previous {
+                _ => Some(PreviousView {
                     dt: previous_dt,
-                    vx: input(previous_vx, nb, "previous_vx")?.to_vec(),
-                    vy: input(previous_vy, nb, "previous_vy")?.to_vec(),
-                    omega: input(previous_omega, nb, "previous_omega")?.to_vec(),
+                    vx: input(previous_vx, nb, "previous_vx")?,
+                    vy: input(previous_vy, nb, "previous_vy")?,
+                    omega: input(previous_omega, nb, "previous_omega")?,
                 }),
             };
-            let state = State {
+            let state = StateView {
                 time,
                 steps,
-                x: input(x, nb, "x")?.to_vec(),
-                y: input(y, nb, "y")?.to_vec(),
-                theta: input(theta, nb, "theta")?.to_vec(),
+                x: input(x, nb, "x")?,
+                y: input(y, nb, "y")?,
+                theta: input(theta, nb, "theta")?,
                 previous,
             };
-            h.sim.set_state(&state).map_err(fail_with)
+            h.sim.set_state_view(state).map_err(fail_with)
         })
     }
 }

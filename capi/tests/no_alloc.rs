@@ -58,6 +58,49 @@ fn steps_allocate_nothing() {
                 "{threads} threads: {during} allocations in 200 steps"
             );
             assert!(report.mobility_iterations > 0 && report.hydrophobic_iterations > 0);
+
+            // A checkpoint round trip allocates nothing either.
+            let (mut x, mut y, mut t) = ([0.0; 3], [0.0; 3], [0.0; 3]);
+            let (mut vx, mut vy, mut om) = ([0.0; 3], [0.0; 3], [0.0; 3]);
+            let (mut time, mut steps, mut has, mut dt) = (0.0, 0i64, 0i64, 0.0);
+            let before = janus::arena::allocations();
+            let got = unsafe {
+                janus_simulation_get_state(
+                    sim,
+                    &mut time,
+                    &mut steps,
+                    x.as_mut_ptr(),
+                    y.as_mut_ptr(),
+                    t.as_mut_ptr(),
+                    &mut has,
+                    &mut dt,
+                    vx.as_mut_ptr(),
+                    vy.as_mut_ptr(),
+                    om.as_mut_ptr(),
+                )
+            };
+            let set = unsafe {
+                janus_simulation_set_state(
+                    sim,
+                    time,
+                    steps,
+                    x.as_ptr(),
+                    y.as_ptr(),
+                    t.as_ptr(),
+                    has,
+                    dt,
+                    vx.as_ptr(),
+                    vy.as_ptr(),
+                    om.as_ptr(),
+                )
+            };
+            assert_eq!((got, set), (janus_status::Ok, janus_status::Ok));
+            assert_eq!(has, 1);
+            assert_eq!(
+                janus::arena::allocations() - before,
+                0,
+                "get/set state allocated"
+            );
         }
         unsafe {
             janus_simulation_free(heap);
