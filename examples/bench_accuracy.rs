@@ -51,14 +51,8 @@ fn main() {
         .map_or(20, |s| s.parse().expect("number of disks"));
     let side = (nb as f64 * 16.0).sqrt();
     let c = random_box(nb, side, side, 1.25, 0.5, 7).unwrap();
-    let (b, r) = (vec![1.0; nb], vec![1.25; nb]);
-    let particles = Particles {
-        x: &c.x,
-        y: &c.y,
-        theta: &c.theta,
-        b: &b,
-        radius: &r,
-    };
+    let b = vec![1.0; nb];
+    let particles = c.particles(&b);
     let hydrophobic_only = Effects {
         hydrophobic: true,
         repulsion: false,

@@ -77,42 +77,23 @@ fn compare(cfg: &Config, n: usize) {
         }
         let (mut sx, mut sy, mut sd) = (vec![0.0; m], vec![0.0; m], vec![0.0; m]);
         let (mut gdx, mut gdy) = (vec![0.0; m], vec![0.0; m]);
-        layer_potential(
-            Layer::Single,
-            &cfg.disks(),
-            rho,
-            fine,
-            &sig_tx,
-            &tx,
-            &ty,
-            &mut sx,
-            None,
-        )
-        .unwrap();
-        layer_potential(
-            Layer::Single,
-            &cfg.disks(),
-            rho,
-            fine,
-            &sig_ty,
-            &tx,
-            &ty,
-            &mut sy,
-            None,
-        )
-        .unwrap();
-        layer_potential(
-            Layer::Single,
-            &cfg.disks(),
-            rho,
-            fine,
-            &dsig,
-            &tx,
-            &ty,
-            &mut sd,
-            Some((&mut gdx, &mut gdy)),
-        )
-        .unwrap();
+        let single = |density: &[f64], out: &mut [f64], grad: Option<(&mut [f64], &mut [f64])>| {
+            layer_potential(
+                Layer::Single,
+                &cfg.disks(),
+                rho,
+                fine,
+                density,
+                &tx,
+                &ty,
+                out,
+                grad,
+            )
+            .unwrap()
+        };
+        single(&sig_tx, &mut sx, None);
+        single(&sig_ty, &mut sy, None);
+        single(&dsig, &mut sd, Some((&mut gdx, &mut gdy)));
         let ds = 2.0 * PI * cfg.radius[i] / m as f64;
         for k in 0..m {
             let [nx, ny] = normals[k];

@@ -6,7 +6,7 @@
 
 use janus::config::random_box::random_box;
 use janus::flow::Flow;
-use janus::simulation::{Options, Particles, Simulation};
+use janus::simulation::{Options, Simulation};
 use janus::Params;
 
 #[test]
@@ -14,14 +14,8 @@ fn sixty_particles_two_thousand_steps() {
     let nb = 60;
     let side = 30.0;
     let c = random_box(nb, side, side, 1.25, 0.5, 2024).unwrap();
-    let (b, r) = (vec![1.0; nb], vec![1.25; nb]);
-    let particles = Particles {
-        x: &c.x,
-        y: &c.y,
-        theta: &c.theta,
-        b: &b,
-        radius: &r,
-    };
+    let b = vec![1.0; nb];
+    let particles = c.particles(&b);
     let mut sim =
         Simulation::new(Params::default(), Options::default(), Flow::None, particles).unwrap();
     let e0 = sim.dynamics().unwrap().energy.total();

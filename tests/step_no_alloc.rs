@@ -6,20 +6,14 @@ mod counting;
 use counting::allocations_in;
 use janus::config::random_box::random_box;
 use janus::flow::Flow;
-use janus::simulation::{Options, Particles, Simulation};
+use janus::simulation::{Options, Simulation};
 use janus::Params;
 
 #[test]
 fn steps_do_not_allocate() {
     let c = random_box(8, 14.0, 14.0, 1.25, 0.5, 11).unwrap();
-    let (b, r) = (vec![1.0; 8], vec![1.25; 8]);
-    let particles = Particles {
-        x: &c.x,
-        y: &c.y,
-        theta: &c.theta,
-        b: &b,
-        radius: &r,
-    };
+    let b = vec![1.0; 8];
+    let particles = c.particles(&b);
     for flow in [
         Flow::None,
         Flow::Shear { rate: 0.05 },

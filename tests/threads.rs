@@ -5,7 +5,7 @@
 
 use janus::config::random_box::random_box;
 use janus::flow::Flow;
-use janus::simulation::{Options, Particles, Simulation};
+use janus::simulation::{Options, Simulation};
 use janus::Params;
 
 fn run(threads: usize) -> Vec<u64> {
@@ -15,14 +15,8 @@ fn run(threads: usize) -> Vec<u64> {
         .unwrap();
     pool.install(|| {
         let c = random_box(12, 16.0, 16.0, 1.25, 0.5, 21).unwrap();
-        let (b, r) = (vec![1.0; 12], vec![1.25; 12]);
-        let particles = Particles {
-            x: &c.x,
-            y: &c.y,
-            theta: &c.theta,
-            b: &b,
-            radius: &r,
-        };
+        let b = vec![1.0; 12];
+        let particles = c.particles(&b);
         let mut sim = Simulation::new(
             Params::default(),
             Options::default(),

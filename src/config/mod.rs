@@ -4,6 +4,7 @@
 //! passes [`Disks::validate`].
 
 use crate::geometry::Disks;
+use crate::simulation::Particles;
 use alloc::vec::Vec;
 
 pub mod lattice;
@@ -38,6 +39,18 @@ impl Configuration {
             x: &self.x,
             y: &self.y,
             theta: &self.theta,
+            radius: &self.radius,
+        }
+    }
+
+    /// The particles of a simulation with boundary shifts `b` (one per
+    /// particle).
+    pub fn particles<'a>(&'a self, b: &'a [f64]) -> Particles<'a> {
+        Particles {
+            x: &self.x,
+            y: &self.y,
+            theta: &self.theta,
+            b,
             radius: &self.radius,
         }
     }

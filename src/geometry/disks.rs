@@ -95,6 +95,15 @@ impl Disks<'_> {
         (0..self.len()).find(|&j| strictly_inside(px, py, self.x[j], self.y[j], self.radius[j]))
     }
 
+    /// The smallest surface-to-surface gap over all pairs (infinite for one
+    /// disk).
+    pub fn min_gap(&self) -> f64 {
+        (0..self.len())
+            .flat_map(|i| (i + 1..self.len()).map(move |j| (i, j)))
+            .map(|(i, j)| self.gap(i, j))
+            .fold(f64::INFINITY, f64::min)
+    }
+
     /// Distance between the centres of disks `i` and `j`.
     pub fn distance(&self, i: usize, j: usize) -> f64 {
         libm::hypot(self.x[i] - self.x[j], self.y[i] - self.y[j])

@@ -237,54 +237,23 @@ mod tests {
         };
         let mut out = [0.0];
         let d = [1.0; 16];
-        assert!(layer_potential(
-            Layer::Single,
-            &disks,
-            5.0,
-            16,
-            &d,
-            &[0.5],
-            &[0.0],
-            &mut out,
-            None
-        )
-        .is_err());
-        assert!(layer_potential(
-            Layer::Single,
-            &disks,
-            5.0,
-            15,
-            &d[..15],
-            &[3.0],
-            &[0.0],
-            &mut out,
-            None
-        )
-        .is_err());
-        assert!(layer_potential(
-            Layer::Single,
-            &disks,
-            5.0,
-            16,
-            &d[..8],
-            &[3.0],
-            &[0.0],
-            &mut out,
-            None
-        )
-        .is_err());
-        assert!(layer_potential(
-            Layer::Single,
-            &disks,
-            0.0,
-            16,
-            &d,
-            &[3.0],
-            &[0.0],
-            &mut out,
-            None
-        )
-        .is_err());
+        let mut single = |rho: f64, n: usize, density: &[f64], tx: f64| {
+            layer_potential(
+                Layer::Single,
+                &disks,
+                rho,
+                n,
+                density,
+                &[tx],
+                &[0.0],
+                &mut out,
+                None,
+            )
+        };
+        assert!(single(5.0, 16, &d, 0.5).is_err(), "target inside");
+        assert!(single(5.0, 15, &d[..15], 3.0).is_err(), "odd N");
+        assert!(single(5.0, 16, &d[..8], 3.0).is_err(), "short density");
+        assert!(single(0.0, 16, &d, 3.0).is_err(), "rho = 0");
         assert_eq!(out[0], 0.0);
     }
 }

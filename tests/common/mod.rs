@@ -31,14 +31,7 @@ impl Config {
     }
 
     pub fn min_gap(&self) -> f64 {
-        let d = self.disks();
-        let mut g = f64::INFINITY;
-        for i in 0..self.len() {
-            for j in i + 1..self.len() {
-                g = g.min(d.gap(i, j));
-            }
-        }
-        g
+        self.disks().min_gap()
     }
 }
 

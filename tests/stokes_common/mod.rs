@@ -40,14 +40,7 @@ impl Scene {
 
     /// Smallest surface gap.
     pub fn min_gap(&self) -> f64 {
-        let d = self.disks();
-        let mut g = f64::INFINITY;
-        for i in 0..d.len() {
-            for j in i + 1..d.len() {
-                g = g.min(d.gap(i, j));
-            }
-        }
-        g
+        self.disks().min_gap()
     }
 }
 
