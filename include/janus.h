@@ -95,7 +95,7 @@ enum janus_status
    */
   JANUS_STATUS_BUFFER_TOO_SMALL = 4,
   /**
-   * The number of points per particle is odd or below 8.
+   * The number of points per particle is odd, below 8 or above 1024.
    */
   JANUS_STATUS_BAD_POINT_COUNT = 5,
   /**

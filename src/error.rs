@@ -7,7 +7,8 @@ use core::fmt;
 /// its own status code.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Error {
-    /// The number of collocation points per particle is odd or below 8.
+    /// The number of collocation points per particle is odd, below 8 or above
+    /// 1024.
     BadPointCount { n: usize },
     /// A configuration with no particles.
     NoParticles,
@@ -32,7 +33,7 @@ impl fmt::Display for Error {
         match *self {
             Error::BadPointCount { n } => write!(
                 f,
-                "points per particle must be even and at least 8 (got {n})"
+                "points per particle must be even, at least 8 and at most 1024 (got {n})"
             ),
             Error::NoParticles => write!(f, "the configuration has no particles"),
             Error::LengthMismatch { expected, found } => {

@@ -1,10 +1,20 @@
 //! What a caller reads off a simulation besides positions: the fields at
 //! arbitrary points and the diagnostics of paper section IV.
 
+use crate::check::{finite_of_length, length};
 use crate::diagnostics::{area, order, strain};
+use crate::geometry::Disks;
 use crate::simulation::{Energy, Simulation};
 use crate::stokes::fluid_velocity;
 use crate::Error;
+
+const NO_HYDROPHOBIC: Error = Error::InvalidParameter {
+    what: "the order parameter needs hydrophobic attraction switched on",
+};
+
+const NO_HYDRODYNAMICS: Error = Error::InvalidParameter {
+    what: "the fluid velocity needs hydrodynamics switched on",
+};
 
 /// Diagnostics of the current state.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -59,15 +69,13 @@ impl Simulation {
     /// (`InvalidParameter`), a target inside a particle, length mismatch.
     pub fn order_parameter(&mut self, tx: &[f64], ty: &[f64], u: &mut [f64]) -> Result<(), Error> {
         if self.yukawa.is_none() {
-            return Err(Error::InvalidParameter {
-                what: "the order parameter needs hydrophobic attraction switched on",
-            });
+            return Err(NO_HYDROPHOBIC);
         }
         self.dynamics()?;
-        match &self.yukawa {
-            Some(solver) => solver.evaluate(tx, ty, u, None),
-            None => unreachable!("checked above"),
-        }
+        self.yukawa
+            .as_ref()
+            .ok_or(NO_HYDROPHOBIC)?
+            .evaluate(tx, ty, u, None)
     }
 
     /// The fluid velocity at targets, for the current state; a target inside a
@@ -81,33 +89,31 @@ impl Simulation {
         uy: &mut [f64],
     ) -> Result<(), Error> {
         if self.mobility.is_none() {
-            return Err(Error::InvalidParameter {
-                what: "the fluid velocity needs hydrodynamics switched on",
-            });
+            return Err(NO_HYDRODYNAMICS);
         }
-        self.dynamics()?;
         let m = tx.len();
-        for len in [ty.len(), ux.len(), uy.len()] {
-            if len != m {
-                return Err(Error::LengthMismatch {
-                    expected: m,
-                    found: len,
-                });
+        finite_of_length("target x", tx, m)?;
+        finite_of_length("target y", ty, m)?;
+        length(m, ux.len())?;
+        length(m, uy.len())?;
+        self.dynamics()?;
+        let ws = self.mobility.as_ref().ok_or(NO_HYDRODYNAMICS)?;
+        fluid_velocity(ws, tx, ty, None, ux, uy)?;
+        if !self.flow.is_none() {
+            let disks = Disks {
+                x: &self.state.x,
+                y: &self.state.y,
+                theta: &self.state.theta,
+                radius: &self.radius,
+            };
+            for k in 0..m {
+                if disks.containing(tx[k], ty[k]).is_none() {
+                    let [u, v] = self.flow.velocity(tx[k], ty[k]);
+                    ux[k] += u;
+                    uy[k] += v;
+                }
             }
         }
-        // Background at the targets, written into the outputs first.
-        for k in 0..m {
-            [ux[k], uy[k]] = self.flow.velocity(tx[k], ty[k]);
-        }
-        let (bx, by) = (ux.to_vec(), uy.to_vec());
-        let background = if self.flow.is_none() {
-            None
-        } else {
-            Some((&bx[..], &by[..]))
-        };
-        match &self.mobility {
-            Some(ws) => fluid_velocity(ws, tx, ty, background, ux, uy),
-            None => unreachable!("checked above"),
-        }
+        Ok(())
     }
 }

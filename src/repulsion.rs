@@ -12,7 +12,9 @@
 
 use core::f64::consts::FRAC_PI_2;
 
+use crate::check::{length, positive};
 use crate::geometry::Disks;
+use crate::Error;
 
 /// The repulsion profile `P(s)`.
 pub fn profile(s: f64) -> f64 {
@@ -33,15 +35,24 @@ pub fn profile_derivative(s: f64) -> f64 {
 }
 
 /// Writes the repulsion forces into `fx, fy` (overwriting) and returns the
-/// repulsion energy. `modulus` is `M`, `distance` is `rho0`. The disks must not
-/// overlap (see [`Disks::validate`]).
+/// repulsion energy. `modulus` is `M` (`>= 0`), `distance` is `rho0` (`> 0`).
+/// The disks must not overlap (see [`Disks::validate`]). Errors (nothing
+/// written): output lengths other than the number of disks, bad parameters.
 pub fn repulsion(
     disks: &Disks,
     modulus: f64,
     distance: f64,
     fx: &mut [f64],
     fy: &mut [f64],
-) -> f64 {
+) -> Result<f64, Error> {
+    positive("repulsion distance", distance)?;
+    if !(modulus.is_finite() && modulus >= 0.0) {
+        return Err(Error::InvalidParameter {
+            what: "repulsion modulus must be finite and >= 0",
+        });
+    }
+    length(disks.len(), fx.len())?;
+    length(disks.len(), fy.len())?;
     fx.fill(0.0);
     fy.fill(0.0);
     let mut energy = 0.0;
@@ -61,7 +72,7 @@ pub fn repulsion(
             fy[j] -= scale * dy;
         }
     }
-    energy
+    Ok(energy)
 }
 
 #[cfg(test)]
@@ -92,7 +103,7 @@ mod tests {
                 radius: &r,
             };
             let (mut a, mut b) = ([0.0; 4], [0.0; 4]);
-            repulsion(&d, m, rho0, &mut a, &mut b)
+            repulsion(&d, m, rho0, &mut a, &mut b).unwrap()
         };
         let (mut fx, mut fy) = ([0.0; 4], [0.0; 4]);
         let d = Disks {
@@ -102,7 +113,7 @@ mod tests {
             radius: &r,
         };
         assert!(d.validate().is_ok());
-        let e0 = repulsion(&d, m, rho0, &mut fx, &mut fy);
+        let e0 = repulsion(&d, m, rho0, &mut fx, &mut fy).unwrap();
         assert!(e0 > 0.0);
         let h = 1e-6;
         for i in 0..4 {

@@ -11,7 +11,7 @@ use crate::flow::Flow;
 use crate::geometry::{Disks, Fourier};
 use crate::solve::GmresParams;
 use crate::stokes::MobilityWorkspace;
-use crate::yukawa::ScreenedLaplace;
+use crate::yukawa::{ScreenedLaplace, VALUES_PER_DISK};
 use crate::{Error, Params};
 
 /// Which physics a step simulates. An effect that is off costs nothing: its
@@ -24,7 +24,9 @@ pub struct Effects {
     pub repulsion: bool,
     /// Hydrodynamic interactions: the many-body Stokes mobility solve. When
     /// off, each particle moves with the exact mobility of an isolated disk
-    /// (free draining), still advected by the background flow.
+    /// (free draining), still advected by the background flow; that mobility,
+    /// `(1/2 - ln c)/(4 pi mu)`, is positive only for radii below
+    /// `e^{1/2}` nm (the 2D Stokes paradox; see `stokes::isolated`).
     pub hydrodynamics: bool,
 }
 
@@ -253,7 +255,7 @@ impl StateBuffers {
 /// Buffers of one step.
 #[derive(Debug, Clone)]
 pub(crate) struct Scratch {
-    /// `fx, fy, torque, energy` per disk from the hydrophobic stage.
+    /// The hydrophobic stage's values per disk (`yukawa::VALUES_PER_DISK`).
     pub hydrophobic: Vec<f64>,
     pub repulsion_x: Vec<f64>,
     pub repulsion_y: Vec<f64>,
@@ -307,6 +309,9 @@ impl Simulation {
         finite_of_length("b", particles.b, nb)?;
         let n = options.points;
         let effects = options.effects;
+        if !effects.hydrodynamics {
+            crate::stokes::isolated::check_radii(particles.radius)?;
+        }
         let yukawa = match effects.hydrophobic {
             true => Some(ScreenedLaplace::new(n, nb, options.gmres)?),
             false => None,
@@ -334,7 +339,7 @@ impl Simulation {
             yukawa,
             mobility,
             scratch: Scratch {
-                hydrophobic: vec![0.0; 4 * nb],
+                hydrophobic: vec![0.0; VALUES_PER_DISK * nb],
                 repulsion_x: vec![0.0; nb],
                 repulsion_y: vec![0.0; nb],
                 flow_x: vec![0.0; flow_len],

@@ -18,7 +18,7 @@ use crate::repulsion::repulsion;
 use crate::simulation::Simulation;
 use crate::stokes::{isolated_mobility, solve_mobility, MobilityInput};
 use crate::timestep::adams_bashforth2;
-use crate::yukawa::hydrophobic_forces;
+use crate::yukawa::{hydrophobic_forces, VALUES_PER_DISK};
 use crate::{Error, Params};
 
 /// Iterations and final relative residual of one GMRES solve.
@@ -135,9 +135,9 @@ impl Simulation {
         let step = |y: &mut [f64], f: &[f64], prev: &[f64]| {
             adams_bashforth2(y, f, cur.previous_dt.map(|p| (prev, p)), dt)
         };
-        step(&mut next.x, &d.vx, &cur.vx);
-        step(&mut next.y, &d.vy, &cur.vy);
-        step(&mut next.theta, &d.omega, &cur.omega);
+        step(&mut next.x, &d.vx, &cur.vx)?;
+        step(&mut next.y, &d.vy, &cur.vy)?;
+        step(&mut next.theta, &d.omega, &cur.omega)?;
         let disks = crate::geometry::Disks {
             x: &next.x,
             y: &next.y,
@@ -188,12 +188,12 @@ impl Simulation {
             let before = solver.evaluations();
             let info = solver.solve(&disks, &self.b, rho)?;
             let out = &mut self.scratch.hydrophobic;
-            let force_evaluations = hydrophobic_forces(solver, gamma, out);
-            for i in 0..nb {
-                d.fx[i] = out[4 * i];
-                d.fy[i] = out[4 * i + 1];
-                d.torque[i] = out[4 * i + 2];
-                d.energy.hydrophobic += out[4 * i + 3];
+            let force_evaluations = hydrophobic_forces(solver, gamma, out)?;
+            for (i, o) in out.chunks(VALUES_PER_DISK).enumerate() {
+                d.fx[i] = o[0];
+                d.fy[i] = o[1];
+                d.torque[i] = o[2];
+                d.energy.hydrophobic += o[3];
             }
             report.hydrophobic = Some(SolveReport {
                 iterations: info.iterations,
@@ -205,7 +205,7 @@ impl Simulation {
 
         if self.options.effects.repulsion {
             let (rx, ry) = (&mut self.scratch.repulsion_x, &mut self.scratch.repulsion_y);
-            d.energy.repulsion = repulsion(&disks, repulsion_modulus, repulsion_distance, rx, ry);
+            d.energy.repulsion = repulsion(&disks, repulsion_modulus, repulsion_distance, rx, ry)?;
             for i in 0..nb {
                 d.fx[i] += rx[i];
                 d.fy[i] += ry[i];

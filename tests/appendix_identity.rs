@@ -18,7 +18,7 @@ use janus::geometry::fourier::{eval_real, eval_real_derivative};
 use janus::yukawa::layer::multipliers;
 use janus::yukawa::potential::{layer_potential, Layer};
 use janus::yukawa::stress::quadrature_points;
-use janus::yukawa::{hydrophobic_forces, ScreenedLaplace};
+use janus::yukawa::{hydrophobic_forces, ScreenedLaplace, VALUES_PER_DISK};
 use janus::Params;
 
 /// The normal derivative on every circle at `m` angles, by the identity and
@@ -106,9 +106,9 @@ fn compare(cfg: &Config, n: usize) {
             e_identity -= p.gamma * rho * u[k] * identity * ds;
         }
     }
-    let mut out = vec![0.0; 4 * nb];
-    hydrophobic_forces(&solver, p.gamma, &mut out);
-    let reported: f64 = out.iter().skip(3).step_by(4).sum();
+    let mut out = vec![0.0; VALUES_PER_DISK * nb];
+    hydrophobic_forces(&solver, p.gamma, &mut out).unwrap();
+    let reported: f64 = out.iter().skip(3).step_by(VALUES_PER_DISK).sum();
     println!("N = {n}: max |identity - direct| / max |du/dnu| = {:e}; energies {e_direct} {e_identity} {reported}", worst / scale);
     assert!(
         worst <= 1e-12 * scale,

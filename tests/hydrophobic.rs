@@ -406,7 +406,19 @@ fn bad_input_is_rejected() {
             Error::BadPointCount { n }
         );
     }
+    // Too large to allocate: an error, not an abort.
+    for nb in [1 << 20, 1 << 40] {
+        assert!(matches!(
+            ScreenedLaplace::new(1024, nb, tight()),
+            Err(Error::InvalidParameter { .. })
+        ));
+    }
     let mut s = ScreenedLaplace::new(16, 2, tight()).unwrap();
+    let mut u0 = [0.0];
+    assert!(
+        s.evaluate(&[10.0], &[3.0], &mut u0, None).is_err(),
+        "no solution yet"
+    );
     let good = pair(0.5, 0.0, 1.0, 1.0);
     s.solve(&good.disks(), &good.b, 5.0).unwrap();
     let before = s.field_at(10.0, 3.0);

@@ -151,6 +151,21 @@ fn effects_that_are_off_are_not_evaluated() {
     let r = sim.step(0.2).unwrap();
     assert!(r.mobility.is_none() && r.counts.stokes == 0);
     assert!(sim.state().x != x.to_vec());
+
+    // Free draining with a radius whose isolated mobility (1/2 - ln c)/(4 pi mu)
+    // is not positive is refused.
+    let (b, r) = ([1.0; 3], [1.25, 1.7, 1.25]);
+    let particles = Particles {
+        x: &x,
+        y: &y,
+        theta: &theta,
+        b: &b,
+        radius: &r,
+    };
+    assert!(matches!(
+        Simulation::new(Params::default(), free, Flow::None, particles),
+        Err(Error::InvalidParameter { .. })
+    ));
 }
 
 /// Two amphiphilic particles with tails facing: attraction with repulsion on

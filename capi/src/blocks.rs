@@ -355,30 +355,14 @@ pub unsafe extern "C" fn janus_adams_bashforth2(
 ) -> janus_status {
     guard(|| {
         let n = positive_count(n, "n")?;
-        let check = |v: f64, what: &str| match (v.is_finite(), v > 0.0) {
-            (false, _) => Err(fail(
-                janus_status::NonFinite,
-                format_args!("{what} is not finite"),
-            )),
-            (true, false) => Err(fail(
-                janus_status::NonPositive,
-                format_args!("{what} must be positive"),
-            )),
-            (true, true) => Ok(()),
-        };
-        check(dt, "dt")?;
         // SAFETY: the caller's contract, forwarded.
         unsafe {
             let (y, f) = (output(y, n, "y")?, input(f, n, "f")?);
             let previous = match f_prev.is_null() {
                 true => None,
-                false => {
-                    check(dt_prev, "dt_prev")?;
-                    Some((input(f_prev, n, "f_prev")?, dt_prev))
-                }
+                false => Some((input(f_prev, n, "f_prev")?, dt_prev)),
             };
-            adams_bashforth2(y, f, previous, dt);
+            adams_bashforth2(y, f, previous, dt).map_err(fail_with)
         }
-        Ok(())
     })
 }

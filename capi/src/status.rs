@@ -29,7 +29,7 @@ pub enum janus_status {
     Panic = 3,
     /// A caller-provided buffer or workspace is smaller than its size query asked for.
     BufferTooSmall = 4,
-    /// The number of points per particle is odd or below 8.
+    /// The number of points per particle is odd, below 8 or above 1024.
     BadPointCount = 5,
     /// The number of particles (or of unknowns) is zero or negative.
     NoParticles = 6,
@@ -78,7 +78,9 @@ impl janus_status {
             }
             janus_status::Panic => "internal error (a panic was caught at the C boundary)\0",
             janus_status::BufferTooSmall => "a caller-provided buffer or workspace is too small\0",
-            janus_status::BadPointCount => "points per particle must be even and at least 8\0",
+            janus_status::BadPointCount => {
+                "points per particle must be even, at least 8 and at most 1024\0"
+            }
             janus_status::NoParticles => "the number of particles or unknowns must be positive\0",
             janus_status::LengthMismatch => "array lengths do not match\0",
             janus_status::NonFinite => "a value is NaN or infinite\0",

@@ -9,12 +9,16 @@
 //! and `k = m - N` for `m > h`, for `f(psi) = sum_k f_k e^{i k psi}`.
 //!
 //! The transforms are direct `O(N^2)` sums over a table of `N` roots of unity:
-//! `N` is small (8 to 256) and the sums are exact in the sense of round-off.
+//! `N` is small (8 to [`MAX_POINTS`]) and the sums are exact in the sense of round-off.
 
 use alloc::vec::Vec;
 use core::f64::consts::PI;
 
 use crate::Error;
+
+/// The largest node count `N` accepted: far beyond any accuracy need (N = 128
+/// reaches round-off at a 0.05 nm gap), and it bounds the workspaces.
+pub const MAX_POINTS: usize = 1024;
 
 /// Tables for one node count `N`.
 #[derive(Debug, Clone)]
@@ -25,9 +29,9 @@ pub struct Fourier {
 }
 
 impl Fourier {
-    /// Tables for `n` nodes; `n` must be even and at least 8.
+    /// Tables for `n` nodes; `n` must be even, at least 8 and at most [`MAX_POINTS`].
     pub fn new(n: usize) -> Result<Self, Error> {
-        if n < 8 || !n.is_multiple_of(2) {
+        if !(8..=MAX_POINTS).contains(&n) || !n.is_multiple_of(2) {
             return Err(Error::BadPointCount { n });
         }
         let (sin, cos) = (0..n)
@@ -162,7 +166,7 @@ mod tests {
 
     #[test]
     fn rejects_bad_counts() {
-        for n in [0, 6, 7, 9, 17] {
+        for n in [0, 6, 7, 9, 17, 1026] {
             assert_eq!(Fourier::new(n).unwrap_err(), Error::BadPointCount { n });
         }
     }

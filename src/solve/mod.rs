@@ -10,8 +10,8 @@
 
 mod givens;
 pub mod gmres;
-pub mod lu;
+pub(crate) mod lu;
 pub mod vector;
 
 pub use gmres::{gmres, gmres_scratch, FnOp, GmresInfo, GmresParams, LinOp};
-pub use lu::{lu_factor, lu_solve};
+pub(crate) use lu::{lu_factor, lu_solve};

@@ -7,6 +7,7 @@ use super::exterior::rigid_motion;
 use super::interaction::free_field;
 use super::mobility::MobilityWorkspace;
 use crate::check::finite_of_length;
+use crate::geometry::disks::strictly_inside;
 use crate::Error;
 
 /// Fluid velocity `(ux[m], uy[m])` at the targets `(tx[m], ty[m])` for the
@@ -49,7 +50,10 @@ pub fn fluid_velocity(
     let frames = &ws.frames;
     for m in 0..len {
         let x = Complex::new(tx[m], ty[m]);
-        let inside = (0..frames.len()).find(|&i| frames.offset(i, x).abs() < frames.radius[i]);
+        let inside = (0..frames.len()).find(|&i| {
+            let c = frames.center[i];
+            strictly_inside(x.re, x.im, c.re, c.im, frames.radius[i])
+        });
         let u = match inside {
             Some(i) => {
                 let modes = &ws.modes[2 * n * i..2 * n * (i + 1)];

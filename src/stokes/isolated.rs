@@ -10,6 +10,14 @@
 //! `<.>_i` the mean over the circle, taken by the trapezoid rule on the `N`
 //! nodes: exactly what the many-body solve gives for one disk. No Stokes kernel
 //! is evaluated.
+//!
+//! The translational mobility `(1/2 - ln c)/(4 pi mu)` carries the 2D Stokes
+//! paradox: the Stokeslet `-log|r|` of the paper fixes the length unit (1 nm)
+//! as the distance at which it vanishes, and the mobility is positive only for
+//! `c < e^{1/2} = 1.6487` nm. Larger radii are rejected here, where they would
+//! make particles move against their forces. (In the many-body solve the
+//! forces of the HAP model sum to zero, and for net-force-free loads the unit
+//! drops out.)
 
 use core::f64::consts::PI;
 
@@ -17,6 +25,16 @@ use super::mobility::MobilityInput;
 use crate::check::length;
 use crate::geometry::Fourier;
 use crate::Error;
+
+/// Radii for which the isolated-disk mobility is positive: `c < e^{1/2}` nm.
+pub fn check_radii(radius: &[f64]) -> Result<(), Error> {
+    match radius.iter().any(|&c| libm::log(c) >= 0.5) {
+        true => Err(Error::InvalidParameter {
+            what: "free draining needs radii below e^(1/2) = 1.6487 nm (2D Stokes paradox)",
+        }),
+        false => Ok(()),
+    }
+}
 
 /// Writes the isolated-disk velocities for `input`, whose background flow (if
 /// any) is sampled at the nodes of `fourier` on each disk.
@@ -33,6 +51,7 @@ pub fn isolated_mobility(
     for s in [&*vx, &*vy, &*omega] {
         length(nb, s.len())?;
     }
+    check_radii(disks.radius)?;
     let n = fourier.len();
     let mu4pi = 4.0 * PI * input.mu;
     for i in 0..nb {

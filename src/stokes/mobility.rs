@@ -15,7 +15,7 @@ use super::exterior::{horner_len, rigid_motion};
 use super::frames::Frames;
 use super::interaction::{analyze_traces, Interaction};
 use super::singularity::Loads;
-use crate::check::{finite_of_length, length, positive};
+use crate::check::{finite_of_length, length, positive, zeros};
 use crate::geometry::{Disks, Fourier};
 use crate::parallel::for_each_chunk;
 use crate::solve::{gmres, gmres_scratch, GmresParams};
@@ -49,7 +49,13 @@ impl MobilityWorkspace {
         if n_disks == 0 {
             return Err(Error::NoParticles);
         }
-        let dim = 2 * n_points * n_disks;
+        let dim = n_disks
+            .checked_mul(2 * n_points)
+            .ok_or(Error::InvalidParameter {
+                what: "problem too large: its workspace cannot be allocated",
+            })?;
+        // The largest buffer first: an oversized problem fails here, cleanly.
+        let gmres_work = zeros(Some(gmres_scratch(dim, gmres.restart)))?;
         Ok(MobilityWorkspace {
             fourier,
             frames: Frames::new(n_points, n_disks),
@@ -60,7 +66,7 @@ impl MobilityWorkspace {
             solved: false,
             rhs: vec![0.0; dim],
             traces: vec![0.0; dim],
-            gmres_work: vec![0.0; gmres_scratch(dim, gmres.restart)],
+            gmres_work,
         })
     }
 

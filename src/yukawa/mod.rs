@@ -11,4 +11,4 @@ pub mod solve;
 pub mod stress;
 
 pub use solve::ScreenedLaplace;
-pub use stress::hydrophobic_forces;
+pub use stress::{hydrophobic_forces, VALUES_PER_DISK};

@@ -62,6 +62,12 @@ pub fn layer_potential(
     let fourier = Fourier::new(n)?;
     disks.validate()?;
     positive("rho", rho)?;
+    // The backward recurrence of the I_n ratios takes O(c/rho) steps.
+    if disks.radius.iter().any(|&c| c / rho > 1e4) {
+        return Err(Error::InvalidParameter {
+            what: "screening length below 1e-4 of a radius",
+        });
+    }
     let nb = disks.len();
     finite_of_length("density", density, nb * n)?;
     let m = tx.len();

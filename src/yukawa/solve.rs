@@ -40,7 +40,7 @@ use alloc::vec::Vec;
 
 use super::basis::{basis_values, bessel_k_ratios, field, FieldValue, SourceDisk};
 use super::boundary_data::hydrophobicity;
-use crate::check::{finite_of_length, length, positive};
+use crate::check::{finite_of_length, length, positive, zeros};
 use crate::geometry::disks::strictly_inside;
 use crate::geometry::{Disks, Fourier};
 use crate::parallel::for_each_chunk;
@@ -76,6 +76,8 @@ pub struct ScreenedLaplace {
     /// Screened-Laplace kernel evaluations (one exterior-basis field at one
     /// point) since the workspace was made.
     evaluations: u64,
+    /// Whether the workspace holds a converged solution.
+    solved: bool,
 }
 
 impl ScreenedLaplace {
@@ -86,6 +88,8 @@ impl ScreenedLaplace {
         if nb == 0 {
             return Err(Error::NoParticles);
         }
+        // The largest buffer first: an oversized problem fails here, cleanly.
+        let matrix = zeros(nb.checked_mul(n).and_then(|d| d.checked_mul(d)))?;
         Ok(ScreenedLaplace {
             fourier,
             nb,
@@ -96,12 +100,13 @@ impl ScreenedLaplace {
             trace: vec![0.0; nb * n],
             coeffs: vec![0.0; nb * n],
             rhs: vec![0.0; nb * n],
-            matrix: vec![0.0; (nb * n) * (nb * n)],
+            matrix,
             coarse: vec![0.0; (COARSE * nb) * (COARSE * nb)],
             pivots: vec![0; COARSE * nb],
             coarse_work: vec![0.0; COARSE * nb],
-            work: vec![0.0; gmres_scratch(nb * n, gmres.restart)],
+            work: zeros(Some(gmres_scratch(nb * n, gmres.restart)))?,
             evaluations: 0,
+            solved: false,
         })
     }
 
@@ -134,6 +139,7 @@ impl ScreenedLaplace {
         length(self.nb, disks.len())?;
         finite_of_length("b", b, self.nb)?;
         positive("rho", rho)?;
+        self.solved = false;
         let n = self.fourier.len();
         let h1 = n / 2 + 1;
         self.rho = rho;
@@ -178,6 +184,7 @@ impl ScreenedLaplace {
                 *v = op.lifted(*v, i, k);
             }
         }
+        self.solved = result.is_ok();
         result
     }
 
@@ -292,6 +299,11 @@ impl ScreenedLaplace {
         u: &mut [f64],
         mut grad: Option<(&mut [f64], &mut [f64])>,
     ) -> Result<(), Error> {
+        if !self.solved {
+            return Err(Error::InvalidParameter {
+                what: "the screened-Laplace workspace holds no solution",
+            });
+        }
         let m = tx.len();
         finite_of_length("target x", tx, m)?;
         finite_of_length("target y", ty, m)?;

@@ -28,7 +28,9 @@
 //! rule with `M_i = max(N + 2, m1 + N/2)` points (even) is exact to round-off.
 
 use super::solve::ScreenedLaplace;
+use crate::check::length;
 use crate::parallel::for_each_chunk;
+use crate::Error;
 
 /// The stress tensor `T` (symmetric) at a boundary point with value `u` and
 /// gradient `(gx, gy)`.
@@ -97,12 +99,21 @@ pub fn quadrature_points(solver: &ScreenedLaplace, i: usize) -> usize {
     points
 }
 
-/// Hydrophobic force `(fx, fy)`, torque and energy share of every disk.
-/// `out` has 4 values a disk: `fx, fy, torque, energy` (sum of the last is
-/// `F_hyd`). Returns the number of screened-Laplace kernel evaluations.
-pub fn hydrophobic_forces(solver: &ScreenedLaplace, gamma: f64, out: &mut [f64]) -> u64 {
+/// Values per disk written by [`hydrophobic_forces`]: `fx, fy, torque,
+/// energy` (the energies sum to `F_hyd`) and the number of quadrature points.
+pub const VALUES_PER_DISK: usize = 5;
+
+/// Hydrophobic force `(fx, fy)`, torque and energy share of every disk, into
+/// `out` ([`VALUES_PER_DISK`] values a disk). Returns the number of
+/// screened-Laplace kernel evaluations.
+pub fn hydrophobic_forces(
+    solver: &ScreenedLaplace,
+    gamma: f64,
+    out: &mut [f64],
+) -> Result<u64, Error> {
+    length(VALUES_PER_DISK * solver.disks(), out.len())?;
     let rho = solver.rho();
-    for_each_chunk(out, 4, |i, o| {
+    for_each_chunk(out, VALUES_PER_DISK, |i, o| {
         let m = quadrature_points(solver, i);
         let c = solver.source(i).radius;
         let ds = 2.0 * core::f64::consts::PI * c / m as f64;
@@ -119,10 +130,8 @@ pub fn hydrophobic_forces(solver: &ScreenedLaplace, gamma: f64, out: &mut [f64])
             t += c * (-ny * tx + nx * ty) * ds;
             e -= gamma * rho * f.u * (f.gx * nx + f.gy * ny) * ds;
         }
-        o.copy_from_slice(&[fx, fy, t, e]);
+        o.copy_from_slice(&[fx, fy, t, e, m as f64]);
     });
     let nb = solver.disks() as u64;
-    (0..solver.disks())
-        .map(|i| quadrature_points(solver, i) as u64 * nb)
-        .sum()
+    Ok(out.chunks(VALUES_PER_DISK).map(|o| o[4] as u64 * nb).sum())
 }

@@ -3,7 +3,7 @@
 
 use janus::geometry::Disks;
 use janus::solve::GmresParams;
-use janus::yukawa::{hydrophobic_forces, ScreenedLaplace};
+use janus::yukawa::{hydrophobic_forces, ScreenedLaplace, VALUES_PER_DISK as V};
 use janus::Params;
 
 /// A configuration of disks with their shifts `b`.
@@ -89,13 +89,13 @@ pub fn tight() -> GmresParams {
 pub fn hydrophobic(c: &Config, n: usize, params: &Params, gmres: GmresParams) -> Hydrophobic {
     let mut s = ScreenedLaplace::new(n, c.len(), gmres).unwrap();
     let info = s.solve(&c.disks(), &c.b, params.rho).unwrap();
-    let mut out = vec![0.0; 4 * c.len()];
-    hydrophobic_forces(&s, params.gamma, &mut out);
+    let mut out = vec![0.0; V * c.len()];
+    hydrophobic_forces(&s, params.gamma, &mut out).unwrap();
     Hydrophobic {
-        fx: out.iter().step_by(4).copied().collect(),
-        fy: out.iter().skip(1).step_by(4).copied().collect(),
-        torque: out.iter().skip(2).step_by(4).copied().collect(),
-        energy: out.iter().skip(3).step_by(4).sum(),
+        fx: out.iter().step_by(V).copied().collect(),
+        fy: out.iter().skip(1).step_by(V).copied().collect(),
+        torque: out.iter().skip(2).step_by(V).copied().collect(),
+        energy: out.iter().skip(3).step_by(V).sum(),
         iterations: info.iterations,
     }
 }
