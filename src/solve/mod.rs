@@ -5,7 +5,7 @@
 //! Krylov basis and the Hessenberg least-squares problem stored in a
 //! workspace of [`gmres_scratch`] values.
 //!
-//! [`lu_factor`], [`lu_solve`]: dense LU with partial pivoting for the small
+//! `lu_factor`, `lu_solve` (crate-internal): dense LU with partial pivoting for the small
 //! coarse-space systems of the preconditioners.
 
 mod givens;
