@@ -120,8 +120,12 @@ impl Simulation {
         };
         let mut watch = Stopwatch::new(clock);
         self.advance(dt)?;
-        if let Some(s) = &mut report.seconds {
-            s.advance = watch.lap();
+        if clock.is_some() {
+            // Results computed earlier (by `dynamics`) may carry no timings.
+            report
+                .seconds
+                .get_or_insert_with(StageTimes::default)
+                .advance = watch.lap();
         }
         Ok(report)
     }

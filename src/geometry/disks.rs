@@ -34,11 +34,6 @@ impl Disks<'_> {
         self.x.is_empty()
     }
 
-    /// Centre of disk `i`.
-    pub fn center(&self, i: usize) -> [f64; 2] {
-        [self.x[i], self.y[i]]
-    }
-
     /// Position of node `k` of `n` on disk `i`, given the node angle tables.
     pub fn node(&self, i: usize, cos_k: f64, sin_k: f64) -> [f64; 2] {
         let (s, c) = libm::sincos(self.theta[i]);

@@ -81,20 +81,6 @@ impl MobilityWorkspace {
     }
 }
 
-/// Approximate size in bytes of the buffers of
-/// `MobilityWorkspace::new(n_points, n_disks, gmres)` with
-/// `gmres.restart == restart`: `O(N Nb restart)`.
-pub fn mobility_workspace_bytes(n_points: usize, n_disks: usize, restart: usize) -> usize {
-    let dim = 2 * n_points * n_disks;
-    let reals = 2 * n_points // Fourier tables
-        + 5 * n_disks + 2 * n_points * n_disks // frames
-        + 3 * n_disks // loads
-        + 3 * dim // modes, right-hand side, traces
-        + 2 * n_disks * horner_len(n_points)
-        + gmres_scratch(dim, restart);
-    reals * core::mem::size_of::<f64>()
-}
-
 /// One mobility problem. Forces `F_i = (fx[i], fy[i])` and torques `torque[i]`
 /// are those applied to the disks (the fluid's traction balances them);
 /// `background` is `u_inf` sampled at the nodes of
@@ -341,28 +327,6 @@ mod tests {
         let want = [j0(k * C) * ux, j0(k * C) * uy, spin];
         let got = one_disk(32, (x, y, 2.2), 1.0, ([0.0; 2], 0.0), Some(&tg));
         close(got, want, 1e-14);
-    }
-
-    #[test]
-    fn size_query_counts_every_buffer() {
-        let (n, nb, restart) = (16, 5, 30);
-        let ws = MobilityWorkspace::new(
-            n,
-            nb,
-            GmresParams {
-                restart,
-                ..GmresParams::default()
-            },
-        )
-        .unwrap();
-        let f = &ws.frames;
-        let reals = 2 * n // Fourier tables
-            + 2 * (f.center.len() + f.phase.len() + f.nodes.len()) + f.radius.len()
-            + 2 * ws.loads.force.len() + ws.loads.torque.len()
-            + ws.modes.len() + ws.rhs.len() + ws.traces.len()
-            + 2 * ws.tables.len()
-            + ws.gmres_work.len();
-        assert_eq!(mobility_workspace_bytes(n, nb, restart), 8 * reals);
     }
 
     #[test]

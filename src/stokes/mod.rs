@@ -64,6 +64,4 @@ pub mod singularity;
 pub use field::fluid_velocity;
 pub use frames::node_positions;
 pub use isolated::isolated_mobility;
-pub use mobility::{
-    mobility_workspace_bytes, solve_mobility, MobilityInfo, MobilityInput, MobilityWorkspace,
-};
+pub use mobility::{solve_mobility, MobilityInfo, MobilityInput, MobilityWorkspace};

@@ -76,6 +76,17 @@ pub struct FieldValue {
     pub gy: f64,
 }
 
+impl core::iter::Sum for FieldValue {
+    /// The superposition of fields, added in order.
+    fn sum<I: Iterator<Item = FieldValue>>(iter: I) -> Self {
+        iter.fold(FieldValue::default(), |a, f| FieldValue {
+            u: a.u + f.u,
+            gx: a.gx + f.gx,
+            gy: a.gy + f.gy,
+        })
+    }
+}
+
 /// Visits every basis function of one disk at `(px, py)`, `r >= c`: calls
 /// `visit(index, value, d_dx, d_dpsi)` for each real-layout index (`cos` and
 /// `sin` of each mode, `N` in all), with `x = r/rho`; the derivatives are

@@ -103,20 +103,18 @@ pub fn layer_potential(
         sources[j] = s;
     }
     for k in 0..m {
-        let mut total = FieldValue::default();
-        for j in 0..nb {
-            let f = field::<true>(
-                &coeffs[j * n..(j + 1) * n],
-                &sources[j],
-                &qz[j * h1..(j + 1) * h1],
-                rho,
-                tx[k],
-                ty[k],
-            );
-            total.u += f.u;
-            total.gx += f.gx;
-            total.gy += f.gy;
-        }
+        let total: FieldValue = (0..nb)
+            .map(|j| {
+                field::<true>(
+                    &coeffs[j * n..(j + 1) * n],
+                    &sources[j],
+                    &qz[j * h1..(j + 1) * h1],
+                    rho,
+                    tx[k],
+                    ty[k],
+                )
+            })
+            .sum();
         out[k] = total.u;
         if let Some((gx, gy)) = &mut grad {
             gx[k] = total.gx;

@@ -258,14 +258,9 @@ impl ScreenedLaplace {
     /// `u` and its gradient at `(px, py)`, the sum of every disk's field.
     /// The point must not lie inside a disk (on a boundary is fine).
     pub fn field_at(&self, px: f64, py: f64) -> FieldValue {
-        let mut total = FieldValue::default();
-        for j in 0..self.nb {
-            let f = self.own_field::<true>(j, px, py);
-            total.u += f.u;
-            total.gx += f.gx;
-            total.gy += f.gy;
-        }
-        total
+        (0..self.nb)
+            .map(|j| self.own_field::<true>(j, px, py))
+            .sum()
     }
 
     /// `u` and its gradient on the boundary of disk `i` at angle `psi` from its

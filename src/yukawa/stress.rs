@@ -23,9 +23,14 @@
 //! `binom(n+m-1, m) (c_j/d_ij)^n (c_i/d_ij)^m` in `phi`. With the solved
 //! coefficients `w_jn`, the neighbours' field on circle `i` thus has no content
 //! above the first `m1` where `sum_j sum_n |w_jn| (c_j/d_ij)^max(n,1)
-//! binom(n+m-1, m) (c_i/d_ij)^m < 1e-17 max|w|`. The integrands are products of
-//! that field and the circle's own (band-limited to `N/2`), so the trapezoid
-//! rule with `M_i = max(N + 2, m1 + N/2)` points (even) is exact to round-off.
+//! binom(n+m-1, m) (c_i/d_ij)^m < 1e-17 max|w|` (mode 0, logarithmic for large
+//! `rho`, is bounded like mode 1: its content on circle `i` decays like
+//! `(c_i/d_ij)^m / m`). The integrands are products of that field with itself
+//! and with the circle's own (band-limited to `N/2`); the neighbours' content
+//! decays geometrically, so a product's content at mode `M` is of the order of
+//! that at `M` itself, and the trapezoid rule with `M_i = max(N + 2, m1 + N/2)`
+//! points (even) is exact to round-off. The force balance of the tests (1e-12)
+//! checks this rule.
 
 use super::solve::ScreenedLaplace;
 use crate::check::length;
