@@ -1,0 +1,22 @@
+//! The scene runner of janus: reads a TOML scene, runs it on the kernel, and
+//! writes the time series, particle states, snapshots, plots and checkpoints
+//! of `docs/scenes.md`. `cargo run --release --example scene` calls
+//! [`cli::main`]; the tests call [`run::run`] directly.
+
+pub mod checkpoint;
+pub mod cli;
+pub mod colormap;
+pub mod font;
+pub mod output;
+pub mod parse;
+pub mod plot;
+pub mod png;
+pub mod progress;
+pub mod raster;
+pub mod run;
+pub mod scene;
+pub mod series;
+pub mod setup;
+pub mod snapshot;
+pub mod streamlines;
+pub mod table;

@@ -1,0 +1,127 @@
+//! The files of an output folder: the time series (CSV, JSON), the particle
+//! states, snapshots, plots and the checkpoint. See `docs/scenes.md` for the
+//! layout.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use janus::Simulation;
+
+use crate::plot::line_plot;
+use crate::series::{self, Row};
+
+/// `1 kBT/nm` in pN at room temperature (the paper's conversion).
+pub const KBT_PER_NM: f64 = 4.114;
+
+/// The paths inside an output folder.
+#[derive(Debug, Clone)]
+pub struct Layout {
+    pub dir: PathBuf,
+}
+
+impl Layout {
+    pub fn series_csv(&self) -> PathBuf {
+        self.dir.join("series.csv")
+    }
+    pub fn series_json(&self) -> PathBuf {
+        self.dir.join("series.json")
+    }
+    pub fn checkpoint(&self) -> PathBuf {
+        self.dir.join("checkpoint.toml")
+    }
+    pub fn scene(&self) -> PathBuf {
+        self.dir.join("scene.toml")
+    }
+    pub fn particles(&self, step: u64) -> PathBuf {
+        self.dir
+            .join("particles")
+            .join(format!("step_{step:07}.csv"))
+    }
+    pub fn snapshot(&self, step: u64) -> PathBuf {
+        self.dir
+            .join("snapshots")
+            .join(format!("step_{step:07}.png"))
+    }
+    pub fn plot(&self, name: &str) -> PathBuf {
+        self.dir.join(format!("{name}.png"))
+    }
+
+    /// Creates the folder and its sub-folders.
+    pub fn create(&self) -> Result<(), String> {
+        for d in [
+            self.dir.clone(),
+            self.dir.join("particles"),
+            self.dir.join("snapshots"),
+        ] {
+            std::fs::create_dir_all(&d).map_err(|e| format!("{}: {e}", d.display()))?;
+        }
+        Ok(())
+    }
+}
+
+/// Writes `bytes` to `path`, naming the path in the error.
+pub fn write(path: &Path, bytes: impl AsRef<[u8]>) -> Result<(), String> {
+    std::fs::write(path, bytes).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// The per-particle state of `sim` as CSV (positions, directors, shifts,
+/// radii, velocities, forces and torques at the current state).
+pub fn particles_csv(sim: &mut Simulation) -> Result<String, String> {
+    let b = sim.shifts().to_vec();
+    let radius = sim.radii().to_vec();
+    let state = sim.state();
+    let d = sim.dynamics().map_err(|e| e.to_string())?;
+    let mut out = String::from("i,x,y,theta,b,radius,vx,vy,omega,fx,fy,torque\n");
+    for i in 0..b.len() {
+        let _ = writeln!(
+            out,
+            "{i},{},{},{},{},{},{},{},{},{},{},{}",
+            state.x[i],
+            state.y[i],
+            state.theta[i],
+            b[i],
+            radius[i],
+            d.vx[i],
+            d.vy[i],
+            d.omega[i],
+            d.fx[i],
+            d.fy[i],
+            d.torque[i]
+        );
+    }
+    Ok(out)
+}
+
+/// Writes the series as CSV and JSON.
+pub fn write_series(layout: &Layout, name: &str, rows: &[Row]) -> Result<(), String> {
+    write(&layout.series_csv(), series::to_csv(rows))?;
+    write(&layout.series_json(), series::to_json(name, rows))
+}
+
+/// Writes the plots of F (kBT/nm), S2~ and E against t (ns).
+pub fn write_plots(layout: &Layout, name: &str, rows: &[Row]) -> Result<(), String> {
+    let curve = |f: &dyn Fn(&Row) -> Option<f64>| -> Vec<[f64; 2]> {
+        rows.iter().filter_map(|r| f(r).map(|v| [r.t, v])).collect()
+    };
+    let plots = [
+        (
+            "free_energy",
+            "free energy F",
+            "F (kBT/nm)",
+            curve(&|r| Some(r.f / KBT_PER_NM)),
+        ),
+        (
+            "local_order",
+            "local order S2~",
+            "S2~",
+            curve(&|r| r.s2_local),
+        ),
+        ("strain", "strain E", "E", curve(&|r| r.strain)),
+    ];
+    for (file, title, ylabel, points) in plots {
+        let title = format!("{name}: {title}");
+        let canvas = line_plot(&title, "t (ns)", ylabel, &points);
+        write(&layout.plot(file), canvas.png())?;
+    }
+    Ok(())
+}

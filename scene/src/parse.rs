@@ -1,0 +1,263 @@
+//! Scene files (TOML) to [`Scene`]s. Every key is documented in
+//! `docs/scenes.md`; an unknown key, a wrong type or a value out of range is
+//! an error naming the key, and nothing runs.
+
+use std::path::PathBuf;
+
+use janus::simulation::Effects;
+use janus::solve::GmresParams;
+use janus::Params;
+use toml::{Table, Value};
+
+use crate::scene::{FlowSpec, Initial, OutputSpec, ParticleSpec, RunSpec, Scene};
+use crate::table::{SceneError, Section};
+
+/// Largest particle count a scene may ask for.
+const MAX_PARTICLES: u64 = 100_000;
+
+/// Parses the scene in `text`; `file` names it in errors and gives the
+/// default scene name (its stem).
+pub fn parse_scene(file: &str, text: &str) -> Result<Scene, SceneError> {
+    let root: Table = text
+        .parse()
+        .map_err(|e: toml::de::Error| SceneError(format!("{file}: {}", e.message())))?;
+    let empty = Table::new();
+    let top = Section::new(file, "", &root);
+    let section = |name: &'static str| -> Result<&Table, SceneError> {
+        match root.get(name) {
+            None => Ok(&empty),
+            Some(Value::Table(t)) => Ok(t),
+            Some(v) => Err(top.error(name, format!("expected a table [{name}], found {v}"))),
+        }
+    };
+    let stem = std::path::Path::new(file)
+        .file_stem()
+        .map_or("scene".into(), |s| s.to_string_lossy().into_owned());
+    let name = top.string("name")?.map_or(stem, str::to_owned);
+    if name.is_empty() || name.contains(['/', '\\']) {
+        return Err(top.error("name", "must be a non-empty name without slashes"));
+    }
+    top.string("description")?;
+    let particles = particles(Section::new(file, "particles", section("particles")?))?;
+    let params = physics(Section::new(file, "physics", section("physics")?))?;
+    let effects = effects(Section::new(file, "effects", section("effects")?))?;
+    let flow = flow(Section::new(file, "flow", section("flow")?))?;
+    let (points, gmres) = numerics(Section::new(file, "numerics", section("numerics")?))?;
+    let run = run(Section::new(file, "run", section("run")?))?;
+    let output = output(Section::new(file, "output", section("output")?))?;
+    for key in [
+        "particles",
+        "physics",
+        "effects",
+        "flow",
+        "numerics",
+        "run",
+        "output",
+    ] {
+        top.known(key);
+    }
+    top.finish()?;
+    let needs = |key: &str, effect: &str| {
+        SceneError(format!(
+            "{file}: [output] {key}: needs [effects] {effect} = true"
+        ))
+    };
+    if output.field && !effects.hydrophobic {
+        return Err(needs("field", "hydrophobic"));
+    }
+    if output.streamlines && !effects.hydrodynamics {
+        return Err(needs("streamlines", "hydrodynamics"));
+    }
+    Ok(Scene {
+        name,
+        particles,
+        params,
+        effects,
+        flow,
+        points,
+        gmres,
+        run,
+        output,
+    })
+}
+
+fn count(s: &Section, key: &'static str) -> Result<usize, SceneError> {
+    Ok(s.integer(key, None, 1, MAX_PARTICLES)? as usize)
+}
+
+fn particles(s: Section) -> Result<ParticleSpec, SceneError> {
+    let kinds = ["random_box", "vesicle", "lattice", "list", "checkpoint"];
+    let kind = s.choice("kind", &kinds, None)?;
+    let initial = match kind {
+        "random_box" => Initial::RandomBox {
+            count: count(&s, "count")?,
+            width: s.positive("width", None)?,
+            height: s.positive("height", None)?,
+            min_gap: s.positive("min_gap", Some(0.5))?,
+            seed: s.integer("seed", Some(1), 0, i64::MAX as u64)?,
+        },
+        "vesicle" => {
+            let center = s.numbers("center")?.unwrap_or(vec![0.0, 0.0]);
+            let center: [f64; 2] = center
+                .try_into()
+                .map_err(|_| s.error("center", "expected two numbers [x, y]"))?;
+            Initial::Vesicle {
+                count: s.integer("count", None, 6, MAX_PARTICLES)? as usize,
+                gap: s.positive("gap", Some(0.5))?,
+                center,
+            }
+        }
+        "lattice" => Initial::Lattice {
+            nx: count(&s, "nx")?,
+            ny: count(&s, "ny")?,
+            spacing: s.positive("spacing", None)?,
+            theta: s.finite("theta", 0.0)?,
+            alternate: s.boolean("alternate", false)?,
+        },
+        "list" => {
+            let need = |key: &'static str| {
+                s.numbers(key)?
+                    .ok_or_else(|| s.error(key, "missing (expected an array of numbers)"))
+            };
+            let (x, y, theta) = (need("x")?, need("y")?, need("theta")?);
+            if x.is_empty() {
+                return Err(s.error("x", "needs at least one particle"));
+            }
+            for (key, v) in [("y", &y), ("theta", &theta)] {
+                if v.len() != x.len() {
+                    return Err(s.error(key, format!("has {} entries, x has {}", v.len(), x.len())));
+                }
+            }
+            Initial::List { x, y, theta }
+        }
+        _ => Initial::Checkpoint {
+            path: PathBuf::from(
+                s.string("path")?
+                    .ok_or_else(|| s.error("path", "missing (expected a file name)"))?,
+            ),
+        },
+    };
+    let b = match (kind, s.number("b")?) {
+        (_, Some(b)) if !b.is_finite() => return Err(s.error("b", "must be finite")),
+        ("checkpoint", b) => b,
+        (_, b) => Some(b.ok_or_else(|| s.error("b", "missing (expected a number)"))?),
+    };
+    let radius = match kind {
+        "checkpoint" => janus::params::PAPER_RADIUS,
+        _ => s.positive("radius", Some(janus::params::PAPER_RADIUS))?,
+    };
+    let recenter = s.boolean("recenter", false)?;
+    s.finish()?;
+    Ok(ParticleSpec {
+        initial,
+        b,
+        radius,
+        recenter,
+    })
+}
+
+fn physics(s: Section) -> Result<Params, SceneError> {
+    let d = Params::default();
+    let modulus = s.finite("M", d.repulsion_modulus)?;
+    if modulus < 0.0 {
+        return Err(s.error("M", format!("must be >= 0, found {modulus}")));
+    }
+    let p = Params {
+        rho: s.positive("rho", Some(d.rho))?,
+        gamma: s.positive("gamma", Some(d.gamma))?,
+        repulsion_modulus: modulus,
+        repulsion_distance: s.positive("rho0", Some(d.repulsion_distance))?,
+        mu: s.positive("mu", Some(d.mu))?,
+    };
+    s.finish()?;
+    Ok(p)
+}
+
+fn effects(s: Section) -> Result<Effects, SceneError> {
+    let e = Effects {
+        hydrophobic: s.boolean("hydrophobic", true)?,
+        repulsion: s.boolean("repulsion", true)?,
+        hydrodynamics: s.boolean("hydrodynamics", true)?,
+    };
+    s.finish()?;
+    Ok(e)
+}
+
+fn flow(s: Section) -> Result<FlowSpec, SceneError> {
+    let f = match s.choice("kind", &["none", "shear", "taylor_green"], Some("none"))? {
+        "none" => FlowSpec::None,
+        "shear" => FlowSpec::Shear {
+            rate: s.required_finite("rate")?,
+        },
+        _ => FlowSpec::TaylorGreen {
+            amplitude: s.required_finite("amplitude")?,
+            length: s.positive("length", Some(2.0))?,
+        },
+    };
+    s.finish()?;
+    Ok(f)
+}
+
+fn numerics(s: Section) -> Result<(usize, GmresParams), SceneError> {
+    let d = GmresParams::default();
+    let points = s.integer("points", Some(16), 8, 4096)?;
+    if !points.is_multiple_of(2) {
+        return Err(s.error("points", format!("must be even, found {points}")));
+    }
+    let tol = s.positive("gmres_tol", Some(d.tol))?;
+    if tol >= 1.0 {
+        return Err(s.error("gmres_tol", format!("must be below 1, found {tol}")));
+    }
+    let gmres = GmresParams {
+        tol,
+        restart: s.integer("restart", Some(d.restart as u64), 1, 10_000)? as usize,
+        max_iters: s.integer("max_iters", Some(d.max_iters as u64), 1, 10_000_000)? as usize,
+    };
+    s.finish()?;
+    Ok((points as usize, gmres))
+}
+
+fn run(s: Section) -> Result<RunSpec, SceneError> {
+    let dt = s.positive("dt", Some(0.2))?;
+    let steps = match (s.number("steps")?, s.number("t_end")?) {
+        (Some(_), Some(_)) => return Err(s.error("t_end", "give either steps or t_end, not both")),
+        (None, None) => return Err(s.error("steps", "missing (give steps or t_end)")),
+        (Some(_), None) => s.integer("steps", None, 1, u32::MAX as u64)?,
+        (None, Some(_)) => {
+            let t_end = s.positive("t_end", None)?;
+            let steps = (t_end / dt).round();
+            if steps < 1.0 || steps > u32::MAX as f64 {
+                return Err(s.error("t_end", format!("gives {steps} steps of dt = {dt}")));
+            }
+            steps as u64
+        }
+    };
+    s.finish()?;
+    Ok(RunSpec { dt, steps })
+}
+
+fn output(s: Section) -> Result<OutputSpec, SceneError> {
+    let view = match s.numbers("view")? {
+        None => None,
+        Some(v) => {
+            let v: [f64; 4] = v
+                .try_into()
+                .map_err(|_| s.error("view", "expected four numbers [xmin, xmax, ymin, ymax]"))?;
+            if !(v[0] < v[1] && v[2] < v[3]) {
+                return Err(s.error("view", "needs xmin < xmax and ymin < ymax"));
+            }
+            Some(v)
+        }
+    };
+    let o = OutputSpec {
+        dir: s.string("dir")?.map(PathBuf::from),
+        every: s.integer("every", Some(10), 1, u32::MAX as u64)?,
+        snapshots: s.integer("snapshots", Some(0), 0, u32::MAX as u64)?,
+        field: s.boolean("field", false)?,
+        streamlines: s.boolean("streamlines", false)?,
+        width: s.integer("width", Some(640), 64, 8192)? as usize,
+        view,
+    };
+    s.finish()?;
+    Ok(o)
+}

@@ -1,0 +1,183 @@
+//! Running a scene: the time loop, with a row of diagnostics, the particle
+//! states and a checkpoint every `[output] every` steps, snapshots every
+//! `[output] snapshots` steps (and at both ends), and the plots at the end.
+//! A step that fails (a solve that does not converge, overlapping particles)
+//! stops the run after writing what it has, checkpoint included.
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use janus::step::StepReport;
+use janus::Simulation;
+
+use crate::checkpoint::Checkpoint;
+use crate::output::{self, Layout};
+use crate::progress::Progress;
+use crate::scene::Scene;
+use crate::series::{self, Row};
+use crate::setup::{self, Start};
+use crate::snapshot::snapshot;
+
+/// A run to do.
+#[derive(Debug, Clone)]
+pub struct Job {
+    pub scene: Scene,
+    /// The scene file's name and text (kept in the checkpoint).
+    pub scene_file: String,
+    pub scene_text: String,
+    pub out: PathBuf,
+    /// Continue from this checkpoint instead of the scene's particles.
+    pub resume: Option<Checkpoint>,
+    /// No progress lines.
+    pub quiet: bool,
+}
+
+/// What a finished run leaves.
+#[derive(Debug, Clone)]
+pub struct Summary {
+    pub out: PathBuf,
+    pub rows: Vec<Row>,
+    pub checkpoint: Checkpoint,
+}
+
+struct Runner<'a> {
+    job: &'a Job,
+    layout: Layout,
+    sim: Simulation,
+    reference: Start,
+    rows: Vec<Row>,
+}
+
+impl Runner<'_> {
+    /// Records the current state: a row, the particles, the checkpoint.
+    /// `last` is the report of the step that led here and when it started:
+    /// the row's step time runs from then to the end of the diagnostics.
+    fn record(&mut self, last: Option<(&StepReport, Instant)>) -> Result<(), String> {
+        let d = self
+            .sim
+            .diagnostics()
+            .map_err(|e| format!("diagnostics at step {}: {e}", self.sim.steps()))?;
+        let row = Row {
+            step: self.sim.steps(),
+            t: self.sim.time(),
+            f: d.energy.total(),
+            f_hydrophobic: d.energy.hydrophobic,
+            f_repulsion: d.energy.repulsion,
+            s2: d.s2,
+            s2_local: d.local_s2,
+            strain: d.strain,
+            area_fraction: d.area_fraction,
+            com: d.center_of_mass,
+            gmres_hydrophobic: last.and_then(|(r, _)| r.hydrophobic.map(|s| s.iterations)),
+            gmres_mobility: last.and_then(|(r, _)| r.mobility.map(|s| s.iterations)),
+            step_seconds: last.map(|(_, started)| started.elapsed().as_secs_f64()),
+        };
+        self.rows.push(row);
+        let csv = output::particles_csv(&mut self.sim)?;
+        output::write(&self.layout.particles(row.step), csv)?;
+        output::write_series(&self.layout, &self.job.scene.name, &self.rows)?;
+        self.checkpoint()
+            .write(&self.layout.checkpoint())
+            .map_err(|e| format!("{}: {e}", self.layout.checkpoint().display()))
+    }
+
+    fn checkpoint(&self) -> Checkpoint {
+        setup::checkpoint_of(
+            &self.sim,
+            &self.reference,
+            &self.job.scene_file,
+            &self.job.scene_text,
+        )
+    }
+
+    fn snapshot(&mut self) -> Result<(), String> {
+        let label = format!("{}  t = {:.1} ns", self.job.scene.name, self.sim.time());
+        let canvas = snapshot(&mut self.sim, &self.job.scene.output, &label)?;
+        output::write(&self.layout.snapshot(self.sim.steps()), canvas.png())
+    }
+}
+
+/// Runs `job` to the scene's last step.
+pub fn run(job: &Job) -> Result<Summary, String> {
+    let layout = Layout {
+        dir: job.out.clone(),
+    };
+    layout.create()?;
+    output::write(&layout.scene(), &job.scene_text)?;
+    let (sim, reference, rows) = match &job.resume {
+        None => {
+            let start = setup::initial_particles(&job.scene)?;
+            (setup::simulation(&job.scene, &start)?, start, Vec::new())
+        }
+        Some(c) => {
+            let reference = Start {
+                x: c.reference_x.clone(),
+                y: c.reference_y.clone(),
+                theta: c.state.theta.clone(),
+                b: c.b.clone(),
+                radius: c.radius.clone(),
+            };
+            let sim = setup::resumed(&job.scene, c)?;
+            // the rows up to the checkpoint, from the earlier run's series
+            let rows = std::fs::read_to_string(layout.series_csv())
+                .ok()
+                .and_then(|text| series::from_csv(&text))
+                .unwrap_or_default()
+                .into_iter()
+                .filter(|r| r.step <= c.state.steps)
+                .collect();
+            (sim, reference, rows)
+        }
+    };
+    let mut r = Runner {
+        job,
+        layout,
+        sim,
+        reference,
+        rows,
+    };
+    let spec = &job.scene.output;
+    let total = job.scene.run.steps;
+    if r.rows.last().map(|row| row.step) != Some(r.sim.steps()) {
+        r.record(None)?;
+    }
+    if job.resume.is_none() {
+        r.snapshot()?;
+    }
+    let mut progress = Progress::new(&job.scene.name, r.sim.steps(), total, job.quiet);
+    while r.sim.steps() < total {
+        let started = Instant::now();
+        let report = match r.sim.step(job.scene.run.dt) {
+            Ok(report) => report,
+            Err(e) => {
+                let _ = output::write_plots(&r.layout, &job.scene.name, &r.rows);
+                return Err(format!(
+                    "step {} (t = {} ns) failed: {e}; the output up to step {} is in {}",
+                    r.sim.steps() + 1,
+                    r.sim.time(),
+                    r.rows.last().map_or(0, |row| row.step),
+                    job.out.display()
+                ));
+            }
+        };
+        let k = r.sim.steps();
+        if k.is_multiple_of(spec.every) || k == total {
+            r.record(Some((&report, started)))?;
+        }
+        if (spec.snapshots > 0 && k.is_multiple_of(spec.snapshots)) || k == total {
+            r.snapshot()?;
+        }
+        progress.update(
+            k,
+            r.sim.time(),
+            r.rows.last().filter(|row| row.step == k).map(|row| row.f),
+        );
+    }
+    output::write_series(&r.layout, &job.scene.name, &r.rows)?;
+    output::write_plots(&r.layout, &job.scene.name, &r.rows)?;
+    Ok(Summary {
+        out: job.out.clone(),
+        checkpoint: r.checkpoint(),
+        rows: r.rows,
+    })
+}

@@ -1,0 +1,207 @@
+//! The time series of a run: one [`Row`] per output step, written as CSV
+//! (`series.csv`) and JSON (`series.json`, one array per column). Numbers are
+//! printed in Rust's shortest round-trip form, so reading the CSV back (as a
+//! resumed run does) gives the same values bit for bit. A missing value (the
+//! first row has no solve yet; `E` or `S2~` may be undefined) is an empty CSV
+//! field and a JSON `null`.
+
+use std::fmt::Write as _;
+
+/// The column names, in order; units in `docs/scenes.md`.
+pub const COLUMNS: [&str; 14] = [
+    "step",
+    "t",
+    "F",
+    "F_hydrophobic",
+    "F_repulsion",
+    "S2",
+    "S2_local",
+    "E",
+    "area_fraction",
+    "com_x",
+    "com_y",
+    "gmres_hydrophobic",
+    "gmres_mobility",
+    "step_seconds",
+];
+
+/// The diagnostics of one output step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Row {
+    pub step: u64,
+    /// Time, ns.
+    pub t: f64,
+    /// Free energy, pN (total, hydrophobic, repulsion).
+    pub f: f64,
+    pub f_hydrophobic: f64,
+    pub f_repulsion: f64,
+    pub s2: f64,
+    pub s2_local: Option<f64>,
+    pub strain: Option<f64>,
+    pub area_fraction: f64,
+    pub com: [f64; 2],
+    /// GMRES iterations of the two solves of the step that led here.
+    pub gmres_hydrophobic: Option<usize>,
+    pub gmres_mobility: Option<usize>,
+    /// Wall time of that step (with its diagnostics), s.
+    pub step_seconds: Option<f64>,
+}
+
+impl Row {
+    /// The row's values as text, `None` for missing ones.
+    fn fields(&self) -> [Option<String>; 14] {
+        let num = |v: f64| Some(format!("{v}"));
+        let opt = |v: Option<f64>| v.map(|v| format!("{v}"));
+        let int = |v: Option<usize>| v.map(|v| v.to_string());
+        [
+            Some(self.step.to_string()),
+            num(self.t),
+            num(self.f),
+            num(self.f_hydrophobic),
+            num(self.f_repulsion),
+            num(self.s2),
+            opt(self.s2_local),
+            opt(self.strain),
+            num(self.area_fraction),
+            num(self.com[0]),
+            num(self.com[1]),
+            int(self.gmres_hydrophobic),
+            int(self.gmres_mobility),
+            opt(self.step_seconds),
+        ]
+    }
+
+    fn from_fields(f: &[&str]) -> Option<Row> {
+        if f.len() != COLUMNS.len() {
+            return None;
+        }
+        let opt = |s: &str| match s {
+            "" => Some(None),
+            s => s.parse::<f64>().ok().map(Some),
+        };
+        let num = |s: &str| s.parse::<f64>().ok();
+        let int = |s: &str| match s {
+            "" => Some(None),
+            s => s.parse::<usize>().ok().map(Some),
+        };
+        Some(Row {
+            step: f[0].parse().ok()?,
+            t: num(f[1])?,
+            f: num(f[2])?,
+            f_hydrophobic: num(f[3])?,
+            f_repulsion: num(f[4])?,
+            s2: num(f[5])?,
+            s2_local: opt(f[6])?,
+            strain: opt(f[7])?,
+            area_fraction: num(f[8])?,
+            com: [num(f[9])?, num(f[10])?],
+            gmres_hydrophobic: int(f[11])?,
+            gmres_mobility: int(f[12])?,
+            step_seconds: opt(f[13])?,
+        })
+    }
+}
+
+/// The series as CSV, with a header line.
+pub fn to_csv(rows: &[Row]) -> String {
+    let mut out = COLUMNS.join(",");
+    out.push('\n');
+    for r in rows {
+        let f: Vec<String> = r
+            .fields()
+            .into_iter()
+            .map(Option::unwrap_or_default)
+            .collect();
+        out.push_str(&f.join(","));
+        out.push('\n');
+    }
+    out
+}
+
+/// Reads a series written by [`to_csv`]; `None` if it is not one.
+pub fn from_csv(text: &str) -> Option<Vec<Row>> {
+    let mut lines = text.lines();
+    if lines.next()? != COLUMNS.join(",") {
+        return None;
+    }
+    lines
+        .map(|l| Row::from_fields(&l.split(',').collect::<Vec<_>>()))
+        .collect()
+}
+
+/// The series as JSON: `{"scene": name, "columns": {column: [values]}}`.
+pub fn to_json(name: &str, rows: &[Row]) -> String {
+    let mut out = String::new();
+    let _ = write!(
+        out,
+        "{{\n  \"scene\": {},\n  \"columns\": {{",
+        json_string(name)
+    );
+    let fields: Vec<_> = rows.iter().map(Row::fields).collect();
+    for (c, column) in COLUMNS.iter().enumerate() {
+        let values: Vec<&str> = fields
+            .iter()
+            .map(|f| f[c].as_deref().unwrap_or("null"))
+            .collect();
+        let comma = if c + 1 < COLUMNS.len() { "," } else { "" };
+        let _ = write!(out, "\n    \"{column}\": [{}]{comma}", values.join(", "));
+    }
+    out.push_str("\n  }\n}\n");
+    out
+}
+
+/// A JSON string literal.
+fn json_string(s: &str) -> String {
+    let mut out = String::from("\"");
+    for ch in s.chars() {
+        match ch {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            c if (c as u32) < 0x20 => {
+                let _ = write!(out, "\\u{:04x}", c as u32);
+            }
+            c => out.push(c),
+        }
+    }
+    out.push('"');
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn row(step: u64) -> Row {
+        Row {
+            step,
+            t: 0.1 + 0.2,
+            f: -12.5,
+            f_hydrophobic: -13.0,
+            f_repulsion: 0.5,
+            s2: 0.25,
+            s2_local: None,
+            strain: Some(1e-17),
+            area_fraction: 0.33,
+            com: [1.0 / 3.0, -2.0],
+            gmres_hydrophobic: Some(7),
+            gmres_mobility: None,
+            step_seconds: Some(0.4),
+        }
+    }
+
+    #[test]
+    fn csv_round_trip_is_exact_and_json_has_nulls() {
+        let rows = vec![row(0), row(10)];
+        let csv = to_csv(&rows);
+        assert_eq!(from_csv(&csv).unwrap(), rows);
+        assert_eq!(
+            csv.lines().nth(1).unwrap().split(',').count(),
+            COLUMNS.len()
+        );
+        let json = to_json("a \"b\"", &rows);
+        assert!(json.contains("\"S2_local\": [null, null]"));
+        assert!(json.contains("\"scene\": \"a \\\"b\\\"\""));
+        assert!(json.contains("\"t\": [0.30000000000000004, 0.30000000000000004]"));
+        assert!(from_csv("x,y\n1,2\n").is_none());
+    }
+}

@@ -1,0 +1,173 @@
+//! A scene onto the kernel: the initial particles, the flow, the options, and
+//! the [`Simulation`] (fresh, or restored from a checkpoint).
+
+use std::f64::consts::PI;
+
+use janus::config::lattice::square_lattice;
+use janus::config::random_box::random_box;
+use janus::config::vesicle::vesicle;
+use janus::flow::Flow;
+use janus::simulation::{Options, Particles, Simulation};
+
+use crate::checkpoint::Checkpoint;
+use crate::scene::{FlowSpec, Initial, Scene};
+
+/// Initial particles as owned arrays.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Start {
+    pub x: Vec<f64>,
+    pub y: Vec<f64>,
+    pub theta: Vec<f64>,
+    pub b: Vec<f64>,
+    pub radius: Vec<f64>,
+}
+
+impl Start {
+    fn uniform(c: janus::config::Configuration, b: f64) -> Start {
+        Start {
+            b: vec![b; c.len()],
+            x: c.x,
+            y: c.y,
+            theta: c.theta,
+            radius: c.radius,
+        }
+    }
+
+    fn particles(&self) -> Particles<'_> {
+        Particles {
+            x: &self.x,
+            y: &self.y,
+            theta: &self.theta,
+            b: &self.b,
+            radius: &self.radius,
+        }
+    }
+
+    /// Translates the particles so that their centre of mass is the origin.
+    fn recenter(&mut self) {
+        let n = self.x.len() as f64;
+        let (cx, cy) = (
+            self.x.iter().sum::<f64>() / n,
+            self.y.iter().sum::<f64>() / n,
+        );
+        self.x.iter_mut().for_each(|v| *v -= cx);
+        self.y.iter_mut().for_each(|v| *v -= cy);
+    }
+}
+
+/// The initial particles of `scene`.
+pub fn initial_particles(scene: &Scene) -> Result<Start, String> {
+    let p = &scene.particles;
+    let kernel = |e: janus::Error| format!("[particles]: {e}");
+    let b = p.b.unwrap_or(1.0);
+    let mut start = match &p.initial {
+        Initial::RandomBox {
+            count,
+            width,
+            height,
+            min_gap,
+            seed,
+        } => Start::uniform(
+            random_box(*count, *width, *height, p.radius, *min_gap, *seed).map_err(kernel)?,
+            b,
+        ),
+        Initial::Vesicle { count, gap, center } => {
+            Start::uniform(vesicle(*count, p.radius, *gap, *center).map_err(kernel)?, b)
+        }
+        Initial::Lattice {
+            nx,
+            ny,
+            spacing,
+            theta,
+            alternate,
+        } => {
+            let director = |_: usize, iy: usize| match *alternate && iy % 2 == 1 {
+                true => theta + PI,
+                false => *theta,
+            };
+            Start::uniform(
+                square_lattice(*nx, *ny, *spacing, p.radius, director).map_err(kernel)?,
+                b,
+            )
+        }
+        Initial::List { x, y, theta } => Start {
+            x: x.clone(),
+            y: y.clone(),
+            theta: theta.clone(),
+            b: vec![b; x.len()],
+            radius: vec![p.radius; x.len()],
+        },
+        Initial::Checkpoint { path } => {
+            let c = Checkpoint::read(path).map_err(|e| format!("[particles] path: {e}"))?;
+            Start {
+                b: p.b.map_or(c.b, |b| vec![b; c.state.x.len()]),
+                x: c.state.x,
+                y: c.state.y,
+                theta: c.state.theta,
+                radius: c.radius,
+            }
+        }
+    };
+    if p.recenter {
+        start.recenter();
+    }
+    Ok(start)
+}
+
+/// The kernel's flow for a scene's.
+pub fn kernel_flow(flow: FlowSpec) -> Flow {
+    match flow {
+        FlowSpec::None => Flow::None,
+        FlowSpec::Shear { rate } => Flow::Shear { rate },
+        FlowSpec::TaylorGreen { amplitude, length } => Flow::TaylorGreen { amplitude, length },
+    }
+}
+
+/// A simulation of `scene` from `start` (its reference configuration too).
+pub fn simulation(scene: &Scene, start: &Start) -> Result<Simulation, String> {
+    let options = Options {
+        points: scene.points,
+        gmres: scene.gmres,
+        effects: scene.effects,
+    };
+    Simulation::new(
+        scene.params,
+        options,
+        kernel_flow(scene.flow),
+        start.particles(),
+    )
+    .map_err(|e| format!("setting up the simulation: {e}"))
+}
+
+/// The simulation of `scene` continued from `checkpoint`.
+pub fn resumed(scene: &Scene, checkpoint: &Checkpoint) -> Result<Simulation, String> {
+    let start = Start {
+        x: checkpoint.reference_x.clone(),
+        y: checkpoint.reference_y.clone(),
+        theta: checkpoint.state.theta.clone(),
+        b: checkpoint.b.clone(),
+        radius: checkpoint.radius.clone(),
+    };
+    let mut sim = simulation(scene, &start)?;
+    sim.set_state(&checkpoint.state)
+        .map_err(|e| format!("restoring the checkpoint: {e}"))?;
+    Ok(sim)
+}
+
+/// The checkpoint of `sim`'s current state.
+pub fn checkpoint_of(
+    sim: &Simulation,
+    reference: &Start,
+    scene_file: &str,
+    scene_text: &str,
+) -> Checkpoint {
+    Checkpoint {
+        scene_text: scene_text.to_owned(),
+        scene_file: scene_file.to_owned(),
+        state: sim.state(),
+        b: sim.shifts().to_vec(),
+        radius: sim.radii().to_vec(),
+        reference_x: reference.x.clone(),
+        reference_y: reference.y.clone(),
+    }
+}

@@ -1,0 +1,126 @@
+//! Snapshots like the paper's figures: each disk drawn with its boundary
+//! coloured by `g = a (b + cos alpha)` from blue (its minimum, the head) to
+//! red (its maximum, the tail); optionally the water order parameter `u`
+//! behind them as a false-colour map, and streamlines of the fluid velocity.
+
+use janus::Simulation;
+
+use crate::colormap;
+use crate::font::draw_text;
+use crate::raster::{Canvas, View, BLACK, WHITE};
+use crate::scene::OutputSpec;
+use crate::streamlines::{streamlines, VelocityGrid};
+
+/// Pixels per cell of the grid on which `u` is evaluated.
+const FIELD_CELL: usize = 4;
+/// Velocity samples across the picture's width for the streamlines.
+const VELOCITY_SAMPLES: usize = 48;
+/// Margin around the particles of an automatic view, nm.
+const MARGIN: f64 = 4.0;
+
+/// The world rectangle `[xmin, xmax, ymin, ymax]` shown: the scene's, or the
+/// particles' bounding box with a margin.
+pub fn frame(sim: &Simulation, spec: &OutputSpec) -> [f64; 4] {
+    if let Some(v) = spec.view {
+        return v;
+    }
+    let d = sim.disks();
+    let mut f = [
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    ];
+    for i in 0..d.len() {
+        let r = d.radius[i] + MARGIN;
+        f = [
+            f[0].min(d.x[i] - r),
+            f[1].max(d.x[i] + r),
+            f[2].min(d.y[i] - r),
+            f[3].max(d.y[i] + r),
+        ];
+    }
+    f
+}
+
+/// The picture of the current state of `sim`, `label` in the top-left corner.
+pub fn snapshot(sim: &mut Simulation, spec: &OutputSpec, label: &str) -> Result<Canvas, String> {
+    let f = frame(sim, spec);
+    let width = spec.width;
+    let scale = width as f64 / (f[1] - f[0]);
+    let height = (((f[3] - f[2]) * scale).round() as usize).clamp(16, 4 * width);
+    let view = View {
+        xmin: f[0],
+        ymax: f[3],
+        scale,
+    };
+    let mut canvas = Canvas::new(width, height, WHITE);
+    if spec.field {
+        paint_order_parameter(sim, &view, &mut canvas)?;
+    }
+    if spec.streamlines {
+        let grid = VelocityGrid::sample(sim, &view, width, height, VELOCITY_SAMPLES)?;
+        for line in streamlines(&grid) {
+            let pixels: Vec<[f64; 2]> = line.iter().map(|p| view.pixel(p[0], p[1])).collect();
+            canvas.polyline(&pixels, 1.0, [110, 110, 110]);
+        }
+    }
+    draw_particles(sim, &view, &mut canvas);
+    draw_text(&mut canvas, 6, 6, label, 2, BLACK);
+    Ok(canvas)
+}
+
+/// The disks, their boundaries coloured by `g`.
+fn draw_particles(sim: &Simulation, view: &View, canvas: &mut Canvas) {
+    let d = sim.disks();
+    for i in 0..d.len() {
+        let [cx, cy] = view.pixel(d.x[i], d.y[i]);
+        let r = d.radius[i] * view.scale;
+        let theta = d.theta[i];
+        canvas.disk(cx, cy, r, [235, 235, 235]);
+        // g = a (b + cos alpha) runs from a (b - 1) to a (b + 1) whatever b
+        canvas.annulus(cx, cy, (0.72 * r).min(r - 1.5), r, |angle| {
+            colormap::rainbow(0.5 * (1.0 + (angle - theta).cos()))
+        });
+    }
+}
+
+/// `u` on a grid of `FIELD_CELL`-pixel cells whose centres are outside every
+/// disk; cells inside stay white.
+fn paint_order_parameter(
+    sim: &mut Simulation,
+    view: &View,
+    canvas: &mut Canvas,
+) -> Result<(), String> {
+    let (nx, ny) = (
+        canvas.width.div_ceil(FIELD_CELL),
+        canvas.height.div_ceil(FIELD_CELL),
+    );
+    let (mut tx, mut ty, mut cells) = (Vec::new(), Vec::new(), Vec::new());
+    let d = sim.disks();
+    for j in 0..ny {
+        for i in 0..nx {
+            let (px, py) = (
+                i * FIELD_CELL + FIELD_CELL / 2,
+                j * FIELD_CELL + FIELD_CELL / 2,
+            );
+            let [x, y] = view.world(px.min(canvas.width - 1), py.min(canvas.height - 1));
+            let outside = (0..d.len()).all(|k| (x - d.x[k]).hypot(y - d.y[k]) > 1.01 * d.radius[k]);
+            if outside {
+                tx.push(x);
+                ty.push(y);
+                cells.push((i, j));
+            }
+        }
+    }
+    let mut u = vec![0.0; tx.len()];
+    sim.order_parameter(&tx, &ty, &mut u)
+        .map_err(|e| format!("order parameter field: {e}"))?;
+    let scale = u.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1e-300);
+    for (&(i, j), &v) in cells.iter().zip(&u) {
+        let c = colormap::order_parameter(v, scale, 0.35);
+        let (x0, y0) = ((i * FIELD_CELL) as i64, (j * FIELD_CELL) as i64);
+        canvas.fill_rect(x0, y0, x0 + FIELD_CELL as i64, y0 + FIELD_CELL as i64, c);
+    }
+    Ok(())
+}
