@@ -12,10 +12,12 @@ use crate::run::{run, Job};
 /// The default scene, embedded so that the runner works from any folder.
 pub const DEFAULT_SCENE: &str = include_str!("../../scenes/default.toml");
 
-const USAGE: &str = "usage: scene [SCENE.toml] [--out DIR] [--resume CHECKPOINT] [--quiet]
+const USAGE: &str =
+    "usage: scene [SCENE.toml] [--out DIR] [--resume CHECKPOINT] [--steps N] [--quiet]
   SCENE.toml  scene file (default: the embedded 60-particle relaxation, scenes/default.toml)
   --out DIR   output folder (default: [output] dir, else out/<scene name>)
   --resume F  continue the run stored in checkpoint F to the scene's last step
+  --steps N   stop at step N instead of the scene's [run] steps (a shortened run)
   --quiet     no progress lines on stderr";
 
 /// Parsed arguments.
@@ -24,6 +26,7 @@ pub struct Args {
     pub scene: Option<PathBuf>,
     pub out: Option<PathBuf>,
     pub resume: Option<PathBuf>,
+    pub steps: Option<u64>,
     pub quiet: bool,
 }
 
@@ -40,6 +43,17 @@ pub fn parse_args(args: &[String]) -> Result<Args, String> {
         match arg.as_str() {
             "--out" => a.out = Some(value("--out")?),
             "--resume" => a.resume = Some(value("--resume")?),
+            "--steps" => {
+                let v = value("--steps")?;
+                let n = v
+                    .to_str()
+                    .and_then(|s| s.parse::<u64>().ok())
+                    .filter(|&n| n > 0);
+                a.steps = Some(n.ok_or(format!(
+                    "--steps needs a positive integer, found {}",
+                    v.display()
+                ))?);
+            }
             "--quiet" => a.quiet = true,
             "-h" | "--help" => return Err(USAGE.to_owned()),
             flag if flag.starts_with('-') => return Err(format!("unknown option {flag}\n{USAGE}")),
@@ -64,7 +78,10 @@ pub fn job(args: &Args) -> Result<Job, String> {
         (None, Some(c)) => (c.scene_file.clone(), c.scene_text.clone()),
         (None, None) => ("scenes/default.toml".to_owned(), DEFAULT_SCENE.to_owned()),
     };
-    let scene = parse_scene(&file, &text).map_err(|e| e.to_string())?;
+    let mut scene = parse_scene(&file, &text).map_err(|e| e.to_string())?;
+    if let Some(steps) = args.steps {
+        scene.run.steps = steps;
+    }
     if let Some(c) = &resume {
         if c.state.steps > scene.run.steps {
             return Err(format!(

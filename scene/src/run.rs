@@ -102,8 +102,6 @@ pub fn run(job: &Job) -> Result<Summary, String> {
     let layout = Layout {
         dir: job.out.clone(),
     };
-    layout.create()?;
-    output::write(&layout.scene(), &job.scene_text)?;
     let (sim, reference, rows) = match &job.resume {
         None => {
             let start = setup::initial_particles(&job.scene)?;
@@ -129,6 +127,8 @@ pub fn run(job: &Job) -> Result<Summary, String> {
             (sim, reference, rows)
         }
     };
+    layout.create()?;
+    output::write(&layout.scene(), &job.scene_text)?;
     let mut r = Runner {
         job,
         layout,

@@ -1,0 +1,143 @@
+//! A short scene end to end through the runner: every output file exists and
+//! holds what `docs/scenes.md` says.
+
+use std::path::{Path, PathBuf};
+
+use janus_scene::checkpoint::Checkpoint;
+use janus_scene::parse::parse_scene;
+use janus_scene::run::{run, Job};
+use janus_scene::series::{from_csv, COLUMNS};
+
+const SCENE: &str = r#"
+name = "e2e"
+[particles]
+kind = "random_box"
+count = 6
+width = 12.0
+height = 12.0
+seed = 3
+b = 1.0
+[flow]
+kind = "shear"
+rate = 0.05
+[run]
+dt = 0.2
+steps = 20
+[output]
+every = 5
+snapshots = 10
+field = true
+streamlines = true
+width = 320
+"#;
+
+fn temp_dir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("janus-scene-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    dir
+}
+
+/// Width and height from a PNG's IHDR, after checking the signature.
+fn png_size(path: &Path) -> (u32, u32) {
+    let bytes = std::fs::read(path).unwrap();
+    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "{}", path.display());
+    assert_eq!(&bytes[12..16], b"IHDR");
+    assert_eq!(&bytes[bytes.len() - 8..bytes.len() - 4], b"IEND");
+    let be = |k: usize| u32::from_be_bytes(bytes[k..k + 4].try_into().unwrap());
+    (be(16), be(20))
+}
+
+#[test]
+fn short_scene_writes_every_output() {
+    let out = temp_dir("e2e");
+    let job = Job {
+        scene: parse_scene("e2e.toml", SCENE).unwrap(),
+        scene_file: "e2e.toml".into(),
+        scene_text: SCENE.into(),
+        out: out.clone(),
+        resume: None,
+        quiet: true,
+    };
+    let summary = run(&job).unwrap();
+
+    // time series: a row every 5 steps, both ends included
+    let csv = std::fs::read_to_string(out.join("series.csv")).unwrap();
+    assert_eq!(csv.lines().next().unwrap(), COLUMNS.join(","));
+    let rows = from_csv(&csv).unwrap();
+    assert_eq!(rows, summary.rows);
+    assert_eq!(
+        rows.iter().map(|r| r.step).collect::<Vec<_>>(),
+        [0, 5, 10, 15, 20]
+    );
+    for r in &rows {
+        assert!((r.t - 0.2 * r.step as f64).abs() < 1e-12);
+        for v in [
+            r.f,
+            r.f_hydrophobic,
+            r.f_repulsion,
+            r.s2,
+            r.area_fraction,
+            r.com[0],
+            r.com[1],
+        ] {
+            assert!(v.is_finite());
+        }
+        assert!((r.f - r.f_hydrophobic - r.f_repulsion).abs() <= 1e-12 * r.f.abs());
+        // S2 as printed in the paper lies in [1/4, 1] in 2D
+        assert!((0.25..=1.0).contains(&r.s2));
+        assert!(r.strain.is_some_and(f64::is_finite));
+        if r.step > 0 {
+            assert!(r.gmres_hydrophobic.is_some_and(|k| k > 0));
+            assert!(r.gmres_mobility.is_some_and(|k| k > 0));
+            assert!(r.step_seconds.is_some_and(|s| s > 0.0));
+        }
+    }
+    // the reference configuration is the initial one
+    assert!(rows[0].strain.unwrap() < 1e-12);
+    // hydrophobic attraction relaxes: the free energy falls
+    assert!(rows[4].f < rows[0].f, "{} -> {}", rows[0].f, rows[4].f);
+
+    let json = std::fs::read_to_string(out.join("series.json")).unwrap();
+    assert!(json.contains("\"scene\": \"e2e\""));
+    for c in COLUMNS {
+        assert!(json.contains(&format!("\"{c}\": [")), "{c}");
+    }
+    assert!(json.contains("\"gmres_mobility\": [null, "));
+
+    // per-particle states at each output step
+    for step in [0, 5, 10, 15, 20] {
+        let text =
+            std::fs::read_to_string(out.join(format!("particles/step_{step:07}.csv"))).unwrap();
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines[0], "i,x,y,theta,b,radius,vx,vy,omega,fx,fy,torque");
+        assert_eq!(lines.len(), 7);
+        for line in &lines[1..] {
+            let v: Vec<f64> = line.split(',').map(|s| s.parse().unwrap()).collect();
+            assert_eq!(v.len(), 12);
+            assert!(v.iter().all(|x| x.is_finite()));
+            assert_eq!([v[4], v[5]], [1.0, 1.25]);
+        }
+    }
+
+    // snapshots at steps 0, 10, 20 (width 320, height from the frame), plots
+    for step in [0, 10, 20] {
+        let (w, h) = png_size(&out.join(format!("snapshots/step_{step:07}.png")));
+        assert_eq!(w, 320);
+        assert!((16..=4 * 320).contains(&h));
+    }
+    assert!(!out.join("snapshots/step_0000005.png").exists());
+    for plot in ["free_energy", "local_order", "strain"] {
+        assert_eq!(png_size(&out.join(format!("{plot}.png"))), (640, 420));
+    }
+
+    // the checkpoint parses and is the final state, bit for bit
+    let c = Checkpoint::read(&out.join("checkpoint.toml")).unwrap();
+    assert_eq!(c.state.steps, 20);
+    assert_eq!(c, summary.checkpoint);
+    assert_eq!(c.scene_text, SCENE);
+    assert_eq!(
+        std::fs::read_to_string(out.join("scene.toml")).unwrap(),
+        SCENE
+    );
+    let _ = std::fs::remove_dir_all(&out);
+}
