@@ -130,6 +130,11 @@ fn short_scene_writes_every_output() {
         assert_eq!(png_size(&out.join(format!("{plot}.png"))), (640, 420));
     }
 
+    let summary_json = std::fs::read_to_string(out.join("summary.json")).unwrap();
+    assert!(summary_json.contains("\"steps\": 20,"), "{summary_json}");
+    // a shear run reports its assembly viscosity (or null if E does not grow)
+    assert!(summary_json.contains("\"mu_asm\": "));
+
     // the checkpoint parses and is the final state, bit for bit
     let c = Checkpoint::read(&out.join("checkpoint.toml")).unwrap();
     assert_eq!(c.state.steps, 20);

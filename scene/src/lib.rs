@@ -19,4 +19,5 @@ pub mod series;
 pub mod setup;
 pub mod snapshot;
 pub mod streamlines;
+pub mod summary;
 pub mod table;

@@ -42,6 +42,9 @@ impl Layout {
             .join("snapshots")
             .join(format!("step_{step:07}.png"))
     }
+    pub fn summary(&self) -> PathBuf {
+        self.dir.join("summary.json")
+    }
     pub fn plot(&self, name: &str) -> PathBuf {
         self.dir.join(format!("{name}.png"))
     }

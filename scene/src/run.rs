@@ -17,6 +17,7 @@ use crate::scene::Scene;
 use crate::series::{self, Row};
 use crate::setup::{self, Start};
 use crate::snapshot::snapshot;
+use crate::summary::summary_json;
 
 /// A run to do.
 #[derive(Debug, Clone)]
@@ -175,6 +176,11 @@ pub fn run(job: &Job) -> Result<Summary, String> {
     }
     output::write_series(&r.layout, &job.scene.name, &r.rows)?;
     output::write_plots(&r.layout, &job.scene.name, &r.rows)?;
+    let summary = summary_json(&job.scene, r.sim.len(), &r.rows);
+    output::write(&r.layout.summary(), &summary)?;
+    if !job.quiet {
+        eprint!("{summary}");
+    }
     Ok(Summary {
         out: job.out.clone(),
         checkpoint: r.checkpoint(),
