@@ -18,11 +18,15 @@ const GRID: Rgb = [225, 225, 225];
 pub fn ticks(lo: f64, hi: f64, target: usize) -> (Vec<f64>, usize) {
     let raw = (hi - lo) / target as f64;
     let power = 10f64.powf(raw.log10().floor());
+    // the 1-2-5 step whose interval count is closest to the target
     let step = [1.0, 2.0, 5.0, 10.0]
         .iter()
         .map(|m| m * power)
-        .find(|s| *s >= raw)
-        .unwrap_or(10.0 * power);
+        .min_by(|a, b| {
+            let miss = |s: f64| ((hi - lo) / s - target as f64).abs();
+            miss(*a).total_cmp(&miss(*b))
+        })
+        .unwrap_or(power);
     let first = (lo / step).ceil() as i64;
     let last = (hi / step).floor() as i64;
     let decimals = (-step.log10().floor()).max(0.0) as usize;
@@ -131,10 +135,13 @@ mod tests {
         let (t, d) = ticks(0.0, 60.0, 6);
         assert_eq!(t, vec![0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0]);
         assert_eq!(d, 0);
+        // range 0.74 over 5 intervals: step 0.1 gives 7.4, 0.2 gives 3.7
         let (t, d) = ticks(0.23, 0.97, 5);
         assert_eq!(d, 1);
-        // step 0.2: 0.4, 0.6, 0.8
         assert_eq!(t.len(), 3);
         assert!((t[0] - 0.4).abs() < 1e-15 && (t[2] - 0.8).abs() < 1e-15);
+        // range 103: step 20 (5.2 intervals), not 50 (2.1)
+        let (t, _) = ticks(35.0, 138.0, 5);
+        assert_eq!(t, vec![40.0, 60.0, 80.0, 100.0, 120.0]);
     }
 }
