@@ -146,3 +146,45 @@ fn short_scene_writes_every_output() {
     );
     let _ = std::fs::remove_dir_all(&out);
 }
+
+#[test]
+fn vesicle_scene_measures_area_and_length() {
+    let text = r#"
+name = "vesicle"
+[particles]
+kind = "vesicle"
+count = 12
+b = 1.0
+[effects]
+hydrodynamics = false
+[run]
+steps = 4
+[output]
+every = 2
+vesicle = true
+width = 128
+"#;
+    let out = temp_dir("vesicle");
+    let job = Job {
+        scene: parse_scene("vesicle.toml", text).unwrap(),
+        scene_file: "vesicle.toml".into(),
+        scene_text: text.into(),
+        out: out.clone(),
+        resume: None,
+        quiet: true,
+    };
+    let summary = run(&job).unwrap();
+    assert_eq!(summary.rows.len(), 3);
+    // the mean leaflet polygon lies between the leaflets: the inner ring's
+    // centres are at R_in >= c + gap/2 = 1.5 from the centre, so its area
+    // exceeds that of a hexagon of circumradius 1.5
+    let hexagon = 1.5 * 1.5 * 3.0 * 3f64.sqrt() / 2.0;
+    for r in &summary.rows {
+        assert!(r.vesicle_area.is_some_and(|a| a > hexagon), "{r:?}");
+        assert!(r.vesicle_length.is_some_and(|l| l > 6.0 * 1.5));
+    }
+    for plot in ["vesicle_area", "vesicle_length"] {
+        assert_eq!(png_size(&out.join(format!("{plot}.png"))), (640, 420));
+    }
+    let _ = std::fs::remove_dir_all(&out);
+}

@@ -101,7 +101,8 @@ pub fn write_series(layout: &Layout, name: &str, rows: &[Row]) -> Result<(), Str
     write(&layout.series_json(), series::to_json(name, rows))
 }
 
-/// Writes the plots of F (kBT/nm), S2~ and E against t (ns).
+/// Writes the plots of F (kBT/nm), S2~ and E against t (ns), and of the
+/// vesicle's relative area and length when they were measured.
 pub fn write_plots(layout: &Layout, name: &str, rows: &[Row]) -> Result<(), String> {
     let curve = |f: &dyn Fn(&Row) -> Option<f64>| -> Vec<[f64; 2]> {
         rows.iter().filter_map(|r| f(r).map(|v| [r.t, v])).collect()
@@ -121,6 +122,30 @@ pub fn write_plots(layout: &Layout, name: &str, rows: &[Row]) -> Result<(), Stri
         ),
         ("strain", "strain E", "E", curve(&|r| r.strain)),
     ];
+    let relative = |f: &dyn Fn(&Row) -> Option<f64>| -> Vec<[f64; 2]> {
+        let first = rows.iter().find_map(f);
+        rows.iter()
+            .filter_map(|r| Some([r.t, f(r)? / first?]))
+            .collect()
+    };
+    let vesicle = [
+        (
+            "vesicle_area",
+            "vesicle area A/A0",
+            "A/A0",
+            relative(&|r| r.vesicle_area),
+        ),
+        (
+            "vesicle_length",
+            "vesicle length L/L0",
+            "L/L0",
+            relative(&|r| r.vesicle_length),
+        ),
+    ];
+    let measured = rows.iter().any(|r| r.vesicle_area.is_some());
+    let plots = plots
+        .into_iter()
+        .chain(vesicle.into_iter().filter(|_| measured));
     for (file, title, ylabel, points) in plots {
         let title = format!("{name}: {title}");
         let canvas = line_plot(&title, "t (ns)", ylabel, &points);

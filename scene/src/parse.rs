@@ -255,6 +255,7 @@ fn output(s: Section) -> Result<OutputSpec, SceneError> {
         snapshots: s.integer("snapshots", Some(0), 0, u32::MAX as u64)?,
         field: s.boolean("field", false)?,
         streamlines: s.boolean("streamlines", false)?,
+        vesicle: s.boolean("vesicle", false)?,
         width: s.integer("width", Some(640), 64, 8192)? as usize,
         view,
     };

@@ -58,6 +58,13 @@ impl Runner<'_> {
             .sim
             .diagnostics()
             .map_err(|e| format!("diagnostics at step {}: {e}", self.sim.steps()))?;
+        let shape = match self.job.scene.output.vesicle {
+            true => {
+                let d = self.sim.disks();
+                janus::diagnostics::vesicle::vesicle_shape(d.x, d.y, d.theta).ok()
+            }
+            false => None,
+        };
         let row = Row {
             step: self.sim.steps(),
             t: self.sim.time(),
@@ -69,6 +76,8 @@ impl Runner<'_> {
             strain: d.strain,
             area_fraction: d.area_fraction,
             com: d.center_of_mass,
+            vesicle_area: shape.map(|s| s.area),
+            vesicle_length: shape.map(|s| s.length),
             gmres_hydrophobic: last.and_then(|(r, _)| r.hydrophobic.map(|s| s.iterations)),
             gmres_mobility: last.and_then(|(r, _)| r.mobility.map(|s| s.iterations)),
             step_seconds: last.map(|(_, started)| started.elapsed().as_secs_f64()),

@@ -86,6 +86,8 @@ pub struct OutputSpec {
     pub field: bool,
     /// Draw streamlines of the fluid velocity.
     pub streamlines: bool,
+    /// Measure the vesicle's area and length at each output step.
+    pub vesicle: bool,
     /// Snapshot width in pixels.
     pub width: usize,
     /// Fixed view `[xmin, xmax, ymin, ymax]`; `None` frames the particles.

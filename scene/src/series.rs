@@ -8,7 +8,7 @@
 use std::fmt::Write as _;
 
 /// The column names, in order; units in `docs/scenes.md`.
-pub const COLUMNS: [&str; 14] = [
+pub const COLUMNS: [&str; 16] = [
     "step",
     "t",
     "F",
@@ -20,6 +20,8 @@ pub const COLUMNS: [&str; 14] = [
     "area_fraction",
     "com_x",
     "com_y",
+    "vesicle_area",
+    "vesicle_length",
     "gmres_hydrophobic",
     "gmres_mobility",
     "step_seconds",
@@ -40,6 +42,10 @@ pub struct Row {
     pub strain: Option<f64>,
     pub area_fraction: f64,
     pub com: [f64; 2],
+    /// Vesicle area (nm^2) and length (nm), mean of the two leaflets, when
+    /// the scene asks for them (`[output] vesicle`).
+    pub vesicle_area: Option<f64>,
+    pub vesicle_length: Option<f64>,
     /// GMRES iterations of the two solves of the step that led here.
     pub gmres_hydrophobic: Option<usize>,
     pub gmres_mobility: Option<usize>,
@@ -49,7 +55,7 @@ pub struct Row {
 
 impl Row {
     /// The row's values as text, `None` for missing ones.
-    fn fields(&self) -> [Option<String>; 14] {
+    fn fields(&self) -> [Option<String>; 16] {
         let num = |v: f64| Some(format!("{v}"));
         let opt = |v: Option<f64>| v.map(|v| format!("{v}"));
         let int = |v: Option<usize>| v.map(|v| v.to_string());
@@ -65,6 +71,8 @@ impl Row {
             num(self.area_fraction),
             num(self.com[0]),
             num(self.com[1]),
+            opt(self.vesicle_area),
+            opt(self.vesicle_length),
             int(self.gmres_hydrophobic),
             int(self.gmres_mobility),
             opt(self.step_seconds),
@@ -95,9 +103,11 @@ impl Row {
             strain: opt(f[7])?,
             area_fraction: num(f[8])?,
             com: [num(f[9])?, num(f[10])?],
-            gmres_hydrophobic: int(f[11])?,
-            gmres_mobility: int(f[12])?,
-            step_seconds: opt(f[13])?,
+            vesicle_area: opt(f[11])?,
+            vesicle_length: opt(f[12])?,
+            gmres_hydrophobic: int(f[13])?,
+            gmres_mobility: int(f[14])?,
+            step_seconds: opt(f[15])?,
         })
     }
 }
@@ -183,6 +193,8 @@ mod tests {
             strain: Some(1e-17),
             area_fraction: 0.33,
             com: [1.0 / 3.0, -2.0],
+            vesicle_area: Some(150.0),
+            vesicle_length: None,
             gmres_hydrophobic: Some(7),
             gmres_mobility: None,
             step_seconds: Some(0.4),

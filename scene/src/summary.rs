@@ -81,6 +81,8 @@ mod tests {
             strain: Some(0.002 * k as f64),
             area_fraction: 0.5,
             com: [0.0, 0.0],
+            vesicle_area: None,
+            vesicle_length: None,
             gmres_hydrophobic: None,
             gmres_mobility: None,
             step_seconds: None,
