@@ -200,7 +200,12 @@ fn flow(s: Section) -> Result<FlowSpec, SceneError> {
 
 fn numerics(s: Section) -> Result<(usize, GmresParams), SceneError> {
     let d = GmresParams::default();
-    let points = s.integer("points", Some(16), 8, 4096)?;
+    let points = s.integer(
+        "points",
+        Some(16),
+        8,
+        janus::geometry::fourier::MAX_POINTS as u64,
+    )?;
     if !points.is_multiple_of(2) {
         return Err(s.error("points", format!("must be even, found {points}")));
     }
