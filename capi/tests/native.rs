@@ -133,24 +133,7 @@ fn an_old_caller_gets_defaults_for_missing_fields() {
         repulsion: 1,
         hydrodynamics: 1,
     };
-    let create_with = |o: *const janus_options| {
-        let mut sim = null_mut();
-        let s = unsafe {
-            janus_simulation_create(
-                &params(),
-                o,
-                3,
-                X.as_ptr(),
-                Y.as_ptr(),
-                THETA.as_ptr(),
-                B.as_ptr(),
-                R.as_ptr(),
-                &mut sim,
-            )
-        };
-        (s, sim)
-    };
-    let (s, sim) = create_with((&old as *const OldOptions).cast());
+    let (s, sim) = try_create((&old as *const OldOptions).cast());
     assert_eq!(s, janus_status::Ok);
     let mut quiescent = options(1, true);
     quiescent.flow = janus_flow::None as i64;
@@ -166,11 +149,7 @@ fn an_old_caller_gets_defaults_for_missing_fields() {
     ] {
         let mut o = options(1, true);
         o.struct_size = size;
-        assert_eq!(
-            create_with(&o).0,
-            janus_status::BadStructSize,
-            "size {size}"
-        );
+        assert_eq!(try_create(&o).0, janus_status::BadStructSize, "size {size}");
     }
     unsafe {
         janus_simulation_free(sim);

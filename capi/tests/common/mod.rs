@@ -33,7 +33,9 @@ pub fn options(threads: i64, hydrodynamics: bool) -> janus_options {
     o
 }
 
-pub fn create(o: &janus_options) -> *mut janus_simulation {
+/// Creates the scene's simulation from options at `o` (which may point at an
+/// older, shorter struct), returning the status and the handle.
+pub fn try_create(o: *const janus_options) -> (janus_status, *mut janus_simulation) {
     let mut sim = null_mut();
     let s = unsafe {
         janus_simulation_create(
@@ -48,6 +50,11 @@ pub fn create(o: &janus_options) -> *mut janus_simulation {
             &mut sim,
         )
     };
+    (s, sim)
+}
+
+pub fn create(o: &janus_options) -> *mut janus_simulation {
+    let (s, sim) = try_create(o);
     assert_eq!(s, janus_status::Ok);
     sim
 }
