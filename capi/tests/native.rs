@@ -170,25 +170,7 @@ fn caller_memory_handle_matches_the_heap_handle() {
         janus_status::Ok
     );
     let mut memory = vec![0u8; bytes];
-    let create_in = |memory: *mut u8, bytes: usize| {
-        let mut sim = null_mut();
-        let s = unsafe {
-            janus_simulation_create_in(
-                &params(),
-                &o,
-                3,
-                X.as_ptr(),
-                Y.as_ptr(),
-                THETA.as_ptr(),
-                B.as_ptr(),
-                R.as_ptr(),
-                memory.cast(),
-                bytes,
-                &mut sim,
-            )
-        };
-        (s, sim)
-    };
+    let create_in = |memory: *mut u8, bytes: usize| try_create_in(&o, memory, bytes);
     assert_eq!(
         create_in(memory.as_mut_ptr(), bytes / 2).0,
         janus_status::BufferTooSmall

@@ -5,8 +5,6 @@
 
 mod common;
 
-use std::ptr::null_mut;
-
 use common::*;
 use janus::*;
 
@@ -21,22 +19,7 @@ fn steps_allocate_nothing() {
             janus_status::Ok
         );
         let mut memory = vec![0u8; bytes];
-        let mut carved = null_mut();
-        let s = unsafe {
-            janus_simulation_create_in(
-                &params(),
-                &o,
-                3,
-                X.as_ptr(),
-                Y.as_ptr(),
-                THETA.as_ptr(),
-                B.as_ptr(),
-                R.as_ptr(),
-                memory.as_mut_ptr().cast(),
-                bytes,
-                &mut carved,
-            )
-        };
+        let (s, carved) = try_create_in(&o, memory.as_mut_ptr(), bytes);
         assert_eq!(s, janus_status::Ok);
         let mut report = unsafe { std::mem::zeroed() };
         assert_eq!(

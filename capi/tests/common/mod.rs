@@ -53,6 +53,31 @@ pub fn try_create(o: *const janus_options) -> (janus_status, *mut janus_simulati
     (s, sim)
 }
 
+/// Creates the scene's simulation in `bytes` of caller memory at `memory`.
+pub fn try_create_in(
+    o: &janus_options,
+    memory: *mut u8,
+    bytes: usize,
+) -> (janus_status, *mut janus_simulation) {
+    let mut sim = null_mut();
+    let s = unsafe {
+        janus_simulation_create_in(
+            &params(),
+            o,
+            3,
+            X.as_ptr(),
+            Y.as_ptr(),
+            THETA.as_ptr(),
+            B.as_ptr(),
+            R.as_ptr(),
+            memory.cast(),
+            bytes,
+            &mut sim,
+        )
+    };
+    (s, sim)
+}
+
 pub fn create(o: &janus_options) -> *mut janus_simulation {
     let (s, sim) = try_create(o);
     assert_eq!(s, janus_status::Ok);
