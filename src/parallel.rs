@@ -25,6 +25,33 @@ where
         .for_each(|(i, c)| f(i, c));
 }
 
+/// Calls `f(i, a_i, b_i)` for the `i`-th chunks of `a` (length `ca`) and `b`
+/// (length `cb`), in parallel as [`for_each_chunk`].
+#[cfg(not(feature = "rayon"))]
+pub fn for_each_chunk_pair<F>(a: &mut [f64], ca: usize, b: &mut [f64], cb: usize, f: F)
+where
+    F: Fn(usize, &mut [f64], &mut [f64]) + Sync + Send,
+{
+    a.chunks_mut(ca)
+        .zip(b.chunks_mut(cb))
+        .enumerate()
+        .for_each(|(i, (x, y))| f(i, x, y));
+}
+
+/// Calls `f(i, a_i, b_i)` for the `i`-th chunks of `a` (length `ca`) and `b`
+/// (length `cb`), in parallel as [`for_each_chunk`].
+#[cfg(feature = "rayon")]
+pub fn for_each_chunk_pair<F>(a: &mut [f64], ca: usize, b: &mut [f64], cb: usize, f: F)
+where
+    F: Fn(usize, &mut [f64], &mut [f64]) + Sync + Send,
+{
+    use rayon::prelude::*;
+    a.par_chunks_mut(ca)
+        .zip(b.par_chunks_mut(cb))
+        .enumerate()
+        .for_each(|(i, (x, y))| f(i, x, y));
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

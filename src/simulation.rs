@@ -11,7 +11,7 @@ use crate::flow::Flow;
 use crate::geometry::{Disks, Fourier};
 use crate::solve::GmresParams;
 use crate::stokes::MobilityWorkspace;
-use crate::yukawa::{ScreenedLaplace, VALUES_PER_DISK};
+use crate::yukawa::{ForceWorkspace, ScreenedLaplace, VALUES_PER_DISK};
 use crate::{Error, Params};
 
 /// Which physics a step simulates. An effect that is off costs nothing: its
@@ -257,6 +257,8 @@ impl StateBuffers {
 pub(crate) struct Scratch {
     /// The hydrophobic stage's values per disk (`yukawa::VALUES_PER_DISK`).
     pub hydrophobic: Vec<f64>,
+    /// The force stage's scratch (with the hydrophobic effect on).
+    pub forces: Option<ForceWorkspace>,
     pub repulsion_x: Vec<f64>,
     pub repulsion_y: Vec<f64>,
     /// Background velocity at the nodes, index `i N + k`.
@@ -312,9 +314,12 @@ impl Simulation {
         if !effects.hydrodynamics {
             crate::stokes::isolated::check_radii(particles.radius)?;
         }
-        let yukawa = match effects.hydrophobic {
-            true => Some(ScreenedLaplace::new(n, nb, options.gmres)?),
-            false => None,
+        let (yukawa, forces) = match effects.hydrophobic {
+            true => (
+                Some(ScreenedLaplace::new(n, nb, options.gmres)?),
+                Some(ForceWorkspace::new(n, nb)?),
+            ),
+            false => (None, None),
         };
         let mobility = match effects.hydrodynamics {
             true => Some(MobilityWorkspace::new(n, nb, options.gmres)?),
@@ -340,6 +345,7 @@ impl Simulation {
             mobility,
             scratch: Scratch {
                 hydrophobic: vec![0.0; VALUES_PER_DISK * nb],
+                forces,
                 repulsion_x: vec![0.0; nb],
                 repulsion_y: vec![0.0; nb],
                 flow_x: vec![0.0; flow_len],

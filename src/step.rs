@@ -188,11 +188,11 @@ impl Simulation {
         d.torque.fill(0.0);
         d.energy = Default::default();
 
-        if let Some(solver) = &mut self.yukawa {
+        if let (Some(solver), Some(work)) = (&mut self.yukawa, &mut self.scratch.forces) {
             let before = solver.evaluations();
             let info = solver.solve(&disks, &self.b, rho)?;
             let out = &mut self.scratch.hydrophobic;
-            let force_evaluations = hydrophobic_forces(solver, gamma, out)?;
+            let force_evaluations = hydrophobic_forces(solver, gamma, work, out)?;
             for (i, o) in out.chunks(VALUES_PER_DISK).enumerate() {
                 d.fx[i] = o[0];
                 d.fy[i] = o[1];

@@ -184,6 +184,71 @@ fn six_cluster_forces_are_minus_energy_gradient() {
     check_energy_gradient(&six_cluster(), 32);
 }
 
+/// The Parseval sums of the forces equal a trapezoid rule of the stress
+/// tensor of the directly evaluated field (every disk's series at every
+/// point): a fine rule, exact to round-off for these band-limited integrands.
+#[test]
+fn spectral_forces_equal_the_trapezoid_rule_of_the_direct_stress() {
+    use janus::yukawa::stress::{bandwidth, stress_tensor};
+    let p = Params::default();
+    let unequal = Config {
+        radius: vec![1.25, 0.7],
+        x: vec![0.0, 2.05],
+        ..pair(0.0, 0.3, 2.0, 1.0)
+    };
+    for (cfg, n) in [
+        (six_cluster(), 16),
+        (pair(0.05, 0.3, 2.0, 1.0), 32),
+        (unequal, 16),
+    ] {
+        let mut solver = ScreenedLaplace::new(n, cfg.len(), tight()).unwrap();
+        solver.solve(&cfg.disks(), &cfg.b, p.rho).unwrap();
+        let h = hydrophobic(&cfg, n, &p, tight());
+        let scale =
+            h.fx.iter()
+                .chain(&h.fy)
+                .fold(0.0_f64, |m, v| m.max(v.abs()));
+        let tscale = h.torque.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        let mut energy = 0.0;
+        for i in 0..cfg.len() {
+            let m = 4 * (bandwidth(&solver, i) + n);
+            let c = cfg.radius[i];
+            let ds = 2.0 * std::f64::consts::PI * c / m as f64;
+            let (mut fx, mut fy, mut t) = (0.0, 0.0, 0.0);
+            for k in 0..m {
+                let psi = 2.0 * std::f64::consts::PI * k as f64 / m as f64;
+                let (f, _, [nx, ny]) = solver.boundary_field(i, psi);
+                let s = stress_tensor(f.u, f.gx, f.gy, p.gamma, p.rho);
+                let (tx, ty) = (s[0][0] * nx + s[0][1] * ny, s[1][0] * nx + s[1][1] * ny);
+                fx += tx * ds;
+                fy += ty * ds;
+                t += c * (-ny * tx + nx * ty) * ds;
+                energy -= p.gamma * p.rho * f.u * (f.gx * nx + f.gy * ny) * ds;
+            }
+            assert!(
+                (fx - h.fx[i]).abs() < 1e-12 * scale,
+                "{i}: fx {fx} vs {}",
+                h.fx[i]
+            );
+            assert!(
+                (fy - h.fy[i]).abs() < 1e-12 * scale,
+                "{i}: fy {fy} vs {}",
+                h.fy[i]
+            );
+            assert!(
+                (t - h.torque[i]).abs() < 1e-12 * tscale,
+                "{i}: torque {t} vs {}",
+                h.torque[i]
+            );
+        }
+        assert!(
+            (energy - h.energy).abs() < 1e-13 * h.energy,
+            "{energy} vs {}",
+            h.energy
+        );
+    }
+}
+
 #[test]
 fn forces_and_torques_balance() {
     let p = Params::default();
@@ -470,4 +535,29 @@ fn bad_input_is_rejected() {
     let mut u = [0.0];
     assert!(s.evaluate(&[0.1], &[0.0], &mut u, None).is_err());
     assert_eq!(u[0], 0.0);
+}
+
+/// A small disk almost touching a large one puts the large disk's circle
+/// within the small one's convergence radius ratio ~1: more modes than the
+/// force stage keeps, reported as an error rather than a silent truncation.
+#[test]
+fn too_many_force_modes_is_an_error() {
+    use janus::yukawa::{hydrophobic_forces, ForceWorkspace, VALUES_PER_DISK};
+    let cfg = Config {
+        radius: vec![1.25, 0.05],
+        x: vec![0.0, 1.3001],
+        ..pair(0.0, 0.3, 2.0, 1.0)
+    };
+    let p = Params::default();
+    let mut solver = ScreenedLaplace::new(16, 2, tight()).unwrap();
+    solver.solve(&cfg.disks(), &cfg.b, p.rho).unwrap();
+    let mut work = ForceWorkspace::new(16, 2).unwrap();
+    let mut out = vec![0.0; 2 * VALUES_PER_DISK];
+    let err = hydrophobic_forces(&solver, p.gamma, &mut work, &mut out).unwrap_err();
+    assert!(matches!(err, Error::InvalidParameter { .. }), "{err:?}");
+    let mut small = ForceWorkspace::new(16, 3).unwrap();
+    assert!(matches!(
+        hydrophobic_forces(&solver, p.gamma, &mut small, &mut out),
+        Err(Error::LengthMismatch { .. })
+    ));
 }

@@ -6,18 +6,19 @@ mod counting;
 
 use common::*;
 use counting::allocations_in;
-use janus::yukawa::{hydrophobic_forces, ScreenedLaplace, VALUES_PER_DISK};
+use janus::yukawa::{hydrophobic_forces, ForceWorkspace, ScreenedLaplace, VALUES_PER_DISK};
 
 #[test]
 fn solve_and_forces_do_not_allocate() {
     let cfg = six_cluster();
     let mut solver = ScreenedLaplace::new(16, cfg.len(), tight()).unwrap();
     let mut out = vec![0.0; VALUES_PER_DISK * cfg.len()];
+    let mut work = ForceWorkspace::new(16, cfg.len()).unwrap();
     let disks = cfg.disks();
     let (allocations, ()) = allocations_in(|| {
         for _ in 0..3 {
             solver.solve(&disks, &cfg.b, 5.0).unwrap();
-            hydrophobic_forces(&solver, 4.1, &mut out).unwrap();
+            hydrophobic_forces(&solver, 4.1, &mut work, &mut out).unwrap();
         }
     });
     assert_eq!(allocations, 0, "allocations during solve");

@@ -9,6 +9,7 @@ pub mod layer;
 pub mod potential;
 pub mod solve;
 pub mod stress;
+pub mod translation;
 
 pub use solve::ScreenedLaplace;
-pub use stress::{hydrophobic_forces, VALUES_PER_DISK};
+pub use stress::{hydrophobic_forces, ForceWorkspace, VALUES_PER_DISK};

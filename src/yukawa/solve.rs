@@ -280,6 +280,12 @@ impl ScreenedLaplace {
         &self.coeffs[j * n..(j + 1) * n]
     }
 
+    /// `K_n(z_j)/K_{n-1}(z_j)` for `n = 1..=N/2 + 1` (see [`bessel_k_ratios`]).
+    pub fn k_ratios(&self, j: usize) -> &[f64] {
+        let h1 = self.fourier.len() / 2 + 1;
+        &self.qz[j * h1..(j + 1) * h1]
+    }
+
     /// Disk `i` as the solve saw it.
     pub fn source(&self, i: usize) -> &SourceDisk {
         &self.sources[i]

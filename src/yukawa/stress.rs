@@ -16,25 +16,45 @@
 //!
 //! `nu` the disk's outward normal. The computed `u` is an exact solution of
 //! eq. SL in the fluid (a sum of exact exterior fields), so `div T = 0` there
-//! and the forces sum to zero up to the quadrature of these circle integrals.
-//! The integrands hold every disk's field. Mode `n` of disk `j`'s field is
-//! bounded by `(c_j/|zeta|)^n` (since `x^n K_n(x)` decreases), and on circle `i`,
+//! and the forces sum to zero up to round-off and the truncation below.
+//!
+//! On circle `i` (angle `psi` from the director, local frame) the field is
+//! `u = sum_m U_m e^{i m psi}`: disk `i`'s own coefficients plus every
+//! neighbour's, translated by Graf's theorem ([`super::translation`]); the
+//! radial derivative `u_r` has coefficients `R_m` (the own part times
+//! `K_m'(z)/(rho K_m(z))`, the neighbours' times `I_m'(z)/(rho I_m(z))`) and the
+//! tangential one `u_t = (1/c) du/dpsi` has `(i m / c) U_m`. With
+//! `nu = e^{i psi}` and `V = u_r + i u_t` the traction is
+//! `T nu = gamma e^{i psi} [u^2/rho - rho V^2]`, so, by Parseval, exactly for
+//! the truncated series (sums over `m >= 0`, `U_{-m} = conj U_m`):
+//!
+//! ```text
+//! F_local = 4 pi gamma c [ (1/rho) sum U_m conj(U_{m+1}) - rho sum V_m conj(V'_{m+1}) ],
+//!           V_m = R_m - (m/c) U_m,  V'_m = R_m + (m/c) U_m,
+//! T_i     = -8 pi gamma rho c sum_{m>=1} m Im(R_m conj(U_m)),
+//! E_i     = -2 pi gamma rho c [ U_0 R_0 + 2 sum_{m>=1} Re(U_m conj(R_m)) ],
+//! ```
+//!
+//! and `F = e^{i theta_i} F_local` in the lab frame.
+//!
+//! Truncation: mode `n` of disk `j`'s field is bounded by `(c_j/|zeta|)^n`
+//! (since `x^n K_n(x)` decreases), and on circle `i`,
 //! `zeta = d_ij + c_i e^{i phi}`, `(c_j/zeta)^n` has Fourier coefficients
 //! `binom(n+m-1, m) (c_j/d_ij)^n (c_i/d_ij)^m` in `phi`. With the solved
-//! coefficients `w_jn`, the neighbours' field on circle `i` thus has no content
-//! above the first `m1` where `sum_j sum_n |w_jn| (c_j/d_ij)^max(n,1)
-//! binom(n+m-1, m) (c_i/d_ij)^m < 1e-17 max|w|` (mode 0, logarithmic for large
+//! coefficients `w_jn`, neighbour `j` contributes nothing above the first
+//! `L_ij` where every `|w_jn| (c_j/d_ij)^max(n,1) binom(n+m-1, m) (c_i/d_ij)^m`
+//! is below `1e-17 max|w| / (Nb (N/2 + 1))` (mode 0, logarithmic for large
 //! `rho`, is bounded like mode 1: its content on circle `i` decays like
-//! `(c_i/d_ij)^m / m`). The integrands are products of that field with itself
-//! and with the circle's own (band-limited to `N/2`); the neighbours' content
-//! decays geometrically, so a product's content at mode `M` is of the order of
-//! that at `M` itself, and the trapezoid rule with `M_i = max(N + 2, m1 + N/2)`
-//! points (even) is exact to round-off. The force balance of the tests (1e-12)
-//! checks this rule.
+//! `(c_i/d_ij)^m / m`). The force balance of the tests (1e-12) checks this
+//! rule.
 
+use alloc::vec::Vec;
+
+use super::layer::bessel_i_ratios;
 use super::solve::ScreenedLaplace;
-use crate::check::length;
-use crate::parallel::for_each_chunk;
+use super::translation::{add_translated, log_derivative_i, log_derivative_k, translation_scratch};
+use crate::check::{length, zeros};
+use crate::parallel::for_each_chunk_pair;
 use crate::Error;
 
 /// The stress tensor `T` (symmetric) at a boundary point with value `u` and
@@ -53,90 +73,238 @@ pub fn stress_tensor(u: f64, gx: f64, gy: f64, gamma: f64, rho: f64) -> [[f64; 2
     ]
 }
 
-/// Number of trapezoid points for circle `i` (see the module doc). Each term
-/// `t_jn(m)` is driven below `1e-17 max|w| / (Nb (N/2 + 1))`, so their sum is
-/// below `1e-17 max|w|`.
-pub fn quadrature_points(solver: &ScreenedLaplace, i: usize) -> usize {
+/// The most modes of a neighbour's field kept on a circle. Equal radii never
+/// need more than about 100 (at contact the series ratio is 1/2); a radius
+/// ratio near contact beyond about 8 can, and is then an error.
+pub const MAX_FORCE_MODES: usize = 512;
+
+/// Values per disk written by [`hydrophobic_forces`]: `fx, fy, torque,
+/// energy` (the energies sum to `F_hyd`) and the number of translated modes.
+pub const VALUES_PER_DISK: usize = 5;
+
+/// Scratch of [`hydrophobic_forces`] for `Nb` disks of `N` nodes, allocated
+/// once.
+#[derive(Debug, Clone)]
+pub struct ForceWorkspace {
+    nb: usize,
+    n: usize,
+    work: Vec<f64>,
+}
+
+/// Length of one disk's share of the scratch: incoming coefficients (real
+/// and imaginary parts, `L + 2` each), `I_m/I_{m-1}` (`L + 2`) and the
+/// translation's scratch.
+fn per_disk(n: usize) -> usize {
+    let modes = MAX_FORCE_MODES + 2;
+    3 * modes + translation_scratch(modes, n)
+}
+
+impl ForceWorkspace {
+    /// Scratch for `nb` disks of `n` nodes.
+    pub fn new(n: usize, nb: usize) -> Result<Self, Error> {
+        let work = zeros(nb.checked_mul(per_disk(n)))?;
+        Ok(ForceWorkspace { nb, n, work })
+    }
+}
+
+/// The threshold of the module doc for the solved coefficients.
+fn threshold(solver: &ScreenedLaplace) -> f64 {
     const EPS: f64 = 1e-17;
-    const MAX_POINTS: usize = 1 << 14;
-    let n = solver.points();
-    let h = n / 2;
-    let nb = solver.disks();
-    let si = solver.source(i);
+    let (nb, h) = (solver.disks(), solver.points() / 2);
     let scale = (0..nb)
         .flat_map(|j| solver.coefficients(j).iter())
         .fold(0.0, |a: f64, w| a.max(w.abs()));
-    let threshold = EPS * scale / (nb * (h + 1)) as f64;
-    let mut m1 = 0;
-    for j in (0..nb).filter(|&j| j != i) {
-        let sj = solver.source(j);
-        let d = libm::hypot(si.x - sj.x, si.y - sj.y);
-        let (p, q) = (sj.radius / d, si.radius / d);
-        let w = solver.coefficients(j);
-        let mut pk = p;
-        for k in 0..=h {
-            let wk = match k {
-                0 => w[0].abs(),
-                _ if k == h => w[n - 1].abs(),
-                _ => w[2 * k - 1].abs() + w[2 * k].abs(),
-            };
-            if k > 1 {
-                pk *= p;
-            }
-            // t(m) = wk p^k' binom(k'+m-1, m) q^m, k' = max(k, 1), by
-            // t(m) = t(m-1) (k'+m-1)/m q, until past its peak and below threshold.
-            let kk = k.max(1) as f64;
-            let mut t = wk * pk;
-            let mut m = 0;
-            while m < MAX_POINTS {
-                let ratio = (kk + m as f64) / (m + 1) as f64 * q;
-                if t < threshold && ratio < 1.0 {
-                    break;
-                }
-                t *= ratio;
-                m += 1;
-            }
-            m1 = m1.max(m);
-        }
-    }
-    let mut points = (m1 + h).max(n + 2).min(MAX_POINTS);
-    points += points % 2;
-    points
+    EPS * scale / (nb * (h + 1)) as f64
 }
 
-/// Values per disk written by [`hydrophobic_forces`]: `fx, fy, torque,
-/// energy` (the energies sum to `F_hyd`) and the number of quadrature points.
-pub const VALUES_PER_DISK: usize = 5;
+/// `L_ij` of the module doc: the highest mode of disk `j`'s field kept on
+/// circle `i`, capped at `cap + 1` (which the caller reports as an error).
+fn pair_modes(solver: &ScreenedLaplace, i: usize, j: usize, threshold: f64, cap: usize) -> usize {
+    let n = solver.points();
+    let h = n / 2;
+    let (si, sj) = (solver.source(i), solver.source(j));
+    let d = libm::hypot(si.x - sj.x, si.y - sj.y);
+    let (p, q) = (sj.radius / d, si.radius / d);
+    let w = solver.coefficients(j);
+    let mut modes = 0;
+    let mut pk = p;
+    for k in 0..=h {
+        let wk = match k {
+            0 => w[0].abs(),
+            _ if k == h => w[n - 1].abs(),
+            _ => w[2 * k - 1].abs() + w[2 * k].abs(),
+        };
+        if k > 1 {
+            pk *= p;
+        }
+        // t(m) = wk p^k' binom(k'+m-1, m) q^m, k' = max(k, 1), by
+        // t(m) = t(m-1) (k'+m-1)/m q, until past its peak and below threshold.
+        let kk = k.max(1) as f64;
+        let mut t = wk * pk;
+        let mut m = 0;
+        while m <= cap {
+            let ratio = (kk + m as f64) / (m + 1) as f64 * q;
+            if t < threshold && ratio < 1.0 {
+                break;
+            }
+            t *= ratio;
+            m += 1;
+        }
+        modes = modes.max(m);
+    }
+    modes
+}
+
+/// The highest neighbour mode kept on circle `i` (module doc), at least
+/// `N/2`: a trapezoid rule with `2 (bandwidth + N/2) + 2` points integrates
+/// the products of the traction exactly.
+pub fn bandwidth(solver: &ScreenedLaplace, i: usize) -> usize {
+    let t = threshold(solver);
+    (0..solver.disks())
+        .filter(|&j| j != i)
+        .map(|j| pair_modes(solver, i, j, t, MAX_FORCE_MODES))
+        .fold(solver.points() / 2, usize::max)
+}
 
 /// Hydrophobic force `(fx, fy)`, torque and energy share of every disk, into
-/// `out` ([`VALUES_PER_DISK`] values a disk). Returns the number of
-/// screened-Laplace kernel evaluations.
+/// `out` ([`VALUES_PER_DISK`] values a disk), by the Parseval sums of the
+/// module doc. Returns the number of translated modes (pair by pair), the
+/// count of screened-Laplace kernel evaluations of this stage.
+///
+/// Errors: `LengthMismatch` (workspace or `out` of other sizes), and
+/// `InvalidParameter` when a neighbour needs more than [`MAX_FORCE_MODES`].
 pub fn hydrophobic_forces(
     solver: &ScreenedLaplace,
     gamma: f64,
+    work: &mut ForceWorkspace,
     out: &mut [f64],
 ) -> Result<u64, Error> {
-    length(VALUES_PER_DISK * solver.disks(), out.len())?;
+    let nb = solver.disks();
+    let n = solver.points();
+    length(VALUES_PER_DISK * nb, out.len())?;
+    length(nb, work.nb)?;
+    length(n, work.n)?;
     let rho = solver.rho();
-    for_each_chunk(out, VALUES_PER_DISK, |i, o| {
-        let m = quadrature_points(solver, i);
-        let c = solver.source(i).radius;
-        let ds = 2.0 * core::f64::consts::PI * c / m as f64;
-        let (mut fx, mut fy, mut t, mut e) = (0.0, 0.0, 0.0, 0.0);
-        for k in 0..m {
-            let psi = 2.0 * core::f64::consts::PI * k as f64 / m as f64;
-            let (f, _, [nx, ny]) = solver.boundary_field(i, psi);
-            let s = stress_tensor(f.u, f.gx, f.gy, gamma, rho);
-            let tx = s[0][0] * nx + s[0][1] * ny;
-            let ty = s[1][0] * nx + s[1][1] * ny;
-            fx += tx * ds;
-            fy += ty * ds;
-            // (x - a)^perp = c (-ny, nx)
-            t += c * (-ny * tx + nx * ty) * ds;
-            e -= gamma * rho * f.u * (f.gx * nx + f.gy * ny) * ds;
-        }
-        o.copy_from_slice(&[fx, fy, t, e, m as f64]);
-    });
-    let nb = solver.disks() as u64;
-    Ok(out.chunks(VALUES_PER_DISK).map(|o| o[4] as u64 * nb).sum())
+    let t = threshold(solver);
+    for_each_chunk_pair(
+        out,
+        VALUES_PER_DISK,
+        &mut work.work,
+        per_disk(n),
+        |i, o, w| {
+            const LEN: usize = MAX_FORCE_MODES + 2;
+            let (u_re, rest) = w.split_at_mut(LEN);
+            let (u_im, rest) = rest.split_at_mut(LEN);
+            let (ir, scratch) = rest.split_at_mut(LEN);
+            let target = solver.source(i);
+            o.fill(0.0);
+            let neighbours = (0..nb).filter(|&j| j != i);
+            let top = neighbours
+                .clone()
+                .map(|j| pair_modes(solver, i, j, t, MAX_FORCE_MODES))
+                .fold(n / 2, usize::max);
+            if top > MAX_FORCE_MODES {
+                o[4] = f64::NAN;
+                return;
+            }
+            u_re.fill(0.0);
+            u_im.fill(0.0);
+            bessel_i_ratios(target.z, &mut ir[..top + 2]);
+            for j in neighbours {
+                let modes = pair_modes(solver, i, j, t, MAX_FORCE_MODES) + 1;
+                add_translated(
+                    target,
+                    ir,
+                    solver.source(j),
+                    solver.k_ratios(j),
+                    solver.coefficients(j),
+                    rho,
+                    scratch,
+                    (&mut u_re[..modes], &mut u_im[..modes]),
+                );
+                o[4] += modes as f64;
+            }
+            // Modes 0..=top + 1 of the totals (U_{top+1} closes the force sum).
+            let totals = Totals {
+                own: solver.coefficients(i),
+                own_ratios: solver.k_ratios(i),
+                incoming: (&u_re[..top + 2], &u_im[..top + 2]),
+                ir,
+                z: target.z,
+                rho,
+            };
+            let c = target.radius;
+            let (mut f, mut torque, mut energy) = ([0.0; 2], 0.0, 0.0);
+            let mut prev = totals.at(0);
+            for m in 0..=top {
+                let next = totals.at(m + 1);
+                let ([ur, ui], [rr, ri]) = prev;
+                let mf = m as f64;
+                // U_m conj(U_{m+1}) / rho - rho V_m conj(V'_{m+1})
+                let (vr, vi) = (rr - mf / c * ur, ri - mf / c * ui);
+                let m1 = mf + 1.0;
+                let (wr, wi) = (
+                    next.1[0] + m1 / c * next.0[0],
+                    next.1[1] + m1 / c * next.0[1],
+                );
+                let (u1r, u1i) = (next.0[0], next.0[1]);
+                f[0] += (ur * u1r + ui * u1i) / rho - rho * (vr * wr + vi * wi);
+                f[1] += (ui * u1r - ur * u1i) / rho - rho * (vi * wr - vr * wi);
+                torque += mf * (ri * ur - rr * ui);
+                energy += if m == 0 {
+                    ur * rr
+                } else {
+                    2.0 * (ur * rr + ui * ri)
+                };
+                prev = next;
+            }
+            let pi = core::f64::consts::PI;
+            let fl = [4.0 * pi * gamma * c * f[0], 4.0 * pi * gamma * c * f[1]];
+            o[0] = target.cos_theta * fl[0] - target.sin_theta * fl[1];
+            o[1] = target.sin_theta * fl[0] + target.cos_theta * fl[1];
+            o[2] = -8.0 * pi * gamma * rho * c * torque;
+            o[3] = -2.0 * pi * gamma * rho * c * energy;
+        },
+    );
+    if out.chunks(VALUES_PER_DISK).any(|o| o[4].is_nan()) {
+        return Err(Error::InvalidParameter {
+            what: "particles too close for their radius ratio: a neighbour's field needs more than 512 modes",
+        });
+    }
+    Ok(out.chunks(VALUES_PER_DISK).map(|o| o[4] as u64).sum())
+}
+
+/// The total coefficients `U_m` and `R_m` on one circle (module doc).
+struct Totals<'a> {
+    own: &'a [f64],
+    own_ratios: &'a [f64],
+    incoming: (&'a [f64], &'a [f64]),
+    ir: &'a [f64],
+    z: f64,
+    rho: f64,
+}
+
+impl Totals<'_> {
+    /// `([Re U_m, Im U_m], [Re R_m, Im R_m])`.
+    fn at(&self, m: usize) -> ([f64; 2], [f64; 2]) {
+        let n = self.own.len();
+        let h = n / 2;
+        let own = match m {
+            0 => [self.own[0], 0.0],
+            _ if m < h => [0.5 * self.own[2 * m - 1], -0.5 * self.own[2 * m]],
+            _ if m == h => [0.5 * self.own[n - 1], 0.0],
+            _ => [0.0, 0.0],
+        };
+        let inc = [self.incoming.0[m], self.incoming.1[m]];
+        let ko = if m <= h {
+            log_derivative_k(m, self.z, self.own_ratios) / self.rho
+        } else {
+            0.0
+        };
+        let ki = log_derivative_i(m, self.z, self.ir) / self.rho;
+        (
+            [own[0] + inc[0], own[1] + inc[1]],
+            [own[0] * ko + inc[0] * ki, own[1] * ko + inc[1] * ki],
+        )
+    }
 }

@@ -3,7 +3,7 @@
 
 use janus::geometry::Disks;
 use janus::solve::GmresParams;
-use janus::yukawa::{hydrophobic_forces, ScreenedLaplace, VALUES_PER_DISK as V};
+use janus::yukawa::{hydrophobic_forces, ForceWorkspace, ScreenedLaplace, VALUES_PER_DISK as V};
 use janus::Params;
 
 /// A configuration of disks with their shifts `b`.
@@ -90,7 +90,8 @@ pub fn hydrophobic(c: &Config, n: usize, params: &Params, gmres: GmresParams) ->
     let mut s = ScreenedLaplace::new(n, c.len(), gmres).unwrap();
     let info = s.solve(&c.disks(), &c.b, params.rho).unwrap();
     let mut out = vec![0.0; V * c.len()];
-    hydrophobic_forces(&s, params.gamma, &mut out).unwrap();
+    let mut work = ForceWorkspace::new(n, c.len()).unwrap();
+    hydrophobic_forces(&s, params.gamma, &mut work, &mut out).unwrap();
     Hydrophobic {
         fx: out.iter().step_by(V).copied().collect(),
         fy: out.iter().skip(1).step_by(V).copied().collect(),
