@@ -41,6 +41,7 @@ extern crate alloc;
 #[cfg(feature = "std")]
 extern crate std;
 
+pub mod accuracy;
 mod check;
 pub mod clock;
 pub mod config;
@@ -60,6 +61,7 @@ pub mod stokes;
 pub mod timestep;
 pub mod yukawa;
 
+pub use accuracy::Accuracy;
 pub use error::Error;
 pub use params::Params;
 pub use simulation::{Effects, Options, Particles, Simulation, State, StateView};

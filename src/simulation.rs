@@ -6,6 +6,7 @@
 use alloc::vec;
 use alloc::vec::Vec;
 
+use crate::accuracy::{resolve, Accuracy};
 use crate::check::{finite_of_length, length, positive};
 use crate::flow::Flow;
 use crate::geometry::{Disks, Fourier};
@@ -40,6 +41,9 @@ impl Default for Effects {
     }
 }
 
+/// The force stage's default series truncation: round-off.
+pub const DEFAULT_SERIES_TOL: f64 = 1e-17;
+
 /// Numerical options.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Options {
@@ -49,6 +53,15 @@ pub struct Options {
     pub gmres: GmresParams,
     /// The physics switched on.
     pub effects: Effects,
+    /// Truncation of the neighbours' translated series in the force stage,
+    /// relative to the largest solved coefficient (`yukawa::stress`); in
+    /// `(0, 1)`, default `1e-17` (round-off).
+    pub series_tol: f64,
+    /// The one accuracy knob: when set, [`Simulation::new`] picks `points`,
+    /// `gmres.tol` and `series_tol` from it and the particles
+    /// ([`crate::accuracy`]), replacing the values given here;
+    /// [`Simulation::options`] then shows the chosen ones. Default `None`.
+    pub accuracy: Option<Accuracy>,
 }
 
 impl Default for Options {
@@ -57,6 +70,8 @@ impl Default for Options {
             points: 16,
             gmres: GmresParams::default(),
             effects: Effects::default(),
+            series_tol: DEFAULT_SERIES_TOL,
+            accuracy: None,
         }
     }
 }
@@ -302,11 +317,18 @@ impl Simulation {
         particles: Particles,
     ) -> Result<Self, Error> {
         params.validate()?;
+        let disks = particles.disks();
+        disks.validate()?;
+        let mut options = options;
+        if let Some(accuracy) = &options.accuracy {
+            let chosen = resolve(accuracy, &disks)?;
+            options.points = chosen.points;
+            options.gmres.tol = chosen.gmres_tol;
+            options.series_tol = chosen.series_tol;
+        }
         options.gmres.validate()?;
         flow.validate()?;
         let fourier = Fourier::new(options.points)?;
-        let disks = particles.disks();
-        disks.validate()?;
         let nb = disks.len();
         finite_of_length("b", particles.b, nb)?;
         let n = options.points;
@@ -317,7 +339,7 @@ impl Simulation {
         let (yukawa, forces) = match effects.hydrophobic {
             true => (
                 Some(ScreenedLaplace::new(n, nb, options.gmres)?),
-                Some(ForceWorkspace::new(n, nb)?),
+                Some(ForceWorkspace::new(n, nb, options.series_tol)?),
             ),
             false => (None, None),
         };

@@ -15,6 +15,7 @@ use std::f64::consts::PI;
 
 use common::*;
 use janus::geometry::fourier::{eval_real, eval_real_derivative};
+use janus::simulation::DEFAULT_SERIES_TOL;
 use janus::yukawa::layer::multipliers;
 use janus::yukawa::potential::{layer_potential, Layer};
 use janus::yukawa::stress::bandwidth;
@@ -64,7 +65,7 @@ fn compare(cfg: &Config, n: usize) {
     let mut scale: f64 = 0.0;
     let (mut e_direct, mut e_identity) = (0.0, 0.0);
     for i in 0..nb {
-        let m = 2 * (bandwidth(&solver, i) + n / 2) + 2;
+        let m = 2 * (bandwidth(&solver, i, DEFAULT_SERIES_TOL) + n / 2) + 2;
         let (mut tx, mut ty, mut direct, mut u) =
             (vec![0.0; m], vec![0.0; m], vec![0.0; m], vec![0.0; m]);
         let mut normals = vec![[0.0; 2]; m];
@@ -107,7 +108,7 @@ fn compare(cfg: &Config, n: usize) {
         }
     }
     let mut out = vec![0.0; VALUES_PER_DISK * nb];
-    let mut work = ForceWorkspace::new(n, nb).unwrap();
+    let mut work = ForceWorkspace::new(n, nb, DEFAULT_SERIES_TOL).unwrap();
     hydrophobic_forces(&solver, p.gamma, &mut work, &mut out).unwrap();
     let reported: f64 = out.iter().skip(3).step_by(VALUES_PER_DISK).sum();
     println!("N = {n}: max |identity - direct| / max |du/dnu| = {:e}; energies {e_direct} {e_identity} {reported}", worst / scale);

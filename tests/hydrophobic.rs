@@ -4,6 +4,7 @@
 mod common;
 
 use common::*;
+use janus::simulation::DEFAULT_SERIES_TOL;
 use janus::solve::GmresParams;
 use janus::special::{k0, k1};
 use janus::yukawa::ScreenedLaplace;
@@ -211,7 +212,7 @@ fn spectral_forces_equal_the_trapezoid_rule_of_the_direct_stress() {
         let tscale = h.torque.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
         let mut energy = 0.0;
         for i in 0..cfg.len() {
-            let m = 4 * (bandwidth(&solver, i) + n);
+            let m = 4 * (bandwidth(&solver, i, DEFAULT_SERIES_TOL) + n);
             let c = cfg.radius[i];
             let ds = 2.0 * std::f64::consts::PI * c / m as f64;
             let (mut fx, mut fy, mut t) = (0.0, 0.0, 0.0);
@@ -551,11 +552,11 @@ fn too_many_force_modes_is_an_error() {
     let p = Params::default();
     let mut solver = ScreenedLaplace::new(16, 2, tight()).unwrap();
     solver.solve(&cfg.disks(), &cfg.b, p.rho).unwrap();
-    let mut work = ForceWorkspace::new(16, 2).unwrap();
+    let mut work = ForceWorkspace::new(16, 2, DEFAULT_SERIES_TOL).unwrap();
     let mut out = vec![0.0; 2 * VALUES_PER_DISK];
     let err = hydrophobic_forces(&solver, p.gamma, &mut work, &mut out).unwrap_err();
     assert!(matches!(err, Error::InvalidParameter { .. }), "{err:?}");
-    let mut small = ForceWorkspace::new(16, 3).unwrap();
+    let mut small = ForceWorkspace::new(16, 3, DEFAULT_SERIES_TOL).unwrap();
     assert!(matches!(
         hydrophobic_forces(&solver, p.gamma, &mut small, &mut out),
         Err(Error::LengthMismatch { .. })

@@ -6,6 +6,7 @@ mod counting;
 
 use common::*;
 use counting::allocations_in;
+use janus::simulation::DEFAULT_SERIES_TOL;
 use janus::yukawa::{hydrophobic_forces, ForceWorkspace, ScreenedLaplace, VALUES_PER_DISK};
 
 #[test]
@@ -13,7 +14,7 @@ fn solve_and_forces_do_not_allocate() {
     let cfg = six_cluster();
     let mut solver = ScreenedLaplace::new(16, cfg.len(), tight()).unwrap();
     let mut out = vec![0.0; VALUES_PER_DISK * cfg.len()];
-    let mut work = ForceWorkspace::new(16, cfg.len()).unwrap();
+    let mut work = ForceWorkspace::new(16, cfg.len(), DEFAULT_SERIES_TOL).unwrap();
     let disks = cfg.disks();
     let (allocations, ()) = allocations_in(|| {
         for _ in 0..3 {

@@ -43,6 +43,7 @@ fn kernel_options(o: &janus_options) -> Result<Options, janus_status> {
             repulsion: o.repulsion != 0,
             hydrodynamics: o.hydrodynamics != 0,
         },
+        ..Options::default()
     })
 }
 

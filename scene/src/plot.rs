@@ -1,5 +1,6 @@
-//! Line plots of a time series: a frame, "nice" ticks (1, 2 or 5 times a
-//! power of ten) labelled on both axes, axis titles and one polyline.
+//! Line plots: a frame, "nice" ticks (1, 2 or 5 times a power of ten)
+//! labelled on both axes, axis titles, and one polyline a series (with a
+//! legend when the series are named).
 
 use crate::font::{draw_text, draw_text_up, text_width};
 use crate::raster::{Canvas, Rgb, BLACK, WHITE};
@@ -11,6 +12,15 @@ const RIGHT: usize = 20;
 const TOP: usize = 36;
 const BOTTOM: usize = 56;
 const CURVE: Rgb = [30, 70, 180];
+/// Colours of further series, after [`CURVE`].
+const PALETTE: [Rgb; 6] = [
+    CURVE,
+    [200, 60, 40],
+    [40, 150, 60],
+    [150, 60, 170],
+    [220, 140, 20],
+    [60, 160, 170],
+];
 const GRID: Rgb = [225, 225, 225];
 
 /// Tick positions covering `[lo, hi]` with about `target` intervals, and the
@@ -50,13 +60,25 @@ fn range(v: impl Iterator<Item = f64> + Clone) -> (f64, f64) {
 
 /// A plot of `points` (finite ones only) with title and axis labels.
 pub fn line_plot(title: &str, xlabel: &str, ylabel: &str, points: &[[f64; 2]]) -> Canvas {
-    let pts: Vec<[f64; 2]> = points
+    plot(title, xlabel, ylabel, &[("", points)])
+}
+
+/// A plot of several named series (finite points only), each a polyline with
+/// markers at its points, with a legend of the names that are not empty.
+pub fn plot(title: &str, xlabel: &str, ylabel: &str, series: &[(&str, &[[f64; 2]])]) -> Canvas {
+    let finite: Vec<Vec<[f64; 2]>> = series
         .iter()
-        .copied()
-        .filter(|p| p[0].is_finite() && p[1].is_finite())
+        .map(|(_, points)| {
+            points
+                .iter()
+                .copied()
+                .filter(|p| p[0].is_finite() && p[1].is_finite())
+                .collect()
+        })
         .collect();
-    let (x0, x1) = range(pts.iter().map(|p| p[0]));
-    let (y0, y1) = range(pts.iter().map(|p| p[1]));
+    let all = || finite.iter().flatten();
+    let (x0, x1) = range(all().map(|p| p[0]));
+    let (y0, y1) = range(all().map(|p| p[1]));
     let mut c = Canvas::new(WIDTH, HEIGHT_PX, WHITE);
     let (pw, ph) = (
         (WIDTH - LEFT - RIGHT) as f64,
@@ -98,10 +120,21 @@ pub fn line_plot(title: &str, xlabel: &str, ylabel: &str, points: &[[f64; 2]]) -
     }
     let (l, r, t, b) = (LEFT as f64, LEFT as f64 + pw, TOP as f64, TOP as f64 + ph);
     c.polyline(&[[l, t], [r, t], [r, b], [l, b], [l, t]], 1.0, BLACK);
-    let curve: Vec<[f64; 2]> = pts.iter().map(|p| [px(p[0]), py(p[1])]).collect();
-    c.polyline(&curve, 2.0, CURVE);
-    if curve.len() == 1 {
-        c.disk(curve[0][0], curve[0][1], 3.0, CURVE);
+    for (k, pts) in finite.iter().enumerate() {
+        let colour = PALETTE[k % PALETTE.len()];
+        let curve: Vec<[f64; 2]> = pts.iter().map(|p| [px(p[0]), py(p[1])]).collect();
+        c.polyline(&curve, 2.0, colour);
+        if curve.len() == 1 || series.len() > 1 {
+            for p in &curve {
+                c.disk(p[0], p[1], 3.0, colour);
+            }
+        }
+        let name = series[k].0;
+        if !name.is_empty() {
+            let y = t + 14.0 + 14.0 * k as f64;
+            c.line([r - 150.0, y], [r - 130.0, y], 2.0, colour);
+            draw_text(&mut c, (r - 124.0) as i64, (y - 3.5) as i64, name, 1, BLACK);
+        }
     }
     let tw = text_width(title, 2) as i64;
     draw_text(&mut c, (WIDTH as i64 - tw) / 2, 10, title, 2, BLACK);

@@ -43,7 +43,8 @@
 //! `binom(n+m-1, m) (c_j/d_ij)^n (c_i/d_ij)^m` in `phi`. With the solved
 //! coefficients `w_jn`, neighbour `j` contributes nothing above the first
 //! `L_ij` where every `|w_jn| (c_j/d_ij)^max(n,1) binom(n+m-1, m) (c_i/d_ij)^m`
-//! is below `1e-17 max|w| / (Nb (N/2 + 1))` (mode 0, logarithmic for large
+//! is below `eps max|w| / (Nb (N/2 + 1))`, `eps` the series tolerance
+//! (`1e-17` by default: round-off) (mode 0, logarithmic for large
 //! `rho`, is bounded like mode 1: its content on circle `i` decays like
 //! `(c_i/d_ij)^m / m`). The force balance of the tests (1e-12) checks this
 //! rule.
@@ -88,6 +89,7 @@ pub const VALUES_PER_DISK: usize = 5;
 pub struct ForceWorkspace {
     nb: usize,
     n: usize,
+    tol: f64,
     work: Vec<f64>,
 }
 
@@ -100,21 +102,28 @@ fn per_disk(n: usize) -> usize {
 }
 
 impl ForceWorkspace {
-    /// Scratch for `nb` disks of `n` nodes.
-    pub fn new(n: usize, nb: usize) -> Result<Self, Error> {
+    /// Scratch for `nb` disks of `n` nodes, truncating the translated series
+    /// at `tol` relative to the largest coefficient (module doc; `1e-17` is
+    /// round-off), `0 < tol < 1`.
+    pub fn new(n: usize, nb: usize, tol: f64) -> Result<Self, Error> {
+        if !(tol > 0.0 && tol < 1.0) {
+            return Err(Error::InvalidParameter {
+                what: "series tolerance must lie in (0, 1)",
+            });
+        }
         let work = zeros(nb.checked_mul(per_disk(n)))?;
-        Ok(ForceWorkspace { nb, n, work })
+        Ok(ForceWorkspace { nb, n, tol, work })
     }
 }
 
-/// The threshold of the module doc for the solved coefficients.
-fn threshold(solver: &ScreenedLaplace) -> f64 {
-    const EPS: f64 = 1e-17;
+/// The threshold of the module doc for the solved coefficients, relative
+/// tolerance `eps`.
+fn threshold(solver: &ScreenedLaplace, eps: f64) -> f64 {
     let (nb, h) = (solver.disks(), solver.points() / 2);
     let scale = (0..nb)
         .flat_map(|j| solver.coefficients(j).iter())
         .fold(0.0, |a: f64, w| a.max(w.abs()));
-    EPS * scale / (nb * (h + 1)) as f64
+    eps * scale / (nb * (h + 1)) as f64
 }
 
 /// `L_ij` of the module doc: the highest mode of disk `j`'s field kept on
@@ -155,11 +164,12 @@ fn pair_modes(solver: &ScreenedLaplace, i: usize, j: usize, threshold: f64, cap:
     modes
 }
 
-/// The highest neighbour mode kept on circle `i` (module doc), at least
-/// `N/2`: a trapezoid rule with `2 (bandwidth + N/2) + 2` points integrates
-/// the products of the traction exactly.
-pub fn bandwidth(solver: &ScreenedLaplace, i: usize) -> usize {
-    let t = threshold(solver);
+/// The highest neighbour mode kept on circle `i` (module doc) at relative
+/// tolerance `eps`, at least `N/2`: a trapezoid rule with
+/// `2 (bandwidth + N/2) + 2` points integrates the products of the traction
+/// exactly.
+pub fn bandwidth(solver: &ScreenedLaplace, i: usize, eps: f64) -> usize {
+    let t = threshold(solver, eps);
     (0..solver.disks())
         .filter(|&j| j != i)
         .map(|j| pair_modes(solver, i, j, t, MAX_FORCE_MODES))
@@ -185,7 +195,7 @@ pub fn hydrophobic_forces(
     length(nb, work.nb)?;
     length(n, work.n)?;
     let rho = solver.rho();
-    let t = threshold(solver);
+    let t = threshold(solver, work.tol);
     for_each_chunk_pair(
         out,
         VALUES_PER_DISK,

@@ -2,6 +2,7 @@
 #![allow(dead_code)]
 
 use janus::geometry::Disks;
+use janus::simulation::DEFAULT_SERIES_TOL;
 use janus::solve::GmresParams;
 use janus::yukawa::{hydrophobic_forces, ForceWorkspace, ScreenedLaplace, VALUES_PER_DISK as V};
 use janus::Params;
@@ -90,7 +91,7 @@ pub fn hydrophobic(c: &Config, n: usize, params: &Params, gmres: GmresParams) ->
     let mut s = ScreenedLaplace::new(n, c.len(), gmres).unwrap();
     let info = s.solve(&c.disks(), &c.b, params.rho).unwrap();
     let mut out = vec![0.0; V * c.len()];
-    let mut work = ForceWorkspace::new(n, c.len()).unwrap();
+    let mut work = ForceWorkspace::new(n, c.len(), DEFAULT_SERIES_TOL).unwrap();
     hydrophobic_forces(&s, params.gamma, &mut work, &mut out).unwrap();
     Hydrophobic {
         fx: out.iter().step_by(V).copied().collect(),

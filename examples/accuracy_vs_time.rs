@@ -1,0 +1,203 @@
+//! What accuracy costs: on four hard cases, the relative error of the forces
+//! and torques (hydrophobic + repulsion) and of the rigid velocities against
+//! a converged reference, and the wall time of one evaluation (all stages of
+//! a step but the advance), over the points per particle `N`, the GMRES
+//! tolerance and the force stage's series tolerance.
+//!
+//! `cargo run --release --example accuracy_vs_time [-- OUT.png]`
+//!
+//! Prints a table (markdown) and draws the error-time plane as a PNG (default
+//! `docs/img/accuracy_vs_time.png`). The cases:
+//! - `relaxed`: the 60-particle cluster after 400 ns of `scenes/relax_60_b1.toml`
+//!   (`benches/data/relaxed_60.toml`, smallest gap 0.39 nm);
+//! - `striated`: the dense striated structure after 400 ns of
+//!   `scenes/relax_60_b0.toml` (`benches/data/striated_60.toml`, smallest gap 0.094 nm);
+//! - `contact`: a pair at a 0.05 nm gap;
+//! - `screening`: the relaxed cluster with `rho = 125` (`rho/c = 100`).
+
+use std::path::Path;
+use std::time::Instant;
+
+use janus::flow::Flow;
+use janus::simulation::{Dynamics, Options, Particles, Simulation, DEFAULT_SERIES_TOL};
+use janus::solve::GmresParams;
+use janus::Params;
+use janus_scene::checkpoint::Checkpoint;
+
+/// A configuration with its physics.
+struct Case {
+    name: &'static str,
+    x: Vec<f64>,
+    y: Vec<f64>,
+    theta: Vec<f64>,
+    b: Vec<f64>,
+    radius: Vec<f64>,
+    params: Params,
+    /// Points of the reference solution.
+    reference: usize,
+    /// The point counts swept.
+    points: &'static [usize],
+}
+
+impl Case {
+    fn from_checkpoint(name: &'static str, file: &str, params: Params) -> Case {
+        let cp = Checkpoint::read(Path::new(file)).expect("checkpoint");
+        Case {
+            name,
+            x: cp.state.x,
+            y: cp.state.y,
+            theta: cp.state.theta,
+            b: cp.b,
+            radius: cp.radius,
+            params,
+            reference: 96,
+            points: &[8, 12, 16, 24, 32, 48, 64],
+        }
+    }
+
+    fn particles(&self) -> Particles<'_> {
+        Particles {
+            x: &self.x,
+            y: &self.y,
+            theta: &self.theta,
+            b: &self.b,
+            radius: &self.radius,
+        }
+    }
+}
+
+fn cases() -> Vec<Case> {
+    let contact = Case {
+        name: "contact",
+        x: vec![0.0, 2.55],
+        y: vec![0.0, 0.0],
+        theta: vec![0.4, 2.8],
+        b: vec![1.0, 1.0],
+        radius: vec![1.25, 1.25],
+        params: Params::default(),
+        reference: 512,
+        points: &[8, 16, 32, 48, 64, 96, 128, 192, 256],
+    };
+    let screening = Params {
+        rho: 125.0,
+        ..Params::default()
+    };
+    vec![
+        Case::from_checkpoint("relaxed", "benches/data/relaxed_60.toml", Params::default()),
+        Case::from_checkpoint(
+            "striated",
+            "benches/data/striated_60.toml",
+            Params::default(),
+        ),
+        contact,
+        Case::from_checkpoint("screening", "benches/data/relaxed_60.toml", screening),
+    ]
+}
+
+/// Forces/torques and velocities at one setting, and the seconds of one
+/// evaluation (the fastest of `repeats`).
+fn evaluate(case: &Case, options: Options, repeats: usize) -> (Dynamics, f64) {
+    let mut sim =
+        Simulation::new(case.params, options, Flow::None, case.particles()).expect("simulation");
+    let state = sim.state();
+    let mut best = f64::INFINITY;
+    for _ in 0..repeats {
+        sim.set_state(&state).expect("state");
+        let t = Instant::now();
+        sim.dynamics().expect("dynamics");
+        best = best.min(t.elapsed().as_secs_f64());
+    }
+    (sim.dynamics().expect("dynamics").clone(), best)
+}
+
+/// Largest difference over the largest reference value.
+fn relative(a: &[&[f64]], b: &[&[f64]]) -> f64 {
+    let scale = b
+        .iter()
+        .flat_map(|s| s.iter())
+        .fold(0.0_f64, |m, v| m.max(v.abs()));
+    let diff = a
+        .iter()
+        .zip(b)
+        .flat_map(|(x, y)| x.iter().zip(y.iter()))
+        .fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()));
+    diff / scale
+}
+
+/// The errors of `d` against `r`: forces and torques, velocities.
+fn errors(d: &Dynamics, r: &Dynamics) -> (f64, f64) {
+    (
+        relative(&[&d.fx, &d.fy, &d.torque], &[&r.fx, &r.fy, &r.torque]),
+        relative(&[&d.vx, &d.vy, &d.omega], &[&r.vx, &r.vy, &r.omega]),
+    )
+}
+
+fn options(points: usize, gmres_tol: f64, series_tol: f64) -> Options {
+    Options {
+        points,
+        gmres: GmresParams {
+            tol: gmres_tol,
+            ..GmresParams::default()
+        },
+        series_tol,
+        ..Options::default()
+    }
+}
+
+fn main() {
+    let out = std::env::args()
+        .nth(1)
+        .unwrap_or("docs/img/accuracy_vs_time.png".into());
+    let mut series: Vec<(String, Vec<[f64; 2]>)> = Vec::new();
+    println!("| case | N | GMRES tol | series tol | force error | velocity error | ms |");
+    println!("| --- | ---: | ---: | ---: | ---: | ---: | ---: |");
+    for case in cases() {
+        let tight = options(case.reference, 1e-14, DEFAULT_SERIES_TOL);
+        let (reference, _) = evaluate(&case, tight, 1);
+        let mut front = Vec::new();
+        let row = |n: usize, gmres_tol: f64, series_tol: f64| {
+            let (d, seconds) = evaluate(&case, options(n, gmres_tol, series_tol), 3);
+            let (ef, ev) = errors(&d, &reference);
+            println!(
+                "| {} | {n} | {gmres_tol:.0e} | {series_tol:.0e} | {ef:.1e} | {ev:.1e} | {:.2} |",
+                case.name,
+                seconds * 1e3
+            );
+            (ef.max(ev), seconds)
+        };
+        for &n in case.points {
+            for gmres_tol in [1e-2, 1e-4, 1e-6, 1e-8, 1e-10, 1e-13] {
+                let (e, s) = row(n, gmres_tol, DEFAULT_SERIES_TOL);
+                front.push([s * 1e3, e]);
+            }
+        }
+        for series_tol in [1e-4, 1e-8, 1e-12] {
+            row(32, 1e-13, series_tol);
+        }
+        // the lower-left envelope: settings no other setting beats in both
+        front.sort_by(|a, b| a[0].total_cmp(&b[0]));
+        let mut best = f64::INFINITY;
+        let pareto: Vec<[f64; 2]> = front
+            .into_iter()
+            .filter(|p| {
+                let keep = p[1] < best;
+                best = best.min(p[1]);
+                keep
+            })
+            .map(|[ms, e]| [ms.log10(), e.max(1e-16).log10()])
+            .collect();
+        series.push((case.name.to_owned(), pareto));
+    }
+    let named: Vec<(&str, &[[f64; 2]])> = series
+        .iter()
+        .map(|(name, points)| (name.as_str(), points.as_slice()))
+        .collect();
+    let canvas = janus_scene::plot::plot(
+        "Error against time per evaluation (best settings)",
+        "log10 time per evaluation (ms)",
+        "log10 relative error (forces, velocities)",
+        &named,
+    );
+    std::fs::write(&out, canvas.png()).expect("write the plot");
+    eprintln!("wrote {out}");
+}
