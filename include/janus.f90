@@ -82,6 +82,9 @@ module janus
     type(c_funptr) :: flow_callback
     type(c_ptr) :: flow_user
     integer(c_int64_t) :: threads
+    real(c_double) :: series_tol
+    real(c_double) :: tolerance
+    real(c_double) :: design_gap
   end type
 
   type, bind(c) :: janus_step_report
@@ -231,6 +234,15 @@ module janus
       type(c_ptr), value :: simulation
       integer(c_int64_t), intent(out) :: nb
       integer(c_int32_t) :: janus_simulation_len
+    end function
+
+    function janus_simulation_resolution(simulation, points, gmres_tol, series_tol) &
+        bind(c, name="janus_simulation_resolution")
+      import :: c_int32_t, c_int64_t, c_double, c_ptr
+      type(c_ptr), value :: simulation
+      integer(c_int64_t), intent(out) :: points
+      real(c_double), intent(out) :: gmres_tol, series_tol
+      integer(c_int32_t) :: janus_simulation_resolution
     end function
 
     function janus_simulation_step(simulation, dt, report) bind(c, name="janus_simulation_step")

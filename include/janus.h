@@ -370,6 +370,25 @@ typedef struct janus_options {
    * Results are bit for bit the same for every count. Default 1.
    */
   int64_t threads;
+  /**
+   * Truncation of the neighbours' translated series in the force stage,
+   * relative to the largest coefficient, in (0, 1). Default 1e-17
+   * (round-off).
+   */
+  double series_tol;
+  /**
+   * The accuracy knob: when > 0 (and < 1), the relative accuracy of
+   * forces, torques and velocities; `janus_simulation_create` then picks
+   * `points`, `gmres_tol` and `series_tol` from it and the particles,
+   * replacing the values given (read them back with
+   * `janus_simulation_options`). 0 = off. Default 0.
+   */
+  double tolerance;
+  /**
+   * With `tolerance`: the smallest surface gap (nm) to resolve; 0 = the
+   * particles' own closest pair. Default 0.
+   */
+  double design_gap;
 } janus_options;
 
 /**
@@ -756,6 +775,20 @@ void janus_simulation_free(struct janus_simulation *simulation);
  */
 janus_status janus_simulation_len(struct janus_simulation *simulation,
                                   int64_t *nb);
+
+/**
+ * The numerical parameters in effect: points per particle `N`, the GMRES
+ * tolerance and the force stage's series tolerance — those given in the
+ * options, or those chosen from `options.tolerance`.
+ *
+ * # Safety
+ * `simulation` must be NULL or a live handle; the outputs writable (NULL
+ * is an error, and nothing is written).
+ */
+janus_status janus_simulation_resolution(struct janus_simulation *simulation,
+                                         int64_t *points,
+                                         double *gmres_tol,
+                                         double *series_tol);
 
 /**
  * Advances the simulation by `dt` ns: the hydrophobic solve, repulsion,

@@ -92,6 +92,21 @@ fn out_of_range_values_are_named() {
         ),
         (
             "[run]",
+            "[numerics]\ntolerance = 1e-6\npoints = 32\n[run]",
+            "scene.toml: [numerics] points: conflicts with `tolerance`, which picks it",
+        ),
+        (
+            "[run]",
+            "[numerics]\ntolerance = 2.0\n[run]",
+            "scene.toml: [numerics] tolerance: must lie in (0, 1), found 2",
+        ),
+        (
+            "[run]",
+            "[numerics]\ndesign_gap = 0.1\n[run]",
+            "scene.toml: [numerics] design_gap: needs `tolerance`",
+        ),
+        (
+            "[run]",
             "[physics]\nM = -1.0\n[run]",
             "scene.toml: [physics] M: must be >= 0, found -1",
         ),

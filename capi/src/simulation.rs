@@ -5,7 +5,7 @@ use core::mem::MaybeUninit;
 
 use kernel::simulation::PreviousView;
 use kernel::solve::GmresParams;
-use kernel::{Effects, Options, Particles, Simulation, StateView};
+use kernel::{Accuracy, Effects, Options, Particles, Simulation, StateView};
 
 use crate::arena;
 use crate::boundary::{count, guard, input, non_null, output, positive_count, store};
@@ -43,7 +43,17 @@ fn kernel_options(o: &janus_options) -> Result<Options, janus_status> {
             repulsion: o.repulsion != 0,
             hydrodynamics: o.hydrodynamics != 0,
         },
-        ..Options::default()
+        series_tol: o.series_tol,
+        accuracy: match o.tolerance {
+            0.0 => None,
+            tolerance => Some(Accuracy {
+                tolerance,
+                design_gap: match o.design_gap {
+                    0.0 => None,
+                    gap => Some(gap),
+                },
+            }),
+        },
     })
 }
 
@@ -373,6 +383,33 @@ pub unsafe extern "C" fn janus_simulation_len(
     nb: *mut i64,
 ) -> janus_status {
     unsafe { on_handle(simulation, |h| store(nb, h.sim.len() as i64, "nb")) }
+}
+
+/// The numerical parameters in effect: points per particle `N`, the GMRES
+/// tolerance and the force stage's series tolerance — those given in the
+/// options, or those chosen from `options.tolerance`.
+///
+/// # Safety
+/// `simulation` must be NULL or a live handle; the outputs writable (NULL
+/// is an error, and nothing is written).
+#[no_mangle]
+pub unsafe extern "C" fn janus_simulation_resolution(
+    simulation: *mut janus_simulation,
+    points: *mut i64,
+    gmres_tol: *mut f64,
+    series_tol: *mut f64,
+) -> janus_status {
+    unsafe {
+        on_handle(simulation, |h| {
+            let o = h.sim.options();
+            non_null(points, "points")?;
+            non_null(gmres_tol, "gmres_tol")?;
+            non_null(series_tol, "series_tol")?;
+            store(points, o.points as i64, "points")?;
+            store(gmres_tol, o.gmres.tol, "gmres_tol")?;
+            store(series_tol, o.series_tol, "series_tol")
+        })
+    }
 }
 
 /// Advances the simulation by `dt` ns: the hydrophobic solve, repulsion,

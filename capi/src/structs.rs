@@ -242,6 +242,19 @@ pub struct janus_options {
     /// choose (RAYON_NUM_THREADS or the number of CPUs), k > 1 uses k.
     /// Results are bit for bit the same for every count. Default 1.
     pub threads: i64,
+    /// Truncation of the neighbours' translated series in the force stage,
+    /// relative to the largest coefficient, in (0, 1). Default 1e-17
+    /// (round-off).
+    pub series_tol: f64,
+    /// The accuracy knob: when > 0 (and < 1), the relative accuracy of
+    /// forces, torques and velocities; `janus_simulation_create` then picks
+    /// `points`, `gmres_tol` and `series_tol` from it and the particles,
+    /// replacing the values given (read them back with
+    /// `janus_simulation_options`). 0 = off. Default 0.
+    pub tolerance: f64,
+    /// With `tolerance`: the smallest surface gap (nm) to resolve; 0 = the
+    /// particles' own closest pair. Default 0.
+    pub design_gap: f64,
 }
 
 versioned!(janus_options, {
@@ -262,10 +275,13 @@ versioned!(janus_options, {
         flow_callback: None,
         flow_user: core::ptr::null_mut(),
         threads: 1,
+        series_tol: o.series_tol,
+        tolerance: 0.0,
+        design_gap: 0.0,
     }
 }; points, gmres_tol, gmres_restart, gmres_max_iters, hydrophobic, repulsion,
    hydrodynamics, flow, shear_rate, taylor_green_amplitude, taylor_green_length,
-   flow_callback, flow_user, threads);
+   flow_callback, flow_user, threads, series_tol, tolerance, design_gap);
 
 /// Parameters of `janus_gmres`.
 #[repr(C)]

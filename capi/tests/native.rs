@@ -394,3 +394,47 @@ fn fields_and_diagnostics_match_the_rust_api() {
     );
     unsafe { janus_simulation_free(sim) };
 }
+
+/// `options.tolerance` picks the same resolution as the Rust API's accuracy
+/// knob, and the two give the same forces and velocities bit for bit; a
+/// tolerance outside (0, 1) is refused; the read-back refuses NULL.
+#[test]
+fn the_accuracy_knob_matches_the_rust_api() {
+    let mut o = options(1, true);
+    o.tolerance = 1e-6;
+    o.design_gap = 0.2;
+    let sim = create(&o);
+    let mut native = native_with(kernel::Options {
+        accuracy: Some(kernel::Accuracy {
+            tolerance: 1e-6,
+            design_gap: Some(0.2),
+        }),
+        ..Default::default()
+    });
+    let (mut points, mut gmres_tol, mut series_tol) = (0, 0.0, 0.0);
+    let s =
+        unsafe { janus_simulation_resolution(sim, &mut points, &mut gmres_tol, &mut series_tol) };
+    assert_eq!(s, janus_status::Ok);
+    let chosen = native.options();
+    assert_eq!(points as usize, chosen.points);
+    assert!(
+        points > 16,
+        "a 0.2 nm design gap at 1e-6 needs more than the default N"
+    );
+    assert_eq!(
+        (gmres_tol, series_tol),
+        (chosen.gmres.tol, chosen.series_tol)
+    );
+    assert_bits(&observe(sim), &observe_native(&mut native));
+    let s = unsafe {
+        janus_simulation_resolution(sim, std::ptr::null_mut(), &mut gmres_tol, &mut series_tol)
+    };
+    assert_eq!(s, janus_status::NullPointer);
+    unsafe { janus_simulation_free(sim) };
+    for bad in [1.5, -1e-3, f64::NAN] {
+        o.tolerance = bad;
+        let (s, sim) = try_create(&o);
+        assert_eq!(s, janus_status::InvalidParameter, "tolerance {bad}");
+        assert!(sim.is_null());
+    }
+}

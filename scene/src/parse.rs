@@ -6,7 +6,7 @@ use std::path::PathBuf;
 
 use janus::simulation::Effects;
 use janus::solve::GmresParams;
-use janus::Params;
+use janus::{Accuracy, Params};
 use toml::{Table, Value};
 
 use crate::scene::{FlowSpec, Initial, OutputSpec, ParticleSpec, RunSpec, Scene};
@@ -42,7 +42,7 @@ pub fn parse_scene(file: &str, text: &str) -> Result<Scene, SceneError> {
     let params = physics(Section::new(file, "physics", section("physics")?))?;
     let effects = effects(Section::new(file, "effects", section("effects")?))?;
     let flow = flow(Section::new(file, "flow", section("flow")?))?;
-    let (points, gmres) = numerics(Section::new(file, "numerics", section("numerics")?))?;
+    let (points, gmres, accuracy) = numerics(Section::new(file, "numerics", section("numerics")?))?;
     let run = run(Section::new(file, "run", section("run")?))?;
     let output = output(Section::new(file, "output", section("output")?))?;
     for key in [
@@ -76,6 +76,7 @@ pub fn parse_scene(file: &str, text: &str) -> Result<Scene, SceneError> {
         flow,
         points,
         gmres,
+        accuracy,
         run,
         output,
     })
@@ -198,8 +199,40 @@ fn flow(s: Section) -> Result<FlowSpec, SceneError> {
     Ok(f)
 }
 
-fn numerics(s: Section) -> Result<(usize, GmresParams), SceneError> {
+/// `[numerics]`: the points, GMRES parameters and the accuracy knob (with
+/// `tolerance`, `points` and `gmres_tol` are chosen by the kernel and may
+/// not be given).
+fn numerics(s: Section) -> Result<(usize, GmresParams, Option<Accuracy>), SceneError> {
     let d = GmresParams::default();
+    let accuracy = match s.number("tolerance")? {
+        None => {
+            if s.has("design_gap") {
+                return Err(s.error("design_gap", "needs `tolerance`"));
+            }
+            None
+        }
+        Some(tolerance) => {
+            if !(tolerance > 0.0 && tolerance < 1.0) {
+                return Err(s.error(
+                    "tolerance",
+                    format!("must lie in (0, 1), found {tolerance}"),
+                ));
+            }
+            for key in ["points", "gmres_tol"] {
+                if s.has(key) {
+                    return Err(s.error(key, "conflicts with `tolerance`, which picks it"));
+                }
+            }
+            let design_gap = match s.number("design_gap")? {
+                None => None,
+                Some(_) => Some(s.positive("design_gap", None)?),
+            };
+            Some(Accuracy {
+                tolerance,
+                design_gap,
+            })
+        }
+    };
     let points = s.integer(
         "points",
         Some(16),
@@ -219,7 +252,7 @@ fn numerics(s: Section) -> Result<(usize, GmresParams), SceneError> {
         max_iters: s.integer("max_iters", Some(d.max_iters as u64), 1, 10_000_000)? as usize,
     };
     s.finish()?;
-    Ok((points as usize, gmres))
+    Ok((points as usize, gmres, accuracy))
 }
 
 fn run(s: Section) -> Result<RunSpec, SceneError> {

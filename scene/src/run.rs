@@ -154,6 +154,19 @@ pub fn run(job: &Job) -> Result<Summary, String> {
     if job.resume.is_none() {
         r.snapshot()?;
     }
+    if !job.quiet {
+        let o = r.sim.options();
+        eprintln!(
+            "{}: N = {} points per particle, GMRES tolerance {:e}{}",
+            job.scene.name,
+            o.points,
+            o.gmres.tol,
+            match o.accuracy {
+                Some(a) => format!(" (chosen for the tolerance {:e})", a.tolerance),
+                None => String::new(),
+            }
+        );
+    }
     let mut progress = Progress::new(&job.scene.name, r.sim.steps(), total, job.quiet);
     while r.sim.steps() < total {
         let started = Instant::now();

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use janus::simulation::Effects;
 use janus::solve::GmresParams;
-use janus::Params;
+use janus::{Accuracy, Params};
 
 /// Where the particles come from.
 #[derive(Debug, Clone, PartialEq)]
@@ -104,6 +104,9 @@ pub struct Scene {
     pub flow: FlowSpec,
     pub points: usize,
     pub gmres: GmresParams,
+    /// The accuracy knob; when set the kernel picks `points` and the GMRES
+    /// tolerance (`[numerics] tolerance`).
+    pub accuracy: Option<Accuracy>,
     pub run: RunSpec,
     pub output: OutputSpec,
 }

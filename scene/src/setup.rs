@@ -129,6 +129,7 @@ pub fn simulation(scene: &Scene, start: &Start) -> Result<Simulation, String> {
         points: scene.points,
         gmres: scene.gmres,
         effects: scene.effects,
+        accuracy: scene.accuracy,
         ..Options::default()
     };
     Simulation::new(

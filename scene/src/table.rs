@@ -72,6 +72,11 @@ impl<'a> Section<'a> {
             .ok_or_else(|| self.error(key, "missing (expected a number)"))
     }
 
+    /// Whether `key` is present (without reading it).
+    pub fn has(&self, key: &str) -> bool {
+        self.table.contains_key(key)
+    }
+
     /// Marks `key` as known without reading it (a sub-table read elsewhere).
     pub fn known(&self, key: &'a str) {
         self.read.borrow_mut().push(key);

@@ -86,13 +86,17 @@ pub fn create(o: &janus_options) -> *mut janus_simulation {
 
 /// The same scene through the Rust API.
 pub fn native(hydrodynamics: bool) -> kernel::Simulation {
-    let options = kernel::Options {
+    native_with(kernel::Options {
         effects: kernel::Effects {
             hydrodynamics,
             ..Default::default()
         },
         ..Default::default()
-    };
+    })
+}
+
+/// The scene through the Rust API with `options`.
+pub fn native_with(options: kernel::Options) -> kernel::Simulation {
     let particles = kernel::Particles {
         x: &X,
         y: &Y,
