@@ -94,11 +94,11 @@ pub struct ForceWorkspace {
 }
 
 /// Length of one disk's share of the scratch: incoming coefficients (real
-/// and imaginary parts, `L + 2` each), `I_m/I_{m-1}` (`L + 2`) and the
-/// translation's scratch.
-fn per_disk(n: usize) -> usize {
+/// and imaginary parts, `L + 2` each), `I_m/I_{m-1}` (`L + 2`), each
+/// neighbour's mode count (`Nb`) and the translation's scratch.
+fn per_disk(n: usize, nb: usize) -> Option<usize> {
     let modes = MAX_FORCE_MODES + 2;
-    3 * modes + translation_scratch(modes, n)
+    (3 * modes + translation_scratch(modes, n)).checked_add(nb)
 }
 
 impl ForceWorkspace {
@@ -111,7 +111,7 @@ impl ForceWorkspace {
                 what: "series tolerance must lie in (0, 1)",
             });
         }
-        let work = zeros(nb.checked_mul(per_disk(n)))?;
+        let work = zeros(per_disk(n, nb).and_then(|p| p.checked_mul(nb)))?;
         Ok(ForceWorkspace { nb, n, tol, work })
     }
 }
@@ -196,86 +196,84 @@ pub fn hydrophobic_forces(
     length(n, work.n)?;
     let rho = solver.rho();
     let t = threshold(solver, work.tol);
-    for_each_chunk_pair(
-        out,
-        VALUES_PER_DISK,
-        &mut work.work,
-        per_disk(n),
-        |i, o, w| {
-            const LEN: usize = MAX_FORCE_MODES + 2;
-            let (u_re, rest) = w.split_at_mut(LEN);
-            let (u_im, rest) = rest.split_at_mut(LEN);
-            let (ir, scratch) = rest.split_at_mut(LEN);
-            let target = solver.source(i);
-            o.fill(0.0);
-            let neighbours = (0..nb).filter(|&j| j != i);
-            let top = neighbours
-                .clone()
-                .map(|j| pair_modes(solver, i, j, t, MAX_FORCE_MODES))
-                .fold(n / 2, usize::max);
-            if top > MAX_FORCE_MODES {
-                o[4] = f64::NAN;
-                return;
-            }
-            u_re.fill(0.0);
-            u_im.fill(0.0);
-            bessel_i_ratios(target.z, &mut ir[..top + 2]);
-            for j in neighbours {
-                let modes = pair_modes(solver, i, j, t, MAX_FORCE_MODES) + 1;
-                add_translated(
-                    target,
-                    ir,
-                    solver.source(j),
-                    solver.k_ratios(j),
-                    solver.coefficients(j),
-                    rho,
-                    scratch,
-                    (&mut u_re[..modes], &mut u_im[..modes]),
-                );
-                o[4] += modes as f64;
-            }
-            // Modes 0..=top + 1 of the totals (U_{top+1} closes the force sum).
-            let totals = Totals {
-                own: solver.coefficients(i),
-                own_ratios: solver.k_ratios(i),
-                incoming: (&u_re[..top + 2], &u_im[..top + 2]),
+    let chunk = work.work.len() / nb;
+    for_each_chunk_pair(out, VALUES_PER_DISK, &mut work.work, chunk, |i, o, w| {
+        const LEN: usize = MAX_FORCE_MODES + 2;
+        let (u_re, rest) = w.split_at_mut(LEN);
+        let (u_im, rest) = rest.split_at_mut(LEN);
+        let (ir, rest) = rest.split_at_mut(LEN);
+        let (modes_of, scratch) = rest.split_at_mut(nb);
+        let target = solver.source(i);
+        o.fill(0.0);
+        let neighbours = (0..nb).filter(|&j| j != i);
+        let mut top = n / 2;
+        for j in neighbours.clone() {
+            let m = pair_modes(solver, i, j, t, MAX_FORCE_MODES);
+            modes_of[j] = m as f64;
+            top = top.max(m);
+        }
+        if top > MAX_FORCE_MODES {
+            o[4] = f64::NAN;
+            return;
+        }
+        u_re.fill(0.0);
+        u_im.fill(0.0);
+        bessel_i_ratios(target.z, &mut ir[..top + 2]);
+        for j in neighbours {
+            let modes = modes_of[j] as usize + 1;
+            add_translated(
+                target,
                 ir,
-                z: target.z,
+                solver.source(j),
+                solver.k_ratios(j),
+                solver.coefficients(j),
                 rho,
+                scratch,
+                (&mut u_re[..modes], &mut u_im[..modes]),
+            );
+            o[4] += modes as f64;
+        }
+        // Modes 0..=top + 1 of the totals (U_{top+1} closes the force sum).
+        let totals = Totals {
+            own: solver.coefficients(i),
+            own_ratios: solver.k_ratios(i),
+            incoming: (&u_re[..top + 2], &u_im[..top + 2]),
+            ir,
+            z: target.z,
+            rho,
+        };
+        let c = target.radius;
+        let (mut f, mut torque, mut energy) = ([0.0; 2], 0.0, 0.0);
+        let mut prev = totals.at(0);
+        for m in 0..=top {
+            let next = totals.at(m + 1);
+            let ([ur, ui], [rr, ri]) = prev;
+            let mf = m as f64;
+            // U_m conj(U_{m+1}) / rho - rho V_m conj(V'_{m+1})
+            let (vr, vi) = (rr - mf / c * ur, ri - mf / c * ui);
+            let m1 = mf + 1.0;
+            let (wr, wi) = (
+                next.1[0] + m1 / c * next.0[0],
+                next.1[1] + m1 / c * next.0[1],
+            );
+            let (u1r, u1i) = (next.0[0], next.0[1]);
+            f[0] += (ur * u1r + ui * u1i) / rho - rho * (vr * wr + vi * wi);
+            f[1] += (ui * u1r - ur * u1i) / rho - rho * (vi * wr - vr * wi);
+            torque += mf * (ri * ur - rr * ui);
+            energy += if m == 0 {
+                ur * rr
+            } else {
+                2.0 * (ur * rr + ui * ri)
             };
-            let c = target.radius;
-            let (mut f, mut torque, mut energy) = ([0.0; 2], 0.0, 0.0);
-            let mut prev = totals.at(0);
-            for m in 0..=top {
-                let next = totals.at(m + 1);
-                let ([ur, ui], [rr, ri]) = prev;
-                let mf = m as f64;
-                // U_m conj(U_{m+1}) / rho - rho V_m conj(V'_{m+1})
-                let (vr, vi) = (rr - mf / c * ur, ri - mf / c * ui);
-                let m1 = mf + 1.0;
-                let (wr, wi) = (
-                    next.1[0] + m1 / c * next.0[0],
-                    next.1[1] + m1 / c * next.0[1],
-                );
-                let (u1r, u1i) = (next.0[0], next.0[1]);
-                f[0] += (ur * u1r + ui * u1i) / rho - rho * (vr * wr + vi * wi);
-                f[1] += (ui * u1r - ur * u1i) / rho - rho * (vi * wr - vr * wi);
-                torque += mf * (ri * ur - rr * ui);
-                energy += if m == 0 {
-                    ur * rr
-                } else {
-                    2.0 * (ur * rr + ui * ri)
-                };
-                prev = next;
-            }
-            let pi = core::f64::consts::PI;
-            let fl = [4.0 * pi * gamma * c * f[0], 4.0 * pi * gamma * c * f[1]];
-            o[0] = target.cos_theta * fl[0] - target.sin_theta * fl[1];
-            o[1] = target.sin_theta * fl[0] + target.cos_theta * fl[1];
-            o[2] = -8.0 * pi * gamma * rho * c * torque;
-            o[3] = -2.0 * pi * gamma * rho * c * energy;
-        },
-    );
+            prev = next;
+        }
+        let pi = core::f64::consts::PI;
+        let fl = [4.0 * pi * gamma * c * f[0], 4.0 * pi * gamma * c * f[1]];
+        o[0] = target.cos_theta * fl[0] - target.sin_theta * fl[1];
+        o[1] = target.sin_theta * fl[0] + target.cos_theta * fl[1];
+        o[2] = -8.0 * pi * gamma * rho * c * torque;
+        o[3] = -2.0 * pi * gamma * rho * c * energy;
+    });
     if out.chunks(VALUES_PER_DISK).any(|o| o[4].is_nan()) {
         return Err(Error::InvalidParameter {
             what: "particles too close for their radius ratio: a neighbour's field needs more than 512 modes",
