@@ -4,10 +4,12 @@
 //! a step but the advance), over the points per particle `N`, the GMRES
 //! tolerance and the force stage's series tolerance.
 //!
-//! `cargo run --release --example accuracy_vs_time [-- OUT.png]`
+//! `cargo run --release --example accuracy_vs_time [-- OUT.png] [--knob]`
 //!
 //! Prints a table (markdown) and draws the error-time plane as a PNG (default
-//! `docs/img/accuracy_vs_time.png`). The cases:
+//! `docs/img/accuracy_vs_time.png`); then, for the accuracy knob
+//! (`Options::accuracy`) at tolerances 1e-2 to 1e-10, the points it picks, the
+//! achieved errors and the time (`--knob`: only this second table). The cases:
 //! - `relaxed`: the 60-particle cluster after 400 ns of `scenes/relax_60_b1.toml`
 //!   (`benches/data/relaxed_60.toml`, smallest gap 0.39 nm);
 //! - `striated`: the dense striated structure after 400 ns of
@@ -21,7 +23,7 @@ use std::time::Instant;
 use janus::flow::Flow;
 use janus::simulation::{Dynamics, Options, Particles, Simulation, DEFAULT_SERIES_TOL};
 use janus::solve::GmresParams;
-use janus::Params;
+use janus::{Accuracy, Params};
 use janus_scene::checkpoint::Checkpoint;
 
 /// A configuration with its physics.
@@ -144,9 +146,54 @@ fn options(points: usize, gmres_tol: f64, series_tol: f64) -> Options {
     }
 }
 
+/// The accuracy knob at tolerances 1e-2 .. 1e-10 on each case (where its
+/// `N` stays below the reference's).
+fn knob() {
+    println!("| case | tolerance | N | GMRES tol | force error | velocity error | ms |");
+    println!("| --- | ---: | ---: | ---: | ---: | ---: | ---: |");
+    for case in cases() {
+        let tight = options(case.reference, 1e-14, DEFAULT_SERIES_TOL);
+        let (reference, _) = evaluate(&case, tight, 1);
+        for tolerance in [1e-2, 1e-4, 1e-6, 1e-8, 1e-10] {
+            let o = Options {
+                accuracy: Some(Accuracy {
+                    tolerance,
+                    design_gap: None,
+                }),
+                ..Options::default()
+            };
+            let chosen = *Simulation::new(case.params, o, Flow::None, case.particles())
+                .expect("simulation")
+                .options();
+            if chosen.points + 16 > case.reference {
+                println!(
+                    "| {} | {tolerance:.0e} | {} | — | (not measured: reference N = {}) | | |",
+                    case.name, chosen.points, case.reference
+                );
+                continue;
+            }
+            let (d, seconds) = evaluate(&case, o, 3);
+            let (ef, ev) = errors(&d, &reference);
+            println!(
+                "| {} | {tolerance:.0e} | {} | {:.0e} | {ef:.1e} | {ev:.1e} | {:.2} |",
+                case.name,
+                chosen.points,
+                chosen.gmres.tol,
+                seconds * 1e3
+            );
+        }
+    }
+}
+
 fn main() {
-    let out = std::env::args()
-        .nth(1)
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    if args.iter().any(|a| a == "--knob") {
+        knob();
+        return;
+    }
+    let out = args
+        .first()
+        .cloned()
         .unwrap_or("docs/img/accuracy_vs_time.png".into());
     let mut series: Vec<(String, Vec<[f64; 2]>)> = Vec::new();
     println!("| case | N | GMRES tol | series tol | force error | velocity error | ms |");
@@ -200,4 +247,6 @@ fn main() {
     );
     std::fs::write(&out, canvas.png()).expect("write the plot");
     eprintln!("wrote {out}");
+    println!();
+    knob();
 }
