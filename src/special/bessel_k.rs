@@ -37,7 +37,7 @@
 use libm::{exp, log, sqrt};
 
 use super::bessel_i::{i0, i1};
-use super::series::{chebyshev, power};
+use super::series::{chebyshev, chebyshev2, power};
 
 /// Upper end of the power-series interval.
 const SERIES_END: f64 = 1.0;
@@ -272,6 +272,30 @@ pub fn k1e(x: f64) -> f64 {
     }
 }
 
+/// `(k0e(x), k1e(x))` together, bit for bit the two functions, for about
+/// the price of one: the logarithm, exponential or square root is shared and
+/// the two Chebyshev recurrences run side by side.
+pub fn k0e_k1e(x: f64) -> (f64, f64) {
+    if x.is_nan() || x < 0.0 {
+        (f64::NAN, f64::NAN)
+    } else if x == 0.0 {
+        (f64::INFINITY, f64::INFINITY)
+    } else if x <= SERIES_END {
+        let (e, l, t) = (exp(x), log(x), 0.25 * x * x);
+        let k0 = power(&K0_SERIES, t) - l * i0(x);
+        let k1 = 1.0 / x + (l * i1(x) + 0.5 * x * power(&K1_SERIES, t));
+        (e * k0, e * k1)
+    } else {
+        let (g0, g1) = if x <= MID_END {
+            chebyshev2(&K0_MID, &K1_MID, 2.0 * x - 3.0)
+        } else {
+            chebyshev2(&K0_TAIL, &K1_TAIL, 4.0 / x - 1.0)
+        };
+        let r = sqrt(x);
+        (g0 / r, g1 / r)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -295,6 +319,27 @@ mod tests {
     #[test]
     fn k1e_matches_mpmath() {
         assert_accurate(k1e, Column::K1e);
+    }
+
+    /// The paired evaluation is the two functions, bit for bit, on every
+    /// branch and at the special arguments.
+    #[test]
+    fn paired_evaluation_equals_k0e_and_k1e() {
+        let mut x = 1e-300;
+        while x < 800.0 {
+            let (a, b) = k0e_k1e(x);
+            assert_eq!(
+                (a.to_bits(), b.to_bits()),
+                (k0e(x).to_bits(), k1e(x).to_bits()),
+                "x = {x}"
+            );
+            x *= 1.0137;
+        }
+        for x in [1.0, 2.0, 0.0, f64::INFINITY] {
+            assert_eq!(k0e_k1e(x), (k0e(x), k1e(x)), "x = {x}");
+        }
+        let (a, b) = k0e_k1e(f64::NAN);
+        assert!(a.is_nan() && b.is_nan() && k0e_k1e(-1.0).0.is_nan());
     }
 
     /// Upward recurrence `K_{n+1}(x) = K_{n-1}(x) + (2n/x) K_n(x)` from `K0`, `K1`

@@ -24,6 +24,26 @@ pub(crate) fn chebyshev(c: &[f64], s: f64) -> f64 {
     c[0] + s * b1 - b2
 }
 
+/// Two Chebyshev series at the same `s`, their Clenshaw recurrences run
+/// side by side (independent, so they overlap in the pipeline). The shorter
+/// one is padded with leading zero coefficients, which leave its recurrence
+/// exactly zero until its own coefficients start: each result equals
+/// [`chebyshev`] of its series bit for bit.
+pub(crate) fn chebyshev2(a: &[f64], b: &[f64], s: f64) -> (f64, f64) {
+    let two_s = 2.0 * s;
+    let top = a.len().max(b.len());
+    let (mut a1, mut a2, mut b1, mut b2) = (0.0, 0.0, 0.0, 0.0);
+    for k in (1..top).rev() {
+        let (ak, bk) = (
+            a.get(k).copied().unwrap_or(0.0),
+            b.get(k).copied().unwrap_or(0.0),
+        );
+        (a1, a2) = (ak + two_s * a1 - a2, a1);
+        (b1, b2) = (bk + two_s * b1 - b2, b1);
+    }
+    (a[0] + s * a1 - a2, b[0] + s * b1 - b2)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -48,5 +68,15 @@ mod tests {
             );
         }
         assert_eq!(chebyshev(&[7.0], 0.3), 7.0);
+    }
+
+    #[test]
+    fn paired_chebyshev_equals_two_single_ones_bit_for_bit() {
+        let a = [0.5, 0.25, 3.0, -2.0, 0.125];
+        let b = [1.5, -0.75, 0.3];
+        for s in [-1.0, -0.3, 0.0, 0.41, 1.0] {
+            assert_eq!(chebyshev2(&a, &b, s), (chebyshev(&a, s), chebyshev(&b, s)));
+            assert_eq!(chebyshev2(&b, &a, s), (chebyshev(&b, s), chebyshev(&a, s)));
+        }
     }
 }

@@ -24,7 +24,7 @@
 //!
 //! every factor positive and at most 1 for `x >= z`.
 
-use crate::special::{k0e, k1e};
+use crate::special::{k0e, k0e_k1e};
 
 /// A source disk with what its basis needs: centre, director, radius and
 /// `z = c / rho` with `K0e(z)`.
@@ -59,7 +59,8 @@ impl SourceDisk {
 
 /// Fills `q[n-1] = q_n(x) = K_n(x)/K_{n-1}(x)` for `n = 1..=q.len()`.
 pub fn bessel_k_ratios(x: f64, q: &mut [f64]) {
-    let mut prev = k1e(x) / k0e(x);
+    let (k0, k1) = k0e_k1e(x);
+    let mut prev = k1 / k0;
     for (k, qk) in q.iter_mut().enumerate() {
         if k > 0 {
             prev = 2.0 * k as f64 / x + 1.0 / prev;
@@ -112,9 +113,9 @@ fn visit_modes<const GRAD: bool>(
     let s1 = (dy * disk.cos_theta - dx * disk.sin_theta) / r;
 
     let inv_x = 1.0 / x;
-    let k0e_x = k0e(x);
+    let (k0e_x, k1e_x) = k0e_k1e(x);
     let mut ratio = libm::exp(disk.z - x) * k0e_x / disk.k0e_z;
-    let mut q = k1e(x) / k0e_x; // q_1(x)
+    let mut q = k1e_x / k0e_x; // q_1(x)
     let (mut c, mut s) = (1.0, 0.0);
     // Mode 0: d/dx K_0(x)/K_0(z) = -ratio q_1.
     visit(0, ratio, -ratio * q, 0.0);
