@@ -20,6 +20,8 @@
 use std::path::Path;
 use std::time::Instant;
 
+use janus::accuracy::dynamics_errors;
+use janus::config::Configuration;
 use janus::flow::Flow;
 use janus::simulation::{Dynamics, Options, Particles, Simulation, DEFAULT_SERIES_TOL};
 use janus::solve::GmresParams;
@@ -29,11 +31,8 @@ use janus_scene::checkpoint::Checkpoint;
 /// A configuration with its physics.
 struct Case {
     name: &'static str,
-    x: Vec<f64>,
-    y: Vec<f64>,
-    theta: Vec<f64>,
+    config: Configuration,
     b: Vec<f64>,
-    radius: Vec<f64>,
     params: Params,
     /// Points of the reference solution.
     reference: usize,
@@ -46,11 +45,13 @@ impl Case {
         let cp = Checkpoint::read(Path::new(file)).expect("checkpoint");
         Case {
             name,
-            x: cp.state.x,
-            y: cp.state.y,
-            theta: cp.state.theta,
+            config: Configuration {
+                x: cp.state.x,
+                y: cp.state.y,
+                theta: cp.state.theta,
+                radius: cp.radius,
+            },
             b: cp.b,
-            radius: cp.radius,
             params,
             reference: 96,
             points: &[8, 12, 16, 24, 32, 48, 64],
@@ -58,24 +59,20 @@ impl Case {
     }
 
     fn particles(&self) -> Particles<'_> {
-        Particles {
-            x: &self.x,
-            y: &self.y,
-            theta: &self.theta,
-            b: &self.b,
-            radius: &self.radius,
-        }
+        self.config.particles(&self.b)
     }
 }
 
 fn cases() -> Vec<Case> {
     let contact = Case {
         name: "contact",
-        x: vec![0.0, 2.55],
-        y: vec![0.0, 0.0],
-        theta: vec![0.4, 2.8],
+        config: Configuration {
+            x: vec![0.0, 2.55],
+            y: vec![0.0, 0.0],
+            theta: vec![0.4, 2.8],
+            radius: vec![1.25, 1.25],
+        },
         b: vec![1.0, 1.0],
-        radius: vec![1.25, 1.25],
         params: Params::default(),
         reference: 512,
         points: &[8, 16, 32, 48, 64, 96, 128, 192, 256],
@@ -110,28 +107,6 @@ fn evaluate(case: &Case, options: Options, repeats: usize) -> (Dynamics, f64) {
         best = best.min(t.elapsed().as_secs_f64());
     }
     (sim.dynamics().expect("dynamics").clone(), best)
-}
-
-/// Largest difference over the largest reference value.
-fn relative(a: &[&[f64]], b: &[&[f64]]) -> f64 {
-    let scale = b
-        .iter()
-        .flat_map(|s| s.iter())
-        .fold(0.0_f64, |m, v| m.max(v.abs()));
-    let diff = a
-        .iter()
-        .zip(b)
-        .flat_map(|(x, y)| x.iter().zip(y.iter()))
-        .fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()));
-    diff / scale
-}
-
-/// The errors of `d` against `r`: forces and torques, velocities.
-fn errors(d: &Dynamics, r: &Dynamics) -> (f64, f64) {
-    (
-        relative(&[&d.fx, &d.fy, &d.torque], &[&r.fx, &r.fy, &r.torque]),
-        relative(&[&d.vx, &d.vy, &d.omega], &[&r.vx, &r.vy, &r.omega]),
-    )
 }
 
 fn options(points: usize, gmres_tol: f64, series_tol: f64) -> Options {
@@ -173,7 +148,7 @@ fn knob() {
                 continue;
             }
             let (d, seconds) = evaluate(&case, o, 3);
-            let (ef, ev) = errors(&d, &reference);
+            let (ef, ev) = dynamics_errors(&d, &reference);
             println!(
                 "| {} | {tolerance:.0e} | {} | {:.0e} | {ef:.1e} | {ev:.1e} | {:.2} |",
                 case.name,
@@ -204,7 +179,7 @@ fn main() {
         let mut front = Vec::new();
         let row = |n: usize, gmres_tol: f64, series_tol: f64| {
             let (d, seconds) = evaluate(&case, options(n, gmres_tol, series_tol), 3);
-            let (ef, ev) = errors(&d, &reference);
+            let (ef, ev) = dynamics_errors(&d, &reference);
             println!(
                 "| {} | {n} | {gmres_tol:.0e} | {series_tol:.0e} | {ef:.1e} | {ev:.1e} | {:.2} |",
                 case.name,

@@ -27,6 +27,7 @@
 
 use crate::geometry::fourier::MAX_POINTS;
 use crate::geometry::Disks;
+use crate::simulation::Dynamics;
 use crate::Error;
 
 /// A requested accuracy.
@@ -125,9 +126,43 @@ pub fn resolve(accuracy: &Accuracy, disks: &Disks) -> Result<Resolution, Error> 
     })
 }
 
+/// The error measure the tolerance bounds: the largest difference between
+/// `values` and `reference` (arrays taken together) over the largest magnitude
+/// in `reference`.
+pub fn relative_error(values: &[&[f64]], reference: &[&[f64]]) -> f64 {
+    let scale = reference
+        .iter()
+        .flat_map(|r| r.iter())
+        .fold(0.0_f64, |m, v| m.max(v.abs()));
+    let diff = values
+        .iter()
+        .zip(reference)
+        .flat_map(|(v, r)| v.iter().zip(r.iter()))
+        .fold(0.0_f64, |m, (v, r)| m.max((v - r).abs()));
+    diff / scale
+}
+
+/// The errors of `d` against `reference`: of the forces and torques together,
+/// and of the velocities and angular velocities together.
+pub fn dynamics_errors(d: &Dynamics, reference: &Dynamics) -> (f64, f64) {
+    let r = reference;
+    (
+        relative_error(&[&d.fx, &d.fy, &d.torque], &[&r.fx, &r.fy, &r.torque]),
+        relative_error(&[&d.vx, &d.vy, &d.omega], &[&r.vx, &r.vy, &r.omega]),
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn relative_error_is_scaled_by_the_reference() {
+        let (a, b) = ([1.0, -2.0], [3.5]);
+        let (ra, rb) = ([1.0, -2.5], [4.0]);
+        assert_eq!(relative_error(&[&a, &b], &[&ra, &rb]), 0.5 / 4.0);
+        assert_eq!(relative_error(&[&ra, &rb], &[&ra, &rb]), 0.0);
+    }
 
     #[test]
     fn limit_points_are_inverse_in_both_circles() {

@@ -3,8 +3,10 @@
 //! reference at many more points and GMRES at 1e-14, stays within a small
 //! factor of the request.
 
+use janus::accuracy::dynamics_errors;
+use janus::config::Configuration;
 use janus::flow::Flow;
-use janus::simulation::{Dynamics, Options, Particles, Simulation};
+use janus::simulation::{Dynamics, Options, Simulation};
 use janus::solve::GmresParams;
 use janus::{Accuracy, Params};
 use janus_scene::checkpoint::Checkpoint;
@@ -16,27 +18,15 @@ const FACTOR: f64 = 2.0;
 
 struct Case {
     name: &'static str,
-    x: Vec<f64>,
-    y: Vec<f64>,
-    theta: Vec<f64>,
+    config: Configuration,
     b: Vec<f64>,
-    radius: Vec<f64>,
     params: Params,
 }
 
 impl Case {
-    fn particles(&self) -> Particles<'_> {
-        Particles {
-            x: &self.x,
-            y: &self.y,
-            theta: &self.theta,
-            b: &self.b,
-            radius: &self.radius,
-        }
-    }
-
     fn dynamics(&self, options: Options) -> (Dynamics, usize) {
-        let mut sim = Simulation::new(self.params, options, Flow::None, self.particles()).unwrap();
+        let particles = self.config.particles(&self.b);
+        let mut sim = Simulation::new(self.params, options, Flow::None, particles).unwrap();
         let d = sim.dynamics().unwrap().clone();
         (d, sim.options().points)
     }
@@ -66,26 +56,15 @@ fn piece(name: &'static str, file: &str, count: usize, params: Params) -> Case {
     let pick = |v: &[f64]| order.iter().map(|&i| v[i]).collect();
     Case {
         name,
-        x: pick(x),
-        y: pick(y),
-        theta: pick(&cp.state.theta),
+        config: Configuration {
+            x: pick(x),
+            y: pick(y),
+            theta: pick(&cp.state.theta),
+            radius: pick(&cp.radius),
+        },
         b: pick(&cp.b),
-        radius: pick(&cp.radius),
         params,
     }
-}
-
-fn relative(a: &[&[f64]], b: &[&[f64]]) -> f64 {
-    let scale = b
-        .iter()
-        .flat_map(|s| s.iter())
-        .fold(0.0_f64, |m, v| m.max(v.abs()));
-    let diff = a
-        .iter()
-        .zip(b)
-        .flat_map(|(x, y)| x.iter().zip(y.iter()))
-        .fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()));
-    diff / scale
 }
 
 fn sweep(case: &Case, reference_points: usize) {
@@ -112,8 +91,7 @@ fn sweep(case: &Case, reference_points: usize) {
             "{}: reference too coarse",
             case.name
         );
-        let ef = relative(&[&d.fx, &d.fy, &d.torque], &[&r.fx, &r.fy, &r.torque]);
-        let ev = relative(&[&d.vx, &d.vy, &d.omega], &[&r.vx, &r.vy, &r.omega]);
+        let (ef, ev) = dynamics_errors(&d, &r);
         println!("{}: tolerance {tolerance:.0e}: N = {points}, errors {ef:.1e} (forces) {ev:.1e} (velocities)", case.name);
         assert!(
             ef.max(ev) <= FACTOR * tolerance,
@@ -127,11 +105,13 @@ fn sweep(case: &Case, reference_points: usize) {
 fn near_contact_pair() {
     let case = Case {
         name: "pair at 0.05 nm",
-        x: vec![0.0, 2.55],
-        y: vec![0.0, 0.0],
-        theta: vec![0.4, 2.8],
+        config: Configuration {
+            x: vec![0.0, 2.55],
+            y: vec![0.0, 0.0],
+            theta: vec![0.4, 2.8],
+            radius: vec![1.25, 1.25],
+        },
         b: vec![1.0, 1.0],
-        radius: vec![1.25, 1.25],
         params: Params::default(),
     };
     sweep(&case, 320);
