@@ -106,6 +106,11 @@ pub fn resolve(accuracy: &Accuracy, disks: &Disks) -> Result<Resolution, Error> 
     }
     disks.validate()?;
     let r = convergence_ratio(disks, accuracy.design_gap);
+    if r.is_nan() || r >= 1.0 {
+        return Err(Error::InvalidParameter {
+            what: "tolerance unreachable: two particles touch to round-off",
+        });
+    }
     // smallest even N >= 8 with SCALE r^(RATE N) <= tol
     let needed = if r > 0.0 && tol < SCALE {
         libm::ceil(libm::log(tol / SCALE) / (RATE * libm::log(r)))

@@ -42,7 +42,9 @@ pub struct StageTimes {
 /// zero.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct KernelCounts {
-    /// Screened-Laplace exterior fields evaluated at a point.
+    /// Screened-Laplace work: exterior fields evaluated at a point (the
+    /// solve's matrix) plus modes of neighbours' fields translated onto a
+    /// circle (the force stage).
     pub screened_laplace: u64,
     /// Stokes exterior fields evaluated at a point.
     pub stokes: u64,

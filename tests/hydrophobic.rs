@@ -540,9 +540,10 @@ fn bad_input_is_rejected() {
 
 /// A small disk almost touching a large one puts the large disk's circle
 /// within the small one's convergence radius ratio ~1: more modes than the
-/// force stage keeps, reported as an error rather than a silent truncation.
+/// force stage keeps, reported as an error rather than a silent truncation;
+/// so are an unsolved workspace, a bad point count and mismatched sizes.
 #[test]
-fn too_many_force_modes_is_an_error() {
+fn too_many_force_modes_and_bad_workspaces_are_errors() {
     use janus::yukawa::{hydrophobic_forces, ForceWorkspace, VALUES_PER_DISK};
     let cfg = Config {
         radius: vec![1.25, 0.05],
@@ -556,6 +557,15 @@ fn too_many_force_modes_is_an_error() {
     let mut out = vec![0.0; 2 * VALUES_PER_DISK];
     let err = hydrophobic_forces(&solver, p.gamma, &mut work, &mut out).unwrap_err();
     assert!(matches!(err, Error::InvalidParameter { .. }), "{err:?}");
+    let unsolved = ScreenedLaplace::new(16, 2, tight()).unwrap();
+    assert!(matches!(
+        hydrophobic_forces(&unsolved, p.gamma, &mut work, &mut out),
+        Err(Error::InvalidParameter { .. })
+    ));
+    assert!(matches!(
+        ForceWorkspace::new(7, 2, DEFAULT_SERIES_TOL),
+        Err(Error::BadPointCount { n: 7 })
+    ));
     let mut small = ForceWorkspace::new(16, 3, DEFAULT_SERIES_TOL).unwrap();
     assert!(matches!(
         hydrophobic_forces(&solver, p.gamma, &mut small, &mut out),

@@ -31,6 +31,12 @@ pub struct janus_simulation {
 /// The kernel's options for the C options (counts checked here; the kernel
 /// checks the rest when the simulation is made).
 fn kernel_options(o: &janus_options) -> Result<Options, janus_status> {
+    if o.tolerance == 0.0 && o.design_gap != 0.0 {
+        return Err(fail(
+            janus_status::InvalidParameter,
+            format_args!("options.design_gap needs options.tolerance"),
+        ));
+    }
     Ok(Options {
         points: count(o.points, "options.points")?,
         gmres: GmresParams {

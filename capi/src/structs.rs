@@ -250,10 +250,11 @@ pub struct janus_options {
     /// forces, torques and velocities; `janus_simulation_create` then picks
     /// `points`, `gmres_tol` and `series_tol` from it and the particles,
     /// replacing the values given (read them back with
-    /// `janus_simulation_options`). 0 = off. Default 0.
+    /// `janus_simulation_resolution`). 0 = off. Default 0.
     pub tolerance: f64,
     /// With `tolerance`: the smallest surface gap (nm) to resolve; 0 = the
-    /// particles' own closest pair. Default 0.
+    /// particles' own closest pair (nonzero without `tolerance` is
+    /// INVALID_PARAMETER). Default 0.
     pub design_gap: f64,
 }
 

@@ -431,6 +431,14 @@ fn the_accuracy_knob_matches_the_rust_api() {
     };
     assert_eq!(s, janus_status::NullPointer);
     unsafe { janus_simulation_free(sim) };
+    o.tolerance = 0.0;
+    let (s, sim) = try_create(&o);
+    assert_eq!(
+        s,
+        janus_status::InvalidParameter,
+        "a design gap without a tolerance"
+    );
+    assert!(sim.is_null());
     for bad in [1.5, -1e-3, f64::NAN] {
         o.tolerance = bad;
         let (s, sim) = try_create(&o);

@@ -104,7 +104,8 @@ pub struct Scene {
     pub flow: FlowSpec,
     pub points: usize,
     pub gmres: GmresParams,
-    /// The accuracy knob; when set the kernel picks `points` and the GMRES
+    /// The accuracy knob; when set the kernel picks `points`, the series
+    /// tolerance and the GMRES
     /// tolerance (`[numerics] tolerance`).
     pub accuracy: Option<Accuracy>,
     pub run: RunSpec,

@@ -125,6 +125,21 @@ impl Fourier {
 }
 
 /// Value at angle `psi` of the real interpolant with `coeffs` (layout above).
+/// The complex coefficient `f_m` (`m >= 0`) of `f(psi) = sum_k f_k e^{i k psi}`
+/// for real-layout coefficients `coeffs` (length `N`), as `[re, im]`:
+/// `a_0`, `(a_m - i b_m)/2`, `a_h/2` at the Nyquist mode, 0 above it
+/// (`f_{-m} = conj f_m`).
+pub fn complex_mode(coeffs: &[f64], m: usize) -> [f64; 2] {
+    let n = coeffs.len();
+    let h = n / 2;
+    match m {
+        0 => [coeffs[0], 0.0],
+        _ if m < h => [0.5 * coeffs[2 * m - 1], -0.5 * coeffs[2 * m]],
+        _ if m == h => [0.5 * coeffs[n - 1], 0.0],
+        _ => [0.0, 0.0],
+    }
+}
+
 pub fn eval_real(coeffs: &[f64], psi: f64) -> f64 {
     let n = coeffs.len();
     let (s1, c1) = libm::sincos(psi);

@@ -126,6 +126,11 @@ impl ScreenedLaplace {
         self.evaluations
     }
 
+    /// Whether the workspace holds a converged solution.
+    pub fn is_solved(&self) -> bool {
+        self.solved
+    }
+
     /// Screening length of the last solve.
     pub fn rho(&self) -> f64 {
         self.rho

@@ -55,6 +55,8 @@ use super::layer::bessel_i_ratios;
 use super::solve::ScreenedLaplace;
 use super::translation::{add_translated, log_derivative_i, log_derivative_k, translation_scratch};
 use crate::check::{length, zeros};
+use crate::geometry::fourier::complex_mode;
+use crate::geometry::Fourier;
 use crate::parallel::for_each_chunk_pair;
 use crate::Error;
 
@@ -74,9 +76,11 @@ pub fn stress_tensor(u: f64, gx: f64, gy: f64, gamma: f64, rho: f64) -> [[f64; 2
     ]
 }
 
-/// The most modes of a neighbour's field kept on a circle. Equal radii never
-/// need more than about 100 (at contact the series ratio is 1/2); a radius
-/// ratio near contact beyond about 8 can, and is then an error.
+/// The most modes of a neighbour's field kept on a circle. A neighbour
+/// needs modes up to where its bound terms fall below the threshold: about
+/// 100 for equal radii at contact (series ratio 1/2) at `N = 16`; more for a
+/// small disk beside a large one (ratio `c_i/(c_i + c_j)` near 1) or with
+/// many significant modes; beyond the cap the force stage reports an error.
 pub const MAX_FORCE_MODES: usize = 512;
 
 /// Values per disk written by [`hydrophobic_forces`]: `fx, fy, torque,
@@ -106,6 +110,7 @@ impl ForceWorkspace {
     /// at `tol` relative to the largest coefficient (module doc; `1e-17` is
     /// round-off), `0 < tol < 1`.
     pub fn new(n: usize, nb: usize, tol: f64) -> Result<Self, Error> {
+        Fourier::new(n)?;
         if !(tol > 0.0 && tol < 1.0) {
             return Err(Error::InvalidParameter {
                 what: "series tolerance must lie in (0, 1)",
@@ -129,22 +134,29 @@ fn threshold(solver: &ScreenedLaplace, eps: f64) -> f64 {
 /// `L_ij` of the module doc: the highest mode of disk `j`'s field kept on
 /// circle `i`, capped at `cap + 1` (which the caller reports as an error).
 fn pair_modes(solver: &ScreenedLaplace, i: usize, j: usize, threshold: f64, cap: usize) -> usize {
-    let n = solver.points();
-    let h = n / 2;
+    let h = solver.points() / 2;
     let (si, sj) = (solver.source(i), solver.source(j));
     let d = libm::hypot(si.x - sj.x, si.y - sj.y);
     let (p, q) = (sj.radius / d, si.radius / d);
     let w = solver.coefficients(j);
     let mut modes = 0;
     let mut pk = p;
+    // sum_m binom(k'+m-1, m) q^m = (1-q)^-k': no term exceeds wk (p/(1-q))^k'
+    let (sp, mut spk) = (p / (1.0 - q), p / (1.0 - q));
     for k in 0..=h {
-        let wk = match k {
-            0 => w[0].abs(),
-            _ if k == h => w[n - 1].abs(),
-            _ => w[2 * k - 1].abs() + w[2 * k].abs(),
+        // the amplitude of mode k, |a_k cos + b_k sin| <= 2 |W_k| (|W_0| for k = 0)
+        let [re, im] = complex_mode(w, k);
+        let wk = if k == 0 {
+            re.abs()
+        } else {
+            2.0 * libm::hypot(re, im)
         };
         if k > 1 {
             pk *= p;
+            spk *= sp;
+        }
+        if wk * spk < threshold {
+            continue;
         }
         // t(m) = wk p^k' binom(k'+m-1, m) q^m, k' = max(k, 1), by
         // t(m) = t(m-1) (k'+m-1)/m q, until past its peak and below threshold.
@@ -181,8 +193,9 @@ pub fn bandwidth(solver: &ScreenedLaplace, i: usize, eps: f64) -> usize {
 /// module doc. Returns the number of translated modes (pair by pair), the
 /// count of screened-Laplace kernel evaluations of this stage.
 ///
-/// Errors: `LengthMismatch` (workspace or `out` of other sizes), and
-/// `InvalidParameter` when a neighbour needs more than [`MAX_FORCE_MODES`].
+/// Errors: `LengthMismatch` (workspace or `out` of other sizes),
+/// `InvalidParameter` when the solver holds no solution or a neighbour needs
+/// more than [`MAX_FORCE_MODES`].
 pub fn hydrophobic_forces(
     solver: &ScreenedLaplace,
     gamma: f64,
@@ -194,8 +207,18 @@ pub fn hydrophobic_forces(
     length(VALUES_PER_DISK * nb, out.len())?;
     length(nb, work.nb)?;
     length(n, work.n)?;
+    if !solver.is_solved() {
+        return Err(Error::InvalidParameter {
+            what: "the screened-Laplace workspace holds no solution",
+        });
+    }
     let rho = solver.rho();
     let t = threshold(solver, work.tol);
+    if t == 0.0 {
+        // no field at all (every coefficient zero): no force, torque or energy
+        out.fill(0.0);
+        return Ok(0);
+    }
     let chunk = work.work.len() / nb;
     for_each_chunk_pair(out, VALUES_PER_DISK, &mut work.work, chunk, |i, o, w| {
         const LEN: usize = MAX_FORCE_MODES + 2;
@@ -276,7 +299,7 @@ pub fn hydrophobic_forces(
     });
     if out.chunks(VALUES_PER_DISK).any(|o| o[4].is_nan()) {
         return Err(Error::InvalidParameter {
-            what: "particles too close for their radius ratio: a neighbour's field needs more than 512 modes",
+            what: "particles too close for their radius ratio: a neighbour's field needs more than MAX_FORCE_MODES modes",
         });
     }
     Ok(out.chunks(VALUES_PER_DISK).map(|o| o[4] as u64).sum())
@@ -295,14 +318,8 @@ struct Totals<'a> {
 impl Totals<'_> {
     /// `([Re U_m, Im U_m], [Re R_m, Im R_m])`.
     fn at(&self, m: usize) -> ([f64; 2], [f64; 2]) {
-        let n = self.own.len();
-        let h = n / 2;
-        let own = match m {
-            0 => [self.own[0], 0.0],
-            _ if m < h => [0.5 * self.own[2 * m - 1], -0.5 * self.own[2 * m]],
-            _ if m == h => [0.5 * self.own[n - 1], 0.0],
-            _ => [0.0, 0.0],
-        };
+        let h = self.own.len() / 2;
+        let own = complex_mode(self.own, m);
         let inc = [self.incoming.0[m], self.incoming.1[m]];
         let ko = if m <= h {
             log_derivative_k(m, self.z, self.own_ratios) / self.rho

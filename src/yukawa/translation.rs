@@ -30,6 +30,7 @@
 //! every intermediate stays of the size of the term itself.
 
 use super::basis::{bessel_k_ratios, SourceDisk};
+use crate::geometry::fourier::complex_mode;
 use crate::special::{i0e, k0e};
 
 /// Scratch values [`add_translated`] needs for `modes` target modes and `N`
@@ -83,11 +84,7 @@ pub fn add_translated(
     ];
     let mut p = [1.0, 0.0];
     for s in 0..=h {
-        let ws = match s {
-            0 => [w[0], 0.0],
-            _ if s == h => [0.5 * w[n - 1], 0.0],
-            _ => [0.5 * w[2 * s - 1], -0.5 * w[2 * s]],
-        };
+        let ws = complex_mode(w, s);
         wt[2 * s] = ws[0] * p[0] - ws[1] * p[1];
         wt[2 * s + 1] = ws[0] * p[1] + ws[1] * p[0];
         p = [p[0] * rot[0] - p[1] * rot[1], p[0] * rot[1] + p[1] * rot[0]];
