@@ -157,7 +157,7 @@ pub fn run(job: &Job) -> Result<Summary, String> {
     if !job.quiet {
         let o = r.sim.options();
         eprintln!(
-            "{}: N = {} points per particle, GMRES tolerance {:e}{}",
+            "{}: N = {} points per particle, GMRES tolerance {:.1e}{}",
             job.scene.name,
             o.points,
             o.gmres.tol,
