@@ -327,11 +327,7 @@ impl Simulation {
             options.series_tol = chosen.series_tol;
         }
         options.gmres.validate()?;
-        if !(options.series_tol > 0.0 && options.series_tol < 1.0) {
-            return Err(Error::InvalidParameter {
-                what: "series tolerance must lie in (0, 1)",
-            });
-        }
+        crate::yukawa::stress::check_series_tol(options.series_tol)?;
         flow.validate()?;
         let fourier = Fourier::new(options.points)?;
         let nb = disks.len();

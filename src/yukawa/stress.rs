@@ -111,13 +111,19 @@ impl ForceWorkspace {
     /// round-off), `0 < tol < 1`.
     pub fn new(n: usize, nb: usize, tol: f64) -> Result<Self, Error> {
         Fourier::new(n)?;
-        if !(tol > 0.0 && tol < 1.0) {
-            return Err(Error::InvalidParameter {
-                what: "series tolerance must lie in (0, 1)",
-            });
-        }
+        check_series_tol(tol)?;
         let work = zeros(per_disk(n, nb).and_then(|p| p.checked_mul(nb)))?;
         Ok(ForceWorkspace { nb, n, tol, work })
+    }
+}
+
+/// A series tolerance must lie in `(0, 1)`.
+pub fn check_series_tol(tol: f64) -> Result<(), Error> {
+    match tol > 0.0 && tol < 1.0 {
+        true => Ok(()),
+        false => Err(Error::InvalidParameter {
+            what: "series tolerance must lie in (0, 1)",
+        }),
     }
 }
 
