@@ -57,8 +57,9 @@ impl SourceDisk {
     }
 }
 
-/// Fills `q[n-1] = q_n(x) = K_n(x)/K_{n-1}(x)` for `n = 1..=q.len()`.
-pub fn bessel_k_ratios(x: f64, q: &mut [f64]) {
+/// Fills `q[n-1] = q_n(x) = K_n(x)/K_{n-1}(x)` for `n = 1..=q.len()`, and
+/// returns `K0e(x)`, which the recurrence starts from.
+pub fn bessel_k_ratios(x: f64, q: &mut [f64]) -> f64 {
     let (k0, k1) = k0e_k1e(x);
     let mut prev = k1 / k0;
     for (k, qk) in q.iter_mut().enumerate() {
@@ -67,6 +68,7 @@ pub fn bessel_k_ratios(x: f64, q: &mut [f64]) {
         }
         *qk = prev;
     }
+    k0
 }
 
 /// Value and Cartesian gradient of a field at a point.

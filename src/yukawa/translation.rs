@@ -31,7 +31,7 @@
 
 use super::basis::{bessel_k_ratios, SourceDisk};
 use crate::geometry::fourier::complex_mode;
-use crate::special::{i0e, k0e};
+use crate::special::i0e;
 
 /// Scratch values [`add_translated`] needs for `modes` target modes and `N`
 /// source basis functions.
@@ -69,7 +69,7 @@ pub fn add_translated(
     let (wt, rest) = rest.split_at_mut(2 * (h + 1));
     let inv_qz = &mut rest[..h + 1];
     // qa[k-1] = q_k(a) = K_k(a)/K_{k-1}(a)
-    bessel_k_ratios(a, qa);
+    let k0e_a = bessel_k_ratios(a, qa);
     for (v, q) in inv_qa.iter_mut().zip(qa.iter()) {
         *v = 1.0 / q;
     }
@@ -95,7 +95,7 @@ pub fn add_translated(
         -(target.sin_theta * cb - target.cos_theta * sb),
     ];
     let scale = libm::exp(target.z + source.z - a) / source.k0e_z;
-    let mut nu = i0e(target.z) * k0e(a) * scale;
+    let mut nu = i0e(target.z) * k0e_a * scale;
     let mut phase = [1.0, 0.0];
     for (m, (ur, ui)) in u_re.iter_mut().zip(u_im.iter_mut()).enumerate() {
         if m > 0 {
