@@ -115,6 +115,8 @@ module janus
     real(c_double) :: area_fraction
     real(c_double) :: center_x
     real(c_double) :: center_y
+    real(c_double) :: closest_gap
+    real(c_double) :: predicted_error
   end type
 
   interface

@@ -500,6 +500,18 @@ typedef struct janus_diagnostics {
    * Centre of mass, y, nm.
    */
   double center_y;
+  /**
+   * The smallest surface gap over all pairs, nm (infinity for one
+   * particle).
+   */
+  double closest_gap;
+  /**
+   * The accuracy model's relative error estimate at the simulation's
+   * points per particle and the current closest pair (`tolerance` in
+   * `janus_options`): above the requested tolerance, pairs have come
+   * closer than the points resolve.
+   */
+  double predicted_error;
 } janus_diagnostics;
 
 /**

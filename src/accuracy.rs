@@ -131,6 +131,16 @@ pub fn resolve(accuracy: &Accuracy, disks: &Disks) -> Result<Resolution, Error> 
     })
 }
 
+/// The error model's prediction `SCALE r^(RATE N)` (module doc) for `disks`
+/// at `points` nodes per particle, `r` from the closest pair as it is now:
+/// an estimate of the relative error of the velocities, conservative by up to
+/// the spread of the fitted constant (a factor 60). Large (above 1: nothing
+/// resolved) as a pair closes; 0 for one disk.
+pub fn predicted_error(disks: &Disks, points: usize) -> f64 {
+    let r = convergence_ratio(disks, None);
+    SCALE * libm::pow(r, RATE * points as f64)
+}
+
 /// The error measure the tolerance bounds: the largest difference between
 /// `values` and `reference` (arrays taken together) over the largest magnitude
 /// in `reference`.
@@ -217,8 +227,7 @@ mod tests {
         );
         assert!(tight.points % 2 == 0 && loose.points >= 8);
         // the rule: SCALE r^(RATE N) <= tol at N, not at N - 2
-        let rr = convergence_ratio(&disks, None);
-        let err = |n: usize| SCALE * rr.powf(RATE * n as f64);
+        let err = |n: usize| predicted_error(&disks, n);
         assert!(err(tight.points) <= 1e-8 && err(tight.points - 2) > 1e-8);
         assert_eq!(tight.gmres_tol, 1e-12);
         for bad in [0.0, 1.0, f64::NAN, -1e-3] {
@@ -233,5 +242,38 @@ mod tests {
             design_gap: Some(1e-6),
         };
         assert!(resolve(&unreachable, &disks).is_err());
+    }
+
+    #[test]
+    fn the_predicted_error_grows_as_a_pair_closes() {
+        let (y, t, r) = ([0.0, 0.0], [0.0, 0.0], [1.25, 1.25]);
+        let at = |gap: f64, n| {
+            let x = [0.0, 2.5 + gap];
+            let disks = Disks {
+                x: &x,
+                y: &y,
+                theta: &t,
+                radius: &r,
+            };
+            predicted_error(&disks, n)
+        };
+        assert!(at(0.05, 34) > at(0.09, 34) && at(0.09, 34) > at(0.5, 34));
+        assert!(at(0.05, 48) < at(0.05, 34));
+        // equal radii: r = (d/2 - sqrt(d^2/4 - c^2)) / c = 0.819 at 0.05 nm
+        let (c, d) = (1.25, 2.55_f64);
+        let r = (d / 2.0 - (d * d / 4.0 - c * c).sqrt()) / c;
+        let want = 30.0 * r.powf(0.85 * 34.0);
+        assert!(
+            (at(0.05, 34) / want - 1.0).abs() < 1e-12,
+            "{}",
+            at(0.05, 34)
+        );
+        let one = Disks {
+            x: &[0.0],
+            y: &[0.0],
+            theta: &[0.0],
+            radius: &[1.0],
+        };
+        assert_eq!(predicted_error(&one, 16), 0.0);
     }
 }

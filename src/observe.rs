@@ -1,6 +1,7 @@
 //! What a caller reads off a simulation besides positions: the fields at
 //! arbitrary points and the diagnostics of paper section IV.
 
+use crate::accuracy::predicted_error;
 use crate::check::{finite_of_length, length};
 use crate::diagnostics::{area, order, strain};
 use crate::geometry::Disks;
@@ -34,6 +35,14 @@ pub struct Diagnostics {
     pub area_fraction: f64,
     /// Centre of mass (equal weights).
     pub center_of_mass: [f64; 2],
+    /// The smallest surface gap over all pairs, nm (infinite for one
+    /// particle).
+    pub closest_gap: f64,
+    /// The accuracy model's error estimate at the current points per
+    /// particle and closest pair ([`crate::accuracy::predicted_error`]): above
+    /// a run's requested tolerance, pairs have come closer than its points
+    /// resolve.
+    pub predicted_error: f64,
 }
 
 impl Simulation {
@@ -61,6 +70,8 @@ impl Simulation {
             strain: strain::strain(&self.reference_x, &self.reference_y, &s.x, &s.y, 4.0 * c).ok(),
             area_fraction: area::solid_area_fraction(&s.x, &s.y, &self.radius)?,
             center_of_mass: area::center_of_mass(&s.x, &s.y)?,
+            closest_gap: self.disks().min_gap(),
+            predicted_error: predicted_error(&self.disks(), self.options.points),
         })
     }
 
@@ -115,5 +126,39 @@ impl Simulation {
             }
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::flow::Flow;
+    use crate::{Accuracy, Options, Params, Particles, Simulation};
+
+    /// Three disks of radius 1 on a 3-4-5 triangle of centres: gaps 1, 2 and
+    /// 3; the knob's points keep the predicted error within its tolerance.
+    #[test]
+    fn closest_gap_and_predicted_error_of_a_triangle() {
+        let (x, y) = ([0.0, 3.0, 0.0], [0.0, 0.0, 4.0]);
+        let (theta, b, radius) = ([0.0; 3], [1.0; 3], [1.0; 3]);
+        let particles = Particles {
+            x: &x,
+            y: &y,
+            theta: &theta,
+            b: &b,
+            radius: &radius,
+        };
+        let tolerance = 1e-6;
+        let options = Options {
+            accuracy: Some(Accuracy {
+                tolerance,
+                design_gap: None,
+            }),
+            ..Options::default()
+        };
+        let mut sim = Simulation::new(Params::default(), options, Flow::None, particles).unwrap();
+        let d = sim.diagnostics().unwrap();
+        assert!((d.closest_gap - 1.0).abs() < 1e-15, "{}", d.closest_gap);
+        assert!(d.predicted_error > 0.0 && d.predicted_error <= tolerance);
+        assert_eq!(d.center_of_mass, [1.0, 4.0 / 3.0]);
     }
 }

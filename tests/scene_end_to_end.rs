@@ -92,6 +92,18 @@ fn short_scene_writes_every_output() {
             assert!(r.step_seconds.is_some_and(|s| s > 0.0));
         }
     }
+    // the closest gap of the last row is the checkpoint's, pair by pair
+    let st = &summary.checkpoint.state;
+    let mut closest = f64::INFINITY;
+    for i in 0..st.x.len() {
+        for j in 0..i {
+            let d = (st.x[i] - st.x[j]).hypot(st.y[i] - st.y[j]);
+            closest = closest.min(d - summary.checkpoint.radius[i] - summary.checkpoint.radius[j]);
+        }
+    }
+    let last = rows.last().unwrap();
+    assert!((last.closest_gap.unwrap() - closest).abs() < 1e-12);
+    assert!(rows.iter().all(|r| r.predicted_error > 0.0));
     // the reference configuration is the initial one
     assert!(rows[0].strain.unwrap() < 1e-12);
     // hydrophobic attraction relaxes: the free energy falls

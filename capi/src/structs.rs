@@ -419,6 +419,14 @@ pub struct janus_diagnostics {
     pub center_x: f64,
     /// Centre of mass, y, nm.
     pub center_y: f64,
+    /// The smallest surface gap over all pairs, nm (infinity for one
+    /// particle).
+    pub closest_gap: f64,
+    /// The accuracy model's relative error estimate at the simulation's
+    /// points per particle and the current closest pair (`tolerance` in
+    /// `janus_options`): above the requested tolerance, pairs have come
+    /// closer than the points resolve.
+    pub predicted_error: f64,
 }
 
 versioned!(janus_diagnostics, janus_diagnostics {
@@ -431,7 +439,10 @@ versioned!(janus_diagnostics, janus_diagnostics {
     area_fraction: 0.0,
     center_x: 0.0,
     center_y: 0.0,
-}; energy_hydrophobic, energy_repulsion, s2, local_s2, strain, area_fraction, center_x, center_y);
+    closest_gap: f64::INFINITY,
+    predicted_error: 0.0,
+}; energy_hydrophobic, energy_repulsion, s2, local_s2, strain, area_fraction, center_x, center_y,
+   closest_gap, predicted_error);
 
 impl janus_diagnostics {
     pub(crate) fn from_kernel(d: &kernel::observe::Diagnostics) -> Self {
@@ -445,6 +456,8 @@ impl janus_diagnostics {
             area_fraction: d.area_fraction,
             center_x: d.center_of_mass[0],
             center_y: d.center_of_mass[1],
+            closest_gap: d.closest_gap,
+            predicted_error: d.predicted_error,
         }
     }
 }

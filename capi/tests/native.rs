@@ -378,6 +378,8 @@ fn fields_and_diagnostics_match_the_rust_api() {
         d.area_fraction,
         d.center_x,
         d.center_y,
+        d.closest_gap,
+        d.predicted_error,
     ];
     let want = [
         n.energy.hydrophobic,
@@ -386,6 +388,8 @@ fn fields_and_diagnostics_match_the_rust_api() {
         n.area_fraction,
         n.center_of_mass[0],
         n.center_of_mass[1],
+        n.closest_gap,
+        n.predicted_error,
     ];
     assert_bits(&got, &want);
     assert_eq!(

@@ -8,7 +8,7 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use janus::step::StepReport;
-use janus::Simulation;
+use janus::{Options, Simulation};
 
 use crate::checkpoint::Checkpoint;
 use crate::output::{self, Layout};
@@ -47,6 +47,8 @@ struct Runner<'a> {
     sim: Simulation,
     reference: Start,
     rows: Vec<Row>,
+    /// The accuracy model's estimate has exceeded the requested tolerance.
+    warned: bool,
 }
 
 impl Runner<'_> {
@@ -78,10 +80,13 @@ impl Runner<'_> {
             com: d.center_of_mass,
             vesicle_area: shape.map(|s| s.area),
             vesicle_length: shape.map(|s| s.length),
+            closest_gap: Some(d.closest_gap).filter(|g| g.is_finite()),
+            predicted_error: d.predicted_error,
             gmres_hydrophobic: last.and_then(|(r, _)| r.hydrophobic.map(|s| s.iterations)),
             gmres_mobility: last.and_then(|(r, _)| r.mobility.map(|s| s.iterations)),
             step_seconds: last.map(|(_, started)| started.elapsed().as_secs_f64()),
         };
+        self.warn_if_unresolved(&row);
         self.rows.push(row);
         let csv = output::particles_csv(&mut self.sim)?;
         output::write(&self.layout.particles(row.step), csv)?;
@@ -89,6 +94,18 @@ impl Runner<'_> {
         self.checkpoint()
             .write(&self.layout.checkpoint())
             .map_err(|e| format!("{}: {e}", self.layout.checkpoint().display()))
+    }
+
+    /// Says once, on stderr, when pairs come closer than the points chosen
+    /// by the accuracy knob resolve at its tolerance; the run goes on.
+    fn warn_if_unresolved(&mut self, row: &Row) {
+        if self.warned {
+            return;
+        }
+        if let Some(w) = unresolved_warning(&self.job.scene.name, row, self.sim.options()) {
+            self.warned = true;
+            eprintln!("{w}");
+        }
     }
 
     fn checkpoint(&self) -> Checkpoint {
@@ -105,6 +122,25 @@ impl Runner<'_> {
         let canvas = snapshot(&mut self.sim, &self.job.scene.output, &label)?;
         output::write(&self.layout.snapshot(self.sim.steps()), canvas.png())
     }
+}
+
+/// The warning for `row` of a run with `options` when the accuracy model's
+/// estimate exceeds the knob's tolerance; `None` otherwise (and always
+/// without the knob).
+fn unresolved_warning(name: &str, row: &Row, options: &Options) -> Option<String> {
+    let a = options.accuracy?;
+    (row.predicted_error > a.tolerance).then(|| {
+        format!(
+            "{name}: warning: at step {} the closest pair is {:.4} nm apart, closer than \
+             N = {} resolves at the tolerance {:e} (predicted error {:.1e}); the run goes on \
+             less accurately (series.csv: closest_gap, predicted_error)",
+            row.step,
+            row.closest_gap.unwrap_or(f64::INFINITY),
+            options.points,
+            a.tolerance,
+            row.predicted_error
+        )
+    })
 }
 
 /// Runs `job` to the scene's last step.
@@ -145,6 +181,7 @@ pub fn run(job: &Job) -> Result<Summary, String> {
         sim,
         reference,
         rows,
+        warned: false,
     };
     let spec = &job.scene.output;
     let total = job.scene.run.steps;
@@ -208,4 +245,31 @@ pub fn run(job: &Job) -> Result<Summary, String> {
         checkpoint: r.checkpoint(),
         rows: r.rows,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use janus::Accuracy;
+
+    #[test]
+    fn warns_when_the_error_estimate_exceeds_the_tolerance() {
+        let row = |predicted_error| Row {
+            closest_gap: Some(0.03),
+            predicted_error,
+            ..Row::blank(40)
+        };
+        let knob = Options {
+            points: 34,
+            accuracy: Some(Accuracy {
+                tolerance: 0.1,
+                design_gap: Some(0.05),
+            }),
+            ..Options::default()
+        };
+        let w = unresolved_warning("s", &row(0.2), &knob).unwrap();
+        assert!(w.contains("step 40") && w.contains("0.0300 nm") && w.contains("N = 34"));
+        assert!(unresolved_warning("s", &row(0.1), &knob).is_none());
+        assert!(unresolved_warning("s", &row(0.2), &Options::default()).is_none());
+    }
 }

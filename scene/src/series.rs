@@ -8,7 +8,7 @@
 use std::fmt::Write as _;
 
 /// The column names, in order; units in `docs/scenes.md`.
-pub const COLUMNS: [&str; 16] = [
+pub const COLUMNS: [&str; 18] = [
     "step",
     "t",
     "F",
@@ -22,6 +22,8 @@ pub const COLUMNS: [&str; 16] = [
     "com_y",
     "vesicle_area",
     "vesicle_length",
+    "closest_gap",
+    "predicted_error",
     "gmres_hydrophobic",
     "gmres_mobility",
     "step_seconds",
@@ -46,6 +48,10 @@ pub struct Row {
     /// the scene asks for them (`[output] vesicle`).
     pub vesicle_area: Option<f64>,
     pub vesicle_length: Option<f64>,
+    /// The smallest surface gap, nm (`None` for one particle), and the
+    /// accuracy model's error estimate at it (`janus::accuracy::predicted_error`).
+    pub closest_gap: Option<f64>,
+    pub predicted_error: f64,
     /// GMRES iterations of the two solves of the step that led here.
     pub gmres_hydrophobic: Option<usize>,
     pub gmres_mobility: Option<usize>,
@@ -55,7 +61,7 @@ pub struct Row {
 
 impl Row {
     /// The row's values as text, `None` for missing ones.
-    fn fields(&self) -> [Option<String>; 16] {
+    fn fields(&self) -> [Option<String>; 18] {
         let num = |v: f64| Some(format!("{v}"));
         let opt = |v: Option<f64>| v.map(|v| format!("{v}"));
         let int = |v: Option<usize>| v.map(|v| v.to_string());
@@ -73,6 +79,8 @@ impl Row {
             num(self.com[1]),
             opt(self.vesicle_area),
             opt(self.vesicle_length),
+            opt(self.closest_gap),
+            num(self.predicted_error),
             int(self.gmres_hydrophobic),
             int(self.gmres_mobility),
             opt(self.step_seconds),
@@ -105,10 +113,39 @@ impl Row {
             com: [num(f[9])?, num(f[10])?],
             vesicle_area: opt(f[11])?,
             vesicle_length: opt(f[12])?,
-            gmres_hydrophobic: int(f[13])?,
-            gmres_mobility: int(f[14])?,
-            step_seconds: opt(f[15])?,
+            closest_gap: opt(f[13])?,
+            predicted_error: num(f[14])?,
+            gmres_hydrophobic: int(f[15])?,
+            gmres_mobility: int(f[16])?,
+            step_seconds: opt(f[17])?,
         })
+    }
+}
+
+#[cfg(test)]
+impl Row {
+    /// A row at `step` with zeros and no optional values, for tests to
+    /// fill in.
+    pub(crate) fn blank(step: u64) -> Row {
+        Row {
+            step,
+            t: 0.0,
+            f: 0.0,
+            f_hydrophobic: 0.0,
+            f_repulsion: 0.0,
+            s2: 0.0,
+            s2_local: None,
+            strain: None,
+            area_fraction: 0.0,
+            com: [0.0, 0.0],
+            vesicle_area: None,
+            vesicle_length: None,
+            closest_gap: None,
+            predicted_error: 0.0,
+            gmres_hydrophobic: None,
+            gmres_mobility: None,
+            step_seconds: None,
+        }
     }
 }
 
@@ -195,6 +232,8 @@ mod tests {
             com: [1.0 / 3.0, -2.0],
             vesicle_area: Some(150.0),
             vesicle_length: None,
+            closest_gap: Some(0.09),
+            predicted_error: 2e-3,
             gmres_hydrophobic: Some(7),
             gmres_mobility: None,
             step_seconds: Some(0.4),

@@ -2,7 +2,8 @@
 //! the paper: the final free energy per particle (kBT/nm), order, strain and
 //! area fraction, and for a shear flow the assembly viscosity
 //! `mu_asm = gdot mu / E'` (eq. mu_asm) with `E'` the slope of a least-squares
-//! line through `E(t)` over the whole run. Written as `summary.json`.
+//! line through `E(t)` over the whole run; the closest gap of the run and
+//! the accuracy model's largest error estimate. Written as `summary.json`.
 
 use janus::diagnostics::viscosity::linear_fit;
 
@@ -45,6 +46,14 @@ pub fn summary_json(scene: &Scene, particles: usize, rows: &[Row]) -> String {
         ("area_fraction", last.map(|r| r.area_fraction)),
         ("strain_rate", slope),
         ("mu_asm", mu_asm),
+        (
+            "closest_gap_min",
+            rows.iter().filter_map(|r| r.closest_gap).reduce(f64::min),
+        ),
+        (
+            "predicted_error_max",
+            rows.iter().map(|r| r.predicted_error).reduce(f64::max),
+        ),
     ];
     let body: Vec<String> = fields
         .iter()
@@ -71,21 +80,15 @@ mod tests {
         )
         .unwrap();
         let row = |k: u64| Row {
-            step: k,
             t: k as f64,
             f: 41.14,
             f_hydrophobic: 41.14,
-            f_repulsion: 0.0,
             s2: 1.0,
-            s2_local: None,
             strain: Some(0.002 * k as f64),
             area_fraction: 0.5,
-            com: [0.0, 0.0],
-            vesicle_area: None,
-            vesicle_length: None,
-            gmres_hydrophobic: None,
-            gmres_mobility: None,
-            step_seconds: None,
+            closest_gap: Some(3.0 - 0.5 * k as f64),
+            predicted_error: 1e-3 * k as f64,
+            ..Row::blank(k)
         };
         let json = summary_json(&scene, 2, &[row(0), row(1), row(2)]);
         // E' = 0.002 / ns, mu_asm = 0.1 * 1 / 0.002 = 50 mPa s; F = 41.14 pN
@@ -95,12 +98,14 @@ mod tests {
             .split("\"mu_asm\": ")
             .nth(1)
             .unwrap()
-            .split('\n')
+            .split([',', '\n'])
             .next()
             .unwrap()
             .parse()
             .unwrap();
         assert!((mu - 50.0).abs() < 1e-9, "{mu}");
         assert!(json.contains("\"S2_local\": null"));
+        assert!(json.contains("\"closest_gap_min\": 2,"), "{json}");
+        assert!(json.contains("\"predicted_error_max\": 0.002\n"), "{json}");
     }
 }
