@@ -5,6 +5,7 @@
 //! tolerance and the force stage's series tolerance.
 //!
 //! `cargo run --release --example accuracy_vs_time [-- OUT.png] [--knob]`
+//! `cargo run --release --example accuracy_vs_time -- --state CHECKPOINT [--reference N]`
 //!
 //! Prints a table (markdown) and draws the error-time plane as a PNG (default
 //! `docs/img/accuracy_vs_time.png`); then, for the accuracy knob
@@ -16,6 +17,11 @@
 //!   `scenes/relax_60_b0.toml` (`benches/data/striated_60.toml`, smallest gap 0.094 nm);
 //! - `contact`: a pair at a 0.05 nm gap;
 //! - `screening`: the relaxed cluster with `rho = 125` (`rho/c = 100`).
+//!
+//! `--state`: the error of a scene run's checkpointed state at the run's own
+//! numerics (its scene's points, GMRES and series tolerances, or what its
+//! accuracy knob chose), against `N = 128` (or `--reference N`) with GMRES at
+//! 1e-14; with the accuracy model's estimate and the closest gap beside it.
 
 use std::path::Path;
 use std::time::Instant;
@@ -160,8 +166,61 @@ fn knob() {
     }
 }
 
+/// The value after `flag` in `args`.
+fn value<'a>(args: &'a [String], flag: &str) -> Option<&'a str> {
+    let i = args.iter().position(|a| a == flag)?;
+    Some(args.get(i + 1).expect("a value after the flag").as_str())
+}
+
+/// `--state`: a run's last state at its own numerics against a reference.
+fn state(file: &str, reference_points: usize) {
+    let cp = Checkpoint::read(Path::new(file)).expect("checkpoint");
+    let scene = janus_scene::parse::parse_scene(&cp.scene_file, &cp.scene_text).expect("scene");
+    let mut run = janus_scene::setup::resumed(&scene, &cp).expect("simulation");
+    let t = Instant::now();
+    let d = run.dynamics().expect("dynamics").clone();
+    let seconds = t.elapsed().as_secs_f64();
+    let diagnostics = run.diagnostics().expect("diagnostics");
+    let o = *run.options();
+    let case = Case {
+        name: "state",
+        config: Configuration {
+            x: cp.state.x.clone(),
+            y: cp.state.y.clone(),
+            theta: cp.state.theta.clone(),
+            radius: cp.radius.clone(),
+        },
+        b: cp.b.clone(),
+        params: scene.params,
+        reference: reference_points,
+        points: &[],
+    };
+    let tight = Options {
+        effects: o.effects,
+        ..options(reference_points, 1e-14, DEFAULT_SERIES_TOL)
+    };
+    let (reference, _) = evaluate(&case, tight, 1);
+    let (ef, ev) = dynamics_errors(&d, &reference);
+    println!("| state | t (ns) | closest gap (nm) | N | GMRES tol | series tol | predicted error | force error | velocity error | s |");
+    println!("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |");
+    println!(
+        "| {file} | {:.1} | {:.4} | {} | {:.0e} | {:.0e} | {:.1e} | {ef:.1e} | {ev:.1e} | {seconds:.2} |",
+        cp.state.time,
+        diagnostics.closest_gap,
+        o.points,
+        o.gmres.tol,
+        o.series_tol,
+        diagnostics.predicted_error
+    );
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
+    if let Some(file) = value(&args, "--state") {
+        let reference = value(&args, "--reference").map_or(128, |n| n.parse().expect("N"));
+        state(file, reference);
+        return;
+    }
     if args.iter().any(|a| a == "--knob") {
         knob();
         return;
