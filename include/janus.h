@@ -804,6 +804,23 @@ janus_status janus_simulation_resolution(struct janus_simulation *simulation,
                                          double *series_tol);
 
 /**
+ * With the accuracy knob (`options.tolerance`): when the accuracy model's
+ * estimate for the current closest pair (`janus_diagnostics.predicted_error`)
+ * exceeds the tolerance, rebuilds the simulation with the points that 0.8 of
+ * that pair's gap needs, keeping the state, the Adams–Bashforth history and
+ * the strain reference; `*points` receives the new points per particle, or
+ * 0 when nothing changed (also without the knob). Call it between steps:
+ * it allocates. Errors: INVALID_PARAMETER (a gap that would need more than
+ * 1024 points); on error nothing changes.
+ *
+ * # Safety
+ * `simulation` must be NULL or a live handle; `points` NULL (an error) or
+ * writable.
+ */
+janus_status janus_simulation_refine(struct janus_simulation *simulation,
+                                     int64_t *points);
+
+/**
  * Advances the simulation by `dt` ns: the hydrophobic solve, repulsion,
  * background flow, mobility solve at the current state (each stage only if
  * switched on) and one Adams–Bashforth 2 update of positions and angles

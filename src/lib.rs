@@ -52,6 +52,7 @@ pub mod geometry;
 pub mod observe;
 pub mod parallel;
 pub mod params;
+pub mod refine;
 pub mod repulsion;
 pub mod simulation;
 pub mod solve;

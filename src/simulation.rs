@@ -316,6 +316,20 @@ impl Simulation {
         flow: Flow,
         particles: Particles,
     ) -> Result<Self, Error> {
+        let mut sim = Simulation::build(params, options, &flow, particles)?;
+        sim.flow = flow;
+        Ok(sim)
+    }
+
+    /// [`Simulation::new`] with its buffers sized for `flow` but the flow
+    /// itself left `None`, for the caller to move in (so that a caller who
+    /// keeps the flow on failure can).
+    pub(crate) fn build(
+        params: Params,
+        options: Options,
+        flow: &Flow,
+        particles: Particles,
+    ) -> Result<Self, Error> {
         params.validate()?;
         let disks = particles.disks();
         disks.validate()?;
@@ -354,7 +368,7 @@ impl Simulation {
         Ok(Simulation {
             params,
             options,
-            flow,
+            flow: Flow::None,
             b: particles.b.to_vec(),
             radius: particles.radius.to_vec(),
             reference_x: particles.x.to_vec(),

@@ -107,6 +107,16 @@ fn out_of_range_values_are_named() {
         ),
         (
             "[run]",
+            "[numerics]\nrefine = true\n[run]",
+            "scene.toml: [numerics] refine: needs `tolerance`",
+        ),
+        (
+            "[run]",
+            "[numerics]\ntolerance = 1e-3\nrefine = 1\n[run]",
+            "scene.toml: [numerics] refine: expected true or false, found 1",
+        ),
+        (
+            "[run]",
             "[physics]\nM = -1.0\n[run]",
             "scene.toml: [physics] M: must be >= 0, found -1",
         ),

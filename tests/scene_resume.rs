@@ -1,11 +1,14 @@
 //! Resume: running 200 steps equals running 100, stopping, and resuming from
-//! the checkpoint for 100 more, bit for bit (state, AB2 history, series).
+//! the checkpoint for 100 more, bit for bit (state, AB2 history, series);
+//! likewise across the accuracy knob's refinements of the points.
 
 use std::path::Path;
 
+use janus::State;
 use janus_scene::checkpoint::Checkpoint;
 use janus_scene::parse::parse_scene;
 use janus_scene::run::{run, Job};
+use janus_scene::series::Row;
 
 const SCENE: &str = r#"
 name = "resume"
@@ -27,13 +30,39 @@ every = 25
 snapshots = 0
 "#;
 
+/// Two particles attracting without steric repulsion: the gap closes from
+/// 0.2 nm and the knob refines the points every few steps.
+const CLOSING: &str = r#"
+name = "closing"
+[particles]
+kind = "list"
+x = [0.0, 2.7]
+y = [0.0, 0.0]
+theta = [0.0, 3.141592653589793]
+b = 1.0
+[physics]
+M = 0.0
+[run]
+steps = 40
+[output]
+every = 5
+snapshots = 0
+[numerics]
+tolerance = 1e-3
+refine = true
+"#;
+
 fn job(steps: u64, out: &Path, resume: Option<Checkpoint>) -> Job {
-    let mut scene = parse_scene("resume.toml", SCENE).unwrap();
+    job_of(SCENE, steps, out, resume)
+}
+
+fn job_of(text: &str, steps: u64, out: &Path, resume: Option<Checkpoint>) -> Job {
+    let mut scene = parse_scene("resume.toml", text).unwrap();
     scene.run.steps = steps;
     Job {
         scene,
         scene_file: "resume.toml".into(),
-        scene_text: SCENE.into(),
+        scene_text: text.into(),
         out: out.to_path_buf(),
         resume,
         quiet: true,
@@ -42,6 +71,27 @@ fn job(steps: u64, out: &Path, resume: Option<Checkpoint>) -> Job {
 
 fn bits(v: &[f64]) -> Vec<u64> {
     v.iter().map(|x| x.to_bits()).collect()
+}
+
+fn assert_same_states(a: &State, b: &State) {
+    assert_eq!(a.time.to_bits(), b.time.to_bits());
+    for (u, v) in [(&a.x, &b.x), (&a.y, &b.y), (&a.theta, &b.theta)] {
+        assert_eq!(bits(u), bits(v));
+    }
+    let (pa, pb) = (a.previous.as_ref().unwrap(), b.previous.as_ref().unwrap());
+    for (u, v) in [(&pa.vx, &pb.vx), (&pa.vy, &pb.vy), (&pa.omega, &pb.omega)] {
+        assert_eq!(bits(u), bits(v));
+    }
+}
+
+/// The rows without the wall-clock column.
+fn strip(rows: &[Row]) -> Vec<Row> {
+    rows.iter()
+        .map(|r| Row {
+            step_seconds: None,
+            ..*r
+        })
+        .collect()
 }
 
 #[test]
@@ -59,27 +109,35 @@ fn two_hundred_steps_equal_one_hundred_and_a_resume() {
 
     let (a, b) = (&full.checkpoint.state, &resumed.checkpoint.state);
     assert_eq!(b.steps, 200);
-    assert_eq!(a.time.to_bits(), b.time.to_bits());
-    for (u, v) in [(&a.x, &b.x), (&a.y, &b.y), (&a.theta, &b.theta)] {
-        assert_eq!(bits(u), bits(v));
-    }
-    let (pa, pb) = (a.previous.as_ref().unwrap(), b.previous.as_ref().unwrap());
-    for (u, v) in [(&pa.vx, &pb.vx), (&pa.vy, &pb.vy), (&pa.omega, &pb.omega)] {
-        assert_eq!(bits(u), bits(v));
-    }
+    assert_same_states(a, b);
     // the series continues the earlier one: same rows, same values
     // (the wall-clock column aside)
-    let strip = |rows: &[janus_scene::series::Row]| {
-        rows.iter()
-            .map(|r| janus_scene::series::Row {
-                step_seconds: None,
-                ..*r
-            })
-            .collect::<Vec<_>>()
-    };
     assert_eq!(resumed.rows.len(), 9);
     assert_eq!(strip(&full.rows), strip(&resumed.rows));
     // and the run moved: the test compares something
     assert_ne!(bits(&a.x), bits(&full.checkpoint.reference_x));
+    let _ = std::fs::remove_dir_all(&tmp);
+}
+
+#[test]
+fn a_resume_continues_at_the_refined_points() {
+    let tmp = std::env::temp_dir().join(format!("janus-scene-refine-{}", std::process::id()));
+    let (straight, split) = (tmp.join("straight"), tmp.join("split"));
+    let _ = std::fs::remove_dir_all(&tmp);
+
+    let full = run(&job_of(CLOSING, 40, &straight, None)).unwrap();
+    let half = run(&job_of(CLOSING, 20, &split, None)).unwrap();
+    let checkpoint = Checkpoint::read(&split.join("checkpoint.toml")).unwrap();
+    assert_eq!(checkpoint, half.checkpoint);
+    let refined_gap = checkpoint.design_gap.expect("refined by step 20");
+    let resumed = run(&job_of(CLOSING, 40, &split, Some(checkpoint))).unwrap();
+    assert_same_states(&full.checkpoint.state, &resumed.checkpoint.state);
+    assert_eq!(strip(&full.rows), strip(&resumed.rows));
+    // the points grew in both halves, and every row is within the tolerance
+    let points: Vec<usize> = full.rows.iter().map(|r| r.points).collect();
+    let at = |step| full.rows.iter().find(|r| r.step == step).unwrap().points;
+    assert!(at(0) < at(20) && at(20) < at(40), "{points:?}");
+    assert!(full.rows.iter().all(|r| r.predicted_error <= 1e-3));
+    assert!(resumed.checkpoint.design_gap.unwrap() < refined_gap);
     let _ = std::fs::remove_dir_all(&tmp);
 }

@@ -418,6 +418,32 @@ pub unsafe extern "C" fn janus_simulation_resolution(
     }
 }
 
+/// With the accuracy knob (`options.tolerance`): when the accuracy model's
+/// estimate for the current closest pair (`janus_diagnostics.predicted_error`)
+/// exceeds the tolerance, rebuilds the simulation with the points that 0.8 of
+/// that pair's gap needs, keeping the state, the Adams–Bashforth history and
+/// the strain reference; `*points` receives the new points per particle, or
+/// 0 when nothing changed (also without the knob). Call it between steps:
+/// it allocates. Errors: INVALID_PARAMETER (a gap that would need more than
+/// 1024 points); on error nothing changes.
+///
+/// # Safety
+/// `simulation` must be NULL or a live handle; `points` NULL (an error) or
+/// writable.
+#[no_mangle]
+pub unsafe extern "C" fn janus_simulation_refine(
+    simulation: *mut janus_simulation,
+    points: *mut i64,
+) -> janus_status {
+    unsafe {
+        on_handle(simulation, |h| {
+            non_null(points, "points")?;
+            let refined = h.sim.refine().map_err(fail_with)?;
+            store(points, refined.map_or(0, |n| n as i64), "points")
+        })
+    }
+}
+
 /// Advances the simulation by `dt` ns: the hydrophobic solve, repulsion,
 /// background flow, mobility solve at the current state (each stage only if
 /// switched on) and one Adams–Bashforth 2 update of positions and angles

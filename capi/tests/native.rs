@@ -450,3 +450,78 @@ fn the_accuracy_knob_matches_the_rust_api() {
         assert!(sim.is_null());
     }
 }
+
+/// Moves the scene's particles to `x` (no Adams–Bashforth history).
+fn set_x(sim: *mut janus_simulation, x: &[f64; 3]) {
+    let s = unsafe {
+        janus_simulation_set_state(
+            sim,
+            0.0,
+            0,
+            x.as_ptr(),
+            Y.as_ptr(),
+            THETA.as_ptr(),
+            0,
+            0.0,
+            std::ptr::null(),
+            std::ptr::null(),
+            std::ptr::null(),
+        )
+    };
+    assert_eq!(s, janus_status::Ok);
+}
+
+/// `janus_simulation_refine` raises the points as the Rust API's
+/// `Simulation::refine` does when a pair closes, and the two continue bit for
+/// bit; with the points sufficient it reports 0; NULL is refused.
+#[test]
+fn refinement_matches_the_rust_api() {
+    let mut o = options(1, true);
+    o.tolerance = 1e-6;
+    let sim = create(&o);
+    let mut native = native_with(kernel::Options {
+        accuracy: Some(kernel::Accuracy {
+            tolerance: 1e-6,
+            design_gap: None,
+        }),
+        ..Default::default()
+    });
+    let mut points = -1;
+    assert_eq!(
+        unsafe { janus_simulation_refine(sim, &mut points) },
+        janus_status::Ok
+    );
+    assert_eq!(points, 0, "resolved at creation");
+    // particle 1 moved to a 0.07 nm gap from particle 0
+    let x = [X[0], 2.56, X[2]];
+    set_x(sim, &x);
+    let mut state = native.state();
+    state.x = x.to_vec();
+    native.set_state(&state).unwrap();
+    let before = native.options().points;
+    assert_eq!(
+        unsafe { janus_simulation_refine(sim, &mut points) },
+        janus_status::Ok
+    );
+    let refined = native.refine().unwrap().expect("refined");
+    assert_eq!(points as usize, refined);
+    assert!(refined > before);
+    step(sim);
+    native.step(DT).unwrap();
+    assert_bits(&observe(sim), &observe_native(&mut native));
+    assert_eq!(
+        unsafe { janus_simulation_refine(sim, std::ptr::null_mut()) },
+        janus_status::NullPointer
+    );
+    // a 1e-9 nm gap would need more than 1024 points: refused, N kept
+    let x = [X[0], ((2.5f64 + 1e-9).powi(2) - Y[1] * Y[1]).sqrt(), X[2]];
+    set_x(sim, &x);
+    assert_eq!(
+        unsafe { janus_simulation_refine(sim, &mut points) },
+        janus_status::InvalidParameter
+    );
+    let (mut n, mut gmres_tol, mut series_tol) = (0, 0.0, 0.0);
+    let s = unsafe { janus_simulation_resolution(sim, &mut n, &mut gmres_tol, &mut series_tol) };
+    assert_eq!((s, n as usize), (janus_status::Ok, refined));
+    unsafe { janus_simulation_free(sim) };
+}

@@ -24,6 +24,9 @@ pub struct Checkpoint {
     /// Reference positions of the strain parameter.
     pub reference_x: Vec<f64>,
     pub reference_y: Vec<f64>,
+    /// The accuracy knob's design gap in force, when the run has one: a run
+    /// whose points were refined (`[numerics] refine`) resumes at them.
+    pub design_gap: Option<f64>,
 }
 
 fn hex(v: f64) -> String {
@@ -68,6 +71,9 @@ impl Checkpoint {
         hex_array(&mut out, "radius", &self.radius);
         hex_array(&mut out, "reference_x", &self.reference_x);
         hex_array(&mut out, "reference_y", &self.reference_y);
+        if let Some(g) = self.design_gap {
+            let _ = writeln!(out, "\n[numerics]\ndesign_gap = {}", hex(g));
+        }
         out
     }
 
@@ -108,6 +114,10 @@ impl Checkpoint {
         };
         let state = table(&root, "state")?;
         let particles = table(&root, "particles")?;
+        let design_gap = match root.get("numerics") {
+            None => None,
+            Some(_) => Some(number(&table(&root, "numerics")?, "design_gap")?),
+        };
         let previous = match state.get("previous") {
             None => None,
             Some(_) => {
@@ -140,6 +150,7 @@ impl Checkpoint {
             radius: numbers(&particles, "radius")?,
             reference_x: numbers(&particles, "reference_x")?,
             reference_y: numbers(&particles, "reference_y")?,
+            design_gap,
         })
     }
 }
@@ -192,6 +203,7 @@ mod tests {
             radius: vec![1.25; 5],
             reference_x: odd.to_vec(),
             reference_y: odd.to_vec(),
+            design_gap: Some(0.1 + 0.2),
         };
         let back = Checkpoint::parse(&c.to_toml()).unwrap();
         assert_eq!(back, c);
@@ -202,6 +214,7 @@ mod tests {
                 previous: None,
                 ..c.state.clone()
             },
+            design_gap: None,
             ..c
         };
         assert_eq!(Checkpoint::parse(&fresh.to_toml()).unwrap(), fresh);

@@ -42,7 +42,8 @@ pub fn parse_scene(file: &str, text: &str) -> Result<Scene, SceneError> {
     let params = physics(Section::new(file, "physics", section("physics")?))?;
     let effects = effects(Section::new(file, "effects", section("effects")?))?;
     let flow = flow(Section::new(file, "flow", section("flow")?))?;
-    let (points, gmres, accuracy) = numerics(Section::new(file, "numerics", section("numerics")?))?;
+    let (points, gmres, accuracy, refine) =
+        numerics(Section::new(file, "numerics", section("numerics")?))?;
     let run = run(Section::new(file, "run", section("run")?))?;
     let output = output(Section::new(file, "output", section("output")?))?;
     for key in [
@@ -77,6 +78,7 @@ pub fn parse_scene(file: &str, text: &str) -> Result<Scene, SceneError> {
         points,
         gmres,
         accuracy,
+        refine,
         run,
         output,
     })
@@ -199,15 +201,18 @@ fn flow(s: Section) -> Result<FlowSpec, SceneError> {
     Ok(f)
 }
 
-/// `[numerics]`: the points, GMRES parameters and the accuracy knob (with
+/// `[numerics]`: the points, GMRES parameters, the accuracy knob (with
 /// `tolerance`, `points` and `gmres_tol` are chosen by the kernel and may
-/// not be given).
-fn numerics(s: Section) -> Result<(usize, GmresParams, Option<Accuracy>), SceneError> {
+/// not be given) and whether the knob's points follow closing pairs
+/// (`refine`, needs `tolerance`).
+fn numerics(s: Section) -> Result<(usize, GmresParams, Option<Accuracy>, bool), SceneError> {
     let d = GmresParams::default();
     let accuracy = match s.number("tolerance")? {
         None => {
-            if s.has("design_gap") {
-                return Err(s.error("design_gap", "needs `tolerance`"));
+            for key in ["design_gap", "refine"] {
+                if s.has(key) {
+                    return Err(s.error(key, "needs `tolerance`"));
+                }
             }
             None
         }
@@ -251,8 +256,9 @@ fn numerics(s: Section) -> Result<(usize, GmresParams, Option<Accuracy>), SceneE
         restart: s.integer("restart", Some(d.restart as u64), 1, 10_000)? as usize,
         max_iters: s.integer("max_iters", Some(d.max_iters as u64), 1, 10_000_000)? as usize,
     };
+    let refine = s.boolean("refine", false)?;
     s.finish()?;
-    Ok((points as usize, gmres, accuracy))
+    Ok((points as usize, gmres, accuracy, refine))
 }
 
 fn run(s: Section) -> Result<RunSpec, SceneError> {

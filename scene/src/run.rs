@@ -82,6 +82,7 @@ impl Runner<'_> {
             vesicle_length: shape.map(|s| s.length),
             closest_gap: Some(d.closest_gap).filter(|g| g.is_finite()),
             predicted_error: d.predicted_error,
+            points: self.sim.options().points,
             gmres_hydrophobic: last.and_then(|(r, _)| r.hydrophobic.map(|s| s.iterations)),
             gmres_mobility: last.and_then(|(r, _)| r.mobility.map(|s| s.iterations)),
             step_seconds: last.map(|(_, started)| started.elapsed().as_secs_f64()),
@@ -207,19 +208,41 @@ pub fn run(job: &Job) -> Result<Summary, String> {
     let mut progress = Progress::new(&job.scene.name, r.sim.steps(), total, job.quiet);
     while r.sim.steps() < total {
         let started = Instant::now();
+        let stopped = |r: &Runner, what: String| {
+            let _ = output::write_plots(&r.layout, &job.scene.name, &r.rows);
+            format!(
+                "{what}; the output up to step {} is in {}",
+                r.rows.last().map_or(0, |row| row.step),
+                job.out.display()
+            )
+        };
         let report = match r.sim.step(job.scene.run.dt) {
             Ok(report) => report,
             Err(e) => {
-                let _ = output::write_plots(&r.layout, &job.scene.name, &r.rows);
-                return Err(format!(
-                    "step {} (t = {} ns) failed: {e}; the output up to step {} is in {}",
+                let what = format!(
+                    "step {} (t = {} ns) failed: {e}",
                     r.sim.steps() + 1,
-                    r.sim.time(),
-                    r.rows.last().map_or(0, |row| row.step),
-                    job.out.display()
-                ));
+                    r.sim.time()
+                );
+                return Err(stopped(&r, what));
             }
         };
+        if job.scene.refine {
+            match r.sim.refine() {
+                Ok(None) => {}
+                Ok(Some(n)) if !job.quiet => eprintln!(
+                    "{}: step {}: the closest pair is {:.4} nm apart: N = {n} points per particle",
+                    job.scene.name,
+                    r.sim.steps(),
+                    r.sim.disks().min_gap()
+                ),
+                Ok(Some(_)) => {}
+                Err(e) => {
+                    let what = format!("refining the points after step {}: {e}", r.sim.steps());
+                    return Err(stopped(&r, what));
+                }
+            }
+        }
         let k = r.sim.steps();
         if k.is_multiple_of(spec.every) || k == total {
             r.record(Some((&report, started)))?;

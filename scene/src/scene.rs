@@ -108,6 +108,9 @@ pub struct Scene {
     /// tolerance and the GMRES
     /// tolerance (`[numerics] tolerance`).
     pub accuracy: Option<Accuracy>,
+    /// With the knob: more points whenever a pair closes beyond what the
+    /// current ones resolve (`janus::Simulation::refine`, `[numerics] refine`).
+    pub refine: bool,
     pub run: RunSpec,
     pub output: OutputSpec,
 }

@@ -8,7 +8,7 @@
 use std::fmt::Write as _;
 
 /// The column names, in order; units in `docs/scenes.md`.
-pub const COLUMNS: [&str; 18] = [
+pub const COLUMNS: [&str; 19] = [
     "step",
     "t",
     "F",
@@ -24,6 +24,7 @@ pub const COLUMNS: [&str; 18] = [
     "vesicle_length",
     "closest_gap",
     "predicted_error",
+    "points",
     "gmres_hydrophobic",
     "gmres_mobility",
     "step_seconds",
@@ -52,6 +53,8 @@ pub struct Row {
     /// accuracy model's error estimate at it (`janus::accuracy::predicted_error`).
     pub closest_gap: Option<f64>,
     pub predicted_error: f64,
+    /// Points per particle `N` (the accuracy knob's refinement may raise it).
+    pub points: usize,
     /// GMRES iterations of the two solves of the step that led here.
     pub gmres_hydrophobic: Option<usize>,
     pub gmres_mobility: Option<usize>,
@@ -61,7 +64,7 @@ pub struct Row {
 
 impl Row {
     /// The row's values as text, `None` for missing ones.
-    fn fields(&self) -> [Option<String>; 18] {
+    fn fields(&self) -> [Option<String>; 19] {
         let num = |v: f64| Some(format!("{v}"));
         let opt = |v: Option<f64>| v.map(|v| format!("{v}"));
         let int = |v: Option<usize>| v.map(|v| v.to_string());
@@ -81,6 +84,7 @@ impl Row {
             opt(self.vesicle_length),
             opt(self.closest_gap),
             num(self.predicted_error),
+            Some(self.points.to_string()),
             int(self.gmres_hydrophobic),
             int(self.gmres_mobility),
             opt(self.step_seconds),
@@ -115,9 +119,10 @@ impl Row {
             vesicle_length: opt(f[12])?,
             closest_gap: opt(f[13])?,
             predicted_error: num(f[14])?,
-            gmres_hydrophobic: int(f[15])?,
-            gmres_mobility: int(f[16])?,
-            step_seconds: opt(f[17])?,
+            points: f[15].parse().ok()?,
+            gmres_hydrophobic: int(f[16])?,
+            gmres_mobility: int(f[17])?,
+            step_seconds: opt(f[18])?,
         })
     }
 }
@@ -142,6 +147,7 @@ impl Row {
             vesicle_length: None,
             closest_gap: None,
             predicted_error: 0.0,
+            points: 16,
             gmres_hydrophobic: None,
             gmres_mobility: None,
             step_seconds: None,
@@ -234,6 +240,7 @@ mod tests {
             vesicle_length: None,
             closest_gap: Some(0.09),
             predicted_error: 2e-3,
+            points: 34,
             gmres_hydrophobic: Some(7),
             gmres_mobility: None,
             step_seconds: Some(0.4),

@@ -8,6 +8,7 @@ use janus::config::random_box::random_box;
 use janus::config::vesicle::vesicle;
 use janus::flow::Flow;
 use janus::simulation::{Options, Particles, Simulation};
+use janus::Accuracy;
 
 use crate::checkpoint::Checkpoint;
 use crate::scene::{FlowSpec, Initial, Scene};
@@ -141,7 +142,8 @@ pub fn simulation(scene: &Scene, start: &Start) -> Result<Simulation, String> {
     .map_err(|e| format!("setting up the simulation: {e}"))
 }
 
-/// The simulation of `scene` continued from `checkpoint`.
+/// The simulation of `scene` continued from `checkpoint`, at the design gap
+/// the checkpoint's run had reached (`Simulation::refine`).
 pub fn resumed(scene: &Scene, checkpoint: &Checkpoint) -> Result<Simulation, String> {
     let start = Start {
         x: checkpoint.reference_x.clone(),
@@ -150,7 +152,14 @@ pub fn resumed(scene: &Scene, checkpoint: &Checkpoint) -> Result<Simulation, Str
         b: checkpoint.b.clone(),
         radius: checkpoint.radius.clone(),
     };
-    let mut sim = simulation(scene, &start)?;
+    let scene = Scene {
+        accuracy: scene.accuracy.map(|a| Accuracy {
+            design_gap: checkpoint.design_gap.or(a.design_gap),
+            ..a
+        }),
+        ..scene.clone()
+    };
+    let mut sim = simulation(&scene, &start)?;
     sim.set_state(&checkpoint.state)
         .map_err(|e| format!("restoring the checkpoint: {e}"))?;
     Ok(sim)
@@ -171,5 +180,6 @@ pub fn checkpoint_of(
         radius: sim.radii().to_vec(),
         reference_x: reference.x.clone(),
         reference_y: reference.y.clone(),
+        design_gap: sim.options().accuracy.and_then(|a| a.design_gap),
     }
 }
