@@ -50,6 +50,15 @@ fn png_size(path: &Path) -> (u32, u32) {
 #[test]
 fn short_scene_writes_every_output() {
     let out = temp_dir("e2e");
+    // an earlier, longer run's files: its per-step files go, others stay
+    for (sub, file) in [
+        ("particles", "step_0000040.csv"),
+        ("snapshots", "step_0000040.png"),
+        ("particles", "notes.txt"),
+    ] {
+        std::fs::create_dir_all(out.join(sub)).unwrap();
+        std::fs::write(out.join(sub).join(file), "earlier").unwrap();
+    }
     let job = Job {
         scene: parse_scene("e2e.toml", SCENE).unwrap(),
         scene_file: "e2e.toml".into(),
@@ -138,6 +147,9 @@ fn short_scene_writes_every_output() {
         assert!((16..=4 * 320).contains(&h));
     }
     assert!(!out.join("snapshots/step_0000005.png").exists());
+    assert!(!out.join("snapshots/step_0000040.png").exists());
+    assert!(!out.join("particles/step_0000040.csv").exists());
+    assert!(out.join("particles/notes.txt").exists());
     for plot in ["free_energy", "local_order", "strain"] {
         assert_eq!(png_size(&out.join(format!("{plot}.png"))), (640, 420));
     }

@@ -105,7 +105,12 @@ fn two_hundred_steps_equal_one_hundred_and_a_resume() {
     assert_eq!(half.checkpoint.state.steps, 100);
     let checkpoint = Checkpoint::read(&split.join("checkpoint.toml")).unwrap();
     assert_eq!(checkpoint, half.checkpoint);
+    // a file of an interrupted run after the checkpoint goes; those before stay
+    let stale = split.join("particles/step_0000190.csv");
+    std::fs::write(&stale, "interrupted").unwrap();
     let resumed = run(&job(200, &split, Some(checkpoint))).unwrap();
+    assert!(!stale.exists());
+    assert!(split.join("particles/step_0000050.csv").exists());
 
     let (a, b) = (&full.checkpoint.state, &resumed.checkpoint.state);
     assert_eq!(b.steps, 200);

@@ -49,16 +49,38 @@ impl Layout {
         self.dir.join(format!("{name}.png"))
     }
 
-    /// Creates the folder and its sub-folders.
-    pub fn create(&self) -> Result<(), String> {
-        for d in [
-            self.dir.clone(),
-            self.dir.join("particles"),
-            self.dir.join("snapshots"),
-        ] {
+    /// Creates the folder and its sub-folders, and removes the particle
+    /// states and snapshots an earlier run left there after step `from`
+    /// (every one for a fresh run, `from = None`), so that the folder
+    /// holds this run's files only. Other files are left alone.
+    pub fn create(&self, from: Option<u64>) -> Result<(), String> {
+        std::fs::create_dir_all(&self.dir).map_err(|e| format!("{}: {e}", self.dir.display()))?;
+        for (sub, ext) in [("particles", "csv"), ("snapshots", "png")] {
+            let d = self.dir.join(sub);
             std::fs::create_dir_all(&d).map_err(|e| format!("{}: {e}", d.display()))?;
+            let entries = std::fs::read_dir(&d).map_err(|e| format!("{}: {e}", d.display()))?;
+            for entry in entries.flatten() {
+                let stale = step_of(&entry.file_name().to_string_lossy(), ext)
+                    .is_some_and(|k| from.is_none_or(|from| k > from));
+                if stale {
+                    let path = entry.path();
+                    std::fs::remove_file(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+                }
+            }
         }
         Ok(())
+    }
+}
+
+/// The step of a per-step file name `step_KKKKKKK.ext`.
+fn step_of(name: &str, ext: &str) -> Option<u64> {
+    let digits = name
+        .strip_prefix("step_")?
+        .strip_suffix(ext)?
+        .strip_suffix('.')?;
+    match digits.len() == 7 && digits.bytes().all(|b| b.is_ascii_digit()) {
+        true => digits.parse().ok(),
+        false => None,
     }
 }
 
@@ -152,4 +174,23 @@ pub fn write_plots(layout: &Layout, name: &str, rows: &[Row]) -> Result<(), Stri
         write(&layout.plot(file), canvas.png())?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn per_step_file_names() {
+        assert_eq!(step_of("step_0000120.csv", "csv"), Some(120));
+        assert_eq!(step_of("step_0000120.png", "csv"), None);
+        for other in [
+            "step_120.csv",
+            "step_00001x0.csv",
+            "notes.csv",
+            "step_0000120.csv~",
+        ] {
+            assert_eq!(step_of(other, "csv"), None, "{other}");
+        }
+    }
 }

@@ -174,7 +174,7 @@ pub fn run(job: &Job) -> Result<Summary, String> {
             (sim, reference, rows)
         }
     };
-    layout.create()?;
+    layout.create(job.resume.as_ref().map(|c| c.state.steps))?;
     output::write(&layout.scene(), &job.scene_text)?;
     let mut r = Runner {
         job,
