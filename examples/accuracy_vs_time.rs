@@ -199,7 +199,11 @@ fn state(file: &str, reference_points: usize) {
         effects: o.effects,
         ..options(reference_points, 1e-14, DEFAULT_SERIES_TOL)
     };
-    let (reference, _) = evaluate(&case, tight, 1);
+    // the run's own background flow: its velocities include it
+    let flow = janus_scene::setup::kernel_flow(scene.flow);
+    let mut exact =
+        Simulation::new(scene.params, tight, flow, case.particles()).expect("reference");
+    let reference = exact.dynamics().expect("dynamics").clone();
     let (ef, ev) = dynamics_errors(&d, &reference);
     println!("| state | t (ns) | closest gap (nm) | N | GMRES tol | series tol | predicted error | force error | velocity error | s |");
     println!("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |");

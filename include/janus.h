@@ -507,7 +507,7 @@ typedef struct janus_diagnostics {
   double closest_gap;
   /**
    * The accuracy model's relative error estimate at the simulation's
-   * points per particle and the current closest pair (`tolerance` in
+   * points per particle and the current worst pair (`tolerance` in
    * `janus_options`): above the requested tolerance, pairs have come
    * closer than the points resolve.
    */
@@ -810,8 +810,10 @@ janus_status janus_simulation_resolution(struct janus_simulation *simulation,
  * that pair's gap needs, keeping the state, the Adams–Bashforth history and
  * the strain reference; `*points` receives the new points per particle, or
  * 0 when nothing changed (also without the knob). Call it between steps:
- * it allocates. Errors: INVALID_PARAMETER (a gap that would need more than
- * 1024 points); on error nothing changes.
+ * it allocates on the heap, so a handle made by
+ * `janus_simulation_create_in` (whose buffers are the caller's) is refused.
+ * Errors: NULL_POINTER, INVALID_PARAMETER (a caller-memory handle, or a gap
+ * that would need more than 1024 points), PANIC; on error nothing changes.
  *
  * # Safety
  * `simulation` must be NULL or a live handle; `points` NULL (an error) or

@@ -132,7 +132,8 @@ pub fn resolve(accuracy: &Accuracy, disks: &Disks) -> Result<Resolution, Error> 
 }
 
 /// The error model's prediction `SCALE r^(RATE N)` (module doc) for `disks`
-/// at `points` nodes per particle, `r` from the closest pair as it is now:
+/// at `points` nodes per particle, `r` the worst pair's ratio as it is now
+/// (the closest pair's, for equal radii):
 /// an estimate of the relative error of the velocities, conservative by up to
 /// the spread of the fitted constant (a factor 60). Large (above 1: nothing
 /// resolved) as a pair closes; 0 for one disk.

@@ -39,7 +39,7 @@ pub struct Diagnostics {
     /// particle).
     pub closest_gap: f64,
     /// The accuracy model's error estimate at the current points per
-    /// particle and closest pair ([`crate::accuracy::predicted_error`]): above
+    /// particle and the worst pair ([`crate::accuracy::predicted_error`]): above
     /// a run's requested tolerance, pairs have come closer than its points
     /// resolve.
     pub predicted_error: f64,

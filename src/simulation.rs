@@ -1,7 +1,7 @@
 //! A simulation: the particles, the physics switched on, the time-stepping
-//! state, and every buffer a step needs, allocated once by
-//! [`Simulation::new`]. [`Simulation::step`] (in [`crate::step`]) allocates
-//! nothing.
+//! state, and every buffer a step needs, allocated by [`Simulation::new`]
+//! (and again by [`Simulation::refine`], between steps).
+//! [`Simulation::step`] (in [`crate::step`]) allocates nothing.
 
 use alloc::vec;
 use alloc::vec::Vec;

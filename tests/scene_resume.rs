@@ -146,3 +146,18 @@ fn a_resume_continues_at_the_refined_points() {
     assert!(resumed.checkpoint.design_gap.unwrap() < refined_gap);
     let _ = std::fs::remove_dir_all(&tmp);
 }
+
+#[test]
+fn a_series_of_another_format_stops_the_resume() {
+    let dir = std::env::temp_dir().join(format!("janus-scene-format-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    run(&job_of(CLOSING, 10, &dir, None)).unwrap();
+    let checkpoint = Checkpoint::read(&dir.join("checkpoint.toml")).unwrap();
+    std::fs::write(dir.join("series.csv"), "step,t,F\n0,0,1\n").unwrap();
+    let e = run(&job_of(CLOSING, 20, &dir, Some(checkpoint))).unwrap_err();
+    assert!(
+        e.contains("series.csv: not a series of this runner's format"),
+        "{e}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -424,8 +424,10 @@ pub unsafe extern "C" fn janus_simulation_resolution(
 /// that pair's gap needs, keeping the state, the Adams–Bashforth history and
 /// the strain reference; `*points` receives the new points per particle, or
 /// 0 when nothing changed (also without the knob). Call it between steps:
-/// it allocates. Errors: INVALID_PARAMETER (a gap that would need more than
-/// 1024 points); on error nothing changes.
+/// it allocates on the heap, so a handle made by
+/// `janus_simulation_create_in` (whose buffers are the caller's) is refused.
+/// Errors: NULL_POINTER, INVALID_PARAMETER (a caller-memory handle, or a gap
+/// that would need more than 1024 points), PANIC; on error nothing changes.
 ///
 /// # Safety
 /// `simulation` must be NULL or a live handle; `points` NULL (an error) or
@@ -438,6 +440,14 @@ pub unsafe extern "C" fn janus_simulation_refine(
     unsafe {
         on_handle(simulation, |h| {
             non_null(points, "points")?;
+            if h.region.is_some() {
+                return Err(fail(
+                    janus_status::InvalidParameter,
+                    format_args!(
+                        "refinement reallocates: it needs a janus_simulation_create handle"
+                    ),
+                ));
+            }
             let refined = h.sim.refine().map_err(fail_with)?;
             store(points, refined.map_or(0, |n| n as i64), "points")
         })

@@ -423,7 +423,7 @@ pub struct janus_diagnostics {
     /// particle).
     pub closest_gap: f64,
     /// The accuracy model's relative error estimate at the simulation's
-    /// points per particle and the current closest pair (`tolerance` in
+    /// points per particle and the current worst pair (`tolerance` in
     /// `janus_options`): above the requested tolerance, pairs have come
     /// closer than the points resolve.
     pub predicted_error: f64,

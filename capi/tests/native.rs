@@ -190,6 +190,13 @@ fn caller_memory_handle_matches_the_heap_handle() {
         step(heap);
     }
     assert_bits(&observe(carved), &observe(heap));
+    // refinement would reallocate outside the caller's buffer: refused
+    let mut points = -1;
+    assert_eq!(
+        unsafe { janus_simulation_refine(carved, &mut points) },
+        janus_status::InvalidParameter
+    );
+    assert_eq!(points, -1);
     unsafe {
         janus_simulation_free(carved);
         janus_simulation_free(heap);

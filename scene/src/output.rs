@@ -72,13 +72,14 @@ impl Layout {
     }
 }
 
-/// The step of a per-step file name `step_KKKKKKK.ext`.
+/// The step of a per-step file name `step_KKKKKKK.ext` (at least seven
+/// digits, as [`Layout`] writes them).
 fn step_of(name: &str, ext: &str) -> Option<u64> {
     let digits = name
         .strip_prefix("step_")?
         .strip_suffix(ext)?
         .strip_suffix('.')?;
-    match digits.len() == 7 && digits.bytes().all(|b| b.is_ascii_digit()) {
+    match digits.len() >= 7 && digits.bytes().all(|b| b.is_ascii_digit()) {
         true => digits.parse().ok(),
         false => None,
     }
@@ -183,6 +184,7 @@ mod tests {
     #[test]
     fn per_step_file_names() {
         assert_eq!(step_of("step_0000120.csv", "csv"), Some(120));
+        assert_eq!(step_of("step_12345678.csv", "csv"), Some(12_345_678));
         assert_eq!(step_of("step_0000120.png", "csv"), None);
         for other in [
             "step_120.csv",

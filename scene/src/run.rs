@@ -164,13 +164,18 @@ pub fn run(job: &Job) -> Result<Summary, String> {
             };
             let sim = setup::resumed(&job.scene, c)?;
             // the rows up to the checkpoint, from the earlier run's series
-            let rows = std::fs::read_to_string(layout.series_csv())
-                .ok()
-                .and_then(|text| series::from_csv(&text))
-                .unwrap_or_default()
-                .into_iter()
-                .filter(|r| r.step <= c.state.steps)
-                .collect();
+            // (none when resuming into another folder)
+            let rows = match std::fs::read_to_string(layout.series_csv()) {
+                Err(_) => Vec::new(),
+                Ok(text) => series::from_csv(&text).ok_or(format!(
+                    "{}: not a series of this runner's format (an older version's?): \
+                     resume into another folder (--out) or remove it",
+                    layout.series_csv().display()
+                ))?,
+            }
+            .into_iter()
+            .filter(|r| r.step <= c.state.steps)
+            .collect();
             (sim, reference, rows)
         }
     };
