@@ -182,18 +182,12 @@ fn state(file: &str, reference_points: usize) {
     let seconds = t.elapsed().as_secs_f64();
     let diagnostics = run.diagnostics().expect("diagnostics");
     let o = *run.options();
-    let case = Case {
-        name: "state",
-        config: Configuration {
-            x: cp.state.x.clone(),
-            y: cp.state.y.clone(),
-            theta: cp.state.theta.clone(),
-            radius: cp.radius.clone(),
-        },
-        b: cp.b.clone(),
-        params: scene.params,
-        reference: reference_points,
-        points: &[],
+    let particles = Particles {
+        x: &cp.state.x,
+        y: &cp.state.y,
+        theta: &cp.state.theta,
+        b: &cp.b,
+        radius: &cp.radius,
     };
     let tight = Options {
         effects: o.effects,
@@ -201,8 +195,7 @@ fn state(file: &str, reference_points: usize) {
     };
     // the run's own background flow: its velocities include it
     let flow = janus_scene::setup::kernel_flow(scene.flow);
-    let mut exact =
-        Simulation::new(scene.params, tight, flow, case.particles()).expect("reference");
+    let mut exact = Simulation::new(scene.params, tight, flow, particles).expect("reference");
     let reference = exact.dynamics().expect("dynamics").clone();
     let (ef, ev) = dynamics_errors(&d, &reference);
     println!("| state | t (ns) | closest gap (nm) | N | GMRES tol | series tol | predicted error | force error | velocity error | s |");

@@ -63,6 +63,7 @@ impl Simulation {
         let energy = self.dynamics()?.energy;
         let c = self.diagnostic_radius();
         let s = &self.state;
+        let disks = self.disks();
         Ok(Diagnostics {
             energy,
             s2: order::s2(&s.theta)?,
@@ -70,8 +71,8 @@ impl Simulation {
             strain: strain::strain(&self.reference_x, &self.reference_y, &s.x, &s.y, 4.0 * c).ok(),
             area_fraction: area::solid_area_fraction(&s.x, &s.y, &self.radius)?,
             center_of_mass: area::center_of_mass(&s.x, &s.y)?,
-            closest_gap: self.disks().min_gap(),
-            predicted_error: predicted_error(&self.disks(), self.options.points),
+            closest_gap: disks.min_gap(),
+            predicted_error: predicted_error(&disks, self.options.points),
         })
     }
 

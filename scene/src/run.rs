@@ -155,13 +155,7 @@ pub fn run(job: &Job) -> Result<Summary, String> {
             (setup::simulation(&job.scene, &start)?, start, Vec::new())
         }
         Some(c) => {
-            let reference = Start {
-                x: c.reference_x.clone(),
-                y: c.reference_y.clone(),
-                theta: c.state.theta.clone(),
-                b: c.b.clone(),
-                radius: c.radius.clone(),
-            };
+            let reference = Start::reference_of(c);
             let sim = setup::resumed(&job.scene, c)?;
             // the rows up to the checkpoint, from the earlier run's series
             // (none when resuming into another folder)
@@ -211,16 +205,17 @@ pub fn run(job: &Job) -> Result<Summary, String> {
         );
     }
     let mut progress = Progress::new(&job.scene.name, r.sim.steps(), total, job.quiet);
+    // a failed step or refinement: the plots of what there is, and the message
+    let stopped = |r: &Runner, what: String| {
+        let _ = output::write_plots(&r.layout, &job.scene.name, &r.rows);
+        format!(
+            "{what}; the output up to step {} is in {}",
+            r.rows.last().map_or(0, |row| row.step),
+            job.out.display()
+        )
+    };
     while r.sim.steps() < total {
         let started = Instant::now();
-        let stopped = |r: &Runner, what: String| {
-            let _ = output::write_plots(&r.layout, &job.scene.name, &r.rows);
-            format!(
-                "{what}; the output up to step {} is in {}",
-                r.rows.last().map_or(0, |row| row.step),
-                job.out.display()
-            )
-        };
         let report = match r.sim.step(job.scene.run.dt) {
             Ok(report) => report,
             Err(e) => {

@@ -34,6 +34,18 @@ impl Start {
         }
     }
 
+    /// The reference configuration of the run that wrote `checkpoint` (its
+    /// strain reference, and what its points were resolved from).
+    pub fn reference_of(checkpoint: &Checkpoint) -> Start {
+        Start {
+            x: checkpoint.reference_x.clone(),
+            y: checkpoint.reference_y.clone(),
+            theta: checkpoint.state.theta.clone(),
+            b: checkpoint.b.clone(),
+            radius: checkpoint.radius.clone(),
+        }
+    }
+
     fn particles(&self) -> Particles<'_> {
         Particles {
             x: &self.x,
@@ -126,11 +138,20 @@ pub fn kernel_flow(flow: FlowSpec) -> Flow {
 
 /// A simulation of `scene` from `start` (its reference configuration too).
 pub fn simulation(scene: &Scene, start: &Start) -> Result<Simulation, String> {
+    simulation_with(scene, scene.accuracy, start)
+}
+
+/// [`simulation`] with `accuracy` in place of the scene's.
+fn simulation_with(
+    scene: &Scene,
+    accuracy: Option<Accuracy>,
+    start: &Start,
+) -> Result<Simulation, String> {
     let options = Options {
         points: scene.points,
         gmres: scene.gmres,
         effects: scene.effects,
-        accuracy: scene.accuracy,
+        accuracy,
         ..Options::default()
     };
     Simulation::new(
@@ -145,21 +166,11 @@ pub fn simulation(scene: &Scene, start: &Start) -> Result<Simulation, String> {
 /// The simulation of `scene` continued from `checkpoint`, at the design gap
 /// the checkpoint's run had reached (`Simulation::refine`).
 pub fn resumed(scene: &Scene, checkpoint: &Checkpoint) -> Result<Simulation, String> {
-    let start = Start {
-        x: checkpoint.reference_x.clone(),
-        y: checkpoint.reference_y.clone(),
-        theta: checkpoint.state.theta.clone(),
-        b: checkpoint.b.clone(),
-        radius: checkpoint.radius.clone(),
-    };
-    let scene = Scene {
-        accuracy: scene.accuracy.map(|a| Accuracy {
-            design_gap: checkpoint.design_gap.or(a.design_gap),
-            ..a
-        }),
-        ..scene.clone()
-    };
-    let mut sim = simulation(&scene, &start)?;
+    let accuracy = scene.accuracy.map(|a| Accuracy {
+        design_gap: checkpoint.design_gap.or(a.design_gap),
+        ..a
+    });
+    let mut sim = simulation_with(scene, accuracy, &Start::reference_of(checkpoint))?;
     sim.set_state(&checkpoint.state)
         .map_err(|e| format!("restoring the checkpoint: {e}"))?;
     Ok(sim)
