@@ -77,12 +77,10 @@ impl Checkpoint {
         out
     }
 
-    /// Writes the checkpoint to `path` (through a temporary file, so that an
+    /// Writes the checkpoint to `path` atomically ([`crate::atomic`]: an
     /// interrupted write leaves the previous checkpoint intact).
-    pub fn write(&self, path: &Path) -> std::io::Result<()> {
-        let tmp = path.with_extension("toml.tmp");
-        std::fs::write(&tmp, self.to_toml())?;
-        std::fs::rename(&tmp, path)
+    pub fn write(&self, path: &Path) -> Result<(), String> {
+        crate::output::write(path, self.to_toml())
     }
 
     /// Reads a checkpoint written by [`Checkpoint::write`].

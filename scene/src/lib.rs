@@ -3,6 +3,7 @@
 //! of `docs/scenes.md`. `cargo run --release --example scene` calls
 //! [`cli::main`]; the tests call [`run::run`] directly.
 
+pub mod atomic;
 pub mod checkpoint;
 pub mod cli;
 pub mod colormap;

@@ -3,9 +3,12 @@
 //! layout.
 
 use std::fmt::Write as _;
+use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
 use janus::Simulation;
+
+use crate::atomic::{atomic_write, is_temporary};
 
 use crate::plot::line_plot;
 use crate::series::{self, Row};
@@ -52,17 +55,24 @@ impl Layout {
     /// Creates the folder and its sub-folders, and removes the particle
     /// states and snapshots an earlier run left there after step `from`
     /// (every one for a fresh run, `from = None`), so that the folder
-    /// holds this run's files only. Other files are left alone.
+    /// holds this run's files only, and the temporary files of writes an
+    /// interruption cut short ([`crate::atomic`]). Other files are left alone.
     pub fn create(&self, from: Option<u64>) -> Result<(), String> {
-        std::fs::create_dir_all(&self.dir).map_err(|e| format!("{}: {e}", self.dir.display()))?;
-        for (sub, ext) in [("particles", "csv"), ("snapshots", "png")] {
+        let folders = [
+            ("", None),
+            ("particles", Some("csv")),
+            ("snapshots", Some("png")),
+        ];
+        for (sub, ext) in folders {
             let d = self.dir.join(sub);
             std::fs::create_dir_all(&d).map_err(|e| format!("{}: {e}", d.display()))?;
             let entries = std::fs::read_dir(&d).map_err(|e| format!("{}: {e}", d.display()))?;
             for entry in entries.flatten() {
-                let stale = step_of(&entry.file_name().to_string_lossy(), ext)
+                let name = entry.file_name().to_string_lossy().into_owned();
+                let stale = ext
+                    .and_then(|ext| step_of(&name, ext))
                     .is_some_and(|k| from.is_none_or(|from| k > from));
-                if stale {
+                if stale || (is_temporary(&name) && entry.path().is_file()) {
                     let path = entry.path();
                     std::fs::remove_file(&path).map_err(|e| format!("{}: {e}", path.display()))?;
                 }
@@ -85,9 +95,10 @@ fn step_of(name: &str, ext: &str) -> Option<u64> {
     }
 }
 
-/// Writes `bytes` to `path`, naming the path in the error.
+/// Writes `bytes` to `path` atomically ([`atomic_write`]), naming the path
+/// in the error.
 pub fn write(path: &Path, bytes: impl AsRef<[u8]>) -> Result<(), String> {
-    std::fs::write(path, bytes).map_err(|e| format!("{}: {e}", path.display()))
+    atomic_write(path, |w| w.write_all(bytes.as_ref()))
 }
 
 /// The per-particle state of `sim` as CSV (positions, directors, shifts,

@@ -92,9 +92,7 @@ impl Runner<'_> {
         let csv = output::particles_csv(&mut self.sim)?;
         output::write(&self.layout.particles(row.step), csv)?;
         output::write_series(&self.layout, &self.job.scene.name, &self.rows)?;
-        self.checkpoint()
-            .write(&self.layout.checkpoint())
-            .map_err(|e| format!("{}: {e}", self.layout.checkpoint().display()))
+        self.checkpoint().write(&self.layout.checkpoint())
     }
 
     /// Says once, on stderr, when pairs come closer than the points chosen
