@@ -2,6 +2,15 @@
 //! for bit. A TOML file in which every `f64` is stored as the 16 hex digits of
 //! its IEEE-754 bits (`"3ff0000000000000"` is 1.0), together with the scene
 //! text the run used.
+//!
+//! Its first line names the format, its second holds a checksum:
+//! `checksum = "crc32:XXXXXXXX"`, the CRC-32 (IEEE 802.3, `crc32fast`) of
+//! every byte after that line. Reading refuses a file whose checksum does not
+//! match (any change of one bit after it was written, or a cut), one of the
+//! older format without a checksum (the message gives the two lines that
+//! accept it as it is), and values no run can have written: non-finite
+//! numbers, radii, time step or design gap that are not positive, arrays of
+//! different lengths.
 
 use std::fmt::Write as _;
 use std::path::Path;
@@ -10,7 +19,47 @@ use janus::simulation::{Previous, State};
 use toml::{Table, Value};
 
 /// Format tag of the first line.
-const FORMAT: &str = "janus-checkpoint-1";
+const FORMAT: &str = "janus-checkpoint-2";
+/// The older format, without a checksum.
+const FORMAT_1: &str = "janus-checkpoint-1";
+
+/// The first two lines of a checkpoint whose remaining text is `body`.
+fn header(body: &str) -> String {
+    let crc = crc32fast::hash(body.as_bytes());
+    format!("format = \"{FORMAT}\"\nchecksum = \"crc32:{crc:08x}\"\n")
+}
+
+/// The text after the two header lines, once the checksum matches.
+fn verified_body(text: &str) -> Result<&str, String> {
+    let (first, rest) = text.split_once('\n').unwrap_or((text, ""));
+    if first == format!("format = \"{FORMAT_1}\"") {
+        return Err(format!(
+            "a checkpoint of an older runner, without a checksum (format = \"{FORMAT_1}\"): \
+             rerun the scene that wrote it, or, if you trust the file, replace its first line \
+             by these two:\n{}",
+            header(rest)
+        ));
+    }
+    if first != format!("format = \"{FORMAT}\"") {
+        return Err(format!("not a checkpoint (expected format = \"{FORMAT}\")"));
+    }
+    let (second, body) = rest.split_once('\n').unwrap_or((rest, ""));
+    let stored = second
+        .strip_prefix("checksum = \"crc32:")
+        .and_then(|s| s.strip_suffix('"'))
+        .filter(|s| s.len() == 8)
+        .and_then(|s| u32::from_str_radix(s, 16).ok())
+        .ok_or("checksum: expected checksum = \"crc32:XXXXXXXX\" on the second line")?;
+    let found = crc32fast::hash(body.as_bytes());
+    if stored != found {
+        return Err(format!(
+            "checksum: the content does not match (stored crc32:{stored:08x}, the content \
+             gives crc32:{found:08x}): the file was changed or damaged after it was written; \
+             resume from an intact copy, or rerun"
+        ));
+    }
+    Ok(body)
+}
 
 /// Everything needed to continue a run.
 #[derive(Debug, Clone, PartialEq)]
@@ -43,7 +92,6 @@ impl Checkpoint {
     pub fn to_toml(&self) -> String {
         let mut out = String::new();
         let s = &self.state;
-        let _ = writeln!(out, "format = \"{FORMAT}\"");
         let _ = writeln!(out, "# t = {} ns after {} steps", s.time, s.steps);
         let _ = writeln!(
             out,
@@ -74,7 +122,7 @@ impl Checkpoint {
         if let Some(g) = self.design_gap {
             let _ = writeln!(out, "\n[numerics]\ndesign_gap = {}", hex(g));
         }
-        out
+        header(&out) + &out
     }
 
     /// Writes the checkpoint to `path` atomically ([`crate::atomic`]: an
@@ -90,45 +138,42 @@ impl Checkpoint {
         Checkpoint::parse(&text).map_err(|e| format!("{}: {e}", path.display()))
     }
 
-    /// Parses checkpoint text.
+    /// Parses checkpoint text: the checksum first, then every value checked
+    /// (errors name the section and key, e.g. `[numerics] design_gap: must be
+    /// a finite number > 0, found NaN`).
     pub fn parse(text: &str) -> Result<Checkpoint, String> {
+        verified_body(text)?;
         let root: Table = text
             .parse()
             .map_err(|e: toml::de::Error| e.message().to_owned())?;
-        if root.get("format").and_then(Value::as_str) != Some(FORMAT) {
-            return Err(format!("not a checkpoint (expected format = \"{FORMAT}\")"));
-        }
         let string = |key: &str| {
             root.get(key)
                 .and_then(Value::as_str)
                 .map(str::to_owned)
                 .ok_or(format!("{key}: missing string"))
         };
-        let table = |t: &Table, key: &str| -> Result<Table, String> {
-            t.get(key)
-                .and_then(Value::as_table)
-                .cloned()
-                .ok_or(format!("[{key}]: missing"))
-        };
-        let state = table(&root, "state")?;
-        let particles = table(&root, "particles")?;
+        let state = Part::of(&root, "state")?;
+        let particles = Part::of(&root, "particles")?;
+        let x = state.numbers("x", None, Valid::Finite)?;
+        let n = Some(x.len());
         let design_gap = match root.get("numerics") {
             None => None,
-            Some(_) => Some(number(&table(&root, "numerics")?, "design_gap")?),
+            Some(_) => Some(Part::of(&root, "numerics")?.number("design_gap", Valid::Positive)?),
         };
-        let previous = match state.get("previous") {
+        let previous = match state.table.get("previous") {
             None => None,
             Some(_) => {
-                let p = table(&state, "previous")?;
+                let p = Part::of(state.table, "state.previous")?;
                 Some(Previous {
-                    dt: number(&p, "dt")?,
-                    vx: numbers(&p, "vx")?,
-                    vy: numbers(&p, "vy")?,
-                    omega: numbers(&p, "omega")?,
+                    dt: p.number("dt", Valid::Positive)?,
+                    vx: p.numbers("vx", n, Valid::Finite)?,
+                    vy: p.numbers("vy", n, Valid::Finite)?,
+                    omega: p.numbers("omega", n, Valid::Finite)?,
                 })
             }
         };
         let steps = state
+            .table
             .get("steps")
             .and_then(Value::as_integer)
             .filter(|&s| s >= 0)
@@ -137,51 +182,121 @@ impl Checkpoint {
             scene_text: string("scene")?,
             scene_file: string("scene_file")?,
             state: State {
-                time: number(&state, "time")?,
+                time: state.number("time", Valid::NonNegative)?,
                 steps,
-                x: numbers(&state, "x")?,
-                y: numbers(&state, "y")?,
-                theta: numbers(&state, "theta")?,
+                y: state.numbers("y", n, Valid::Finite)?,
+                theta: state.numbers("theta", n, Valid::Finite)?,
+                x,
                 previous,
             },
-            b: numbers(&particles, "b")?,
-            radius: numbers(&particles, "radius")?,
-            reference_x: numbers(&particles, "reference_x")?,
-            reference_y: numbers(&particles, "reference_y")?,
+            b: particles.numbers("b", n, Valid::Finite)?,
+            radius: particles.numbers("radius", n, Valid::Positive)?,
+            reference_x: particles.numbers("reference_x", n, Valid::Finite)?,
+            reference_y: particles.numbers("reference_y", n, Valid::Finite)?,
             design_gap,
         })
     }
 }
 
-fn from_hex(key: &str, v: &Value) -> Result<f64, String> {
-    v.as_str()
-        .filter(|s| s.len() == 16)
-        .and_then(|s| u64::from_str_radix(s, 16).ok())
-        .map(f64::from_bits)
-        .ok_or(format!("{key}: expected 16 hex digits, found {v}"))
+/// What a stored number must be.
+#[derive(Clone, Copy)]
+enum Valid {
+    Finite,
+    NonNegative,
+    Positive,
 }
 
-fn number(t: &Table, key: &str) -> Result<f64, String> {
-    from_hex(key, t.get(key).ok_or(format!("{key}: missing"))?)
+impl Valid {
+    fn admits(self, v: f64) -> bool {
+        v.is_finite()
+            && match self {
+                Valid::Finite => true,
+                Valid::NonNegative => v >= 0.0,
+                Valid::Positive => v > 0.0,
+            }
+    }
+
+    fn what(self) -> &'static str {
+        match self {
+            Valid::Finite => "a finite number",
+            Valid::NonNegative => "a finite number >= 0",
+            Valid::Positive => "a finite number > 0",
+        }
+    }
 }
 
-fn numbers(t: &Table, key: &str) -> Result<Vec<f64>, String> {
-    t.get(key)
-        .and_then(Value::as_array)
-        .ok_or(format!("{key}: missing array"))?
-        .iter()
-        .map(|v| from_hex(key, v))
-        .collect()
+/// A table `[name]` of a checkpoint; errors name it and the key.
+struct Part<'a> {
+    name: &'static str,
+    table: &'a Table,
+}
+
+impl<'a> Part<'a> {
+    /// The table `[name]` of `parent` (`name`'s last component).
+    fn of(parent: &'a Table, name: &'static str) -> Result<Part<'a>, String> {
+        let key = name.rsplit('.').next().unwrap_or(name);
+        let table = parent
+            .get(key)
+            .and_then(Value::as_table)
+            .ok_or(format!("[{name}]: missing"))?;
+        Ok(Part { name, table })
+    }
+
+    fn error(&self, key: &str, what: impl std::fmt::Display) -> String {
+        format!("[{}] {key}: {what}", self.name)
+    }
+
+    fn value(&self, key: &str, v: &Value, valid: Valid) -> Result<f64, String> {
+        let x = v
+            .as_str()
+            .filter(|s| s.len() == 16)
+            .and_then(|s| u64::from_str_radix(s, 16).ok())
+            .map(f64::from_bits)
+            .ok_or_else(|| self.error(key, format!("expected 16 hex digits, found {v}")))?;
+        match valid.admits(x) {
+            true => Ok(x),
+            false => Err(self.error(key, format!("must be {}, found {x}", valid.what()))),
+        }
+    }
+
+    fn number(&self, key: &str, valid: Valid) -> Result<f64, String> {
+        let v = self.table.get(key).ok_or(self.error(key, "missing"))?;
+        self.value(key, v, valid)
+    }
+
+    /// An array of `len` numbers (`None`: at least one).
+    fn numbers(&self, key: &str, len: Option<usize>, valid: Valid) -> Result<Vec<f64>, String> {
+        let items = self
+            .table
+            .get(key)
+            .and_then(Value::as_array)
+            .ok_or(self.error(key, "missing array"))?;
+        match len {
+            None if items.is_empty() => return Err(self.error(key, "no particles")),
+            Some(n) if items.len() != n => {
+                return Err(self.error(key, format!("has {} entries, x has {n}", items.len())))
+            }
+            _ => {}
+        }
+        items
+            .iter()
+            .enumerate()
+            .map(|(i, v)| self.value(&format!("{key}[{i}]"), v, valid))
+            .collect()
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    #[test]
-    fn round_trip_is_exact() {
-        let odd = [0.1 + 0.2, -0.0, f64::MIN_POSITIVE, 1e300, -7.25e-310];
-        let c = Checkpoint {
+    fn odd() -> [f64; 5] {
+        [0.1 + 0.2, -0.0, f64::MIN_POSITIVE, 1e300, -7.25e-310]
+    }
+
+    fn example() -> Checkpoint {
+        let odd = odd();
+        Checkpoint {
             scene_text: "name = \"a\"\n[run]\nsteps = 3 # \"quoted\"\n".into(),
             scene_file: "scenes/a.toml".into(),
             state: State {
@@ -202,7 +317,12 @@ mod tests {
             reference_x: odd.to_vec(),
             reference_y: odd.to_vec(),
             design_gap: Some(0.1 + 0.2),
-        };
+        }
+    }
+
+    #[test]
+    fn round_trip_is_exact() {
+        let c = example();
         let back = Checkpoint::parse(&c.to_toml()).unwrap();
         assert_eq!(back, c);
         let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
@@ -217,5 +337,103 @@ mod tests {
         };
         assert_eq!(Checkpoint::parse(&fresh.to_toml()).unwrap(), fresh);
         assert!(Checkpoint::parse("format = \"other\"").is_err());
+    }
+
+    /// The issue's case: one bit of `x[0]` changed after writing.
+    #[test]
+    fn a_flipped_bit_is_refused() {
+        let text = example().to_toml();
+        let at = text.find("x = [\"").unwrap() + "x = [\"".len() + 15;
+        let mut bytes = text.clone().into_bytes();
+        bytes[at] ^= 1; // the last hex digit of x[0]: '4' <-> '5'
+        let flipped = String::from_utf8(bytes).unwrap();
+        assert_ne!(flipped, text);
+        let e = Checkpoint::parse(&flipped).unwrap_err();
+        assert!(
+            e.starts_with("checksum: the content does not match")
+                && e.contains("changed or damaged"),
+            "{e}"
+        );
+        // a cut file, and a changed checksum line, likewise
+        let cut = &text[..text.len() - 10];
+        assert!(Checkpoint::parse(cut).unwrap_err().starts_with("checksum:"));
+        let line = text.lines().nth(1).unwrap();
+        let other = text.replace(line, "checksum = \"crc32:00000000\"");
+        assert!(Checkpoint::parse(&other)
+            .unwrap_err()
+            .starts_with("checksum:"));
+        let none = text.replace(&format!("{line}\n"), "");
+        assert!(Checkpoint::parse(&none)
+            .unwrap_err()
+            .contains("second line"));
+    }
+
+    #[test]
+    fn an_older_checkpoint_says_how_to_accept_it() {
+        let text = example().to_toml();
+        let body = text.splitn(3, '\n').nth(2).unwrap();
+        let old = format!("format = \"janus-checkpoint-1\"\n{body}");
+        let e = Checkpoint::parse(&old).unwrap_err();
+        assert!(e.contains("without a checksum"), "{e}");
+        // the two lines the message gives make it the checkpoint written now
+        let lines = e.split_once('\n').unwrap().1;
+        assert_eq!(
+            old.replacen("format = \"janus-checkpoint-1\"\n", lines, 1),
+            text
+        );
+    }
+
+    #[test]
+    fn values_no_run_writes_are_refused() {
+        let cases: [(&str, fn(&mut Checkpoint)); 8] = [
+            (
+                "[numerics] design_gap: must be a finite number > 0, found NaN",
+                |c| c.design_gap = Some(f64::NAN),
+            ),
+            (
+                "[numerics] design_gap: must be a finite number > 0, found 0",
+                |c| c.design_gap = Some(0.0),
+            ),
+            ("[state] x[1]: must be a finite number, found inf", |c| {
+                c.state.x[1] = f64::INFINITY
+            }),
+            (
+                "[state] time: must be a finite number >= 0, found -1",
+                |c| c.state.time = -1.0,
+            ),
+            (
+                "[particles] radius[4]: must be a finite number > 0, found -1.25",
+                |c| c.radius[4] = -1.25,
+            ),
+            (
+                "[state.previous] dt: must be a finite number > 0, found NaN",
+                |c| c.state.previous.as_mut().unwrap().dt = f64::NAN,
+            ),
+            ("[particles] b: has 4 entries, x has 5", |c| {
+                c.b.pop();
+            }),
+            ("[state.previous] omega: has 6 entries, x has 5", |c| {
+                c.state.previous.as_mut().unwrap().omega.push(0.0)
+            }),
+        ];
+        for (want, spoil) in cases {
+            let mut c = example();
+            spoil(&mut c);
+            assert_eq!(Checkpoint::parse(&c.to_toml()).unwrap_err(), want);
+        }
+        let mut empty = example();
+        empty.state.x.clear();
+        let e = Checkpoint::parse(&empty.to_toml()).unwrap_err();
+        assert_eq!(e, "[state] x: no particles");
+    }
+
+    /// The checkpoints stored in the repository (`benches/data/`) read.
+    #[test]
+    fn the_stored_checkpoints_read() {
+        let data = Path::new(env!("CARGO_MANIFEST_DIR")).join("../benches/data");
+        for name in ["relaxed_60.toml", "striated_60.toml"] {
+            let c = Checkpoint::read(&data.join(name)).unwrap();
+            assert_eq!((c.state.x.len(), c.state.steps), (60, 2000), "{name}");
+        }
     }
 }

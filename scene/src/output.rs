@@ -3,7 +3,6 @@
 //! layout.
 
 use std::fmt::Write as _;
-use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
 use janus::Simulation;
