@@ -385,7 +385,8 @@ mod tests {
 
     #[test]
     fn values_no_run_writes_are_refused() {
-        let cases: [(&str, fn(&mut Checkpoint)); 8] = [
+        type Spoil = fn(&mut Checkpoint);
+        let cases: [(&str, Spoil); 8] = [
             (
                 "[numerics] design_gap: must be a finite number > 0, found NaN",
                 |c| c.design_gap = Some(f64::NAN),
