@@ -161,3 +161,46 @@ fn a_series_of_another_format_stops_the_resume() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// An interrupted run's folder: a series whose last row (after the
+/// checkpoint) was cut short, and temporary files of writes cut short. The
+/// resume reads the rows up to the checkpoint, removes the temporaries and
+/// continues bit for bit; a series cut before the checkpoint's row is a
+/// clear error.
+#[test]
+fn an_interrupted_folder_resumes() {
+    let tmp = std::env::temp_dir().join(format!("janus-scene-cut-{}", std::process::id()));
+    let (straight, split) = (tmp.join("straight"), tmp.join("split"));
+    let _ = std::fs::remove_dir_all(&tmp);
+    let full = run(&job_of(CLOSING, 20, &straight, None)).unwrap();
+    run(&job_of(CLOSING, 10, &split, None)).unwrap();
+    let series = split.join("series.csv");
+    let whole = std::fs::read_to_string(&series).unwrap();
+    let straight_csv = std::fs::read_to_string(straight.join("series.csv")).unwrap();
+    let row_15 = straight_csv.lines().find(|l| l.starts_with("15,")).unwrap();
+    std::fs::write(&series, format!("{whole}{}", &row_15[..20])).unwrap();
+    let strays = [
+        split.join(".series.csv.tmp"),
+        split.join(".checkpoint.toml.tmp"),
+        split.join("particles/.step_0000015.csv.tmp"),
+    ];
+    for stray in &strays {
+        std::fs::write(stray, "cut").unwrap();
+    }
+    let checkpoint = Checkpoint::read(&split.join("checkpoint.toml")).unwrap();
+    let resumed = run(&job_of(CLOSING, 20, &split, Some(checkpoint.clone()))).unwrap();
+    assert!(strays.iter().all(|s| !s.exists()));
+    assert_same_states(&full.checkpoint.state, &resumed.checkpoint.state);
+    assert_eq!(strip(&full.rows), strip(&resumed.rows));
+
+    // a series cut before the checkpoint's row
+    let cut = whole.lines().take(2).collect::<Vec<_>>().join("\n");
+    std::fs::write(&series, cut).unwrap();
+    let e = run(&job_of(CLOSING, 20, &split, Some(checkpoint))).unwrap_err();
+    assert!(
+        e.contains("series.csv: it ends at step 0, before the checkpoint's step 10")
+            && e.contains("remove it"),
+        "{e}"
+    );
+    let _ = std::fs::remove_dir_all(&tmp);
+}

@@ -157,17 +157,19 @@ pub fn run(job: &Job) -> Result<Summary, String> {
             let sim = setup::resumed(&job.scene, c)?;
             // the rows up to the checkpoint, from the earlier run's series
             // (none when resuming into another folder)
-            let rows = match std::fs::read_to_string(layout.series_csv()) {
+            let path = layout.series_csv();
+            let rows = match std::fs::read_to_string(&path) {
                 Err(_) => Vec::new(),
-                Ok(text) => series::from_csv(&text).ok_or(format!(
-                    "{}: not a series of this runner's format (an older version's?): \
-                     resume into another folder (--out) or remove it",
-                    layout.series_csv().display()
-                ))?,
-            }
-            .into_iter()
-            .filter(|r| r.step <= c.state.steps)
-            .collect();
+                Ok(text) => {
+                    series::rows_up_to(&text, c.state.steps, c.state.time).map_err(|e| {
+                        format!(
+                            "{}: {e}: remove it (the series then starts at the checkpoint) or \
+                         resume into another folder (--out)",
+                            path.display()
+                        )
+                    })?
+                }
+            };
             (sim, reference, rows)
         }
     };

@@ -91,7 +91,9 @@ impl Row {
         ]
     }
 
-    fn from_fields(f: &[&str]) -> Option<Row> {
+    /// A CSV line of [`to_csv`].
+    fn from_line(line: &str) -> Option<Row> {
+        let f: Vec<&str> = line.split(',').collect();
         if f.len() != COLUMNS.len() {
             return None;
         }
@@ -177,9 +179,43 @@ pub fn from_csv(text: &str) -> Option<Vec<Row>> {
     if lines.next()? != COLUMNS.join(",") {
         return None;
     }
-    lines
-        .map(|l| Row::from_fields(&l.split(',').collect::<Vec<_>>()))
-        .collect()
+    lines.map(Row::from_line).collect()
+}
+
+/// The rows of a series written by [`to_csv`] up to the row of `step` at
+/// time `t`, for a run resumed from its checkpoint there. What follows that
+/// row is not read (the rows of an interrupted run after its checkpoint, a
+/// last line cut short). The error says what is wrong: not this format, a
+/// line before that row that is not a row, no row at `step` with time `t`
+/// (a cut series, or another run's).
+pub fn rows_up_to(text: &str, step: u64, t: f64) -> Result<Vec<Row>, String> {
+    let mut lines = text.lines();
+    if lines.next() != Some(&COLUMNS.join(",")) {
+        return Err("not a series of this runner's format (an older version's?)".into());
+    }
+    let mut rows = Vec::new();
+    for (i, line) in lines.enumerate() {
+        if rows.last().is_some_and(|r: &Row| r.step == step) {
+            break;
+        }
+        let row = Row::from_line(line)
+            .ok_or(format!("line {}: not a row of this runner's series", i + 2))?;
+        if row.step > step {
+            break;
+        }
+        rows.push(row);
+    }
+    match rows.last() {
+        Some(r) if r.step == step && r.t.to_bits() == t.to_bits() => Ok(rows),
+        Some(r) if r.step == step => Err(format!(
+            "its row at step {step} has t = {} ns, the checkpoint t = {t} ns: another run's series",
+            r.t
+        )),
+        last => Err(format!(
+            "it ends at step {}, before the checkpoint's step {step}: a cut series, or another run's",
+            last.map_or("(none)".to_owned(), |r| r.step.to_string())
+        )),
+    }
 }
 
 /// The series as JSON: `{"scene": name, "columns": {column: [values]}}`.
@@ -261,5 +297,28 @@ mod tests {
         assert!(json.contains("\"scene\": \"a \\\"b\\\"\""));
         assert!(json.contains("\"t\": [0.30000000000000004, 0.30000000000000004]"));
         assert!(from_csv("x,y\n1,2\n").is_none());
+    }
+
+    #[test]
+    fn a_resume_reads_the_rows_up_to_its_checkpoint() {
+        let rows = vec![row(0), row(10), row(20)];
+        let csv = to_csv(&rows);
+        let t = rows[0].t;
+        assert_eq!(rows_up_to(&csv, 20, t).unwrap(), rows);
+        // what follows the checkpoint's row is not read: a row cut short
+        let cut = &csv[..csv.len() - 9];
+        assert_eq!(rows_up_to(cut, 10, t).unwrap(), rows[..2]);
+        let e = rows_up_to(cut, 20, t).unwrap_err();
+        assert_eq!(e, "line 4: not a row of this runner's series");
+        let e = rows_up_to(&to_csv(&rows[..2]), 20, t).unwrap_err();
+        assert!(
+            e.starts_with("it ends at step 10, before the checkpoint's step 20"),
+            "{e}"
+        );
+        let e = rows_up_to(&to_csv(&[]), 20, t).unwrap_err();
+        assert!(e.starts_with("it ends at step (none)"), "{e}");
+        let e = rows_up_to(&csv, 20, 1.5).unwrap_err();
+        assert!(e.ends_with("another run's series"), "{e}");
+        assert!(rows_up_to("x,y\n1,2\n", 0, t).is_err());
     }
 }
