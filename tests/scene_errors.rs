@@ -171,3 +171,40 @@ fn every_scene_in_the_repository_parses() {
     }
     assert!(count >= 35, "{count} scenes");
 }
+
+/// A scene name is one folder inside `out/`: `..`, absolute paths,
+/// separators, drives, control characters and empty names are refused (the
+/// issue's `name = ".."` wrote the whole output into the working directory).
+#[test]
+fn a_scene_name_stays_inside_the_output_folder() {
+    let rule = "scene.toml: name: must name one folder inside the output folder: not empty, \
+                not \".\" or \"..\", no \"/\", \"\\\", \":\" or control characters, at most 255 \
+                bytes; found";
+    let long = "n".repeat(256);
+    for (toml, shown) in [
+        (r#""..""#, r#""..""#),
+        (r#"".""#, r#"".""#),
+        (r#""""#, r#""""#),
+        (r#""/tmp/x""#, r#""/tmp/x""#),
+        (r#""../up""#, r#""../up""#),
+        (r#""a\\b""#, r#""a\\b""#),
+        (r#""C:x""#, r#""C:x""#),
+        (r#""a\u0000b""#, r#""a\0b""#),
+        (r#""line\nbreak""#, r#""line\nbreak""#),
+        (&format!("\"{long}\""), &format!("\"{long}\"")),
+    ] {
+        let text = format!("name = {toml}\n{GOOD}");
+        assert_eq!(error(&text), format!("{rule} {shown}"), "{toml}");
+    }
+    // a name from the file's stem is checked too
+    let e = parse_scene("scenes/..toml", GOOD).unwrap_err().to_string();
+    assert!(
+        e.ends_with("found \".\" (the file's stem: give `name`)"),
+        "{e}"
+    );
+    // names that are fine
+    for ok in ["relax_60_b1", "bilayer_shear_0.05", "a b", "..x", "Ünïcode"] {
+        let s = parse_scene("scene.toml", &format!("name = \"{ok}\"\n{GOOD}")).unwrap();
+        assert_eq!(s.out_dir(), std::path::Path::new("out").join(ok));
+    }
+}

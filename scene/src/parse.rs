@@ -33,9 +33,19 @@ pub fn parse_scene(file: &str, text: &str) -> Result<Scene, SceneError> {
     let stem = std::path::Path::new(file)
         .file_stem()
         .map_or("scene".into(), |s| s.to_string_lossy().into_owned());
-    let name = top.string("name")?.map_or(stem, str::to_owned);
-    if name.is_empty() || name.contains(['/', '\\']) {
-        return Err(top.error("name", "must be a non-empty name without slashes"));
+    let (name, given) = match top.string("name")? {
+        Some(name) => (name.to_owned(), ""),
+        None => (stem, " (the file's stem: give `name`)"),
+    };
+    if !is_folder_name(&name) {
+        return Err(top.error(
+            "name",
+            format!(
+                "must name one folder inside the output folder: not empty, not \".\" or \
+                 \"..\", no \"/\", \"\\\", \":\" or control characters, at most \
+                 {MAX_NAME_BYTES} bytes; found {name:?}{given}"
+            ),
+        ));
     }
     top.string("description")?;
     let particles = particles(Section::new(file, "particles", section("particles")?))?;
@@ -82,6 +92,21 @@ pub fn parse_scene(file: &str, text: &str) -> Result<Scene, SceneError> {
         run,
         output,
     })
+}
+
+/// Longest scene name, bytes (a file name's limit on common file systems).
+const MAX_NAME_BYTES: usize = 255;
+
+/// Whether `name` names one folder inside another on every common file
+/// system: `out/<name>` cannot escape `out/` (no `..`, no separators, not
+/// absolute, no drive), and holds no NUL or other control character.
+fn is_folder_name(name: &str) -> bool {
+    !name.is_empty()
+        && name.len() <= MAX_NAME_BYTES
+        && name != "."
+        && name != ".."
+        && !name.contains(['/', '\\', ':'])
+        && !name.chars().any(char::is_control)
 }
 
 fn count(s: &Section, key: &'static str) -> Result<usize, SceneError> {

@@ -9,7 +9,7 @@ use janus::diagnostics::viscosity::linear_fit;
 
 use crate::output::KBT_PER_NM;
 use crate::scene::{FlowSpec, Scene};
-use crate::series::Row;
+use crate::series::{json_string, Row};
 
 /// The run's summary as JSON (`null` where a number is undefined; a strain
 /// that does not grow gives `mu_asm = null` with `strain_rate <= 0`, the
@@ -60,8 +60,8 @@ pub fn summary_json(scene: &Scene, particles: usize, rows: &[Row]) -> String {
         .map(|(k, v)| format!("  \"{k}\": {}", num(*v)))
         .collect();
     format!(
-        "{{\n  \"scene\": \"{}\",\n{}\n}}\n",
-        scene.name,
+        "{{\n  \"scene\": {},\n{}\n}}\n",
+        json_string(&scene.name),
         body.join(",\n")
     )
 }
@@ -107,5 +107,14 @@ mod tests {
         assert!(json.contains("\"S2_local\": null"));
         assert!(json.contains("\"closest_gap_min\": 2,"), "{json}");
         assert!(json.contains("\"predicted_error_max\": 0.002\n"), "{json}");
+        let quoted = Scene {
+            name: "a \"b\"".into(),
+            ..scene
+        };
+        let json = summary_json(&quoted, 2, &[row(0)]);
+        assert!(
+            json.starts_with("{\n  \"scene\": \"a \\\"b\\\"\",\n"),
+            "{json}"
+        );
     }
 }
