@@ -208,3 +208,50 @@ fn a_scene_name_stays_inside_the_output_folder() {
         assert_eq!(s.out_dir(), std::path::Path::new("out").join(ok));
     }
 }
+
+/// TOML syntax errors give the line and column, and the section and key
+/// where there is one (the issue's six cases and more).
+#[test]
+fn syntax_errors_give_line_column_and_key() {
+    for (text, want) in [
+        (
+            "[particles]\nkind = \"list\"\nx = [0\n\n",
+            "scene.toml:5:1: [particles] x: invalid array, expected `]`",
+        ),
+        (
+            "name = \"a\" \"b\"\n",
+            "scene.toml:1:12: name: expected newline, `#`",
+        ),
+        (
+            "[run]\nsteps = 1\nsteps = 2\n",
+            "scene.toml:3:1: [run] steps: duplicate key `steps` in table `run`",
+        ),
+        (
+            "[run\nsteps = 1\n",
+            "scene.toml:1:5: invalid table header, expected `.`, `]`",
+        ),
+        (
+            "a.b = 1\na = 2\n",
+            "scene.toml:2:1: a: duplicate key `a` in document root",
+        ),
+        (
+            "[physics]\nrho = 1e\n",
+            "scene.toml:2:9: [physics] rho: invalid floating-point number",
+        ),
+        (
+            "[flow]\nkind = \"shear\"\nrate = \"fast\n",
+            "scene.toml:3:13: [flow] rate: invalid basic string",
+        ),
+        (
+            "[output]\nwidth 3\n",
+            "scene.toml:2:7: [output] width: expected `.`, `=`",
+        ),
+        (
+            "[particles]\nx = [\n  1,\n  2\n  3]\n",
+            "scene.toml:5:3: [particles] x: invalid array, expected `]`",
+        ),
+        ("every = 1\n!!!\n", "scene.toml:2:1: invalid key"),
+    ] {
+        assert_eq!(error(text), want, "{text:?}");
+    }
+}

@@ -21,4 +21,5 @@ pub mod setup;
 pub mod snapshot;
 pub mod streamlines;
 pub mod summary;
+pub mod syntax;
 pub mod table;

@@ -20,7 +20,7 @@ const MAX_PARTICLES: u64 = 100_000;
 pub fn parse_scene(file: &str, text: &str) -> Result<Scene, SceneError> {
     let root: Table = text
         .parse()
-        .map_err(|e: toml::de::Error| SceneError(format!("{file}: {}", e.message())))?;
+        .map_err(|e| SceneError(crate::syntax::located(file, text, &e)))?;
     let empty = Table::new();
     let top = Section::new(file, "", &root);
     let section = |name: &'static str| -> Result<&Table, SceneError> {
