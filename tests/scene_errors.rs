@@ -255,3 +255,152 @@ fn syntax_errors_give_line_column_and_key() {
         assert_eq!(error(text), want, "{text:?}");
     }
 }
+
+fn scratch(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("janus-scene-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Two particles, one step: a run of a fraction of a second.
+const SHORT: &str = r#"
+[particles]
+kind = "list"
+x = [0.0, 3.0]
+y = [0.0, 0.0]
+theta = [0.0, 3.141592653589793]
+b = 1.0
+[run]
+steps = 1
+"#;
+
+/// The scene errors the kernel finds in setting up (the issue's five exited
+/// 1 with only the section named): `[section] key:`, and nothing written.
+#[test]
+fn setup_errors_name_the_key_and_write_nothing() {
+    use janus_scene::run::{prepare, Job};
+    let tmp = scratch("setup");
+    let out = tmp.join("out");
+    for (from, to, want) in [
+        (
+            "kind = \"list\"\nx = [0.0, 3.0]\ny = [0.0, 0.0]\ntheta = [0.0, 3.141592653589793]",
+            "kind = \"random_box\"\ncount = 100\nwidth = 5\nheight = 5",
+            "s.toml: [particles] count: invalid parameter: random_box: cannot place every disk \
+             with the required gap (box too small or too crowded)",
+        ),
+        (
+            "x = [0.0, 3.0]",
+            "x = [0.0, 1.0]",
+            "s.toml: [particles] x: particles 0 and 1 overlap",
+        ),
+        (
+            "x = [0.0, 3.0]",
+            "x = [0.0, 2.5000001]",
+            "s.toml: [numerics] tolerance: invalid parameter: tolerance unreachable: the closest \
+             pair would need more than 1024 points",
+        ),
+        (
+            "kind = \"list\"\nx = [0.0, 3.0]\ny = [0.0, 0.0]\ntheta = [0.0, 3.141592653589793]",
+            "kind = \"checkpoint\"\npath = \"no/such/checkpoint.toml\"",
+            "s.toml: [particles] path: no/such/checkpoint.toml: cannot read: No such file or \
+             directory (os error 2)",
+        ),
+    ] {
+        let mut text = SHORT.replace(from, to);
+        if want.contains("tolerance") {
+            text.push_str("[numerics]\ntolerance = 1e-12\n");
+        }
+        let job = Job {
+            scene: parse_scene("s.toml", &text).unwrap(),
+            scene_file: "s.toml".into(),
+            scene_text: text,
+            out: out.clone(),
+            resume: None,
+            quiet: true,
+        };
+        assert_eq!(prepare(&job).err().unwrap(), want);
+        assert!(!out.exists());
+    }
+    // the lattice's spacing is checked with the scene
+    let text = SHORT.replace(
+        "kind = \"list\"\nx = [0.0, 3.0]\ny = [0.0, 0.0]\ntheta = [0.0, 3.141592653589793]",
+        "kind = \"lattice\"\nnx = 2\nny = 2\nspacing = 2.5",
+    );
+    assert_eq!(
+        error(&text),
+        "scene.toml: [particles] spacing: must exceed 2 radius = 2.5, found 2.5"
+    );
+    let _ = std::fs::remove_dir_all(&tmp);
+}
+
+/// Exit 0 done; 1 the run failed after it began (its files stay); 2
+/// nothing ran and no folder was made: bad
+/// arguments, a bad scene, a scene the kernel cannot set up, a bad
+/// checkpoint.
+#[test]
+fn every_documented_exit_code() {
+    use janus_scene::checkpoint::Checkpoint;
+    use janus_scene::cli::main;
+    let tmp = scratch("exit");
+    let scene = |name: &str, text: &str| {
+        let path = tmp.join(format!("{name}.toml"));
+        std::fs::write(&path, text).unwrap();
+        path.display().to_string()
+    };
+    let out = |name: &str| tmp.join(name).display().to_string();
+    let args = |v: &[&str]| v.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+
+    let good = scene("good", SHORT);
+    assert_eq!(main(&args(&[&good, "--out", &out("done"), "--quiet"])), 0);
+    assert!(tmp.join("done/summary.json").exists());
+
+    let failing = scene("failing", &format!("{SHORT}[numerics]\nmax_iters = 1\n"));
+    assert_eq!(
+        main(&args(&[&failing, "--out", &out("failed"), "--quiet"])),
+        1
+    );
+    // the first solve fails: the folder holds the scene, and no summary
+    assert!(tmp.join("failed/scene.toml").exists());
+    assert!(!tmp.join("failed/summary.json").exists());
+
+    // a checkpoint changed after it was written
+    let changed = tmp.join("changed.toml");
+    let text = std::fs::read_to_string(tmp.join("done/checkpoint.toml")).unwrap();
+    let at = text.find("x = [\"").unwrap() + 6;
+    let mut bytes = text.into_bytes();
+    bytes[at] ^= 1; // one bit of x[0]
+    std::fs::write(&changed, bytes).unwrap();
+    let changed = changed.display().to_string();
+    // a checkpoint whose checksum matches, with a design gap no run writes
+    let mut c = Checkpoint::read(&tmp.join("done/checkpoint.toml")).unwrap();
+    c.design_gap = Some(f64::NAN);
+    let nan_gap = tmp.join("nan_gap.toml");
+    std::fs::write(&nan_gap, c.to_toml()).unwrap();
+    let e = Checkpoint::read(&nan_gap).unwrap_err();
+    assert!(e.ends_with("[numerics] design_gap: must be a finite number > 0, found NaN"));
+    let nan_gap = nan_gap.display().to_string();
+    let mut overlap = SHORT.replace("x = [0.0, 3.0]", "x = [0.0, 1.0]");
+    overlap.insert_str(0, "name = \"overlap\"\n");
+    let nothing_runs: [Vec<String>; 12] = [
+        args(&["--bogus"]),
+        args(&[&good, "--steps", "0"]),
+        args(&[&good, "--steps"]),
+        args(&[&good, &good]),
+        args(&[&out("no_such.toml")]),
+        args(&[&scene("syntax", "[run\nsteps = 1\n")]),
+        args(&[&scene("unknown", &format!("{SHORT}speed = 1\n"))]),
+        args(&[&scene("dots", &format!("name = \"..\"\n{SHORT}"))]),
+        args(&[&scene("overlap", &overlap)]),
+        args(&["--resume", &changed]),
+        args(&["--resume", &out("no_such_checkpoint.toml")]),
+        args(&["--resume", &nan_gap]),
+    ];
+    for a in nothing_runs {
+        let mut a = a;
+        a.extend(args(&["--out", &out("nothing"), "--quiet"]));
+        assert_eq!(main(&a), 2, "{a:?}");
+        assert!(!tmp.join("nothing").exists(), "{a:?}");
+    }
+    let _ = std::fs::remove_dir_all(&tmp);
+}

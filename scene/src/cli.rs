@@ -7,7 +7,7 @@ use std::path::PathBuf;
 
 use crate::checkpoint::Checkpoint;
 use crate::parse::parse_scene;
-use crate::run::{run, Job};
+use crate::run::{prepare, run_prepared, Job};
 
 /// The default scene, embedded so that the runner works from any folder.
 pub const DEFAULT_SCENE: &str = include_str!("../../scenes/default.toml");
@@ -101,8 +101,9 @@ pub fn job(args: &Args) -> Result<Job, String> {
     })
 }
 
-/// The runner's `main`: returns the process exit code (0 done, 1 the run
-/// failed, 2 bad arguments or scene).
+/// The runner's `main`: returns the process exit code: 0 done, 1 the run
+/// failed (after it began: a step, a file), 2 nothing ran (bad arguments,
+/// scene, checkpoint, or a scene the kernel cannot set up).
 pub fn main(args: &[String]) -> i32 {
     let job = match parse_args(args).and_then(|a| job(&a)) {
         Ok(job) => job,
@@ -111,7 +112,14 @@ pub fn main(args: &[String]) -> i32 {
             return 2;
         }
     };
-    match run(&job) {
+    let prepared = match prepare(&job) {
+        Ok(prepared) => prepared,
+        Err(e) => {
+            eprintln!("{e}");
+            return 2;
+        }
+    };
+    match run_prepared(prepared) {
         Ok(summary) => {
             eprintln!("[{}] done: {}", job.scene.name, summary.out.display());
             0

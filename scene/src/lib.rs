@@ -8,6 +8,7 @@ pub mod checkpoint;
 pub mod cli;
 pub mod colormap;
 pub mod font;
+pub mod kernel_error;
 pub mod output;
 pub mod parse;
 pub mod plot;

@@ -174,6 +174,12 @@ fn particles(s: Section) -> Result<ParticleSpec, SceneError> {
         "checkpoint" => janus::params::PAPER_RADIUS,
         _ => s.positive("radius", Some(janus::params::PAPER_RADIUS))?,
     };
+    if let Initial::Lattice { spacing, .. } = initial {
+        if spacing <= 2.0 * radius {
+            let what = format!("must exceed 2 radius = {}, found {spacing}", 2.0 * radius);
+            return Err(s.error("spacing", what));
+        }
+    }
     let recenter = s.boolean("recenter", false)?;
     s.finish()?;
     Ok(ParticleSpec {

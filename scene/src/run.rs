@@ -142,15 +142,30 @@ fn unresolved_warning(name: &str, row: &Row, options: &Options) -> Option<String
     })
 }
 
-/// Runs `job` to the scene's last step.
-pub fn run(job: &Job) -> Result<Summary, String> {
+/// A job set up and not begun: its simulation built (or restored from the
+/// checkpoint) and, for a resume, the rows of the series up to the
+/// checkpoint.
+pub struct Prepared<'a> {
+    job: &'a Job,
+    sim: Simulation,
+    reference: Start,
+    rows: Vec<Row>,
+}
+
+/// Sets `job` up, writing nothing: the particles, the simulation, and for a
+/// resume the series rows up to the checkpoint. An error here is the
+/// scene's (naming its file, section and key), the checkpoint's or the
+/// folder's series, and nothing has run (`cli::main` exits 2).
+pub fn prepare(job: &Job) -> Result<Prepared<'_>, String> {
     let layout = Layout {
         dir: job.out.clone(),
     };
     let (sim, reference, rows) = match &job.resume {
         None => {
-            let start = setup::initial_particles(&job.scene)?;
-            (setup::simulation(&job.scene, &start)?, start, Vec::new())
+            let in_file = |e| format!("{}: {e}", job.scene_file);
+            let start = setup::initial_particles(&job.scene).map_err(in_file)?;
+            let sim = setup::simulation(&job.scene, &start).map_err(in_file)?;
+            (sim, start, Vec::new())
         }
         Some(c) => {
             let reference = Start::reference_of(c);
@@ -172,6 +187,32 @@ pub fn run(job: &Job) -> Result<Summary, String> {
             };
             (sim, reference, rows)
         }
+    };
+    Ok(Prepared {
+        job,
+        sim,
+        reference,
+        rows,
+    })
+}
+
+/// Runs `job` to the scene's last step: [`prepare`], then [`run_prepared`].
+pub fn run(job: &Job) -> Result<Summary, String> {
+    run_prepared(prepare(job)?)
+}
+
+/// Runs a prepared job to the scene's last step: creates the output folder
+/// and steps. An error here is the run's (a failed step, a file that cannot
+/// be written); what was written up to it stays (`cli::main` exits 1).
+pub fn run_prepared(prepared: Prepared) -> Result<Summary, String> {
+    let Prepared {
+        job,
+        sim,
+        reference,
+        rows,
+    } = prepared;
+    let layout = Layout {
+        dir: job.out.clone(),
     };
     layout.create(job.resume.as_ref().map(|c| c.state.steps))?;
     output::write(&layout.scene(), &job.scene_text)?;

@@ -11,6 +11,7 @@ use janus::simulation::{Options, Particles, Simulation};
 use janus::Accuracy;
 
 use crate::checkpoint::Checkpoint;
+use crate::kernel_error::scene_error;
 use crate::scene::{FlowSpec, Initial, Scene};
 
 /// Initial particles as owned arrays.
@@ -71,7 +72,7 @@ impl Start {
 /// The initial particles of `scene`.
 pub fn initial_particles(scene: &Scene) -> Result<Start, String> {
     let p = &scene.particles;
-    let kernel = |e: janus::Error| format!("[particles]: {e}");
+    let kernel = |e: janus::Error| scene_error(&e, scene);
     let b = p.b.unwrap_or(1.0);
     let mut start = match &p.initial {
         Initial::RandomBox {
@@ -136,9 +137,10 @@ pub fn kernel_flow(flow: FlowSpec) -> Flow {
     }
 }
 
-/// A simulation of `scene` from `start` (its reference configuration too).
+/// A simulation of `scene` from `start` (its reference configuration too);
+/// the error names the scene key it is about.
 pub fn simulation(scene: &Scene, start: &Start) -> Result<Simulation, String> {
-    simulation_with(scene, scene.accuracy, start)
+    simulation_with(scene, scene.accuracy, start).map_err(|e| scene_error(&e, scene))
 }
 
 /// [`simulation`] with `accuracy` in place of the scene's.
@@ -146,7 +148,7 @@ fn simulation_with(
     scene: &Scene,
     accuracy: Option<Accuracy>,
     start: &Start,
-) -> Result<Simulation, String> {
+) -> Result<Simulation, janus::Error> {
     let options = Options {
         points: scene.points,
         gmres: scene.gmres,
@@ -160,7 +162,6 @@ fn simulation_with(
         kernel_flow(scene.flow),
         start.particles(),
     )
-    .map_err(|e| format!("setting up the simulation: {e}"))
 }
 
 /// The simulation of `scene` continued from `checkpoint`, at the design gap
@@ -170,7 +171,8 @@ pub fn resumed(scene: &Scene, checkpoint: &Checkpoint) -> Result<Simulation, Str
         design_gap: checkpoint.design_gap.or(a.design_gap),
         ..a
     });
-    let mut sim = simulation_with(scene, accuracy, &Start::reference_of(checkpoint))?;
+    let mut sim = simulation_with(scene, accuracy, &Start::reference_of(checkpoint))
+        .map_err(|e| format!("restoring the checkpoint: {e}"))?;
     sim.set_state(&checkpoint.state)
         .map_err(|e| format!("restoring the checkpoint: {e}"))?;
     Ok(sim)
