@@ -404,3 +404,34 @@ fn every_documented_exit_code() {
     }
     let _ = std::fs::remove_dir_all(&tmp);
 }
+
+/// Snapshots are at most 4096 pixels a side (an 8192-wide field picture
+/// took minutes): a larger width, or a fixed view that would be taller, is
+/// refused with the scene.
+#[test]
+fn snapshot_sizes_are_bounded() {
+    let with = |output: &str| error(&GOOD.replace("[run]", &format!("[output]\n{output}\n[run]")));
+    assert_eq!(
+        with("width = 8192"),
+        "scene.toml: [output] width: must be in 64..=4096, found 8192"
+    );
+    assert_eq!(
+        with("width = 2048\nview = [0, 10, 0, 25]"),
+        "scene.toml: [output] view: a picture 2048 pixels wide would be 5120 tall, more than \
+         the 4096 at most: a view at most 4 times as tall as it is wide, or a smaller width"
+    );
+    assert_eq!(
+        with("width = 100\nview = [0, 10, 0, 41]"),
+        "scene.toml: [output] view: a picture 100 pixels wide would be 410 tall, more than \
+         the 400 at most: a view at most 4 times as tall as it is wide, or a smaller width"
+    );
+    let s = parse_scene(
+        "scene.toml",
+        &GOOD.replace(
+            "[run]",
+            "[output]\nwidth = 4096\nview = [0, 10, 0, 10]\n[run]",
+        ),
+    )
+    .unwrap();
+    assert_eq!(s.output.width, 4096);
+}

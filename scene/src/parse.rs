@@ -10,6 +10,7 @@ use janus::{Accuracy, Params};
 use toml::{Table, Value};
 
 use crate::scene::{FlowSpec, Initial, OutputSpec, ParticleSpec, RunSpec, Scene};
+use crate::snapshot::{full_height, max_height, MAX_SIDE};
 use crate::table::{SceneError, Section};
 
 /// Largest particle count a scene may ask for.
@@ -331,9 +332,21 @@ fn output(s: Section) -> Result<OutputSpec, SceneError> {
         field: s.boolean("field", false)?,
         streamlines: s.boolean("streamlines", false)?,
         vesicle: s.boolean("vesicle", false)?,
-        width: s.integer("width", Some(640), 64, 8192)? as usize,
+        width: s.integer("width", Some(640), 64, MAX_SIDE as u64)? as usize,
         view,
     };
+    if let Some(v) = &o.view {
+        let height = full_height(o.width, v);
+        if height > max_height(o.width) as f64 {
+            let what = format!(
+                "a picture {} pixels wide would be {height:.0} tall, more than the {} at most: \
+                 a view at most 4 times as tall as it is wide, or a smaller width",
+                o.width,
+                max_height(o.width)
+            );
+            return Err(s.error("view", what));
+        }
+    }
     s.finish()?;
     Ok(o)
 }

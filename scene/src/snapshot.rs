@@ -17,6 +17,24 @@ const FIELD_CELL: usize = 4;
 const VELOCITY_SAMPLES: usize = 48;
 /// Margin around the particles of an automatic view, nm.
 const MARGIN: f64 = 4.0;
+/// Largest side of a snapshot, pixels: `[output] width` is at most this,
+/// and the height at most this and 4 `width` (a taller automatic view is cut
+/// at the bottom; a taller fixed `[output] view` is refused with the scene).
+/// It bounds a picture's time: the field's cost grows with its pixels
+/// times the particles (a 4096-wide picture of 60 particles with `field`
+/// and `streamlines`, about 20 s on one core).
+pub const MAX_SIDE: usize = 4096;
+
+/// The largest height of a picture `width` pixels wide.
+pub fn max_height(width: usize) -> usize {
+    (4 * width).min(MAX_SIDE)
+}
+
+/// The height, pixels, that shows the world rectangle `f` whole in a
+/// picture `width` pixels wide (before [`max_height`]).
+pub fn full_height(width: usize, f: &[f64; 4]) -> f64 {
+    (f[3] - f[2]) * (width as f64 / (f[1] - f[0]))
+}
 
 /// The world rectangle `[xmin, xmax, ymin, ymax]` shown: the scene's, or the
 /// particles' bounding box with a margin.
@@ -48,7 +66,7 @@ pub fn snapshot(sim: &mut Simulation, spec: &OutputSpec, label: &str) -> Result<
     let f = frame(sim, spec);
     let width = spec.width;
     let scale = width as f64 / (f[1] - f[0]);
-    let height = (((f[3] - f[2]) * scale).round() as usize).clamp(16, 4 * width);
+    let height = (full_height(width, &f).round() as usize).clamp(16, max_height(width));
     let view = View {
         xmin: f[0],
         ymax: f[3],
@@ -123,4 +141,44 @@ fn paint_order_parameter(
         canvas.fill_rect(x0, y0, x0 + FIELD_CELL as i64, y0 + FIELD_CELL as i64, c);
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use janus::flow::Flow;
+    use janus::simulation::{Options, Particles};
+    use janus::Params;
+
+    /// An automatic view taller than the bound is cut at the bottom: the
+    /// picture is never more than [`MAX_SIDE`] (or 4 `width`) tall.
+    #[test]
+    fn pictures_are_at_most_the_largest_side() {
+        let (x, y, theta, b, radius) = ([0.0, 0.0], [0.0, 500.0], [0.0; 2], [1.0; 2], [1.25; 2]);
+        let particles = Particles {
+            x: &x,
+            y: &y,
+            theta: &theta,
+            b: &b,
+            radius: &radius,
+        };
+        let mut sim =
+            Simulation::new(Params::default(), Options::default(), Flow::None, particles).unwrap();
+        let spec = |width| OutputSpec {
+            dir: None,
+            every: 1,
+            snapshots: 0,
+            field: false,
+            streamlines: false,
+            vesicle: false,
+            width,
+            view: None,
+        };
+        // the frame is 10.5 x 510.5 nm: 48.6 times as tall as wide
+        for (width, height) in [(64, 256), (1024, 4096), (MAX_SIDE, MAX_SIDE)] {
+            let canvas = snapshot(&mut sim, &spec(width), "tall").unwrap();
+            assert_eq!((canvas.width, canvas.height), (width, height));
+        }
+        assert_eq!(max_height(640), 2560);
+    }
 }
