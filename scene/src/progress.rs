@@ -1,6 +1,7 @@
 //! Progress on stderr: the step, simulated time, free energy and an estimate
 //! of the time left from the mean wall time of the steps taken so far, at
-//! most one line every few seconds (and one at the end).
+//! most one line every few seconds (and one at the end); and, for a picture
+//! that takes longer than that, how far its drawing is ([`Drawing`]).
 
 use std::time::{Duration, Instant};
 
@@ -62,6 +63,52 @@ impl Progress {
     }
 }
 
+/// Progress of drawing one picture: a line at most every [`INTERVAL`], the
+/// first after one interval (a quick picture says nothing).
+pub struct Drawing<'a> {
+    what: &'a str,
+    start: Instant,
+    last: Instant,
+    quiet: bool,
+}
+
+impl<'a> Drawing<'a> {
+    /// Progress of drawing `what` (e.g. `"[name] snapshot of step 10"`).
+    pub fn new(what: &'a str, quiet: bool) -> Drawing<'a> {
+        let now = Instant::now();
+        Drawing {
+            what,
+            start: now,
+            last: now,
+            quiet,
+        }
+    }
+
+    /// Reports that the fraction `done` of the picture's field is drawn.
+    pub fn update(&mut self, done: f64) {
+        let now = Instant::now();
+        if self.quiet || now - self.last < INTERVAL {
+            return;
+        }
+        self.last = now;
+        let elapsed = (now - self.start).as_secs_f64();
+        eprintln!("{}", drawing_line(self.what, done, elapsed));
+    }
+}
+
+/// The line of [`Drawing::update`].
+fn drawing_line(what: &str, done: f64, elapsed: f64) -> String {
+    let eta = match done > 0.0 {
+        true => clock(elapsed * (1.0 - done) / done),
+        false => "?".to_owned(),
+    };
+    format!(
+        "{what}: field {:.0}%  elapsed {}  ETA {eta}",
+        100.0 * done,
+        clock(elapsed)
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -71,5 +118,14 @@ mod tests {
         assert_eq!(clock(59.4), "0:59");
         assert_eq!(clock(61.0), "1:01");
         assert_eq!(clock(3725.0), "1:02:05");
+    }
+
+    #[test]
+    fn drawing_line_format() {
+        assert_eq!(
+            drawing_line("[a] snapshot of step 0", 0.25, 10.0),
+            "[a] snapshot of step 0: field 25%  elapsed 0:10  ETA 0:30"
+        );
+        assert!(drawing_line("x", 0.0, 5.0).ends_with("ETA ?"));
     }
 }

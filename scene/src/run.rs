@@ -12,7 +12,7 @@ use janus::{Options, Simulation};
 
 use crate::checkpoint::Checkpoint;
 use crate::output::{self, Layout};
-use crate::progress::Progress;
+use crate::progress::{Drawing, Progress};
 use crate::scene::Scene;
 use crate::series::{self, Row};
 use crate::setup::{self, Start};
@@ -118,7 +118,16 @@ impl Runner<'_> {
 
     fn snapshot(&mut self) -> Result<(), String> {
         let label = format!("{}  t = {:.1} ns", self.job.scene.name, self.sim.time());
-        let canvas = snapshot(&mut self.sim, &self.job.scene.output, &label)?;
+        let what = format!(
+            "[{}] snapshot of step {}",
+            self.job.scene.name,
+            self.sim.steps()
+        );
+        let mut drawing = Drawing::new(&what, self.job.quiet);
+        let spec = &self.job.scene.output;
+        let canvas = snapshot(&mut self.sim, spec, &label, &mut |done| {
+            drawing.update(done)
+        })?;
         output::write(&self.layout.snapshot(self.sim.steps()), canvas.png())
     }
 }

@@ -13,6 +13,8 @@ use crate::streamlines::{streamlines, VelocityGrid};
 
 /// Pixels per cell of the grid on which `u` is evaluated.
 const FIELD_CELL: usize = 4;
+/// Cells of the field evaluated between two progress reports.
+const FIELD_CHUNK: usize = 4096;
 /// Velocity samples across the picture's width for the streamlines.
 const VELOCITY_SAMPLES: usize = 48;
 /// Margin around the particles of an automatic view, nm.
@@ -22,7 +24,7 @@ const MARGIN: f64 = 4.0;
 /// at the bottom; a taller fixed `[output] view` is refused with the scene).
 /// It bounds a picture's time: the field's cost grows with its pixels
 /// times the particles (a 4096-wide picture of 60 particles with `field`
-/// and `streamlines`, about 20 s on one core).
+/// and `streamlines` took 35 s on one core, a 2048-wide one 5 s).
 pub const MAX_SIDE: usize = 4096;
 
 /// The largest height of a picture `width` pixels wide.
@@ -62,7 +64,14 @@ pub fn frame(sim: &Simulation, spec: &OutputSpec) -> [f64; 4] {
 }
 
 /// The picture of the current state of `sim`, `label` in the top-left corner.
-pub fn snapshot(sim: &mut Simulation, spec: &OutputSpec, label: &str) -> Result<Canvas, String> {
+/// `progress` is told the fraction of the field evaluated so far (the
+/// picture's slow part), after every [`FIELD_CHUNK`] cells.
+pub fn snapshot(
+    sim: &mut Simulation,
+    spec: &OutputSpec,
+    label: &str,
+    progress: &mut dyn FnMut(f64),
+) -> Result<Canvas, String> {
     let f = frame(sim, spec);
     let width = spec.width;
     let scale = width as f64 / (f[1] - f[0]);
@@ -74,7 +83,7 @@ pub fn snapshot(sim: &mut Simulation, spec: &OutputSpec, label: &str) -> Result<
     };
     let mut canvas = Canvas::new(width, height, WHITE);
     if spec.field {
-        paint_order_parameter(sim, &view, &mut canvas)?;
+        paint_order_parameter(sim, &view, &mut canvas, progress)?;
     }
     if spec.streamlines {
         let grid = VelocityGrid::sample(sim, &view, width, height, VELOCITY_SAMPLES)?;
@@ -104,11 +113,13 @@ fn draw_particles(sim: &Simulation, view: &View, canvas: &mut Canvas) {
 }
 
 /// `u` on a grid of `FIELD_CELL`-pixel cells whose centres are outside every
-/// disk; cells inside stay white.
+/// disk; cells inside stay white. Evaluated [`FIELD_CHUNK`] cells at a time
+/// (each value depends on its point only), `progress` told after each.
 fn paint_order_parameter(
     sim: &mut Simulation,
     view: &View,
     canvas: &mut Canvas,
+    progress: &mut dyn FnMut(f64),
 ) -> Result<(), String> {
     let (nx, ny) = (
         canvas.width.div_ceil(FIELD_CELL),
@@ -132,8 +143,12 @@ fn paint_order_parameter(
         }
     }
     let mut u = vec![0.0; tx.len()];
-    sim.order_parameter(&tx, &ty, &mut u)
-        .map_err(|e| format!("order parameter field: {e}"))?;
+    for (k, u) in u.chunks_mut(FIELD_CHUNK).enumerate() {
+        let at = k * FIELD_CHUNK..k * FIELD_CHUNK + u.len();
+        sim.order_parameter(&tx[at.clone()], &ty[at.clone()], u)
+            .map_err(|e| format!("order parameter field: {e}"))?;
+        progress(at.end as f64 / tx.len() as f64);
+    }
     let scale = u.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1e-300);
     for (&(i, j), &v) in cells.iter().zip(&u) {
         let c = colormap::order_parameter(v, scale, 0.35);
@@ -176,7 +191,7 @@ mod tests {
         };
         // the frame is 10.5 x 510.5 nm: 48.6 times as tall as wide
         for (width, height) in [(64, 256), (1024, 4096), (MAX_SIDE, MAX_SIDE)] {
-            let canvas = snapshot(&mut sim, &spec(width), "tall").unwrap();
+            let canvas = snapshot(&mut sim, &spec(width), "tall", &mut |_| {}).unwrap();
             assert_eq!((canvas.width, canvas.height), (width, height));
         }
         assert_eq!(max_height(640), 2560);
