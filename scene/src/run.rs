@@ -1,8 +1,10 @@
-//! Running a scene: the time loop, with a row of diagnostics, the particle
-//! states and a checkpoint every `[output] every` steps, snapshots every
-//! `[output] snapshots` steps (and at both ends), and the plots at the end.
-//! A step that fails (a solve that does not converge, overlapping particles)
-//! stops the run after writing what it has, checkpoint included.
+//! Running a scene: setting it up without writing anything ([`prepare`]:
+//! an error there is the input's), then the time loop ([`run_prepared`]),
+//! with a row of diagnostics, the particle states and a checkpoint every
+//! `[output] every` steps, snapshots every `[output] snapshots` steps (and
+//! at both ends), and the plots at the end. A step that fails (a solve that
+//! does not converge, overlapping particles) stops the run after writing
+//! what it has, the checkpoint of the last output step included.
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -187,8 +189,8 @@ pub fn prepare(job: &Job) -> Result<Prepared<'_>, String> {
                 Ok(text) => {
                     series::rows_up_to(&text, c.state.steps, c.state.time).map_err(|e| {
                         format!(
-                            "{}: {e}: remove it (the series then starts at the checkpoint) or \
-                         resume into another folder (--out)",
+                            "{}: {e}: remove it (the series then starts at the checkpoint) \
+                             or resume into another folder (--out)",
                             path.display()
                         )
                     })?

@@ -171,10 +171,10 @@ pub fn resumed(scene: &Scene, checkpoint: &Checkpoint) -> Result<Simulation, Str
         design_gap: checkpoint.design_gap.or(a.design_gap),
         ..a
     });
-    let mut sim = simulation_with(scene, accuracy, &Start::reference_of(checkpoint))
-        .map_err(|e| format!("restoring the checkpoint: {e}"))?;
-    sim.set_state(&checkpoint.state)
-        .map_err(|e| format!("restoring the checkpoint: {e}"))?;
+    let restoring = |e| format!("restoring the checkpoint: {e}");
+    let mut sim =
+        simulation_with(scene, accuracy, &Start::reference_of(checkpoint)).map_err(restoring)?;
+    sim.set_state(&checkpoint.state).map_err(restoring)?;
     Ok(sim)
 }
 
