@@ -145,7 +145,7 @@ impl Checkpoint {
         verified_body(text)?;
         let root: Table = text
             .parse()
-            .map_err(|e: toml::de::Error| e.message().to_owned())?;
+            .map_err(|e| crate::syntax::located("", text, &e))?;
         let string = |key: &str| {
             root.get(key)
                 .and_then(Value::as_str)

@@ -5,11 +5,16 @@
 //! key are left out where there is none (an error at the top level, in a
 //! header, or on a line that continues an array).
 
-/// The error `e` of parsing `text` (the file `file`), located.
+/// The error `e` of parsing `text` (the file `file`; empty: the text
+/// itself, `LINE:COLUMN: ...`), located.
 pub fn located(file: &str, text: &str, e: &toml::de::Error) -> String {
     let message = e.message().trim_end().replace('\n', ", ");
+    let file = match file {
+        "" => String::new(),
+        file => format!("{file}:"),
+    };
     let Some(span) = e.span() else {
-        return format!("{file}: {message}");
+        return format!("{file} {message}").trim_start().to_owned();
     };
     let at = floor_char_boundary(text, span.start.min(text.len()));
     let line_start = text[..at].rfind('\n').map_or(0, |k| k + 1);
@@ -35,7 +40,7 @@ pub fn located(file: &str, text: &str, e: &toml::de::Error) -> String {
         (Some(s), None) => format!(" [{s}]:"),
         (None, None) => String::new(),
     };
-    format!("{file}:{line_no}:{column}:{place} {message}")
+    format!("{file}{line_no}:{column}:{place} {message}")
 }
 
 /// The largest char boundary of `text` at or below `at`.
@@ -93,5 +98,8 @@ mod tests {
     fn a_column_counts_characters() {
         let e = error("name = \"Ünï\" x\n");
         assert!(e.starts_with("scene.toml:1:14: name: "), "{e}");
+        let e = "[state]\nx = [1,\n".parse::<toml::Table>().unwrap_err();
+        let e = located("", "[state]\nx = [1,\n", &e);
+        assert_eq!(e, "3:1: [state] x: invalid array, expected `]`");
     }
 }
