@@ -3,10 +3,12 @@
 //! of `docs/scenes.md`. `cargo run --release --example scene` calls
 //! [`cli::main`]; the tests call [`run::run`] directly.
 
+pub mod atomic;
 pub mod checkpoint;
 pub mod cli;
 pub mod colormap;
 pub mod font;
+pub mod kernel_error;
 pub mod output;
 pub mod parse;
 pub mod plot;
@@ -20,4 +22,5 @@ pub mod setup;
 pub mod snapshot;
 pub mod streamlines;
 pub mod summary;
+pub mod syntax;
 pub mod table;

@@ -10,6 +10,7 @@ use janus::{Accuracy, Params};
 use toml::{Table, Value};
 
 use crate::scene::{FlowSpec, Initial, OutputSpec, ParticleSpec, RunSpec, Scene};
+use crate::snapshot::{full_height, max_height, MAX_SIDE};
 use crate::table::{SceneError, Section};
 
 /// Largest particle count a scene may ask for.
@@ -20,7 +21,7 @@ const MAX_PARTICLES: u64 = 100_000;
 pub fn parse_scene(file: &str, text: &str) -> Result<Scene, SceneError> {
     let root: Table = text
         .parse()
-        .map_err(|e: toml::de::Error| SceneError(format!("{file}: {}", e.message())))?;
+        .map_err(|e| SceneError(crate::syntax::located(file, text, &e)))?;
     let empty = Table::new();
     let top = Section::new(file, "", &root);
     let section = |name: &'static str| -> Result<&Table, SceneError> {
@@ -33,9 +34,19 @@ pub fn parse_scene(file: &str, text: &str) -> Result<Scene, SceneError> {
     let stem = std::path::Path::new(file)
         .file_stem()
         .map_or("scene".into(), |s| s.to_string_lossy().into_owned());
-    let name = top.string("name")?.map_or(stem, str::to_owned);
-    if name.is_empty() || name.contains(['/', '\\']) {
-        return Err(top.error("name", "must be a non-empty name without slashes"));
+    let (name, given) = match top.string("name")? {
+        Some(name) => (name.to_owned(), ""),
+        None => (stem, " (the file's stem: give `name`)"),
+    };
+    if !is_folder_name(&name) {
+        return Err(top.error(
+            "name",
+            format!(
+                "must name one folder inside the output folder: not empty, not \".\" or \
+                 \"..\", no \"/\", \"\\\", \":\" or control characters, at most \
+                 {MAX_NAME_BYTES} bytes; found {name:?}{given}"
+            ),
+        ));
     }
     top.string("description")?;
     let particles = particles(Section::new(file, "particles", section("particles")?))?;
@@ -82,6 +93,21 @@ pub fn parse_scene(file: &str, text: &str) -> Result<Scene, SceneError> {
         run,
         output,
     })
+}
+
+/// Longest scene name, bytes (a file name's limit on common file systems).
+const MAX_NAME_BYTES: usize = 255;
+
+/// Whether `name` names one folder inside another on every common file
+/// system: `out/<name>` cannot escape `out/` (no `..`, no separators, not
+/// absolute, no drive), and holds no NUL or other control character.
+fn is_folder_name(name: &str) -> bool {
+    !name.is_empty()
+        && name.len() <= MAX_NAME_BYTES
+        && name != "."
+        && name != ".."
+        && !name.contains(['/', '\\', ':'])
+        && !name.chars().any(char::is_control)
 }
 
 fn count(s: &Section, key: &'static str) -> Result<usize, SceneError> {
@@ -149,6 +175,12 @@ fn particles(s: Section) -> Result<ParticleSpec, SceneError> {
         "checkpoint" => janus::params::PAPER_RADIUS,
         _ => s.positive("radius", Some(janus::params::PAPER_RADIUS))?,
     };
+    if let Initial::Lattice { spacing, .. } = initial {
+        if spacing <= 2.0 * radius {
+            let what = format!("must exceed 2 radius = {}, found {spacing}", 2.0 * radius);
+            return Err(s.error("spacing", what));
+        }
+    }
     let recenter = s.boolean("recenter", false)?;
     s.finish()?;
     Ok(ParticleSpec {
@@ -300,9 +332,21 @@ fn output(s: Section) -> Result<OutputSpec, SceneError> {
         field: s.boolean("field", false)?,
         streamlines: s.boolean("streamlines", false)?,
         vesicle: s.boolean("vesicle", false)?,
-        width: s.integer("width", Some(640), 64, 8192)? as usize,
+        width: s.integer("width", Some(640), 64, MAX_SIDE as u64)? as usize,
         view,
     };
+    if let Some(v) = &o.view {
+        let height = full_height(o.width, v);
+        if height > max_height(o.width) as f64 {
+            let what = format!(
+                "a picture {} pixels wide would be {height:.0} tall, more than the {} at most: \
+                 a view at most 4 times as tall as it is wide, or a smaller width",
+                o.width,
+                max_height(o.width)
+            );
+            return Err(s.error("view", what));
+        }
+    }
     s.finish()?;
     Ok(o)
 }

@@ -1,8 +1,10 @@
-//! Running a scene: the time loop, with a row of diagnostics, the particle
-//! states and a checkpoint every `[output] every` steps, snapshots every
-//! `[output] snapshots` steps (and at both ends), and the plots at the end.
-//! A step that fails (a solve that does not converge, overlapping particles)
-//! stops the run after writing what it has, checkpoint included.
+//! Running a scene: setting it up without writing anything ([`prepare`]:
+//! an error there is the input's), then the time loop ([`run_prepared`]),
+//! with a row of diagnostics, the particle states and a checkpoint every
+//! `[output] every` steps, snapshots every `[output] snapshots` steps (and
+//! at both ends), and the plots at the end. A step that fails (a solve that
+//! does not converge, overlapping particles) stops the run after writing
+//! what it has, the checkpoint of the last output step included.
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -12,7 +14,7 @@ use janus::{Options, Simulation};
 
 use crate::checkpoint::Checkpoint;
 use crate::output::{self, Layout};
-use crate::progress::Progress;
+use crate::progress::{Drawing, Progress};
 use crate::scene::Scene;
 use crate::series::{self, Row};
 use crate::setup::{self, Start};
@@ -92,9 +94,7 @@ impl Runner<'_> {
         let csv = output::particles_csv(&mut self.sim)?;
         output::write(&self.layout.particles(row.step), csv)?;
         output::write_series(&self.layout, &self.job.scene.name, &self.rows)?;
-        self.checkpoint()
-            .write(&self.layout.checkpoint())
-            .map_err(|e| format!("{}: {e}", self.layout.checkpoint().display()))
+        self.checkpoint().write(&self.layout.checkpoint())
     }
 
     /// Says once, on stderr, when pairs come closer than the points chosen
@@ -120,7 +120,16 @@ impl Runner<'_> {
 
     fn snapshot(&mut self) -> Result<(), String> {
         let label = format!("{}  t = {:.1} ns", self.job.scene.name, self.sim.time());
-        let canvas = snapshot(&mut self.sim, &self.job.scene.output, &label)?;
+        let what = format!(
+            "[{}] snapshot of step {}",
+            self.job.scene.name,
+            self.sim.steps()
+        );
+        let mut drawing = Drawing::new(&what, self.job.quiet);
+        let spec = &self.job.scene.output;
+        let canvas = snapshot(&mut self.sim, spec, &label, &mut |done| {
+            drawing.update(done)
+        })?;
         output::write(&self.layout.snapshot(self.sim.steps()), canvas.png())
     }
 }
@@ -144,34 +153,77 @@ fn unresolved_warning(name: &str, row: &Row, options: &Options) -> Option<String
     })
 }
 
-/// Runs `job` to the scene's last step.
-pub fn run(job: &Job) -> Result<Summary, String> {
+/// A job set up and not begun: its simulation built (or restored from the
+/// checkpoint) and, for a resume, the rows of the series up to the
+/// checkpoint.
+pub struct Prepared<'a> {
+    job: &'a Job,
+    sim: Simulation,
+    reference: Start,
+    rows: Vec<Row>,
+}
+
+/// Sets `job` up, writing nothing: the particles, the simulation, and for a
+/// resume the series rows up to the checkpoint. An error here is the
+/// scene's (naming its file, section and key), the checkpoint's or the
+/// folder's series, and nothing has run (`cli::main` exits 2).
+pub fn prepare(job: &Job) -> Result<Prepared<'_>, String> {
     let layout = Layout {
         dir: job.out.clone(),
     };
     let (sim, reference, rows) = match &job.resume {
         None => {
-            let start = setup::initial_particles(&job.scene)?;
-            (setup::simulation(&job.scene, &start)?, start, Vec::new())
+            let in_file = |e| format!("{}: {e}", job.scene_file);
+            let start = setup::initial_particles(&job.scene).map_err(in_file)?;
+            let sim = setup::simulation(&job.scene, &start).map_err(in_file)?;
+            (sim, start, Vec::new())
         }
         Some(c) => {
             let reference = Start::reference_of(c);
             let sim = setup::resumed(&job.scene, c)?;
             // the rows up to the checkpoint, from the earlier run's series
             // (none when resuming into another folder)
-            let rows = match std::fs::read_to_string(layout.series_csv()) {
+            let path = layout.series_csv();
+            let rows = match std::fs::read_to_string(&path) {
                 Err(_) => Vec::new(),
-                Ok(text) => series::from_csv(&text).ok_or(format!(
-                    "{}: not a series of this runner's format (an older version's?): \
-                     resume into another folder (--out) or remove it",
-                    layout.series_csv().display()
-                ))?,
-            }
-            .into_iter()
-            .filter(|r| r.step <= c.state.steps)
-            .collect();
+                Ok(text) => {
+                    series::rows_up_to(&text, c.state.steps, c.state.time).map_err(|e| {
+                        format!(
+                            "{}: {e}: remove it (the series then starts at the checkpoint) \
+                             or resume into another folder (--out)",
+                            path.display()
+                        )
+                    })?
+                }
+            };
             (sim, reference, rows)
         }
+    };
+    Ok(Prepared {
+        job,
+        sim,
+        reference,
+        rows,
+    })
+}
+
+/// Runs `job` to the scene's last step: [`prepare`], then [`run_prepared`].
+pub fn run(job: &Job) -> Result<Summary, String> {
+    run_prepared(prepare(job)?)
+}
+
+/// Runs a prepared job to the scene's last step: creates the output folder
+/// and steps. An error here is the run's (a failed step, a file that cannot
+/// be written); what was written up to it stays (`cli::main` exits 1).
+pub fn run_prepared(prepared: Prepared) -> Result<Summary, String> {
+    let Prepared {
+        job,
+        sim,
+        reference,
+        rows,
+    } = prepared;
+    let layout = Layout {
+        dir: job.out.clone(),
     };
     layout.create(job.resume.as_ref().map(|c| c.state.steps))?;
     output::write(&layout.scene(), &job.scene_text)?;

@@ -13,10 +13,30 @@ use crate::streamlines::{streamlines, VelocityGrid};
 
 /// Pixels per cell of the grid on which `u` is evaluated.
 const FIELD_CELL: usize = 4;
+/// Cells of the field evaluated between two progress reports.
+const FIELD_CHUNK: usize = 4096;
 /// Velocity samples across the picture's width for the streamlines.
 const VELOCITY_SAMPLES: usize = 48;
 /// Margin around the particles of an automatic view, nm.
 const MARGIN: f64 = 4.0;
+/// Largest side of a snapshot, pixels: `[output] width` is at most this,
+/// and the height at most this and 4 `width` (a taller automatic view is cut
+/// at the bottom; a taller fixed `[output] view` is refused with the scene).
+/// It bounds a picture's time: the field's cost grows with its pixels
+/// times the particles (a 4096-wide picture of 60 particles with `field`
+/// and `streamlines` took 35 s on one core, a 2048-wide one 5 s).
+pub const MAX_SIDE: usize = 4096;
+
+/// The largest height of a picture `width` pixels wide.
+pub fn max_height(width: usize) -> usize {
+    (4 * width).min(MAX_SIDE)
+}
+
+/// The height, pixels, that shows the world rectangle `f` whole in a
+/// picture `width` pixels wide (before [`max_height`]).
+pub fn full_height(width: usize, f: &[f64; 4]) -> f64 {
+    (f[3] - f[2]) * (width as f64 / (f[1] - f[0]))
+}
 
 /// The world rectangle `[xmin, xmax, ymin, ymax]` shown: the scene's, or the
 /// particles' bounding box with a margin.
@@ -44,11 +64,18 @@ pub fn frame(sim: &Simulation, spec: &OutputSpec) -> [f64; 4] {
 }
 
 /// The picture of the current state of `sim`, `label` in the top-left corner.
-pub fn snapshot(sim: &mut Simulation, spec: &OutputSpec, label: &str) -> Result<Canvas, String> {
+/// `progress` is told the fraction of the field evaluated so far (the
+/// picture's slow part), after every [`FIELD_CHUNK`] cells.
+pub fn snapshot(
+    sim: &mut Simulation,
+    spec: &OutputSpec,
+    label: &str,
+    progress: &mut dyn FnMut(f64),
+) -> Result<Canvas, String> {
     let f = frame(sim, spec);
     let width = spec.width;
     let scale = width as f64 / (f[1] - f[0]);
-    let height = (((f[3] - f[2]) * scale).round() as usize).clamp(16, 4 * width);
+    let height = (full_height(width, &f).round() as usize).clamp(16, max_height(width));
     let view = View {
         xmin: f[0],
         ymax: f[3],
@@ -56,7 +83,7 @@ pub fn snapshot(sim: &mut Simulation, spec: &OutputSpec, label: &str) -> Result<
     };
     let mut canvas = Canvas::new(width, height, WHITE);
     if spec.field {
-        paint_order_parameter(sim, &view, &mut canvas)?;
+        paint_order_parameter(sim, &view, &mut canvas, progress)?;
     }
     if spec.streamlines {
         let grid = VelocityGrid::sample(sim, &view, width, height, VELOCITY_SAMPLES)?;
@@ -86,11 +113,13 @@ fn draw_particles(sim: &Simulation, view: &View, canvas: &mut Canvas) {
 }
 
 /// `u` on a grid of `FIELD_CELL`-pixel cells whose centres are outside every
-/// disk; cells inside stay white.
+/// disk; cells inside stay white. Evaluated [`FIELD_CHUNK`] cells at a time
+/// (each value depends on its point only), `progress` told after each.
 fn paint_order_parameter(
     sim: &mut Simulation,
     view: &View,
     canvas: &mut Canvas,
+    progress: &mut dyn FnMut(f64),
 ) -> Result<(), String> {
     let (nx, ny) = (
         canvas.width.div_ceil(FIELD_CELL),
@@ -114,8 +143,12 @@ fn paint_order_parameter(
         }
     }
     let mut u = vec![0.0; tx.len()];
-    sim.order_parameter(&tx, &ty, &mut u)
-        .map_err(|e| format!("order parameter field: {e}"))?;
+    for (k, u) in u.chunks_mut(FIELD_CHUNK).enumerate() {
+        let at = k * FIELD_CHUNK..k * FIELD_CHUNK + u.len();
+        sim.order_parameter(&tx[at.clone()], &ty[at.clone()], u)
+            .map_err(|e| format!("order parameter field: {e}"))?;
+        progress(at.end as f64 / tx.len() as f64);
+    }
     let scale = u.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1e-300);
     for (&(i, j), &v) in cells.iter().zip(&u) {
         let c = colormap::order_parameter(v, scale, 0.35);
@@ -123,4 +156,44 @@ fn paint_order_parameter(
         canvas.fill_rect(x0, y0, x0 + FIELD_CELL as i64, y0 + FIELD_CELL as i64, c);
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use janus::flow::Flow;
+    use janus::simulation::{Options, Particles};
+    use janus::Params;
+
+    /// An automatic view taller than the bound is cut at the bottom: the
+    /// picture is never more than [`MAX_SIDE`] (or 4 `width`) tall.
+    #[test]
+    fn pictures_are_at_most_the_largest_side() {
+        let (x, y, theta, b, radius) = ([0.0, 0.0], [0.0, 500.0], [0.0; 2], [1.0; 2], [1.25; 2]);
+        let particles = Particles {
+            x: &x,
+            y: &y,
+            theta: &theta,
+            b: &b,
+            radius: &radius,
+        };
+        let mut sim =
+            Simulation::new(Params::default(), Options::default(), Flow::None, particles).unwrap();
+        let spec = |width| OutputSpec {
+            dir: None,
+            every: 1,
+            snapshots: 0,
+            field: false,
+            streamlines: false,
+            vesicle: false,
+            width,
+            view: None,
+        };
+        // the frame is 10.5 x 510.5 nm: 48.6 times as tall as wide
+        for (width, height) in [(64, 256), (1024, 4096), (MAX_SIDE, MAX_SIDE)] {
+            let canvas = snapshot(&mut sim, &spec(width), "tall", &mut |_| {}).unwrap();
+            assert_eq!((canvas.width, canvas.height), (width, height));
+        }
+        assert_eq!(max_height(640), 2560);
+    }
 }
