@@ -2,6 +2,8 @@
 //! the kernel's Rust API.
 #![allow(dead_code)]
 
+pub mod toolchain;
+
 use std::ptr::null_mut;
 
 use janus::*;
