@@ -63,16 +63,6 @@ fn build(dir: &Path, source: &str, exe: &str) -> PathBuf {
     out
 }
 
-/// `exe args` under valgrind: any memory error or leak fails.
-fn valgrind(exe: &Path, args: &[&str]) -> String {
-    let supp = root().join("ffi-tests/valgrind.supp");
-    run(Command::new("valgrind")
-        .args(["-q", "--error-exitcode=1", "--leak-check=full"])
-        .arg(format!("--suppressions={}", supp.display()))
-        .arg(exe)
-        .args(args))
-}
-
 fn values(text: &str) -> Vec<f64> {
     text.split_whitespace()
         .map(|v| v.parse().unwrap_or_else(|_| panic!("not a number: {v}")))
@@ -101,7 +91,7 @@ fn c_scene_matches_the_rust_api_bit_for_bit_under_valgrind() {
         ("1", "callback"),
         ("2", "caller-memory"),
     ] {
-        let got = values(&valgrind(&exe, &[threads, variant]));
+        let got = values(&run(valgrind(&exe).args([threads, variant])));
         assert_eq!(got.len(), 29 * (STEPS + 1), "{threads} {variant}");
         assert_bits(&got, &want);
     }
@@ -131,7 +121,7 @@ fn fortran_scene_matches_the_rust_api_bit_for_bit() {
 fn error_handling_under_valgrind() {
     let dir = scratch("errors");
     let exe = build(&dir, "error_handling.c", "error_handling");
-    let out = valgrind(&exe, &[]);
+    let out = run(&mut valgrind(&exe));
     assert!(out.contains("all statuses as documented"), "{out}");
 }
 

@@ -16,7 +16,9 @@
 //! bitwise (checked here on every dumped frame), and janus's step is a
 //! deterministic function of its state and those forces.
 //!
-//! Needs gcc, pkg-config and LAMMPS's C library (Debian: liblammps-dev,
+//! Both programs run under valgrind (`ffi-tests/valgrind.supp` names Open
+//! MPI's allocations, which LAMMPS starts). Needs gcc, valgrind, pkg-config
+//! and LAMMPS's C library (Debian: liblammps-dev,
 //! which `.ci/run` installs); without them the tests fail, saying so.
 
 mod common;
@@ -70,19 +72,17 @@ fn build(dir: &Path, sources: &[&str], exe: &str) -> PathBuf {
     out
 }
 
-/// Runs `exe args` in `dir`; on failure, LAMMPS's log too (a LAMMPS error
-/// ends the process and is written only there).
-fn run_in(dir: &Path, exe: &Path, args: &[&str]) -> String {
-    let out = Command::new(exe)
-        .args(args)
+/// Runs `cmd` in `dir`; on failure, LAMMPS's log too (a LAMMPS error ends
+/// the process and is written only there).
+fn run_in(dir: &Path, cmd: &mut Command) -> String {
+    let out = cmd
         .current_dir(dir)
         .output()
-        .unwrap_or_else(|e| panic!("{}: {e}", exe.display()));
+        .unwrap_or_else(|e| panic!("{cmd:?}: {e}"));
     let log = std::fs::read_to_string(dir.join("log.lammps")).unwrap_or_default();
     assert!(
         out.status.success(),
-        "{} {args:?} failed ({}):\n{}{}\nlog.lammps:\n{log}",
-        exe.display(),
+        "{cmd:?} failed ({}):\n{}{}\nlog.lammps:\n{log}",
         out.status,
         String::from_utf8_lossy(&out.stdout),
         String::from_utf8_lossy(&out.stderr),
@@ -178,15 +178,15 @@ fn assert_bits(what: &str, got: &[f64], want: &[f64]) {
 }
 
 #[test]
-fn coupled_run_equals_the_janus_only_run_and_its_dump_reads_back() {
+fn coupled_run_equals_the_janus_only_run_and_its_dump_reads_back_under_valgrind() {
     let dir = scratch("lammps");
     let exe = build(
         &dir,
         &["examples/lammps/driver.c", "examples/lammps/coupling.c"],
         "janus-lammps",
     );
-    let coupled = run_in(&dir, &exe, &[]);
-    let alone = run_in(&dir, &exe, &["--janus-only"]);
+    let coupled = run_in(&dir, &mut valgrind(&exe));
+    let alone = run_in(&dir, valgrind(&exe).arg("--janus-only"));
     assert!(coupled.contains("coupled run: 6 particles"), "{coupled}");
 
     // The coupled run equals the janus-only run, bit for bit, at every
@@ -242,13 +242,13 @@ fn coupled_run_equals_the_janus_only_run_and_its_dump_reads_back() {
 }
 
 #[test]
-fn bad_lammps_input_returns_a_status_and_changes_nothing() {
+fn bad_lammps_input_returns_a_status_and_changes_nothing_under_valgrind() {
     let dir = scratch("lammps-errors");
     let exe = build(
         &dir,
         &["ffi-tests/lammps_errors.c", "examples/lammps/coupling.c"],
         "lammps_errors",
     );
-    let out = run_in(&dir, &exe, &[]);
+    let out = run_in(&dir, &mut valgrind(&exe));
     assert!(out.contains("all refusals as documented"), "{out}");
 }

@@ -46,5 +46,22 @@ pub fn run(cmd: &mut Command) -> String {
     String::from_utf8(out.stdout).unwrap()
 }
 
+/// `exe` under valgrind (add its arguments): any memory error or leak fails
+/// the run. The suppressions (`ffi-tests/valgrind.supp`) name what is not
+/// ours; full stacks, so that they can be matched by their outermost frames.
+pub fn valgrind(exe: &Path) -> Command {
+    let supp = root().join("ffi-tests/valgrind.supp");
+    let mut cmd = Command::new("valgrind");
+    cmd.args([
+        "-q",
+        "--error-exitcode=1",
+        "--leak-check=full",
+        "--num-callers=50",
+    ])
+    .arg(format!("--suppressions={}", supp.display()))
+    .arg(exe);
+    cmd
+}
+
 /// What the Rust runtime in libjanus.a needs from the system.
 pub const SYSTEM_LIBS: [&str; 3] = ["-lpthread", "-ldl", "-lm"];
