@@ -50,7 +50,9 @@ static void state(janus_simulation *sim, double *s, double *time, int64_t *steps
 int main(void) {
     janus_params p;
     janus_options o;
+    p.struct_size = sizeof p;
     EXPECT(janus_params_default(&p), JANUS_STATUS_OK);
+    o.struct_size = sizeof o;
     EXPECT(janus_options_default(&o), JANUS_STATUS_OK);
     EXPECT(janus_params_default(NULL), JANUS_STATUS_NULL_POINTER);
     if (janus_abi_version() != JANUS_ABI_VERSION) {
@@ -95,10 +97,12 @@ int main(void) {
         EXPECT(janus_simulation_create(&badp, &o, NB, X, Y, THETA, B, R, &out),
                JANUS_STATUS_BAD_STRUCT_SIZE);
         janus_step_report report;
+        report.struct_size = sizeof report;
         EXPECT(janus_step_report_default(&report), JANUS_STATUS_OK);
         report.struct_size = 3;
         EXPECT(janus_simulation_step(sim, 0.01, &report), JANUS_STATUS_BAD_STRUCT_SIZE);
         janus_diagnostics d;
+        d.struct_size = sizeof d;
         EXPECT(janus_diagnostics_default(&d), JANUS_STATUS_OK);
         d.struct_size = sizeof d + 8;
         EXPECT(janus_simulation_diagnostics(sim, &d), JANUS_STATUS_BAD_STRUCT_SIZE);
@@ -195,7 +199,9 @@ int main(void) {
         double bvec[4] = {1, 2, 3, 4}, xvec[4] = {0}, work[64];
         janus_gmres_params gp;
         janus_gmres_info info;
+        gp.struct_size = sizeof gp;
         EXPECT(janus_gmres_params_default(&gp), JANUS_STATUS_OK);
+        info.struct_size = sizeof info;
         EXPECT(janus_gmres_info_default(&info), JANUS_STATUS_OK);
         EXPECT(janus_gmres(4, identity, NULL, bvec, xvec, &gp, work, len - 1, &info),
                JANUS_STATUS_BUFFER_TOO_SMALL);

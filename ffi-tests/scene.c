@@ -60,7 +60,9 @@ int main(int argc, char **argv) {
     double rate = SHEAR;
     janus_params params;
     janus_options options;
+    params.struct_size = sizeof params;
     check(janus_params_default(&params), "params_default");
+    options.struct_size = sizeof options;
     check(janus_options_default(&options), "options_default");
     options.threads = atoi(argv[1]);
     if (strcmp(argv[2], "callback") == 0) {
@@ -84,6 +86,7 @@ int main(int argc, char **argv) {
               "create");
     }
     janus_step_report report;
+    report.struct_size = sizeof report;
     check(janus_step_report_default(&report), "step_report_default");
     print(sim);
     for (int k = 0; k < STEPS; k++) {

@@ -53,7 +53,9 @@ int main(int argc, char **argv) try {
         b{0.0, 0.2, -0.1}, radius(nb, 1.25);
     janus_params params;
     janus_options options;
+    params.struct_size = sizeof params;
     check(janus_params_default(&params), "params_default");
+    options.struct_size = sizeof options;
     check(janus_options_default(&options), "options_default");
     options.threads = std::atoi(argv[1]);
     options.flow = JANUS_FLOW_SHEAR;

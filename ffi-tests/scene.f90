@@ -19,12 +19,15 @@ program scene
 
   call get_command_argument(1, arg)
   read (arg, *) threads
+  params%struct_size = c_sizeof(params)
   call check(janus_params_default(params), "params_default")
+  options%struct_size = c_sizeof(options)
   call check(janus_options_default(options), "options_default")
   options%threads = threads
   options%flow = JANUS_FLOW_SHEAR
   options%shear_rate = 0.05d0
   call check(janus_simulation_create(params, options, nb, x, y, theta, b, radius, sim), "create")
+  report%struct_size = c_sizeof(report)
   call check(janus_step_report_default(report), "step_report_default")
   call show(sim)
   do k = 1, 4

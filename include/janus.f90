@@ -3,7 +3,8 @@
 ! Every function of janus.h has an explicit bind(c) interface here, and every
 ! struct a bind(c) derived type with the same fields in the same order; the
 ! test capi/tests/ffi.rs checks both against the header (function names and
-! argument counts; c_sizeof of each type against the C sizeof). Documentation
+! argument counts; every field's name, offset, size and kind against the C
+! offsetof and sizeof). Documentation
 ! of each entry, units and array layouts: janus.h.
 !
 ! Conventions: handles are type(c_ptr) (pass by value; create writes one);
@@ -12,6 +13,12 @@
 ! an integer(c_int32_t) status, 0 = JANUS_STATUS_OK. Arguments the C side
 ! accepts as NULL are `optional` (an absent argument passes NULL).
 !
+! Structs: set struct_size before the first call that sees the struct,
+! janus_*_default included (the library reads and writes exactly that many
+! bytes):
+!   options%struct_size = c_sizeof(options)
+!   call check(janus_options_default(options))
+!
 ! Build: gfortran -c janus.f90 (produces janus.mod); link with -ljanus.
 module janus
   use, intrinsic :: iso_c_binding
@@ -19,7 +26,7 @@ module janus
 
   ! JANUS_ABI_VERSION of janus.h (Fortran names ignore case, so the constant
   ! cannot share the name of the function janus_abi_version).
-  integer(c_int32_t), parameter :: JANUS_HEADER_ABI_VERSION = 1
+  integer(c_int32_t), parameter :: JANUS_HEADER_ABI_VERSION = 2
 
   integer(c_int32_t), parameter :: JANUS_STATUS_OK = 0
   integer(c_int32_t), parameter :: JANUS_STATUS_NULL_POINTER = 1
@@ -340,37 +347,37 @@ module janus
 
     function janus_params_default(params) bind(c, name="janus_params_default")
       import :: c_int32_t, janus_params
-      type(janus_params), intent(out) :: params
+      type(janus_params), intent(inout) :: params
       integer(c_int32_t) :: janus_params_default
     end function
 
     function janus_options_default(options) bind(c, name="janus_options_default")
       import :: c_int32_t, janus_options
-      type(janus_options), intent(out) :: options
+      type(janus_options), intent(inout) :: options
       integer(c_int32_t) :: janus_options_default
     end function
 
     function janus_gmres_params_default(params) bind(c, name="janus_gmres_params_default")
       import :: c_int32_t, janus_gmres_params
-      type(janus_gmres_params), intent(out) :: params
+      type(janus_gmres_params), intent(inout) :: params
       integer(c_int32_t) :: janus_gmres_params_default
     end function
 
     function janus_gmres_info_default(info) bind(c, name="janus_gmres_info_default")
       import :: c_int32_t, janus_gmres_info
-      type(janus_gmres_info), intent(out) :: info
+      type(janus_gmres_info), intent(inout) :: info
       integer(c_int32_t) :: janus_gmres_info_default
     end function
 
     function janus_step_report_default(report) bind(c, name="janus_step_report_default")
       import :: c_int32_t, janus_step_report
-      type(janus_step_report), intent(out) :: report
+      type(janus_step_report), intent(inout) :: report
       integer(c_int32_t) :: janus_step_report_default
     end function
 
     function janus_diagnostics_default(diagnostics) bind(c, name="janus_diagnostics_default")
       import :: c_int32_t, janus_diagnostics
-      type(janus_diagnostics), intent(out) :: diagnostics
+      type(janus_diagnostics), intent(inout) :: diagnostics
       integer(c_int32_t) :: janus_diagnostics_default
     end function
   end interface

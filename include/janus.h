@@ -15,11 +15,17 @@
  *   arrays of nb doubles (x, y, theta, b, radius), which suits C, C++, Fortran
  *   and Julia alike; per-node data of nb disks with n nodes are nb*n doubles,
  *   node k of disk j at index j*n + k. Output arrays must not overlap inputs.
- * - Structs begin with size_t struct_size; fill them with janus_*_default.
+ * - Structs begin with size_t struct_size. Set it to the struct's sizeof
+ *   before anything else, then fill the struct with janus_*_default:
+ *     janus_options o;
+ *     o.struct_size = sizeof o;
+ *     janus_options_default(&o);
  *   The library accepts the size of any prefix of the fields (what an older,
- *   shorter header declared): missing fields take their defaults on input
- *   and are not written on output. Other sizes: JANUS_STATUS_BAD_STRUCT_SIZE.
- *   Fields are only ever appended.
+ *   shorter header declared) and reads or writes exactly struct_size bytes,
+ *   janus_*_default included: missing fields take their defaults on input
+ *   and are not written on output. Other sizes (0, an unset struct_size):
+ *   JANUS_STATUS_BAD_STRUCT_SIZE, nothing read or written. Fields are only
+ *   ever appended. ABI 1 differed here: see JANUS_ABI_VERSION.
  * - Handles are opaque. janus_simulation_create allocates; every handle is
  *   freed with janus_simulation_free. One handle must not be used by two
  *   threads at once; distinct handles are independent.
@@ -58,8 +64,21 @@
  * The version of the ABI this header describes. It changes only when an
  * existing entry, struct field or value changes meaning (never for
  * additions); compare it with `janus_abi_version()` at run time.
+ *
+ * 2: `janus_*_default` read the `struct_size` the caller set and write only
+ * that many bytes (BAD_STRUCT_SIZE, nothing written, for 0 or an unknown
+ * size). 1 wrote the library's whole struct and set `struct_size` itself,
+ * which overran an older caller's shorter struct. A binary built for ABI 1
+ * does not set `struct_size` before `janus_*_default`: against this
+ * library that call returns BAD_STRUCT_SIZE and writes nothing (a zeroed
+ * struct always; an uninitialised one unless its first 8 bytes happen to
+ * equal an accepted size, when that prefix is filled and the fields the
+ * caller sets beyond it are ignored), and a create or step that reads the
+ * unfilled struct fails with BAD_STRUCT_SIZE too. Such a program keeps
+ * working once it sets `struct_size = sizeof(...)` before each
+ * `janus_*_default` and is rebuilt.
  */
-#define JANUS_ABI_VERSION 1
+#define JANUS_ABI_VERSION 2
 
 /**
  * The outcome of a call. `JANUS_STATUS_OK` (0) is success; every other value
@@ -653,9 +672,10 @@ janus_status janus_gmres_workspace_size(int64_t n,
  * `b` and `x` hold `n` doubles, `x` the initial guess on entry and the
  * solution on exit; `work` holds `work_len` doubles, at least
  * `janus_gmres_workspace_size`. Allocates nothing. `info` may be NULL; else
- * its `struct_size` must be set (`janus_gmres_info_default`), and it
- * receives the iterations and true relative residual, also on
- * NO_CONVERGENCE (then `x` holds the last iterate).
+ * its `struct_size` must be set (`sizeof(janus_gmres_info)`, or an older
+ * header's), and its first `struct_size` bytes receive the iterations and
+ * true relative residual, also on NO_CONVERGENCE (then `x` holds the last
+ * iterate).
  *
  * Errors: NULL_POINTER, BAD_STRUCT_SIZE, NO_PARTICLES (`n <= 0`),
  * BUFFER_TOO_SMALL, INVALID_PARAMETER (tolerance, restart, `max_iters < 0`),
@@ -828,8 +848,8 @@ janus_status janus_simulation_refine(struct janus_simulation *simulation,
  * switched on) and one Adams–Bashforth 2 update of positions and angles
  * (forward Euler on the first step), `y += dt ((1 + r/2) f_n - (r/2) f_{n-1})`
  * with `r = dt / dt_prev`. Allocates nothing. `report` may be NULL; else
- * its `struct_size` must be set (`janus_step_report_default`), and it
- * receives what the step did.
+ * its `struct_size` must be set (`sizeof(janus_step_report)`, or an older
+ * header's), and its first `struct_size` bytes receive what the step did.
  *
  * Errors: NON_FINITE or NON_POSITIVE (`dt`), NO_CONVERGENCE, OVERLAP (the
  * step would make particles overlap: retry with a smaller `dt`),
@@ -921,8 +941,11 @@ janus_status janus_simulation_dynamics(struct janus_simulation *simulation,
 
 /**
  * The diagnostics of the current state (see `janus_diagnostics`), written
- * to `*diagnostics`, whose `struct_size` must be set
- * (`janus_diagnostics_default`). Computes the energy if needed.
+ * to the first `struct_size` bytes of `*diagnostics`, whose `struct_size`
+ * must be set (`sizeof(janus_diagnostics)`, or an older header's).
+ * Computes the energy if needed.
+ *
+ * Errors: NULL_POINTER, BAD_STRUCT_SIZE (nothing written), NO_CONVERGENCE.
  *
  * # Safety
  * `simulation` must be NULL or a live handle; `diagnostics` NULL or valid
@@ -998,50 +1021,65 @@ size_t janus_last_error_message(char *buf,
                                 size_t len);
 
 /**
- * Fills `*params` with the paper's parameters (struct_size included).
+ * Fills `*params` with the paper's parameters. Set
+ * `params->struct_size = sizeof(janus_params)` first: exactly that many
+ * bytes are written (an older header's shorter struct receives its prefix).
+ *
+ * Errors: NULL_POINTER, BAD_STRUCT_SIZE (`struct_size` 0, unset, cutting a
+ * field or larger than this library's struct); then nothing is written.
  *
  * # Safety
- * `params` must be NULL or point to a writable `janus_params`.
+ * `params` must be NULL or point to `struct_size` writable bytes.
  */
 janus_status janus_params_default(struct janus_params *params);
 
 /**
- * Fills `*options` with the defaults (struct_size included).
+ * Fills `*options` with the defaults. Set
+ * `options->struct_size = sizeof(janus_options)` first; errors and bytes
+ * written as for `janus_params_default`.
  *
  * # Safety
- * `options` must be NULL or point to a writable `janus_options`.
+ * `options` must be NULL or point to `struct_size` writable bytes.
  */
 janus_status janus_options_default(struct janus_options *options);
 
 /**
- * Fills `*params` with the GMRES defaults (struct_size included).
+ * Fills `*params` with the GMRES defaults. Set
+ * `params->struct_size = sizeof(janus_gmres_params)` first; errors and
+ * bytes written as for `janus_params_default`.
  *
  * # Safety
- * `params` must be NULL or point to a writable `janus_gmres_params`.
+ * `params` must be NULL or point to `struct_size` writable bytes.
  */
 janus_status janus_gmres_params_default(struct janus_gmres_params *params);
 
 /**
- * Prepares `*info` for `janus_gmres` (struct_size set, values zero).
+ * Prepares `*info` for `janus_gmres` (values zero). Set
+ * `info->struct_size = sizeof(janus_gmres_info)` first; errors and bytes
+ * written as for `janus_params_default`.
  *
  * # Safety
- * `info` must be NULL or point to a writable `janus_gmres_info`.
+ * `info` must be NULL or point to `struct_size` writable bytes.
  */
 janus_status janus_gmres_info_default(struct janus_gmres_info *info);
 
 /**
- * Prepares `*report` for `janus_simulation_step` (struct_size set).
+ * Prepares `*report` for `janus_simulation_step` (iterations -1, the rest
+ * zero). Set `report->struct_size = sizeof(janus_step_report)` first;
+ * errors and bytes written as for `janus_params_default`.
  *
  * # Safety
- * `report` must be NULL or point to a writable `janus_step_report`.
+ * `report` must be NULL or point to `struct_size` writable bytes.
  */
 janus_status janus_step_report_default(struct janus_step_report *report);
 
 /**
- * Prepares `*diagnostics` for `janus_simulation_diagnostics` (struct_size set).
+ * Prepares `*diagnostics` for `janus_simulation_diagnostics`. Set
+ * `diagnostics->struct_size = sizeof(janus_diagnostics)` first; errors and
+ * bytes written as for `janus_params_default`.
  *
  * # Safety
- * `diagnostics` must be NULL or point to a writable `janus_diagnostics`.
+ * `diagnostics` must be NULL or point to `struct_size` writable bytes.
  */
 janus_status janus_diagnostics_default(struct janus_diagnostics *diagnostics);
 

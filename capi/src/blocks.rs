@@ -263,9 +263,10 @@ pub unsafe extern "C" fn janus_gmres_workspace_size(
 /// `b` and `x` hold `n` doubles, `x` the initial guess on entry and the
 /// solution on exit; `work` holds `work_len` doubles, at least
 /// `janus_gmres_workspace_size`. Allocates nothing. `info` may be NULL; else
-/// its `struct_size` must be set (`janus_gmres_info_default`), and it
-/// receives the iterations and true relative residual, also on
-/// NO_CONVERGENCE (then `x` holds the last iterate).
+/// its `struct_size` must be set (`sizeof(janus_gmres_info)`, or an older
+/// header's), and its first `struct_size` bytes receive the iterations and
+/// true relative residual, also on NO_CONVERGENCE (then `x` holds the last
+/// iterate).
 ///
 /// Errors: NULL_POINTER, BAD_STRUCT_SIZE, NO_PARTICLES (`n <= 0`),
 /// BUFFER_TOO_SMALL, INVALID_PARAMETER (tolerance, restart, `max_iters < 0`),

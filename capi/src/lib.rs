@@ -12,8 +12,10 @@
 //! - nothing unwinds into the caller: each entry runs in [`boundary::guard`];
 //! - a simulation is an opaque handle (`janus_simulation *`), freed by
 //!   `janus_simulation_free`;
-//! - structs start with `size_t struct_size`, are filled by `janus_*_default`,
-//!   and are read as prefixes ([`structs`]) so that older callers keep working;
+//! - structs start with `size_t struct_size`, which the caller sets to its
+//!   `sizeof` before `janus_*_default` fills them; the library reads and
+//!   writes exactly that prefix ([`structs`]), so that older callers keep
+//!   working;
 //! - counts are `int64_t`, reals `double`, arrays separate and contiguous.
 #![allow(non_camel_case_types)]
 
@@ -36,7 +38,20 @@ pub use structs::*;
 /// The version of the ABI this header describes. It changes only when an
 /// existing entry, struct field or value changes meaning (never for
 /// additions); compare it with `janus_abi_version()` at run time.
-pub const JANUS_ABI_VERSION: u32 = 1;
+///
+/// 2: `janus_*_default` read the `struct_size` the caller set and write only
+/// that many bytes (BAD_STRUCT_SIZE, nothing written, for 0 or an unknown
+/// size). 1 wrote the library's whole struct and set `struct_size` itself,
+/// which overran an older caller's shorter struct. A binary built for ABI 1
+/// does not set `struct_size` before `janus_*_default`: against this
+/// library that call returns BAD_STRUCT_SIZE and writes nothing (a zeroed
+/// struct always; an uninitialised one unless its first 8 bytes happen to
+/// equal an accepted size, when that prefix is filled and the fields the
+/// caller sets beyond it are ignored), and a create or step that reads the
+/// unfilled struct fails with BAD_STRUCT_SIZE too. Such a program keeps
+/// working once it sets `struct_size = sizeof(...)` before each
+/// `janus_*_default` and is rebuilt.
+pub const JANUS_ABI_VERSION: u32 = 2;
 
 /// The library's version, "major.minor.patch", NUL-terminated and static.
 #[no_mangle]

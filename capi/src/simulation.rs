@@ -459,8 +459,8 @@ pub unsafe extern "C" fn janus_simulation_refine(
 /// switched on) and one Adams–Bashforth 2 update of positions and angles
 /// (forward Euler on the first step), `y += dt ((1 + r/2) f_n - (r/2) f_{n-1})`
 /// with `r = dt / dt_prev`. Allocates nothing. `report` may be NULL; else
-/// its `struct_size` must be set (`janus_step_report_default`), and it
-/// receives what the step did.
+/// its `struct_size` must be set (`sizeof(janus_step_report)`, or an older
+/// header's), and its first `struct_size` bytes receive what the step did.
 ///
 /// Errors: NON_FINITE or NON_POSITIVE (`dt`), NO_CONVERGENCE, OVERLAP (the
 /// step would make particles overlap: retry with a smaller `dt`),
@@ -674,8 +674,11 @@ pub unsafe extern "C" fn janus_simulation_dynamics(
 }
 
 /// The diagnostics of the current state (see `janus_diagnostics`), written
-/// to `*diagnostics`, whose `struct_size` must be set
-/// (`janus_diagnostics_default`). Computes the energy if needed.
+/// to the first `struct_size` bytes of `*diagnostics`, whose `struct_size`
+/// must be set (`sizeof(janus_diagnostics)`, or an older header's).
+/// Computes the energy if needed.
+///
+/// Errors: NULL_POINTER, BAD_STRUCT_SIZE (nothing written), NO_CONVERGENCE.
 ///
 /// # Safety
 /// `simulation` must be NULL or a live handle; `diagnostics` NULL or valid

@@ -1,14 +1,16 @@
 //! The C structs of the ABI and their versioning.
 //!
-//! Every struct begins with `size_t struct_size`. A caller sets it (the
-//! `janus_*_default` functions set it to the `sizeof` of the struct in the
-//! header the caller was compiled with). The library accepts the size of
-//! every prefix of the fields, as an older and shorter header would have
-//! declared it: fields beyond `struct_size` take their defaults on input, and
-//! are not written on output. A size that is not a field boundary of a prefix
-//! (smaller than `struct_size` plus the first field, cutting a field, or
-//! larger than the library knows) is `JANUS_STATUS_BAD_STRUCT_SIZE`.
-//! New fields are only ever appended.
+//! Every struct begins with `size_t struct_size`, which the caller sets to
+//! the `sizeof` of the struct in the header it was compiled with, before any
+//! call that reads or writes the struct (`janus_*_default` included). The
+//! library accepts the size of every prefix of the fields, as an older and
+//! shorter header would have declared it: fields beyond `struct_size` take
+//! their defaults on input, and are never written on output (the library
+//! touches exactly the caller's `struct_size` bytes). A size that is not a
+//! field boundary of a prefix (smaller than `struct_size` plus the first
+//! field, cutting a field, or larger than the library knows) is
+//! `JANUS_STATUS_BAD_STRUCT_SIZE`, and nothing is read or written. New
+//! fields are only ever appended.
 
 use core::ffi::c_void;
 use core::mem::{offset_of, size_of};
@@ -25,6 +27,8 @@ use crate::status::{fail, janus_status};
 /// offsets of its fields after the first (the sizes of its prefixes
 /// with at least one field) followed by its size.
 pub(crate) unsafe trait Versioned: Copy {
+    /// The C name of the struct, for error messages.
+    const NAME: &'static str;
     /// Every accepted `struct_size`, increasing.
     const BOUNDARIES: &'static [usize];
     /// The defaults, with `struct_size` = `size_of::<Self>()`.
@@ -47,7 +51,9 @@ fn check_size<T: Versioned>(size: usize, what: &str) -> Result<(), janus_status>
         false => Err(fail(
             janus_status::BadStructSize,
             format_args!(
-                "{what}.struct_size = {size} is not one of {:?}",
+                "{what}.struct_size = {size} is not the size of a version of {0} \
+                 (one of {1:?}): set it to sizeof({0}) before the call",
+                T::NAME,
                 T::BOUNDARIES
             ),
         )),
@@ -106,26 +112,12 @@ pub(crate) unsafe fn write<T: Versioned>(
     Ok(())
 }
 
-/// Fills the caller's struct at `p` with the defaults (the whole struct of
-/// the library's version: the caller's header must be this library's).
-///
-/// # Safety
-/// `p` must be NULL or point to a writable `T`.
-pub(crate) unsafe fn fill_defaults<T: Versioned>(
-    p: *mut T,
-    what: &str,
-) -> Result<(), janus_status> {
-    non_null(p, what)?;
-    // SAFETY: non-NULL and writable by the caller's contract.
-    unsafe { p.write(T::defaults()) };
-    Ok(())
-}
-
 macro_rules! versioned {
     ($t:ty, $defaults:expr; $($field:ident),+) => {
         // SAFETY: `#[repr(C)]`, first field `struct_size`, fields are numbers,
         // nullable function pointers or raw pointers, listed in order.
         unsafe impl Versioned for $t {
+            const NAME: &'static str = stringify!($t);
             const BOUNDARIES: &'static [usize] = boundaries!($t; $($field),+);
             fn defaults() -> Self {
                 $defaults
@@ -462,62 +454,87 @@ impl janus_diagnostics {
     }
 }
 
-/// Fills `*params` with the paper's parameters (struct_size included).
+/// Fills the caller's struct at `p` with the defaults: its `struct_size`
+/// bytes, nothing beyond.
 ///
 /// # Safety
-/// `params` must be NULL or point to a writable `janus_params`.
+/// `p` must be NULL or point to at least `struct_size` writable bytes that
+/// start with a `size_t`.
+unsafe fn fill_defaults<T: Versioned>(p: *mut T, what: &str) -> janus_status {
+    crate::boundary::guard(|| unsafe { write(p, T::defaults(), what) })
+}
+
+/// Fills `*params` with the paper's parameters. Set
+/// `params->struct_size = sizeof(janus_params)` first: exactly that many
+/// bytes are written (an older header's shorter struct receives its prefix).
+///
+/// Errors: NULL_POINTER, BAD_STRUCT_SIZE (`struct_size` 0, unset, cutting a
+/// field or larger than this library's struct); then nothing is written.
+///
+/// # Safety
+/// `params` must be NULL or point to `struct_size` writable bytes.
 #[no_mangle]
 pub unsafe extern "C" fn janus_params_default(params: *mut janus_params) -> janus_status {
-    crate::boundary::guard(|| unsafe { fill_defaults(params, "params") })
+    unsafe { fill_defaults(params, "params") }
 }
 
-/// Fills `*options` with the defaults (struct_size included).
+/// Fills `*options` with the defaults. Set
+/// `options->struct_size = sizeof(janus_options)` first; errors and bytes
+/// written as for `janus_params_default`.
 ///
 /// # Safety
-/// `options` must be NULL or point to a writable `janus_options`.
+/// `options` must be NULL or point to `struct_size` writable bytes.
 #[no_mangle]
 pub unsafe extern "C" fn janus_options_default(options: *mut janus_options) -> janus_status {
-    crate::boundary::guard(|| unsafe { fill_defaults(options, "options") })
+    unsafe { fill_defaults(options, "options") }
 }
 
-/// Fills `*params` with the GMRES defaults (struct_size included).
+/// Fills `*params` with the GMRES defaults. Set
+/// `params->struct_size = sizeof(janus_gmres_params)` first; errors and
+/// bytes written as for `janus_params_default`.
 ///
 /// # Safety
-/// `params` must be NULL or point to a writable `janus_gmres_params`.
+/// `params` must be NULL or point to `struct_size` writable bytes.
 #[no_mangle]
 pub unsafe extern "C" fn janus_gmres_params_default(
     params: *mut janus_gmres_params,
 ) -> janus_status {
-    crate::boundary::guard(|| unsafe { fill_defaults(params, "params") })
+    unsafe { fill_defaults(params, "params") }
 }
 
-/// Prepares `*info` for `janus_gmres` (struct_size set, values zero).
+/// Prepares `*info` for `janus_gmres` (values zero). Set
+/// `info->struct_size = sizeof(janus_gmres_info)` first; errors and bytes
+/// written as for `janus_params_default`.
 ///
 /// # Safety
-/// `info` must be NULL or point to a writable `janus_gmres_info`.
+/// `info` must be NULL or point to `struct_size` writable bytes.
 #[no_mangle]
 pub unsafe extern "C" fn janus_gmres_info_default(info: *mut janus_gmres_info) -> janus_status {
-    crate::boundary::guard(|| unsafe { fill_defaults(info, "info") })
+    unsafe { fill_defaults(info, "info") }
 }
 
-/// Prepares `*report` for `janus_simulation_step` (struct_size set).
+/// Prepares `*report` for `janus_simulation_step` (iterations -1, the rest
+/// zero). Set `report->struct_size = sizeof(janus_step_report)` first;
+/// errors and bytes written as for `janus_params_default`.
 ///
 /// # Safety
-/// `report` must be NULL or point to a writable `janus_step_report`.
+/// `report` must be NULL or point to `struct_size` writable bytes.
 #[no_mangle]
 pub unsafe extern "C" fn janus_step_report_default(report: *mut janus_step_report) -> janus_status {
-    crate::boundary::guard(|| unsafe { fill_defaults(report, "report") })
+    unsafe { fill_defaults(report, "report") }
 }
 
-/// Prepares `*diagnostics` for `janus_simulation_diagnostics` (struct_size set).
+/// Prepares `*diagnostics` for `janus_simulation_diagnostics`. Set
+/// `diagnostics->struct_size = sizeof(janus_diagnostics)` first; errors and
+/// bytes written as for `janus_params_default`.
 ///
 /// # Safety
-/// `diagnostics` must be NULL or point to a writable `janus_diagnostics`.
+/// `diagnostics` must be NULL or point to `struct_size` writable bytes.
 #[no_mangle]
 pub unsafe extern "C" fn janus_diagnostics_default(
     diagnostics: *mut janus_diagnostics,
 ) -> janus_status {
-    crate::boundary::guard(|| unsafe { fill_defaults(diagnostics, "diagnostics") })
+    unsafe { fill_defaults(diagnostics, "diagnostics") }
 }
 
 #[cfg(test)]
@@ -549,6 +566,41 @@ mod tests {
             janus_params::defaults().repulsion_modulus
         );
         assert_eq!(got.struct_size, size_of::<janus_params>());
+    }
+
+    /// `janus_options_default` on a buffer of the library's size holding an
+    /// older caller's struct: the prefix gets the defaults, the bytes beyond
+    /// it and every byte under a refused size stay as they were.
+    #[test]
+    fn defaults_fill_exactly_the_callers_struct_size() {
+        #[repr(C, align(8))]
+        struct Buffer([u8; size_of::<janus_options>()]);
+        let old = offset_of!(janus_options, series_tol);
+        let mut buf = Buffer([0xA5; size_of::<janus_options>()]);
+        let p = buf.0.as_mut_ptr().cast::<janus_options>();
+        unsafe { p.cast::<usize>().write(old) };
+        assert_eq!(unsafe { janus_options_default(p) }, janus_status::Ok);
+        let got = unsafe { read(p, "options") }.unwrap();
+        let want = janus_options::defaults();
+        assert_eq!((got.points, got.threads), (want.points, want.threads));
+        assert_eq!(got.taylor_green_length, want.taylor_green_length);
+        assert!(buf.0[old..].iter().all(|&b| b == 0xA5));
+        for size in [0, 20, size_of::<janus_options>() + 8, usize::MAX] {
+            let mut buf = Buffer([0xA5; size_of::<janus_options>()]);
+            let p = buf.0.as_mut_ptr().cast::<janus_options>();
+            unsafe { p.cast::<usize>().write(size) };
+            let before = buf.0;
+            assert_eq!(
+                unsafe { janus_options_default(p) },
+                janus_status::BadStructSize
+            );
+            assert_eq!(buf.0, before, "size {size}");
+        }
+        let null = core::ptr::null_mut();
+        assert_eq!(
+            unsafe { janus_options_default(null) },
+            janus_status::NullPointer
+        );
     }
 
     #[test]

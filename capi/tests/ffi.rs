@@ -176,6 +176,53 @@ fn error_handling_under_valgrind() {
     assert!(out.contains("all statuses as documented"), "{out}");
 }
 
+/// A program built against the first ABI's shorter structs, each ending at
+/// an inaccessible page: every `janus_*_default`, a create, steps with a
+/// report, diagnostics and GMRES touch no byte outside its structs, bad
+/// sizes write nothing, and what it reads back equals the Rust API run with
+/// every default (the fields it lacks took their defaults) bit for bit.
+#[test]
+fn an_older_caller_is_served_within_its_structs_under_valgrind() {
+    let dir = scratch("old");
+    let exe = build(&dir, "old_caller.c", "old_caller");
+    let out = valgrind(&exe, &[]);
+    let got = out
+        .strip_suffix("old caller: ok\n")
+        .unwrap_or_else(|| panic!("{out}"));
+    let mut sim = native(true);
+    let mut report = Default::default();
+    for _ in 0..STEPS {
+        report = sim.step(DT).unwrap();
+    }
+    let (h, m) = (report.hydrophobic.unwrap(), report.mobility.unwrap());
+    let c = report.counts;
+    let d = sim.diagnostics().unwrap();
+    let s = sim.state();
+    let want: Vec<f64> = [
+        h.iterations as f64,
+        h.residual,
+        m.iterations as f64,
+        m.residual,
+        report.repulsion as u8 as f64,
+        report.flow as u8 as f64,
+        c.screened_laplace as f64,
+        c.stokes as f64,
+        c.flow_samples as f64,
+        d.energy.hydrophobic,
+        d.energy.repulsion,
+        d.s2,
+        d.local_s2.unwrap(),
+        d.strain.unwrap(),
+        d.area_fraction,
+        d.center_of_mass[0],
+        d.center_of_mass[1],
+    ]
+    .into_iter()
+    .chain([s.x, s.y, s.theta].concat())
+    .collect();
+    assert_bits(&values(got), &want);
+}
+
 /// The functions of janus.h with their argument counts: every declaration
 /// (comments and preprocessor lines removed, split at `;`) whose name, the
 /// identifier before its first `(`, starts with `janus_`; typedefs aside.

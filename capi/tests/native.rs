@@ -368,7 +368,7 @@ fn fields_and_diagnostics_match_the_rust_api() {
     let (mut wx, mut wy) = ([0.0; 4], [0.0; 4]);
     native.fluid_velocity(&tx, &ty, &mut wx, &mut wy).unwrap();
     assert_bits(&[ux, uy].concat(), &[wx, wy].concat());
-    let mut d = unsafe { std::mem::zeroed() };
+    let mut d = sized();
     assert_eq!(
         unsafe { janus_diagnostics_default(&mut d) },
         janus_status::Ok

@@ -21,7 +21,7 @@ fn steps_allocate_nothing() {
         let mut memory = vec![0u8; bytes];
         let (s, carved) = try_create_in(&o, memory.as_mut_ptr(), bytes);
         assert_eq!(s, janus_status::Ok);
-        let mut report = unsafe { std::mem::zeroed() };
+        let mut report = sized();
         assert_eq!(
             unsafe { janus_step_report_default(&mut report) },
             janus_status::Ok

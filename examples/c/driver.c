@@ -26,7 +26,9 @@ int main(void) {
     const double radius[NB] = {1.25, 1.25, 1.25, 1.25};
     janus_params params;
     janus_options options;
+    params.struct_size = sizeof params;
     check(janus_params_default(&params), "params");
+    options.struct_size = sizeof options;
     check(janus_options_default(&options), "options");
     options.flow = JANUS_FLOW_SHEAR;
     options.shear_rate = 0.01; /* 1/ns */
@@ -35,11 +37,13 @@ int main(void) {
     check(janus_simulation_create(&params, &options, NB, x, y, theta, b, radius, &sim), "create");
     printf("janus %s, ABI %u\n", janus_version(), janus_abi_version());
     janus_step_report report;
+    report.struct_size = sizeof report;
     check(janus_step_report_default(&report), "report");
     for (int k = 0; k < 10; k++) check(janus_simulation_step(sim, 0.01, &report), "step");
     double fx[NB], fy[NB], tq[NB], vx[NB], vy[NB], om[NB], eh, er;
     check(janus_simulation_dynamics(sim, fx, fy, tq, vx, vy, om, &eh, &er), "dynamics");
     janus_diagnostics d;
+    d.struct_size = sizeof d;
     check(janus_diagnostics_default(&d), "diagnostics");
     check(janus_simulation_diagnostics(sim, &d), "diagnostics");
     printf("after 10 steps: energy %.6f pN (hydrophobic %.6f), S2 %.4f, GMRES %lld + %lld iterations\n",

@@ -45,7 +45,9 @@ Simulation make(const std::vector<double> &x, const std::vector<double> &y) {
     const std::vector<double> theta{0.5, -2.5, 1.0}, b(3, 0.0), radius(3, 1.25);
     janus_params params;
     janus_options options;
+    params.struct_size = sizeof params;
     check(janus_params_default(&params), "params");
+    options.struct_size = sizeof options;
     check(janus_options_default(&options), "options");
     options.flow = JANUS_FLOW_TAYLOR_GREEN;
     options.taylor_green_amplitude = 0.05;

@@ -26,7 +26,9 @@ program driver
   ! GMRES on the tridiagonal (-1, 4, -1) matrix.
   b = [(real(k, c_double), k = 1, n)]
   x = 0d0
+  gp%struct_size = c_sizeof(gp)
   call check(janus_gmres_params_default(gp), 'gmres_params')
+  info%struct_size = c_sizeof(info)
   call check(janus_gmres_info_default(info), 'gmres_info')
   call check(janus_gmres_workspace_size(n, gp%restart, len), 'gmres_workspace_size')
   allocate (work(len))
@@ -41,7 +43,9 @@ program driver
   write (*, '(a, 3f6.2)') 'Euler step: ', y
 
   ! Two particles in a shear flow given by a Fortran callback.
+  params%struct_size = c_sizeof(params)
   call check(janus_params_default(params), 'params')
+  options%struct_size = c_sizeof(options)
   call check(janus_options_default(options), 'options')
   options%flow = JANUS_FLOW_CALLBACK
   options%flow_callback = c_funloc(shear)

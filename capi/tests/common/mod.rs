@@ -16,15 +16,30 @@ pub const R: [f64; 3] = [1.25; 3];
 pub const SHEAR: f64 = 0.05;
 pub const DT: f64 = 0.01;
 
+/// A zeroed C struct whose leading `struct_size` is its `sizeof`, as a
+/// caller prepares it before `janus_*_default` or an output call.
+pub fn sized<T>() -> T {
+    let mut value = std::mem::MaybeUninit::<T>::zeroed();
+    // SAFETY: every struct of the ABI starts with a size_t and accepts zero
+    // bytes in every field.
+    unsafe {
+        value
+            .as_mut_ptr()
+            .cast::<usize>()
+            .write(std::mem::size_of::<T>());
+        value.assume_init()
+    }
+}
+
 pub fn params() -> janus_params {
-    let mut p = unsafe { std::mem::zeroed() };
+    let mut p = sized();
     assert_eq!(unsafe { janus_params_default(&mut p) }, janus_status::Ok);
     p
 }
 
 /// Default options with `threads` threads, a shear flow and the given effects.
 pub fn options(threads: i64, hydrodynamics: bool) -> janus_options {
-    let mut o = unsafe { std::mem::zeroed() };
+    let mut o = sized();
     assert_eq!(unsafe { janus_options_default(&mut o) }, janus_status::Ok);
     o.threads = threads;
     o.flow = janus_flow::Shear as i64;
