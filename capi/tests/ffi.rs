@@ -3,116 +3,23 @@
 //! ones under valgrind), and compares what they print with the same scene
 //! run through the kernel's Rust API: bit for bit, for every thread count.
 //! Also: `include/janus.f90` against `include/janus.h` (every function, its
-//! argument count, every struct's size), the examples, and an install with
-//! a pkg-config file.
+//! argument count, every struct field's name, kind, offset and size, every
+//! constant), an older caller's shorter structs, the examples, and an
+//! install with a pkg-config file.
 //!
 //! Needs gcc, g++, gfortran, valgrind and pkg-config.
 
+mod c_header;
 mod common;
+mod layout;
+mod toolchain;
 
-use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use common::*;
+use toolchain::*;
 
 const STEPS: usize = 4;
-
-fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
-}
-
-/// The directory with the libjanus.a and libjanus.so cargo built for this
-/// test run: the test executable's own `deps` directory (cargo copies them
-/// up to the profile directory only for `cargo build`).
-fn lib_dir() -> PathBuf {
-    let exe = std::env::current_exe().unwrap();
-    let dir = exe.parent().unwrap().to_path_buf();
-    for lib in ["libjanus.a", "libjanus.so"] {
-        assert!(
-            dir.join(lib).exists(),
-            "{lib} not found in {}",
-            dir.display()
-        );
-    }
-    dir
-}
-
-/// A fresh scratch directory for one test.
-fn scratch(name: &str) -> PathBuf {
-    let dir = lib_dir().join("../ffi-tests").join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn run(cmd: &mut Command) -> String {
-    let out = cmd.output().unwrap_or_else(|e| panic!("{cmd:?}: {e}"));
-    assert!(
-        out.status.success(),
-        "{cmd:?} failed ({}):\n{}{}",
-        out.status,
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).unwrap()
-}
-
-const SYSTEM_LIBS: [&str; 3] = ["-lpthread", "-ldl", "-lm"];
-
-/// Compiles `source` (C, C++ or Fortran by extension) with the header and
-/// links it statically against libjanus.a.
-fn build(dir: &Path, source: &str, exe: &str) -> PathBuf {
-    let src = root().join("ffi-tests").join(source);
-    let include = root().join("include");
-    let out = dir.join(exe);
-    let mut cmd = match src.extension().and_then(|e| e.to_str()) {
-        Some("c") => {
-            let mut c = Command::new("gcc");
-            c.args(["-std=c11", "-Wall", "-Wextra", "-Werror", "-g"]);
-            c
-        }
-        Some("cpp") => {
-            let mut c = Command::new("g++");
-            c.args(["-std=c++17", "-Wall", "-Wextra", "-Werror", "-g"]);
-            c
-        }
-        _ => {
-            let module = dir.join("janus.o");
-            if !module.exists() {
-                run(Command::new("gfortran")
-                    .args(["-std=f2018", "-Wall", "-Werror", "-c", "-J"])
-                    .arg(dir)
-                    .arg(include.join("janus.f90"))
-                    .arg("-o")
-                    .arg(&module));
-            }
-            let mut c = Command::new("gfortran");
-            c.args(["-std=f2018", "-Wall", "-g", "-I"])
-                .arg(dir)
-                .arg(&module);
-            c
-        }
-    };
-    run(cmd
-        .arg("-I")
-        .arg(&include)
-        .arg(&src)
-        .arg(lib_dir().join("libjanus.a"))
-        .args(SYSTEM_LIBS)
-        .arg("-o")
-        .arg(&out));
-    out
-}
-
-/// `exe args` under valgrind: any memory error or leak fails.
-fn valgrind(exe: &Path, args: &[&str]) -> String {
-    let supp = root().join("ffi-tests/valgrind.supp");
-    run(Command::new("valgrind")
-        .args(["-q", "--error-exitcode=1", "--leak-check=full"])
-        .arg(format!("--suppressions={}", supp.display()))
-        .arg(exe)
-        .args(args))
-}
 
 fn values(text: &str) -> Vec<f64> {
     text.split_whitespace()
@@ -223,47 +130,6 @@ fn an_older_caller_is_served_within_its_structs_under_valgrind() {
     assert_bits(&values(got), &want);
 }
 
-/// The functions of janus.h with their argument counts: every declaration
-/// (comments and preprocessor lines removed, split at `;`) whose name, the
-/// identifier before its first `(`, starts with `janus_`; typedefs aside.
-fn header_functions() -> Vec<(String, usize)> {
-    let text = std::fs::read_to_string(root().join("include/janus.h")).unwrap();
-    let mut code = String::new();
-    let mut rest = text.as_str();
-    while let Some(at) = rest.find("/*") {
-        code.push_str(&rest[..at]);
-        rest = &rest[at + rest[at..].find("*/").unwrap() + 2..];
-    }
-    code.push_str(rest);
-    let code: String = code
-        .lines()
-        .filter(|l| !l.trim_start().starts_with('#'))
-        .map(|l| l.split("//").next().unwrap())
-        .collect::<Vec<_>>()
-        .join("\n");
-    let mut out = Vec::new();
-    for decl in code.split(';').filter(|d| !d.contains("typedef")) {
-        let Some(open) = decl.find('(') else {
-            continue;
-        };
-        let head = decl[..open].trim_end();
-        let start = head
-            .rfind(|c: char| !(c.is_alphanumeric() || c == '_'))
-            .map_or(0, |k| k + 1);
-        let name = &head[start..];
-        if !name.starts_with("janus_") {
-            continue;
-        }
-        let args = decl[open + 1..decl.rfind(')').unwrap()].trim();
-        let n = match args {
-            "void" => 0,
-            a => a.split(',').count(),
-        };
-        out.push((name.to_string(), n));
-    }
-    out
-}
-
 /// The bind(c) interfaces of janus.f90 with their argument counts.
 fn fortran_interfaces() -> Vec<(String, usize)> {
     let text = std::fs::read_to_string(root().join("include/janus.f90")).unwrap();
@@ -291,9 +157,92 @@ fn fortran_interfaces() -> Vec<(String, usize)> {
     out
 }
 
+/// The kind ([`c_header::Header::kind`]) of a Fortran component type.
+fn fortran_kind(ty: &str) -> &'static str {
+    match ty {
+        "real(c_double)" => "f64",
+        "integer(c_int64_t)" => "i64",
+        "integer(c_size_t)" => "u64",
+        "integer(c_int32_t)" => "i32",
+        "type(c_ptr)" | "type(c_funptr)" => "*void",
+        other => panic!("janus.f90: no kind for {other}"),
+    }
+}
+
+/// The bind(c) derived types of janus.f90: name, and each component's name
+/// and kind, in order.
+fn fortran_types() -> Vec<(String, Vec<(String, String)>)> {
+    let text = std::fs::read_to_string(root().join("include/janus.f90")).unwrap();
+    let mut out: Vec<(String, Vec<(String, String)>)> = Vec::new();
+    let mut open = false;
+    for line in text.lines().map(str::trim) {
+        if let Some(name) = line.strip_prefix("type, bind(c) :: ") {
+            out.push((name.to_string(), Vec::new()));
+            open = true;
+        } else if line == "end type" {
+            open = false;
+        } else if open {
+            let (ty, name) = line.split_once(" :: ").unwrap();
+            let kind = fortran_kind(ty).to_string();
+            out.last_mut().unwrap().1.push((name.to_string(), kind));
+        }
+    }
+    out
+}
+
+/// The `integer(...), parameter :: NAME = VALUE` constants of janus.f90 as
+/// [`layout::c_layout`] prints the header's (JANUS_HEADER_ABI_VERSION is
+/// the header's JANUS_ABI_VERSION).
+fn fortran_constants() -> Vec<String> {
+    let text = std::fs::read_to_string(root().join("include/janus.f90")).unwrap();
+    text.lines()
+        .filter_map(|l| l.trim().split_once(", parameter :: "))
+        .map(|(_, rest)| {
+            let (name, value) = rest.split_once(" = ").unwrap();
+            let name = name.replace("JANUS_HEADER_ABI_VERSION", "JANUS_ABI_VERSION");
+            format!("const {name} {value}")
+        })
+        .collect()
+}
+
+/// A Fortran program printing [`layout::c_layout`]'s `struct` and `field`
+/// lines for the derived types of janus.f90, from c_sizeof and c_loc.
+fn fortran_layout_program(types: &[(String, Vec<(String, String)>)]) -> String {
+    let mut decls = String::new();
+    let mut body = String::new();
+    for (k, (name, fields)) in types.iter().enumerate() {
+        decls.push_str(&format!("  type({name}), target :: v{k}\n"));
+        body.push_str(&format!("  call struct('{name}', c_sizeof(v{k}))\n"));
+        for (f, _) in fields {
+            body.push_str(&format!(
+                "  call field('{name}.{f}', &\n    c_loc(v{k}%{f}), c_loc(v{k}), c_sizeof(v{k}%{f}))\n"
+            ));
+        }
+    }
+    format!(
+        "program layout\n  use, intrinsic :: iso_c_binding\n  use janus\n  implicit none\n{decls}{body}\
+contains\n  subroutine struct(name, size)\n    character(len=*), intent(in) :: name\n\
+    integer(c_size_t), intent(in) :: size\n    write (*, '(a, 1x, a, 1x, i0)') 'struct', name, size\n\
+  end subroutine\n  subroutine field(name, at, base, size)\n    character(len=*), intent(in) :: name\n\
+    type(c_ptr), intent(in) :: at, base\n    integer(c_size_t), intent(in) :: size\n\
+    write (*, '(a, 1x, a, 2(1x, i0))') 'field', name, &\n\
+      transfer(at, 0_c_intptr_t) - transfer(base, 0_c_intptr_t), size\n  end subroutine\n\
+end program layout\n"
+    )
+}
+
+/// janus.f90 against janus.h: the same functions with the same argument
+/// counts; the same structs with the same components (names, order, kinds)
+/// at the same offsets with the same sizes (c_loc and c_sizeof against the
+/// C compiler's offsetof and sizeof); the same constants.
 #[test]
 fn fortran_module_matches_the_header() {
-    let mut h = header_functions();
+    let header = c_header::janus_h();
+    let mut h: Vec<_> = header
+        .functions
+        .iter()
+        .map(|f| (f.name.clone(), f.args.len()))
+        .collect();
     let mut f = fortran_interfaces();
     assert!(
         h.iter()
@@ -303,16 +252,45 @@ fn fortran_module_matches_the_header() {
     h.sort();
     f.sort();
     assert_eq!(h, f, "janus.h (left) and janus.f90 (right) differ");
-    let dir = scratch("sizes");
-    let c = run(&mut Command::new(build(&dir, "sizes.c", "sizes_c")));
-    let fortran = run(&mut Command::new(build(&dir, "sizes.f90", "sizes_f90")));
-    assert_eq!(c, fortran);
-    let structs = std::fs::read_to_string(root().join("include/janus.h"))
-        .unwrap()
-        .matches("typedef struct janus_")
-        .count();
-    // Every struct but the opaque janus_simulation is printed.
-    assert_eq!(c.lines().count(), structs - 1, "{c}");
+
+    let mut types = fortran_types();
+    types.sort();
+    let mut want: Vec<_> = header
+        .structs
+        .iter()
+        .map(|s| {
+            let fields = s
+                .fields
+                .iter()
+                .map(|f| (f.name.clone(), header.kind(&f.ty)));
+            (s.name.clone(), fields.collect::<Vec<_>>())
+        })
+        .collect();
+    want.sort();
+    assert_eq!(types, want, "janus.f90 (left) and janus.h (right) differ");
+
+    let dir = scratch("layout");
+    let c = layout::c_layout(&dir, &header);
+    let (mut c_constants, c_structs): (Vec<_>, Vec<_>) =
+        c.into_iter().partition(|l| l.starts_with("const "));
+    let program = dir.join("layout.f90");
+    std::fs::write(&program, fortran_layout_program(&types)).unwrap();
+    let fortran = run(&mut Command::new(compile(&dir, &program, "layout_f90")));
+    let mut fortran: Vec<_> = fortran.lines().map(String::from).collect();
+    let mut c_structs = c_structs;
+    fortran.sort();
+    c_structs.sort();
+    assert_eq!(
+        fortran, c_structs,
+        "janus.f90 (left) and janus.h (right) differ"
+    );
+    let mut f_constants = fortran_constants();
+    f_constants.sort();
+    c_constants.sort();
+    assert_eq!(
+        f_constants, c_constants,
+        "janus.f90 (left), janus.h (right)"
+    );
 }
 
 #[test]

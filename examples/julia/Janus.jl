@@ -1,139 +1,154 @@
-# Janus.jl -- a small Julia wrapper of the janus C ABI (include/janus.h).
+# Janus.jl -- a small Julia layer over the janus C ABI: a Simulation type
+# freed by its finalizer, failures as JanusError exceptions, the structs
+# filled by the library's defaults with keyword overrides.
 #
-# UNTESTED: Julia cannot be installed on the machine this was written on, so
-# this module has never been run. It follows janus.h field for field and the
-# usual ccall rules (isbits structs passed by Ref, arrays as Ptr{Cdouble}
-# under GC.@preserve, a finalizer that calls janus_simulation_free), but
-# treat it as a starting point and check it against the header.
+# It calls only the functions of JanusABI.jl, which is generated from
+# include/janus.h by capi/tests/julia.rs (structs, constants and one ccall
+# wrapper per C function, their layouts and signatures checked against the C
+# compiler and libjanus.so). NEVER EXECUTED: Julia cannot be installed where
+# this was written, so neither file has been run; the checks above are all
+# that is tested.
 #
 # Set JANUS_LIB to the path of libjanus.so (default: "libjanus", found on the
 # library search path).
 module Janus
 
-export Simulation, step!, dynamics, state, set_state!, diagnostics
+include("JanusABI.jl")
+const ABI = JanusABI
 
-const lib = get(ENV, "JANUS_LIB", "libjanus")
+export Simulation, JanusError, default_params, default_options, step!, dynamics, state,
+    set_state!, diagnostics
 
-# The structs of janus.h, same fields, same order (all 8-byte fields).
-mutable struct Params
-    struct_size::Csize_t
-    rho::Cdouble
-    gamma::Cdouble
-    repulsion_modulus::Cdouble
-    repulsion_distance::Cdouble
-    mu::Cdouble
-    Params() = new(0, 0, 0, 0, 0, 0)
-end
-
-mutable struct Options
-    struct_size::Csize_t
-    points::Int64
-    gmres_tol::Cdouble
-    gmres_restart::Int64
-    gmres_max_iters::Int64
-    hydrophobic::Int64
-    repulsion::Int64
-    hydrodynamics::Int64
-    flow::Int64
-    shear_rate::Cdouble
-    taylor_green_amplitude::Cdouble
-    taylor_green_length::Cdouble
-    flow_callback::Ptr{Cvoid}
-    flow_user::Ptr{Cvoid}
-    threads::Int64
-    Options() = new(0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, C_NULL, C_NULL, 0)
-end
-
-const FLOW_NONE, FLOW_SHEAR, FLOW_TAYLOR_GREEN = 0, 1, 2
-
+"""A failed janus call: its status (`ABI.JANUS_STATUS_*`) and message."""
 struct JanusError <: Exception
     status::Int32
     message::String
 end
 
-function check(status::Int32)
-    status == 0 && return nothing
-    buf = Vector{UInt8}(undef, 256)
-    ccall((:janus_last_error_message, lib), Csize_t, (Ptr{UInt8}, Csize_t), buf, length(buf))
-    detail = unsafe_string(pointer(buf))
-    generic = unsafe_string(ccall((:janus_status_message, lib), Cstring, (Int32,), status))
-    throw(JanusError(status, "$generic: $detail"))
+Base.showerror(io::IO, e::JanusError) = print(io, "JanusError ", e.status, ": ", e.message)
+
+"""The detail of the last failure on this thread, however long."""
+function last_error()
+    buf = Vector{Cchar}(undef, 256)
+    n = ABI.janus_last_error_message(buf, length(buf))
+    if n >= length(buf)
+        buf = Vector{Cchar}(undef, n + 1)
+        ABI.janus_last_error_message(buf, length(buf))
+    end
+    return GC.@preserve buf unsafe_string(pointer(buf))
 end
 
-default_params() = (p = Params(); check(ccall((:janus_params_default, lib), Int32, (Ref{Params},), p)); p)
-default_options() = (o = Options(); check(ccall((:janus_options_default, lib), Int32, (Ref{Options},), o)); o)
+"""Throws a JanusError unless `status` is `JANUS_STATUS_OK`."""
+function check(status::Integer)
+    status == ABI.JANUS_STATUS_OK && return nothing
+    generic = unsafe_string(ABI.janus_status_message(status))
+    throw(JanusError(status, "$generic: $(last_error())"))
+end
+
+"""A copy of the struct `x` with the fields named in `kw` replaced."""
+function with(x::T; kw...) where {T}
+    for k in keys(kw)
+        (k in fieldnames(T) && k != :struct_size) ||
+            throw(ArgumentError("$T has no settable field $k"))
+    end
+    return T((get(kw, f, getfield(x, f)) for f in fieldnames(T))...)
+end
+
+"""The library's defaults for the struct type `T` (`fill_default` is its
+`janus_*_default`), then the fields in `kw`."""
+function defaults(T, fill_default; kw...)
+    r = Ref(T())
+    check(fill_default(r))
+    return with(r[]; kw...)
+end
+
+"""`janus_params` with the paper's values, fields overridden by keywords."""
+default_params(; kw...) = defaults(ABI.janus_params, ABI.janus_params_default; kw...)
+
+"""`janus_options` with the library's defaults, fields overridden by keywords,
+e.g. `default_options(flow = Janus.ABI.JANUS_FLOW_SHEAR, shear_rate = 0.05)`."""
+default_options(; kw...) = defaults(ABI.janus_options, ABI.janus_options_default; kw...)
 
 """A janus simulation handle; freed by its finalizer (or `close`)."""
 mutable struct Simulation
-    handle::Ptr{Cvoid}
+    handle::Ptr{ABI.janus_simulation}
     nb::Int
-    function Simulation(x, y, theta, b, radius; params = default_params(), options = default_options())
-        nb = length(x)
-        all(length(v) == nb for v in (y, theta, b, radius)) || throw(DimensionMismatch("particle arrays"))
-        xs, ys, ts, bs, rs = (Vector{Cdouble}(v) for v in (x, y, theta, b, radius))
-        out = Ref{Ptr{Cvoid}}(C_NULL)
-        GC.@preserve xs ys ts bs rs begin
-            check(ccall((:janus_simulation_create, lib), Int32,
-                (Ref{Params}, Ref{Options}, Int64, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble},
-                 Ptr{Cdouble}, Ptr{Cdouble}, Ref{Ptr{Cvoid}}),
-                params, options, nb, xs, ys, ts, bs, rs, out))
-        end
-        sim = new(out[], nb)
-        finalizer(close, sim)
-        return sim
+end
+
+"""Throws DimensionMismatch unless every named array has `nb` values."""
+function check_lengths(nb, arrays::NamedTuple)
+    for (name, v) in pairs(arrays)
+        length(v) == nb || throw(DimensionMismatch("$name has $(length(v)) values, not $nb"))
     end
+end
+
+"""The simulation of the particles at `(x[i], y[i])` (nm) with directors
+`theta[i]`, shifts `b[i]` and radii `radius[i]` (nm)."""
+function Simulation(x, y, theta, b, radius; params = default_params(),
+                    options = default_options())
+    version = ABI.janus_abi_version()
+    version == ABI.JANUS_ABI_VERSION ||
+        error("libjanus has ABI $version, JanusABI.jl $(ABI.JANUS_ABI_VERSION): regenerate it")
+    nb = length(x)
+    check_lengths(nb, (; y, theta, b, radius))
+    xs, ys, ts, bs, rs = (Vector{Cdouble}(v) for v in (x, y, theta, b, radius))
+    out = Ref{Ptr{ABI.janus_simulation}}(C_NULL)
+    check(ABI.janus_simulation_create(Ref(params), Ref(options), nb, xs, ys, ts, bs, rs, out))
+    sim = Simulation(out[], nb)
+    finalizer(close, sim)
+    return sim
 end
 
 function Base.close(sim::Simulation)
     if sim.handle != C_NULL
-        ccall((:janus_simulation_free, lib), Cvoid, (Ptr{Cvoid},), sim.handle)
+        ABI.janus_simulation_free(sim.handle)
         sim.handle = C_NULL
     end
     return nothing
 end
 
-step!(sim::Simulation, dt::Real) =
-    check(ccall((:janus_simulation_step, lib), Int32, (Ptr{Cvoid}, Cdouble, Ptr{Cvoid}),
-        sim.handle, dt, C_NULL))
+"""Advances by `dt` ns; returns the `janus_step_report`."""
+function step!(sim::Simulation, dt::Real)
+    report = Ref(ABI.janus_step_report())
+    check(ABI.janus_simulation_step(sim.handle, dt, report))
+    return report[]
+end
 
 """Forces, torques, velocities (each a vector of nb) and the two energies."""
 function dynamics(sim::Simulation)
-    v = [Vector{Cdouble}(undef, sim.nb) for _ in 1:6]
+    fx, fy, torque, vx, vy, omega = (Vector{Cdouble}(undef, sim.nb) for _ in 1:6)
     eh, er = Ref{Cdouble}(0), Ref{Cdouble}(0)
-    GC.@preserve v begin
-        check(ccall((:janus_simulation_dynamics, lib), Int32,
-            (Ptr{Cvoid}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble},
-             Ptr{Cdouble}, Ref{Cdouble}, Ref{Cdouble}),
-            sim.handle, v..., eh, er))
-    end
-    return (fx = v[1], fy = v[2], torque = v[3], vx = v[4], vy = v[5], omega = v[6],
-            energy_hydrophobic = eh[], energy_repulsion = er[])
+    check(ABI.janus_simulation_dynamics(sim.handle, fx, fy, torque, vx, vy, omega, eh, er))
+    return (; fx, fy, torque, vx, vy, omega, energy_hydrophobic = eh[],
+            energy_repulsion = er[])
+end
+
+"""The `janus_diagnostics` of the current state."""
+function diagnostics(sim::Simulation)
+    d = Ref(ABI.janus_diagnostics())
+    check(ABI.janus_simulation_diagnostics(sim.handle, d))
+    return d[]
 end
 
 """The state, including what Adams–Bashforth needs to resume bit for bit."""
 function state(sim::Simulation)
-    v = [Vector{Cdouble}(undef, sim.nb) for _ in 1:6]
-    time, pdt = Ref{Cdouble}(0), Ref{Cdouble}(0)
-    steps, has = Ref{Int64}(0), Ref{Int64}(0)
-    GC.@preserve v begin
-        check(ccall((:janus_simulation_get_state, lib), Int32,
-            (Ptr{Cvoid}, Ref{Cdouble}, Ref{Int64}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble},
-             Ref{Int64}, Ref{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}),
-            sim.handle, time, steps, v[1], v[2], v[3], has, pdt, v[4], v[5], v[6]))
-    end
-    return (time = time[], steps = steps[], x = v[1], y = v[2], theta = v[3],
-            has_previous = has[], previous_dt = pdt[], previous_vx = v[4],
-            previous_vy = v[5], previous_omega = v[6])
+    x, y, theta, previous_vx, previous_vy, previous_omega =
+        (Vector{Cdouble}(undef, sim.nb) for _ in 1:6)
+    time, previous_dt = Ref{Cdouble}(0), Ref{Cdouble}(0)
+    steps, has_previous = Ref{Int64}(0), Ref{Int64}(0)
+    check(ABI.janus_simulation_get_state(sim.handle, time, steps, x, y, theta, has_previous,
+                                         previous_dt, previous_vx, previous_vy, previous_omega))
+    return (; time = time[], steps = steps[], x, y, theta, has_previous = has_previous[],
+            previous_dt = previous_dt[], previous_vx, previous_vy, previous_omega)
 end
 
+"""Restores a state returned by `state` (every array of nb values)."""
 function set_state!(sim::Simulation, s)
-    GC.@preserve s begin
-        check(ccall((:janus_simulation_set_state, lib), Int32,
-            (Ptr{Cvoid}, Cdouble, Int64, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Int64, Cdouble,
-             Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}),
-            sim.handle, s.time, s.steps, s.x, s.y, s.theta, s.has_previous, s.previous_dt,
-            s.previous_vx, s.previous_vy, s.previous_omega))
-    end
+    arrays = (; s.x, s.y, s.theta, s.previous_vx, s.previous_vy, s.previous_omega)
+    check_lengths(sim.nb, arrays)
+    x, y, theta, pvx, pvy, pom = (Vector{Cdouble}(v) for v in arrays)
+    check(ABI.janus_simulation_set_state(sim.handle, s.time, s.steps, x, y, theta,
+                                         s.has_previous, s.previous_dt, pvx, pvy, pom))
     return sim
 end
 

@@ -1,0 +1,902 @@
+# JanusABI.jl -- the low-level Julia binding of the janus C ABI, generated
+# from include/janus.h by capi/tests/julia.rs; do not edit. Regenerate with:
+#   JANUS_BLESS_JULIA=1 cargo test -p janus-capi --test julia
+#
+# One definition per declaration of the header, with the header's names:
+# integer constants; each enum as its integer type and its values; each
+# struct as an isbits struct with the same fields in the same order (T() is
+# a zeroed T whose struct_size is sizeof(T), ready for janus_T_default); the
+# opaque janus_simulation; each C function as a Julia function of the same
+# arguments that ccalls it with the header's types. Pass structs as Ref(x)
+# (read the result back with r[]), arrays as Vector{Cdouble}, handles as
+# Ptr{janus_simulation}. The docstrings are the header's.
+#
+# Checked without Julia: capi/tests/julia.rs compares every struct's layout
+# and every constant with the C compiler and every ccall with the header and
+# the symbols of libjanus.so. This file has never been executed: Julia is
+# not installed where it is generated.
+module JanusABI
+
+"""The libjanus shared library: `ENV["JANUS_LIB"]` when set, else `libjanus`
+on the library search path."""
+const libjanus = get(ENV, "JANUS_LIB", "libjanus")
+
+"""The version of the ABI this header describes. It changes only when an
+existing entry, struct field or value changes meaning (never for
+additions); compare it with `janus_abi_version()` at run time.
+
+2: `janus_*_default` read the `struct_size` the caller set and write only
+that many bytes (BAD_STRUCT_SIZE, nothing written, for 0 or an unknown
+size). 1 wrote the library's whole struct and set `struct_size` itself,
+which overran an older caller's shorter struct. A binary built for ABI 1
+does not set `struct_size` before `janus_*_default`: against this
+library that call returns BAD_STRUCT_SIZE and writes nothing (a zeroed
+struct always; an uninitialised one unless its first 8 bytes happen to
+equal an accepted size, when that prefix is filled and the fields the
+caller sets beyond it are ignored), and a create or step that reads the
+unfilled struct fails with BAD_STRUCT_SIZE too. Such a program keeps
+working once it sets `struct_size = sizeof(...)` before each
+`janus_*_default` and is rebuilt."""
+const JANUS_ABI_VERSION = 2
+
+"""The outcome of a call. `JANUS_STATUS_OK` (0) is success; every other value
+names one kind of failure. After a failure the handle is unchanged and
+usable, except after `JANUS_STATUS_PANIC`, which poisons it (every later
+call on it returns `JANUS_STATUS_PANIC`; free it). The detail of the last
+failure on the calling thread (e.g. which particles overlap) is available
+from `janus_last_error_message`."""
+const janus_status = Int32
+"""Success."""
+const JANUS_STATUS_OK = janus_status(0)
+"""A required pointer argument is NULL."""
+const JANUS_STATUS_NULL_POINTER = janus_status(1)
+"""A struct's `struct_size` is not the size of a known version of it."""
+const JANUS_STATUS_BAD_STRUCT_SIZE = janus_status(2)
+"""A bug inside the library was caught at the boundary (a Rust panic)."""
+const JANUS_STATUS_PANIC = janus_status(3)
+"""A caller-provided buffer or workspace is smaller than its size query asked for."""
+const JANUS_STATUS_BUFFER_TOO_SMALL = janus_status(4)
+"""The number of points per particle is odd, below 8 or above 1024."""
+const JANUS_STATUS_BAD_POINT_COUNT = janus_status(5)
+"""The number of particles (or of unknowns) is zero or negative."""
+const JANUS_STATUS_NO_PARTICLES = janus_status(6)
+"""Arrays describing the same objects have different lengths."""
+const JANUS_STATUS_LENGTH_MISMATCH = janus_status(7)
+"""A coordinate, angle, parameter or time step is NaN or infinite."""
+const JANUS_STATUS_NON_FINITE = janus_status(8)
+"""A radius, length, modulus or time step that must be positive is not."""
+const JANUS_STATUS_NON_POSITIVE = janus_status(9)
+"""A parameter or option outside its admissible range."""
+const JANUS_STATUS_INVALID_PARAMETER = janus_status(10)
+"""Two particles overlap or touch."""
+const JANUS_STATUS_OVERLAP = janus_status(11)
+"""An iterative solve stopped before reaching its tolerance."""
+const JANUS_STATUS_NO_CONVERGENCE = janus_status(12)
+"""The thread pool of a handle could not be created."""
+const JANUS_STATUS_THREAD_POOL = janus_status(13)
+
+"""The kind of background flow, for `janus_options.flow`."""
+const janus_flow = Int64
+"""Quiescent solvent."""
+const JANUS_FLOW_NONE = janus_flow(0)
+"""Linear shear `u_inf = (shear_rate * y, 0)`."""
+const JANUS_FLOW_SHEAR = janus_flow(1)
+"""Taylor–Green `u_inf = V0 (-cos(x/l) sin(y/l), sin(x/l) cos(y/l))` with
+`V0 = taylor_green_amplitude`, `l = taylor_green_length`."""
+const JANUS_FLOW_TAYLOR_GREEN = janus_flow(2)
+"""The caller's `flow_callback(x, y, &u, &v, flow_user)`."""
+const JANUS_FLOW_CALLBACK = janus_flow(3)
+
+"""The kind of layer potential, for the `layer` argument of
+`janus_screened_laplace_layer`."""
+const janus_layer = Int64
+"""The single layer `S`."""
+const JANUS_LAYER_SINGLE = janus_layer(0)
+"""The double layer `D`."""
+const JANUS_LAYER_DOUBLE = janus_layer(1)
+
+"""An opaque simulation: the particles, the physics, the time-stepping state,
+every buffer a step needs, and its own thread pool. Made by
+`janus_simulation_create` or `janus_simulation_create_in`; free it with
+`janus_simulation_free`. One handle must not be used from two threads at
+once; distinct handles are independent and may be stepped concurrently."""
+mutable struct janus_simulation end
+
+"""A caller's linear operator: writes `y = A x` for vectors of length `n`.
+`user` is passed through untouched. Must not unwind or `longjmp` out.
+
+C: `void (*)(int64_t n, const double *x, double *y, void *user)`; make one with `@cfunction`."""
+const janus_matvec_fn = Ptr{Cvoid}
+
+"""A background velocity field supplied by the caller: writes the velocity
+`(*u, *v)` in nm/ns at the point `(x, y)` in nm. `user` is the
+`flow_user` pointer of the options, passed through untouched. NULL when
+there is none.
+
+C: `void (*)(double x, double y, double *u, double *v, void *user)`; make one with `@cfunction`."""
+const janus_velocity_fn = Ptr{Cvoid}
+
+"""Parameters of `janus_gmres`."""
+struct janus_gmres_params
+    # `sizeof(janus_gmres_params)` of the caller's header.
+    struct_size::Csize_t
+    # Stop when `||b - A x|| <= tol ||b||` (> 0). Default 1e-13.
+    tol::Cdouble
+    # Krylov dimension before restart (>= 1). Default 40.
+    restart::Int64
+    # Maximum number of inner iterations over all cycles (>= 0). Default 1000.
+    max_iters::Int64
+end
+
+"""A zeroed `janus_gmres_params` whose `struct_size` is `sizeof(janus_gmres_params)`."""
+janus_gmres_params() = janus_gmres_params(sizeof(janus_gmres_params), 0, 0, 0)
+
+"""The outcome of `janus_gmres`, written also when it did not converge."""
+struct janus_gmres_info
+    # `sizeof(janus_gmres_info)` of the caller's header.
+    struct_size::Csize_t
+    # Inner (Arnoldi) iterations over all cycles.
+    iterations::Int64
+    # True relative residual `||b - A x|| / ||b||` of the returned `x`.
+    residual::Cdouble
+end
+
+"""A zeroed `janus_gmres_info` whose `struct_size` is `sizeof(janus_gmres_info)`."""
+janus_gmres_info() = janus_gmres_info(sizeof(janus_gmres_info), 0, 0)
+
+"""Physical parameters (paper section III). Units: nm, ns, pN."""
+struct janus_params
+    # `sizeof(janus_params)` of the caller's header.
+    struct_size::Csize_t
+    # Screening length `rho` of the water order parameter, nm (> 0). Default 5.
+    rho::Cdouble
+    # Interfacial tension `gamma`, pN/nm (> 0). Default 4.1.
+    gamma::Cdouble
+    # Repulsion modulus `M`, pN (>= 0). Default 2.
+    repulsion_modulus::Cdouble
+    # Repulsion distance `rho0`, nm (> 0). Default 0.5.
+    repulsion_distance::Cdouble
+    # Solvent viscosity `mu`, pN ns / nm^2 (> 0). Default 1 (water).
+    mu::Cdouble
+end
+
+"""A zeroed `janus_params` whose `struct_size` is `sizeof(janus_params)`."""
+janus_params() = janus_params(sizeof(janus_params), 0, 0, 0, 0, 0)
+
+"""Numerical options, physics switches, background flow and threads."""
+struct janus_options
+    # `sizeof(janus_options)` of the caller's header.
+    struct_size::Csize_t
+    # Collocation points per particle `N`, even and >= 8. Default 16.
+    points::Int64
+    # GMRES relative residual tolerance of both solves (> 0). Default 1e-13.
+    gmres_tol::Cdouble
+    # GMRES restart length (>= 1). Default 40.
+    gmres_restart::Int64
+    # GMRES maximum number of iterations (>= 0). Default 1000.
+    gmres_max_iters::Int64
+    # Hydrophobic attraction on (nonzero) or off (0). Default on.
+    hydrophobic::Int64
+    # Steric repulsion on (nonzero) or off (0). Default on.
+    repulsion::Int64
+    # Many-body hydrodynamics on (nonzero) or off (0: each particle moves
+    # with the exact mobility of an isolated disk). Default on.
+    hydrodynamics::Int64
+    # A `janus_flow` value. Default `JANUS_FLOW_NONE`.
+    flow::Int64
+    # Shear rate `gdot`, 1/ns, for `JANUS_FLOW_SHEAR`. Default 0.
+    shear_rate::Cdouble
+    # Taylor–Green amplitude `V0`, nm/ns. Default 0.
+    taylor_green_amplitude::Cdouble
+    # Taylor–Green cell length `l`, nm (> 0). Default 2.
+    taylor_green_length::Cdouble
+    # The velocity field for `JANUS_FLOW_CALLBACK`; NULL otherwise. It is
+    # called from the handle's worker thread during steps and field
+    # evaluations, one call at a time, and must neither unwind nor
+    # `longjmp` out. Default NULL.
+    flow_callback::janus_velocity_fn
+    # Passed to `flow_callback` untouched; must stay valid while the handle
+    # lives. Default NULL.
+    flow_user::Ptr{Cvoid}
+    # Threads of the handle's own pool: 1 runs serially, 0 lets the pool
+    # choose (RAYON_NUM_THREADS or the number of CPUs), k > 1 uses k.
+    # Results are bit for bit the same for every count. Default 1.
+    threads::Int64
+    # Truncation of the neighbours' translated series in the force stage,
+    # relative to the largest coefficient, in (0, 1). Default 1e-17
+    # (round-off).
+    series_tol::Cdouble
+    # The accuracy knob: when > 0 (and < 1), the relative accuracy of
+    # forces, torques and velocities; `janus_simulation_create` then picks
+    # `points`, `gmres_tol` and `series_tol` from it and the particles,
+    # replacing the values given (read them back with
+    # `janus_simulation_resolution`). 0 = off. Default 0.
+    tolerance::Cdouble
+    # With `tolerance`: the smallest surface gap (nm) to resolve; 0 = the
+    # particles' own closest pair (nonzero without `tolerance` is
+    # INVALID_PARAMETER). Default 0.
+    design_gap::Cdouble
+end
+
+"""A zeroed `janus_options` whose `struct_size` is `sizeof(janus_options)`."""
+janus_options() = janus_options(sizeof(janus_options), 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, C_NULL, C_NULL, 0, 0, 0, 0)
+
+"""What one `janus_simulation_step` did."""
+struct janus_step_report
+    # `sizeof(janus_step_report)` of the caller's header.
+    struct_size::Csize_t
+    # GMRES iterations of the screened-Laplace solve; -1 if it did not run.
+    hydrophobic_iterations::Int64
+    # Its final relative residual; 0 if it did not run.
+    hydrophobic_residual::Cdouble
+    # GMRES iterations of the many-body Stokes solve; -1 if it did not run.
+    mobility_iterations::Int64
+    # Its final relative residual; 0 if it did not run.
+    mobility_residual::Cdouble
+    # 1 if the repulsion stage ran, else 0.
+    repulsion::Int64
+    # 1 if a background flow was sampled, else 0.
+    flow::Int64
+    # Screened-Laplace exterior fields evaluated at a point.
+    screened_laplace_evaluations::Int64
+    # Stokes exterior fields evaluated at a point.
+    stokes_evaluations::Int64
+    # Background-flow samples (calls of a callback flow).
+    flow_samples::Int64
+    # Wall time of the hydrophobic stage, s.
+    seconds_hydrophobic::Cdouble
+    # Wall time of the repulsion stage, s.
+    seconds_repulsion::Cdouble
+    # Wall time of the flow sampling, s.
+    seconds_flow::Cdouble
+    # Wall time of the mobility stage, s.
+    seconds_mobility::Cdouble
+    # Wall time of the Adams–Bashforth update, s.
+    seconds_advance::Cdouble
+end
+
+"""A zeroed `janus_step_report` whose `struct_size` is `sizeof(janus_step_report)`."""
+janus_step_report() = janus_step_report(sizeof(janus_step_report), 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0)
+
+"""Diagnostics of the current state (paper section IV)."""
+struct janus_diagnostics
+    # `sizeof(janus_diagnostics)` of the caller's header.
+    struct_size::Csize_t
+    # Hydrophobic free energy (eq. free_energy), pN (energy per unit length).
+    energy_hydrophobic::Cdouble
+    # Repulsion energy, pN.
+    energy_repulsion::Cdouble
+    # Orientational order `S2` (eq. S2; 1/4 for isotropic directors).
+    s2::Cdouble
+    # Local order `S2~` with neighbours within `4c` (eq. localS2), `c` the
+    # largest radius; NaN when every particle is isolated.
+    local_s2::Cdouble
+    # Strain parameter `E` (eq. SP) against the reference configuration;
+    # NaN when undefined (fewer than three particles, collinear neighbours).
+    strain::Cdouble
+    # Solid area fraction of the assembly.
+    area_fraction::Cdouble
+    # Centre of mass, x, nm.
+    center_x::Cdouble
+    # Centre of mass, y, nm.
+    center_y::Cdouble
+    # The smallest surface gap over all pairs, nm (infinity for one
+    # particle).
+    closest_gap::Cdouble
+    # The accuracy model's relative error estimate at the simulation's
+    # points per particle and the current worst pair (`tolerance` in
+    # `janus_options`): above the requested tolerance, pairs have come
+    # closer than the points resolve.
+    predicted_error::Cdouble
+end
+
+"""A zeroed `janus_diagnostics` whose `struct_size` is `sizeof(janus_diagnostics)`."""
+janus_diagnostics() = janus_diagnostics(sizeof(janus_diagnostics), 0, 0, 0, 0, 0, 0, 0, 0, 0, 0)
+
+"""
+    janus_version()
+
+The library's version, "major.minor.patch", NUL-terminated and static.
+
+C: `const char *janus_version()`
+"""
+function janus_version()
+    ccall((:janus_version, libjanus), Ptr{Cchar}, ())
+end
+
+"""
+    janus_abi_version()
+
+The ABI version of the library, `JANUS_ABI_VERSION` of its header.
+
+C: `uint32_t janus_abi_version()`
+"""
+function janus_abi_version()
+    ccall((:janus_abi_version, libjanus), UInt32, ())
+end
+
+"""
+    janus_screened_laplace_layer(layer, nb, x, y, theta, radius, rho, n, density, m, tx, ty, out, grad_x, grad_y)
+
+The screened-Laplace layer potential of a density on `nb` circles at `m`
+targets:
+
+`S[sigma](x) = sum_j int G(x - y) sigma_j(y) ds_y` (eq. SLP),
+`D[sigma](x) = sum_j int dG(x - y)/dnu_y sigma_j(y) ds_y` (eq. SL_BIE),
+`G(x) = K_0(|x| / rho) / (2 pi)`,
+
+each `sigma_j` the trigonometric interpolant of its values at the `n`
+nodes of disk `j` (node `k` at angle `theta_j + 2 pi k / n`). Disks: `nb`
+separate arrays `x, y, theta, radius` (nm, radians). `density` holds
+`n * nb` values, node `k` of disk `j` at index `j n + k`. Targets `(tx[k],
+ty[k])` on or outside the circles (on circle `j`: the exterior limit, for
+`D` `sigma/2 + PV D[sigma]`); values go to `out[k]`, and the gradient to
+`grad_x[k], grad_y[k]` unless both are NULL. `layer` is a `janus_layer`.
+
+Errors: NULL_POINTER, NO_PARTICLES, BAD_POINT_COUNT, NON_FINITE,
+NON_POSITIVE (`rho`, radii), OVERLAP, INVALID_PARAMETER (a target inside a
+disk, an unknown `layer`). Allocates temporarily.
+
+# Safety
+Arrays must be NULL or valid for their stated lengths; outputs must not
+overlap inputs.
+
+C: `janus_status janus_screened_laplace_layer(int64_t layer, int64_t nb, const double *x, const double *y, const double *theta, const double *radius, double rho, int64_t n, const double *density, int64_t m, const double *tx, const double *ty, double *out, double *grad_x, double *grad_y)`
+"""
+function janus_screened_laplace_layer(layer, nb, x, y, theta, radius, rho, n, density, m, tx, ty, out, grad_x, grad_y)
+    ccall((:janus_screened_laplace_layer, libjanus), janus_status, (Int64, Int64, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Cdouble, Int64, Ptr{Cdouble}, Int64, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}), layer, nb, x, y, theta, radius, rho, n, density, m, tx, ty, out, grad_x, grad_y)
+end
+
+"""
+    janus_stokes_double_layer(nb, x, y, theta, radius, n, eta_x, eta_y, m, tx, ty, ux, uy)
+
+The Stokes double layer `D[eta](x) = (1/pi) int ((r . nu) / |r|^2)
+(r r^T / |r|^2) eta(y) ds_y`, `r = x - y` (the paper's `DDD`, eq.
+velocity), of a density `(eta_x, eta_y)` on `nb` circles at `m` targets,
+into `(ux[k], uy[k])`. Disks and density layout as for
+`janus_screened_laplace_layer` (each density component `n * nb` values).
+On a circle: the exterior limit `eta/2 + D[eta]`; inside a disk: the
+interior field.
+
+Errors: NULL_POINTER, NO_PARTICLES, BAD_POINT_COUNT, NON_FINITE,
+NON_POSITIVE, OVERLAP, LENGTH_MISMATCH. Allocates temporarily.
+
+# Safety
+Arrays must be NULL or valid for their stated lengths; outputs must not
+overlap inputs.
+
+C: `janus_status janus_stokes_double_layer(int64_t nb, const double *x, const double *y, const double *theta, const double *radius, int64_t n, const double *eta_x, const double *eta_y, int64_t m, const double *tx, const double *ty, double *ux, double *uy)`
+"""
+function janus_stokes_double_layer(nb, x, y, theta, radius, n, eta_x, eta_y, m, tx, ty, ux, uy)
+    ccall((:janus_stokes_double_layer, libjanus), janus_status, (Int64, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Int64, Ptr{Cdouble}, Ptr{Cdouble}, Int64, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}), nb, x, y, theta, radius, n, eta_x, eta_y, m, tx, ty, ux, uy)
+end
+
+"""
+    janus_stokes_single_layer(nb, x, y, theta, radius, n, mu, f_x, f_y, m, tx, ty, ux, uy)
+
+The Stokes single layer `S[f](x) = (1/(4 pi mu)) int (-log|r| I + r r^T /
+|r|^2) f(y) ds_y` of a density `(f_x, f_y)` (pN/nm) on `nb` circles at
+`m` targets, into `(ux[k], uy[k])` (nm/ns), viscosity `mu` (pN ns/nm^2).
+Layout as for `janus_stokes_double_layer`; continuous across the circles.
+
+Errors: those of `janus_stokes_double_layer`, and NON_FINITE or
+NON_POSITIVE for `mu`. Allocates temporarily.
+
+# Safety
+Arrays must be NULL or valid for their stated lengths; outputs must not
+overlap inputs.
+
+C: `janus_status janus_stokes_single_layer(int64_t nb, const double *x, const double *y, const double *theta, const double *radius, int64_t n, double mu, const double *f_x, const double *f_y, int64_t m, const double *tx, const double *ty, double *ux, double *uy)`
+"""
+function janus_stokes_single_layer(nb, x, y, theta, radius, n, mu, f_x, f_y, m, tx, ty, ux, uy)
+    ccall((:janus_stokes_single_layer, libjanus), janus_status, (Int64, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Int64, Cdouble, Ptr{Cdouble}, Ptr{Cdouble}, Int64, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}), nb, x, y, theta, radius, n, mu, f_x, f_y, m, tx, ty, ux, uy)
+end
+
+"""
+    janus_gmres_workspace_size(n, restart, len)
+
+The workspace `janus_gmres` needs, in doubles, for dimension `n` and
+restart length `restart`: with `k = min(restart, n)`,
+`(k + 1) n + (k + 1) k + 2 k + (k + 1)`. Written to `*len`.
+
+Errors: NO_PARTICLES (`n <= 0`), INVALID_PARAMETER (`restart < 1`, or a
+size beyond `int64_t`), NULL_POINTER.
+
+# Safety
+`len` must be NULL or writable.
+
+C: `janus_status janus_gmres_workspace_size(int64_t n, int64_t restart, int64_t *len)`
+"""
+function janus_gmres_workspace_size(n, restart, len)
+    ccall((:janus_gmres_workspace_size, libjanus), janus_status, (Int64, Int64, Ptr{Int64}), n, restart, len)
+end
+
+"""
+    janus_gmres(n, matvec, user, b, x, params, work, work_len, info)
+
+Solves `A x = b` by restarted GMRES(m) (modified Gram–Schmidt applied
+twice, Givens rotations; convergence declared on the true residual
+`||b - A x|| <= tol ||b||`). `matvec(n, v, w, user)` writes `w = A v`;
+`b` and `x` hold `n` doubles, `x` the initial guess on entry and the
+solution on exit; `work` holds `work_len` doubles, at least
+`janus_gmres_workspace_size`. Allocates nothing. `info` may be NULL; else
+its `struct_size` must be set (`sizeof(janus_gmres_info)`, or an older
+header's), and its first `struct_size` bytes receive the iterations and
+true relative residual, also on NO_CONVERGENCE (then `x` holds the last
+iterate).
+
+Errors: NULL_POINTER, BAD_STRUCT_SIZE, NO_PARTICLES (`n <= 0`),
+BUFFER_TOO_SMALL, INVALID_PARAMETER (tolerance, restart, `max_iters < 0`),
+NON_FINITE (`b`, `x`, or `A x`), NO_CONVERGENCE.
+
+# Safety
+`b` must be readable and `x` writable for `n` doubles, `work` writable
+for `work_len`, none overlapping; `matvec` must behave as documented.
+
+C: `janus_status janus_gmres(int64_t n, janus_matvec_fn matvec, void *user, const double *b, double *x, const struct janus_gmres_params *params, double *work, int64_t work_len, struct janus_gmres_info *info)`
+"""
+function janus_gmres(n, matvec, user, b, x, params, work, work_len, info)
+    ccall((:janus_gmres, libjanus), janus_status, (Int64, janus_matvec_fn, Ptr{Cvoid}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{janus_gmres_params}, Ptr{Cdouble}, Int64, Ptr{janus_gmres_info}), n, matvec, user, b, x, params, work, work_len, info)
+end
+
+"""
+    janus_adams_bashforth2(n, y, f, f_prev, dt_prev, dt)
+
+One Adams–Bashforth 2 step of `y' = f` in place on `n` values:
+`y += dt ((1 + r/2) f - (r/2) f_prev)`, `r = dt / dt_prev` (variable-step
+AB2, second order); with `f_prev` NULL, forward Euler `y += dt f` and
+`dt_prev` is ignored.
+
+Errors: NULL_POINTER (`y`, `f`), NO_PARTICLES (`n <= 0`), NON_FINITE or
+NON_POSITIVE (`dt`, or `dt_prev` when `f_prev` is given).
+
+# Safety
+`y` must be writable and `f`, `f_prev` (unless NULL) readable for `n`
+doubles, `y` overlapping neither.
+
+C: `janus_status janus_adams_bashforth2(int64_t n, double *y, const double *f, const double *f_prev, double dt_prev, double dt)`
+"""
+function janus_adams_bashforth2(n, y, f, f_prev, dt_prev, dt)
+    ccall((:janus_adams_bashforth2, libjanus), janus_status, (Int64, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Cdouble, Cdouble), n, y, f, f_prev, dt_prev, dt)
+end
+
+"""
+    janus_simulation_create(params, options, nb, x, y, theta, b, radius, out)
+
+Creates a simulation of `nb` particles on the heap.
+
+Particles: centres `(x[i], y[i])` in nm, director angles `theta[i]` in
+radians, boundary shifts `b[i]` (eq. bc-type; dimensionless), radii
+`radius[i]` in nm (the paper's 1.25); five separate arrays of length `nb`,
+copied. `params` and `options` are read and may be discarded afterwards
+(except what `options.flow_user` points to). On success `*out` is the new
+handle; free it with `janus_simulation_free`. On failure `*out` is left
+unchanged.
+
+Errors: NULL_POINTER, BAD_STRUCT_SIZE, NO_PARTICLES (`nb <= 0`),
+BAD_POINT_COUNT, NON_FINITE, NON_POSITIVE, OVERLAP, INVALID_PARAMETER,
+THREAD_POOL.
+
+# Safety
+Pointers must be NULL or valid: `params` and `options` for their
+`struct_size`, each array for `nb` doubles, `out` for a write.
+
+C: `janus_status janus_simulation_create(const struct janus_params *params, const struct janus_options *options, int64_t nb, const double *x, const double *y, const double *theta, const double *b, const double *radius, struct janus_simulation **out)`
+"""
+function janus_simulation_create(params, options, nb, x, y, theta, b, radius, out)
+    ccall((:janus_simulation_create, libjanus), janus_status, (Ptr{janus_params}, Ptr{janus_options}, Int64, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Ptr{janus_simulation}}), params, options, nb, x, y, theta, b, radius, out)
+end
+
+"""
+    janus_simulation_workspace_size(params, options, nb, bytes)
+
+The bytes `janus_simulation_create_in` needs for `nb` particles with
+these `params` and `options`, written to `*bytes`. The size depends on
+`nb`, `options.points`, `options.gmres_restart`, the effects switched on
+and whether there is a background flow; it covers any alignment of the
+caller's buffer.
+
+Errors: those of `janus_simulation_create` that do not need the particles.
+
+# Safety
+`params` and `options` must be NULL or valid for their `struct_size`;
+`bytes` NULL or valid for a write.
+
+C: `janus_status janus_simulation_workspace_size(const struct janus_params *params, const struct janus_options *options, int64_t nb, size_t *bytes)`
+"""
+function janus_simulation_workspace_size(params, options, nb, bytes)
+    ccall((:janus_simulation_workspace_size, libjanus), janus_status, (Ptr{janus_params}, Ptr{janus_options}, Int64, Ptr{Csize_t}), params, options, nb, bytes)
+end
+
+"""
+    janus_simulation_create_in(params, options, nb, x, y, theta, b, radius, memory, bytes, out)
+
+Creates a simulation that lives in the caller's buffer `memory[0..bytes]`
+(any alignment), which must hold at least what
+`janus_simulation_workspace_size` reported. Arguments and errors as for
+`janus_simulation_create`, and BUFFER_TOO_SMALL. The handle `*out` points
+into `memory`; every buffer of the simulation is carved from it, and a
+step allocates nothing. The handle's thread pool (a few hundred bytes of
+bookkeeping and its threads) is made by the system. Free the handle with
+`janus_simulation_free` before reusing or releasing `memory`; on failure
+`memory` is free again at once.
+
+# Safety
+As for `janus_simulation_create`; `memory` must be NULL or point to
+`bytes` writable bytes that the caller does not touch until the handle is
+freed.
+
+C: `janus_status janus_simulation_create_in(const struct janus_params *params, const struct janus_options *options, int64_t nb, const double *x, const double *y, const double *theta, const double *b, const double *radius, void *memory, size_t bytes, struct janus_simulation **out)`
+"""
+function janus_simulation_create_in(params, options, nb, x, y, theta, b, radius, memory, bytes, out)
+    ccall((:janus_simulation_create_in, libjanus), janus_status, (Ptr{janus_params}, Ptr{janus_options}, Int64, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cvoid}, Csize_t, Ptr{Ptr{janus_simulation}}), params, options, nb, x, y, theta, b, radius, memory, bytes, out)
+end
+
+"""
+    janus_simulation_free(simulation)
+
+Frees a handle made by `janus_simulation_create` or
+`janus_simulation_create_in` (after which the caller's memory is free
+again). NULL is ignored. The handle must not be used afterwards.
+
+# Safety
+`simulation` must be NULL or a live handle, not used elsewhere.
+
+C: `void janus_simulation_free(struct janus_simulation *simulation)`
+"""
+function janus_simulation_free(simulation)
+    ccall((:janus_simulation_free, libjanus), Cvoid, (Ptr{janus_simulation},), simulation)
+end
+
+"""
+    janus_simulation_len(simulation, nb)
+
+The number of particles, written to `*nb`.
+
+# Safety
+`simulation` must be NULL or a live handle; `nb` NULL or writable.
+
+C: `janus_status janus_simulation_len(struct janus_simulation *simulation, int64_t *nb)`
+"""
+function janus_simulation_len(simulation, nb)
+    ccall((:janus_simulation_len, libjanus), janus_status, (Ptr{janus_simulation}, Ptr{Int64}), simulation, nb)
+end
+
+"""
+    janus_simulation_resolution(simulation, points, gmres_tol, series_tol)
+
+The numerical parameters in effect: points per particle `N`, the GMRES
+tolerance and the force stage's series tolerance — those given in the
+options, or those chosen from `options.tolerance`.
+
+# Safety
+`simulation` must be NULL or a live handle; the outputs writable (NULL
+is an error, and nothing is written).
+
+C: `janus_status janus_simulation_resolution(struct janus_simulation *simulation, int64_t *points, double *gmres_tol, double *series_tol)`
+"""
+function janus_simulation_resolution(simulation, points, gmres_tol, series_tol)
+    ccall((:janus_simulation_resolution, libjanus), janus_status, (Ptr{janus_simulation}, Ptr{Int64}, Ptr{Cdouble}, Ptr{Cdouble}), simulation, points, gmres_tol, series_tol)
+end
+
+"""
+    janus_simulation_refine(simulation, points)
+
+With the accuracy knob (`options.tolerance`): when the accuracy model's
+estimate for the current closest pair (`janus_diagnostics.predicted_error`)
+exceeds the tolerance, rebuilds the simulation with the points that 0.8 of
+that pair's gap needs, keeping the state, the Adams–Bashforth history and
+the strain reference; `*points` receives the new points per particle, or
+0 when nothing changed (also without the knob). Call it between steps:
+it allocates on the heap, so a handle made by
+`janus_simulation_create_in` (whose buffers are the caller's) is refused.
+Errors: NULL_POINTER, INVALID_PARAMETER (a caller-memory handle, or a gap
+that would need more than 1024 points), PANIC; on error nothing changes.
+
+# Safety
+`simulation` must be NULL or a live handle; `points` NULL (an error) or
+writable.
+
+C: `janus_status janus_simulation_refine(struct janus_simulation *simulation, int64_t *points)`
+"""
+function janus_simulation_refine(simulation, points)
+    ccall((:janus_simulation_refine, libjanus), janus_status, (Ptr{janus_simulation}, Ptr{Int64}), simulation, points)
+end
+
+"""
+    janus_simulation_step(simulation, dt, report)
+
+Advances the simulation by `dt` ns: the hydrophobic solve, repulsion,
+background flow, mobility solve at the current state (each stage only if
+switched on) and one Adams–Bashforth 2 update of positions and angles
+(forward Euler on the first step), `y += dt ((1 + r/2) f_n - (r/2) f_{n-1})`
+with `r = dt / dt_prev`. Allocates nothing. `report` may be NULL; else
+its `struct_size` must be set (`sizeof(janus_step_report)`, or an older
+header's), and its first `struct_size` bytes receive what the step did.
+
+Errors: NON_FINITE or NON_POSITIVE (`dt`), NO_CONVERGENCE, OVERLAP (the
+step would make particles overlap: retry with a smaller `dt`),
+BAD_STRUCT_SIZE. On error the state is exactly as before.
+
+# Safety
+`simulation` must be NULL or a live handle; `report` NULL or valid for
+its `struct_size`.
+
+C: `janus_status janus_simulation_step(struct janus_simulation *simulation, double dt, struct janus_step_report *report)`
+"""
+function janus_simulation_step(simulation, dt, report)
+    ccall((:janus_simulation_step, libjanus), janus_status, (Ptr{janus_simulation}, Cdouble, Ptr{janus_step_report}), simulation, dt, report)
+end
+
+"""
+    janus_simulation_get_state(simulation, time, steps, x, y, theta, has_previous, previous_dt, previous_vx, previous_vy, previous_omega)
+
+Reads the state: `*time` (ns), `*steps`, positions `x, y` and angles
+`theta` (arrays of `nb` doubles), and what Adams–Bashforth needs to
+continue: `*has_previous` (1 after the first step, else 0), the previous
+step `*previous_dt` and the velocities `previous_vx, previous_vy,
+previous_omega` used in it (arrays of `nb`; zeros, and `*previous_dt = 0`,
+when `*has_previous` is 0). Restoring these with `janus_simulation_set_state`
+continues the run bit for bit. Allocates temporarily.
+
+# Safety
+`simulation` must be NULL or a live handle; every other pointer NULL or
+writable for its value or `nb` doubles.
+
+C: `janus_status janus_simulation_get_state(struct janus_simulation *simulation, double *time, int64_t *steps, double *x, double *y, double *theta, int64_t *has_previous, double *previous_dt, double *previous_vx, double *previous_vy, double *previous_omega)`
+"""
+function janus_simulation_get_state(simulation, time, steps, x, y, theta, has_previous, previous_dt, previous_vx, previous_vy, previous_omega)
+    ccall((:janus_simulation_get_state, libjanus), janus_status, (Ptr{janus_simulation}, Ptr{Cdouble}, Ptr{Int64}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Int64}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}), simulation, time, steps, x, y, theta, has_previous, previous_dt, previous_vx, previous_vy, previous_omega)
+end
+
+"""
+    janus_simulation_set_state(simulation, time, steps, x, y, theta, has_previous, previous_dt, previous_vx, previous_vy, previous_omega)
+
+Replaces the state (for example from a checkpoint written with
+`janus_simulation_get_state`); arguments as there, read. With
+`has_previous` 0 the next step is forward Euler and `previous_dt`,
+`previous_vx, previous_vy, previous_omega` are ignored (they may be NULL).
+
+Errors: NULL_POINTER, INVALID_PARAMETER (`steps < 0`), NON_FINITE,
+NON_POSITIVE (`previous_dt`), OVERLAP. On error nothing changes.
+
+# Safety
+`simulation` must be NULL or a live handle; every array NULL or readable
+for `nb` doubles.
+
+C: `janus_status janus_simulation_set_state(struct janus_simulation *simulation, double time, int64_t steps, const double *x, const double *y, const double *theta, int64_t has_previous, double previous_dt, const double *previous_vx, const double *previous_vy, const double *previous_omega)`
+"""
+function janus_simulation_set_state(simulation, time, steps, x, y, theta, has_previous, previous_dt, previous_vx, previous_vy, previous_omega)
+    ccall((:janus_simulation_set_state, libjanus), janus_status, (Ptr{janus_simulation}, Cdouble, Int64, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Int64, Cdouble, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}), simulation, time, steps, x, y, theta, has_previous, previous_dt, previous_vx, previous_vy, previous_omega)
+end
+
+"""
+    janus_simulation_dynamics(simulation, fx, fy, torque, vx, vy, omega, energy_hydrophobic, energy_repulsion)
+
+Forces `fx, fy` (pN), torques (pN nm), velocities `vx, vy` (nm/ns) and
+angular velocities `omega` (1/ns) at the current state, arrays of `nb`
+doubles, and the free energy (eq. free_energy, pN) split into
+`*energy_hydrophobic` and `*energy_repulsion`. Forces and torques are
+those the hydrophobic stress and the repulsion apply to each particle;
+velocities are the rigid motion they cause (with the background flow).
+Computed if the state changed since the last step or call (then the next
+step reuses them).
+
+Errors: NO_CONVERGENCE, NULL_POINTER.
+
+# Safety
+`simulation` must be NULL or a live handle; arrays NULL or writable for
+`nb` doubles; energies NULL or writable.
+
+C: `janus_status janus_simulation_dynamics(struct janus_simulation *simulation, double *fx, double *fy, double *torque, double *vx, double *vy, double *omega, double *energy_hydrophobic, double *energy_repulsion)`
+"""
+function janus_simulation_dynamics(simulation, fx, fy, torque, vx, vy, omega, energy_hydrophobic, energy_repulsion)
+    ccall((:janus_simulation_dynamics, libjanus), janus_status, (Ptr{janus_simulation}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}), simulation, fx, fy, torque, vx, vy, omega, energy_hydrophobic, energy_repulsion)
+end
+
+"""
+    janus_simulation_diagnostics(simulation, diagnostics)
+
+The diagnostics of the current state (see `janus_diagnostics`), written
+to the first `struct_size` bytes of `*diagnostics`, whose `struct_size`
+must be set (`sizeof(janus_diagnostics)`, or an older header's).
+Computes the energy if needed.
+
+Errors: NULL_POINTER, BAD_STRUCT_SIZE (nothing written), NO_CONVERGENCE.
+
+# Safety
+`simulation` must be NULL or a live handle; `diagnostics` NULL or valid
+for its `struct_size`.
+
+C: `janus_status janus_simulation_diagnostics(struct janus_simulation *simulation, struct janus_diagnostics *diagnostics)`
+"""
+function janus_simulation_diagnostics(simulation, diagnostics)
+    ccall((:janus_simulation_diagnostics, libjanus), janus_status, (Ptr{janus_simulation}, Ptr{janus_diagnostics}), simulation, diagnostics)
+end
+
+"""
+    janus_simulation_set_reference(simulation)
+
+Makes the current positions the reference configuration of the strain
+parameter (by default the initial positions).
+
+# Safety
+`simulation` must be NULL or a live handle.
+
+C: `janus_status janus_simulation_set_reference(struct janus_simulation *simulation)`
+"""
+function janus_simulation_set_reference(simulation)
+    ccall((:janus_simulation_set_reference, libjanus), janus_status, (Ptr{janus_simulation},), simulation)
+end
+
+"""
+    janus_simulation_order_parameter(simulation, m, tx, ty, u)
+
+The water order parameter `u` (eq. SL: `-rho^2 Lap u + u = 0` outside the
+particles, `u = g` on them) at the `m` targets `(tx[k], ty[k])` (nm),
+outside every particle, written to `u[k]`. Needs hydrophobic attraction
+switched on. Allocates temporarily.
+
+Errors: INVALID_PARAMETER (hydrophobic off, or a target inside a
+particle), NON_FINITE, NULL_POINTER; nothing is written on error.
+
+# Safety
+`simulation` must be NULL or a live handle; `tx, ty` NULL or readable
+and `u` NULL or writable for `m` doubles.
+
+C: `janus_status janus_simulation_order_parameter(struct janus_simulation *simulation, int64_t m, const double *tx, const double *ty, double *u)`
+"""
+function janus_simulation_order_parameter(simulation, m, tx, ty, u)
+    ccall((:janus_simulation_order_parameter, libjanus), janus_status, (Ptr{janus_simulation}, Int64, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}), simulation, m, tx, ty, u)
+end
+
+"""
+    janus_simulation_fluid_velocity(simulation, m, tx, ty, ux, uy)
+
+The fluid velocity `(ux[k], uy[k])` (nm/ns) at the `m` targets
+`(tx[k], ty[k])`, background flow included; a target inside a particle
+gets that particle's rigid velocity. Needs hydrodynamics switched on.
+Allocates temporarily.
+
+Errors: INVALID_PARAMETER (hydrodynamics off), NON_FINITE, NULL_POINTER.
+
+# Safety
+`simulation` must be NULL or a live handle; `tx, ty` NULL or readable
+and `ux, uy` NULL or writable for `m` doubles.
+
+C: `janus_status janus_simulation_fluid_velocity(struct janus_simulation *simulation, int64_t m, const double *tx, const double *ty, double *ux, double *uy)`
+"""
+function janus_simulation_fluid_velocity(simulation, m, tx, ty, ux, uy)
+    ccall((:janus_simulation_fluid_velocity, libjanus), janus_status, (Ptr{janus_simulation}, Int64, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}), simulation, m, tx, ty, ux, uy)
+end
+
+"""
+    janus_status_message(status)
+
+The static message of `status`, NUL-terminated; never NULL, never to be freed.
+An unknown value gives "unknown status".
+
+C: `const char *janus_status_message(int32_t status)`
+"""
+function janus_status_message(status)
+    ccall((:janus_status_message, libjanus), Ptr{Cchar}, (Int32,), status)
+end
+
+"""
+    janus_last_error_message(buf, len)
+
+Copies the detail of the last failure on the calling thread (for example
+"particles 0 and 1 overlap") into `buf`, NUL-terminated and truncated to
+`len` bytes, like `snprintf`. Returns the length of the full message
+without its NUL (0 when no call on this thread has failed). `buf` may be
+NULL when `len` is 0, to query the length.
+
+# Safety
+`buf` must be NULL or point to `len` writable bytes.
+
+C: `size_t janus_last_error_message(char *buf, size_t len)`
+"""
+function janus_last_error_message(buf, len)
+    ccall((:janus_last_error_message, libjanus), Csize_t, (Ptr{Cchar}, Csize_t), buf, len)
+end
+
+"""
+    janus_params_default(params)
+
+Fills `*params` with the paper's parameters. Set
+`params->struct_size = sizeof(janus_params)` first: exactly that many
+bytes are written (an older header's shorter struct receives its prefix).
+
+Errors: NULL_POINTER, BAD_STRUCT_SIZE (`struct_size` 0, unset, cutting a
+field or larger than this library's struct); then nothing is written.
+
+# Safety
+`params` must be NULL or point to `struct_size` writable bytes.
+
+C: `janus_status janus_params_default(struct janus_params *params)`
+"""
+function janus_params_default(params)
+    ccall((:janus_params_default, libjanus), janus_status, (Ptr{janus_params},), params)
+end
+
+"""
+    janus_options_default(options)
+
+Fills `*options` with the defaults. Set
+`options->struct_size = sizeof(janus_options)` first; errors and bytes
+written as for `janus_params_default`.
+
+# Safety
+`options` must be NULL or point to `struct_size` writable bytes.
+
+C: `janus_status janus_options_default(struct janus_options *options)`
+"""
+function janus_options_default(options)
+    ccall((:janus_options_default, libjanus), janus_status, (Ptr{janus_options},), options)
+end
+
+"""
+    janus_gmres_params_default(params)
+
+Fills `*params` with the GMRES defaults. Set
+`params->struct_size = sizeof(janus_gmres_params)` first; errors and
+bytes written as for `janus_params_default`.
+
+# Safety
+`params` must be NULL or point to `struct_size` writable bytes.
+
+C: `janus_status janus_gmres_params_default(struct janus_gmres_params *params)`
+"""
+function janus_gmres_params_default(params)
+    ccall((:janus_gmres_params_default, libjanus), janus_status, (Ptr{janus_gmres_params},), params)
+end
+
+"""
+    janus_gmres_info_default(info)
+
+Prepares `*info` for `janus_gmres` (values zero). Set
+`info->struct_size = sizeof(janus_gmres_info)` first; errors and bytes
+written as for `janus_params_default`.
+
+# Safety
+`info` must be NULL or point to `struct_size` writable bytes.
+
+C: `janus_status janus_gmres_info_default(struct janus_gmres_info *info)`
+"""
+function janus_gmres_info_default(info)
+    ccall((:janus_gmres_info_default, libjanus), janus_status, (Ptr{janus_gmres_info},), info)
+end
+
+"""
+    janus_step_report_default(report)
+
+Prepares `*report` for `janus_simulation_step` (iterations -1, the rest
+zero). Set `report->struct_size = sizeof(janus_step_report)` first;
+errors and bytes written as for `janus_params_default`.
+
+# Safety
+`report` must be NULL or point to `struct_size` writable bytes.
+
+C: `janus_status janus_step_report_default(struct janus_step_report *report)`
+"""
+function janus_step_report_default(report)
+    ccall((:janus_step_report_default, libjanus), janus_status, (Ptr{janus_step_report},), report)
+end
+
+"""
+    janus_diagnostics_default(diagnostics)
+
+Prepares `*diagnostics` for `janus_simulation_diagnostics`. Set
+`diagnostics->struct_size = sizeof(janus_diagnostics)` first; errors and
+bytes written as for `janus_params_default`.
+
+# Safety
+`diagnostics` must be NULL or point to `struct_size` writable bytes.
+
+C: `janus_status janus_diagnostics_default(struct janus_diagnostics *diagnostics)`
+"""
+function janus_diagnostics_default(diagnostics)
+    ccall((:janus_diagnostics_default, libjanus), janus_status, (Ptr{janus_diagnostics},), diagnostics)
+end
+
+end # module JanusABI
