@@ -596,6 +596,13 @@ mod tests {
             );
             assert_eq!(buf.0, before, "size {size}");
         }
+        let mut text = [0u8; 256];
+        let len = unsafe { crate::status::janus_last_error_message(text.as_mut_ptr().cast(), 256) };
+        let text = core::str::from_utf8(&text[..len.min(255)]).unwrap();
+        assert!(
+            text.contains("options.struct_size") && text.contains("sizeof(janus_options)"),
+            "{text}"
+        );
         let null = core::ptr::null_mut();
         assert_eq!(
             unsafe { janus_options_default(null) },
