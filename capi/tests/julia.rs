@@ -126,6 +126,23 @@ fn zero(ty: &str) -> &'static str {
 
 /// `examples/julia/JanusABI.jl` from the header.
 fn generate(h: &Header) -> String {
+    // C keeps structs, typedefs and functions apart only by convention;
+    // Julia has one namespace.
+    let mut names: Vec<&str> = (h.constants().iter().map(|c| c.name.as_str()))
+        .chain(h.enums.iter().map(|e| e.name.as_str()))
+        .chain(h.opaque.iter().map(|o| o.0.as_str()))
+        .chain(h.callbacks.iter().map(|c| c.name.as_str()))
+        .chain(h.structs.iter().map(|s| s.name.as_str()))
+        .chain(h.functions.iter().map(|f| f.name.as_str()))
+        .collect();
+    let count = names.len();
+    names.sort();
+    names.dedup();
+    assert_eq!(
+        names.len(),
+        count,
+        "two declarations of janus.h share a name"
+    );
     let mut o = String::from(
         "# JanusABI.jl -- the low-level Julia binding of the janus C ABI, generated\n\
 # from include/janus.h by capi/tests/julia.rs; do not edit. Regenerate with:\n\
