@@ -43,14 +43,16 @@ pub use structs::*;
 /// that many bytes (BAD_STRUCT_SIZE, nothing written, for 0 or an unknown
 /// size). 1 wrote the library's whole struct and set `struct_size` itself,
 /// which overran an older caller's shorter struct. A binary built for ABI 1
-/// does not set `struct_size` before `janus_*_default`: against this
-/// library that call returns BAD_STRUCT_SIZE and writes nothing (a zeroed
-/// struct always; an uninitialised one unless its first 8 bytes happen to
-/// equal an accepted size, when that prefix is filled and the fields the
-/// caller sets beyond it are ignored), and a create or step that reads the
-/// unfilled struct fails with BAD_STRUCT_SIZE too. Such a program keeps
-/// working once it sets `struct_size = sizeof(...)` before each
-/// `janus_*_default` and is rebuilt.
+/// usually leaves `struct_size` unset before `janus_*_default` (ABI 1 did
+/// not ask for it; one that set it to `sizeof` works unchanged). Against
+/// this library that call then returns BAD_STRUCT_SIZE and writes nothing:
+/// always for a zeroed struct, and for an uninitialised one unless its
+/// first 8 bytes happen to equal an accepted size, when that prefix is
+/// filled (the fields the caller sets beyond it are ignored, and a size
+/// beyond the caller's struct overruns it as ABI 1 did). A create or
+/// step that reads the unfilled struct fails with BAD_STRUCT_SIZE too.
+/// Setting `struct_size = sizeof(...)` before each `janus_*_default` and
+/// rebuilding is all such a program needs.
 pub const JANUS_ABI_VERSION: u32 = 2;
 
 /// The library's version, "major.minor.patch", NUL-terminated and static.
