@@ -35,6 +35,11 @@ module janus
   integer(c_int32_t), parameter :: JANUS_STATUS_OVERLAP = 11
   integer(c_int32_t), parameter :: JANUS_STATUS_NO_CONVERGENCE = 12
   integer(c_int32_t), parameter :: JANUS_STATUS_THREAD_POOL = 13
+  integer(c_int32_t), parameter :: JANUS_STATUS_OUT_OF_MEMORY = 14
+  integer(c_int32_t), parameter :: JANUS_STATUS_REENTRANT = 15
+
+  ! The most threads a handle's pool may have (janus_options%threads).
+  integer(c_int64_t), parameter :: JANUS_MAX_THREADS = 256
 
   integer(c_int64_t), parameter :: JANUS_FLOW_NONE = 0
   integer(c_int64_t), parameter :: JANUS_FLOW_SHEAR = 1
@@ -211,6 +216,17 @@ module janus
       integer(c_int64_t), value :: nb
       integer(c_size_t), intent(out) :: bytes
       integer(c_int32_t) :: janus_simulation_workspace_size
+    end function
+
+    function janus_simulation_workspace_size_for(params, options, nb, x, y, theta, b, radius, &
+        bytes) bind(c, name="janus_simulation_workspace_size_for")
+      import :: c_int32_t, c_int64_t, c_size_t, c_double, janus_params, janus_options
+      type(janus_params), intent(in) :: params
+      type(janus_options), intent(in) :: options
+      integer(c_int64_t), value :: nb
+      real(c_double), intent(in) :: x(*), y(*), theta(*), b(*), radius(*)
+      integer(c_size_t), intent(out) :: bytes
+      integer(c_int32_t) :: janus_simulation_workspace_size_for
     end function
 
     function janus_simulation_create_in(params, options, nb, x, y, theta, b, radius, memory, &

@@ -62,6 +62,13 @@
 #define JANUS_ABI_VERSION 1
 
 /**
+ * The most threads a handle's pool may have (`janus_options.threads`).
+ * More threads than cores never helps (results are the same for every
+ * count); the cap bounds the time and memory a pool's creation takes.
+ */
+#define JANUS_MAX_THREADS 256
+
+/**
  * The outcome of a call. `JANUS_STATUS_OK` (0) is success; every other value
  * names one kind of failure. After a failure the handle is unchanged and
  * usable, except after `JANUS_STATUS_PANIC`, which poisons it (every later
@@ -130,6 +137,17 @@ enum janus_status
    * The thread pool of a handle could not be created.
    */
   JANUS_STATUS_THREAD_POOL = 13,
+  /**
+   * Memory could not be had: the size of what was asked overflows the
+   * address space, or the system refused to reserve it. Nothing was made.
+   */
+  JANUS_STATUS_OUT_OF_MEMORY = 14,
+  /**
+   * The handle is inside a call that has not returned: a flow callback
+   * called back into its own handle, or two threads used one handle at
+   * once. The call did nothing; the handle stays usable.
+   */
+  JANUS_STATUS_REENTRANT = 15,
 };
 #ifndef __cplusplus
 #if __STDC_VERSION__ >= 202311L
@@ -204,7 +222,9 @@ typedef int64_t janus_layer;
  * every buffer a step needs, and its own thread pool. Made by
  * `janus_simulation_create` or `janus_simulation_create_in`; free it with
  * `janus_simulation_free`. One handle must not be used from two threads at
- * once; distinct handles are independent and may be stepped concurrently.
+ * once (such a call, like one from the handle's own flow callback, is
+ * refused with `JANUS_STATUS_REENTRANT`); distinct handles are independent
+ * and may be stepped concurrently.
  */
 typedef struct janus_simulation janus_simulation;
 
@@ -366,8 +386,10 @@ typedef struct janus_options {
   void *flow_user;
   /**
    * Threads of the handle's own pool: 1 runs serially, 0 lets the pool
-   * choose (RAYON_NUM_THREADS or the number of CPUs), k > 1 uses k.
-   * Results are bit for bit the same for every count. Default 1.
+   * choose (RAYON_NUM_THREADS or the number of CPUs, at most
+   * `JANUS_MAX_THREADS`), k in 2..=`JANUS_MAX_THREADS` uses k; anything
+   * else is INVALID_PARAMETER. Results are bit for bit the same for every
+   * count. Default 1.
    */
   int64_t threads;
   /**
@@ -517,7 +539,7 @@ typedef struct janus_diagnostics {
 /**
  * Every status, in order of value.
  */
-#define janus_status_ALL { janus_status_Ok, janus_status_NullPointer, janus_status_BadStructSize, janus_status_Panic, janus_status_BufferTooSmall, janus_status_BadPointCount, janus_status_NoParticles, janus_status_LengthMismatch, janus_status_NonFinite, janus_status_NonPositive, janus_status_InvalidParameter, janus_status_Overlap, janus_status_NoConvergence, janus_status_ThreadPool, }
+#define janus_status_ALL { janus_status_Ok, janus_status_NullPointer, janus_status_BadStructSize, janus_status_Panic, janus_status_BufferTooSmall, janus_status_BadPointCount, janus_status_NoParticles, janus_status_LengthMismatch, janus_status_NonFinite, janus_status_NonPositive, janus_status_InvalidParameter, janus_status_Overlap, janus_status_NoConvergence, janus_status_ThreadPool, janus_status_OutOfMemory, janus_status_Reentrant, }
 
 #ifdef __cplusplus
 extern "C" {
@@ -706,8 +728,14 @@ janus_status janus_adams_bashforth2(int64_t n,
  * handle; free it with `janus_simulation_free`. On failure `*out` is left
  * unchanged.
  *
+ * Every buffer is allocated before the pairwise checks, by reservations
+ * that can fail: a count too large for the memory at hand is
+ * OUT_OF_MEMORY at once (with `options.tolerance`, after the knob's scan of
+ * every pair, O(nb^2)).
+ *
  * Errors: NULL_POINTER, BAD_STRUCT_SIZE, NO_PARTICLES (`nb <= 0`),
- * BAD_POINT_COUNT, NON_FINITE, NON_POSITIVE, OVERLAP, INVALID_PARAMETER,
+ * BAD_POINT_COUNT, NON_FINITE, NON_POSITIVE, OVERLAP, INVALID_PARAMETER
+ * (also `options.threads` outside 0..=JANUS_MAX_THREADS), OUT_OF_MEMORY,
  * THREAD_POOL.
  *
  * # Safety
@@ -726,12 +754,21 @@ janus_status janus_simulation_create(const struct janus_params *params,
 
 /**
  * The bytes `janus_simulation_create_in` needs for `nb` particles with
- * these `params` and `options`, written to `*bytes`. The size depends on
- * `nb`, `options.points`, `options.gmres_restart`, the effects switched on
- * and whether there is a background flow; it covers any alignment of the
- * caller's buffer.
+ * these `params` and `options`, written to `*bytes`: computed from the
+ * counts in closed form (constant time; nothing is made), exact up to the
+ * alignment of the caller's buffer, which it covers (at most 7 bytes per
+ * buffer, a few hundred in all). It depends on `nb`, `options.points`,
+ * `options.gmres_restart`, the effects switched on and the kind of
+ * background flow. With hydrophobic attraction on, it grows as
+ * `8 (points^2 + 10) nb^2` bytes: the screened-Laplace interaction matrix,
+ * its coarse matrix and the force stage's mode counts. With the accuracy
+ * knob (`options.tolerance > 0`) the points depend on the particles' closest
+ * pair and radii: ask `janus_simulation_workspace_size_for`, which reads
+ * them.
  *
- * Errors: those of `janus_simulation_create` that do not need the particles.
+ * Errors: those of `janus_simulation_create` that do not need the
+ * particles; INVALID_PARAMETER with `options.tolerance > 0`; OUT_OF_MEMORY
+ * when the size overflows `size_t`.
  *
  * # Safety
  * `params` and `options` must be NULL or valid for their `struct_size`;
@@ -743,10 +780,38 @@ janus_status janus_simulation_workspace_size(const struct janus_params *params,
                                              size_t *bytes);
 
 /**
+ * The bytes `janus_simulation_create_in` needs for these particles (as
+ * for `janus_simulation_create`), `params` and `options`, written to
+ * `*bytes`: exact for every option, the accuracy knob included (whose
+ * choice of points it makes from the particles, as creation does: O(nb^2)
+ * with the knob, constant time without). A creation in a buffer of this
+ * size with the same arguments fits. Without the knob it equals
+ * `janus_simulation_workspace_size`, and the particles are not read
+ * beyond their pointers.
+ *
+ * Errors: those of `janus_simulation_workspace_size`, but not
+ * INVALID_PARAMETER for the knob; with the knob, those of the particles.
+ *
+ * # Safety
+ * As for `janus_simulation_create`; `bytes` NULL or valid for a write.
+ */
+janus_status janus_simulation_workspace_size_for(const struct janus_params *params,
+                                                 const struct janus_options *options,
+                                                 int64_t nb,
+                                                 const double *x,
+                                                 const double *y,
+                                                 const double *theta,
+                                                 const double *b,
+                                                 const double *radius,
+                                                 size_t *bytes);
+
+/**
  * Creates a simulation that lives in the caller's buffer `memory[0..bytes]`
  * (any alignment), which must hold at least what
- * `janus_simulation_workspace_size` reported. Arguments and errors as for
- * `janus_simulation_create`, and BUFFER_TOO_SMALL. The handle `*out` points
+ * `janus_simulation_workspace_size_for` (or, without the accuracy knob,
+ * `janus_simulation_workspace_size`) reported. Arguments and errors as for
+ * `janus_simulation_create`, and BUFFER_TOO_SMALL (refused before anything
+ * is carved). The handle `*out` points
  * into `memory`; every buffer of the simulation is carved from it, and a
  * step allocates nothing. The handle's thread pool (a few hundred bytes of
  * bookkeeping and its threads) is made by the system. Free the handle with
@@ -773,7 +838,9 @@ janus_status janus_simulation_create_in(const struct janus_params *params,
 /**
  * Frees a handle made by `janus_simulation_create` or
  * `janus_simulation_create_in` (after which the caller's memory is free
- * again). NULL is ignored. The handle must not be used afterwards.
+ * again). NULL is ignored. The handle must not be used afterwards. A
+ * handle inside a call (freed from its own flow callback) is not freed:
+ * the last error is then JANUS_STATUS_REENTRANT.
  *
  * # Safety
  * `simulation` must be NULL or a live handle, not used elsewhere.

@@ -2,8 +2,6 @@
 //! kernel's [`Error`] for the first offending value, before anything is
 //! written.
 
-use alloc::vec::Vec;
-
 use crate::Error;
 
 /// `s` is non-empty and every entry finite; returns its length.
@@ -50,20 +48,6 @@ pub(crate) fn length(expected: usize, found: usize) -> Result<(), Error> {
         true => Ok(()),
         false => Err(Error::LengthMismatch { expected, found }),
     }
-}
-
-/// A zeroed buffer of `len` values (`None`: the size overflowed), or an error
-/// when memory for it cannot be had: an oversized problem is reported, not
-/// aborted on.
-pub(crate) fn zeros(len: Option<usize>) -> Result<Vec<f64>, Error> {
-    const TOO_LARGE: Error = Error::InvalidParameter {
-        what: "problem too large: its workspace cannot be allocated",
-    };
-    let len = len.ok_or(TOO_LARGE)?;
-    let mut v = Vec::new();
-    v.try_reserve_exact(len).map_err(|_| TOO_LARGE)?;
-    v.resize(len, 0.0);
-    Ok(v)
 }
 
 /// A scalar that must be finite and strictly positive.

@@ -26,6 +26,9 @@ pub enum Error {
     NoConvergence { iterations: usize, residual: f64 },
     /// A caller-provided workspace is smaller than the size query asked for.
     WorkspaceTooSmall { needed: usize, given: usize },
+    /// Memory for a buffer could not be reserved: `bytes` of it (`None`: its
+    /// size overflows the address space). Nothing was made.
+    OutOfMemory { bytes: Option<usize> },
 }
 
 impl fmt::Display for Error {
@@ -53,6 +56,13 @@ impl fmt::Display for Error {
             Error::WorkspaceTooSmall { needed, given } => write!(
                 f,
                 "workspace too small: {needed} values needed, {given} given"
+            ),
+            Error::OutOfMemory { bytes: Some(bytes) } => {
+                write!(f, "out of memory: {bytes} bytes could not be reserved")
+            }
+            Error::OutOfMemory { bytes: None } => write!(
+                f,
+                "out of memory: the problem's size overflows the address space"
             ),
         }
     }

@@ -3,12 +3,13 @@
 //! (and again by [`Simulation::refine`], between steps).
 //! [`Simulation::step`] (in [`crate::step`]) allocates nothing.
 
-use alloc::vec;
 use alloc::vec::Vec;
 
 use crate::accuracy::{resolve, Accuracy};
+use crate::buffer::{copied, zeros, Footprint};
 use crate::check::{finite_of_length, length, positive};
 use crate::flow::Flow;
+use crate::geometry::fourier::check_points;
 use crate::geometry::{Disks, Fourier};
 use crate::solve::GmresParams;
 use crate::stokes::MobilityWorkspace;
@@ -62,6 +63,24 @@ pub struct Options {
     /// ([`crate::accuracy`]), replacing the values given here;
     /// [`Simulation::options`] then shows the chosen ones. Default `None`.
     pub accuracy: Option<Accuracy>,
+}
+
+impl Options {
+    /// These options with the accuracy knob's choice for `disks`
+    /// ([`crate::accuracy::resolve`]: `points`, `gmres.tol` and `series_tol`
+    /// replaced); unchanged without the knob. Checks the disks first (with
+    /// the knob: O(Nb^2), every pair).
+    pub fn resolved(&self, disks: &Disks) -> Result<Options, Error> {
+        let Some(accuracy) = &self.accuracy else {
+            return Ok(*self);
+        };
+        let chosen = resolve(accuracy, disks)?;
+        let mut options = *self;
+        options.points = chosen.points;
+        options.gmres.tol = chosen.gmres_tol;
+        options.series_tol = chosen.series_tol;
+        Ok(options)
+    }
 }
 
 impl Default for Options {
@@ -192,16 +211,16 @@ pub struct Dynamics {
 }
 
 impl Dynamics {
-    fn zeros(nb: usize) -> Self {
-        Dynamics {
-            fx: vec![0.0; nb],
-            fy: vec![0.0; nb],
-            torque: vec![0.0; nb],
-            vx: vec![0.0; nb],
-            vy: vec![0.0; nb],
-            omega: vec![0.0; nb],
+    fn zeros(nb: usize) -> Result<Self, Error> {
+        Ok(Dynamics {
+            fx: zeros(Some(nb))?,
+            fy: zeros(Some(nb))?,
+            torque: zeros(Some(nb))?,
+            vx: zeros(Some(nb))?,
+            vy: zeros(Some(nb))?,
+            omega: zeros(Some(nb))?,
             energy: Energy::default(),
-        }
+        })
     }
 }
 
@@ -221,19 +240,19 @@ pub(crate) struct StateBuffers {
 }
 
 impl StateBuffers {
-    fn new(particles: &Particles) -> Self {
-        let nb = particles.x.len();
-        StateBuffers {
+    fn new(particles: &Particles) -> Result<Self, Error> {
+        let nb = Some(particles.x.len());
+        Ok(StateBuffers {
             time: 0.0,
             steps: 0,
-            x: particles.x.to_vec(),
-            y: particles.y.to_vec(),
-            theta: particles.theta.to_vec(),
+            x: copied(particles.x)?,
+            y: copied(particles.y)?,
+            theta: copied(particles.theta)?,
             previous_dt: None,
-            vx: vec![0.0; nb],
-            vy: vec![0.0; nb],
-            omega: vec![0.0; nb],
-        }
+            vx: zeros(nb)?,
+            vy: zeros(nb)?,
+            omega: zeros(nb)?,
+        })
     }
 
     fn view(&self) -> StateView<'_> {
@@ -281,6 +300,24 @@ pub(crate) struct Scratch {
     pub flow_y: Vec<f64>,
     /// The state after the step, before it is accepted.
     pub next: StateBuffers,
+}
+
+/// The checks of a simulation's setup that need no particles: the
+/// parameters' and options' ranges and the flow.
+fn check_setup(params: &Params, options: &Options, flow: &Flow) -> Result<(), Error> {
+    params.validate()?;
+    check_points(options.points)?;
+    options.gmres.validate()?;
+    crate::yukawa::stress::check_series_tol(options.series_tol)?;
+    flow.validate()
+}
+
+/// The length of the background-flow buffers: `N Nb` with a flow, else 0.
+fn flow_len(flow: &Flow, n: usize, nb: usize) -> Option<usize> {
+    match flow.is_none() {
+        true => Some(0),
+        false => n.checked_mul(nb),
+    }
 }
 
 /// A suspension of Janus particles and the means to advance it.
@@ -332,25 +369,20 @@ impl Simulation {
     ) -> Result<Self, Error> {
         params.validate()?;
         let disks = particles.disks();
-        disks.validate()?;
-        let mut options = options;
-        if let Some(accuracy) = &options.accuracy {
-            let chosen = resolve(accuracy, &disks)?;
-            options.points = chosen.points;
-            options.gmres.tol = chosen.gmres_tol;
-            options.series_tol = chosen.series_tol;
-        }
-        options.gmres.validate()?;
-        crate::yukawa::stress::check_series_tol(options.series_tol)?;
-        flow.validate()?;
-        let fourier = Fourier::new(options.points)?;
+        let options = match options.accuracy {
+            // The knob needs valid disks to choose from.
+            Some(_) => options.resolved(&disks)?,
+            None => options,
+        };
+        check_setup(&params, &options, flow)?;
         let nb = disks.len();
-        finite_of_length("b", particles.b, nb)?;
+        if nb == 0 {
+            return Err(Error::NoParticles);
+        }
         let n = options.points;
         let effects = options.effects;
-        if !effects.hydrodynamics {
-            crate::stokes::isolated::check_radii(particles.radius)?;
-        }
+        // Every buffer before the pairwise checks, the largest first: a
+        // problem too large for memory fails at once, before O(Nb^2) work.
         let (yukawa, forces) = match effects.hydrophobic {
             true => (
                 Some(ScreenedLaplace::new(n, nb, options.gmres)?),
@@ -362,34 +394,89 @@ impl Simulation {
             true => Some(MobilityWorkspace::new(n, nb, options.gmres)?),
             false => None,
         };
-        let flow_len = if flow.is_none() { 0 } else { nb * n };
-        let state = StateBuffers::new(&particles);
-        let next = state.clone();
-        Ok(Simulation {
+        let flow_len = flow_len(flow, n, nb);
+        let sim = Simulation {
             params,
             options,
             flow: Flow::None,
-            b: particles.b.to_vec(),
-            radius: particles.radius.to_vec(),
-            reference_x: particles.x.to_vec(),
-            reference_y: particles.y.to_vec(),
-            state,
-            dynamics: Dynamics::zeros(nb),
+            b: copied(particles.b)?,
+            radius: copied(particles.radius)?,
+            reference_x: copied(particles.x)?,
+            reference_y: copied(particles.y)?,
+            state: StateBuffers::new(&particles)?,
+            dynamics: Dynamics::zeros(nb)?,
             fresh: false,
             last_report: Default::default(),
-            fourier,
+            fourier: Fourier::new(n)?,
             yukawa,
             mobility,
             scratch: Scratch {
-                hydrophobic: vec![0.0; VALUES_PER_DISK * nb],
+                hydrophobic: zeros(nb.checked_mul(VALUES_PER_DISK))?,
                 forces,
-                repulsion_x: vec![0.0; nb],
-                repulsion_y: vec![0.0; nb],
-                flow_x: vec![0.0; flow_len],
-                flow_y: vec![0.0; flow_len],
-                next,
+                repulsion_x: zeros(Some(nb))?,
+                repulsion_y: zeros(Some(nb))?,
+                flow_x: zeros(flow_len)?,
+                flow_y: zeros(flow_len)?,
+                next: StateBuffers::new(&particles)?,
             },
-        })
+        };
+        disks.validate()?;
+        finite_of_length("b", particles.b, nb)?;
+        if !effects.hydrodynamics {
+            crate::stokes::isolated::check_radii(particles.radius)?;
+        }
+        Ok(sim)
+    }
+
+    /// The memory [`Simulation::new`] allocates for `nb` particles under
+    /// `params`, `options` and `flow`, from the counts alone: closed form,
+    /// constant time, nothing allocated. Exact: every buffer is one
+    /// allocation of the size counted here (the tables of the screened
+    /// Laplace solve, `8 (N Nb)^2` bytes of its interaction matrix, and of the
+    /// force stage, with hydrophobic attraction; the mobility solve's with
+    /// hydrodynamics; the state and the step's scratch). With the accuracy
+    /// knob the points depend on the particles: pass the options
+    /// [`Options::resolved`] for them. Errors: those of [`Simulation::new`]
+    /// that need no particles, and [`Error::OutOfMemory`] with no size when
+    /// the size overflows.
+    pub fn footprint(
+        params: &Params,
+        options: &Options,
+        flow: &Flow,
+        nb: usize,
+    ) -> Result<Footprint, Error> {
+        check_setup(params, options, flow)?;
+        if nb == 0 {
+            return Err(Error::NoParticles);
+        }
+        let (n, effects, restart) = (options.points, options.effects, options.gmres.restart);
+        let of_nb = || Footprint::of::<f64>(nb);
+        let state = || Footprint::total([of_nb(), of_nb(), of_nb(), of_nb(), of_nb(), of_nb()]);
+        let flow_buffer = || Footprint::of::<f64>(flow_len(flow, n, nb)?);
+        let total = Footprint::total([
+            match effects.hydrophobic {
+                true => Footprint::total([
+                    ScreenedLaplace::footprint(n, nb, restart),
+                    ForceWorkspace::footprint(n, nb),
+                ]),
+                false => Some(Footprint::default()),
+            },
+            match effects.hydrodynamics {
+                true => MobilityWorkspace::footprint(n, nb, restart),
+                false => Some(Footprint::default()),
+            },
+            // b, radius, the reference positions, the state, the dynamics
+            Footprint::total([of_nb(), of_nb(), of_nb(), of_nb()]),
+            state(),
+            state(),
+            Fourier::footprint(n),
+            // the scratch: hydrophobic values, repulsion, flow, next state
+            nb.checked_mul(VALUES_PER_DISK)
+                .and_then(Footprint::of::<f64>),
+            Footprint::total([of_nb(), of_nb(), flow_buffer(), flow_buffer()]),
+            state(),
+        ]);
+        total.ok_or(Error::OutOfMemory { bytes: None })
     }
 
     /// Number of particles.

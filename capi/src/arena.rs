@@ -17,10 +17,14 @@
 //! refuses a creation that spilled (`JANUS_STATUS_BUFFER_TOO_SMALL`), so an
 //! accepted handle lives entirely in the caller's buffer.
 //!
-//! The size query runs the same creation with a [`Measure`] installed
-//! instead: allocations come from the system and each adds `size + align - 1`
-//! bytes to the tally, an upper bound on what bumping needs whatever the
-//! alignment of the caller's buffer.
+//! The size query computes what bumping needs in closed form (the kernel's
+//! footprints: `size + align - 1` bytes per allocation, an upper bound
+//! whatever the alignment of the caller's buffer). The tests check it against
+//! a [`Measure`]: the same creation with every allocation coming from the
+//! system and adding `size + align - 1` bytes to a tally.
+//!
+//! [`try_box`] is the library's fallible `Box::new`: a failed allocation is
+//! `JANUS_STATUS_OUT_OF_MEMORY`, never an abort.
 //!
 //! The thread-local mode is a `const`-initialised `Cell` of a `Copy` value:
 //! reading it never allocates and needs no destructor. The registry is an
@@ -33,6 +37,8 @@ use core::ptr::{self, null_mut};
 use core::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::Mutex;
+
+use crate::status::{fail, janus_status};
 
 /// The header of a caller's buffer, at its first suitably aligned byte.
 pub(crate) struct Region {
@@ -48,7 +54,8 @@ pub(crate) struct Region {
     next: *mut Region,
 }
 
-/// The tally of a size query.
+/// The tally of a measured creation.
+#[cfg(test)]
 pub(crate) struct Measure {
     bytes: usize,
 }
@@ -58,6 +65,7 @@ pub(crate) struct Measure {
 enum Mode {
     System,
     Bump(*mut Region),
+    #[cfg(test)]
     Measure(*mut Measure),
 }
 
@@ -111,6 +119,7 @@ unsafe impl GlobalAlloc for Allocator {
         ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
         match mode() {
             Mode::System => unsafe { System.alloc(layout) },
+            #[cfg(test)]
             Mode::Measure(m) => {
                 // SAFETY: the measure outlives its installation (see `measured`).
                 unsafe { (*m).bytes += layout.size() + layout.align() - 1 };
@@ -206,10 +215,33 @@ pub(crate) fn on_system_heap<R>(f: impl FnOnce() -> R) -> R {
 /// Runs `f` and returns, with its result, an upper bound on the bytes a
 /// region must offer for the allocations `f` makes on this thread, header
 /// included.
+#[cfg(test)]
 pub(crate) fn measured<R>(f: impl FnOnce() -> R) -> (R, usize) {
     let mut m = Measure { bytes: 0 };
     let r = with_mode(Mode::Measure(&mut m), f);
     (r, HEADER_BYTES + m.bytes)
+}
+
+/// `Box::new(value)`, with a failed allocation a status instead of an abort.
+pub(crate) fn try_box<T>(value: T) -> Result<Box<T>, janus_status> {
+    let layout = Layout::new::<T>();
+    if layout.size() == 0 {
+        return Ok(Box::new(value));
+    }
+    // SAFETY: a layout of non-zero size.
+    let p = unsafe { std::alloc::alloc(layout) }.cast::<T>();
+    if p.is_null() {
+        return Err(fail(
+            janus_status::OutOfMemory,
+            format_args!("{} bytes could not be reserved", layout.size()),
+        ));
+    }
+    // SAFETY: `p` is a fresh allocation of `T`'s layout from the global
+    // allocator, which `Box` frees with the same layout.
+    unsafe {
+        p.write(value);
+        Ok(Box::from_raw(p))
+    }
 }
 
 /// A registered region over a caller's buffer.

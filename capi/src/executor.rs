@@ -18,6 +18,8 @@ use std::sync::{Arc, Condvar, Mutex, MutexGuard};
 use std::thread::JoinHandle;
 
 use crate::arena;
+use crate::status::{fail, janus_status};
+use crate::structs::JANUS_MAX_THREADS;
 
 /// A job borrowed from a waiting caller, its lifetime erased.
 struct Job(*mut (dyn FnMut() + Send + 'static));
@@ -90,18 +92,48 @@ pub(crate) struct Executor {
     channel: Arc<Channel>,
 }
 
+/// The pool size for `options.threads` (header: 0 is RAYON_NUM_THREADS or
+/// the number of CPUs, capped at [`JANUS_MAX_THREADS`]; 1 to the cap as
+/// given); anything else is refused at once.
+pub(crate) fn thread_count(requested: i64) -> Result<usize, janus_status> {
+    match requested {
+        0 => {
+            let from_env = std::env::var_os("RAYON_NUM_THREADS")
+                .and_then(|v| v.to_str()?.parse::<usize>().ok())
+                .filter(|&k| k > 0);
+            let cpus = || std::thread::available_parallelism().map_or(1, |k| k.get());
+            Ok(from_env.unwrap_or_else(cpus).min(JANUS_MAX_THREADS as usize))
+        }
+        1..=JANUS_MAX_THREADS => Ok(requested as usize),
+        _ => Err(fail(
+            janus_status::InvalidParameter,
+            format_args!(
+                "options.threads = {requested} is outside 0..={JANUS_MAX_THREADS} (JANUS_MAX_THREADS)"
+            ),
+        )),
+    }
+}
+
 impl Executor {
-    /// A pool of `threads` threads (0: rayon's default), on the system heap.
-    pub(crate) fn new(threads: usize) -> Result<Self, rayon::ThreadPoolBuildError> {
+    /// A pool of `threads` threads (from [`thread_count`]), on the system heap.
+    pub(crate) fn new(threads: usize) -> Result<Self, janus_status> {
+        let failed = |e: &dyn core::fmt::Display| {
+            fail(
+                janus_status::ThreadPool,
+                format_args!("a pool of {threads} threads: {e}"),
+            )
+        };
         arena::on_system_heap(|| {
             let mut handles = Vec::new();
+            handles.try_reserve_exact(threads).map_err(|e| failed(&e))?;
             let pool = rayon::ThreadPoolBuilder::new()
                 .num_threads(threads)
                 .spawn_handler(|thread| {
                     handles.push(std::thread::Builder::new().spawn(|| thread.run())?);
                     Ok(())
                 })
-                .build()?;
+                .build()
+                .map_err(|e| failed(&e))?;
             // Register every worker with crossbeam's epoch collector now: a
             // worker's first steal from another's deque pins the epoch, and the
             // first pin on a thread allocates its record. Without this, that

@@ -2,8 +2,10 @@
 
 use core::ffi::c_void;
 
+use kernel::buffer::Footprint;
 use kernel::flow::{Flow, VelocityField};
 
+use crate::arena::try_box;
 use crate::status::{fail, janus_status};
 use crate::structs::{janus_flow, janus_options};
 
@@ -29,6 +31,15 @@ impl VelocityField for Callback {
     }
 }
 
+/// The memory of the flow of the options beyond the kernel's: the callback
+/// box, for `JANUS_FLOW_CALLBACK`.
+pub(crate) fn flow_footprint(o: &janus_options) -> Option<Footprint> {
+    match o.flow == janus_flow::Callback as i64 {
+        true => Footprint::of::<Callback>(1),
+        false => Some(Footprint::default()),
+    }
+}
+
 /// The kernel's flow for the options' `flow` fields.
 pub(crate) fn flow_of(o: &janus_options) -> Result<Flow, janus_status> {
     let kind = [
@@ -47,10 +58,10 @@ pub(crate) fn flow_of(o: &janus_options) -> Result<Flow, janus_status> {
             length: o.taylor_green_length,
         }),
         Some(janus_flow::Callback) => match o.flow_callback {
-            Some(f) => Ok(Flow::Custom(Box::new(Callback {
+            Some(f) => Ok(Flow::Custom(try_box(Callback {
                 f,
                 user: o.flow_user,
-            }))),
+            })?)),
             None => Err(fail(
                 janus_status::NullPointer,
                 format_args!("options.flow_callback is NULL with JANUS_FLOW_CALLBACK"),

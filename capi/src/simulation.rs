@@ -1,16 +1,18 @@
 //! The simulation handle: creation (on the heap or in caller memory), steps,
 //! state, forces and velocities, diagnostics and fields.
 
-use core::mem::MaybeUninit;
+use core::cell::UnsafeCell;
+use core::sync::atomic::{AtomicU8, Ordering};
 
+use kernel::buffer::Footprint;
 use kernel::simulation::PreviousView;
 use kernel::solve::GmresParams;
-use kernel::{Accuracy, Effects, Options, Particles, Simulation, StateView};
+use kernel::{Accuracy, Effects, Error, Options, Particles, Simulation, StateView};
 
-use crate::arena;
+use crate::arena::{self, try_box};
 use crate::boundary::{count, guard, input, non_null, output, positive_count, store};
-use crate::executor::Executor;
-use crate::flow::flow_of;
+use crate::executor::{thread_count, Executor};
+use crate::flow::{flow_footprint, flow_of};
 use crate::status::{fail, fail_with, janus_status};
 use crate::structs::{self, janus_diagnostics, janus_options, janus_params, janus_step_report};
 
@@ -18,14 +20,40 @@ use crate::structs::{self, janus_diagnostics, janus_options, janus_params, janus
 /// every buffer a step needs, and its own thread pool. Made by
 /// `janus_simulation_create` or `janus_simulation_create_in`; free it with
 /// `janus_simulation_free`. One handle must not be used from two threads at
-/// once; distinct handles are independent and may be stepped concurrently.
+/// once (such a call, like one from the handle's own flow callback, is
+/// refused with `JANUS_STATUS_REENTRANT`); distinct handles are independent
+/// and may be stepped concurrently.
 pub struct janus_simulation {
+    /// [`IDLE`], [`BUSY`] while a call runs, or [`POISONED`] after a panic.
+    state: AtomicU8,
+    /// Touched only by the call that moved `state` from `IDLE` to `BUSY`.
+    inner: UnsafeCell<Handle>,
+}
+
+/// What a handle holds.
+struct Handle {
     sim: Simulation,
     exec: Executor,
     /// The caller's buffer, for a handle made by `janus_simulation_create_in`.
     region: Option<arena::Carved>,
-    /// Set while an operation runs; stays set if it panicked.
-    poisoned: bool,
+}
+
+/// The states of a handle.
+const IDLE: u8 = 0;
+const BUSY: u8 = 1;
+const POISONED: u8 = 2;
+
+impl janus_simulation {
+    fn new(sim: Simulation, exec: Executor) -> Self {
+        janus_simulation {
+            state: AtomicU8::new(IDLE),
+            inner: UnsafeCell::new(Handle {
+                sim,
+                exec,
+                region: None,
+            }),
+        }
+    }
 }
 
 /// The kernel's options for the C options (counts checked here; the kernel
@@ -112,6 +140,20 @@ struct Recipe {
     params: kernel::Params,
     options: janus_options,
     kernel_options: Options,
+    /// The pool size, from `options.threads`.
+    threads: usize,
+}
+
+/// The status of the kernel's error `e` in making `nb` particles: an
+/// out-of-memory names the count.
+fn creation_error(nb: usize, e: Error) -> janus_status {
+    match e {
+        Error::OutOfMemory { .. } => fail(
+            janus_status::OutOfMemory,
+            format_args!("nb = {nb} particles: {e}"),
+        ),
+        e => fail_with(e),
+    }
 }
 
 impl Recipe {
@@ -129,10 +171,10 @@ impl Recipe {
                 structs::read(options, "options")?,
             )
         };
-        count(o.threads, "options.threads")?;
         Ok(Recipe {
             params: p.to_kernel(),
             kernel_options: kernel_options(&o)?,
+            threads: thread_count(o.threads)?,
             options: o,
         })
     }
@@ -141,63 +183,109 @@ impl Recipe {
     fn simulation(&self, arrays: &Arrays) -> Result<Simulation, janus_status> {
         let flow = flow_of(&self.options)?;
         Simulation::new(self.params, self.kernel_options, flow, arrays.particles())
-            .map_err(fail_with)
+            .map_err(|e| creation_error(arrays.x.len(), e))
+    }
+
+    /// The handle of `arrays` with the pool `exec` (allocating on this
+    /// thread's mode).
+    fn handle(
+        &self,
+        arrays: &Arrays,
+        exec: Executor,
+    ) -> Result<Box<janus_simulation>, janus_status> {
+        let sim = self.simulation(arrays)?;
+        try_box(janus_simulation::new(sim, exec))
     }
 
     /// The handle's thread pool, always on the system heap: its threads
     /// outlive any single call.
     fn executor(&self) -> Result<Executor, janus_status> {
-        // `threads` was checked non-negative by `read`.
-        Executor::new(self.options.threads as usize)
-            .map_err(|e| fail(janus_status::ThreadPool, format_args!("{e}")))
+        Executor::new(self.threads)
     }
 
-    /// An upper bound on the bytes `janus_simulation_create_in` needs for
-    /// `nb` particles: a dry creation of well-separated unit disks (the
-    /// kernel's allocations depend on `nb`, the options and the flow kind
-    /// only), measured.
-    fn bytes_needed(&self, nb: usize) -> Result<usize, janus_status> {
-        let x: Vec<f64> = (0..nb).map(|i| 3.0 * i as f64).collect();
-        let zeros = vec![0.0; nb];
-        let ones = vec![1.0; nb];
-        let arrays = Arrays {
-            x: &x,
-            y: &zeros,
-            theta: &zeros,
-            b: &zeros,
-            radius: &ones,
-        };
-        let (made, bytes) = arena::measured(|| {
-            let sim = self.simulation(&arrays)?;
-            let handle = Box::new(MaybeUninit::<janus_simulation>::uninit());
-            Ok::<_, janus_status>((sim, handle))
-        });
-        made.map(|_| bytes)
+    /// The kernel options for `arrays`: with the accuracy knob, the points,
+    /// GMRES and series tolerances it picks for them.
+    fn options_for(&self, arrays: &Arrays) -> Result<Options, janus_status> {
+        let particles = arrays.particles();
+        self.kernel_options
+            .resolved(&particles.disks())
+            .map_err(fail_with)
+    }
+
+    /// The bytes [`Recipe::handle`] carves from a caller's buffer for `nb`
+    /// particles under `options` (resolved): the kernel's footprint, the
+    /// handle and the flow callback, each at its worst alignment, and the
+    /// region's header. Closed form: constant time, nothing allocated but
+    /// the callback's few bytes.
+    fn bytes_needed(&self, nb: usize, options: &Options) -> Result<usize, janus_status> {
+        let flow = flow_of(&self.options)?;
+        let kernel = Simulation::footprint(&self.params, options, &flow, nb)
+            .map_err(|e| creation_error(nb, e))?;
+        Footprint::total([
+            Some(kernel),
+            Footprint::of::<janus_simulation>(1),
+            flow_footprint(&self.options),
+        ])
+        .and_then(|f| f.carved()?.checked_add(arena::HEADER_BYTES))
+        .ok_or_else(|| creation_error(nb, Error::OutOfMemory { bytes: None }))
     }
 }
 
-/// Runs `f` on the handle at `p`, poisoning it if `f` panics.
+/// Takes the handle at `h` for one call (`IDLE` to `BUSY`); a handle in a
+/// call is refused with REENTRANT, a poisoned one with PANIC.
+fn enter(h: &janus_simulation) -> Result<(), janus_status> {
+    match h
+        .state
+        .compare_exchange(IDLE, BUSY, Ordering::Acquire, Ordering::Acquire)
+    {
+        Ok(_) => Ok(()),
+        Err(POISONED) => Err(fail(
+            janus_status::Panic,
+            format_args!("the handle was poisoned by an earlier panic; free it"),
+        )),
+        Err(_) => Err(fail(
+            janus_status::Reentrant,
+            format_args!(
+                "the handle is inside another call (from its own flow callback, or another thread)"
+            ),
+        )),
+    }
+}
+
+/// Ends a call: the handle is `IDLE` again, or `POISONED` when the call is
+/// unwinding from a panic (its state may be torn).
+struct EndOfCall<'a>(&'a AtomicU8);
+
+impl Drop for EndOfCall<'_> {
+    fn drop(&mut self) {
+        let next = match std::thread::panicking() {
+            true => POISONED,
+            false => IDLE,
+        };
+        self.0.store(next, Ordering::Release);
+    }
+}
+
+/// Runs `f` on the handle at `p`, poisoning it if `f` panics; a call that
+/// arrives while another runs on the handle (from its flow callback) is
+/// refused with REENTRANT and changes nothing.
 ///
 /// # Safety
-/// `p` must be NULL or a live handle not used elsewhere during the call.
+/// `p` must be NULL or a live handle.
 unsafe fn on_handle<F>(p: *mut janus_simulation, f: F) -> janus_status
 where
-    F: FnOnce(&mut janus_simulation) -> Result<(), janus_status>,
+    F: FnOnce(&mut Handle) -> Result<(), janus_status>,
 {
     guard(|| {
         non_null(p, "simulation")?;
-        // SAFETY: a live, exclusively used handle by the caller's contract.
-        let h = unsafe { &mut *p };
-        if h.poisoned {
-            return Err(fail(
-                janus_status::Panic,
-                format_args!("the handle was poisoned by an earlier panic; free it"),
-            ));
-        }
-        h.poisoned = true;
-        let r = f(h);
-        h.poisoned = false;
-        r
+        // SAFETY: a live handle by the caller's contract; only shared
+        // references to it are made, its contents reached through the cell.
+        let h = unsafe { &*p };
+        enter(h)?;
+        let _end = EndOfCall(&h.state);
+        // SAFETY: this call moved the state to BUSY: no other reference to
+        // the contents exists until `_end` drops.
+        f(unsafe { &mut *h.inner.get() })
     })
 }
 
@@ -211,8 +299,14 @@ where
 /// handle; free it with `janus_simulation_free`. On failure `*out` is left
 /// unchanged.
 ///
+/// Every buffer is allocated before the pairwise checks, by reservations
+/// that can fail: a count too large for the memory at hand is
+/// OUT_OF_MEMORY at once (with `options.tolerance`, after the knob's scan of
+/// every pair, O(nb^2)).
+///
 /// Errors: NULL_POINTER, BAD_STRUCT_SIZE, NO_PARTICLES (`nb <= 0`),
-/// BAD_POINT_COUNT, NON_FINITE, NON_POSITIVE, OVERLAP, INVALID_PARAMETER,
+/// BAD_POINT_COUNT, NON_FINITE, NON_POSITIVE, OVERLAP, INVALID_PARAMETER
+/// (also `options.threads` outside 0..=JANUS_MAX_THREADS), OUT_OF_MEMORY,
 /// THREAD_POOL.
 ///
 /// # Safety
@@ -237,26 +331,28 @@ pub unsafe extern "C" fn janus_simulation_create(
         let arrays = unsafe { Arrays::from_raw(nb, x, y, theta, b, radius)? };
         let sim = arena::on_system_heap(|| recipe.simulation(&arrays))?;
         let exec = recipe.executor()?;
-        let handle = arena::on_system_heap(|| {
-            Box::new(janus_simulation {
-                sim,
-                exec,
-                region: None,
-                poisoned: false,
-            })
-        });
+        let handle = arena::on_system_heap(|| try_box(janus_simulation::new(sim, exec)))?;
         // SAFETY: `out` is non-NULL and writable.
         unsafe { store(out, Box::into_raw(handle), "out") }
     })
 }
 
 /// The bytes `janus_simulation_create_in` needs for `nb` particles with
-/// these `params` and `options`, written to `*bytes`. The size depends on
-/// `nb`, `options.points`, `options.gmres_restart`, the effects switched on
-/// and whether there is a background flow; it covers any alignment of the
-/// caller's buffer.
+/// these `params` and `options`, written to `*bytes`: computed from the
+/// counts in closed form (constant time; nothing is made), exact up to the
+/// alignment of the caller's buffer, which it covers (at most 7 bytes per
+/// buffer, a few hundred in all). It depends on `nb`, `options.points`,
+/// `options.gmres_restart`, the effects switched on and the kind of
+/// background flow. With hydrophobic attraction on, it grows as
+/// `8 (points^2 + 10) nb^2` bytes: the screened-Laplace interaction matrix,
+/// its coarse matrix and the force stage's mode counts. With the accuracy
+/// knob (`options.tolerance > 0`) the points depend on the particles' closest
+/// pair and radii: ask `janus_simulation_workspace_size_for`, which reads
+/// them.
 ///
-/// Errors: those of `janus_simulation_create` that do not need the particles.
+/// Errors: those of `janus_simulation_create` that do not need the
+/// particles; INVALID_PARAMETER with `options.tolerance > 0`; OUT_OF_MEMORY
+/// when the size overflows `size_t`.
 ///
 /// # Safety
 /// `params` and `options` must be NULL or valid for their `struct_size`;
@@ -272,15 +368,63 @@ pub unsafe extern "C" fn janus_simulation_workspace_size(
         non_null(bytes, "bytes")?;
         // SAFETY: the caller's contract, forwarded.
         let recipe = unsafe { Recipe::read(params, options)? };
-        let needed = recipe.bytes_needed(positive_count(nb, "nb")?)?;
+        if recipe.kernel_options.accuracy.is_some() {
+            return Err(fail(
+                janus_status::InvalidParameter,
+                format_args!(
+                    "options.tolerance: the accuracy knob picks the points from the particles; \
+                     ask janus_simulation_workspace_size_for"
+                ),
+            ));
+        }
+        let nb = positive_count(nb, "nb")?;
+        let needed = recipe.bytes_needed(nb, &recipe.kernel_options)?;
+        unsafe { store(bytes, needed, "bytes") }
+    })
+}
+
+/// The bytes `janus_simulation_create_in` needs for these particles (as
+/// for `janus_simulation_create`), `params` and `options`, written to
+/// `*bytes`: exact for every option, the accuracy knob included (whose
+/// choice of points it makes from the particles, as creation does: O(nb^2)
+/// with the knob, constant time without). A creation in a buffer of this
+/// size with the same arguments fits. Without the knob it equals
+/// `janus_simulation_workspace_size`, and the particles are not read
+/// beyond their pointers.
+///
+/// Errors: those of `janus_simulation_workspace_size`, but not
+/// INVALID_PARAMETER for the knob; with the knob, those of the particles.
+///
+/// # Safety
+/// As for `janus_simulation_create`; `bytes` NULL or valid for a write.
+#[no_mangle]
+pub unsafe extern "C" fn janus_simulation_workspace_size_for(
+    params: *const janus_params,
+    options: *const janus_options,
+    nb: i64,
+    x: *const f64,
+    y: *const f64,
+    theta: *const f64,
+    b: *const f64,
+    radius: *const f64,
+    bytes: *mut usize,
+) -> janus_status {
+    guard(|| {
+        non_null(bytes, "bytes")?;
+        // SAFETY: the caller's contract, forwarded.
+        let recipe = unsafe { Recipe::read(params, options)? };
+        let arrays = unsafe { Arrays::from_raw(nb, x, y, theta, b, radius)? };
+        let needed = recipe.bytes_needed(arrays.x.len(), &recipe.options_for(&arrays)?)?;
         unsafe { store(bytes, needed, "bytes") }
     })
 }
 
 /// Creates a simulation that lives in the caller's buffer `memory[0..bytes]`
 /// (any alignment), which must hold at least what
-/// `janus_simulation_workspace_size` reported. Arguments and errors as for
-/// `janus_simulation_create`, and BUFFER_TOO_SMALL. The handle `*out` points
+/// `janus_simulation_workspace_size_for` (or, without the accuracy knob,
+/// `janus_simulation_workspace_size`) reported. Arguments and errors as for
+/// `janus_simulation_create`, and BUFFER_TOO_SMALL (refused before anything
+/// is carved). The handle `*out` points
 /// into `memory`; every buffer of the simulation is carved from it, and a
 /// step allocates nothing. The handle's thread pool (a few hundred bytes of
 /// bookkeeping and its threads) is made by the system. Free the handle with
@@ -311,33 +455,25 @@ pub unsafe extern "C" fn janus_simulation_create_in(
         // SAFETY: the caller's contract, forwarded.
         let recipe = unsafe { Recipe::read(params, options)? };
         let arrays = unsafe { Arrays::from_raw(nb, x, y, theta, b, radius)? };
-        let exec = recipe.executor()?;
-        let too_small = |recipe: &Recipe| {
-            let needed = recipe.bytes_needed(arrays.x.len())?;
+        let needed = recipe.bytes_needed(arrays.x.len(), &recipe.options_for(&arrays)?)?;
+        let too_small = || {
             Err(fail(
                 janus_status::BufferTooSmall,
                 format_args!("caller memory of {bytes} bytes, {needed} needed"),
             ))
         };
+        if bytes < needed {
+            return too_small();
+        }
+        let exec = recipe.executor()?;
         // SAFETY: `memory[..bytes]` is the caller's until the handle is freed.
-        let carved = unsafe {
-            arena::carve(memory.cast(), bytes, || {
-                recipe.simulation(&arrays).map(|sim| {
-                    Box::new(janus_simulation {
-                        sim,
-                        exec,
-                        region: None,
-                        poisoned: false,
-                    })
-                })
-            })
-        };
+        let carved = unsafe { arena::carve(memory.cast(), bytes, || recipe.handle(&arrays, exec)) };
         let Some((region, made, fitted)) = carved else {
-            return too_small(&recipe);
+            return too_small();
         };
         match made {
             Ok(mut handle) if fitted => {
-                handle.region = Some(region);
+                handle.inner.get_mut().region = Some(region);
                 // SAFETY: `out` is non-NULL and writable.
                 unsafe { store(out, Box::into_raw(handle), "out") }
             }
@@ -348,7 +484,7 @@ pub unsafe extern "C" fn janus_simulation_create_in(
                 arena::release(region);
                 match error {
                     Some(status) => Err(status),
-                    None => too_small(&recipe),
+                    None => too_small(),
                 }
             }
         }
@@ -357,7 +493,9 @@ pub unsafe extern "C" fn janus_simulation_create_in(
 
 /// Frees a handle made by `janus_simulation_create` or
 /// `janus_simulation_create_in` (after which the caller's memory is free
-/// again). NULL is ignored. The handle must not be used afterwards.
+/// again). NULL is ignored. The handle must not be used afterwards. A
+/// handle inside a call (freed from its own flow callback) is not freed:
+/// the last error is then JANUS_STATUS_REENTRANT.
 ///
 /// # Safety
 /// `simulation` must be NULL or a live handle, not used elsewhere.
@@ -367,8 +505,21 @@ pub unsafe extern "C" fn janus_simulation_free(simulation: *mut janus_simulation
         if simulation.is_null() {
             return Ok(());
         }
-        // SAFETY: a live handle made by `Box::into_raw`, handed back once.
-        let mut handle = unsafe { Box::from_raw(simulation) };
+        // SAFETY: a live handle; a shared reference until it is taken.
+        let state = unsafe { &(*simulation).state };
+        if state.swap(BUSY, Ordering::Acquire) == BUSY {
+            return Err(fail(
+                janus_status::Reentrant,
+                format_args!("janus_simulation_free: the handle is inside a call; not freed"),
+            ));
+        }
+        // SAFETY: a live handle made by `Box::into_raw`, handed back once,
+        // and no call runs on it. Its box is freed at the end of the block,
+        // while its region (if any) is still registered.
+        let mut handle = {
+            let boxed = unsafe { Box::from_raw(simulation) };
+            boxed.inner.into_inner()
+        };
         let region = handle.region.take();
         // While the region is registered, frees of carved memory are ignored.
         drop(handle);
@@ -845,6 +996,295 @@ mod tests {
         let sim = pair();
         let s = unsafe { on_handle(sim, |h| h.exec.run(|| panic!("on a worker"))) };
         assert_eq!(s, janus_status::Panic);
+        unsafe { janus_simulation_free(sim) };
+    }
+}
+
+#[cfg(test)]
+mod sizes {
+    use super::*;
+    use crate::structs::{janus_flow, Versioned, JANUS_MAX_THREADS};
+    use core::ffi::c_void;
+    use core::ptr::null_mut;
+
+    /// `nb` disks in a row, gaps 0.35 to 0.45 nm, radii 1.15 to 1.25 (below
+    /// the free-draining bound of 1.65).
+    fn row(nb: usize) -> [Vec<f64>; 5] {
+        let radius: Vec<f64> = (0..nb).map(|i| 1.25 - 0.05 * (i % 3) as f64).collect();
+        let mut x = vec![0.0; nb];
+        for i in 1..nb {
+            x[i] = x[i - 1] + radius[i - 1] + radius[i] + 0.35 + 0.05 * (i % 3) as f64;
+        }
+        let theta = (0..nb).map(|i| 0.7 * i as f64).collect();
+        [x, vec![0.0; nb], theta, vec![0.5; nb], radius]
+    }
+
+    unsafe extern "C" fn still(_: f64, _: f64, u: *mut f64, v: *mut f64, _: *mut c_void) {
+        unsafe { (*u, *v) = (0.0, 0.0) };
+    }
+
+    /// The closed form equals, byte for byte, what a creation in caller
+    /// memory takes (measured: `size + align - 1` per allocation, the
+    /// region's header), for every combination of the options the size
+    /// depends on, the accuracy knob included.
+    #[test]
+    fn the_closed_form_is_what_creation_takes() {
+        let p = janus_params::defaults();
+        let mut tried = 0;
+        for nb in [1, 3, 7] {
+            let [x, y, theta, b, radius] = row(nb);
+            let arrays = Arrays {
+                x: &x,
+                y: &y,
+                theta: &theta,
+                b: &b,
+                radius: &radius,
+            };
+            for (points, restart, effects, flow, knob) in cases() {
+                let mut o = janus_options::defaults();
+                (o.points, o.gmres_restart) = (points, restart);
+                (o.hydrophobic, o.repulsion, o.hydrodynamics) = effects;
+                o.flow = flow as i64;
+                o.shear_rate = 0.1;
+                o.flow_callback = Some(still);
+                (o.tolerance, o.design_gap) = knob;
+                let recipe = unsafe { Recipe::read(&p, &o) }.unwrap();
+                let options = recipe.options_for(&arrays).unwrap();
+                let closed = recipe.bytes_needed(nb, &options).unwrap();
+                let exec = recipe.executor().unwrap();
+                let (made, measured) = arena::measured(|| recipe.handle(&arrays, exec));
+                assert!(made.is_ok());
+                let case = (nb, points, restart, effects, flow, knob, options.points);
+                assert_eq!(closed, measured, "{case:?}");
+                if knob.0 == 0.0 {
+                    let mut query = 0;
+                    let s =
+                        unsafe { janus_simulation_workspace_size(&p, &o, nb as i64, &mut query) };
+                    assert_eq!((s, query), (janus_status::Ok, closed), "{case:?}");
+                }
+                tried += 1;
+            }
+        }
+        assert_eq!(tried, 3 * 2 * 3 * 8 * 3 * 3);
+    }
+
+    type Case = (i64, i64, (i64, i64, i64), janus_flow, (f64, f64));
+
+    /// Points, restart, effects, flow kind and knob (tolerance, design gap).
+    fn cases() -> impl Iterator<Item = Case> {
+        let flows = [janus_flow::None, janus_flow::Shear, janus_flow::Callback];
+        let knobs = [(0.0, 0.0), (1e-6, 0.0), (1e-3, 0.1)];
+        [8, 34].into_iter().flat_map(move |points| {
+            [1, 40, 500].into_iter().flat_map(move |restart| {
+                (0..8).flat_map(move |e: i64| {
+                    let effects = (e & 1, (e >> 1) & 1, (e >> 2) & 1);
+                    flows.into_iter().flat_map(move |flow| {
+                        knobs
+                            .into_iter()
+                            .map(move |knob| (points, restart, effects, flow, knob))
+                    })
+                })
+            })
+        })
+    }
+
+    /// Issue 11, item 4: with the knob, the size for the particles is what
+    /// a creation of them in caller memory takes (the points the knob picks
+    /// for their closest pair, 0.35 nm: more than the 22 the positions-free
+    /// query used to size from disks 3 nm apart): a buffer of exactly that
+    /// size at an odd address fits; the positions-free query refuses the
+    /// knob, naming it.
+    #[test]
+    fn the_knob_is_sized_from_the_particles() {
+        let p = janus_params::defaults();
+        let mut o = janus_options::defaults();
+        o.tolerance = 1e-6;
+        let [x, y, theta, b, radius] = row(3);
+        let mut bytes = 0;
+        let s = unsafe { janus_simulation_workspace_size(&p, &o, 3, &mut bytes) };
+        assert_eq!((s, bytes), (janus_status::InvalidParameter, 0));
+        let s = unsafe {
+            janus_simulation_workspace_size_for(
+                &p,
+                &o,
+                3,
+                x.as_ptr(),
+                y.as_ptr(),
+                theta.as_ptr(),
+                b.as_ptr(),
+                radius.as_ptr(),
+                &mut bytes,
+            )
+        };
+        assert_eq!(s, janus_status::Ok);
+        let mut memory = vec![0u8; bytes + 1];
+        let mut sim = null_mut();
+        let s = unsafe {
+            janus_simulation_create_in(
+                &p,
+                &o,
+                3,
+                x.as_ptr(),
+                y.as_ptr(),
+                theta.as_ptr(),
+                b.as_ptr(),
+                radius.as_ptr(),
+                memory.as_mut_ptr().wrapping_add(1).cast(),
+                bytes,
+                &mut sim,
+            )
+        };
+        assert_eq!(s, janus_status::Ok);
+        let (mut points, mut gmres_tol, mut series_tol) = (0, 0.0, 0.0);
+        let s = unsafe {
+            janus_simulation_resolution(sim, &mut points, &mut gmres_tol, &mut series_tol)
+        };
+        let accuracy = Accuracy {
+            tolerance: 1e-6,
+            design_gap: None,
+        };
+        let particles = Arrays {
+            x: &x,
+            y: &y,
+            theta: &theta,
+            b: &b,
+            radius: &radius,
+        };
+        let want = kernel::accuracy::resolve(&accuracy, &particles.particles().disks()).unwrap();
+        assert_eq!((s, points), (janus_status::Ok, want.points as i64));
+        assert!(points > 22, "{points}");
+        unsafe { janus_simulation_free(sim) };
+    }
+
+    /// Issue 11, item 2: particle counts whose size overflows `size_t` are
+    /// OUT_OF_MEMORY from the size query at once (closed form: nothing is
+    /// built or allocated), and a count that fits is answered in constant
+    /// time, however large.
+    #[test]
+    fn huge_counts_are_a_status() {
+        let (p, o) = (janus_params::defaults(), janus_options::defaults());
+        for nb in [1 << 40, 1 << 61, i64::MAX] {
+            let mut bytes = 0;
+            let s = unsafe { janus_simulation_workspace_size(&p, &o, nb, &mut bytes) };
+            assert_eq!((s, bytes), (janus_status::OutOfMemory, 0), "nb = {nb}");
+        }
+        // 2^20 particles at N = 16: the quadratic terms are 8 (N nb)^2 (the
+        // interaction matrix), 8 (3 nb)^2 (the coarse matrix) and 8 nb^2 (the
+        // force stage's mode counts); the linear ones about 40 kB per particle.
+        let mut bytes = 0;
+        let s = unsafe { janus_simulation_workspace_size(&p, &o, 1 << 20, &mut bytes) };
+        assert_eq!(s, janus_status::Ok);
+        let quadratic = (8 * (16 * 16 + 9 + 1)) << 40;
+        assert!(bytes > quadratic && bytes - quadratic < 1 << 36, "{bytes}");
+    }
+
+    /// Issue 11, item 3: thread counts beyond JANUS_MAX_THREADS, or
+    /// negative, are refused at once, naming `options.threads`; 0 resolves
+    /// within the cap.
+    #[test]
+    fn thread_counts_are_capped() {
+        let p = janus_params::defaults();
+        let mut o = janus_options::defaults();
+        let [x, y, theta, b, radius] = row(2);
+        for threads in [100_000, JANUS_MAX_THREADS + 1, -1, i64::MIN] {
+            o.threads = threads;
+            let mut sim = null_mut();
+            let s = unsafe {
+                janus_simulation_create(
+                    &p,
+                    &o,
+                    2,
+                    x.as_ptr(),
+                    y.as_ptr(),
+                    theta.as_ptr(),
+                    b.as_ptr(),
+                    radius.as_ptr(),
+                    &mut sim,
+                )
+            };
+            assert_eq!(s, janus_status::InvalidParameter, "{threads}");
+            assert!(sim.is_null());
+            let mut buf = [0 as core::ffi::c_char; 128];
+            unsafe { crate::status::janus_last_error_message(buf.as_mut_ptr(), buf.len()) };
+            let text = unsafe { std::ffi::CStr::from_ptr(buf.as_ptr()) };
+            assert!(
+                text.to_str().unwrap().starts_with("options.threads"),
+                "{text:?}"
+            );
+        }
+        let chosen = thread_count(0).unwrap();
+        assert!((1..=JANUS_MAX_THREADS as usize).contains(&chosen));
+        assert_eq!(
+            thread_count(JANUS_MAX_THREADS),
+            Ok(JANUS_MAX_THREADS as usize)
+        );
+    }
+
+    /// What the re-entrant callback saw: the handle and the statuses of its
+    /// calls into it.
+    struct Reentry {
+        sim: *mut janus_simulation,
+        len: Option<janus_status>,
+        step: Option<janus_status>,
+    }
+
+    unsafe extern "C" fn reentering(_: f64, _: f64, u: *mut f64, v: *mut f64, user: *mut c_void) {
+        let r = unsafe { &mut *user.cast::<Reentry>() };
+        let mut nb = 0;
+        r.len = Some(unsafe { janus_simulation_len(r.sim, &mut nb) });
+        r.step = Some(unsafe { janus_simulation_step(r.sim, 0.01, null_mut()) });
+        unsafe { janus_simulation_free(r.sim) };
+        unsafe { (*u, *v) = (0.01, 0.0) };
+    }
+
+    /// Issue 11, item 7: a flow callback that calls back into its own handle
+    /// gets REENTRANT (not PANIC), its free is refused, and the outer step
+    /// and every later call succeed.
+    #[test]
+    fn a_reentrant_call_gets_its_own_status() {
+        let p = janus_params::defaults();
+        let mut o = janus_options::defaults();
+        o.points = 8;
+        o.flow = janus_flow::Callback as i64;
+        o.flow_callback = Some(reentering);
+        let mut r = Reentry {
+            sim: null_mut(),
+            len: None,
+            step: None,
+        };
+        o.flow_user = (&mut r as *mut Reentry).cast();
+        let [x, y, theta, b, radius] = row(2);
+        let s = unsafe {
+            janus_simulation_create(
+                &p,
+                &o,
+                2,
+                x.as_ptr(),
+                y.as_ptr(),
+                theta.as_ptr(),
+                b.as_ptr(),
+                radius.as_ptr(),
+                &mut r.sim,
+            )
+        };
+        assert_eq!(s, janus_status::Ok);
+        let sim = r.sim;
+        assert_eq!(
+            unsafe { janus_simulation_step(sim, 0.01, null_mut()) },
+            janus_status::Ok
+        );
+        assert_eq!(r.len, Some(janus_status::Reentrant));
+        assert_eq!(r.step, Some(janus_status::Reentrant));
+        let mut nb = 0;
+        assert_eq!(
+            unsafe { janus_simulation_len(sim, &mut nb) },
+            janus_status::Ok
+        );
+        assert_eq!(nb, 2);
+        assert_eq!(
+            unsafe { janus_simulation_step(sim, 0.01, null_mut()) },
+            janus_status::Ok
+        );
         unsafe { janus_simulation_free(sim) };
     }
 }

@@ -47,11 +47,18 @@ pub enum janus_status {
     NoConvergence = 12,
     /// The thread pool of a handle could not be created.
     ThreadPool = 13,
+    /// Memory could not be had: the size of what was asked overflows the
+    /// address space, or the system refused to reserve it. Nothing was made.
+    OutOfMemory = 14,
+    /// The handle is inside a call that has not returned: a flow callback
+    /// called back into its own handle, or two threads used one handle at
+    /// once. The call did nothing; the handle stays usable.
+    Reentrant = 15,
 }
 
 impl janus_status {
     /// Every status, in order of value.
-    pub const ALL: [janus_status; 14] = [
+    pub const ALL: [janus_status; 16] = [
         janus_status::Ok,
         janus_status::NullPointer,
         janus_status::BadStructSize,
@@ -66,6 +73,8 @@ impl janus_status {
         janus_status::Overlap,
         janus_status::NoConvergence,
         janus_status::ThreadPool,
+        janus_status::OutOfMemory,
+        janus_status::Reentrant,
     ];
 
     /// The static, NUL-terminated message of this status.
@@ -89,6 +98,8 @@ impl janus_status {
             janus_status::Overlap => "particles overlap\0",
             janus_status::NoConvergence => "an iterative solve did not converge\0",
             janus_status::ThreadPool => "the thread pool could not be created\0",
+            janus_status::OutOfMemory => "memory could not be reserved (the size overflows, or the system refused)\0",
+            janus_status::Reentrant => "the handle is already inside a call (re-entered from its flow callback, or used by two threads)\0",
         }
     }
 }
@@ -105,6 +116,7 @@ pub(crate) fn status_of(e: &Error) -> janus_status {
         Error::Overlap { .. } => janus_status::Overlap,
         Error::NoConvergence { .. } => janus_status::NoConvergence,
         Error::WorkspaceTooSmall { .. } => janus_status::BufferTooSmall,
+        Error::OutOfMemory { .. } => janus_status::OutOfMemory,
     }
 }
 

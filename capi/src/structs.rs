@@ -201,6 +201,11 @@ pub enum janus_flow {
     Callback = 3,
 }
 
+/// The most threads a handle's pool may have (`janus_options.threads`).
+/// More threads than cores never helps (results are the same for every
+/// count); the cap bounds the time and memory a pool's creation takes.
+pub const JANUS_MAX_THREADS: i64 = 256;
+
 /// Numerical options, physics switches, background flow and threads.
 #[repr(C)]
 #[derive(Debug, Clone, Copy)]
@@ -239,8 +244,10 @@ pub struct janus_options {
     /// lives. Default NULL.
     pub flow_user: *mut c_void,
     /// Threads of the handle's own pool: 1 runs serially, 0 lets the pool
-    /// choose (RAYON_NUM_THREADS or the number of CPUs), k > 1 uses k.
-    /// Results are bit for bit the same for every count. Default 1.
+    /// choose (RAYON_NUM_THREADS or the number of CPUs, at most
+    /// `JANUS_MAX_THREADS`), k in 2..=`JANUS_MAX_THREADS` uses k; anything
+    /// else is INVALID_PARAMETER. Results are bit for bit the same for every
+    /// count. Default 1.
     pub threads: i64,
     /// Truncation of the neighbours' translated series in the force stage,
     /// relative to the largest coefficient, in (0, 1). Default 1e-17

@@ -14,11 +14,21 @@
 use alloc::vec::Vec;
 use core::f64::consts::PI;
 
+use crate::buffer::{zeros, Footprint};
 use crate::Error;
 
 /// The largest node count `N` accepted: far beyond any accuracy need (N = 128
 /// reaches round-off at a 0.05 nm gap), and it bounds the workspaces.
 pub const MAX_POINTS: usize = 1024;
+
+/// `Ok` when `n` is an accepted node count: even, at least 8 and at most
+/// [`MAX_POINTS`].
+pub fn check_points(n: usize) -> Result<(), Error> {
+    match (8..=MAX_POINTS).contains(&n) && n.is_multiple_of(2) {
+        true => Ok(()),
+        false => Err(Error::BadPointCount { n }),
+    }
+}
 
 /// Tables for one node count `N`.
 #[derive(Debug, Clone)]
@@ -31,13 +41,17 @@ pub struct Fourier {
 impl Fourier {
     /// Tables for `n` nodes; `n` must be even, at least 8 and at most [`MAX_POINTS`].
     pub fn new(n: usize) -> Result<Self, Error> {
-        if !(8..=MAX_POINTS).contains(&n) || !n.is_multiple_of(2) {
-            return Err(Error::BadPointCount { n });
+        check_points(n)?;
+        let (mut cos, mut sin) = (zeros(Some(n))?, zeros(Some(n))?);
+        for (m, (c, s)) in cos.iter_mut().zip(sin.iter_mut()).enumerate() {
+            (*s, *c) = libm::sincos(2.0 * PI * m as f64 / n as f64);
         }
-        let (sin, cos) = (0..n)
-            .map(|m| libm::sincos(2.0 * PI * m as f64 / n as f64))
-            .unzip();
         Ok(Fourier { n, cos, sin })
+    }
+
+    /// The memory of [`Fourier::new`]`(n)`: two tables of `n` values.
+    pub fn footprint(n: usize) -> Option<Footprint> {
+        Footprint::total([Footprint::of::<f64>(n), Footprint::of::<f64>(n)])
     }
 
     /// Number of nodes `N`.

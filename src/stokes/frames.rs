@@ -7,10 +7,10 @@
 //! A rigid rotation of the whole configuration leaves every local quantity
 //! unchanged, so results turn with the configuration to round-off.
 
-use alloc::vec;
 use alloc::vec::Vec;
 
 use super::complex::Complex;
+use crate::buffer::{filled, zeros, Footprint};
 use crate::geometry::{Disks, Fourier};
 use crate::Error;
 
@@ -26,13 +26,23 @@ pub struct Frames {
 
 impl Frames {
     /// Room for `n_disks` disks of `n_points` nodes.
-    pub fn new(n_points: usize, n_disks: usize) -> Self {
-        Frames {
-            center: vec![Complex::ZERO; n_disks],
-            phase: vec![Complex::ZERO; n_disks],
-            radius: vec![0.0; n_disks],
-            nodes: vec![Complex::ZERO; n_points * n_disks],
-        }
+    pub fn new(n_points: usize, n_disks: usize) -> Result<Self, Error> {
+        Ok(Frames {
+            center: filled(Some(n_disks), Complex::ZERO)?,
+            phase: filled(Some(n_disks), Complex::ZERO)?,
+            radius: zeros(Some(n_disks))?,
+            nodes: filled(n_points.checked_mul(n_disks), Complex::ZERO)?,
+        })
+    }
+
+    /// The memory of [`Frames::new`].
+    pub fn footprint(n_points: usize, n_disks: usize) -> Option<Footprint> {
+        Footprint::total([
+            Footprint::of::<Complex>(n_disks),
+            Footprint::of::<Complex>(n_disks),
+            Footprint::of::<f64>(n_disks),
+            Footprint::of::<Complex>(n_points.checked_mul(n_disks)?),
+        ])
     }
 
     /// Fills the frames from `disks` (which must have the size given to
@@ -92,7 +102,7 @@ pub fn node_positions(
             });
         }
     }
-    let mut frames = Frames::new(n, disks.len());
+    let mut frames = Frames::new(n, disks.len())?;
     frames.set(disks, &fourier);
     for (m, p) in frames.nodes.iter().enumerate() {
         out_x[m] = p.re;
@@ -104,6 +114,7 @@ pub fn node_positions(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use alloc::vec;
 
     #[test]
     fn nodes_follow_the_director_and_local_positions_are_unit() {
@@ -118,7 +129,7 @@ mod tests {
         let (mut px, mut py) = (vec![0.0; 2 * n], vec![0.0; 2 * n]);
         node_positions(&disks, n, &mut px, &mut py).unwrap();
         let fourier = Fourier::new(n).unwrap();
-        let mut frames = Frames::new(n, 2);
+        let mut frames = Frames::new(n, 2).unwrap();
         frames.set(&disks, &fourier);
         for i in 0..2 {
             // node 0 lies along the director

@@ -73,9 +73,8 @@
 //! `O(Nb N^2 + Nb N M)` for `M` targets; the sums are evaluated by Horner's
 //! rule in powers of modulus at most 1.
 
-use alloc::vec;
-
 use super::complex::Complex;
+use crate::buffer::zeros;
 use crate::check::{finite_of_length, positive};
 use crate::geometry::{Disks, Fourier};
 use crate::Error;
@@ -169,7 +168,7 @@ fn evaluate(
     }
     t.ux.fill(0.0);
     t.uy.fill(0.0);
-    let (mut re, mut im) = (vec![0.0; n], vec![0.0; n]);
+    let (mut re, mut im) = (zeros(Some(n))?, zeros(Some(n))?);
     for j in 0..disks.len() {
         fourier.analyze_complex(
             &dx[j * n..(j + 1) * n],

@@ -7,7 +7,6 @@
 //! solved by GMRES from the initial guess `Y = right-hand side` (exact for one
 //! disk). Then `v_i = -e^{i theta_i} Y_{i,0}`, `omega_i = -Im Y_{i,1} / c_i`.
 
-use alloc::vec;
 use alloc::vec::Vec;
 
 use super::complex::Complex;
@@ -15,7 +14,8 @@ use super::exterior::{horner_len, rigid_motion};
 use super::frames::Frames;
 use super::interaction::{analyze_traces, Interaction};
 use super::singularity::Loads;
-use crate::check::{finite_of_length, length, positive, zeros};
+use crate::buffer::{filled, zeros, Footprint};
+use crate::check::{finite_of_length, length, positive};
 use crate::geometry::{Disks, Fourier};
 use crate::parallel::for_each_chunk;
 use crate::solve::{gmres, gmres_scratch, GmresParams};
@@ -49,25 +49,36 @@ impl MobilityWorkspace {
         if n_disks == 0 {
             return Err(Error::NoParticles);
         }
-        let dim = n_disks
-            .checked_mul(2 * n_points)
-            .ok_or(Error::InvalidParameter {
-                what: "problem too large: its workspace cannot be allocated",
-            })?;
+        let dim = n_disks.checked_mul(2 * n_points);
         // The largest buffer first: an oversized problem fails here, cleanly.
-        let gmres_work = zeros(Some(gmres_scratch(dim, gmres.restart)))?;
+        let gmres_work = zeros(dim.map(|d| gmres_scratch(d, gmres.restart)))?;
         Ok(MobilityWorkspace {
             fourier,
-            frames: Frames::new(n_points, n_disks),
+            frames: Frames::new(n_points, n_disks)?,
             params: gmres,
-            modes: vec![0.0; dim],
-            tables: vec![Complex::ZERO; n_disks * horner_len(n_points)],
-            loads: Loads::new(n_disks),
+            modes: zeros(dim)?,
+            tables: filled(n_disks.checked_mul(horner_len(n_points)), Complex::ZERO)?,
+            loads: Loads::new(n_disks)?,
             solved: false,
-            rhs: vec![0.0; dim],
-            traces: vec![0.0; dim],
+            rhs: zeros(dim)?,
+            traces: zeros(dim)?,
             gmres_work,
         })
+    }
+
+    /// The memory of [`MobilityWorkspace::new`] (closed form).
+    pub fn footprint(n_points: usize, n_disks: usize, restart: usize) -> Option<Footprint> {
+        let dim = n_disks.checked_mul(2 * n_points)?;
+        Footprint::total([
+            Fourier::footprint(n_points),
+            Frames::footprint(n_points, n_disks),
+            Footprint::of::<f64>(dim),
+            Footprint::of::<Complex>(n_disks.checked_mul(horner_len(n_points))?),
+            Loads::footprint(n_disks),
+            Footprint::of::<f64>(dim),
+            Footprint::of::<f64>(dim),
+            Footprint::of::<f64>(gmres_scratch(dim, restart)),
+        ])
     }
 
     /// Points per disk `N`.
@@ -214,6 +225,7 @@ pub fn solve_mobility(
 mod tests {
     use super::super::node_positions;
     use super::*;
+    use alloc::vec;
     use core::f64::consts::PI;
 
     const C: f64 = 1.25;

@@ -14,12 +14,13 @@
 //! [`super::exterior`]): a disk that carries these fields is held in balance by
 //! an applied force `F` and torque `T`.
 
-use alloc::vec;
 use alloc::vec::Vec;
 use core::f64::consts::PI;
 
 use super::complex::Complex;
 use super::frames::Frames;
+use crate::buffer::{filled, zeros, Footprint};
+use crate::Error;
 
 /// Stokeslet velocity at `zeta = x - a` for force `f` in a fluid of viscosity `mu`.
 pub fn stokeslet(f: Complex, mu: f64, zeta: Complex) -> Complex {
@@ -45,12 +46,20 @@ pub struct Loads {
 
 impl Loads {
     /// Zero loads on `n_disks` disks, `mu = 1`.
-    pub fn new(n_disks: usize) -> Self {
-        Loads {
-            force: vec![Complex::ZERO; n_disks],
-            torque: vec![0.0; n_disks],
+    pub fn new(n_disks: usize) -> Result<Self, Error> {
+        Ok(Loads {
+            force: filled(Some(n_disks), Complex::ZERO)?,
+            torque: zeros(Some(n_disks))?,
             mu: 1.0,
-        }
+        })
+    }
+
+    /// The memory of [`Loads::new`].
+    pub fn footprint(n_disks: usize) -> Option<Footprint> {
+        Footprint::total([
+            Footprint::of::<Complex>(n_disks),
+            Footprint::of::<f64>(n_disks),
+        ])
     }
 
     /// Copies the loads (slices of the size given to [`Loads::new`]).

@@ -14,10 +14,9 @@
 //! is the exterior limit (for `D`: `sigma/2 + PV D[sigma]`, eq. SL_BIE2; `S` is
 //! continuous). Targets strictly inside a disk are an error.
 
-use alloc::vec;
-
 use super::basis::{bessel_k_ratios, field, FieldValue, SourceDisk};
 use super::layer::multipliers;
+use crate::buffer::{filled, zeros};
 use crate::check::{finite_of_length, length, positive};
 use crate::geometry::{Disks, Fourier};
 use crate::Error;
@@ -89,10 +88,11 @@ pub fn layer_potential(
     }
 
     let h1 = n / 2 + 1;
-    let mut coeffs = vec![0.0; nb * n];
-    let mut qz = vec![0.0; nb * h1];
-    let mut sources = vec![SourceDisk::default(); nb];
-    let (mut lambda, mut mu, mut scratch) = (vec![0.0; h1], vec![0.0; h1], vec![0.0; 2 * h1 + 2]);
+    let mut coeffs = zeros(nb.checked_mul(n))?;
+    let mut qz = zeros(nb.checked_mul(h1))?;
+    let mut sources = filled(Some(nb), SourceDisk::default())?;
+    let (mut lambda, mut mu) = (zeros(Some(h1))?, zeros(Some(h1))?);
+    let mut scratch = zeros(Some(2 * h1 + 2))?;
     for j in 0..nb {
         let s = SourceDisk::new(disks.x[j], disks.y[j], disks.theta[j], disks.radius[j], rho);
         bessel_k_ratios(s.z, &mut qz[j * h1..(j + 1) * h1]);

@@ -35,12 +35,12 @@
 //! then a Fourier analysis of each disk's trace and one matrix-vector product.
 //! Memory: `8 (N Nb)^2` bytes (7.4 MB for 60 disks at `N = 16`).
 
-use alloc::vec;
 use alloc::vec::Vec;
 
 use super::basis::{basis_values, bessel_k_ratios, field, FieldValue, SourceDisk};
 use super::boundary_data::hydrophobicity;
-use crate::check::{finite_of_length, length, positive, zeros};
+use crate::buffer::{filled, zeros, Footprint};
+use crate::check::{finite_of_length, length, positive};
 use crate::geometry::disks::strictly_inside;
 use crate::geometry::{Disks, Fourier};
 use crate::parallel::for_each_chunk;
@@ -88,26 +88,46 @@ impl ScreenedLaplace {
         if nb == 0 {
             return Err(Error::NoParticles);
         }
+        let (dim, coarse) = (nb.checked_mul(n), nb.checked_mul(COARSE));
         // The largest buffer first: an oversized problem fails here, cleanly.
-        let matrix = zeros(nb.checked_mul(n).and_then(|d| d.checked_mul(d)))?;
+        let matrix = zeros(dim.and_then(|d| d.checked_mul(d)))?;
         Ok(ScreenedLaplace {
             fourier,
             nb,
             rho: 1.0,
             gmres,
-            sources: vec![SourceDisk::default(); nb],
-            qz: vec![0.0; nb * (n / 2 + 1)],
-            trace: vec![0.0; nb * n],
-            coeffs: vec![0.0; nb * n],
-            rhs: vec![0.0; nb * n],
+            sources: filled(Some(nb), SourceDisk::default())?,
+            qz: zeros(nb.checked_mul(n / 2 + 1))?,
+            trace: zeros(dim)?,
+            coeffs: zeros(dim)?,
+            rhs: zeros(dim)?,
             matrix,
-            coarse: vec![0.0; (COARSE * nb) * (COARSE * nb)],
-            pivots: vec![0; COARSE * nb],
-            coarse_work: vec![0.0; COARSE * nb],
-            work: zeros(Some(gmres_scratch(nb * n, gmres.restart)))?,
+            coarse: zeros(coarse.and_then(|c| c.checked_mul(c)))?,
+            pivots: filled(coarse, 0)?,
+            coarse_work: zeros(coarse)?,
+            work: zeros(dim.map(|d| gmres_scratch(d, gmres.restart)))?,
             evaluations: 0,
             solved: false,
         })
+    }
+
+    /// The memory of [`ScreenedLaplace::new`] (closed form; `8 (N Nb)^2`
+    /// bytes of it the interaction matrix).
+    pub fn footprint(n: usize, nb: usize, restart: usize) -> Option<Footprint> {
+        let (dim, coarse) = (nb.checked_mul(n)?, nb.checked_mul(COARSE)?);
+        Footprint::total([
+            Fourier::footprint(n),
+            Footprint::of::<SourceDisk>(nb),
+            Footprint::of::<f64>(nb.checked_mul(n / 2 + 1)?),
+            Footprint::of::<f64>(dim),
+            Footprint::of::<f64>(dim),
+            Footprint::of::<f64>(dim),
+            Footprint::of::<f64>(dim.checked_mul(dim)?),
+            Footprint::of::<f64>(coarse.checked_mul(coarse)?),
+            Footprint::of::<usize>(coarse),
+            Footprint::of::<f64>(coarse),
+            Footprint::of::<f64>(gmres_scratch(dim, restart)),
+        ])
     }
 
     /// Points per disk `N`.

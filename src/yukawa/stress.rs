@@ -54,9 +54,9 @@ use alloc::vec::Vec;
 use super::layer::bessel_i_ratios;
 use super::solve::ScreenedLaplace;
 use super::translation::{add_translated, log_derivative_i, log_derivative_k, translation_scratch};
-use crate::check::{length, zeros};
-use crate::geometry::fourier::complex_mode;
-use crate::geometry::Fourier;
+use crate::buffer::{zeros, Footprint};
+use crate::check::length;
+use crate::geometry::fourier::{check_points, complex_mode};
 use crate::parallel::for_each_chunk_pair;
 use crate::Error;
 
@@ -110,10 +110,15 @@ impl ForceWorkspace {
     /// at `tol` relative to the largest coefficient (module doc; `1e-17` is
     /// round-off), `0 < tol < 1`.
     pub fn new(n: usize, nb: usize, tol: f64) -> Result<Self, Error> {
-        Fourier::new(n)?;
+        check_points(n)?;
         check_series_tol(tol)?;
         let work = zeros(per_disk(n, nb).and_then(|p| p.checked_mul(nb)))?;
         Ok(ForceWorkspace { nb, n, tol, work })
+    }
+
+    /// The memory of [`ForceWorkspace::new`]: `Nb` shares of the scratch.
+    pub fn footprint(n: usize, nb: usize) -> Option<Footprint> {
+        Footprint::of::<f64>(per_disk(n, nb)?.checked_mul(nb)?)
     }
 }
 
