@@ -176,6 +176,20 @@ fn error_handling_under_valgrind() {
     assert!(out.contains("all statuses as documented"), "{out}");
 }
 
+/// Issue 11: size queries, the knob in caller memory, thread counts and a
+/// re-entrant callback under valgrind; then creations beyond a 1 GiB
+/// address-space limit are OUT_OF_MEMORY, not an abort (without valgrind,
+/// whose own mappings the limit would cut).
+#[test]
+fn limits_are_statuses_under_valgrind_and_a_memory_limit() {
+    let dir = scratch("limits");
+    let exe = build(&dir, "limits.c", "limits");
+    let out = valgrind(&exe, &[]);
+    assert!(out.contains("all statuses as documented"), "{out}");
+    let out = run(Command::new(&exe).arg("memory-limit"));
+    assert!(out.contains("all statuses as documented"), "{out}");
+}
+
 /// The functions of janus.h with their argument counts: every declaration
 /// (comments and preprocessor lines removed, split at `;`) whose name, the
 /// identifier before its first `(`, starts with `janus_`; typedefs aside.
