@@ -472,13 +472,16 @@ fn bad_input_is_rejected() {
             Error::BadPointCount { n }
         );
     }
-    // Too large to allocate: an error, not an abort.
-    for nb in [1 << 20, 1 << 40] {
-        assert!(matches!(
-            ScreenedLaplace::new(1024, nb, tight()),
-            Err(Error::InvalidParameter { .. })
-        ));
-    }
+    // Too large to allocate: an error, not an abort (2^20 disks: 8 PB
+    // reserved and refused; 2^40: the size overflows).
+    assert!(matches!(
+        ScreenedLaplace::new(1024, 1 << 20, tight()),
+        Err(Error::OutOfMemory { bytes: Some(_) })
+    ));
+    assert_eq!(
+        ScreenedLaplace::new(1024, 1 << 40, tight()).unwrap_err(),
+        Error::OutOfMemory { bytes: None }
+    );
     let mut s = ScreenedLaplace::new(16, 2, tight()).unwrap();
     let mut u0 = [0.0];
     assert!(

@@ -28,7 +28,7 @@ pub fn solid_area_fraction(x: &[f64], y: &[f64], radius: &[f64]) -> Result<f64, 
         }
     }
     let c_max = radius.iter().copied().fold(0.0, f64::max);
-    let hull = convex_hull(x, y);
+    let hull = convex_hull(x, y)?;
     let region = signed_area(&hull) + perimeter(&hull) * c_max + PI * c_max * c_max;
     let solid: f64 = radius.iter().map(|c| PI * c * c).sum();
     Ok(solid / region)
