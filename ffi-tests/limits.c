@@ -191,6 +191,9 @@ static void memory_limit(const janus_params *p, const janus_options *o) {
                JANUS_STATUS_OUT_OF_MEMORY);
         free_row(big);
     }
+    /* The size queries that aborted (2^31 under a 4 GB limit, 2^40) do not
+     * allocate: overflow is a status. */
+    EXPECT(janus_simulation_workspace_size(p, o, (int64_t)1 << 31, &bytes), JANUS_STATUS_OUT_OF_MEMORY);
     EXPECT(janus_simulation_workspace_size(p, o, (int64_t)1 << 40, &bytes), JANUS_STATUS_OUT_OF_MEMORY);
     /* A small simulation still works under the limit. */
     row small = make_row(3);

@@ -603,3 +603,38 @@ impl Simulation {
         Ok(&self.dynamics)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The footprint checks what sizes depend on and refuses an overflow; a
+    /// switched-off effect or flow takes nothing.
+    #[test]
+    fn the_footprint_checks_and_refuses_overflow() {
+        let (p, o) = (Params::default(), Options::default());
+        let at = |o: &Options, flow: &Flow, nb| Simulation::footprint(&p, o, flow, nb);
+        assert_eq!(
+            at(&o, &Flow::None, usize::MAX / 2),
+            Err(Error::OutOfMemory { bytes: None })
+        );
+        assert_eq!(at(&o, &Flow::None, 0), Err(Error::NoParticles));
+        let odd = Options { points: 7, ..o };
+        assert_eq!(at(&odd, &Flow::None, 3), Err(Error::BadPointCount { n: 7 }));
+        let all = at(&o, &Flow::None, 3).unwrap();
+        let sheared = at(&o, &Flow::Shear { rate: 0.1 }, 3).unwrap();
+        // two flow buffers of N Nb values
+        assert_eq!(sheared.bytes - all.bytes, 2 * 8 * 16 * 3);
+        let none = Options {
+            effects: Effects {
+                hydrophobic: false,
+                repulsion: false,
+                hydrodynamics: false,
+            },
+            ..o
+        };
+        let bare = at(&none, &Flow::None, 3).unwrap();
+        let matrix = 8 * (16 * 3) * (16 * 3);
+        assert!(bare.bytes + matrix < all.bytes);
+    }
+}
