@@ -60,7 +60,7 @@ impl Footprint {
 /// [`Error::OutOfMemory`] when the memory cannot be had.
 pub fn filled<T: Clone>(len: Option<usize>, value: T) -> Result<Vec<T>, Error> {
     let len = len.ok_or(Error::OutOfMemory { bytes: None })?;
-    let mut v = reserved(len)?;
+    let mut v = with_room(Some(len))?;
     v.resize(len, value);
     Ok(v)
 }
@@ -72,13 +72,15 @@ pub fn zeros(len: Option<usize>) -> Result<Vec<f64>, Error> {
 
 /// A copy of `values` in a buffer of its own (see [`filled`]).
 pub fn copied<T: Clone>(values: &[T]) -> Result<Vec<T>, Error> {
-    let mut v = reserved(values.len())?;
+    let mut v = with_room(Some(values.len()))?;
     v.extend_from_slice(values);
     Ok(v)
 }
 
-/// An empty vector with room for exactly `len` values, in one allocation.
-fn reserved<T>(len: usize) -> Result<Vec<T>, Error> {
+/// An empty vector with room for exactly `len` values, in one allocation
+/// (see [`filled`]): pushing up to `len` values never reallocates.
+pub fn with_room<T>(len: Option<usize>) -> Result<Vec<T>, Error> {
+    let len = len.ok_or(Error::OutOfMemory { bytes: None })?;
     let mut v = Vec::new();
     v.try_reserve_exact(len).map_err(|_| Error::OutOfMemory {
         bytes: len.checked_mul(core::mem::size_of::<T>()),

@@ -26,7 +26,7 @@ pub fn square_lattice(
             what: "square_lattice: spacing must exceed the disk diameter",
         });
     }
-    let mut c = Configuration::default();
+    let mut c = Configuration::with_room(nx.checked_mul(ny))?;
     for iy in 0..ny {
         for ix in 0..nx {
             let t = theta(ix, iy);
@@ -46,6 +46,14 @@ pub fn square_lattice(
 mod tests {
     use super::*;
     use core::f64::consts::PI;
+
+    #[test]
+    fn a_count_that_overflows_is_an_error() {
+        assert_eq!(
+            square_lattice(usize::MAX, 2, 3.0, 1.25, |_, _| 0.0),
+            Err(Error::OutOfMemory { bytes: None })
+        );
+    }
 
     #[test]
     fn striated_lattice() {

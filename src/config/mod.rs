@@ -3,8 +3,10 @@
 //! generator ([`rng`]). Each builder returns an owned [`Configuration`] that
 //! passes [`Disks::validate`].
 
+use crate::buffer::with_room;
 use crate::geometry::Disks;
 use crate::simulation::Particles;
+use crate::Error;
 use alloc::vec::Vec;
 
 pub mod lattice;
@@ -23,6 +25,18 @@ pub struct Configuration {
 }
 
 impl Configuration {
+    /// No particles yet, with room for `n` (reserved fallibly: `None`, an
+    /// overflowed count, or a count too large for memory is
+    /// [`Error::OutOfMemory`]).
+    fn with_room(n: Option<usize>) -> Result<Self, Error> {
+        Ok(Configuration {
+            x: with_room(n)?,
+            y: with_room(n)?,
+            theta: with_room(n)?,
+            radius: with_room(n)?,
+        })
+    }
+
     /// Number of particles.
     pub fn len(&self) -> usize {
         self.x.len()
@@ -55,7 +69,8 @@ impl Configuration {
         }
     }
 
-    /// Appends one particle.
+    /// Appends one particle (within the room of [`Configuration::with_room`]:
+    /// no allocation).
     fn push(&mut self, center: [f64; 2], theta: f64, radius: f64) {
         self.x.push(center[0]);
         self.y.push(center[1]);

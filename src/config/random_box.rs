@@ -40,7 +40,7 @@ pub fn random_box(
     }
     let min_distance = 2.0 * radius + min_gap;
     let mut rng = Rng::new(seed);
-    let mut c = Configuration::default();
+    let mut c = Configuration::with_room(Some(n))?;
     while c.len() < n {
         let placed = (0..ATTEMPTS_PER_DISK).find_map(|_| {
             let p = [
@@ -63,6 +63,14 @@ pub fn random_box(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_count_too_large_for_memory_is_an_error() {
+        assert!(matches!(
+            random_box(usize::MAX / 16, 40.0, 30.0, 1.25, 0.5, 7),
+            Err(Error::OutOfMemory { .. })
+        ));
+    }
 
     #[test]
     fn reproducible_separated_and_inside() {

@@ -50,7 +50,7 @@ pub fn vesicle(n: usize, radius: f64, gap: f64, center: [f64; 2]) -> Result<Conf
         .min_by(|&a, &b| mismatch(a).total_cmp(&mismatch(b)))
         .unwrap_or(3);
     let r_in = inner_radius(n_in);
-    let mut c = Configuration::default();
+    let mut c = Configuration::with_room(Some(n))?;
     for (count, r, turn) in [(n_in, r_in, 0.0), (n - n_in, r_in + 2.0 * d, PI)] {
         for k in 0..count {
             let phi = 2.0 * PI * k as f64 / count as f64;
