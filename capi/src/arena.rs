@@ -20,7 +20,7 @@
 //! The size query computes what bumping needs in closed form (the kernel's
 //! footprints: `size + align - 1` bytes per allocation, an upper bound
 //! whatever the alignment of the caller's buffer). The tests check it against
-//! a [`Measure`]: the same creation with every allocation coming from the
+//! a `Measure`: the same creation with every allocation coming from the
 //! system and adding `size + align - 1` bytes to a tally.
 //!
 //! [`try_box`] is the library's fallible `Box::new`: a failed allocation is

@@ -117,15 +117,14 @@ pub(crate) fn thread_count(requested: i64) -> Result<usize, janus_status> {
 impl Executor {
     /// A pool of `threads` threads (from [`thread_count`]), on the system heap.
     pub(crate) fn new(threads: usize) -> Result<Self, janus_status> {
-        let failed = |e: &dyn core::fmt::Display| {
-            fail(
-                janus_status::ThreadPool,
-                format_args!("a pool of {threads} threads: {e}"),
-            )
+        let failed = |status, e: &dyn core::fmt::Display| {
+            fail(status, format_args!("a pool of {threads} threads: {e}"))
         };
         arena::on_system_heap(|| {
             let mut handles = Vec::new();
-            handles.try_reserve_exact(threads).map_err(|e| failed(&e))?;
+            handles
+                .try_reserve_exact(threads)
+                .map_err(|e| failed(janus_status::OutOfMemory, &e))?;
             let pool = rayon::ThreadPoolBuilder::new()
                 .num_threads(threads)
                 .spawn_handler(|thread| {
@@ -133,7 +132,7 @@ impl Executor {
                     Ok(())
                 })
                 .build()
-                .map_err(|e| failed(&e))?;
+                .map_err(|e| failed(janus_status::ThreadPool, &e))?;
             // Register every worker with crossbeam's epoch collector now: a
             // worker's first steal from another's deque pins the epoch, and the
             // first pin on a thread allocates its record. Without this, that
