@@ -573,7 +573,7 @@ uint32_t janus_abi_version(void);
  *
  * Errors: NULL_POINTER, NO_PARTICLES, BAD_POINT_COUNT, NON_FINITE,
  * NON_POSITIVE (`rho`, radii), OVERLAP, INVALID_PARAMETER (a target inside a
- * disk, an unknown `layer`). Allocates temporarily.
+ * disk, an unknown `layer`). Allocates temporarily, fallibly (OUT_OF_MEMORY).
  *
  * # Safety
  * Arrays must be NULL or valid for their stated lengths; outputs must not
@@ -605,7 +605,7 @@ janus_status janus_screened_laplace_layer(int64_t layer,
  * interior field.
  *
  * Errors: NULL_POINTER, NO_PARTICLES, BAD_POINT_COUNT, NON_FINITE,
- * NON_POSITIVE, OVERLAP, LENGTH_MISMATCH. Allocates temporarily.
+ * NON_POSITIVE, OVERLAP, LENGTH_MISMATCH. Allocates temporarily, fallibly (OUT_OF_MEMORY).
  *
  * # Safety
  * Arrays must be NULL or valid for their stated lengths; outputs must not
@@ -632,7 +632,7 @@ janus_status janus_stokes_double_layer(int64_t nb,
  * Layout as for `janus_stokes_double_layer`; continuous across the circles.
  *
  * Errors: those of `janus_stokes_double_layer`, and NON_FINITE or
- * NON_POSITIVE for `mu`. Allocates temporarily.
+ * NON_POSITIVE for `mu`. Allocates temporarily, fallibly (OUT_OF_MEMORY).
  *
  * # Safety
  * Arrays must be NULL or valid for their stated lengths; outputs must not
@@ -880,7 +880,8 @@ janus_status janus_simulation_resolution(struct janus_simulation *simulation,
  * it allocates on the heap, so a handle made by
  * `janus_simulation_create_in` (whose buffers are the caller's) is refused.
  * Errors: NULL_POINTER, INVALID_PARAMETER (a caller-memory handle, or a gap
- * that would need more than 1024 points), PANIC; on error nothing changes.
+ * that would need more than 1024 points), OUT_OF_MEMORY, PANIC; on error
+ * nothing changes.
  *
  * # Safety
  * `simulation` must be NULL or a live handle; `points` NULL (an error) or

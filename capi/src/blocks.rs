@@ -81,7 +81,7 @@ fn nodes(nb: i64, n: i64) -> Result<usize, janus_status> {
 ///
 /// Errors: NULL_POINTER, NO_PARTICLES, BAD_POINT_COUNT, NON_FINITE,
 /// NON_POSITIVE (`rho`, radii), OVERLAP, INVALID_PARAMETER (a target inside a
-/// disk, an unknown `layer`). Allocates temporarily.
+/// disk, an unknown `layer`). Allocates temporarily, fallibly (OUT_OF_MEMORY).
 ///
 /// # Safety
 /// Arrays must be NULL or valid for their stated lengths; outputs must not
@@ -144,7 +144,7 @@ pub unsafe extern "C" fn janus_screened_laplace_layer(
 /// interior field.
 ///
 /// Errors: NULL_POINTER, NO_PARTICLES, BAD_POINT_COUNT, NON_FINITE,
-/// NON_POSITIVE, OVERLAP, LENGTH_MISMATCH. Allocates temporarily.
+/// NON_POSITIVE, OVERLAP, LENGTH_MISMATCH. Allocates temporarily, fallibly (OUT_OF_MEMORY).
 ///
 /// # Safety
 /// Arrays must be NULL or valid for their stated lengths; outputs must not
@@ -186,7 +186,7 @@ pub unsafe extern "C" fn janus_stokes_double_layer(
 /// Layout as for `janus_stokes_double_layer`; continuous across the circles.
 ///
 /// Errors: those of `janus_stokes_double_layer`, and NON_FINITE or
-/// NON_POSITIVE for `mu`. Allocates temporarily.
+/// NON_POSITIVE for `mu`. Allocates temporarily, fallibly (OUT_OF_MEMORY).
 ///
 /// # Safety
 /// Arrays must be NULL or valid for their stated lengths; outputs must not

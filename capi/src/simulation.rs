@@ -578,7 +578,8 @@ pub unsafe extern "C" fn janus_simulation_resolution(
 /// it allocates on the heap, so a handle made by
 /// `janus_simulation_create_in` (whose buffers are the caller's) is refused.
 /// Errors: NULL_POINTER, INVALID_PARAMETER (a caller-memory handle, or a gap
-/// that would need more than 1024 points), PANIC; on error nothing changes.
+/// that would need more than 1024 points), OUT_OF_MEMORY, PANIC; on error
+/// nothing changes.
 ///
 /// # Safety
 /// `simulation` must be NULL or a live handle; `points` NULL (an error) or
