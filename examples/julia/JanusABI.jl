@@ -41,6 +41,11 @@ Setting `struct_size = sizeof(...)` before each `janus_*_default` and
 rebuilding is all such a program needs."""
 const JANUS_ABI_VERSION = 2
 
+"""The most threads a handle's pool may have (`janus_options.threads`).
+More threads than cores never helps (results are the same for every
+count); the cap bounds the time and memory a pool's creation takes."""
+const JANUS_MAX_THREADS = 256
+
 """The outcome of a call. `JANUS_STATUS_OK` (0) is success; every other value
 names one kind of failure. After a failure the handle is unchanged and
 usable, except after `JANUS_STATUS_PANIC`, which poisons it (every later
@@ -76,6 +81,13 @@ const JANUS_STATUS_OVERLAP = janus_status(11)
 const JANUS_STATUS_NO_CONVERGENCE = janus_status(12)
 """The thread pool of a handle could not be created."""
 const JANUS_STATUS_THREAD_POOL = janus_status(13)
+"""Memory could not be had: the size of what was asked overflows the
+address space, or the system refused to reserve it. Nothing was made."""
+const JANUS_STATUS_OUT_OF_MEMORY = janus_status(14)
+"""The handle is inside a call that has not returned: a flow callback
+called back into its own handle, or two threads used one handle at
+once. The call did nothing; the handle stays usable."""
+const JANUS_STATUS_REENTRANT = janus_status(15)
 
 """The kind of background flow, for `janus_options.flow`."""
 const janus_flow = Int64
@@ -101,7 +113,9 @@ const JANUS_LAYER_DOUBLE = janus_layer(1)
 every buffer a step needs, and its own thread pool. Made by
 `janus_simulation_create` or `janus_simulation_create_in`; free it with
 `janus_simulation_free`. One handle must not be used from two threads at
-once; distinct handles are independent and may be stepped concurrently."""
+once (such a call, like one from the handle's own flow callback, is
+refused with `JANUS_STATUS_REENTRANT`); distinct handles are independent
+and may be stepped concurrently."""
 mutable struct janus_simulation end
 
 """A caller's linear operator: writes `y = A x` for vectors of length `n`.
@@ -201,8 +215,10 @@ struct janus_options
     # lives. Default NULL.
     flow_user::Ptr{Cvoid}
     # Threads of the handle's own pool: 1 runs serially, 0 lets the pool
-    # choose (RAYON_NUM_THREADS or the number of CPUs), k > 1 uses k.
-    # Results are bit for bit the same for every count. Default 1.
+    # choose (RAYON_NUM_THREADS or the number of CPUs, at most
+    # `JANUS_MAX_THREADS`), k in 2..=`JANUS_MAX_THREADS` uses k; anything
+    # else is INVALID_PARAMETER. Results are bit for bit the same for every
+    # count. Default 1.
     threads::Int64
     # Truncation of the neighbours' translated series in the force stage,
     # relative to the largest coefficient, in (0, 1). Default 1e-17
@@ -337,7 +353,7 @@ ty[k])` on or outside the circles (on circle `j`: the exterior limit, for
 
 Errors: NULL_POINTER, NO_PARTICLES, BAD_POINT_COUNT, NON_FINITE,
 NON_POSITIVE (`rho`, radii), OVERLAP, INVALID_PARAMETER (a target inside a
-disk, an unknown `layer`). Allocates temporarily.
+disk, an unknown `layer`). Allocates temporarily, fallibly (OUT_OF_MEMORY).
 
 # Safety
 Arrays must be NULL or valid for their stated lengths; outputs must not
@@ -361,7 +377,7 @@ On a circle: the exterior limit `eta/2 + D[eta]`; inside a disk: the
 interior field.
 
 Errors: NULL_POINTER, NO_PARTICLES, BAD_POINT_COUNT, NON_FINITE,
-NON_POSITIVE, OVERLAP, LENGTH_MISMATCH. Allocates temporarily.
+NON_POSITIVE, OVERLAP, LENGTH_MISMATCH. Allocates temporarily, fallibly (OUT_OF_MEMORY).
 
 # Safety
 Arrays must be NULL or valid for their stated lengths; outputs must not
@@ -382,7 +398,7 @@ The Stokes single layer `S[f](x) = (1/(4 pi mu)) int (-log|r| I + r r^T /
 Layout as for `janus_stokes_double_layer`; continuous across the circles.
 
 Errors: those of `janus_stokes_double_layer`, and NON_FINITE or
-NON_POSITIVE for `mu`. Allocates temporarily.
+NON_POSITIVE for `mu`. Allocates temporarily, fallibly (OUT_OF_MEMORY).
 
 # Safety
 Arrays must be NULL or valid for their stated lengths; outputs must not
@@ -475,8 +491,14 @@ copied. `params` and `options` are read and may be discarded afterwards
 handle; free it with `janus_simulation_free`. On failure `*out` is left
 unchanged.
 
+Every buffer is allocated before the pairwise checks, by reservations
+that can fail: a count too large for the memory at hand is
+OUT_OF_MEMORY at once (with `options.tolerance`, after the knob's scan of
+every pair, O(nb^2)).
+
 Errors: NULL_POINTER, BAD_STRUCT_SIZE, NO_PARTICLES (`nb <= 0`),
-BAD_POINT_COUNT, NON_FINITE, NON_POSITIVE, OVERLAP, INVALID_PARAMETER,
+BAD_POINT_COUNT, NON_FINITE, NON_POSITIVE, OVERLAP, INVALID_PARAMETER
+(also `options.threads` outside 0..=JANUS_MAX_THREADS), OUT_OF_MEMORY,
 THREAD_POOL.
 
 # Safety
@@ -493,12 +515,21 @@ end
     janus_simulation_workspace_size(params, options, nb, bytes)
 
 The bytes `janus_simulation_create_in` needs for `nb` particles with
-these `params` and `options`, written to `*bytes`. The size depends on
-`nb`, `options.points`, `options.gmres_restart`, the effects switched on
-and whether there is a background flow; it covers any alignment of the
-caller's buffer.
+these `params` and `options`, written to `*bytes`: computed from the
+counts in closed form (constant time; nothing is made), exact up to the
+alignment of the caller's buffer, which it covers (at most 7 bytes per
+buffer, a few hundred in all). It depends on `nb`, `options.points`,
+`options.gmres_restart`, the effects switched on and the kind of
+background flow. With hydrophobic attraction on, it grows as
+`8 (points^2 + 10) nb^2` bytes: the screened-Laplace interaction matrix,
+its coarse matrix and the force stage's mode counts. With the accuracy
+knob (`options.tolerance > 0`) the points depend on the particles' closest
+pair and radii: ask `janus_simulation_workspace_size_for`, which reads
+them.
 
-Errors: those of `janus_simulation_create` that do not need the particles.
+Errors: those of `janus_simulation_create` that do not need the
+particles; INVALID_PARAMETER with `options.tolerance > 0`; OUT_OF_MEMORY
+when the size overflows `size_t`.
 
 # Safety
 `params` and `options` must be NULL or valid for their `struct_size`;
@@ -511,12 +542,38 @@ function janus_simulation_workspace_size(params, options, nb, bytes)
 end
 
 """
+    janus_simulation_workspace_size_for(params, options, nb, x, y, theta, b, radius, bytes)
+
+The bytes `janus_simulation_create_in` needs for these particles (as
+for `janus_simulation_create`), `params` and `options`, written to
+`*bytes`: exact for every option, the accuracy knob included (whose
+choice of points it makes from the particles, as creation does: O(nb^2)
+with the knob, constant time without). A creation in a buffer of this
+size with the same arguments fits. Without the knob it equals
+`janus_simulation_workspace_size`, and the particles are not read
+beyond their pointers.
+
+Errors: those of `janus_simulation_workspace_size`, but not
+INVALID_PARAMETER for the knob; with the knob, those of the particles.
+
+# Safety
+As for `janus_simulation_create`; `bytes` NULL or valid for a write.
+
+C: `janus_status janus_simulation_workspace_size_for(const struct janus_params *params, const struct janus_options *options, int64_t nb, const double *x, const double *y, const double *theta, const double *b, const double *radius, size_t *bytes)`
+"""
+function janus_simulation_workspace_size_for(params, options, nb, x, y, theta, b, radius, bytes)
+    ccall((:janus_simulation_workspace_size_for, libjanus), janus_status, (Ptr{janus_params}, Ptr{janus_options}, Int64, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Csize_t}), params, options, nb, x, y, theta, b, radius, bytes)
+end
+
+"""
     janus_simulation_create_in(params, options, nb, x, y, theta, b, radius, memory, bytes, out)
 
 Creates a simulation that lives in the caller's buffer `memory[0..bytes]`
 (any alignment), which must hold at least what
-`janus_simulation_workspace_size` reported. Arguments and errors as for
-`janus_simulation_create`, and BUFFER_TOO_SMALL. The handle `*out` points
+`janus_simulation_workspace_size_for` (or, without the accuracy knob,
+`janus_simulation_workspace_size`) reported. Arguments and errors as for
+`janus_simulation_create`, and BUFFER_TOO_SMALL (refused before anything
+is carved). The handle `*out` points
 into `memory`; every buffer of the simulation is carved from it, and a
 step allocates nothing. The handle's thread pool (a few hundred bytes of
 bookkeeping and its threads) is made by the system. Free the handle with
@@ -539,7 +596,9 @@ end
 
 Frees a handle made by `janus_simulation_create` or
 `janus_simulation_create_in` (after which the caller's memory is free
-again). NULL is ignored. The handle must not be used afterwards.
+again). NULL is ignored. The handle must not be used afterwards. A
+handle inside a call (freed from its own flow callback) is not freed:
+the last error is then JANUS_STATUS_REENTRANT.
 
 # Safety
 `simulation` must be NULL or a live handle, not used elsewhere.
@@ -593,7 +652,8 @@ the strain reference; `*points` receives the new points per particle, or
 it allocates on the heap, so a handle made by
 `janus_simulation_create_in` (whose buffers are the caller's) is refused.
 Errors: NULL_POINTER, INVALID_PARAMETER (a caller-memory handle, or a gap
-that would need more than 1024 points), PANIC; on error nothing changes.
+that would need more than 1024 points), OUT_OF_MEMORY, PANIC; on error
+nothing changes.
 
 # Safety
 `simulation` must be NULL or a live handle; `points` NULL (an error) or
