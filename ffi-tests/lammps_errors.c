@@ -112,11 +112,17 @@ static void put_back(void *lmp, struct observed *o) {
         REQUIRE(same(&before_, &after_));                  \
     } while (0)
 
+static void defaults(janus_params *p, janus_options *o) {
+    p->struct_size = sizeof *p;
+    o->struct_size = sizeof *o;
+    REQUIRE(janus_params_default(p) == JANUS_STATUS_OK);
+    REQUIRE(janus_options_default(o) == JANUS_STATUS_OK);
+}
+
 static void refused_setups(void) {
     janus_params p;
     janus_options o;
-    janus_params_default(&p);
-    janus_options_default(&o);
+    defaults(&p, &o);
     struct coupling *c = NULL;
     void *lmp = good_scene();
     EXPECT(coupling_create(NULL, &p, &o, &c), JANUS_STATUS_NULL_POINTER, "NULL");
@@ -155,8 +161,7 @@ int main(void) {
     refused_setups();
     janus_params p;
     janus_options o;
-    janus_params_default(&p);
-    janus_options_default(&o);
+    defaults(&p, &o);
     void *lmp = good_scene(), *twin_lmp = good_scene();
     struct coupling *c = NULL, *twin = NULL;
     EXPECT(coupling_create(lmp, &p, &o, &c), JANUS_STATUS_OK, "");

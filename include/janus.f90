@@ -3,7 +3,8 @@
 ! Every function of janus.h has an explicit bind(c) interface here, and every
 ! struct a bind(c) derived type with the same fields in the same order; the
 ! test capi/tests/ffi.rs checks both against the header (function names and
-! argument counts; c_sizeof of each type against the C sizeof). Documentation
+! argument counts; every field's name, offset, size and kind against the C
+! offsetof and sizeof). Documentation
 ! of each entry, units and array layouts: janus.h.
 !
 ! Conventions: handles are type(c_ptr) (pass by value; create writes one);
@@ -12,6 +13,12 @@
 ! an integer(c_int32_t) status, 0 = JANUS_STATUS_OK. Arguments the C side
 ! accepts as NULL are `optional` (an absent argument passes NULL).
 !
+! Structs: set struct_size before the first call that sees the struct,
+! janus_*_default included (the library reads and writes exactly that many
+! bytes):
+!   options%struct_size = c_sizeof(options)
+!   call check(janus_options_default(options))
+!
 ! Build: gfortran -c janus.f90 (produces janus.mod); link with -ljanus.
 module janus
   use, intrinsic :: iso_c_binding
@@ -19,7 +26,7 @@ module janus
 
   ! JANUS_ABI_VERSION of janus.h (Fortran names ignore case, so the constant
   ! cannot share the name of the function janus_abi_version).
-  integer(c_int32_t), parameter :: JANUS_HEADER_ABI_VERSION = 1
+  integer(c_int32_t), parameter :: JANUS_HEADER_ABI_VERSION = 2
 
   integer(c_int32_t), parameter :: JANUS_STATUS_OK = 0
   integer(c_int32_t), parameter :: JANUS_STATUS_NULL_POINTER = 1
@@ -35,6 +42,11 @@ module janus
   integer(c_int32_t), parameter :: JANUS_STATUS_OVERLAP = 11
   integer(c_int32_t), parameter :: JANUS_STATUS_NO_CONVERGENCE = 12
   integer(c_int32_t), parameter :: JANUS_STATUS_THREAD_POOL = 13
+  integer(c_int32_t), parameter :: JANUS_STATUS_OUT_OF_MEMORY = 14
+  integer(c_int32_t), parameter :: JANUS_STATUS_REENTRANT = 15
+
+  ! The most threads a handle's pool may have (janus_options%threads).
+  integer(c_int64_t), parameter :: JANUS_MAX_THREADS = 256
 
   integer(c_int64_t), parameter :: JANUS_FLOW_NONE = 0
   integer(c_int64_t), parameter :: JANUS_FLOW_SHEAR = 1
@@ -213,6 +225,17 @@ module janus
       integer(c_int32_t) :: janus_simulation_workspace_size
     end function
 
+    function janus_simulation_workspace_size_for(params, options, nb, x, y, theta, b, radius, &
+        bytes) bind(c, name="janus_simulation_workspace_size_for")
+      import :: c_int32_t, c_int64_t, c_size_t, c_double, janus_params, janus_options
+      type(janus_params), intent(in) :: params
+      type(janus_options), intent(in) :: options
+      integer(c_int64_t), value :: nb
+      real(c_double), intent(in) :: x(*), y(*), theta(*), b(*), radius(*)
+      integer(c_size_t), intent(out) :: bytes
+      integer(c_int32_t) :: janus_simulation_workspace_size_for
+    end function
+
     function janus_simulation_create_in(params, options, nb, x, y, theta, b, radius, memory, &
         bytes, out) bind(c, name="janus_simulation_create_in")
       import :: c_int32_t, c_int64_t, c_size_t, c_double, c_ptr, janus_params, janus_options
@@ -340,37 +363,37 @@ module janus
 
     function janus_params_default(params) bind(c, name="janus_params_default")
       import :: c_int32_t, janus_params
-      type(janus_params), intent(out) :: params
+      type(janus_params), intent(inout) :: params
       integer(c_int32_t) :: janus_params_default
     end function
 
     function janus_options_default(options) bind(c, name="janus_options_default")
       import :: c_int32_t, janus_options
-      type(janus_options), intent(out) :: options
+      type(janus_options), intent(inout) :: options
       integer(c_int32_t) :: janus_options_default
     end function
 
     function janus_gmres_params_default(params) bind(c, name="janus_gmres_params_default")
       import :: c_int32_t, janus_gmres_params
-      type(janus_gmres_params), intent(out) :: params
+      type(janus_gmres_params), intent(inout) :: params
       integer(c_int32_t) :: janus_gmres_params_default
     end function
 
     function janus_gmres_info_default(info) bind(c, name="janus_gmres_info_default")
       import :: c_int32_t, janus_gmres_info
-      type(janus_gmres_info), intent(out) :: info
+      type(janus_gmres_info), intent(inout) :: info
       integer(c_int32_t) :: janus_gmres_info_default
     end function
 
     function janus_step_report_default(report) bind(c, name="janus_step_report_default")
       import :: c_int32_t, janus_step_report
-      type(janus_step_report), intent(out) :: report
+      type(janus_step_report), intent(inout) :: report
       integer(c_int32_t) :: janus_step_report_default
     end function
 
     function janus_diagnostics_default(diagnostics) bind(c, name="janus_diagnostics_default")
       import :: c_int32_t, janus_diagnostics
-      type(janus_diagnostics), intent(out) :: diagnostics
+      type(janus_diagnostics), intent(inout) :: diagnostics
       integer(c_int32_t) :: janus_diagnostics_default
     end function
   end interface

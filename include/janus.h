@@ -15,11 +15,17 @@
  *   arrays of nb doubles (x, y, theta, b, radius), which suits C, C++, Fortran
  *   and Julia alike; per-node data of nb disks with n nodes are nb*n doubles,
  *   node k of disk j at index j*n + k. Output arrays must not overlap inputs.
- * - Structs begin with size_t struct_size; fill them with janus_*_default.
+ * - Structs begin with size_t struct_size. Set it to the struct's sizeof
+ *   before anything else, then fill the struct with janus_*_default:
+ *     janus_options o;
+ *     o.struct_size = sizeof o;
+ *     janus_options_default(&o);
  *   The library accepts the size of any prefix of the fields (what an older,
- *   shorter header declared): missing fields take their defaults on input
- *   and are not written on output. Other sizes: JANUS_STATUS_BAD_STRUCT_SIZE.
- *   Fields are only ever appended.
+ *   shorter header declared) and reads or writes exactly struct_size bytes,
+ *   janus_*_default included: missing fields take their defaults on input
+ *   and are not written on output. Other sizes (0, an unset struct_size):
+ *   JANUS_STATUS_BAD_STRUCT_SIZE, nothing read or written. Fields are only
+ *   ever appended. ABI 1 differed here: see JANUS_ABI_VERSION.
  * - Handles are opaque. janus_simulation_create allocates; every handle is
  *   freed with janus_simulation_free. One handle must not be used by two
  *   threads at once; distinct handles are independent.
@@ -58,8 +64,30 @@
  * The version of the ABI this header describes. It changes only when an
  * existing entry, struct field or value changes meaning (never for
  * additions); compare it with `janus_abi_version()` at run time.
+ *
+ * 2: `janus_*_default` read the `struct_size` the caller set and write only
+ * that many bytes (BAD_STRUCT_SIZE, nothing written, for 0 or an unknown
+ * size). 1 wrote the library's whole struct and set `struct_size` itself,
+ * which overran an older caller's shorter struct. A binary built for ABI 1
+ * usually leaves `struct_size` unset before `janus_*_default` (ABI 1 did
+ * not ask for it; one that set it to `sizeof` works unchanged). Against
+ * this library that call then returns BAD_STRUCT_SIZE and writes nothing:
+ * always for a zeroed struct, and for an uninitialised one unless its
+ * first 8 bytes happen to equal an accepted size, when that prefix is
+ * filled (the fields the caller sets beyond it are ignored, and a size
+ * beyond the caller's struct overruns it as ABI 1 did). A create or
+ * step that reads the unfilled struct fails with BAD_STRUCT_SIZE too.
+ * Setting `struct_size = sizeof(...)` before each `janus_*_default` and
+ * rebuilding is all such a program needs.
  */
-#define JANUS_ABI_VERSION 1
+#define JANUS_ABI_VERSION 2
+
+/**
+ * The most threads a handle's pool may have (`janus_options.threads`).
+ * More threads than cores never helps (results are the same for every
+ * count); the cap bounds the time and memory a pool's creation takes.
+ */
+#define JANUS_MAX_THREADS 256
 
 /**
  * The outcome of a call. `JANUS_STATUS_OK` (0) is success; every other value
@@ -130,6 +158,17 @@ enum janus_status
    * The thread pool of a handle could not be created.
    */
   JANUS_STATUS_THREAD_POOL = 13,
+  /**
+   * Memory could not be had: the size of what was asked overflows the
+   * address space, or the system refused to reserve it. Nothing was made.
+   */
+  JANUS_STATUS_OUT_OF_MEMORY = 14,
+  /**
+   * The handle is inside a call that has not returned: a flow callback
+   * called back into its own handle, or two threads used one handle at
+   * once. The call did nothing; the handle stays usable.
+   */
+  JANUS_STATUS_REENTRANT = 15,
 };
 #ifndef __cplusplus
 #if __STDC_VERSION__ >= 202311L
@@ -204,7 +243,9 @@ typedef int64_t janus_layer;
  * every buffer a step needs, and its own thread pool. Made by
  * `janus_simulation_create` or `janus_simulation_create_in`; free it with
  * `janus_simulation_free`. One handle must not be used from two threads at
- * once; distinct handles are independent and may be stepped concurrently.
+ * once (such a call, like one from the handle's own flow callback, is
+ * refused with `JANUS_STATUS_REENTRANT`); distinct handles are independent
+ * and may be stepped concurrently.
  */
 typedef struct janus_simulation janus_simulation;
 
@@ -366,8 +407,10 @@ typedef struct janus_options {
   void *flow_user;
   /**
    * Threads of the handle's own pool: 1 runs serially, 0 lets the pool
-   * choose (RAYON_NUM_THREADS or the number of CPUs), k > 1 uses k.
-   * Results are bit for bit the same for every count. Default 1.
+   * choose (RAYON_NUM_THREADS or the number of CPUs, at most
+   * `JANUS_MAX_THREADS`), k in 2..=`JANUS_MAX_THREADS` uses k; anything
+   * else is INVALID_PARAMETER. Results are bit for bit the same for every
+   * count. Default 1.
    */
   int64_t threads;
   /**
@@ -517,7 +560,7 @@ typedef struct janus_diagnostics {
 /**
  * Every status, in order of value.
  */
-#define janus_status_ALL { janus_status_Ok, janus_status_NullPointer, janus_status_BadStructSize, janus_status_Panic, janus_status_BufferTooSmall, janus_status_BadPointCount, janus_status_NoParticles, janus_status_LengthMismatch, janus_status_NonFinite, janus_status_NonPositive, janus_status_InvalidParameter, janus_status_Overlap, janus_status_NoConvergence, janus_status_ThreadPool, }
+#define janus_status_ALL { janus_status_Ok, janus_status_NullPointer, janus_status_BadStructSize, janus_status_Panic, janus_status_BufferTooSmall, janus_status_BadPointCount, janus_status_NoParticles, janus_status_LengthMismatch, janus_status_NonFinite, janus_status_NonPositive, janus_status_InvalidParameter, janus_status_Overlap, janus_status_NoConvergence, janus_status_ThreadPool, janus_status_OutOfMemory, janus_status_Reentrant, }
 
 #ifdef __cplusplus
 extern "C" {
@@ -551,7 +594,7 @@ uint32_t janus_abi_version(void);
  *
  * Errors: NULL_POINTER, NO_PARTICLES, BAD_POINT_COUNT, NON_FINITE,
  * NON_POSITIVE (`rho`, radii), OVERLAP, INVALID_PARAMETER (a target inside a
- * disk, an unknown `layer`). Allocates temporarily.
+ * disk, an unknown `layer`). Allocates temporarily, fallibly (OUT_OF_MEMORY).
  *
  * # Safety
  * Arrays must be NULL or valid for their stated lengths; outputs must not
@@ -583,7 +626,7 @@ janus_status janus_screened_laplace_layer(int64_t layer,
  * interior field.
  *
  * Errors: NULL_POINTER, NO_PARTICLES, BAD_POINT_COUNT, NON_FINITE,
- * NON_POSITIVE, OVERLAP, LENGTH_MISMATCH. Allocates temporarily.
+ * NON_POSITIVE, OVERLAP, LENGTH_MISMATCH. Allocates temporarily, fallibly (OUT_OF_MEMORY).
  *
  * # Safety
  * Arrays must be NULL or valid for their stated lengths; outputs must not
@@ -610,7 +653,7 @@ janus_status janus_stokes_double_layer(int64_t nb,
  * Layout as for `janus_stokes_double_layer`; continuous across the circles.
  *
  * Errors: those of `janus_stokes_double_layer`, and NON_FINITE or
- * NON_POSITIVE for `mu`. Allocates temporarily.
+ * NON_POSITIVE for `mu`. Allocates temporarily, fallibly (OUT_OF_MEMORY).
  *
  * # Safety
  * Arrays must be NULL or valid for their stated lengths; outputs must not
@@ -653,9 +696,10 @@ janus_status janus_gmres_workspace_size(int64_t n,
  * `b` and `x` hold `n` doubles, `x` the initial guess on entry and the
  * solution on exit; `work` holds `work_len` doubles, at least
  * `janus_gmres_workspace_size`. Allocates nothing. `info` may be NULL; else
- * its `struct_size` must be set (`janus_gmres_info_default`), and it
- * receives the iterations and true relative residual, also on
- * NO_CONVERGENCE (then `x` holds the last iterate).
+ * its `struct_size` must be set (`sizeof(janus_gmres_info)`, or an older
+ * header's), and its first `struct_size` bytes receive the iterations and
+ * true relative residual, also on NO_CONVERGENCE (then `x` holds the last
+ * iterate).
  *
  * Errors: NULL_POINTER, BAD_STRUCT_SIZE, NO_PARTICLES (`n <= 0`),
  * BUFFER_TOO_SMALL, INVALID_PARAMETER (tolerance, restart, `max_iters < 0`),
@@ -706,8 +750,14 @@ janus_status janus_adams_bashforth2(int64_t n,
  * handle; free it with `janus_simulation_free`. On failure `*out` is left
  * unchanged.
  *
+ * Every buffer is allocated before the pairwise checks, by reservations
+ * that can fail: a count too large for the memory at hand is
+ * OUT_OF_MEMORY at once (with `options.tolerance`, after the knob's scan of
+ * every pair, O(nb^2)).
+ *
  * Errors: NULL_POINTER, BAD_STRUCT_SIZE, NO_PARTICLES (`nb <= 0`),
- * BAD_POINT_COUNT, NON_FINITE, NON_POSITIVE, OVERLAP, INVALID_PARAMETER,
+ * BAD_POINT_COUNT, NON_FINITE, NON_POSITIVE, OVERLAP, INVALID_PARAMETER
+ * (also `options.threads` outside 0..=JANUS_MAX_THREADS), OUT_OF_MEMORY,
  * THREAD_POOL.
  *
  * # Safety
@@ -726,12 +776,21 @@ janus_status janus_simulation_create(const struct janus_params *params,
 
 /**
  * The bytes `janus_simulation_create_in` needs for `nb` particles with
- * these `params` and `options`, written to `*bytes`. The size depends on
- * `nb`, `options.points`, `options.gmres_restart`, the effects switched on
- * and whether there is a background flow; it covers any alignment of the
- * caller's buffer.
+ * these `params` and `options`, written to `*bytes`: computed from the
+ * counts in closed form (constant time; nothing is made), exact up to the
+ * alignment of the caller's buffer, which it covers (at most 7 bytes per
+ * buffer, a few hundred in all). It depends on `nb`, `options.points`,
+ * `options.gmres_restart`, the effects switched on and the kind of
+ * background flow. With hydrophobic attraction on, it grows as
+ * `8 (points^2 + 10) nb^2` bytes: the screened-Laplace interaction matrix,
+ * its coarse matrix and the force stage's mode counts. With the accuracy
+ * knob (`options.tolerance > 0`) the points depend on the particles' closest
+ * pair and radii: ask `janus_simulation_workspace_size_for`, which reads
+ * them.
  *
- * Errors: those of `janus_simulation_create` that do not need the particles.
+ * Errors: those of `janus_simulation_create` that do not need the
+ * particles; INVALID_PARAMETER with `options.tolerance > 0`; OUT_OF_MEMORY
+ * when the size overflows `size_t`.
  *
  * # Safety
  * `params` and `options` must be NULL or valid for their `struct_size`;
@@ -743,10 +802,38 @@ janus_status janus_simulation_workspace_size(const struct janus_params *params,
                                              size_t *bytes);
 
 /**
+ * The bytes `janus_simulation_create_in` needs for these particles (as
+ * for `janus_simulation_create`), `params` and `options`, written to
+ * `*bytes`: exact for every option, the accuracy knob included (whose
+ * choice of points it makes from the particles, as creation does: O(nb^2)
+ * with the knob, constant time without). A creation in a buffer of this
+ * size with the same arguments fits. Without the knob it equals
+ * `janus_simulation_workspace_size`, and the particles are not read
+ * beyond their pointers.
+ *
+ * Errors: those of `janus_simulation_workspace_size`, but not
+ * INVALID_PARAMETER for the knob; with the knob, those of the particles.
+ *
+ * # Safety
+ * As for `janus_simulation_create`; `bytes` NULL or valid for a write.
+ */
+janus_status janus_simulation_workspace_size_for(const struct janus_params *params,
+                                                 const struct janus_options *options,
+                                                 int64_t nb,
+                                                 const double *x,
+                                                 const double *y,
+                                                 const double *theta,
+                                                 const double *b,
+                                                 const double *radius,
+                                                 size_t *bytes);
+
+/**
  * Creates a simulation that lives in the caller's buffer `memory[0..bytes]`
  * (any alignment), which must hold at least what
- * `janus_simulation_workspace_size` reported. Arguments and errors as for
- * `janus_simulation_create`, and BUFFER_TOO_SMALL. The handle `*out` points
+ * `janus_simulation_workspace_size_for` (or, without the accuracy knob,
+ * `janus_simulation_workspace_size`) reported. Arguments and errors as for
+ * `janus_simulation_create`, and BUFFER_TOO_SMALL (refused before anything
+ * is carved). The handle `*out` points
  * into `memory`; every buffer of the simulation is carved from it, and a
  * step allocates nothing. The handle's thread pool (a few hundred bytes of
  * bookkeeping and its threads) is made by the system. Free the handle with
@@ -773,7 +860,9 @@ janus_status janus_simulation_create_in(const struct janus_params *params,
 /**
  * Frees a handle made by `janus_simulation_create` or
  * `janus_simulation_create_in` (after which the caller's memory is free
- * again). NULL is ignored. The handle must not be used afterwards.
+ * again). NULL is ignored. The handle must not be used afterwards. A
+ * handle inside a call (freed from its own flow callback) is not freed:
+ * the last error is then JANUS_STATUS_REENTRANT.
  *
  * # Safety
  * `simulation` must be NULL or a live handle, not used elsewhere.
@@ -813,7 +902,8 @@ janus_status janus_simulation_resolution(struct janus_simulation *simulation,
  * it allocates on the heap, so a handle made by
  * `janus_simulation_create_in` (whose buffers are the caller's) is refused.
  * Errors: NULL_POINTER, INVALID_PARAMETER (a caller-memory handle, or a gap
- * that would need more than 1024 points), PANIC; on error nothing changes.
+ * that would need more than 1024 points), OUT_OF_MEMORY, PANIC; on error
+ * nothing changes.
  *
  * # Safety
  * `simulation` must be NULL or a live handle; `points` NULL (an error) or
@@ -828,8 +918,8 @@ janus_status janus_simulation_refine(struct janus_simulation *simulation,
  * switched on) and one Adams–Bashforth 2 update of positions and angles
  * (forward Euler on the first step), `y += dt ((1 + r/2) f_n - (r/2) f_{n-1})`
  * with `r = dt / dt_prev`. Allocates nothing. `report` may be NULL; else
- * its `struct_size` must be set (`janus_step_report_default`), and it
- * receives what the step did.
+ * its `struct_size` must be set (`sizeof(janus_step_report)`, or an older
+ * header's), and its first `struct_size` bytes receive what the step did.
  *
  * Errors: NON_FINITE or NON_POSITIVE (`dt`), NO_CONVERGENCE, OVERLAP (the
  * step would make particles overlap: retry with a smaller `dt`),
@@ -921,8 +1011,11 @@ janus_status janus_simulation_dynamics(struct janus_simulation *simulation,
 
 /**
  * The diagnostics of the current state (see `janus_diagnostics`), written
- * to `*diagnostics`, whose `struct_size` must be set
- * (`janus_diagnostics_default`). Computes the energy if needed.
+ * to the first `struct_size` bytes of `*diagnostics`, whose `struct_size`
+ * must be set (`sizeof(janus_diagnostics)`, or an older header's).
+ * Computes the energy if needed.
+ *
+ * Errors: NULL_POINTER, BAD_STRUCT_SIZE (nothing written), NO_CONVERGENCE.
  *
  * # Safety
  * `simulation` must be NULL or a live handle; `diagnostics` NULL or valid
@@ -998,50 +1091,65 @@ size_t janus_last_error_message(char *buf,
                                 size_t len);
 
 /**
- * Fills `*params` with the paper's parameters (struct_size included).
+ * Fills `*params` with the paper's parameters. Set
+ * `params->struct_size = sizeof(janus_params)` first: exactly that many
+ * bytes are written (an older header's shorter struct receives its prefix).
+ *
+ * Errors: NULL_POINTER, BAD_STRUCT_SIZE (`struct_size` 0, unset, cutting a
+ * field or larger than this library's struct); then nothing is written.
  *
  * # Safety
- * `params` must be NULL or point to a writable `janus_params`.
+ * `params` must be NULL or point to `struct_size` writable bytes.
  */
 janus_status janus_params_default(struct janus_params *params);
 
 /**
- * Fills `*options` with the defaults (struct_size included).
+ * Fills `*options` with the defaults. Set
+ * `options->struct_size = sizeof(janus_options)` first; errors and bytes
+ * written as for `janus_params_default`.
  *
  * # Safety
- * `options` must be NULL or point to a writable `janus_options`.
+ * `options` must be NULL or point to `struct_size` writable bytes.
  */
 janus_status janus_options_default(struct janus_options *options);
 
 /**
- * Fills `*params` with the GMRES defaults (struct_size included).
+ * Fills `*params` with the GMRES defaults. Set
+ * `params->struct_size = sizeof(janus_gmres_params)` first; errors and
+ * bytes written as for `janus_params_default`.
  *
  * # Safety
- * `params` must be NULL or point to a writable `janus_gmres_params`.
+ * `params` must be NULL or point to `struct_size` writable bytes.
  */
 janus_status janus_gmres_params_default(struct janus_gmres_params *params);
 
 /**
- * Prepares `*info` for `janus_gmres` (struct_size set, values zero).
+ * Prepares `*info` for `janus_gmres` (values zero). Set
+ * `info->struct_size = sizeof(janus_gmres_info)` first; errors and bytes
+ * written as for `janus_params_default`.
  *
  * # Safety
- * `info` must be NULL or point to a writable `janus_gmres_info`.
+ * `info` must be NULL or point to `struct_size` writable bytes.
  */
 janus_status janus_gmres_info_default(struct janus_gmres_info *info);
 
 /**
- * Prepares `*report` for `janus_simulation_step` (struct_size set).
+ * Prepares `*report` for `janus_simulation_step` (iterations -1, the rest
+ * zero). Set `report->struct_size = sizeof(janus_step_report)` first;
+ * errors and bytes written as for `janus_params_default`.
  *
  * # Safety
- * `report` must be NULL or point to a writable `janus_step_report`.
+ * `report` must be NULL or point to `struct_size` writable bytes.
  */
 janus_status janus_step_report_default(struct janus_step_report *report);
 
 /**
- * Prepares `*diagnostics` for `janus_simulation_diagnostics` (struct_size set).
+ * Prepares `*diagnostics` for `janus_simulation_diagnostics`. Set
+ * `diagnostics->struct_size = sizeof(janus_diagnostics)` first; errors and
+ * bytes written as for `janus_params_default`.
  *
  * # Safety
- * `diagnostics` must be NULL or point to a writable `janus_diagnostics`.
+ * `diagnostics` must be NULL or point to `struct_size` writable bytes.
  */
 janus_status janus_diagnostics_default(struct janus_diagnostics *diagnostics);
 

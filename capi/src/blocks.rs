@@ -81,7 +81,7 @@ fn nodes(nb: i64, n: i64) -> Result<usize, janus_status> {
 ///
 /// Errors: NULL_POINTER, NO_PARTICLES, BAD_POINT_COUNT, NON_FINITE,
 /// NON_POSITIVE (`rho`, radii), OVERLAP, INVALID_PARAMETER (a target inside a
-/// disk, an unknown `layer`). Allocates temporarily.
+/// disk, an unknown `layer`). Allocates temporarily, fallibly (OUT_OF_MEMORY).
 ///
 /// # Safety
 /// Arrays must be NULL or valid for their stated lengths; outputs must not
@@ -144,7 +144,7 @@ pub unsafe extern "C" fn janus_screened_laplace_layer(
 /// interior field.
 ///
 /// Errors: NULL_POINTER, NO_PARTICLES, BAD_POINT_COUNT, NON_FINITE,
-/// NON_POSITIVE, OVERLAP, LENGTH_MISMATCH. Allocates temporarily.
+/// NON_POSITIVE, OVERLAP, LENGTH_MISMATCH. Allocates temporarily, fallibly (OUT_OF_MEMORY).
 ///
 /// # Safety
 /// Arrays must be NULL or valid for their stated lengths; outputs must not
@@ -186,7 +186,7 @@ pub unsafe extern "C" fn janus_stokes_double_layer(
 /// Layout as for `janus_stokes_double_layer`; continuous across the circles.
 ///
 /// Errors: those of `janus_stokes_double_layer`, and NON_FINITE or
-/// NON_POSITIVE for `mu`. Allocates temporarily.
+/// NON_POSITIVE for `mu`. Allocates temporarily, fallibly (OUT_OF_MEMORY).
 ///
 /// # Safety
 /// Arrays must be NULL or valid for their stated lengths; outputs must not
@@ -263,9 +263,10 @@ pub unsafe extern "C" fn janus_gmres_workspace_size(
 /// `b` and `x` hold `n` doubles, `x` the initial guess on entry and the
 /// solution on exit; `work` holds `work_len` doubles, at least
 /// `janus_gmres_workspace_size`. Allocates nothing. `info` may be NULL; else
-/// its `struct_size` must be set (`janus_gmres_info_default`), and it
-/// receives the iterations and true relative residual, also on
-/// NO_CONVERGENCE (then `x` holds the last iterate).
+/// its `struct_size` must be set (`sizeof(janus_gmres_info)`, or an older
+/// header's), and its first `struct_size` bytes receive the iterations and
+/// true relative residual, also on NO_CONVERGENCE (then `x` holds the last
+/// iterate).
 ///
 /// Errors: NULL_POINTER, BAD_STRUCT_SIZE, NO_PARTICLES (`n <= 0`),
 /// BUFFER_TOO_SMALL, INVALID_PARAMETER (tolerance, restart, `max_iters < 0`),

@@ -21,13 +21,13 @@
 //! and LAMMPS's C library (Debian: liblammps-dev,
 //! which `.ci/run` installs); without them the tests fail, saying so.
 
-mod common;
+mod toolchain;
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use common::toolchain::*;
+use toolchain::*;
 
 /// The driver's constants (examples/lammps/driver.c).
 const NB: usize = 6;
@@ -185,8 +185,8 @@ fn coupled_run_equals_the_janus_only_run_and_its_dump_reads_back_under_valgrind(
         &["examples/lammps/driver.c", "examples/lammps/coupling.c"],
         "janus-lammps",
     );
-    let coupled = run_in(&dir, &mut valgrind(&exe));
-    let alone = run_in(&dir, valgrind(&exe).arg("--janus-only"));
+    let coupled = run_in(&dir, &mut valgrind_command(&exe));
+    let alone = run_in(&dir, valgrind_command(&exe).arg("--janus-only"));
     assert!(coupled.contains("coupled run: 6 particles"), "{coupled}");
 
     // The coupled run equals the janus-only run, bit for bit, at every
@@ -249,6 +249,6 @@ fn bad_lammps_input_returns_a_status_and_changes_nothing_under_valgrind() {
         &["ffi-tests/lammps_errors.c", "examples/lammps/coupling.c"],
         "lammps_errors",
     );
-    let out = run_in(&dir, &mut valgrind(&exe));
+    let out = run_in(&dir, &mut valgrind_command(&exe));
     assert!(out.contains("all refusals as documented"), "{out}");
 }

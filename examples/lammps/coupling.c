@@ -270,7 +270,7 @@ janus_status coupling_create(void *lammps, const janus_params *params,
     if (c == NULL || memory == NULL) {
         free(c);
         free(memory);
-        return fail(JANUS_STATUS_BUFFER_TOO_SMALL, "coupling_create: out of memory");
+        return fail(JANUS_STATUS_OUT_OF_MEMORY, "coupling_create: out of memory");
     }
     c->lammps = lammps;
     c->nb = nb;

@@ -56,7 +56,7 @@ struct coupling;
  * LAMMPS instance `lammps` (from lammps_open_no_mpi; not owned: close it
  * after coupling_free). On success *out is the coupling. Errors:
  * NULL_POINTER, INVALID_PARAMETER (a LAMMPS setting above is missing),
- * NO_PARTICLES, NON_FINITE, and those of janus_simulation_create. */
+ * NO_PARTICLES, NON_FINITE, OUT_OF_MEMORY, and those of janus_simulation_create. */
 janus_status coupling_create(void *lammps, const janus_params *params,
                              const janus_options *options, struct coupling **out);
 

@@ -163,7 +163,10 @@ static void print_state(janus_simulation *sim, int step, int forces) {
     for (int i = 0; i < NB; i++) printf("force %d %d %.17g %.17g\n", step, i + 1, fx[i], fy[i]);
 }
 
+/* The paper's parameters and the default options (one thread). */
 static void options(janus_params *params, janus_options *opts) {
+    params->struct_size = sizeof *params;
+    opts->struct_size = sizeof *opts;
     check(janus_params_default(params), "janus_params_default");
     check(janus_options_default(opts), "janus_options_default");
 }
