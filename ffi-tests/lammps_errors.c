@@ -112,11 +112,14 @@ static void put_back(void *lmp, struct observed *o) {
         REQUIRE(same(&before_, &after_));                  \
     } while (0)
 
+/* The paper's parameters; free draining, so that a force along x moves the
+ * particles along x (see the Stokes paradox in examples/lammps/driver.c). */
 static void defaults(janus_params *p, janus_options *o) {
     p->struct_size = sizeof *p;
     o->struct_size = sizeof *o;
     REQUIRE(janus_params_default(p) == JANUS_STATUS_OK);
     REQUIRE(janus_options_default(o) == JANUS_STATUS_OK);
+    o->hydrodynamics = 0;
 }
 
 static void refused_setups(void) {

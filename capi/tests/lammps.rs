@@ -177,16 +177,19 @@ fn assert_bits(what: &str, got: &[f64], want: &[f64]) {
     }
 }
 
-#[test]
-fn coupled_run_equals_the_janus_only_run_and_its_dump_reads_back_under_valgrind() {
-    let dir = scratch("lammps");
+/// The driver's coupled run against its janus-only run, with `flags` (none:
+/// many-body hydrodynamics; `--free-draining`), in the scratch directory
+/// `name`, and its dump read back. Returns whether the walls acted (a
+/// force other than the field's in a dumped frame).
+fn coupled_equals_janus_only(name: &str, flags: &[&str]) -> bool {
+    let dir = scratch(name);
     let exe = build(
         &dir,
         &["examples/lammps/driver.c", "examples/lammps/coupling.c"],
         "janus-lammps",
     );
-    let coupled = run_in(&dir, &mut valgrind_command(&exe));
-    let alone = run_in(&dir, valgrind_command(&exe).arg("--janus-only"));
+    let coupled = run_in(&dir, valgrind_command(&exe).args(flags));
+    let alone = run_in(&dir, valgrind_command(&exe).arg("--janus-only").args(flags));
     assert!(coupled.contains("coupled run: 6 particles"), "{coupled}");
 
     // The coupled run equals the janus-only run, bit for bit, at every
@@ -221,7 +224,7 @@ fn coupled_run_equals_the_janus_only_run_and_its_dump_reads_back_under_valgrind(
             frame.columns,
             ["id", "type", "x", "y", "d_theta", "fx", "fy"]
         );
-        assert_eq!(frame.bounds[1], [0.0, 5.9], "the channel");
+        assert_eq!(frame.bounds[1], [0.0, 6.3], "the channel");
         assert_eq!(frame.rows.len(), NB);
         for (i, row) in frame.rows.iter().enumerate() {
             let key = (frame.timestep, i as u64 + 1);
@@ -235,10 +238,20 @@ fn coupled_run_equals_the_janus_only_run_and_its_dump_reads_back_under_valgrind(
             walls_act |= row[6].abs() != FIELD;
         }
     }
+    walls_act
+}
+
+#[test]
+fn coupled_run_equals_the_janus_only_run_and_its_dump_reads_back_under_valgrind() {
     assert!(
-        walls_act,
+        coupled_equals_janus_only("lammps", &[]),
         "the walls never acted: the fixes' forces were the field alone"
     );
+}
+
+#[test]
+fn free_draining_coupled_run_equals_the_janus_only_run_under_valgrind() {
+    coupled_equals_janus_only("lammps-free-draining", &["--free-draining"]);
 }
 
 #[test]

@@ -4,16 +4,20 @@
  * janus supplies the hydrophobic forces, the steric repulsion and the
  * mobility step (coupling.c).
  *
- * The scene: two rows of three particles in a channel 0 < y < 5.9 nm between
- * two soft walls (fix wall/harmonic, ylo and yhi). A constant field pulls the
- * top row (type 1) up and the bottom row (type 2) down, +-5 pN each, as an
- * electric field pulls opposite charges (fix addforce per type): the field's
- * forces sum to zero. (janus's fluid is the unbounded plane, where the
- * velocity a net force causes depends on the logarithm of the cluster's size
- * -- the Stokes paradox; balanced forces, like the hydrophobic ones, are free
- * of it.) The walls sit at the box's edges, so a particle janus would move
- * through a wall is refused by the coupling's inside-the-box check instead of
- * stopping LAMMPS ("Particle on or inside fix wall surface").
+ * The scene: two rows of three particles, with many-body hydrodynamics, in a
+ * channel 0 < y < 6.3 nm between two soft walls (fix wall/harmonic, ylo and
+ * yhi), which the rows start just beyond the reach of (1.6 nm from the walls,
+ * rc = 1.5 nm) and reach as they drift. A constant field pulls type 1 up and
+ * type 2 down, +-5 pN, as an electric field pulls opposite charges
+ * (fix addforce per type); the types alternate like a checkerboard, so the
+ * field's forces sum to zero and nearly cancel between neighbours. Why
+ * balanced: janus's fluid is the unbounded plane, where a net force has no
+ * finite response (the Stokes paradox) and a row of particles under one
+ * moves against it; the walls' forces are such net forces, so in a longer
+ * run they carry the rows into the walls -- then the coupling stops with
+ * "outside LAMMPS's box". (The walls sit at the box's edges, so that check
+ * refuses a particle crossing a wall before LAMMPS would stop the process,
+ * "Particle on or inside fix wall surface".)
  *
  * Units: LAMMPS `units nano` (nm, ns, attogram), whose force unit
  * attogram nm/ns^2 is exactly janus's pN: no conversion anywhere.
@@ -24,6 +28,10 @@
  *   ./janus-lammps               the coupled run: writes dump.janus, log.lammps
  *   ./janus-lammps --janus-only  the same run without LAMMPS, its fixes'
  *                                forces computed in C (fix_forces below)
+ *   --free-draining              (with either) hydrodynamics off: each
+ *                                particle moves with the isolated-disk
+ *                                mobility, free of the Stokes paradox: the
+ *                                rows stay in the channel (1000 steps tried)
  *
  * Both print `state STEP ID X Y THETA` every DUMP_EVERY steps (%.17g: the
  * doubles exactly); --janus-only also prints `force STEP ID FX FY`, the fixes'
@@ -46,15 +54,15 @@ static const double DT = 0.05; /* ns */
 /* The particles: centres (nm), directors (rad), janus's boundary shift b,
  * LAMMPS atom type (1: pulled up, 2: pulled down). Atom ID = index + 1. */
 static const double X0[NB] = {-3.1, 0.0, 3.1, -3.1, 0.0, 3.1};
-static const double Y0[NB] = {1.4, 1.4, 1.4, 4.5, 4.5, 4.5};
+static const double Y0[NB] = {1.6, 1.6, 1.6, 4.7, 4.7, 4.7};
 static const double THETA0[NB] = {1.2, 1.6, 1.9, -1.3, -1.5, -1.8};
 static const double B0[NB] = {1.0, 1.0, 1.0, 1.0, 1.0, 1.0};
-static const int TYPE[NB] = {2, 2, 2, 1, 1, 1};
+static const int TYPE[NB] = {2, 1, 2, 1, 2, 1};
 static const double RADIUS = 1.25; /* nm */
 
 /* LAMMPS's fixes. */
 static const double FIELD = 5.0;       /* pN: +y on type 1, -y on type 2 */
-static const double CHANNEL = 5.9;     /* nm: walls at y = 0 and y = CHANNEL */
+static const double CHANNEL = 6.3;     /* nm: walls at y = 0 and y = CHANNEL */
 static const double WALL_K = 20.0;     /* pN/nm: E = K (rc - d)^2 for d < rc */
 static const double WALL_CUTOFF = 1.5; /* nm: rc, from the wall to the centre */
 
@@ -163,19 +171,21 @@ static void print_state(janus_simulation *sim, int step, int forces) {
     for (int i = 0; i < NB; i++) printf("force %d %d %.17g %.17g\n", step, i + 1, fx[i], fy[i]);
 }
 
-/* The paper's parameters and the default options (one thread). */
-static void options(janus_params *params, janus_options *opts) {
+/* The paper's parameters and the default options (one thread), with
+ * many-body hydrodynamics or free draining. */
+static void options(janus_params *params, janus_options *opts, int hydrodynamics) {
     params->struct_size = sizeof *params;
     opts->struct_size = sizeof *opts;
     check(janus_params_default(params), "janus_params_default");
     check(janus_options_default(opts), "janus_options_default");
+    opts->hydrodynamics = hydrodynamics;
 }
 
 /* The coupled run: LAMMPS owns the particles, janus steps them. */
-static void coupled(void) {
+static void coupled(int hydrodynamics) {
     janus_params params;
     janus_options opts;
-    options(&params, &opts);
+    options(&params, &opts, hydrodynamics);
     void *lmp = open_lammps();
     struct coupling *c;
     check_coupling(coupling_create(lmp, &params, &opts, &c), "coupling_create");
@@ -191,10 +201,10 @@ static void coupled(void) {
 }
 
 /* The same run with janus alone, the fixes' forces computed by fix_forces. */
-static void janus_only(void) {
+static void janus_only(int hydrodynamics) {
     janus_params params;
     janus_options opts;
-    options(&params, &opts);
+    options(&params, &opts, hydrodynamics);
     double radius[NB], x[NB], y[NB], theta[NB], vx[NB], vy[NB], omega[NB];
     for (int i = 0; i < NB; i++) radius[i] = RADIUS;
     janus_simulation *sim;
@@ -218,13 +228,20 @@ static void janus_only(void) {
 }
 
 int main(int argc, char **argv) {
-    if (argc == 2 && strcmp(argv[1], "--janus-only") == 0) {
-        janus_only();
-    } else if (argc == 1) {
-        coupled();
-    } else {
-        fprintf(stderr, "usage: %s [--janus-only]\n", argv[0]);
-        return 2;
+    int alone = 0, hydrodynamics = 1;
+    for (int k = 1; k < argc; k++) {
+        if (strcmp(argv[k], "--janus-only") == 0) {
+            alone = 1;
+        } else if (strcmp(argv[k], "--free-draining") == 0) {
+            hydrodynamics = 0;
+        } else {
+            fprintf(stderr, "usage: %s [--janus-only] [--free-draining]\n", argv[0]);
+            return 2;
+        }
     }
+    if (alone)
+        janus_only(hydrodynamics);
+    else
+        coupled(hydrodynamics);
     return 0;
 }
