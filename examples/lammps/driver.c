@@ -13,9 +13,9 @@
  * field's forces sum to zero and nearly cancel between neighbours. Why
  * balanced: janus's fluid is the unbounded plane, where a net force has no
  * finite response (the Stokes paradox) and a row of particles under one
- * moves against it; the walls' forces are such net forces, so in a longer
- * run they carry the rows into the walls -- then the coupling stops with
- * "outside LAMMPS's box". (The walls sit at the box's edges, so that check
+ * moves against it; the walls' forces are such net forces, so a longer run
+ * carries the rows through the walls (at step 57) -- the coupling then stops
+ * with "outside LAMMPS's box"; --free-draining runs stay in the channel. (The walls sit at the box's edges, so that check
  * refuses a particle crossing a wall before LAMMPS would stop the process,
  * "Particle on or inside fix wall surface".)
  *
