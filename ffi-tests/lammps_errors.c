@@ -3,8 +3,9 @@
  * gets a status and a message naming the problem, and changes nothing:
  * after each refused step janus's state and external forces are bit for bit
  * what they were, LAMMPS's atoms are where they were, and the coupling then
- * steps to exactly where a twin coupling that never saw a bad input steps.
- * Run by capi/tests/lammps.rs. Exit status 0 on success; each failure
+ * steps to exactly where a twin coupling that never saw a bad input steps
+ * (and takes over atoms that LAMMPS moved). Run by capi/tests/lammps.rs
+ * under valgrind. Exit status 0 on success; each failure
  * prints its line. */
 #include <lammps/library.h>
 #include <math.h>
@@ -204,13 +205,18 @@ int main(void) {
     REFUSED(c, lmp, JANUS_STATUS_OVERLAP, "overlap");
     put_back(lmp, &saved);
 
-    /* After all these, one more step: the same as the twin's, bit for bit. */
+    /* After all these, one more step: the same as the twin's, bit for bit.
+     * Both LAMMPS move their atoms first, which janus takes over. */
+    const char *shift = "displace_atoms all move 0.25 0.0 0.0 units box";
+    lammps_command(lmp, shift);
+    lammps_command(twin_lmp, shift);
     EXPECT(coupling_step(c, DT), JANUS_STATUS_OK, "");
     EXPECT(coupling_step(twin, DT), JANUS_STATUS_OK, "");
     struct observed a, b;
     observe(c, lmp, &a);
     observe(twin, twin_lmp, &b);
     REQUIRE(same(&a, &b));
+    for (int i = 0; i < NB; i++) REQUIRE(fabs(a.state[i] - saved.state[i] - 0.25) < 0.01);
     REQUIRE(a.external[NB] == -1.0 && a.external[0] == 0.5 && a.steps == 2);
 
     /* Atom IDs that are not 1..n: atom 2 replaced by a new atom (ID 4). */
