@@ -15,9 +15,10 @@
  * finite response (the Stokes paradox) and a row of particles under one
  * moves against it; the walls' forces are such net forces, so a longer run
  * carries the rows through the walls (at step 57) -- the coupling then stops
- * with "outside LAMMPS's box"; --free-draining runs stay in the channel. (The walls sit at the box's edges, so that check
- * refuses a particle crossing a wall before LAMMPS would stop the process,
- * "Particle on or inside fix wall surface".)
+ * with "outside LAMMPS's box"; --free-draining runs stay in the channel.
+ * (The walls sit at the box's edges, so that check refuses a particle
+ * crossing a wall before LAMMPS would stop the process, "Particle on or
+ * inside fix wall surface".)
  *
  * Units: LAMMPS `units nano` (nm, ns, attogram), whose force unit
  * attogram nm/ns^2 is exactly janus's pN: no conversion anywhere.
