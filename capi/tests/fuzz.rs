@@ -8,7 +8,8 @@
 //! result non-finite or failing its check.
 //!
 //! Bounded by construction: [`INPUTS`] inputs, each with at most four
-//! particles of at most 32 points (or 16 GMRES unknowns, 1000 iterations),
+//! particles of at most 16 points unless the accuracy knob picks more (or
+//! 16 GMRES unknowns, 1000 iterations),
 //! at most twelve calls on a handle. Deterministic: one seed, one thread of
 //! inputs. The summary ("fuzz: N inputs, M calls, 0 findings ...") is
 //! written to the process's stderr directly, past the test harness's output

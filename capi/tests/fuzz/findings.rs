@@ -39,7 +39,8 @@ pub enum Violation {
 }
 
 /// Longest a single call may take. Every input is small (at most four
-/// particles of at most 32 points, sixteen GMRES unknowns): the slowest
+/// particles of at most 16 points unless the accuracy knob picks more,
+/// sixteen GMRES unknowns): the slowest
 /// valid call measured takes well under a second on this machine, so a call
 /// beyond this bound is a hang in the making, not a slow machine.
 pub const CALL_TIME_BOUND: Duration = Duration::from_secs(20);
