@@ -350,14 +350,14 @@ fn adams_bashforth(d: &mut Draw, t: &mut Tally) {
 /// error into a drawn buffer.
 fn defaults_and_messages(d: &mut Draw, t: &mut Tally) {
     macro_rules! default_of {
-        ($t:ty, $f:ident, $size:expr) => {{
+        ($t:ty, $f:ident) => {{
             let mut v: $t = unsafe { std::mem::zeroed() };
             let p = d.pointer(stringify!($f), &mut v as *mut $t);
             let c = call(d, stringify!($f), format!("NULL: {}", p.is_null()));
             let status = t.call(&c, || unsafe { $f(p) });
             let wrong = match p.is_null() {
                 true => status != janus_status::NullPointer,
-                false => status != janus_status::Ok || v.struct_size != $size,
+                false => status != janus_status::Ok || v.struct_size != size_of::<$t>(),
             };
             if wrong {
                 t.flag(&c, Violation::WrongResult);
@@ -365,36 +365,12 @@ fn defaults_and_messages(d: &mut Draw, t: &mut Tally) {
         }};
     }
     match d.below(7) {
-        0 => default_of!(
-            janus_params,
-            janus_params_default,
-            size_of::<janus_params>()
-        ),
-        1 => default_of!(
-            janus_options,
-            janus_options_default,
-            size_of::<janus_options>()
-        ),
-        2 => default_of!(
-            janus_gmres_params,
-            janus_gmres_params_default,
-            size_of::<janus_gmres_params>()
-        ),
-        3 => default_of!(
-            janus_gmres_info,
-            janus_gmres_info_default,
-            size_of::<janus_gmres_info>()
-        ),
-        4 => default_of!(
-            janus_step_report,
-            janus_step_report_default,
-            size_of::<janus_step_report>()
-        ),
-        5 => default_of!(
-            janus_diagnostics,
-            janus_diagnostics_default,
-            size_of::<janus_diagnostics>()
-        ),
+        0 => default_of!(janus_params, janus_params_default),
+        1 => default_of!(janus_options, janus_options_default),
+        2 => default_of!(janus_gmres_params, janus_gmres_params_default),
+        3 => default_of!(janus_gmres_info, janus_gmres_info_default),
+        4 => default_of!(janus_step_report, janus_step_report_default),
+        5 => default_of!(janus_diagnostics, janus_diagnostics_default),
         _ => {
             let status = d.pick(&[0, 3, 13, 14, -1, i32::MIN, i32::MAX]);
             let text = unsafe { CStr::from_ptr(janus_status_message(status)) };
