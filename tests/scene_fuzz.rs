@@ -111,6 +111,8 @@ const HOSTILE_VALUES: [&str; 24] = [
 struct Fuzz {
     rng: Rng,
     inputs: u64,
+    /// Calls of the parser, the setup and the checkpoint reader.
+    calls: u64,
     parsed: u64,
     set_up: u64,
     findings: Vec<(Violation, String)>,
@@ -246,6 +248,7 @@ fn particle_count(scene: &Scene) -> Option<usize> {
 /// Parses `text` as the scene `file` and, within the cost bounds, sets it
 /// up; checks the invariants on the way.
 fn scene_input(f: &mut Fuzz, file: &str, text: &str) {
+    f.calls += 1;
     let scene = match parse_scene(file, text) {
         Ok(s) => s,
         Err(e) => {
@@ -272,6 +275,7 @@ fn scene_input(f: &mut Fuzz, file: &str, text: &str) {
     if particle_count(&scene).is_some_and(|n| n > limit) {
         return;
     }
+    f.calls += 1;
     let start = match initial_particles(&scene) {
         Ok(s) if s.x.len() <= limit => s,
         Ok(_) => return,
@@ -282,6 +286,7 @@ fn scene_input(f: &mut Fuzz, file: &str, text: &str) {
             return;
         }
     };
+    f.calls += 1;
     if let Err(e) = simulation(&scene, &start) {
         if !names_key(file, &format!("{file}: {e}")) {
             f.flag(Violation::ErrorWithoutKey, e);
@@ -305,6 +310,7 @@ fn checkpoint_text() -> (Checkpoint, String) {
 
 /// Reads a mutated checkpoint: refused, or the same data.
 fn checkpoint_input(f: &mut Fuzz, original: &Checkpoint, text: &str) {
+    f.calls += 1;
     if let Ok(c) = Checkpoint::parse(text) {
         f.parsed += 1;
         // Debug text: equal also where both hold the same NaN.
@@ -339,6 +345,7 @@ fn the_scene_parser_survives_hostile_inputs() {
     let mut f = Fuzz {
         rng: Rng::new(SEED),
         inputs: 0,
+        calls: 0,
         parsed: 0,
         set_up: 0,
         findings: Vec::new(),
@@ -373,11 +380,12 @@ fn the_scene_parser_survives_hostile_inputs() {
         f.inputs += 1;
     }
     let mut report = format!(
-        "fuzz (scenes, checkpoints): {} inputs, {} parsed, {} set up, {} findings; slowest input {:.3} s\n",
+        "fuzz (scenes, checkpoints): {} inputs, {} calls, {} findings ({} parsed, {} set up); slowest input {:.3} s\n",
         f.inputs,
+        f.calls,
+        f.findings.len(),
         f.parsed,
         f.set_up,
-        f.findings.len(),
         f.slowest.as_secs_f64()
     );
     for (v, what) in f.findings.iter().take(20) {
