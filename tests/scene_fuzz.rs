@@ -139,10 +139,12 @@ impl Fuzz {
         }
     }
 
-    /// `text` with one to three random mutations.
+    /// `text` with one to three random mutations (mostly one, so that many
+    /// inputs still parse and reach the setup).
     fn mutate(&mut self, text: &str) -> String {
         let mut t = text.as_bytes().to_vec();
-        for _ in 0..1 + self.below(3) {
+        let mutations = [1, 1, 1, 2, 3][self.below(5)];
+        for _ in 0..mutations {
             let at = self.below(t.len().max(1));
             match self.below(7) {
                 0 => {

@@ -164,6 +164,14 @@ const KNOWN_OPEN_DEFECTS: &[Known] = &[
         LAYER_RANGES,
     ),
     tolerate(
+        "7",
+        "a flow callback calling back into its own handle gets PANIC (poisoned), \
+         not a re-entrancy status",
+        "janus_simulation_len (re-entered",
+        Violation::Panic,
+        &["reentrant flow"],
+    ),
+    tolerate(
         "new",
         "set_state accepts steps near 2^63: the step counter wraps negative",
         "janus_simulation_",

@@ -386,10 +386,23 @@ fn defaults_and_messages(d: &mut Draw, t: &mut Tally) {
                 "janus_last_error_message",
                 format!("status {status}, len {len}"),
             );
-            t.calls += 2;
+            t.count("janus_status_message");
+            t.count("janus_last_error_message");
             let cut = len > 0
                 && unsafe { CStr::from_ptr(buf.as_ptr()) }.to_bytes().len() != full.min(len - 1);
             if text.to_bytes().is_empty() || cut {
+                t.flag(&c, Violation::WrongResult);
+            }
+            for entry in [
+                "janus_simulation_free",
+                "janus_version",
+                "janus_abi_version",
+            ] {
+                t.count(entry);
+            }
+            unsafe { janus_simulation_free(null_mut()) };
+            let version = unsafe { CStr::from_ptr(janus_version()) };
+            if version.to_bytes().is_empty() || janus_abi_version() != JANUS_ABI_VERSION {
                 t.flag(&c, Violation::WrongResult);
             }
         }

@@ -131,6 +131,8 @@ pub struct Tally {
     /// Per known defect (its index): inputs kept out.
     avoided: BTreeMap<usize, u64>,
     slowest: (Duration, &'static str),
+    /// Calls per entry.
+    by_entry: BTreeMap<&'static str, u64>,
 }
 
 impl Tally {
@@ -143,6 +145,7 @@ impl Tally {
             tolerated: BTreeMap::new(),
             avoided: BTreeMap::new(),
             slowest: (Duration::ZERO, ""),
+            by_entry: BTreeMap::new(),
         }
     }
 
@@ -166,7 +169,7 @@ impl Tally {
         let start = Instant::now();
         let status = f();
         let elapsed = start.elapsed();
-        self.calls += 1;
+        self.count(call.entry);
         if elapsed > self.slowest.0 {
             self.slowest = (elapsed, call.entry);
         }
@@ -185,6 +188,13 @@ impl Tally {
             self.flag(call, v);
         }
         status
+    }
+
+    /// Counts a call of `entry` (one that returns no status is counted
+    /// here directly).
+    pub fn count(&mut self, entry: &'static str) {
+        self.calls += 1;
+        *self.by_entry.entry(entry).or_default() += 1;
     }
 
     /// Records that `call` broke `violation`.
@@ -218,6 +228,12 @@ impl Tally {
             self.slowest.0.as_secs_f64(),
             self.slowest.1,
         );
+        let per_entry: Vec<String> = self
+            .by_entry
+            .iter()
+            .map(|(e, n)| format!("{e} {n}"))
+            .collect();
+        let _ = writeln!(s, "  calls per entry: {}", per_entry.join(", "));
         for f in self.findings.iter().take(20) {
             let _ = writeln!(
                 s,

@@ -55,6 +55,24 @@ unsafe extern "C" fn nan_flow(_x: f64, _y: f64, u: *mut f64, v: *mut f64, _user:
     }
 }
 
+/// What a re-entrant flow callback works with: its own handle (once it
+/// exists) and the status of its last call back into it.
+struct Reentry {
+    sim: *mut janus_simulation,
+    status: Option<janus_status>,
+}
+
+/// A background flow from C that calls back into its own handle
+/// (`janus_simulation_len`) before answering with shear.
+unsafe extern "C" fn reentrant_flow(x: f64, y: f64, u: *mut f64, v: *mut f64, user: *mut c_void) {
+    let r = unsafe { &mut *user.cast::<Reentry>() };
+    if !r.sim.is_null() {
+        let mut nb = 0;
+        r.status = Some(unsafe { janus_simulation_len(r.sim, &mut nb) });
+    }
+    unsafe { shear_flow(x, y, u, v, user) };
+}
+
 /// Everything a creation reads.
 struct Recipe {
     params: janus_params,
@@ -62,6 +80,8 @@ struct Recipe {
     nb: i64,
     /// `x, y, theta, b, radius`, each of [`CAPACITY`] values.
     arrays: [Vec<f64>; 5],
+    /// The `flow_user` of a re-entrant flow callback.
+    reentry: Box<Reentry>,
 }
 
 impl Recipe {
@@ -109,11 +129,17 @@ impl Recipe {
         o.shear_rate = d.real_in("options.shear_rate", -0.1, 0.1);
         o.taylor_green_amplitude = d.real_in("options.taylor_green_amplitude", -0.2, 0.2);
         o.taylor_green_length = d.real_in("options.taylor_green_length", 1.0, 4.0);
+        let mut reentry = Box::new(Reentry {
+            sim: null_mut(),
+            status: None,
+        });
         o.flow_callback = match (o.flow == 3, d.hostile("options.flow_callback")) {
             (false, _) => None,
-            (true, false) => Some(shear_flow),
             (true, true) => d.pick(&[None, Some(nan_flow)]),
+            (true, false) if d.hostile("reentrant flow") => Some(reentrant_flow),
+            (true, false) => Some(shear_flow),
         };
+        o.flow_user = (&mut *reentry as *mut Reentry).cast();
         o.threads = d.int(
             "options.threads",
             &[1, 1, 2, 0],
@@ -156,6 +182,7 @@ impl Recipe {
             options: o,
             nb,
             arrays,
+            reentry,
         }
     }
 
@@ -199,6 +226,8 @@ struct Handle {
     recipe: String,
     /// The caller memory of a `janus_simulation_create_in` handle.
     _memory: Option<Vec<u8>>,
+    /// The flow callback's view of the handle.
+    reentry: Box<Reentry>,
 }
 
 /// The observable state of a handle: `get_state` and `resolution`.
@@ -283,14 +312,16 @@ fn untouched(v: &[f64]) -> bool {
 pub fn run(d: &mut Draw, t: &mut Tally) {
     let recipe = Recipe::draw(d, t);
     let hostile = d.take_hostile();
-    let Some(mut h) = create(d, t, &recipe, hostile) else {
+    let Some(mut h) = create(d, t, recipe, hostile) else {
         return;
     };
+    h.reentry.sim = h.sim;
     for _ in 0..2 + d.below(10) {
         if !operate(d, t, &mut h) {
             break;
         }
     }
+    t.count("janus_simulation_free");
     unsafe { janus_simulation_free(h.sim) };
 }
 
@@ -299,7 +330,7 @@ pub fn run(d: &mut Draw, t: &mut Tally) {
 fn create(
     d: &mut Draw,
     t: &mut Tally,
-    recipe: &Recipe,
+    recipe: Recipe,
     mut hostile: Vec<&'static str>,
 ) -> Option<Handle> {
     let (p, o) = (&recipe.params, &recipe.options);
@@ -321,7 +352,7 @@ fn create(
     };
     let mut exact = false;
     if in_caller_memory {
-        let bytes = size_query(d, t, recipe, &hostile)?;
+        let bytes = size_query(d, t, &recipe, &hostile)?;
         let given = match d.hostile("bytes") {
             true => d.pick(&[0, bytes / 2, bytes - 1]),
             false => bytes,
@@ -380,6 +411,7 @@ fn create(
         hostile,
         recipe: call.input,
         _memory: memory.map(|m| m.0),
+        reentry: recipe.reentry,
     })
 }
 
@@ -560,6 +592,17 @@ fn operate(d: &mut Draw, t: &mut Tally, h: &mut Handle) -> bool {
         Op::Resolution => (resolution(d, t, h, sim), false),
     };
     h.hostile = o.call.hostile.clone();
+    if let Some(inner) = h.reentry.status.take() {
+        let c = Call {
+            entry: "janus_simulation_len (re-entered from the flow callback)",
+            hostile: h.hostile.clone(),
+            input: format!("during {}: {}", o.call.entry, o.call.input),
+        };
+        t.count(c.entry);
+        if inner == janus_status::Panic {
+            t.flag(&c, Violation::Panic);
+        }
+    }
     if o.status == janus_status::Panic {
         return false;
     }
