@@ -25,6 +25,7 @@
 //! cluster): the rule asks GMRES for `1e-4` of the requested accuracy. The
 //! force stage's series are cut at `1e-2` of it (they cost little either way).
 
+use crate::check::positive;
 use crate::geometry::fourier::MAX_POINTS;
 use crate::geometry::Disks;
 use crate::simulation::Dynamics;
@@ -87,7 +88,8 @@ pub fn convergence_ratio(disks: &Disks, design_gap: Option<f64>) -> f64 {
 }
 
 /// The parameters for `accuracy` on `disks` (module doc). Errors: a
-/// tolerance outside `(0, 1)`, a design gap that is not positive, and an
+/// tolerance outside `(0, 1)`, a design gap that is not finite
+/// (`NonFinite`) or not positive (`NonPositive`), and an
 /// accuracy that would need more than [`MAX_POINTS`] points.
 pub fn resolve(accuracy: &Accuracy, disks: &Disks) -> Result<Resolution, Error> {
     let tol = accuracy.tolerance;
@@ -97,12 +99,7 @@ pub fn resolve(accuracy: &Accuracy, disks: &Disks) -> Result<Resolution, Error> 
         });
     }
     if let Some(g) = accuracy.design_gap {
-        if !(g > 0.0 && g.is_finite()) {
-            return Err(Error::NonPositive {
-                what: "design gap",
-                index: 0,
-            });
-        }
+        positive("design gap", g)?;
     }
     disks.validate()?;
     let r = convergence_ratio(disks, accuracy.design_gap);
@@ -243,6 +240,18 @@ mod tests {
             design_gap: Some(1e-6),
         };
         assert!(resolve(&unreachable, &disks).is_err());
+        let gap = |g| {
+            resolve(
+                &Accuracy {
+                    tolerance: 1e-6,
+                    design_gap: Some(g),
+                },
+                &disks,
+            )
+        };
+        assert!(matches!(gap(f64::NAN), Err(Error::NonFinite { what: "design gap", .. })));
+        assert!(matches!(gap(f64::INFINITY), Err(Error::NonFinite { .. })));
+        assert!(matches!(gap(-0.1), Err(Error::NonPositive { what: "design gap", .. })));
     }
 
     #[test]

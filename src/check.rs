@@ -11,10 +11,8 @@ pub(crate) fn finite_slice(what: &'static str, s: &[f64]) -> Result<usize, Error
     if s.is_empty() {
         return Err(Error::NoParticles);
     }
-    match s.iter().position(|v| !v.is_finite()) {
-        Some(index) => Err(Error::NonFinite { what, index }),
-        None => Ok(s.len()),
-    }
+    finite_result(what, s)?;
+    Ok(s.len())
 }
 
 /// Every slice in `rest` is finite and as long as `first`; returns that length.
@@ -38,10 +36,7 @@ pub(crate) fn finite_slices(
 /// `s` has length `n` and every entry finite.
 pub(crate) fn finite_of_length(what: &'static str, s: &[f64], n: usize) -> Result<(), Error> {
     length(n, s.len())?;
-    match s.iter().position(|v| !v.is_finite()) {
-        Some(index) => Err(Error::NonFinite { what, index }),
-        None => Ok(()),
-    }
+    finite_result(what, s)
 }
 
 /// `found == expected`.
@@ -64,6 +59,73 @@ pub(crate) fn zeros(len: Option<usize>) -> Result<Vec<f64>, Error> {
     v.try_reserve_exact(len).map_err(|_| TOO_LARGE)?;
     v.resize(len, 0.0);
     Ok(v)
+}
+
+/// `v` finite and in `[lo, hi]`: `NonFinite` or `OutOfRange` (naming
+/// `what[index]`, its value and `range`, the interval in words) otherwise.
+pub(crate) fn within(
+    what: &'static str,
+    index: usize,
+    v: f64,
+    (lo, hi): (f64, f64),
+    range: &'static str,
+) -> Result<(), Error> {
+    if !v.is_finite() {
+        return Err(Error::NonFinite { what, index });
+    }
+    match (lo..=hi).contains(&v) {
+        true => Ok(()),
+        false => Err(Error::OutOfRange {
+            what,
+            index,
+            value: v,
+            range,
+        }),
+    }
+}
+
+/// Every entry of `s` finite and in `[lo, hi]` ([`within`]).
+pub(crate) fn all_within(
+    what: &'static str,
+    s: &[f64],
+    bounds: (f64, f64),
+    range: &'static str,
+) -> Result<(), Error> {
+    s.iter()
+        .enumerate()
+        .try_for_each(|(index, &v)| within(what, index, v, bounds, range))
+}
+
+/// Target points `(tx[k], ty[k])`: equal lengths, every coordinate finite and
+/// within [`crate::geometry::disks::COORDINATES`].
+pub(crate) fn targets(tx: &[f64], ty: &[f64]) -> Result<(), Error> {
+    use crate::geometry::disks::{COORDINATES, COORDINATE_RANGE};
+    length(tx.len(), ty.len())?;
+    all_within("target x", tx, COORDINATES, COORDINATE_RANGE)?;
+    all_within("target y", ty, COORDINATES, COORDINATE_RANGE)
+}
+
+/// A computed result that must be finite before it is returned with success:
+/// `NonFinite` naming `what` and the first bad index otherwise.
+pub(crate) fn finite_result(what: &'static str, s: &[f64]) -> Result<(), Error> {
+    match s.iter().position(|v| !v.is_finite()) {
+        Some(index) => Err(Error::NonFinite { what, index }),
+        None => Ok(()),
+    }
+}
+
+/// A computed field `u` and its gradient, if any, finite ([`finite_result`];
+/// the gradient is named `"gradient"`).
+pub(crate) fn finite_field(
+    what: &'static str,
+    u: &[f64],
+    grad: &Option<(&mut [f64], &mut [f64])>,
+) -> Result<(), Error> {
+    finite_result(what, u)?;
+    match grad {
+        Some((gx, gy)) => finite_result("gradient", gx).and(finite_result("gradient", gy)),
+        None => Ok(()),
+    }
 }
 
 /// A scalar that must be finite and strictly positive.
@@ -121,5 +183,31 @@ mod tests {
             })
         );
         assert_eq!(positive("c", 1e-300), Ok(()));
+        assert_eq!(within("c", 2, 1.0, (0.0, 1.0), "[0, 1]"), Ok(()));
+        assert_eq!(
+            within("c", 2, 1.5, (0.0, 1.0), "[0, 1]"),
+            Err(Error::OutOfRange {
+                what: "c",
+                index: 2,
+                value: 1.5,
+                range: "[0, 1]"
+            })
+        );
+        assert!(matches!(
+            within("c", 0, f64::NAN, (0.0, 1.0), "[0, 1]"),
+            Err(Error::NonFinite { what: "c", .. })
+        ));
+        assert!(matches!(
+            targets(&[0.0, 2e6], &[0.0, 0.0]),
+            Err(Error::OutOfRange {
+                what: "target x",
+                index: 1,
+                ..
+            })
+        ));
+        assert!(matches!(
+            finite_result("u", &[0.0, f64::INFINITY]),
+            Err(Error::NonFinite { what: "u", index: 1 })
+        ));
     }
 }

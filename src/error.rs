@@ -20,8 +20,22 @@ pub enum Error {
     NonPositive { what: &'static str, index: usize },
     /// A parameter outside its admissible range (the name says which).
     InvalidParameter { what: &'static str },
+    /// A finite value outside its documented valid range: `what[index]` is
+    /// `value`, the range is `range` (inputs outside it would hang, overflow
+    /// or lose accuracy; each range's reason is documented where it is
+    /// defined).
+    OutOfRange {
+        what: &'static str,
+        index: usize,
+        value: f64,
+        range: &'static str,
+    },
     /// Disks `i` and `j` overlap or touch.
     Overlap { i: usize, j: usize },
+    /// A step's straight-line motion would bring disks `i` and `j` into
+    /// overlap at some moment of the step although they are apart at its end
+    /// (they would pass through each other): the step was refused.
+    StepTooLarge { i: usize, j: usize },
     /// An iterative solve stopped before reaching its tolerance.
     NoConvergence { iterations: usize, residual: f64 },
     /// A caller-provided workspace is smaller than the size query asked for.
@@ -42,7 +56,17 @@ impl fmt::Display for Error {
             Error::NonFinite { what, index } => write!(f, "{what}[{index}] is not finite"),
             Error::NonPositive { what, index } => write!(f, "{what}[{index}] must be positive"),
             Error::InvalidParameter { what } => write!(f, "invalid parameter: {what}"),
+            Error::OutOfRange {
+                what,
+                index,
+                value,
+                range,
+            } => write!(f, "{what}[{index}] = {value:e} is outside {range}"),
             Error::Overlap { i, j } => write!(f, "particles {i} and {j} overlap"),
+            Error::StepTooLarge { i, j } => write!(
+                f,
+                "the step moves particles {i} and {j} through each other (they would overlap during it): use a smaller dt"
+            ),
             Error::NoConvergence {
                 iterations,
                 residual,

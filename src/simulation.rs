@@ -308,8 +308,13 @@ pub struct Simulation {
 impl Simulation {
     /// A simulation of `particles` under `params`, `options` and `flow`,
     /// allocating every buffer its steps need. Checks everything: the
-    /// particles (finite, positive radii, no overlap), the parameters, the
-    /// point count and the flow.
+    /// particles (finite, coordinates and radii within their ranges, no
+    /// overlap: `Disks::validate`), the parameters against them
+    /// ([`Params::validate_for`]: `rho / c`, `b`, the radius ratio, `gamma`,
+    /// `M`, `rho0`, `mu`), the options (`GmresParams::validate`: GMRES
+    /// tolerance in `(0, 1)`; the series tolerance; the accuracy knob), the
+    /// point count and the flow. Each range and its reason:
+    /// [`crate::params`], [`crate::geometry::disks::COORDINATES`].
     pub fn new(
         params: Params,
         options: Options,
@@ -330,9 +335,10 @@ impl Simulation {
         flow: &Flow,
         particles: Particles,
     ) -> Result<Self, Error> {
-        params.validate()?;
         let disks = particles.disks();
         disks.validate()?;
+        finite_of_length("b", particles.b, disks.len())?;
+        params.validate_for(particles.b, particles.radius)?;
         let mut options = options;
         if let Some(accuracy) = &options.accuracy {
             let chosen = resolve(accuracy, &disks)?;
@@ -345,7 +351,6 @@ impl Simulation {
         flow.validate()?;
         let fourier = Fourier::new(options.points)?;
         let nb = disks.len();
-        finite_of_length("b", particles.b, nb)?;
         let n = options.points;
         let effects = options.effects;
         if !effects.hydrodynamics {

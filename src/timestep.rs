@@ -12,13 +12,24 @@
 //! and stays second order when a caller retries a failed step with a smaller
 //! `dt`.
 
-use crate::check::{length, positive};
+use crate::check::{finite_of_length, length, positive};
 use crate::Error;
+
+/// The largest step ratio `r = dt / dt_prev`: `1e6`. The previous rates enter
+/// with weight `r/2`, so their rounding (relative `eps`) is amplified `r/2`
+/// times: at `1e6`, 1.1e-10 of the step's motion. Beyond, the update is
+/// rounding noise, and overflows (`dt_prev = 1e-300`, `dt = 1e300` gave NaN).
+/// A shorter step than the previous (`r < 1`) is always fine.
+pub const MAX_STEP_RATIO: f64 = 1e6;
 
 /// One AB2 update of `y` (in place) with current rates `f`, previous rates
 /// `f_prev` taken with step `dt_prev`; `None` for the first (Euler) step.
-/// Errors (nothing written): rates of another length than `y`, a `dt` or
-/// `dt_prev` that is not finite and positive.
+/// Errors, with nothing written: rates of another length than `y`
+/// (`LengthMismatch`); a NaN or infinite entry of `y`, `f` or `f_prev`
+/// (`NonFinite`); a `dt` or `dt_prev` that is not finite and positive; a
+/// ratio `dt / dt_prev` above [`MAX_STEP_RATIO`] (`OutOfRange`); an update
+/// that is not finite (`NonFinite { what: "AB2 update" }`: the rates times
+/// `dt` overflow).
 pub fn adams_bashforth2(
     y: &mut [f64],
     f: &[f64],
@@ -27,19 +38,39 @@ pub fn adams_bashforth2(
 ) -> Result<(), Error> {
     positive("dt", dt)?;
     length(y.len(), f.len())?;
-    if let Some((f_prev, dt_prev)) = previous {
-        positive("dt_prev", dt_prev)?;
-        length(y.len(), f_prev.len())?;
-    }
-    match previous {
-        None => y.iter_mut().zip(f).for_each(|(y, f)| *y += dt * f),
+    finite_of_length("y", y, y.len())?;
+    finite_of_length("f", f, y.len())?;
+    // AB2's weights `(a, b)` of `f` and `f_prev`; `None`: forward Euler.
+    let (weights, f_prev) = match previous {
+        None => (None, f),
         Some((f_prev, dt_prev)) => {
+            positive("dt_prev", dt_prev)?;
+            finite_of_length("f_prev", f_prev, y.len())?;
             let r = dt / dt_prev;
-            let (a, b) = (dt * (1.0 + 0.5 * r), -dt * 0.5 * r);
-            for ((y, f), g) in y.iter_mut().zip(f).zip(f_prev) {
-                *y += a * f + b * g;
+            if r > MAX_STEP_RATIO {
+                return Err(Error::OutOfRange {
+                    what: "dt / dt_prev",
+                    index: 0,
+                    value: r,
+                    range: "(0, 1e6]",
+                });
             }
+            (Some((dt * (1.0 + 0.5 * r), -dt * 0.5 * r)), f_prev)
         }
+    };
+    let update = |(y, (f, g)): (&f64, (&f64, &f64))| match weights {
+        None => *y + dt * f,
+        Some((a, b)) => *y + (a * f + b * g),
+    };
+    let values = || y.iter().zip(f.iter().zip(f_prev));
+    if let Some(index) = values().map(update).position(|v| !v.is_finite()) {
+        return Err(Error::NonFinite {
+            what: "AB2 update",
+            index,
+        });
+    }
+    for (k, v) in y.iter_mut().enumerate() {
+        *v = update((&*v, (&f[k], &f_prev[k])));
     }
     Ok(())
 }
@@ -86,6 +117,26 @@ mod tests {
         assert!(adams_bashforth2(&mut y, &[1.0, 1.0], None, 0.0).is_err());
         assert!(adams_bashforth2(&mut y, &[1.0, 1.0], Some((&[1.0, 1.0], f64::NAN)), 0.1).is_err());
         assert_eq!(y, [1.0, 2.0]);
+    }
+
+    /// The audit's cases: NaN rates, an overflowing ratio, an overflowing
+    /// update; each refused with nothing written.
+    #[test]
+    fn non_finite_inputs_ratios_and_updates_are_refused() {
+        let mut y = [1.0, 2.0];
+        let nan = adams_bashforth2(&mut y, &[1.0, f64::NAN], None, 0.1);
+        assert_eq!(nan, Err(Error::NonFinite { what: "f", index: 1 }));
+        let prev = [1.0, 1.0];
+        let nan_prev = adams_bashforth2(&mut y, &[1.0, 1.0], Some((&[0.0, f64::NAN], 0.1)), 0.1);
+        assert_eq!(nan_prev, Err(Error::NonFinite { what: "f_prev", index: 1 }));
+        let ratio = adams_bashforth2(&mut y, &[1.0, 1.0], Some((&prev, 1e-300)), 1e300);
+        assert!(matches!(ratio, Err(Error::OutOfRange { what: "dt / dt_prev", .. })), "{ratio:?}");
+        let overflow = adams_bashforth2(&mut y, &[1.0, 1e300], None, 1e10);
+        assert_eq!(overflow, Err(Error::NonFinite { what: "AB2 update", index: 1 }));
+        assert_eq!(y, [1.0, 2.0]);
+        // the largest ratio is accepted
+        adams_bashforth2(&mut y, &[1.0, 1.0], Some((&prev, 1e-6)), 1.0).unwrap();
+        assert_eq!(y, [2.0, 3.0]);
     }
 
     /// Variable steps stay second order: y' = y, alternating dt and dt/2.

@@ -39,9 +39,11 @@ pub enum janus_status {
     NonFinite = 8,
     /// A radius, length, modulus or time step that must be positive is not.
     NonPositive = 9,
-    /// A parameter or option outside its admissible range.
+    /// A parameter or option outside its admissible range (the detail names
+    /// it, its value and the range).
     InvalidParameter = 10,
-    /// Two particles overlap or touch.
+    /// Two particles overlap or touch, or a step would move two particles
+    /// through each other (retry with a smaller `dt`).
     Overlap = 11,
     /// An iterative solve stopped before reaching its tolerance.
     NoConvergence = 12,
@@ -101,8 +103,10 @@ pub(crate) fn status_of(e: &Error) -> janus_status {
         Error::LengthMismatch { .. } => janus_status::LengthMismatch,
         Error::NonFinite { .. } => janus_status::NonFinite,
         Error::NonPositive { .. } => janus_status::NonPositive,
-        Error::InvalidParameter { .. } => janus_status::InvalidParameter,
-        Error::Overlap { .. } => janus_status::Overlap,
+        Error::InvalidParameter { .. } | Error::OutOfRange { .. } => {
+            janus_status::InvalidParameter
+        }
+        Error::Overlap { .. } | Error::StepTooLarge { .. } => janus_status::Overlap,
         Error::NoConvergence { .. } => janus_status::NoConvergence,
         Error::WorkspaceTooSmall { .. } => janus_status::BufferTooSmall,
     }

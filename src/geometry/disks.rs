@@ -1,7 +1,28 @@
 //! A borrowed view of `Nb` disks as separate coordinate arrays (the layout the
 //! C ABI uses too), and the checks every solver runs before touching them.
 
+use crate::check::{all_within, finite_result};
 use crate::Error;
+
+/// The valid range of every coordinate (centres, targets: nm) and director
+/// angle (radians), `|v| <= 1e6`. Why: a coordinate is rounded to
+/// `|v| eps = 1.1e-10` nm (radians) at the bound, 1e-7 of the smallest
+/// radius and far below the gaps any resolution resolves, so pair distances
+/// and fields keep their accuracy; squared distances cannot overflow and a
+/// step that leaves the range is refused instead of drifting towards
+/// infinity.
+pub const COORDINATES: (f64, f64) = (-1e6, 1e6);
+/// [`COORDINATES`] in words, for errors.
+pub const COORDINATE_RANGE: &str = "[-1e6, 1e6]";
+
+/// The valid range of a radius, nm: `[1e-3, 1e3]`. Why: with coordinates
+/// within [`COORDINATES`] their rounding stays below 1e-7 of every radius;
+/// the paper's radius is 1.25 nm, and the free-draining mobility
+/// `(1/2 - ln c)` and the Stokeslet's `log` (which fix 1 nm as the unit) stay
+/// of order one.
+pub const RADII: (f64, f64) = (1e-3, 1e3);
+/// [`RADII`] in words, for errors.
+pub const RADIUS_RANGE: &str = "[1e-3, 1e3] nm";
 
 /// Relative distance inside a circle below which a point still counts as on
 /// the circle: the rounding of a point computed as `a + c e^{i phi}`.
@@ -44,8 +65,9 @@ impl Disks<'_> {
         ]
     }
 
-    /// Checks lengths, finiteness, positive radii and that no two disks
-    /// overlap or touch.
+    /// Checks lengths, finiteness, coordinates and angles within
+    /// [`COORDINATES`], radii positive and within [`RADII`], and that no two
+    /// disks overlap or touch.
     pub fn validate(&self) -> Result<(), Error> {
         let n = self.x.len();
         if n == 0 {
@@ -59,22 +81,17 @@ impl Disks<'_> {
                 });
             }
         }
-        for (what, s) in [
-            ("x", self.x),
-            ("y", self.y),
-            ("theta", self.theta),
-            ("radius", self.radius),
-        ] {
-            if let Some(index) = s.iter().position(|v| !v.is_finite()) {
-                return Err(Error::NonFinite { what, index });
-            }
+        for (what, s) in [("x", self.x), ("y", self.y), ("theta", self.theta)] {
+            all_within(what, s, COORDINATES, COORDINATE_RANGE)?;
         }
+        finite_result("radius", self.radius)?;
         if let Some(index) = self.radius.iter().position(|&r| r <= 0.0) {
             return Err(Error::NonPositive {
                 what: "radius",
                 index,
             });
         }
+        all_within("radius", self.radius, RADII, RADIUS_RANGE)?;
         for i in 0..n {
             for j in i + 1..n {
                 if self.gap(i, j) <= 0.0 {
@@ -166,6 +183,19 @@ mod tests {
                 index: 1
             })
         );
+        for (r, x1, what) in [(1e-4, 5.0, "radius"), (1.0, 2e6, "x")] {
+            let (x, r) = ([0.0, x1], [1.0, r]);
+            let d = Disks {
+                x: &x,
+                radius: &r,
+                ..d
+            };
+            assert!(
+                matches!(d.validate(), Err(Error::OutOfRange { what: w, index: 1, .. }) if w == what),
+                "{what}: {:?}",
+                d.validate()
+            );
+        }
         let t = [0.0];
         let d = Disks { theta: &t, ..d };
         assert_eq!(

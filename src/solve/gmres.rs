@@ -45,7 +45,7 @@ impl<F: FnMut(&mut [f64], &[f64])> LinOp for FnOp<F> {
 /// Stopping and restart parameters of [`gmres`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct GmresParams {
-    /// Stop when ||b - A x|| <= tol * ||b||.
+    /// Stop when ||b - A x|| <= tol * ||b||; in `(0, 1)`.
     pub tol: f64,
     /// Krylov dimension before restart.
     pub restart: usize,
@@ -64,11 +64,13 @@ impl Default for GmresParams {
 }
 
 impl GmresParams {
-    /// Checks the parameters: `tol` finite and positive, `restart >= 1`.
+    /// Checks the parameters: `tol` in `(0, 1)` (a relative residual of 1 is
+    /// met by `x = 0`: `tol >= 1` stops after no iteration with a wrong
+    /// answer), `restart >= 1`.
     pub fn validate(&self) -> Result<(), Error> {
-        if !(self.tol.is_finite() && self.tol > 0.0) {
+        if !(self.tol > 0.0 && self.tol < 1.0) {
             return Err(Error::InvalidParameter {
-                what: "GMRES tol must be finite and positive",
+                what: "GMRES tol must lie in (0, 1)",
             });
         }
         if self.restart == 0 {
@@ -112,17 +114,28 @@ pub fn gmres_scratch(dim: usize, restart: usize) -> usize {
 
 /// Solves A x = b; `x` holds the initial guess on entry and the solution on exit.
 ///
+/// The iteration runs on the problem scaled by a power of two,
+/// `A (x / 2^k) = b / 2^k` ([`scale_exponent`]): `k = 0`, the problem as
+/// given and its results bit for bit, whenever the largest `|b_i|` lies in
+/// `[2^-200, 2^200)`; otherwise the scaled right-hand side's largest entry
+/// lies in `[1, 2)`, so that no norm or residual overflows or underflows for
+/// any finite `b`, subnormal to `f64::MAX` (scaling by `2^k` is exact).
+///
 /// Errors, before anything is touched: `LengthMismatch` when `b` or `x` is not
-/// `op.dim()` long, `InvalidParameter` for a tolerance that is not finite and
-/// positive or a zero restart, `WorkspaceTooSmall` when `work` is shorter than
-/// [`gmres_scratch`], `NonFinite` for a NaN or infinite entry of `b` or `x`,
-/// or for `||b||` overflowing (entries beyond about `1e154`).
+/// `op.dim()` long, `InvalidParameter` for a tolerance outside `(0, 1)` or a
+/// zero restart, `WorkspaceTooSmall` when `work` is shorter than
+/// [`gmres_scratch`], `NonFinite` for a NaN or infinite entry of the
+/// right-hand side `b` or the initial guess `x`, `InvalidParameter` for an
+/// initial guess beyond `f64::MAX` times the scale `2^k` (above `1e250` for
+/// a right-hand side below `1e-60`).
 /// During the solve: `NoConvergence` with the true relative residual when
 /// `max_iters` inner iterations did not reach `tol` (`x` holds the last
 /// iterate), `NonFinite { what: "A x", .. }` when the operator returns a
-/// non-finite value (`x` holds the last finite iterate).
+/// non-finite value (`x` holds the last finite iterate), `NonFinite { what:
+/// "GMRES solution x", .. }` when the solution exceeds `f64::MAX`.
 ///
-/// `b = 0` gives `x = 0` after no iterations. Allocates nothing.
+/// `b = 0` (every entry zero) gives `x = 0` after no iterations. Allocates
+/// nothing.
 pub fn gmres(
     op: &mut dyn LinOp,
     b: &[f64],
@@ -132,24 +145,69 @@ pub fn gmres(
 ) -> Result<GmresInfo, Error> {
     let n = op.dim();
     validate(n, b, x, params, work.len())?;
-    let b_norm = norm(b);
-    if !b_norm.is_finite() {
-        return Err(Error::NonFinite {
-            what: "norm of b",
-            index: 0,
-        });
-    }
-    if b_norm == 0.0 {
+    if b.iter().all(|&v| v == 0.0) {
         x.fill(0.0);
         return Ok(GmresInfo {
             iterations: 0,
             residual: 0.0,
         });
     }
+    let k = scale_exponent(b);
+    if x.iter().any(|&v| !libm::scalbn(v, -k).is_finite()) {
+        return Err(Error::InvalidParameter {
+            what: "GMRES initial guess x too large beside the right-hand side (|x| / max |b| beyond 1e300)",
+        });
+    }
+    scale_by_power_of_two(x, -k);
+    let result = iterate(op, b, k, x, params, work);
+    scale_by_power_of_two(x, k);
+    match first_non_finite(x) {
+        Some(index) if result.is_ok() => Err(Error::NonFinite {
+            what: "GMRES solution x",
+            index,
+        }),
+        _ => result,
+    }
+}
+
+/// The binary exponent `k` of the scaling `A (x / 2^k) = b / 2^k` (see
+/// [`gmres`]): 0 when the largest `|b_i|` lies in `[2^-200, 2^200)`, else the
+/// one that brings it into `[1, 2)`. `b` is finite and not all zero.
+fn scale_exponent(b: &[f64]) -> i32 {
+    let largest = b.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let (_, e) = libm::frexp(largest); // largest in [2^(e-1), 2^e)
+    match (-199..=200).contains(&e) {
+        true => 0,
+        false => e - 1,
+    }
+}
+
+/// `v *= 2^k`, exactly (but for overflow and subnormal results); nothing for
+/// `k = 0`.
+fn scale_by_power_of_two(v: &mut [f64], k: i32) {
+    if k != 0 {
+        v.iter_mut().for_each(|t| *t = libm::scalbn(*t, k));
+    }
+}
+
+/// GMRES on the problem scaled by `2^-k`: `x` holds `x / 2^k`.
+fn iterate(
+    op: &mut dyn LinOp,
+    b: &[f64],
+    k: i32,
+    x: &mut [f64],
+    params: &GmresParams,
+    work: &mut [f64],
+) -> Result<GmresInfo, Error> {
+    let n = op.dim();
+    let b_norm = match k {
+        0 => norm(b),
+        _ => libm::sqrt(b.iter().map(|&v| libm::scalbn(v, -k)).map(|v| v * v).sum()),
+    };
     let mut krylov = Krylov::new(n, krylov_dim(n, params.restart), work);
     let mut iterations = 0;
     loop {
-        let residual = krylov.start(op, b, x)? / b_norm;
+        let residual = krylov.start(op, b, k, x)? / b_norm;
         if residual <= params.tol {
             return Ok(GmresInfo {
                 iterations,
@@ -192,7 +250,7 @@ fn validate(
             given: work_len,
         });
     }
-    for (what, s) in [("b", b), ("x", x)] {
+    for (what, s) in [("right-hand side b", b), ("initial guess x", x)] {
         if let Some(index) = first_non_finite(s) {
             return Err(Error::NonFinite { what, index });
         }
@@ -238,16 +296,16 @@ impl<'a> Krylov<'a> {
         }
     }
 
-    /// Puts `r0 = b - A x` into `v_0`, normalised when nonzero, sets
+    /// Puts `r0 = b / 2^k - A x` into `v_0`, normalised when nonzero, sets
     /// `g = beta e_1` and returns `beta = ||r0||`.
-    fn start(&mut self, op: &mut dyn LinOp, b: &[f64], x: &[f64]) -> Result<f64, Error> {
+    fn start(&mut self, op: &mut dyn LinOp, b: &[f64], k: i32, x: &[f64]) -> Result<f64, Error> {
         let r = &mut self.basis[..self.n];
         op.apply(r, x);
         if let Some(index) = first_non_finite(r) {
             return Err(Error::NonFinite { what: "A x", index });
         }
-        for (ri, bi) in r.iter_mut().zip(b) {
-            *ri = bi - *ri;
+        for (ri, &bi) in r.iter_mut().zip(b) {
+            *ri = libm::scalbn(bi, -k) - *ri;
         }
         let beta = norm(r);
         if beta > 0.0 {
@@ -796,9 +854,9 @@ mod tests {
         assert_rejected(&ones[..3], &ones, good, needed, mismatch(3));
         assert_rejected(&ones, &[1.0; 5], good, needed, mismatch(5));
         let bad_tol = Error::InvalidParameter {
-            what: "GMRES tol must be finite and positive",
+            what: "GMRES tol must lie in (0, 1)",
         };
-        for tol in [0.0, -1e-10, f64::NAN, f64::INFINITY] {
+        for tol in [0.0, -1e-10, f64::NAN, f64::INFINITY, 1.0, 2.0] {
             let params = GmresParams { tol, ..good };
             assert_rejected(&ones, &ones, params, needed, bad_tol);
         }
@@ -814,21 +872,61 @@ mod tests {
         assert_rejected(&ones, &ones, good, needed - 1, small);
         let nan_b = [1.0, f64::NAN, 0.0, 0.0];
         let b_error = Error::NonFinite {
-            what: "b",
+            what: "right-hand side b",
             index: 1,
         };
         assert_rejected(&nan_b, &ones, good, needed, b_error);
         let inf_x = [0.0, 0.0, f64::INFINITY, 0.0];
         let x_error = Error::NonFinite {
-            what: "x",
+            what: "initial guess x",
             index: 2,
         };
         assert_rejected(&ones, &inf_x, good, needed, x_error);
-        let huge_b = [1e200; 4];
-        let norm_error = Error::NonFinite {
-            what: "norm of b",
-            index: 0,
+        let tiny_b = [1e-310; 4];
+        let guess_error = Error::InvalidParameter {
+            what: "GMRES initial guess x too large beside the right-hand side (|x| / max |b| beyond 1e300)",
         };
-        assert_rejected(&huge_b, &ones, good, needed, norm_error);
+        assert_rejected(&tiny_b, &[1e10; 4], good, needed, guess_error);
+    }
+
+    /// Right-hand sides from subnormal to near `f64::MAX` (the audit found
+    /// `x = 0` with residual 0 below 1e-162 and an overflowing norm above
+    /// 1e154): each solved to the tolerance, its solution `2^k` times that of
+    /// the same right-hand side scaled into `[1, 2)` to round-off, since
+    /// the iteration runs on exactly that problem; and `|b|` in the normal
+    /// range gives the unscaled iteration's bits.
+    #[test]
+    fn right_hand_sides_of_any_magnitude_are_solved() {
+        let mut rng = Rng(11);
+        let n = 30;
+        let a = identity_plus_random(n, &mut rng);
+        let unit: Vec<f64> = (0..n).map(|_| 1.0 + 0.5 * (1.0 + rng.next())).collect();
+        let params = GmresParams::default();
+        let mut reference = vec![0.0; n];
+        let info = a.solve(&unit, &mut reference, &params).unwrap();
+        for k in [-1070, -1000, -540, -300, -201, 200, 300, 520, 1000, 1022] {
+            let b: Vec<f64> = unit.iter().map(|&v| libm::scalbn(v, k)).collect();
+            let mut x = vec![0.0; n];
+            let got = a.solve(&b, &mut x, &params).unwrap();
+            assert!(got.residual <= params.tol, "2^{k}: {got:?}");
+            let bits = k >= -1022 + 60; // solutions far from the subnormal range
+            for (xi, ri) in x.iter().zip(&reference) {
+                let expected = libm::scalbn(*ri, k);
+                match bits {
+                    true => assert_eq!(xi.to_bits(), expected.to_bits(), "2^{k}"),
+                    false => assert!((xi - expected).abs() <= 1e-9 * expected.abs() + 1e-320),
+                }
+            }
+            if bits {
+                assert_eq!(got.iterations, info.iterations, "2^{k}: the same iteration");
+            }
+        }
+        // within [2^-200, 2^200): the problem as given, unscaled
+        for k in [-199, 0, 150] {
+            let b: Vec<f64> = unit.iter().map(|&v| libm::scalbn(v, k)).collect();
+            assert_eq!(scale_exponent(&b), 0);
+        }
+        assert_eq!(scale_exponent(&[0.0, -1e-300]), -997);
+        assert_eq!(scale_exponent(&[f64::MAX]), 1023);
     }
 }

@@ -18,7 +18,7 @@ use alloc::vec;
 
 use super::basis::{bessel_k_ratios, field, FieldValue, SourceDisk};
 use super::layer::multipliers;
-use crate::check::{finite_of_length, length, positive};
+use crate::check::{finite_field, finite_of_length, length, targets};
 use crate::geometry::{Disks, Fourier};
 use crate::Error;
 
@@ -61,18 +61,12 @@ pub fn layer_potential(
 ) -> Result<(), Error> {
     let fourier = Fourier::new(n)?;
     disks.validate()?;
-    positive("rho", rho)?;
     // The backward recurrence of the I_n ratios takes O(c/rho) steps.
-    if disks.radius.iter().any(|&c| c / rho > 1e4) {
-        return Err(Error::InvalidParameter {
-            what: "screening length below 1e-4 of a radius",
-        });
-    }
+    crate::params::screening(rho, disks.radius)?;
     let nb = disks.len();
     finite_of_length("density", density, nb * n)?;
     let m = tx.len();
-    finite_of_length("target x", tx, m)?;
-    finite_of_length("target y", ty, m)?;
+    targets(tx, ty)?;
     length(m, out.len())?;
     if let Some((gx, gy)) = &grad {
         length(m, gx.len())?;
@@ -121,6 +115,7 @@ pub fn layer_potential(
             gy[k] = total.gy;
         }
     }
+    finite_field("layer potential", out, &grad)?;
     Ok(())
 }
 

@@ -40,7 +40,7 @@ use alloc::vec::Vec;
 
 use super::basis::{basis_values, bessel_k_ratios, field, FieldValue, SourceDisk};
 use super::boundary_data::hydrophobicity;
-use crate::check::{finite_of_length, length, positive, zeros};
+use crate::check::{finite_field, finite_of_length, length, targets, zeros};
 use crate::geometry::disks::strictly_inside;
 use crate::geometry::{Disks, Fourier};
 use crate::parallel::for_each_chunk;
@@ -143,7 +143,8 @@ impl ScreenedLaplace {
         disks.validate()?;
         length(self.nb, disks.len())?;
         finite_of_length("b", b, self.nb)?;
-        positive("rho", rho)?;
+        crate::params::shifts(b)?;
+        crate::params::screening(rho, disks.radius)?;
         self.solved = false;
         let n = self.fourier.len();
         let h1 = n / 2 + 1;
@@ -311,8 +312,7 @@ impl ScreenedLaplace {
             });
         }
         let m = tx.len();
-        finite_of_length("target x", tx, m)?;
-        finite_of_length("target y", ty, m)?;
+        targets(tx, ty)?;
         length(m, u.len())?;
         if let Some((gx, gy)) = &grad {
             length(m, gx.len())?;
@@ -336,6 +336,7 @@ impl ScreenedLaplace {
                 gy[k] = f.gy;
             }
         }
+        finite_field("order parameter", u, &grad)?;
         Ok(())
     }
 }
