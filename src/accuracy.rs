@@ -249,9 +249,21 @@ mod tests {
                 &disks,
             )
         };
-        assert!(matches!(gap(f64::NAN), Err(Error::NonFinite { what: "design gap", .. })));
+        assert!(matches!(
+            gap(f64::NAN),
+            Err(Error::NonFinite {
+                what: "design gap",
+                ..
+            })
+        ));
         assert!(matches!(gap(f64::INFINITY), Err(Error::NonFinite { .. })));
-        assert!(matches!(gap(-0.1), Err(Error::NonPositive { what: "design gap", .. })));
+        assert!(matches!(
+            gap(-0.1),
+            Err(Error::NonPositive {
+                what: "design gap",
+                ..
+            })
+        ));
     }
 
     #[test]

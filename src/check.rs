@@ -207,7 +207,10 @@ mod tests {
         ));
         assert!(matches!(
             finite_result("u", &[0.0, f64::INFINITY]),
-            Err(Error::NonFinite { what: "u", index: 1 })
+            Err(Error::NonFinite {
+                what: "u",
+                index: 1
+            })
         ));
     }
 }

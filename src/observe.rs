@@ -2,7 +2,7 @@
 //! arbitrary points and the diagnostics of paper section IV.
 
 use crate::accuracy::predicted_error;
-use crate::check::{finite_of_length, length};
+use crate::check::{finite_result, length, targets};
 use crate::diagnostics::{area, order, strain};
 use crate::geometry::Disks;
 use crate::simulation::{Energy, Simulation};
@@ -78,7 +78,9 @@ impl Simulation {
 
     /// The water order parameter `u` at targets outside the particles, for the
     /// current state. Errors: hydrophobic attraction switched off
-    /// (`InvalidParameter`), a target inside a particle, length mismatch.
+    /// (`InvalidParameter`), a target inside a particle, length mismatch,
+    /// targets not finite or beyond [`crate::geometry::disks::COORDINATES`],
+    /// a value that is not finite (never returned with success).
     pub fn order_parameter(&mut self, tx: &[f64], ty: &[f64], u: &mut [f64]) -> Result<(), Error> {
         if self.yukawa.is_none() {
             return Err(NO_HYDROPHOBIC);
@@ -92,7 +94,10 @@ impl Simulation {
 
     /// The fluid velocity at targets, for the current state; a target inside a
     /// particle gets its rigid velocity. Errors: hydrodynamics switched off
-    /// (`InvalidParameter`), length mismatch, non-finite targets.
+    /// (`InvalidParameter`), length mismatch, targets not finite
+    /// (`NonFinite`) or beyond [`crate::geometry::disks::COORDINATES`]
+    /// (`OutOfRange`), a velocity that is not finite (`NonFinite`, never
+    /// returned with success).
     pub fn fluid_velocity(
         &mut self,
         tx: &[f64],
@@ -104,8 +109,7 @@ impl Simulation {
             return Err(NO_HYDRODYNAMICS);
         }
         let m = tx.len();
-        finite_of_length("target x", tx, m)?;
-        finite_of_length("target y", ty, m)?;
+        targets(tx, ty)?;
         length(m, ux.len())?;
         length(m, uy.len())?;
         self.dynamics()?;
@@ -126,7 +130,8 @@ impl Simulation {
                 }
             }
         }
-        Ok(())
+        finite_result("fluid velocity x", ux)?;
+        finite_result("fluid velocity y", uy)
     }
 }
 

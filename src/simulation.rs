@@ -7,7 +7,7 @@ use alloc::vec;
 use alloc::vec::Vec;
 
 use crate::accuracy::{resolve, Accuracy};
-use crate::check::{finite_of_length, length, positive};
+use crate::check::{finite_of_length, length, positive, within};
 use crate::flow::Flow;
 use crate::geometry::{Disks, Fourier};
 use crate::solve::GmresParams;
@@ -476,7 +476,8 @@ impl Simulation {
     }
 
     /// Replaces the state (e.g. from a checkpoint). Checked first: lengths,
-    /// finite values, no overlap, a positive previous `dt`; on error nothing
+    /// finite values within their ranges (`Disks::validate`), no overlap, a
+    /// previous `dt` within [`crate::step::TIME_STEPS`]; on error nothing
     /// changes.
     pub fn set_state(&mut self, state: &State) -> Result<(), Error> {
         self.set_state_view(state.view())
@@ -503,6 +504,13 @@ impl Simulation {
         }
         if let Some(p) = &state.previous {
             positive("previous dt", p.dt)?;
+            within(
+                "previous dt",
+                0,
+                p.dt,
+                crate::step::TIME_STEPS,
+                crate::step::TIME_STEP_RANGE,
+            )?;
             finite_of_length("previous vx", p.vx, nb)?;
             finite_of_length("previous vy", p.vy, nb)?;
             finite_of_length("previous omega", p.omega, nb)?;

@@ -10,16 +10,39 @@
 //!
 //! A step whose solve fails, or whose new positions would overlap, returns the
 //! error and leaves the state exactly as it was: the caller may retry with a
-//! smaller `dt`.
+//! smaller `dt`. The new state is computed into scratch and accepted only if
+//!
+//! - `dt` lies in [`TIME_STEPS`] and, after a first step, `dt / dt_prev` is at
+//!   most [`crate::timestep::MAX_STEP_RATIO`] (else `OutOfRange`);
+//! - every new position and angle is finite and within
+//!   [`crate::geometry::disks::COORDINATES`] (else `NonFinite`, `OutOfRange`);
+//! - no pair overlaps at the end of the step (else `Overlap`), nor at any
+//!   moment of the straight-line motion from the old centres to the new
+//!   ones (else `StepTooLarge`: the step would carry particles through each
+//!   other; [`crate::geometry::sweep`]). Refused, not split: splitting would
+//!   change the results of the steps it splits; a caller retries with a
+//!   smaller `dt`. These checks change nothing in an accepted step.
 
-use crate::check::positive;
+use crate::check::{positive, within};
 use crate::clock::Clock;
+use crate::geometry::sweep::swept_overlap;
 use crate::repulsion::repulsion;
 use crate::simulation::Simulation;
 use crate::stokes::{isolated_mobility, solve_mobility, MobilityInput};
 use crate::timestep::adams_bashforth2;
 use crate::yukawa::{hydrophobic_forces, VALUES_PER_DISK};
 use crate::{Error, Params};
+
+/// The valid range of a time step, ns: `[1e-6, 1e6]`. Below: `dt = 5e-324`
+/// was accepted, moved nothing and made the next step's ratio `dt / dt_prev`
+/// overflow, so that every later step failed; with the bound, any step up
+/// to 1 ns may follow the shortest one within AB2's
+/// [`crate::timestep::MAX_STEP_RATIO`]. Above: `dt = 1e300` sent particles
+/// beyond every coordinate; up to the bound, what a step may do is limited by
+/// the swept check and the coordinate range instead (the module doc).
+pub const TIME_STEPS: (f64, f64) = (1e-6, 1e6);
+/// [`TIME_STEPS`] in words, for errors.
+pub const TIME_STEP_RANGE: &str = "[1e-6, 1e6] ns";
 
 /// Iterations and final relative residual of one GMRES solve.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -116,6 +139,7 @@ impl Simulation {
         clock: Option<&dyn Clock>,
     ) -> Result<StepReport, Error> {
         positive("dt", dt)?;
+        within("dt", 0, dt, TIME_STEPS, TIME_STEP_RANGE)?;
         let mut report = match self.fresh {
             true => self.last_report,
             false => self.compute(clock)?,
@@ -151,6 +175,15 @@ impl Simulation {
             radius: &self.radius,
         };
         disks.validate()?;
+        let before = crate::geometry::Disks {
+            x: &cur.x,
+            y: &cur.y,
+            theta: &cur.theta,
+            radius: &self.radius,
+        };
+        if let Some((i, j)) = swept_overlap(&before, &next.x, &next.y) {
+            return Err(Error::StepTooLarge { i, j });
+        }
         next.vx.copy_from_slice(&d.vx);
         next.vy.copy_from_slice(&d.vy);
         next.omega.copy_from_slice(&d.omega);

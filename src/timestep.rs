@@ -125,14 +125,41 @@ mod tests {
     fn non_finite_inputs_ratios_and_updates_are_refused() {
         let mut y = [1.0, 2.0];
         let nan = adams_bashforth2(&mut y, &[1.0, f64::NAN], None, 0.1);
-        assert_eq!(nan, Err(Error::NonFinite { what: "f", index: 1 }));
+        assert_eq!(
+            nan,
+            Err(Error::NonFinite {
+                what: "f",
+                index: 1
+            })
+        );
         let prev = [1.0, 1.0];
         let nan_prev = adams_bashforth2(&mut y, &[1.0, 1.0], Some((&[0.0, f64::NAN], 0.1)), 0.1);
-        assert_eq!(nan_prev, Err(Error::NonFinite { what: "f_prev", index: 1 }));
+        assert_eq!(
+            nan_prev,
+            Err(Error::NonFinite {
+                what: "f_prev",
+                index: 1
+            })
+        );
         let ratio = adams_bashforth2(&mut y, &[1.0, 1.0], Some((&prev, 1e-300)), 1e300);
-        assert!(matches!(ratio, Err(Error::OutOfRange { what: "dt / dt_prev", .. })), "{ratio:?}");
+        assert!(
+            matches!(
+                ratio,
+                Err(Error::OutOfRange {
+                    what: "dt / dt_prev",
+                    ..
+                })
+            ),
+            "{ratio:?}"
+        );
         let overflow = adams_bashforth2(&mut y, &[1.0, 1e300], None, 1e10);
-        assert_eq!(overflow, Err(Error::NonFinite { what: "AB2 update", index: 1 }));
+        assert_eq!(
+            overflow,
+            Err(Error::NonFinite {
+                what: "AB2 update",
+                index: 1
+            })
+        );
         assert_eq!(y, [1.0, 2.0]);
         // the largest ratio is accepted
         adams_bashforth2(&mut y, &[1.0, 1.0], Some((&prev, 1e-6)), 1.0).unwrap();

@@ -79,9 +79,16 @@ fn nodes(nb: i64, n: i64) -> Result<usize, janus_status> {
 /// `D` `sigma/2 + PV D[sigma]`); values go to `out[k]`, and the gradient to
 /// `grad_x[k], grad_y[k]` unless both are NULL. `layer` is a `janus_layer`.
 ///
-/// Errors: NULL_POINTER, NO_PARTICLES, BAD_POINT_COUNT, NON_FINITE,
-/// NON_POSITIVE (`rho`, radii), OVERLAP, INVALID_PARAMETER (a target inside a
-/// disk, an unknown `layer`). Allocates temporarily.
+/// Ranges as for `janus_simulation_create`: coordinates (disks and targets)
+/// and angles within `|v| <= 1e6`, radii in [1e-3, 1e3] nm, `rho / c` in
+/// [1e-4, 1e6] for every radius `c` (below, the Bessel ratio recurrence runs
+/// about `2 c / rho` steps: unbounded time).
+///
+/// Errors: NULL_POINTER, NO_PARTICLES, BAD_POINT_COUNT, NON_FINITE (an input,
+/// or a result that is not finite: never returned with success),
+/// NON_POSITIVE (`rho`, radii), OVERLAP, INVALID_PARAMETER (a value out of
+/// range, a target inside a disk, an unknown `layer`). Allocates
+/// temporarily.
 ///
 /// # Safety
 /// Arrays must be NULL or valid for their stated lengths; outputs must not
@@ -143,8 +150,11 @@ pub unsafe extern "C" fn janus_screened_laplace_layer(
 /// On a circle: the exterior limit `eta/2 + D[eta]`; inside a disk: the
 /// interior field.
 ///
-/// Errors: NULL_POINTER, NO_PARTICLES, BAD_POINT_COUNT, NON_FINITE,
-/// NON_POSITIVE, OVERLAP, LENGTH_MISMATCH. Allocates temporarily.
+/// Errors: NULL_POINTER, NO_PARTICLES, BAD_POINT_COUNT, NON_FINITE (an input,
+/// or a result that is not finite: never returned with success),
+/// NON_POSITIVE, OVERLAP, LENGTH_MISMATCH, INVALID_PARAMETER (coordinates,
+/// angles or radii outside the ranges of `janus_simulation_create`, targets
+/// beyond `|t| <= 1e6` nm). Allocates temporarily.
 ///
 /// # Safety
 /// Arrays must be NULL or valid for their stated lengths; outputs must not
@@ -185,8 +195,9 @@ pub unsafe extern "C" fn janus_stokes_double_layer(
 /// `m` targets, into `(ux[k], uy[k])` (nm/ns), viscosity `mu` (pN ns/nm^2).
 /// Layout as for `janus_stokes_double_layer`; continuous across the circles.
 ///
-/// Errors: those of `janus_stokes_double_layer`, and NON_FINITE or
-/// NON_POSITIVE for `mu`. Allocates temporarily.
+/// Errors: those of `janus_stokes_double_layer`, and NON_FINITE,
+/// NON_POSITIVE or INVALID_PARAMETER (outside [1e-6, 1e6]) for `mu`.
+/// Allocates temporarily.
 ///
 /// # Safety
 /// Arrays must be NULL or valid for their stated lengths; outputs must not
@@ -259,7 +270,11 @@ pub unsafe extern "C" fn janus_gmres_workspace_size(
 
 /// Solves `A x = b` by restarted GMRES(m) (modified Gram–Schmidt applied
 /// twice, Givens rotations; convergence declared on the true residual
-/// `||b - A x|| <= tol ||b||`). `matvec(n, v, w, user)` writes `w = A v`;
+/// `||b - A x|| <= tol ||b||`, `tol` in (0, 1)). The iteration runs on the
+/// problem scaled by a power of two, exactly: as given when the largest
+/// `|b_i|` lies in [2^-200, 2^200), else scaled so that it lies in [1, 2);
+/// so any finite right-hand side, subnormal to `DBL_MAX`, is solved without
+/// overflow or underflow of a norm. An all-zero `b` gives `x = 0` at once. `matvec(n, v, w, user)` writes `w = A v`;
 /// `b` and `x` hold `n` doubles, `x` the initial guess on entry and the
 /// solution on exit; `work` holds `work_len` doubles, at least
 /// `janus_gmres_workspace_size`. Allocates nothing. `info` may be NULL; else
@@ -268,8 +283,12 @@ pub unsafe extern "C" fn janus_gmres_workspace_size(
 /// NO_CONVERGENCE (then `x` holds the last iterate).
 ///
 /// Errors: NULL_POINTER, BAD_STRUCT_SIZE, NO_PARTICLES (`n <= 0`),
-/// BUFFER_TOO_SMALL, INVALID_PARAMETER (tolerance, restart, `max_iters < 0`),
-/// NON_FINITE (`b`, `x`, or `A x`), NO_CONVERGENCE.
+/// BUFFER_TOO_SMALL, INVALID_PARAMETER (tolerance outside (0, 1), restart,
+/// `max_iters < 0`, an initial guess beyond about `DBL_MAX` times the
+/// largest `|b_i|`, which only a right-hand side below 2^-200 can meet),
+/// NON_FINITE (the right-hand
+/// side `b`, the initial guess `x`, `A x`, or a solution beyond `DBL_MAX`),
+/// NO_CONVERGENCE.
 ///
 /// # Safety
 /// `b` must be readable and `x` writable for `n` doubles, `work` writable
@@ -338,8 +357,12 @@ pub unsafe extern "C" fn janus_gmres(
 /// AB2, second order); with `f_prev` NULL, forward Euler `y += dt f` and
 /// `dt_prev` is ignored.
 ///
-/// Errors: NULL_POINTER (`y`, `f`), NO_PARTICLES (`n <= 0`), NON_FINITE or
-/// NON_POSITIVE (`dt`, or `dt_prev` when `f_prev` is given).
+/// Errors, with `y` untouched: NULL_POINTER (`y`, `f`), NO_PARTICLES
+/// (`n <= 0`), NON_FINITE (an entry of `y`, `f` or `f_prev`, or an update
+/// that is not finite: the rates times `dt` overflow), NON_FINITE or
+/// NON_POSITIVE (`dt`, or `dt_prev` when `f_prev` is given),
+/// INVALID_PARAMETER (`dt / dt_prev` above 1e6: the previous rates enter
+/// with weight `r/2`, so their rounding would dominate the update).
 ///
 /// # Safety
 /// `y` must be writable and `f`, `f_prev` (unless NULL) readable for `n`

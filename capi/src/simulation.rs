@@ -206,7 +206,14 @@ where
 /// Particles: centres `(x[i], y[i])` in nm, director angles `theta[i]` in
 /// radians, boundary shifts `b[i]` (eq. bc-type; dimensionless), radii
 /// `radius[i]` in nm (the paper's 1.25); five separate arrays of length `nb`,
-/// copied. `params` and `options` are read and may be discarded afterwards
+/// copied. Valid ranges (outside: INVALID_PARAMETER naming the array and
+/// index): `|x|, |y|, |theta| <= 1e6` (coordinates are rounded to 1.1e-10
+/// there, far below any gap resolved), `b` in [-1e3, 1e3] (beyond, `g` is
+/// uniform to 1e-3; `b^2` overflowed from 1.3e154), radii in [1e-3, 1e3] nm
+/// with the largest at most 10 times the smallest (the force stage's
+/// translated series need about `39 / ln(1 + c_j / c_i)` modes at contact,
+/// at most 512); `params` as documented at `janus_params`, `options` at
+/// `janus_options`. `params` and `options` are read and may be discarded afterwards
 /// (except what `options.flow_user` points to). On success `*out` is the new
 /// handle; free it with `janus_simulation_free`. On failure `*out` is left
 /// unchanged.
@@ -462,9 +469,21 @@ pub unsafe extern "C" fn janus_simulation_refine(
 /// its `struct_size` must be set (`janus_step_report_default`), and it
 /// receives what the step did.
 ///
-/// Errors: NON_FINITE or NON_POSITIVE (`dt`), NO_CONVERGENCE, OVERLAP (the
-/// step would make particles overlap: retry with a smaller `dt`),
-/// BAD_STRUCT_SIZE. On error the state is exactly as before.
+/// The new state is computed aside and accepted only when it is valid:
+/// `dt` in [1e-6, 1e6] ns and `dt / dt_prev <= 1e6` (AB2 amplifies the
+/// previous rates' rounding `r/2` times), every new coordinate and angle
+/// finite and within `|v| <= 1e6`, no pair overlapping at the end of the
+/// step nor at any moment of the straight-line motion from the old centres
+/// to the new ones (the minimum over `t` in [0, 1] of the pair distance: a
+/// step must not carry particles through each other). A step that breaks a
+/// rule is refused, not split; these checks change nothing in an accepted
+/// step.
+///
+/// Errors: NON_FINITE or NON_POSITIVE (`dt`), INVALID_PARAMETER (`dt` or
+/// `dt / dt_prev` out of range, a coordinate leaving its range),
+/// NO_CONVERGENCE, OVERLAP (the step would make particles overlap, or move
+/// them through each other: retry with a smaller `dt`), BAD_STRUCT_SIZE.
+/// On error the state is exactly as before.
 ///
 /// # Safety
 /// `simulation` must be NULL or a live handle; `report` NULL or valid for
@@ -565,8 +584,10 @@ pub unsafe extern "C" fn janus_simulation_get_state(
 /// `has_previous` 0 the next step is forward Euler and `previous_dt`,
 /// `previous_vx, previous_vy, previous_omega` are ignored (they may be NULL).
 ///
-/// Errors: NULL_POINTER, INVALID_PARAMETER (`steps < 0`), NON_FINITE,
-/// NON_POSITIVE (`previous_dt`), OVERLAP. On error nothing changes.
+/// Errors: NULL_POINTER, INVALID_PARAMETER (`steps < 0`, a coordinate or
+/// `previous_dt` outside its range: see `janus_simulation_create` and
+/// `janus_simulation_step`), NON_FINITE, NON_POSITIVE (`previous_dt`),
+/// OVERLAP. On error nothing changes.
 ///
 /// # Safety
 /// `simulation` must be NULL or a live handle; every array NULL or readable
@@ -721,8 +742,10 @@ pub unsafe extern "C" fn janus_simulation_set_reference(
 /// outside every particle, written to `u[k]`. Needs hydrophobic attraction
 /// switched on. Allocates temporarily.
 ///
-/// Errors: INVALID_PARAMETER (hydrophobic off, or a target inside a
-/// particle), NON_FINITE, NULL_POINTER; nothing is written on error.
+/// Errors: INVALID_PARAMETER (hydrophobic off, a target inside a particle
+/// or beyond `|t| <= 1e6` nm), NON_FINITE (a target, or a value that is not
+/// finite: then `u` is undefined; never returned with success),
+/// NULL_POINTER; nothing is written on any other error.
 ///
 /// # Safety
 /// `simulation` must be NULL or a live handle; `tx, ty` NULL or readable
@@ -751,7 +774,9 @@ pub unsafe extern "C" fn janus_simulation_order_parameter(
 /// gets that particle's rigid velocity. Needs hydrodynamics switched on.
 /// Allocates temporarily.
 ///
-/// Errors: INVALID_PARAMETER (hydrodynamics off), NON_FINITE, NULL_POINTER.
+/// Errors: INVALID_PARAMETER (hydrodynamics off, a target beyond
+/// `|t| <= 1e6` nm), NON_FINITE (a target, or a velocity that is not
+/// finite: never returned with success), NULL_POINTER.
 ///
 /// # Safety
 /// `simulation` must be NULL or a live handle; `tx, ty` NULL or readable

@@ -137,21 +137,33 @@ macro_rules! versioned {
     };
 }
 
-/// Physical parameters (paper section III). Units: nm, ns, pN.
+/// Physical parameters (paper section III). Units: nm, ns, pN. Each has a
+/// valid range; `janus_simulation_create` refuses a value outside it with
+/// INVALID_PARAMETER naming the parameter (NON_FINITE, NON_POSITIVE for NaN,
+/// infinite or non-positive values).
 #[repr(C)]
 #[derive(Debug, Clone, Copy)]
 pub struct janus_params {
     /// `sizeof(janus_params)` of the caller's header.
     pub struct_size: usize,
-    /// Screening length `rho` of the water order parameter, nm (> 0). Default 5.
+    /// Screening length `rho` of the water order parameter, nm. Valid:
+    /// `rho / c` in [1e-4, 1e6] for every radius `c` (below, a step's time
+    /// grows like `c / rho` without bound; above, forces grow like `rho / c`,
+    /// tested converged to 1e8). Default 5.
     pub rho: f64,
-    /// Interfacial tension `gamma`, pN/nm (> 0). Default 4.1.
+    /// Interfacial tension `gamma`, pN/nm, in (0, 1e6] (forces are
+    /// proportional to it; the bound keeps them and the velocities far from
+    /// overflow). Default 4.1.
     pub gamma: f64,
-    /// Repulsion modulus `M`, pN (>= 0). Default 2.
+    /// Repulsion modulus `M`, pN, in [0, 1e6] (as `gamma`). Default 2.
     pub repulsion_modulus: f64,
-    /// Repulsion distance `rho0`, nm (> 0). Default 0.5.
+    /// Repulsion distance `rho0`, nm, in [1e-3, 1e3] (the range of the
+    /// radii; the repulsion force is `M / rho0` times an order-one profile).
+    /// Default 0.5.
     pub repulsion_distance: f64,
-    /// Solvent viscosity `mu`, pN ns / nm^2 (> 0). Default 1 (water).
+    /// Solvent viscosity `mu`, pN ns / nm^2, in [1e-6, 1e6] (velocities are
+    /// proportional to `1/mu`: at 1e-310 they were infinite). Default 1
+    /// (water).
     pub mu: f64,
 }
 
@@ -209,7 +221,8 @@ pub struct janus_options {
     pub struct_size: usize,
     /// Collocation points per particle `N`, even and >= 8. Default 16.
     pub points: i64,
-    /// GMRES relative residual tolerance of both solves (> 0). Default 1e-13.
+    /// GMRES relative residual tolerance of both solves, in (0, 1) (at 1,
+    /// `x = 0` meets it after no iteration: a wrong answer). Default 1e-13.
     pub gmres_tol: f64,
     /// GMRES restart length (>= 1). Default 40.
     pub gmres_restart: i64,
@@ -254,7 +267,8 @@ pub struct janus_options {
     pub tolerance: f64,
     /// With `tolerance`: the smallest surface gap (nm) to resolve; 0 = the
     /// particles' own closest pair (nonzero without `tolerance` is
-    /// INVALID_PARAMETER). Default 0.
+    /// INVALID_PARAMETER; NaN or infinite NON_FINITE; negative
+    /// NON_POSITIVE). Default 0.
     pub design_gap: f64,
 }
 
@@ -290,7 +304,7 @@ versioned!(janus_options, {
 pub struct janus_gmres_params {
     /// `sizeof(janus_gmres_params)` of the caller's header.
     pub struct_size: usize,
-    /// Stop when `||b - A x|| <= tol ||b||` (> 0). Default 1e-13.
+    /// Stop when `||b - A x|| <= tol ||b||`, in (0, 1). Default 1e-13.
     pub tol: f64,
     /// Krylov dimension before restart (>= 1). Default 40.
     pub restart: i64,

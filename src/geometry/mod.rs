@@ -8,6 +8,7 @@
 
 pub mod disks;
 pub mod fourier;
+pub mod sweep;
 
 pub use disks::Disks;
 pub use fourier::Fourier;

@@ -126,8 +126,8 @@ pub fn gmres_scratch(dim: usize, restart: usize) -> usize {
 /// zero restart, `WorkspaceTooSmall` when `work` is shorter than
 /// [`gmres_scratch`], `NonFinite` for a NaN or infinite entry of the
 /// right-hand side `b` or the initial guess `x`, `InvalidParameter` for an
-/// initial guess beyond `f64::MAX` times the scale `2^k` (above `1e250` for
-/// a right-hand side below `1e-60`).
+/// initial guess beyond about `f64::MAX` times the largest `|b_i|` (which
+/// only a right-hand side below `2^-200` can meet: `x / 2^k` overflows).
 /// During the solve: `NoConvergence` with the true relative residual when
 /// `max_iters` inner iterations did not reach `tol` (`x` holds the last
 /// iterate), `NonFinite { what: "A x", .. }` when the operator returns a
@@ -155,7 +155,7 @@ pub fn gmres(
     let k = scale_exponent(b);
     if x.iter().any(|&v| !libm::scalbn(v, -k).is_finite()) {
         return Err(Error::InvalidParameter {
-            what: "GMRES initial guess x too large beside the right-hand side (|x| / max |b| beyond 1e300)",
+            what: "GMRES initial guess x too large beside the right-hand side (|x| / max |b| beyond about 1e308)",
         });
     }
     scale_by_power_of_two(x, -k);
@@ -884,7 +884,7 @@ mod tests {
         assert_rejected(&ones, &inf_x, good, needed, x_error);
         let tiny_b = [1e-310; 4];
         let guess_error = Error::InvalidParameter {
-            what: "GMRES initial guess x too large beside the right-hand side (|x| / max |b| beyond 1e300)",
+            what: "GMRES initial guess x too large beside the right-hand side (|x| / max |b| beyond about 1e308)",
         };
         assert_rejected(&tiny_b, &[1e10; 4], good, needed, guess_error);
     }

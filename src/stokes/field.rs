@@ -6,7 +6,7 @@ use super::complex::Complex;
 use super::exterior::rigid_motion;
 use super::interaction::free_field;
 use super::mobility::MobilityWorkspace;
-use crate::check::finite_of_length;
+use crate::check::{finite_of_length, finite_result, targets};
 use crate::geometry::disks::strictly_inside;
 use crate::Error;
 
@@ -32,8 +32,7 @@ pub fn fluid_velocity(
         });
     }
     let len = tx.len();
-    finite_of_length("target x", tx, len)?;
-    finite_of_length("target y", ty, len)?;
+    targets(tx, ty)?;
     if let Some((bx, by)) = background {
         finite_of_length("background x", bx, len)?;
         finite_of_length("background y", by, len)?;
@@ -71,7 +70,8 @@ pub fn fluid_velocity(
         ux[m] = u.re;
         uy[m] = u.im;
     }
-    Ok(())
+    finite_result("fluid velocity x", ux)?;
+    finite_result("fluid velocity y", uy)
 }
 
 #[cfg(test)]

@@ -76,8 +76,9 @@
 use alloc::vec;
 
 use super::complex::Complex;
-use crate::check::{finite_of_length, positive};
+use crate::check::{finite_of_length, finite_result, positive, targets, within};
 use crate::geometry::{Disks, Fourier};
+use crate::params::{VISCOSITIES, VISCOSITY_RANGE};
 use crate::Error;
 
 /// Stokes double layer (paper's `DDD`, eq. velocity) of a density `eta` on
@@ -88,7 +89,9 @@ use crate::Error;
 /// inside a disk: the interior field (module docs).
 ///
 /// Errors: `BadPointCount` (`n` odd or below 8), the errors of
-/// [`Disks::validate`], `LengthMismatch`, `NonFinite`.
+/// [`Disks::validate`], `LengthMismatch`, `NonFinite`, `OutOfRange` (a
+/// target beyond [`crate::geometry::disks::COORDINATES`]), and `NonFinite`
+/// for a result that is not finite (never returned with success).
 #[allow(clippy::too_many_arguments)]
 pub fn double_layer(
     disks: &Disks,
@@ -109,7 +112,8 @@ pub fn double_layer(
 /// [`double_layer`]), as its trigonometric interpolant, at the targets.
 /// Continuous across the circles.
 ///
-/// Errors: those of [`double_layer`], and `NonFinite`, `NonPositive` for `mu`.
+/// Errors: those of [`double_layer`], and `NonFinite`, `NonPositive` or
+/// `OutOfRange` ([`crate::params::VISCOSITIES`]) for `mu`.
 #[allow(clippy::too_many_arguments)]
 pub fn single_layer(
     disks: &Disks,
@@ -123,6 +127,7 @@ pub fn single_layer(
     uy: &mut [f64],
 ) -> Result<(), Error> {
     positive("mu", mu)?;
+    within("mu", 0, mu, VISCOSITIES, VISCOSITY_RANGE)?;
     let targets = Targets { tx, ty, ux, uy };
     evaluate(disks, n, Layer::Single { mu }, (f_x, f_y), targets)
 }
@@ -157,8 +162,7 @@ fn evaluate(
     finite_of_length("density x", dx, n * disks.len())?;
     finite_of_length("density y", dy, n * disks.len())?;
     let len = t.tx.len();
-    finite_of_length("target x", t.tx, len)?;
-    finite_of_length("target y", t.ty, len)?;
+    targets(t.tx, t.ty)?;
     for out in [&*t.ux, &*t.uy] {
         if out.len() != len {
             return Err(Error::LengthMismatch {
@@ -204,7 +208,8 @@ fn evaluate(
             t.uy[m] += u.im;
         }
     }
-    Ok(())
+    finite_result("Stokes layer potential x", t.ux)?;
+    finite_result("Stokes layer potential y", t.uy)
 }
 
 /// The modes of one disk's density in its frame (FFT order), read as
