@@ -115,11 +115,13 @@ enum janus_status
    */
   JANUS_STATUS_NON_POSITIVE = 9,
   /**
-   * A parameter or option outside its admissible range.
+   * A parameter or option outside its admissible range (the detail names
+   * it, its value and the range).
    */
   JANUS_STATUS_INVALID_PARAMETER = 10,
   /**
-   * Two particles overlap or touch.
+   * Two particles overlap or touch, or a step would move two particles
+   * through each other (retry with a smaller `dt`).
    */
   JANUS_STATUS_OVERLAP = 11,
   /**
@@ -226,7 +228,7 @@ typedef struct janus_gmres_params {
    */
   size_t struct_size;
   /**
-   * Stop when `||b - A x|| <= tol ||b||` (> 0). Default 1e-13.
+   * Stop when `||b - A x|| <= tol ||b||`, in (0, 1). Default 1e-13.
    */
   double tol;
   /**
@@ -258,7 +260,10 @@ typedef struct janus_gmres_info {
 } janus_gmres_info;
 
 /**
- * Physical parameters (paper section III). Units: nm, ns, pN.
+ * Physical parameters (paper section III). Units: nm, ns, pN. Each has a
+ * valid range; `janus_simulation_create` refuses a value outside it with
+ * INVALID_PARAMETER naming the parameter (NON_FINITE, NON_POSITIVE for NaN,
+ * infinite or non-positive values).
  */
 typedef struct janus_params {
   /**
@@ -266,23 +271,32 @@ typedef struct janus_params {
    */
   size_t struct_size;
   /**
-   * Screening length `rho` of the water order parameter, nm (> 0). Default 5.
+   * Screening length `rho` of the water order parameter, nm. Valid:
+   * `rho / c` in [1e-4, 1e6] for every radius `c` (below, a step's time
+   * grows like `c / rho` without bound; above, forces grow like `rho / c`,
+   * tested converged to 1e8). Default 5.
    */
   double rho;
   /**
-   * Interfacial tension `gamma`, pN/nm (> 0). Default 4.1.
+   * Interfacial tension `gamma`, pN/nm, in (0, 1e6] (forces are
+   * proportional to it; the bound keeps them and the velocities far from
+   * overflow). Default 4.1.
    */
   double gamma;
   /**
-   * Repulsion modulus `M`, pN (>= 0). Default 2.
+   * Repulsion modulus `M`, pN, in [0, 1e6] (as `gamma`). Default 2.
    */
   double repulsion_modulus;
   /**
-   * Repulsion distance `rho0`, nm (> 0). Default 0.5.
+   * Repulsion distance `rho0`, nm, in [1e-3, 1e3] (the range of the
+   * radii; the repulsion force is `M / rho0` times an order-one profile).
+   * Default 0.5.
    */
   double repulsion_distance;
   /**
-   * Solvent viscosity `mu`, pN ns / nm^2 (> 0). Default 1 (water).
+   * Solvent viscosity `mu`, pN ns / nm^2, in [1e-6, 1e6] (velocities are
+   * proportional to `1/mu`: at 1e-310 they were infinite). Default 1
+   * (water).
    */
   double mu;
 } janus_params;
@@ -312,7 +326,8 @@ typedef struct janus_options {
    */
   int64_t points;
   /**
-   * GMRES relative residual tolerance of both solves (> 0). Default 1e-13.
+   * GMRES relative residual tolerance of both solves, in (0, 1) (at 1,
+   * `x = 0` meets it after no iteration: a wrong answer). Default 1e-13.
    */
   double gmres_tol;
   /**
@@ -387,7 +402,8 @@ typedef struct janus_options {
   /**
    * With `tolerance`: the smallest surface gap (nm) to resolve; 0 = the
    * particles' own closest pair (nonzero without `tolerance` is
-   * INVALID_PARAMETER). Default 0.
+   * INVALID_PARAMETER; NaN or infinite NON_FINITE; negative
+   * NON_POSITIVE). Default 0.
    */
   double design_gap;
 } janus_options;
@@ -549,9 +565,16 @@ uint32_t janus_abi_version(void);
  * `D` `sigma/2 + PV D[sigma]`); values go to `out[k]`, and the gradient to
  * `grad_x[k], grad_y[k]` unless both are NULL. `layer` is a `janus_layer`.
  *
- * Errors: NULL_POINTER, NO_PARTICLES, BAD_POINT_COUNT, NON_FINITE,
- * NON_POSITIVE (`rho`, radii), OVERLAP, INVALID_PARAMETER (a target inside a
- * disk, an unknown `layer`). Allocates temporarily.
+ * Ranges as for `janus_simulation_create`: coordinates (disks and targets)
+ * and angles within `|v| <= 1e6`, radii in [1e-3, 1e3] nm, `rho / c` in
+ * [1e-4, 1e6] for every radius `c` (below, the Bessel ratio recurrence runs
+ * about `2 c / rho` steps: unbounded time).
+ *
+ * Errors: NULL_POINTER, NO_PARTICLES, BAD_POINT_COUNT, NON_FINITE (an input,
+ * or a result that is not finite: never returned with success),
+ * NON_POSITIVE (`rho`, radii), OVERLAP, INVALID_PARAMETER (a value out of
+ * range, a target inside a disk, an unknown `layer`). Allocates
+ * temporarily.
  *
  * # Safety
  * Arrays must be NULL or valid for their stated lengths; outputs must not
@@ -582,8 +605,11 @@ janus_status janus_screened_laplace_layer(int64_t layer,
  * On a circle: the exterior limit `eta/2 + D[eta]`; inside a disk: the
  * interior field.
  *
- * Errors: NULL_POINTER, NO_PARTICLES, BAD_POINT_COUNT, NON_FINITE,
- * NON_POSITIVE, OVERLAP, LENGTH_MISMATCH. Allocates temporarily.
+ * Errors: NULL_POINTER, NO_PARTICLES, BAD_POINT_COUNT, NON_FINITE (an input,
+ * or a result that is not finite: never returned with success),
+ * NON_POSITIVE, OVERLAP, LENGTH_MISMATCH, INVALID_PARAMETER (coordinates,
+ * angles or radii outside the ranges of `janus_simulation_create`, targets
+ * beyond `|t| <= 1e6` nm). Allocates temporarily.
  *
  * # Safety
  * Arrays must be NULL or valid for their stated lengths; outputs must not
@@ -609,8 +635,9 @@ janus_status janus_stokes_double_layer(int64_t nb,
  * `m` targets, into `(ux[k], uy[k])` (nm/ns), viscosity `mu` (pN ns/nm^2).
  * Layout as for `janus_stokes_double_layer`; continuous across the circles.
  *
- * Errors: those of `janus_stokes_double_layer`, and NON_FINITE or
- * NON_POSITIVE for `mu`. Allocates temporarily.
+ * Errors: those of `janus_stokes_double_layer`, and NON_FINITE,
+ * NON_POSITIVE or INVALID_PARAMETER (outside [1e-6, 1e6]) for `mu`.
+ * Allocates temporarily.
  *
  * # Safety
  * Arrays must be NULL or valid for their stated lengths; outputs must not
@@ -649,7 +676,11 @@ janus_status janus_gmres_workspace_size(int64_t n,
 /**
  * Solves `A x = b` by restarted GMRES(m) (modified Gram–Schmidt applied
  * twice, Givens rotations; convergence declared on the true residual
- * `||b - A x|| <= tol ||b||`). `matvec(n, v, w, user)` writes `w = A v`;
+ * `||b - A x|| <= tol ||b||`, `tol` in (0, 1)). The iteration runs on the
+ * problem scaled by a power of two, exactly: as given when the largest
+ * `|b_i|` lies in [2^-200, 2^200), else scaled so that it lies in [1, 2);
+ * so any finite right-hand side, subnormal to `DBL_MAX`, is solved without
+ * overflow or underflow of a norm. An all-zero `b` gives `x = 0` at once. `matvec(n, v, w, user)` writes `w = A v`;
  * `b` and `x` hold `n` doubles, `x` the initial guess on entry and the
  * solution on exit; `work` holds `work_len` doubles, at least
  * `janus_gmres_workspace_size`. Allocates nothing. `info` may be NULL; else
@@ -658,8 +689,12 @@ janus_status janus_gmres_workspace_size(int64_t n,
  * NO_CONVERGENCE (then `x` holds the last iterate).
  *
  * Errors: NULL_POINTER, BAD_STRUCT_SIZE, NO_PARTICLES (`n <= 0`),
- * BUFFER_TOO_SMALL, INVALID_PARAMETER (tolerance, restart, `max_iters < 0`),
- * NON_FINITE (`b`, `x`, or `A x`), NO_CONVERGENCE.
+ * BUFFER_TOO_SMALL, INVALID_PARAMETER (tolerance outside (0, 1), restart,
+ * `max_iters < 0`, an initial guess beyond about `DBL_MAX` times the
+ * largest `|b_i|`, which only a right-hand side below 2^-200 can meet),
+ * NON_FINITE (the right-hand
+ * side `b`, the initial guess `x`, `A x`, or a solution beyond `DBL_MAX`),
+ * NO_CONVERGENCE.
  *
  * # Safety
  * `b` must be readable and `x` writable for `n` doubles, `work` writable
@@ -681,8 +716,12 @@ janus_status janus_gmres(int64_t n,
  * AB2, second order); with `f_prev` NULL, forward Euler `y += dt f` and
  * `dt_prev` is ignored.
  *
- * Errors: NULL_POINTER (`y`, `f`), NO_PARTICLES (`n <= 0`), NON_FINITE or
- * NON_POSITIVE (`dt`, or `dt_prev` when `f_prev` is given).
+ * Errors, with `y` untouched: NULL_POINTER (`y`, `f`), NO_PARTICLES
+ * (`n <= 0`), NON_FINITE (an entry of `y`, `f` or `f_prev`, or an update
+ * that is not finite: the rates times `dt` overflow), NON_FINITE or
+ * NON_POSITIVE (`dt`, or `dt_prev` when `f_prev` is given),
+ * INVALID_PARAMETER (`dt / dt_prev` above 1e6: the previous rates enter
+ * with weight `r/2`, so their rounding would dominate the update).
  *
  * # Safety
  * `y` must be writable and `f`, `f_prev` (unless NULL) readable for `n`
@@ -701,7 +740,14 @@ janus_status janus_adams_bashforth2(int64_t n,
  * Particles: centres `(x[i], y[i])` in nm, director angles `theta[i]` in
  * radians, boundary shifts `b[i]` (eq. bc-type; dimensionless), radii
  * `radius[i]` in nm (the paper's 1.25); five separate arrays of length `nb`,
- * copied. `params` and `options` are read and may be discarded afterwards
+ * copied. Valid ranges (outside: INVALID_PARAMETER naming the array and
+ * index): `|x|, |y|, |theta| <= 1e6` (coordinates are rounded to 1.1e-10
+ * there, far below any gap resolved), `b` in [-1e3, 1e3] (beyond, `g` is
+ * uniform to 1e-3; `b^2` overflowed from 1.3e154), radii in [1e-3, 1e3] nm
+ * with the largest at most 10 times the smallest (the force stage's
+ * translated series need about `39 / ln(1 + c_j / c_i)` modes at contact,
+ * at most 512); `params` as documented at `janus_params`, `options` at
+ * `janus_options`. `params` and `options` are read and may be discarded afterwards
  * (except what `options.flow_user` points to). On success `*out` is the new
  * handle; free it with `janus_simulation_free`. On failure `*out` is left
  * unchanged.
@@ -831,9 +877,21 @@ janus_status janus_simulation_refine(struct janus_simulation *simulation,
  * its `struct_size` must be set (`janus_step_report_default`), and it
  * receives what the step did.
  *
- * Errors: NON_FINITE or NON_POSITIVE (`dt`), NO_CONVERGENCE, OVERLAP (the
- * step would make particles overlap: retry with a smaller `dt`),
- * BAD_STRUCT_SIZE. On error the state is exactly as before.
+ * The new state is computed aside and accepted only when it is valid:
+ * `dt` in [1e-6, 1e6] ns and `dt / dt_prev <= 1e6` (AB2 amplifies the
+ * previous rates' rounding `r/2` times), every new coordinate and angle
+ * finite and within `|v| <= 1e6`, no pair overlapping at the end of the
+ * step nor at any moment of the straight-line motion from the old centres
+ * to the new ones (the minimum over `t` in [0, 1] of the pair distance: a
+ * step must not carry particles through each other). A step that breaks a
+ * rule is refused, not split; these checks change nothing in an accepted
+ * step.
+ *
+ * Errors: NON_FINITE or NON_POSITIVE (`dt`), INVALID_PARAMETER (`dt` or
+ * `dt / dt_prev` out of range, a coordinate leaving its range),
+ * NO_CONVERGENCE, OVERLAP (the step would make particles overlap, or move
+ * them through each other: retry with a smaller `dt`), BAD_STRUCT_SIZE.
+ * On error the state is exactly as before.
  *
  * # Safety
  * `simulation` must be NULL or a live handle; `report` NULL or valid for
@@ -874,8 +932,10 @@ janus_status janus_simulation_get_state(struct janus_simulation *simulation,
  * `has_previous` 0 the next step is forward Euler and `previous_dt`,
  * `previous_vx, previous_vy, previous_omega` are ignored (they may be NULL).
  *
- * Errors: NULL_POINTER, INVALID_PARAMETER (`steps < 0`), NON_FINITE,
- * NON_POSITIVE (`previous_dt`), OVERLAP. On error nothing changes.
+ * Errors: NULL_POINTER, INVALID_PARAMETER (`steps < 0`, a coordinate or
+ * `previous_dt` outside its range: see `janus_simulation_create` and
+ * `janus_simulation_step`), NON_FINITE, NON_POSITIVE (`previous_dt`),
+ * OVERLAP. On error nothing changes.
  *
  * # Safety
  * `simulation` must be NULL or a live handle; every array NULL or readable
@@ -946,8 +1006,10 @@ janus_status janus_simulation_set_reference(struct janus_simulation *simulation)
  * outside every particle, written to `u[k]`. Needs hydrophobic attraction
  * switched on. Allocates temporarily.
  *
- * Errors: INVALID_PARAMETER (hydrophobic off, or a target inside a
- * particle), NON_FINITE, NULL_POINTER; nothing is written on error.
+ * Errors: INVALID_PARAMETER (hydrophobic off, a target inside a particle
+ * or beyond `|t| <= 1e6` nm), NON_FINITE (a target, or a value that is not
+ * finite: then `u` is undefined; never returned with success),
+ * NULL_POINTER; nothing is written on any other error.
  *
  * # Safety
  * `simulation` must be NULL or a live handle; `tx, ty` NULL or readable
@@ -965,7 +1027,9 @@ janus_status janus_simulation_order_parameter(struct janus_simulation *simulatio
  * gets that particle's rigid velocity. Needs hydrodynamics switched on.
  * Allocates temporarily.
  *
- * Errors: INVALID_PARAMETER (hydrodynamics off), NON_FINITE, NULL_POINTER.
+ * Errors: INVALID_PARAMETER (hydrodynamics off, a target beyond
+ * `|t| <= 1e6` nm), NON_FINITE (a target, or a velocity that is not
+ * finite: never returned with success), NULL_POINTER.
  *
  * # Safety
  * `simulation` must be NULL or a live handle; `tx, ty` NULL or readable
