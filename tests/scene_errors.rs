@@ -127,6 +127,26 @@ fn out_of_range_values_are_named() {
         ),
         (
             "[run]",
+            "[physics]\nrho = 1e-12\n[run]",
+            "scene.toml: [physics] rho: rho / radius must lie in [1e-4, 1e6], found 8e-13",
+        ),
+        (
+            "[run]",
+            "[physics]\nmu = 1e-310\n[run]",
+            "scene.toml: [physics] mu: must lie in [1e-6, 1e6] pN ns/nm^2, found 1e-310",
+        ),
+        (
+            "[run]",
+            "[physics]\nM = 2e6\n[run]",
+            "scene.toml: [physics] M: repulsion_modulus must lie in [0, 1e6], found 2e6",
+        ),
+        (
+            "b = 1.0",
+            "b = 1e154",
+            "scene.toml: [particles] b: must lie in [-1e3, 1e3], found 1e154",
+        ),
+        (
+            "[run]",
             "[output]\nfield = true\n[effects]\nhydrophobic = false\n[run]",
             "scene.toml: [output] field: needs [effects] hydrophobic = true",
         ),

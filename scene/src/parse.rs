@@ -40,6 +40,17 @@ pub fn parse_scene(file: &str, text: &str) -> Result<Scene, SceneError> {
     top.string("description")?;
     let particles = particles(Section::new(file, "particles", section("particles")?))?;
     let params = physics(Section::new(file, "physics", section("physics")?))?;
+    if !matches!(particles.initial, Initial::Checkpoint { .. }) {
+        // the kernel's ranges that join the physics to the particles
+        let (physics, p) = (
+            Section::new(file, "physics", section("physics")?),
+            Section::new(file, "particles", section("particles")?),
+        );
+        janus::params::screening(params.rho, &[particles.radius])
+            .map_err(|e| range_error(&physics, "rho", e))?;
+        janus::params::shifts(&[particles.b.unwrap_or(0.0)])
+            .map_err(|e| range_error(&p, "b", e))?;
+    }
     let effects = effects(Section::new(file, "effects", section("effects")?))?;
     let flow = flow(Section::new(file, "flow", section("flow")?))?;
     let (points, gmres, accuracy, refine) =
@@ -172,8 +183,36 @@ fn physics(s: Section) -> Result<Params, SceneError> {
         repulsion_distance: s.positive("rho0", Some(d.repulsion_distance))?,
         mu: s.positive("mu", Some(d.mu))?,
     };
+    p.validate().map_err(|e| {
+        let key = match e {
+            janus::Error::OutOfRange {
+                what: "repulsion_modulus",
+                ..
+            } => "M",
+            janus::Error::OutOfRange {
+                what: "repulsion_distance",
+                ..
+            } => "rho0",
+            janus::Error::OutOfRange { what, .. } => what,
+            _ => "",
+        };
+        range_error(&s, key, e)
+    })?;
     s.finish()?;
     Ok(p)
+}
+
+/// The kernel's range error `e` as an error about `key` of section `s`.
+fn range_error(s: &Section, key: &str, e: janus::Error) -> SceneError {
+    match e {
+        janus::Error::OutOfRange {
+            what, value, range, ..
+        } if what == key => s.error(key, format!("must lie in {range}, found {value:e}")),
+        janus::Error::OutOfRange {
+            what, value, range, ..
+        } => s.error(key, format!("{what} must lie in {range}, found {value:e}")),
+        e => s.error(key, e),
+    }
 }
 
 fn effects(s: Section) -> Result<Effects, SceneError> {
