@@ -141,6 +141,11 @@ fn out_of_range_values_are_named() {
             "scene.toml: [physics] M: repulsion_modulus must lie in [0, 1e6], found 2e6",
         ),
         (
+            "steps = 2",
+            "dt = 5e-324\nsteps = 2",
+            "scene.toml: [run] dt: must lie in [1e-6, 1e6] ns, found 5e-324",
+        ),
+        (
             "b = 1.0",
             "b = 1e154",
             "scene.toml: [particles] b: must lie in [-1e3, 1e3], found 1e154",

@@ -302,6 +302,10 @@ fn numerics(s: Section) -> Result<(usize, GmresParams, Option<Accuracy>, bool), 
 
 fn run(s: Section) -> Result<RunSpec, SceneError> {
     let dt = s.positive("dt", Some(0.2))?;
+    if !(janus::step::TIME_STEPS.0..=janus::step::TIME_STEPS.1).contains(&dt) {
+        let range = janus::step::TIME_STEP_RANGE;
+        return Err(s.error("dt", format!("must lie in {range}, found {dt:e}")));
+    }
     let steps = match (s.number("steps")?, s.number("t_end")?) {
         (Some(_), Some(_)) => return Err(s.error("t_end", "give either steps or t_end, not both")),
         (None, None) => return Err(s.error("steps", "missing (give steps or t_end)")),
