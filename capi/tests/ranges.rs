@@ -232,13 +232,9 @@ fn adams_bashforth_refuses_what_would_not_be_finite() {
     let s =
         unsafe { janus_adams_bashforth2(2, y.as_mut_ptr(), f.as_ptr(), f_prev.as_ptr(), 0.2, 0.2) };
     assert_eq!(s, janus_status::Ok);
-    assert_eq!(
-        y,
-        [
-            1.0 + 0.2 * (1.5 * 0.5 - 0.5 * 0.25),
-            2.0 + 0.2 * (1.5 * -1.0 - 0.5 * 3.0)
-        ]
-    );
+    // y + dt (3/2 f - 1/2 f_prev) for a constant step, to rounding
+    let expected = [1.0 + 0.2 * (0.75 - 0.125), 2.0 + 0.2 * (-1.5 - 1.5)];
+    assert!((y[0] - expected[0]).abs() < 1e-15 && (y[1] - expected[1]).abs() < 1e-15);
 }
 
 /// `y = D x` for the diagonal `D = diag(1, 2, .., n)`.
