@@ -356,15 +356,19 @@ typedef struct janus_options {
    */
   int64_t flow;
   /**
-   * Shear rate `gdot`, 1/ns, for `JANUS_FLOW_SHEAR`. Default 0.
+   * Shear rate `gdot`, 1/ns, for `JANUS_FLOW_SHEAR`, in [-1e6, 1e6] (with
+   * coordinates within 1e6 nm every background velocity stays finite).
+   * Default 0.
    */
   double shear_rate;
   /**
-   * Taylor–Green amplitude `V0`, nm/ns. Default 0.
+   * Taylor–Green amplitude `V0`, nm/ns, in [-1e6, 1e6]. Default 0.
    */
   double taylor_green_amplitude;
   /**
-   * Taylor–Green cell length `l`, nm (> 0). Default 2.
+   * Taylor–Green cell length `l`, nm, in [1e-3, 1e6] (below, a cell is
+   * smaller than any particle and its phase at the largest coordinates is
+   * rounded by more than 1e-7 rad). Default 2.
    */
   double taylor_green_length;
   /**

@@ -9,7 +9,24 @@
 
 use alloc::boxed::Box;
 
+use crate::check::within;
 use crate::Error;
+
+/// The largest shear rate `|gdot|` (1/ns) and Taylor–Green amplitude `|V0|`
+/// (nm/ns): `1e6`, 1e7 times the paper's. With coordinates within
+/// [`crate::geometry::disks::COORDINATES`] every background velocity stays
+/// below `1e12` nm/ns, finite, and a step it would carry too far is refused
+/// (see [`crate::step`]).
+pub const FLOW_STRENGTH_MAX: f64 = 1e6;
+/// `[-FLOW_STRENGTH_MAX, FLOW_STRENGTH_MAX]` in words, for errors.
+pub const FLOW_STRENGTH_RANGE: &str = "[-1e6, 1e6]";
+/// The valid range of the Taylor–Green cell length `l`, nm: `[1e-3, 1e6]`.
+/// Below, a cell is smaller than the smallest radius and its phase `x / l`
+/// at the largest coordinates is rounded by more than 1e-7 rad; above, the
+/// flow vanishes to round-off across the coordinate range.
+pub const CELL_LENGTHS: (f64, f64) = (1e-3, 1e6);
+/// [`CELL_LENGTHS`] in words, for errors.
+pub const CELL_LENGTH_RANGE: &str = "[1e-3, 1e6] nm";
 
 /// A caller-supplied background velocity field.
 pub trait VelocityField: Send {
@@ -47,13 +64,13 @@ impl core::fmt::Debug for Flow {
 }
 
 impl Flow {
-    /// Checks the flow's parameters: finite, and `length > 0` for Taylor–Green.
+    /// Checks the flow's parameters: finite, the strengths within
+    /// [`FLOW_STRENGTH_MAX`], and the Taylor–Green `length` positive and in
+    /// [`CELL_LENGTHS`].
     pub fn validate(&self) -> Result<(), Error> {
+        let strength = (-FLOW_STRENGTH_MAX, FLOW_STRENGTH_MAX);
         match *self {
-            Flow::Shear { rate } if !rate.is_finite() => Err(Error::NonFinite {
-                what: "shear rate",
-                index: 0,
-            }),
+            Flow::Shear { rate } => within("shear rate", 0, rate, strength, FLOW_STRENGTH_RANGE),
             Flow::TaylorGreen { amplitude, length } => {
                 if !amplitude.is_finite() || !length.is_finite() {
                     Err(Error::NonFinite {
@@ -66,7 +83,20 @@ impl Flow {
                         index: 0,
                     })
                 } else {
-                    Ok(())
+                    within(
+                        "Taylor-Green amplitude",
+                        0,
+                        amplitude,
+                        strength,
+                        FLOW_STRENGTH_RANGE,
+                    )?;
+                    within(
+                        "Taylor-Green cell length",
+                        0,
+                        length,
+                        CELL_LENGTHS,
+                        CELL_LENGTH_RANGE,
+                    )
                 }
             }
             _ => Ok(()),
@@ -122,6 +152,16 @@ mod tests {
         .validate()
         .is_err());
         assert!(Flow::Shear { rate: 0.05 }.validate().is_ok());
+        assert!(Flow::Shear { rate: -1e6 }.validate().is_ok());
+        let out = |f: Flow| match f.validate() {
+            Err(Error::OutOfRange { what, .. }) => what,
+            other => panic!("{other:?}"),
+        };
+        assert_eq!(out(Flow::Shear { rate: 1e300 }), "shear rate");
+        let tg = |amplitude, length| Flow::TaylorGreen { amplitude, length };
+        assert_eq!(out(tg(2e6, 2.0)), "Taylor-Green amplitude");
+        assert_eq!(out(tg(0.1, 1e-4)), "Taylor-Green cell length");
+        assert_eq!(out(tg(0.1, 2e6)), "Taylor-Green cell length");
         assert_eq!(Flow::Shear { rate: 2.0 }.velocity(1.0, 3.0), [6.0, 0.0]);
     }
 }

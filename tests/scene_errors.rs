@@ -146,6 +146,11 @@ fn out_of_range_values_are_named() {
             "scene.toml: [run] dt: must lie in [1e-6, 1e6] ns, found 5e-324",
         ),
         (
+            "rate = 0.05",
+            "rate = 1e300",
+            "scene.toml: [flow] rate: shear rate must lie in [-1e6, 1e6], found 1e300",
+        ),
+        (
             "b = 1.0",
             "b = 1e154",
             "scene.toml: [particles] b: must lie in [-1e3, 1e3], found 1e154",

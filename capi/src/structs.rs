@@ -237,11 +237,15 @@ pub struct janus_options {
     pub hydrodynamics: i64,
     /// A `janus_flow` value. Default `JANUS_FLOW_NONE`.
     pub flow: i64,
-    /// Shear rate `gdot`, 1/ns, for `JANUS_FLOW_SHEAR`. Default 0.
+    /// Shear rate `gdot`, 1/ns, for `JANUS_FLOW_SHEAR`, in [-1e6, 1e6] (with
+    /// coordinates within 1e6 nm every background velocity stays finite).
+    /// Default 0.
     pub shear_rate: f64,
-    /// Taylor–Green amplitude `V0`, nm/ns. Default 0.
+    /// Taylor–Green amplitude `V0`, nm/ns, in [-1e6, 1e6]. Default 0.
     pub taylor_green_amplitude: f64,
-    /// Taylor–Green cell length `l`, nm (> 0). Default 2.
+    /// Taylor–Green cell length `l`, nm, in [1e-3, 1e6] (below, a cell is
+    /// smaller than any particle and its phase at the largest coordinates is
+    /// rounded by more than 1e-7 rad). Default 2.
     pub taylor_green_length: f64,
     /// The velocity field for `JANUS_FLOW_CALLBACK`; NULL otherwise. It is
     /// called from the handle's worker thread during steps and field

@@ -236,6 +236,19 @@ fn flow(s: Section) -> Result<FlowSpec, SceneError> {
             length: s.positive("length", Some(2.0))?,
         },
     };
+    crate::setup::kernel_flow(f).validate().map_err(|e| {
+        let key = match e {
+            janus::Error::OutOfRange {
+                what: "shear rate", ..
+            } => "rate",
+            janus::Error::OutOfRange {
+                what: "Taylor-Green amplitude",
+                ..
+            } => "amplitude",
+            _ => "length",
+        };
+        range_error(&s, key, e)
+    })?;
     s.finish()?;
     Ok(f)
 }
