@@ -400,7 +400,8 @@ typedef struct janus_options {
    * forces, torques and velocities; `janus_simulation_create` then picks
    * `points`, `gmres_tol` and `series_tol` from it and the particles,
    * replacing the values given (read them back with
-   * `janus_simulation_resolution`). 0 = off. Default 0.
+   * `janus_simulation_resolution`). 0 = off; NaN or infinite is
+   * NON_FINITE, other values outside (0, 1) INVALID_PARAMETER. Default 0.
    */
   double tolerance;
   /**

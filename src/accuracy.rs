@@ -88,11 +88,17 @@ pub fn convergence_ratio(disks: &Disks, design_gap: Option<f64>) -> f64 {
 }
 
 /// The parameters for `accuracy` on `disks` (module doc). Errors: a
-/// tolerance outside `(0, 1)`, a design gap that is not finite
+/// tolerance that is not finite (`NonFinite`) or outside `(0, 1)`, a design gap that is not finite
 /// (`NonFinite`) or not positive (`NonPositive`), and an
 /// accuracy that would need more than [`MAX_POINTS`] points.
 pub fn resolve(accuracy: &Accuracy, disks: &Disks) -> Result<Resolution, Error> {
     let tol = accuracy.tolerance;
+    if !tol.is_finite() {
+        return Err(Error::NonFinite {
+            what: "tolerance",
+            index: 0,
+        });
+    }
     if !(tol > 0.0 && tol < 1.0) {
         return Err(Error::InvalidParameter {
             what: "tolerance must lie in (0, 1)",

@@ -267,7 +267,8 @@ pub struct janus_options {
     /// forces, torques and velocities; `janus_simulation_create` then picks
     /// `points`, `gmres_tol` and `series_tol` from it and the particles,
     /// replacing the values given (read them back with
-    /// `janus_simulation_resolution`). 0 = off. Default 0.
+    /// `janus_simulation_resolution`). 0 = off; NaN or infinite is
+    /// NON_FINITE, other values outside (0, 1) INVALID_PARAMETER. Default 0.
     pub tolerance: f64,
     /// With `tolerance`: the smallest surface gap (nm) to resolve; 0 = the
     /// particles' own closest pair (nonzero without `tolerance` is
