@@ -12,6 +12,8 @@
 //! error and leaves the state exactly as it was: the caller may retry with a
 //! smaller `dt`. The new state is computed into scratch and accepted only if
 //!
+//! - every force, torque, velocity and energy of the stages is finite (else
+//!   `NonFinite` naming it: never returned by `dynamics` either);
 //! - `dt` lies in [`TIME_STEPS`] and, after a first step, `dt / dt_prev` is at
 //!   most [`crate::timestep::MAX_STEP_RATIO`] (else `OutOfRange`);
 //! - every new position and angle is finite and within
@@ -23,7 +25,7 @@
 //!   change the results of the steps it splits; a caller retries with a
 //!   smaller `dt`. These checks change nothing in an accepted step.
 
-use crate::check::{positive, within};
+use crate::check::{finite_result, positive, within};
 use crate::clock::Clock;
 use crate::geometry::sweep::swept_overlap;
 use crate::repulsion::repulsion;
@@ -292,6 +294,20 @@ impl Simulation {
             None => isolated_mobility(&input, &self.fourier, &mut d.vx, &mut d.vy, &mut d.omega)?,
         }
         times.mobility = watch.lap();
+        // Within the parameters' ranges these are finite; never returned
+        // otherwise (nor stepped with).
+        let energy = [d.energy.hydrophobic, d.energy.repulsion];
+        for (what, v) in [
+            ("force x", &d.fx[..]),
+            ("force y", &d.fy),
+            ("torque", &d.torque),
+            ("velocity x", &d.vx),
+            ("velocity y", &d.vy),
+            ("angular velocity", &d.omega),
+            ("free energy", &energy),
+        ] {
+            finite_result(what, v)?;
+        }
         if clock.is_some() {
             report.seconds = Some(times);
         }

@@ -479,7 +479,8 @@ pub unsafe extern "C" fn janus_simulation_refine(
 /// rule is refused, not split; these checks change nothing in an accepted
 /// step.
 ///
-/// Errors: NON_FINITE or NON_POSITIVE (`dt`), INVALID_PARAMETER (`dt` or
+/// Errors: NON_FINITE or NON_POSITIVE (`dt`), NON_FINITE (a computed force,
+/// velocity or energy that is not finite), INVALID_PARAMETER (`dt` or
 /// `dt / dt_prev` out of range, a coordinate leaving its range),
 /// NO_CONVERGENCE, OVERLAP (the step would make particles overlap, or move
 /// them through each other: retry with a smaller `dt`), BAD_STRUCT_SIZE.
