@@ -116,8 +116,7 @@ impl Params {
             REPULSION_DISTANCES,
             REPULSION_DISTANCE_RANGE,
         )?;
-        positive("mu", self.mu)?;
-        within("mu", 0, self.mu, VISCOSITIES, VISCOSITY_RANGE)?;
+        viscosity(self.mu)?;
         if !self.repulsion_modulus.is_finite() {
             return Err(Error::NonFinite {
                 what: "repulsion_modulus",
@@ -170,6 +169,12 @@ pub fn screening(rho: f64, radius: &[f64]) -> Result<(), Error> {
         .iter()
         .enumerate()
         .try_for_each(|(i, &c)| within("rho / radius", i, rho / c, SCREENING, SCREENING_RANGE))
+}
+
+/// The viscosity `mu` positive and in [`VISCOSITIES`].
+pub fn viscosity(mu: f64) -> Result<(), Error> {
+    positive("mu", mu)?;
+    within("mu", 0, mu, VISCOSITIES, VISCOSITY_RANGE)
 }
 
 /// Every shift `b` finite and in [`SHIFTS`].

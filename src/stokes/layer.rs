@@ -76,9 +76,8 @@
 use alloc::vec;
 
 use super::complex::Complex;
-use crate::check::{finite_of_length, finite_result, positive, targets, within};
+use crate::check::{finite_of_length, finite_result, targets};
 use crate::geometry::{Disks, Fourier};
-use crate::params::{VISCOSITIES, VISCOSITY_RANGE};
 use crate::Error;
 
 /// Stokes double layer (paper's `DDD`, eq. velocity) of a density `eta` on
@@ -126,8 +125,7 @@ pub fn single_layer(
     ux: &mut [f64],
     uy: &mut [f64],
 ) -> Result<(), Error> {
-    positive("mu", mu)?;
-    within("mu", 0, mu, VISCOSITIES, VISCOSITY_RANGE)?;
+    crate::params::viscosity(mu)?;
     let targets = Targets { tx, ty, ux, uy };
     evaluate(disks, n, Layer::Single { mu }, (f_x, f_y), targets)
 }

@@ -15,7 +15,7 @@ use super::exterior::{horner_len, rigid_motion};
 use super::frames::Frames;
 use super::interaction::{analyze_traces, Interaction};
 use super::singularity::Loads;
-use crate::check::{finite_of_length, length, positive, zeros};
+use crate::check::{finite_of_length, length, zeros};
 use crate::geometry::{Disks, Fourier};
 use crate::parallel::for_each_chunk;
 use crate::solve::{gmres, gmres_scratch, GmresParams};
@@ -113,7 +113,7 @@ impl MobilityInput<'_> {
     pub fn validate(&self, n: usize) -> Result<(), Error> {
         self.disks.validate()?;
         let nb = self.disks.len();
-        positive("mu", self.mu)?;
+        crate::params::viscosity(self.mu)?;
         finite_of_length("fx", self.fx, nb)?;
         finite_of_length("fy", self.fy, nb)?;
         finite_of_length("torque", self.torque, nb)?;
@@ -152,8 +152,10 @@ fn fill_rhs(ws: &mut MobilityWorkspace, background: Option<(&[f64], &[f64])>) {
 /// `(vx[i], vy[i])` and angular velocities `omega[i]`.
 ///
 /// Errors: `LengthMismatch` (arrays not of the workspace's sizes),
-/// `NonFinite`, `NonPositive` (radius, `mu`), `Overlap`, `NoParticles`, and
-/// `NoConvergence` from GMRES. Allocates nothing.
+/// `NonFinite`, `NonPositive` (radius, `mu`), `OutOfRange` (`mu` outside
+/// [`crate::params::VISCOSITIES`], coordinates or radii outside theirs),
+/// `Overlap`, `NoParticles`, and `NoConvergence` from GMRES. Allocates
+/// nothing.
 pub fn solve_mobility(
     ws: &mut MobilityWorkspace,
     input: &MobilityInput,
@@ -357,7 +359,14 @@ mod tests {
         let one = [0.0];
         let bg = vec![0.0; 2 * n - 1];
         let xo = [0.0, 2.4];
-        let cases: [(MobilityInput, Error); 6] = [
+        let tiny = Error::OutOfRange {
+            what: "mu",
+            index: 0,
+            value: 1e-310,
+            range: crate::params::VISCOSITY_RANGE,
+        };
+        let cases: [(MobilityInput, Error); 7] = [
+            (MobilityInput { mu: 1e-310, ..good }, tiny),
             (
                 MobilityInput { mu: 0.0, ..good },
                 Error::NonPositive {
