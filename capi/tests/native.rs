@@ -408,7 +408,8 @@ fn fields_and_diagnostics_match_the_rust_api() {
 
 /// `options.tolerance` picks the same resolution as the Rust API's accuracy
 /// knob, and the two give the same forces and velocities bit for bit; a
-/// tolerance outside (0, 1) is refused; the read-back refuses NULL.
+/// tolerance outside (0, 1) is refused (NaN as not finite); the read-back
+/// refuses NULL.
 #[test]
 fn the_accuracy_knob_matches_the_rust_api() {
     let mut o = options(1, true);
@@ -450,10 +451,14 @@ fn the_accuracy_knob_matches_the_rust_api() {
         "a design gap without a tolerance"
     );
     assert!(sim.is_null());
-    for bad in [1.5, -1e-3, f64::NAN] {
+    for (bad, status) in [
+        (1.5, janus_status::InvalidParameter),
+        (-1e-3, janus_status::InvalidParameter),
+        (f64::NAN, janus_status::NonFinite),
+    ] {
         o.tolerance = bad;
         let (s, sim) = try_create(&o);
-        assert_eq!(s, janus_status::InvalidParameter, "tolerance {bad}");
+        assert_eq!(s, status, "tolerance {bad}");
         assert!(sim.is_null());
     }
 }
