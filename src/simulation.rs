@@ -7,7 +7,7 @@ use alloc::vec::Vec;
 
 use crate::accuracy::{resolve, Accuracy};
 use crate::buffer::{copied, zeros, Footprint};
-use crate::check::{finite_of_length, length, positive};
+use crate::check::{finite_of_length, length, positive, within};
 use crate::flow::Flow;
 use crate::geometry::fourier::check_points;
 use crate::geometry::{Disks, Fourier};
@@ -345,8 +345,13 @@ pub struct Simulation {
 impl Simulation {
     /// A simulation of `particles` under `params`, `options` and `flow`,
     /// allocating every buffer its steps need. Checks everything: the
-    /// particles (finite, positive radii, no overlap), the parameters, the
-    /// point count and the flow.
+    /// particles (finite, coordinates and radii within their ranges, no
+    /// overlap: `Disks::validate`), the parameters against them
+    /// ([`Params::validate_for`]: `rho / c`, `b`, the radius ratio, `gamma`,
+    /// `M`, `rho0`, `mu`), the options (`GmresParams::validate`: GMRES
+    /// tolerance in `(0, 1)`; the series tolerance; the accuracy knob), the
+    /// point count and the flow. Each range and its reason:
+    /// [`crate::params`], [`crate::geometry::disks::COORDINATES`].
     pub fn new(
         params: Params,
         options: Options,
@@ -367,7 +372,6 @@ impl Simulation {
         flow: &Flow,
         particles: Particles,
     ) -> Result<Self, Error> {
-        params.validate()?;
         let disks = particles.disks();
         let options = match options.accuracy {
             // The knob needs valid disks to choose from.
@@ -422,6 +426,7 @@ impl Simulation {
         };
         disks.validate()?;
         finite_of_length("b", particles.b, nb)?;
+        params.validate_for(particles.b, particles.radius)?;
         if !effects.hydrodynamics {
             crate::stokes::isolated::check_radii(particles.radius)?;
         }
@@ -558,7 +563,8 @@ impl Simulation {
     }
 
     /// Replaces the state (e.g. from a checkpoint). Checked first: lengths,
-    /// finite values, no overlap, a positive previous `dt`; on error nothing
+    /// finite values within their ranges (`Disks::validate`), no overlap, a
+    /// previous `dt` within [`crate::step::TIME_STEPS`]; on error nothing
     /// changes.
     pub fn set_state(&mut self, state: &State) -> Result<(), Error> {
         self.set_state_view(state.view())
@@ -585,6 +591,13 @@ impl Simulation {
         }
         if let Some(p) = &state.previous {
             positive("previous dt", p.dt)?;
+            within(
+                "previous dt",
+                0,
+                p.dt,
+                crate::step::TIME_STEPS,
+                crate::step::TIME_STEP_RANGE,
+            )?;
             finite_of_length("previous vx", p.vx, nb)?;
             finite_of_length("previous vy", p.vy, nb)?;
             finite_of_length("previous omega", p.omega, nb)?;

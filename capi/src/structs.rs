@@ -129,21 +129,33 @@ macro_rules! versioned {
     };
 }
 
-/// Physical parameters (paper section III). Units: nm, ns, pN.
+/// Physical parameters (paper section III). Units: nm, ns, pN. Each has a
+/// valid range; `janus_simulation_create` refuses a value outside it with
+/// INVALID_PARAMETER naming the parameter (NON_FINITE, NON_POSITIVE for NaN,
+/// infinite or non-positive values).
 #[repr(C)]
 #[derive(Debug, Clone, Copy)]
 pub struct janus_params {
     /// `sizeof(janus_params)` of the caller's header.
     pub struct_size: usize,
-    /// Screening length `rho` of the water order parameter, nm (> 0). Default 5.
+    /// Screening length `rho` of the water order parameter, nm. Valid:
+    /// `rho / c` in [1e-4, 1e6] for every radius `c` (below, a step's time
+    /// grows like `c / rho` without bound; above, forces grow like `rho / c`,
+    /// tested converged to 1e8). Default 5.
     pub rho: f64,
-    /// Interfacial tension `gamma`, pN/nm (> 0). Default 4.1.
+    /// Interfacial tension `gamma`, pN/nm, in (0, 1e6] (forces are
+    /// proportional to it; the bound keeps them and the velocities far from
+    /// overflow). Default 4.1.
     pub gamma: f64,
-    /// Repulsion modulus `M`, pN (>= 0). Default 2.
+    /// Repulsion modulus `M`, pN, in [0, 1e6] (as `gamma`). Default 2.
     pub repulsion_modulus: f64,
-    /// Repulsion distance `rho0`, nm (> 0). Default 0.5.
+    /// Repulsion distance `rho0`, nm, in [1e-3, 1e3] (the range of the
+    /// radii; the repulsion force is `M / rho0` times an order-one profile).
+    /// Default 0.5.
     pub repulsion_distance: f64,
-    /// Solvent viscosity `mu`, pN ns / nm^2 (> 0). Default 1 (water).
+    /// Solvent viscosity `mu`, pN ns / nm^2, in [1e-6, 1e6] (velocities are
+    /// proportional to `1/mu`: at 1e-310 they were infinite). Default 1
+    /// (water).
     pub mu: f64,
 }
 
@@ -206,7 +218,8 @@ pub struct janus_options {
     pub struct_size: usize,
     /// Collocation points per particle `N`, even and >= 8. Default 16.
     pub points: i64,
-    /// GMRES relative residual tolerance of both solves (> 0). Default 1e-13.
+    /// GMRES relative residual tolerance of both solves, in (0, 1) (at 1,
+    /// `x = 0` meets it after no iteration: a wrong answer). Default 1e-13.
     pub gmres_tol: f64,
     /// GMRES restart length (>= 1). Default 40.
     pub gmres_restart: i64,
@@ -221,11 +234,15 @@ pub struct janus_options {
     pub hydrodynamics: i64,
     /// A `janus_flow` value. Default `JANUS_FLOW_NONE`.
     pub flow: i64,
-    /// Shear rate `gdot`, 1/ns, for `JANUS_FLOW_SHEAR`. Default 0.
+    /// Shear rate `gdot`, 1/ns, for `JANUS_FLOW_SHEAR`, in [-1e6, 1e6] (with
+    /// coordinates within 1e6 nm every background velocity stays finite).
+    /// Default 0.
     pub shear_rate: f64,
-    /// Taylor–Green amplitude `V0`, nm/ns. Default 0.
+    /// Taylor–Green amplitude `V0`, nm/ns, in [-1e6, 1e6]. Default 0.
     pub taylor_green_amplitude: f64,
-    /// Taylor–Green cell length `l`, nm (> 0). Default 2.
+    /// Taylor–Green cell length `l`, nm, in [1e-3, 1e6] (below, a cell is
+    /// smaller than any particle and its phase at the largest coordinates is
+    /// rounded by more than 1e-7 rad). Default 2.
     pub taylor_green_length: f64,
     /// The velocity field for `JANUS_FLOW_CALLBACK`; NULL otherwise. It is
     /// called from the handle's worker thread during steps and field
@@ -249,11 +266,13 @@ pub struct janus_options {
     /// forces, torques and velocities; `janus_simulation_create` then picks
     /// `points`, `gmres_tol` and `series_tol` from it and the particles,
     /// replacing the values given (read them back with
-    /// `janus_simulation_resolution`). 0 = off. Default 0.
+    /// `janus_simulation_resolution`). 0 = off; NaN or infinite is
+    /// NON_FINITE, other values outside (0, 1) INVALID_PARAMETER. Default 0.
     pub tolerance: f64,
     /// With `tolerance`: the smallest surface gap (nm) to resolve; 0 = the
     /// particles' own closest pair (nonzero without `tolerance` is
-    /// INVALID_PARAMETER). Default 0.
+    /// INVALID_PARAMETER; NaN or infinite NON_FINITE; negative
+    /// NON_POSITIVE). Default 0.
     pub design_gap: f64,
 }
 
@@ -289,7 +308,7 @@ versioned!(janus_options, {
 pub struct janus_gmres_params {
     /// `sizeof(janus_gmres_params)` of the caller's header.
     pub struct_size: usize,
-    /// Stop when `||b - A x|| <= tol ||b||` (> 0). Default 1e-13.
+    /// Stop when `||b - A x|| <= tol ||b||`, in (0, 1). Default 1e-13.
     pub tol: f64,
     /// Krylov dimension before restart (>= 1). Default 40.
     pub restart: i64,
