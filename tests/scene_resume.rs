@@ -108,9 +108,24 @@ fn two_hundred_steps_equal_one_hundred_and_a_resume() {
     // a file of an interrupted run after the checkpoint goes; those before stay
     let stale = split.join("particles/step_0000190.csv");
     std::fs::write(&stale, "interrupted").unwrap();
+    // and its trajectory frames after the checkpoint (the straight run's)
+    let trajectory = std::fs::read_to_string(straight.join("trajectory.xyz")).unwrap();
+    let comment = trajectory.find(" Step=125 ").unwrap();
+    let comment = trajectory[..comment].rfind('\n').unwrap();
+    let after = &trajectory[trajectory[..comment].rfind('\n').unwrap() + 1..];
+    assert!(after.starts_with("5\n") && after.contains(" Step=200 "));
+    let own = std::fs::read_to_string(split.join("trajectory.xyz")).unwrap();
+    std::fs::write(split.join("trajectory.xyz"), own + after).unwrap();
     let resumed = run(&job(200, &split, Some(checkpoint))).unwrap();
     assert!(!stale.exists());
     assert!(split.join("particles/step_0000050.csv").exists());
+    // the trajectory is the uninterrupted run's, byte for byte
+    let split_trajectory = std::fs::read_to_string(split.join("trajectory.xyz")).unwrap();
+    assert_eq!(split_trajectory.matches("Properties=").count(), 9);
+    assert!(
+        split_trajectory == trajectory,
+        "the resumed trajectory differs"
+    );
 
     let (a, b) = (&full.checkpoint.state, &resumed.checkpoint.state);
     assert_eq!(b.steps, 200);

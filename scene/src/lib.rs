@@ -24,3 +24,4 @@ pub mod streamlines;
 pub mod summary;
 pub mod syntax;
 pub mod table;
+pub mod trajectory;

@@ -5,6 +5,7 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+use janus::simulation::{Dynamics, State};
 use janus::Simulation;
 
 use crate::atomic::{atomic_write, is_temporary};
@@ -43,6 +44,9 @@ impl Layout {
         self.dir
             .join("snapshots")
             .join(format!("step_{step:07}.png"))
+    }
+    pub fn trajectory(&self) -> PathBuf {
+        self.dir.join("trajectory.xyz")
     }
     pub fn summary(&self) -> PathBuf {
         self.dir.join("summary.json")
@@ -100,32 +104,50 @@ pub fn write(path: &Path, bytes: impl AsRef<[u8]>) -> Result<(), String> {
     atomic_write(path, |w| w.write_all(bytes.as_ref()))
 }
 
-/// The per-particle state of `sim` as CSV (positions, directors, shifts,
-/// radii, velocities, forces and torques at the current state).
-pub fn particles_csv(sim: &mut Simulation) -> Result<String, String> {
-    let b = sim.shifts().to_vec();
-    let radius = sim.radii().to_vec();
-    let state = sim.state();
-    let d = sim.dynamics().map_err(|e| e.to_string())?;
-    let mut out = String::from("i,x,y,theta,b,radius,vx,vy,omega,fx,fy,torque\n");
-    for i in 0..b.len() {
-        let _ = writeln!(
-            out,
-            "{i},{},{},{},{},{},{},{},{},{},{},{}",
-            state.x[i],
-            state.y[i],
-            state.theta[i],
-            b[i],
-            radius[i],
-            d.vx[i],
-            d.vy[i],
-            d.omega[i],
-            d.fx[i],
-            d.fy[i],
-            d.torque[i]
-        );
+/// The per-particle state of a simulation: positions and directors, shifts,
+/// radii, and the forces, torques and velocities at that state.
+#[derive(Debug, Clone)]
+pub struct ParticleTable {
+    pub state: State,
+    pub b: Vec<f64>,
+    pub radius: Vec<f64>,
+    pub dynamics: Dynamics,
+}
+
+impl ParticleTable {
+    /// The table of `sim` at its current state.
+    pub fn of(sim: &mut Simulation) -> Result<ParticleTable, String> {
+        Ok(ParticleTable {
+            state: sim.state(),
+            b: sim.shifts().to_vec(),
+            radius: sim.radii().to_vec(),
+            dynamics: sim.dynamics().map_err(|e| e.to_string())?.clone(),
+        })
     }
-    Ok(out)
+
+    /// The table as CSV (`particles/step_NNNNNNN.csv`).
+    pub fn csv(&self) -> String {
+        let (s, d) = (&self.state, &self.dynamics);
+        let mut out = String::from("i,x,y,theta,b,radius,vx,vy,omega,fx,fy,torque\n");
+        for i in 0..self.b.len() {
+            let _ = writeln!(
+                out,
+                "{i},{},{},{},{},{},{},{},{},{},{},{}",
+                s.x[i],
+                s.y[i],
+                s.theta[i],
+                self.b[i],
+                self.radius[i],
+                d.vx[i],
+                d.vy[i],
+                d.omega[i],
+                d.fx[i],
+                d.fy[i],
+                d.torque[i]
+            );
+        }
+        out
+    }
 }
 
 /// Writes the series as CSV and JSON.

@@ -6,20 +6,21 @@
 //! does not converge, overlapping particles) stops the run after writing
 //! what it has, the checkpoint of the last output step included.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use janus::step::StepReport;
 use janus::{Options, Simulation};
 
 use crate::checkpoint::Checkpoint;
-use crate::output::{self, Layout};
+use crate::output::{self, Layout, ParticleTable};
 use crate::progress::{Drawing, Progress};
 use crate::scene::Scene;
 use crate::series::{self, Row};
 use crate::setup::{self, Start};
 use crate::snapshot::snapshot;
 use crate::summary::summary_json;
+use crate::trajectory;
 
 /// A run to do.
 #[derive(Debug, Clone)]
@@ -49,12 +50,15 @@ struct Runner<'a> {
     sim: Simulation,
     reference: Start,
     rows: Vec<Row>,
+    /// The frames of `trajectory.xyz`, one per row.
+    frames: Vec<String>,
     /// The accuracy model's estimate has exceeded the requested tolerance.
     warned: bool,
 }
 
 impl Runner<'_> {
-    /// Records the current state: a row, the particles, the checkpoint.
+    /// Records the current state: a row, the particles, a trajectory frame,
+    /// the checkpoint (last, so that the files before it reach its step).
     /// `last` is the report of the step that led here and when it started:
     /// the row's step time runs from then to the end of the diagnostics.
     fn record(&mut self, last: Option<(&StepReport, Instant)>) -> Result<(), String> {
@@ -91,9 +95,11 @@ impl Runner<'_> {
         };
         self.warn_if_unresolved(&row);
         self.rows.push(row);
-        let csv = output::particles_csv(&mut self.sim)?;
-        output::write(&self.layout.particles(row.step), csv)?;
+        let particles = ParticleTable::of(&mut self.sim)?;
+        output::write(&self.layout.particles(row.step), particles.csv())?;
+        self.frames.push(trajectory::frame(&particles));
         output::write_series(&self.layout, &self.job.scene.name, &self.rows)?;
+        output::write(&self.layout.trajectory(), self.frames.concat())?;
         self.checkpoint().write(&self.layout.checkpoint())
     }
 
@@ -154,49 +160,46 @@ fn unresolved_warning(name: &str, row: &Row, options: &Options) -> Option<String
 }
 
 /// A job set up and not begun: its simulation built (or restored from the
-/// checkpoint) and, for a resume, the rows of the series up to the
-/// checkpoint.
+/// checkpoint) and, for a resume, the rows of the series and the frames of
+/// the trajectory up to the checkpoint.
 pub struct Prepared<'a> {
     job: &'a Job,
     sim: Simulation,
     reference: Start,
     rows: Vec<Row>,
+    frames: Vec<String>,
 }
 
 /// Sets `job` up, writing nothing: the particles, the simulation, and for a
-/// resume the series rows up to the checkpoint. An error here is the
-/// scene's (naming its file, section and key), the checkpoint's or the
-/// folder's series, and nothing has run (`cli::main` exits 2).
+/// resume the series rows and trajectory frames up to the checkpoint. An
+/// error here is the scene's (naming its file, section and key), the
+/// checkpoint's or the folder's series or trajectory, and nothing has run
+/// (`cli::main` exits 2).
 pub fn prepare(job: &Job) -> Result<Prepared<'_>, String> {
     let layout = Layout {
         dir: job.out.clone(),
     };
-    let (sim, reference, rows) = match &job.resume {
+    let (sim, reference, rows, frames) = match &job.resume {
         None => {
             let in_file = |e| format!("{}: {e}", job.scene_file);
             let start = setup::initial_particles(&job.scene).map_err(in_file)?;
             let sim = setup::simulation(&job.scene, &start).map_err(in_file)?;
-            (sim, start, Vec::new())
+            (sim, start, Vec::new(), Vec::new())
         }
         Some(c) => {
             let reference = Start::reference_of(c);
             let sim = setup::resumed(&job.scene, c)?;
-            // the rows up to the checkpoint, from the earlier run's series
-            // (none when resuming into another folder)
-            let path = layout.series_csv();
-            let rows = match std::fs::read_to_string(&path) {
-                Err(_) => Vec::new(),
-                Ok(text) => {
-                    series::rows_up_to(&text, c.state.steps, c.state.time).map_err(|e| {
-                        format!(
-                            "{}: {e}: remove it (the series then starts at the checkpoint) \
-                             or resume into another folder (--out)",
-                            path.display()
-                        )
-                    })?
-                }
-            };
-            (sim, reference, rows)
+            // the rows and frames up to the checkpoint, from the earlier
+            // run's series and trajectory (none when resuming into another
+            // folder)
+            let (step, t) = (c.state.steps, c.state.time);
+            let rows = up_to_checkpoint(&layout.series_csv(), "series", |text| {
+                series::rows_up_to(text, step, t)
+            })?;
+            let frames = up_to_checkpoint(&layout.trajectory(), "trajectory", |text| {
+                trajectory::frames_up_to(text, step, t)
+            })?;
+            (sim, reference, rows, frames)
         }
     };
     Ok(Prepared {
@@ -204,7 +207,27 @@ pub fn prepare(job: &Job) -> Result<Prepared<'_>, String> {
         sim,
         reference,
         rows,
+        frames,
     })
+}
+
+/// What `read` keeps of the earlier run's `what` at `path` (nothing when
+/// there is no such file), or an error naming the file and the ways out.
+fn up_to_checkpoint<T>(
+    path: &Path,
+    what: &str,
+    read: impl FnOnce(&str) -> Result<Vec<T>, String>,
+) -> Result<Vec<T>, String> {
+    match std::fs::read_to_string(path) {
+        Err(_) => Ok(Vec::new()),
+        Ok(text) => read(&text).map_err(|e| {
+            format!(
+                "{}: {e}: remove it (the {what} then starts at the checkpoint) \
+                 or resume into another folder (--out)",
+                path.display()
+            )
+        }),
+    }
 }
 
 /// Runs `job` to the scene's last step: [`prepare`], then [`run_prepared`].
@@ -221,6 +244,7 @@ pub fn run_prepared(prepared: Prepared) -> Result<Summary, String> {
         sim,
         reference,
         rows,
+        frames,
     } = prepared;
     let layout = Layout {
         dir: job.out.clone(),
@@ -233,12 +257,19 @@ pub fn run_prepared(prepared: Prepared) -> Result<Summary, String> {
         sim,
         reference,
         rows,
+        frames,
         warned: false,
     };
     let spec = &job.scene.output;
     let total = job.scene.run.steps;
     if r.rows.last().map(|row| row.step) != Some(r.sim.steps()) {
+        // a resume without the earlier series: both start at the checkpoint
+        r.frames.clear();
         r.record(None)?;
+    } else if r.frames.is_empty() {
+        // a resume with the series but without the trajectory
+        r.frames
+            .push(trajectory::frame(&ParticleTable::of(&mut r.sim)?));
     }
     if job.resume.is_none() {
         r.snapshot()?;
