@@ -13,8 +13,9 @@
 //! (rad/ns) and `torque` (pN nm) are the out-of-plane components. The
 //! species is `X` (ASE's dummy atom: a Janus particle is no element). There
 //! is no `Lattice` (the domain is unbounded), hence `pbc="F F F"`. Numbers
-//! are Rust's shortest round-trip form, so reading them back gives the
-//! runner's `f64` values bit for bit; `Time` is in ns.
+//! are Rust's shortest round-trip form (`{:?}`: `1.0`, `0.1`, `1e-300`), so
+//! reading them back gives the runner's `f64` values bit for bit; `Time` is
+//! in ns.
 //!
 //! The file is rewritten whole (atomically, [`crate::output::write`]) at every
 //! output step, so an interrupted run leaves whole frames up to its last
@@ -52,18 +53,15 @@ pub fn frame(p: &ParticleTable) -> String {
     out
 }
 
-/// A number in Rust's shortest round-trip form: positional (`{}`) for
-/// magnitudes in `[1e-5, 1e16)` and zero, exponential (`{:e}`) otherwise, so
-/// that neither tiny nor huge values print hundreds of digits.
+/// A number in Rust's shortest round-trip form with a decimal point or an
+/// exponent (`{:?}`: positional for magnitudes in `[1e-4, 1e16)`, e.g. `1.0`,
+/// exponential otherwise, e.g. `1e-300`), so that every value reads back as
+/// the same `f64`, and as a float, not an integer, in ASE.
 struct Num(f64);
 
 impl std::fmt::Display for Num {
     fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-        let a = self.0.abs();
-        match a == 0.0 || (1e-5..1e16).contains(&a) {
-            true => write!(f, "{}", self.0),
-            false => write!(f, "{:e}", self.0),
-        }
+        write!(f, "{:?}", self.0)
     }
 }
 
@@ -179,10 +177,10 @@ mod tests {
         let lines: Vec<&str> = f.lines().collect();
         assert_eq!(lines.len(), 4);
         assert_eq!(lines[0], "2");
-        assert!(lines[1].contains("Time=2.0000000000000004 Step=10 pbc=\"F F F\""));
+        assert!(lines[1].contains(" Time=2.0000000000000004 Step=10 pbc=\"F F F\""));
         assert_eq!(
             lines[2],
-            "X 0.1 0.3333333333333333 0 1 0 0 1.25 1 1e-300 3 0 7 9 0 11 5"
+            "X 0.1 0.3333333333333333 0 1.0 0.0 0 1.25 1.0 1e-300 3.0 0 7.0 9.0 0 11.0 5.0"
         );
         let second: Vec<f64> = lines[3]
             .split(' ')
@@ -206,7 +204,7 @@ mod tests {
         assert_eq!(frames_up_to(&text, 5, 1.0).unwrap(), frames[..2]);
         assert_eq!(frames_up_to(&text, 10, 2.0).unwrap(), frames);
         let e = frames_up_to(&text, 5, 1.5).unwrap_err();
-        assert!(e.contains("Time=1, the checkpoint t = 1.5 ns"), "{e}");
+        assert!(e.contains("Time=1.0, the checkpoint t = 1.5 ns"), "{e}");
         let e = frames_up_to(&frames[0], 5, 1.0).unwrap_err();
         assert!(e.contains("ends at step 0"), "{e}");
         // a frame cut short, a file of another format
