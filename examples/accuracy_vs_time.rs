@@ -270,13 +270,14 @@ fn main() {
         .iter()
         .map(|(name, points)| (name.as_str(), points.as_slice()))
         .collect();
-    let canvas = janus_scene::plot::plot(
+    let plot = janus_scene::plot::plot(
         "Error against time per evaluation (best settings)",
         "log10 time per evaluation (ms)",
         "log10 relative error (forces, velocities)",
         &named,
-    );
-    std::fs::write(&out, canvas.png()).expect("write the plot");
+    )
+    .expect("draw the plot");
+    std::fs::write(&out, plot.png).expect("write the plot");
     eprintln!("wrote {out}");
     println!();
     knob();

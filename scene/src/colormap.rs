@@ -4,7 +4,7 @@
 //! - [`order_parameter`]: the water order parameter `u`, blue for `u < 0`,
 //!   green for `u = 0`, then yellow and red for `u > 0` (Figure relax).
 
-use crate::raster::Rgb;
+use crate::picture::Rgb;
 
 fn mix(a: Rgb, b: Rgb, s: f64) -> Rgb {
     core::array::from_fn(|k| (a[k] as f64 + s * (b[k] as f64 - a[k] as f64)).round() as u8)

@@ -51,8 +51,9 @@ impl Layout {
     pub fn summary(&self) -> PathBuf {
         self.dir.join("summary.json")
     }
-    pub fn plot(&self, name: &str) -> PathBuf {
-        self.dir.join(format!("{name}.png"))
+    /// A plot's file, `ext` `"png"` or `"svg"`.
+    pub fn plot(&self, name: &str, ext: &str) -> PathBuf {
+        self.dir.join(format!("{name}.{ext}"))
     }
 
     /// Creates the folder and its sub-folders, and removes the particle
@@ -157,7 +158,8 @@ pub fn write_series(layout: &Layout, name: &str, rows: &[Row]) -> Result<(), Str
 }
 
 /// Writes the plots of F (kBT/nm), S2~ and E against t (ns), and of the
-/// vesicle's relative area and length when they were measured.
+/// vesicle's relative area and length when they were measured, each as PNG
+/// and SVG.
 pub fn write_plots(layout: &Layout, name: &str, rows: &[Row]) -> Result<(), String> {
     let curve = |f: &dyn Fn(&Row) -> Option<f64>| -> Vec<[f64; 2]> {
         rows.iter().filter_map(|r| f(r).map(|v| [r.t, v])).collect()
@@ -203,8 +205,9 @@ pub fn write_plots(layout: &Layout, name: &str, rows: &[Row]) -> Result<(), Stri
         .chain(vesicle.into_iter().filter(|_| measured));
     for (file, title, ylabel, points) in plots {
         let title = format!("{name}: {title}");
-        let canvas = line_plot(&title, "t (ns)", ylabel, &points);
-        write(&layout.plot(file), canvas.png())?;
+        let plot = line_plot(&title, "t (ns)", ylabel, &points)?;
+        write(&layout.plot(file, "png"), plot.png)?;
+        write(&layout.plot(file, "svg"), plot.svg)?;
     }
     Ok(())
 }

@@ -1,49 +1,37 @@
-//! Line plots: a frame, "nice" ticks (1, 2 or 5 times a power of ten)
-//! labelled on both axes, axis titles, and one polyline a series (with a
-//! legend when the series are named).
+//! Line plots through plotters: axes with ticks and labels, axis titles, a
+//! title, one polyline a series (with markers and a legend when the series
+//! are named), drawn twice from the same description: into a bitmap (PNG)
+//! and as SVG (vector, for papers). Text is DejaVu Sans ([`crate::typeface`]).
 
-use crate::font::{draw_text, draw_text_up, text_width};
-use crate::raster::{Canvas, Rgb, BLACK, WHITE};
+use plotters::coord::Shift;
+use plotters::prelude::*;
 
-const WIDTH: usize = 640;
-const HEIGHT_PX: usize = 420;
-const LEFT: usize = 90;
-const RIGHT: usize = 20;
-const TOP: usize = 36;
-const BOTTOM: usize = 56;
-const CURVE: Rgb = [30, 70, 180];
-/// Colours of further series, after [`CURVE`].
-const PALETTE: [Rgb; 6] = [
-    CURVE,
-    [200, 60, 40],
-    [40, 150, 60],
-    [150, 60, 170],
-    [220, 140, 20],
-    [60, 160, 170],
+use crate::picture::Picture;
+use crate::typeface::{self, FAMILY};
+
+/// Size of a plot, pixels (PNG) or user units (SVG).
+pub const WIDTH: u32 = 800;
+pub const HEIGHT: u32 = 520;
+/// Colours of the series, in order.
+const PALETTE: [RGBColor; 6] = [
+    RGBColor(30, 70, 180),
+    RGBColor(200, 60, 40),
+    RGBColor(40, 150, 60),
+    RGBColor(150, 60, 170),
+    RGBColor(220, 140, 20),
+    RGBColor(60, 160, 170),
 ];
-const GRID: Rgb = [225, 225, 225];
 
-/// Tick positions covering `[lo, hi]` with about `target` intervals, and the
-/// decimals their labels need.
-pub fn ticks(lo: f64, hi: f64, target: usize) -> (Vec<f64>, usize) {
-    let raw = (hi - lo) / target as f64;
-    let power = 10f64.powf(raw.log10().floor());
-    // the 1-2-5 step whose interval count is closest to the target
-    let step = [1.0, 2.0, 5.0, 10.0]
-        .iter()
-        .map(|m| m * power)
-        .min_by(|a, b| {
-            let miss = |s: f64| ((hi - lo) / s - target as f64).abs();
-            miss(*a).total_cmp(&miss(*b))
-        })
-        .unwrap_or(power);
-    let first = (lo / step).ceil() as i64;
-    let last = (hi / step).floor() as i64;
-    let decimals = (-step.log10().floor()).max(0.0) as usize;
-    ((first..=last).map(|k| k as f64 * step).collect(), decimals)
+/// A plot as PNG bytes and SVG text.
+#[derive(Debug, Clone)]
+pub struct Plot {
+    pub png: Vec<u8>,
+    pub svg: String,
 }
 
-/// The range shown for values `v`: their extent, widened when flat.
+/// The range shown for values `v`: their extent and 5 % more each side,
+/// widened to `[v - max(|v|, 1) / 2, v + max(|v|, 1) / 2]` when flat and to
+/// `[0, 1]` when there is no finite value.
 fn range(v: impl Iterator<Item = f64> + Clone) -> (f64, f64) {
     let lo = v.clone().fold(f64::INFINITY, f64::min);
     let hi = v.fold(f64::NEG_INFINITY, f64::max);
@@ -59,104 +47,119 @@ fn range(v: impl Iterator<Item = f64> + Clone) -> (f64, f64) {
 }
 
 /// A plot of `points` (finite ones only) with title and axis labels.
-pub fn line_plot(title: &str, xlabel: &str, ylabel: &str, points: &[[f64; 2]]) -> Canvas {
+pub fn line_plot(
+    title: &str,
+    xlabel: &str,
+    ylabel: &str,
+    points: &[[f64; 2]],
+) -> Result<Plot, String> {
     plot(title, xlabel, ylabel, &[("", points)])
 }
 
-/// A plot of several named series (finite points only), each a polyline with
-/// markers at its points, with a legend of the names that are not empty.
-pub fn plot(title: &str, xlabel: &str, ylabel: &str, series: &[(&str, &[[f64; 2]])]) -> Canvas {
-    let finite: Vec<Vec<[f64; 2]>> = series
+/// A plot of several named series (finite points only), each a polyline,
+/// with markers at its points when there are several series (or one point),
+/// and a legend of the names that are not empty.
+pub fn plot(
+    title: &str,
+    xlabel: &str,
+    ylabel: &str,
+    series: &[(&str, &[[f64; 2]])],
+) -> Result<Plot, String> {
+    typeface::register();
+    let finite: Vec<(&str, Vec<(f64, f64)>)> = series
         .iter()
-        .map(|(_, points)| {
-            points
+        .map(|(name, points)| {
+            let p = points
                 .iter()
-                .copied()
-                .filter(|p| p[0].is_finite() && p[1].is_finite())
-                .collect()
+                .filter(|p| p[0].is_finite() && p[1].is_finite());
+            (*name, p.map(|p| (p[0], p[1])).collect())
         })
         .collect();
-    let all = || finite.iter().flatten();
-    let (x0, x1) = range(all().map(|p| p[0]));
-    let (y0, y1) = range(all().map(|p| p[1]));
-    let mut c = Canvas::new(WIDTH, HEIGHT_PX, WHITE);
-    let (pw, ph) = (
-        (WIDTH - LEFT - RIGHT) as f64,
-        (HEIGHT_PX - TOP - BOTTOM) as f64,
-    );
-    let px = |x: f64| LEFT as f64 + (x - x0) / (x1 - x0) * pw;
-    let py = |y: f64| TOP as f64 + (y1 - y) / (y1 - y0) * ph;
-    let (xt, xd) = ticks(x0, x1, 6);
-    let (yt, yd) = ticks(y0, y1, 5);
-    for &t in &xt {
-        let x = px(t);
-        c.line([x, TOP as f64], [x, (TOP as f64) + ph], 1.0, GRID);
-        c.line([x, TOP as f64 + ph], [x, TOP as f64 + ph + 5.0], 1.0, BLACK);
-        let label = format!("{t:.xd$}");
-        let w = text_width(&label, 1) as f64;
-        draw_text(
-            &mut c,
-            (x - 0.5 * w) as i64,
-            (TOP as f64 + ph + 9.0) as i64,
-            &label,
-            1,
-            BLACK,
-        );
+    let chart = Chart {
+        title,
+        xlabel,
+        ylabel,
+        series: &finite,
+    };
+    let mut bitmap = Picture::new(WIDTH as usize, HEIGHT as usize, [255, 255, 255]);
+    {
+        let root = BitMapBackend::with_buffer(&mut bitmap.rgb, (WIDTH, HEIGHT));
+        chart.draw(root.into_drawing_area())?;
     }
-    for &t in &yt {
-        let y = py(t);
-        c.line([LEFT as f64, y], [LEFT as f64 + pw, y], 1.0, GRID);
-        c.line([LEFT as f64 - 5.0, y], [LEFT as f64, y], 1.0, BLACK);
-        let label = format!("{t:.yd$}");
-        let w = text_width(&label, 1) as i64;
-        draw_text(
-            &mut c,
-            LEFT as i64 - 9 - w,
-            (y - 3.5) as i64,
-            &label,
-            1,
-            BLACK,
-        );
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (WIDTH, HEIGHT));
+        chart.draw(root.into_drawing_area())?;
     }
-    let (l, r, t, b) = (LEFT as f64, LEFT as f64 + pw, TOP as f64, TOP as f64 + ph);
-    c.polyline(&[[l, t], [r, t], [r, b], [l, b], [l, t]], 1.0, BLACK);
-    for (k, pts) in finite.iter().enumerate() {
-        let colour = PALETTE[k % PALETTE.len()];
-        let curve: Vec<[f64; 2]> = pts.iter().map(|p| [px(p[0]), py(p[1])]).collect();
-        c.polyline(&curve, 2.0, colour);
-        if curve.len() == 1 || series.len() > 1 {
-            for p in &curve {
-                c.disk(p[0], p[1], 3.0, colour);
+    Ok(Plot {
+        png: bitmap.png()?,
+        svg,
+    })
+}
+
+/// What a plot shows, for any plotters backend.
+struct Chart<'a> {
+    title: &'a str,
+    xlabel: &'a str,
+    ylabel: &'a str,
+    series: &'a [(&'a str, Vec<(f64, f64)>)],
+}
+
+impl Chart<'_> {
+    fn draw<DB: DrawingBackend>(&self, root: DrawingArea<DB, Shift>) -> Result<(), String> {
+        let e = |e: DrawingAreaErrorKind<DB::ErrorType>| format!("plot {}: {e}", self.title);
+        root.fill(&WHITE).map_err(e)?;
+        let all = || self.series.iter().flat_map(|(_, p)| p.iter());
+        let (x0, x1) = range(all().map(|p| p.0));
+        let (y0, y1) = range(all().map(|p| p.1));
+        let mut chart = ChartBuilder::on(&root)
+            .caption(self.title, (FAMILY, 22))
+            .margin(16)
+            .x_label_area_size(50)
+            .y_label_area_size(80)
+            .build_cartesian_2d(x0..x1, y0..y1)
+            .map_err(e)?;
+        chart
+            .configure_mesh()
+            .x_desc(self.xlabel)
+            .y_desc(self.ylabel)
+            .label_style((FAMILY, 15))
+            .axis_desc_style((FAMILY, 17))
+            .light_line_style(RGBColor(240, 240, 240))
+            .bold_line_style(RGBColor(215, 215, 215))
+            .draw()
+            .map_err(e)?;
+        let markers = self.series.len() > 1;
+        for (k, (name, points)) in self.series.iter().enumerate() {
+            let colour = PALETTE[k % PALETTE.len()];
+            let curve = chart
+                .draw_series(LineSeries::new(
+                    points.iter().copied(),
+                    colour.stroke_width(2),
+                ))
+                .map_err(e)?;
+            if !name.is_empty() {
+                curve.label(*name).legend(move |(x, y)| {
+                    PathElement::new([(x, y), (x + 20, y)], colour.stroke_width(2))
+                });
+            }
+            if markers || points.len() == 1 {
+                let dots = points.iter().map(|&p| Circle::new(p, 3, colour.filled()));
+                chart.draw_series(dots).map_err(e)?;
             }
         }
-        let name = series[k].0;
-        if !name.is_empty() {
-            let y = t + 14.0 + 14.0 * k as f64;
-            c.line([r - 150.0, y], [r - 130.0, y], 2.0, colour);
-            draw_text(&mut c, (r - 124.0) as i64, (y - 3.5) as i64, name, 1, BLACK);
+        if self.series.iter().any(|(name, _)| !name.is_empty()) {
+            chart
+                .configure_series_labels()
+                .position(SeriesLabelPosition::UpperRight)
+                .label_font((FAMILY, 15))
+                .background_style(WHITE.mix(0.85))
+                .border_style(BLACK)
+                .draw()
+                .map_err(e)?;
         }
+        root.present().map_err(e)
     }
-    let tw = text_width(title, 2) as i64;
-    draw_text(&mut c, (WIDTH as i64 - tw) / 2, 10, title, 2, BLACK);
-    let xw = text_width(xlabel, 1) as f64;
-    draw_text(
-        &mut c,
-        (l + 0.5 * pw - 0.5 * xw) as i64,
-        (HEIGHT_PX - 20) as i64,
-        xlabel,
-        1,
-        BLACK,
-    );
-    let yw = text_width(ylabel, 1) as f64;
-    draw_text_up(
-        &mut c,
-        12,
-        (t + 0.5 * ph - 0.5 * yw) as i64,
-        ylabel,
-        1,
-        BLACK,
-    );
-    c
 }
 
 #[cfg(test)]
@@ -164,17 +167,10 @@ mod tests {
     use super::*;
 
     #[test]
-    fn nice_ticks() {
-        let (t, d) = ticks(0.0, 60.0, 6);
-        assert_eq!(t, vec![0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0]);
-        assert_eq!(d, 0);
-        // range 0.74 over 5 intervals: step 0.1 gives 7.4, 0.2 gives 3.7
-        let (t, d) = ticks(0.23, 0.97, 5);
-        assert_eq!(d, 1);
-        assert_eq!(t.len(), 3);
-        assert!((t[0] - 0.4).abs() < 1e-15 && (t[2] - 0.8).abs() < 1e-15);
-        // range 103: step 20 (5.2 intervals), not 50 (2.1)
-        let (t, _) = ticks(35.0, 138.0, 5);
-        assert_eq!(t, vec![40.0, 60.0, 80.0, 100.0, 120.0]);
+    fn ranges() {
+        assert_eq!(range([0.0, 10.0].into_iter()), (-0.5, 10.5));
+        assert_eq!(range([4.0].into_iter()), (2.0, 6.0));
+        assert_eq!(range([0.25].into_iter()), (-0.25, 0.75));
+        assert_eq!(range(std::iter::empty()), (0.0, 1.0));
     }
 }

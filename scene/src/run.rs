@@ -133,10 +133,10 @@ impl Runner<'_> {
         );
         let mut drawing = Drawing::new(&what, self.job.quiet);
         let spec = &self.job.scene.output;
-        let canvas = snapshot(&mut self.sim, spec, &label, &mut |done| {
+        let picture = snapshot(&mut self.sim, spec, &label, &mut |done| {
             drawing.update(done)
         })?;
-        output::write(&self.layout.snapshot(self.sim.steps()), canvas.png())
+        output::write(&self.layout.snapshot(self.sim.steps()), picture.png()?)
     }
 }
 

@@ -4,7 +4,7 @@
 
 use janus::Simulation;
 
-use crate::raster::View;
+use crate::picture::View;
 
 /// Seeds per row of the grid of seeds.
 const SEEDS_ACROSS: usize = 10;
