@@ -5,6 +5,7 @@ use std::path::{Path, PathBuf};
 
 use janus_scene::checkpoint::Checkpoint;
 use janus_scene::parse::parse_scene;
+use janus_scene::plot::{HEIGHT, WIDTH};
 use janus_scene::run::{run, Job};
 use janus_scene::series::{from_csv, COLUMNS};
 
@@ -140,6 +141,13 @@ fn short_scene_writes_every_output() {
         }
     }
 
+    // the trajectory: a frame per output step, the particle states'
+    let xyz = std::fs::read_to_string(out.join("trajectory.xyz")).unwrap();
+    assert_eq!(xyz.lines().count(), 5 * (2 + 6));
+    for (step, frame) in [0, 5, 10, 15, 20].iter().zip(xyz.split("\n6\n")) {
+        assert!(frame.contains(&format!(" Step={step} ")), "{frame}");
+    }
+
     // snapshots at steps 0, 10, 20 (width 320, height from the frame), plots
     for step in [0, 10, 20] {
         let (w, h) = png_size(&out.join(format!("snapshots/step_{step:07}.png")));
@@ -151,7 +159,8 @@ fn short_scene_writes_every_output() {
     assert!(!out.join("particles/step_0000040.csv").exists());
     assert!(out.join("particles/notes.txt").exists());
     for plot in ["free_energy", "local_order", "strain"] {
-        assert_eq!(png_size(&out.join(format!("{plot}.png"))), (640, 420));
+        assert_eq!(png_size(&out.join(format!("{plot}.png"))), (WIDTH, HEIGHT));
+        assert!(out.join(format!("{plot}.svg")).exists());
     }
 
     let summary_json = std::fs::read_to_string(out.join("summary.json")).unwrap();
@@ -208,7 +217,8 @@ width = 128
         assert!(r.vesicle_length.is_some_and(|l| l > 6.0 * 1.5));
     }
     for plot in ["vesicle_area", "vesicle_length"] {
-        assert_eq!(png_size(&out.join(format!("{plot}.png"))), (640, 420));
+        assert_eq!(png_size(&out.join(format!("{plot}.png"))), (WIDTH, HEIGHT));
+        assert!(out.join(format!("{plot}.svg")).exists());
     }
     let _ = std::fs::remove_dir_all(&out);
 }
