@@ -124,7 +124,9 @@ fn short_scene_writes_every_output() {
     for c in COLUMNS {
         assert!(json.contains(&format!("\"{c}\": [")), "{c}");
     }
-    assert!(json.contains("\"gmres_mobility\": [null, "));
+    // the first row has no solve yet
+    let mobility = json.split("\"gmres_mobility\": [").nth(1).unwrap();
+    assert!(mobility.trim_start().starts_with("null,"), "{json}");
 
     // per-particle states at each output step
     for step in [0, 5, 10, 15, 20] {

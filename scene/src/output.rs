@@ -153,7 +153,7 @@ impl ParticleTable {
 
 /// Writes the series as CSV and JSON.
 pub fn write_series(layout: &Layout, name: &str, rows: &[Row]) -> Result<(), String> {
-    write(&layout.series_csv(), series::to_csv(rows))?;
+    write(&layout.series_csv(), series::to_csv(rows)?)?;
     write(&layout.series_json(), series::to_json(name, rows))
 }
 

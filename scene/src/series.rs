@@ -1,11 +1,10 @@
 //! The time series of a run: one [`Row`] per output step, written as CSV
-//! (`series.csv`) and JSON (`series.json`, one array per column). Numbers are
+//! (`series.csv`, through the `csv` crate) and JSON (`series.json`, one array
+//! per column, through `serde_json`). Numbers are
 //! printed in Rust's shortest round-trip form, so reading the CSV back (as a
 //! resumed run does) gives the same values bit for bit. A missing value (the
 //! first row has no solve yet; `E` or `S2~` may be undefined) is an empty CSV
 //! field and a JSON `null`.
-
-use std::fmt::Write as _;
 
 /// The column names, in order; units in `docs/scenes.md`.
 pub const COLUMNS: [&str; 19] = [
@@ -62,38 +61,72 @@ pub struct Row {
     pub step_seconds: Option<f64>,
 }
 
+/// One value of a row: an integer, a number, or missing.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Value {
+    Int(u64),
+    Num(f64),
+    Missing,
+}
+
+impl Value {
+    fn num(v: Option<f64>) -> Value {
+        v.map_or(Value::Missing, Value::Num)
+    }
+
+    fn int(v: Option<usize>) -> Value {
+        v.map_or(Value::Missing, |v| Value::Int(v as u64))
+    }
+
+    /// The CSV field: Rust's shortest round-trip form, empty when missing.
+    fn text(self) -> String {
+        match self {
+            Value::Int(v) => v.to_string(),
+            Value::Num(v) => format!("{v}"),
+            Value::Missing => String::new(),
+        }
+    }
+
+    /// The JSON value: `null` when missing (and for a non-finite number,
+    /// which JSON cannot hold).
+    fn json(self) -> serde_json::Value {
+        match self {
+            Value::Int(v) => v.into(),
+            Value::Num(v) => v.into(),
+            Value::Missing => serde_json::Value::Null,
+        }
+    }
+}
+
 impl Row {
-    /// The row's values as text, `None` for missing ones.
-    fn fields(&self) -> [Option<String>; 19] {
-        let num = |v: f64| Some(format!("{v}"));
-        let opt = |v: Option<f64>| v.map(|v| format!("{v}"));
-        let int = |v: Option<usize>| v.map(|v| v.to_string());
+    /// The row's values, in the order of [`COLUMNS`].
+    fn fields(&self) -> [Value; 19] {
+        let num = |v: f64| Value::Num(v);
         [
-            Some(self.step.to_string()),
+            Value::Int(self.step),
             num(self.t),
             num(self.f),
             num(self.f_hydrophobic),
             num(self.f_repulsion),
             num(self.s2),
-            opt(self.s2_local),
-            opt(self.strain),
+            Value::num(self.s2_local),
+            Value::num(self.strain),
             num(self.area_fraction),
             num(self.com[0]),
             num(self.com[1]),
-            opt(self.vesicle_area),
-            opt(self.vesicle_length),
-            opt(self.closest_gap),
+            Value::num(self.vesicle_area),
+            Value::num(self.vesicle_length),
+            Value::num(self.closest_gap),
             num(self.predicted_error),
-            Some(self.points.to_string()),
-            int(self.gmres_hydrophobic),
-            int(self.gmres_mobility),
-            opt(self.step_seconds),
+            Value::Int(self.points as u64),
+            Value::int(self.gmres_hydrophobic),
+            Value::int(self.gmres_mobility),
+            Value::num(self.step_seconds),
         ]
     }
 
-    /// A CSV line of [`to_csv`].
-    fn from_line(line: &str) -> Option<Row> {
-        let f: Vec<&str> = line.split(',').collect();
+    /// A CSV record of [`to_csv`].
+    fn from_record(f: &csv::StringRecord) -> Option<Row> {
         if f.len() != COLUMNS.len() {
             return None;
         }
@@ -108,23 +141,23 @@ impl Row {
         };
         Some(Row {
             step: f[0].parse().ok()?,
-            t: num(f[1])?,
-            f: num(f[2])?,
-            f_hydrophobic: num(f[3])?,
-            f_repulsion: num(f[4])?,
-            s2: num(f[5])?,
-            s2_local: opt(f[6])?,
-            strain: opt(f[7])?,
-            area_fraction: num(f[8])?,
-            com: [num(f[9])?, num(f[10])?],
-            vesicle_area: opt(f[11])?,
-            vesicle_length: opt(f[12])?,
-            closest_gap: opt(f[13])?,
-            predicted_error: num(f[14])?,
+            t: num(&f[1])?,
+            f: num(&f[2])?,
+            f_hydrophobic: num(&f[3])?,
+            f_repulsion: num(&f[4])?,
+            s2: num(&f[5])?,
+            s2_local: opt(&f[6])?,
+            strain: opt(&f[7])?,
+            area_fraction: num(&f[8])?,
+            com: [num(&f[9])?, num(&f[10])?],
+            vesicle_area: opt(&f[11])?,
+            vesicle_length: opt(&f[12])?,
+            closest_gap: opt(&f[13])?,
+            predicted_error: num(&f[14])?,
             points: f[15].parse().ok()?,
-            gmres_hydrophobic: int(f[16])?,
-            gmres_mobility: int(f[17])?,
-            step_seconds: opt(f[18])?,
+            gmres_hydrophobic: int(&f[16])?,
+            gmres_mobility: int(&f[17])?,
+            step_seconds: opt(&f[18])?,
         })
     }
 }
@@ -157,29 +190,45 @@ impl Row {
     }
 }
 
-/// The series as CSV, with a header line.
-pub fn to_csv(rows: &[Row]) -> String {
-    let mut out = COLUMNS.join(",");
-    out.push('\n');
+/// The series as CSV (the `csv` crate's writer), with a header line.
+pub fn to_csv(rows: &[Row]) -> Result<String, String> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    let e = |e: csv::Error| format!("series.csv: {e}");
+    w.write_record(COLUMNS).map_err(e)?;
     for r in rows {
-        let f: Vec<String> = r
-            .fields()
-            .into_iter()
-            .map(Option::unwrap_or_default)
-            .collect();
-        out.push_str(&f.join(","));
-        out.push('\n');
+        w.write_record(r.fields().map(Value::text)).map_err(e)?;
     }
-    out
+    let bytes = w.into_inner().map_err(|e| format!("series.csv: {e}"))?;
+    String::from_utf8(bytes).map_err(|e| format!("series.csv: {e}"))
+}
+
+/// The records of a CSV text, every line one (lengths checked by the
+/// caller), with the line each starts on.
+fn records(text: &str) -> impl Iterator<Item = (u64, Option<csv::StringRecord>)> + '_ {
+    let reader = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .flexible(true)
+        .from_reader(text.as_bytes());
+    reader.into_records().map(|r| match r {
+        Ok(r) => (r.position().map_or(0, |p| p.line()), Some(r)),
+        Err(e) => (e.position().map_or(0, |p| p.line()), None),
+    })
+}
+
+/// Whether `record` is the header line of [`to_csv`].
+fn is_header(record: Option<(u64, Option<csv::StringRecord>)>) -> bool {
+    record
+        .and_then(|(_, r)| r)
+        .is_some_and(|r| r.iter().eq(COLUMNS))
 }
 
 /// Reads a series written by [`to_csv`]; `None` if it is not one.
 pub fn from_csv(text: &str) -> Option<Vec<Row>> {
-    let mut lines = text.lines();
-    if lines.next()? != COLUMNS.join(",") {
+    let mut records = records(text);
+    if !is_header(records.next()) {
         return None;
     }
-    lines.map(Row::from_line).collect()
+    records.map(|(_, r)| Row::from_record(&r?)).collect()
 }
 
 /// The rows of a series written by [`to_csv`] up to the row of `step` at
@@ -189,17 +238,19 @@ pub fn from_csv(text: &str) -> Option<Vec<Row>> {
 /// line before that row that is not a row, no row at `step` with time `t`
 /// (a cut series, or another run's).
 pub fn rows_up_to(text: &str, step: u64, t: f64) -> Result<Vec<Row>, String> {
-    let mut lines = text.lines();
-    if lines.next() != Some(&COLUMNS.join(",")) {
+    let mut records = records(text);
+    if !is_header(records.next()) {
         return Err("not a series of this runner's format (an older version's?)".into());
     }
     let mut rows = Vec::new();
-    for (i, line) in lines.enumerate() {
+    for (line, record) in records {
         if rows.last().is_some_and(|r: &Row| r.step == step) {
             break;
         }
-        let row = Row::from_line(line)
-            .ok_or(format!("line {}: not a row of this runner's series", i + 2))?;
+        let row = record
+            .as_ref()
+            .and_then(Row::from_record)
+            .ok_or(format!("line {line}: not a row of this runner's series"))?;
         if row.step > step {
             break;
         }
@@ -218,42 +269,21 @@ pub fn rows_up_to(text: &str, step: u64, t: f64) -> Result<Vec<Row>, String> {
     }
 }
 
-/// The series as JSON: `{"scene": name, "columns": {column: [values]}}`.
+/// The series as JSON (`serde_json`, pretty-printed):
+/// `{"scene": name, "columns": {column: [values]}}`, columns in the order of
+/// [`COLUMNS`], `null` for missing values.
 pub fn to_json(name: &str, rows: &[Row]) -> String {
-    let mut out = String::new();
-    let _ = write!(
-        out,
-        "{{\n  \"scene\": {},\n  \"columns\": {{",
-        json_string(name)
-    );
     let fields: Vec<_> = rows.iter().map(Row::fields).collect();
-    for (c, column) in COLUMNS.iter().enumerate() {
-        let values: Vec<&str> = fields
-            .iter()
-            .map(|f| f[c].as_deref().unwrap_or("null"))
-            .collect();
-        let comma = if c + 1 < COLUMNS.len() { "," } else { "" };
-        let _ = write!(out, "\n    \"{column}\": [{}]{comma}", values.join(", "));
-    }
-    out.push_str("\n  }\n}\n");
-    out
-}
-
-/// A JSON string literal.
-pub(crate) fn json_string(s: &str) -> String {
-    let mut out = String::from("\"");
-    for ch in s.chars() {
-        match ch {
-            '"' => out.push_str("\\\""),
-            '\\' => out.push_str("\\\\"),
-            c if (c as u32) < 0x20 => {
-                let _ = write!(out, "\\u{:04x}", c as u32);
-            }
-            c => out.push(c),
-        }
-    }
-    out.push('"');
-    out
+    let columns: serde_json::Map<String, serde_json::Value> = COLUMNS
+        .iter()
+        .enumerate()
+        .map(|(c, column)| {
+            let values = fields.iter().map(|f| f[c].json()).collect();
+            (column.to_string(), serde_json::Value::Array(values))
+        })
+        .collect();
+    let doc = serde_json::json!({ "scene": name, "columns": columns });
+    format!("{doc:#}\n")
 }
 
 #[cfg(test)]
@@ -286,23 +316,27 @@ mod tests {
     #[test]
     fn csv_round_trip_is_exact_and_json_has_nulls() {
         let rows = vec![row(0), row(10)];
-        let csv = to_csv(&rows);
+        let csv = to_csv(&rows).unwrap();
         assert_eq!(from_csv(&csv).unwrap(), rows);
         assert_eq!(
             csv.lines().nth(1).unwrap().split(',').count(),
             COLUMNS.len()
         );
-        let json = to_json("a \"b\"", &rows);
-        assert!(json.contains("\"S2_local\": [null, null]"));
-        assert!(json.contains("\"scene\": \"a \\\"b\\\"\""));
-        assert!(json.contains("\"t\": [0.30000000000000004, 0.30000000000000004]"));
+        let json: serde_json::Value = serde_json::from_str(&to_json("a \"b\"", &rows)).unwrap();
+        assert_eq!(json["scene"], "a \"b\"");
+        let columns = json["columns"].as_object().unwrap();
+        assert!(columns.keys().eq(COLUMNS));
+        assert_eq!(columns["S2_local"], serde_json::json!([null, null]));
+        assert_eq!(columns["t"][1].as_f64(), Some(0.1 + 0.2));
+        assert_eq!(columns["E"][0].as_f64(), Some(1e-17));
+        assert_eq!(columns["step"], serde_json::json!([0, 10]));
         assert!(from_csv("x,y\n1,2\n").is_none());
     }
 
     #[test]
     fn a_resume_reads_the_rows_up_to_its_checkpoint() {
         let rows = vec![row(0), row(10), row(20)];
-        let csv = to_csv(&rows);
+        let csv = to_csv(&rows).unwrap();
         let t = rows[0].t;
         assert_eq!(rows_up_to(&csv, 20, t).unwrap(), rows);
         // what follows the checkpoint's row is not read: a row cut short
@@ -310,12 +344,12 @@ mod tests {
         assert_eq!(rows_up_to(cut, 10, t).unwrap(), rows[..2]);
         let e = rows_up_to(cut, 20, t).unwrap_err();
         assert_eq!(e, "line 4: not a row of this runner's series");
-        let e = rows_up_to(&to_csv(&rows[..2]), 20, t).unwrap_err();
+        let e = rows_up_to(&to_csv(&rows[..2]).unwrap(), 20, t).unwrap_err();
         assert!(
             e.starts_with("it ends at step 10, before the checkpoint's step 20"),
             "{e}"
         );
-        let e = rows_up_to(&to_csv(&[]), 20, t).unwrap_err();
+        let e = rows_up_to(&to_csv(&[]).unwrap(), 20, t).unwrap_err();
         assert!(e.starts_with("it ends at step (none)"), "{e}");
         let e = rows_up_to(&csv, 20, 1.5).unwrap_err();
         assert!(e.ends_with("another run's series"), "{e}");

@@ -9,17 +9,14 @@ use janus::diagnostics::viscosity::linear_fit;
 
 use crate::output::KBT_PER_NM;
 use crate::scene::{FlowSpec, Scene};
-use crate::series::{json_string, Row};
+use crate::series::Row;
 
-/// The run's summary as JSON (`null` where a number is undefined; a strain
+/// The run's summary as JSON (`serde_json`, pretty-printed, keys in the
+/// order below; `null` where a number is undefined; a strain
 /// that does not grow gives `mu_asm = null` with `strain_rate <= 0`, the
 /// paper's "effectively infinite" viscosity).
 pub fn summary_json(scene: &Scene, particles: usize, rows: &[Row]) -> String {
     let last = rows.last();
-    let num = |v: Option<f64>| {
-        v.filter(|v| v.is_finite())
-            .map_or("null".to_owned(), |v| format!("{v}"))
-    };
     let (t, e): (Vec<f64>, Vec<f64>) = rows
         .iter()
         .filter_map(|r| r.strain.map(|e| (r.t, e)))
@@ -31,39 +28,25 @@ pub fn summary_json(scene: &Scene, particles: usize, rows: &[Row]) -> String {
             .map(|s| rate.abs() * scene.params.mu / s),
         _ => None,
     };
-    let fields = [
-        ("steps", last.map(|r| r.step as f64)),
-        ("t", last.map(|r| r.t)),
-        ("particles", Some(particles as f64)),
-        ("F", last.map(|r| r.f)),
-        (
-            "F_per_particle_kBT_per_nm",
-            last.map(|r| r.f / particles as f64 / KBT_PER_NM),
-        ),
-        ("S2", last.map(|r| r.s2)),
-        ("S2_local", last.and_then(|r| r.s2_local)),
-        ("E", last.and_then(|r| r.strain)),
-        ("area_fraction", last.map(|r| r.area_fraction)),
-        ("strain_rate", slope),
-        ("mu_asm", mu_asm),
-        (
-            "closest_gap_min",
-            rows.iter().filter_map(|r| r.closest_gap).reduce(f64::min),
-        ),
-        (
-            "predicted_error_max",
-            rows.iter().map(|r| r.predicted_error).reduce(f64::max),
-        ),
-    ];
-    let body: Vec<String> = fields
-        .iter()
-        .map(|(k, v)| format!("  \"{k}\": {}", num(*v)))
-        .collect();
-    format!(
-        "{{\n  \"scene\": {},\n{}\n}}\n",
-        json_string(&scene.name),
-        body.join(",\n")
-    )
+    let count = |v: Option<u64>| serde_json::Value::from(v);
+    let num = |v: Option<f64>| serde_json::Value::from(v.filter(|v| v.is_finite()));
+    let doc = serde_json::json!({
+        "scene": scene.name,
+        "steps": count(last.map(|r| r.step)),
+        "t": num(last.map(|r| r.t)),
+        "particles": particles,
+        "F": num(last.map(|r| r.f)),
+        "F_per_particle_kBT_per_nm": num(last.map(|r| r.f / particles as f64 / KBT_PER_NM)),
+        "S2": num(last.map(|r| r.s2)),
+        "S2_local": num(last.and_then(|r| r.s2_local)),
+        "E": num(last.and_then(|r| r.strain)),
+        "area_fraction": num(last.map(|r| r.area_fraction)),
+        "strain_rate": num(slope),
+        "mu_asm": num(mu_asm),
+        "closest_gap_min": num(rows.iter().filter_map(|r| r.closest_gap).reduce(f64::min)),
+        "predicted_error_max": num(rows.iter().map(|r| r.predicted_error).reduce(f64::max)),
+    });
+    format!("{doc:#}\n")
 }
 
 #[cfg(test)]
@@ -91,30 +74,40 @@ mod tests {
             ..Row::blank(k)
         };
         let json = summary_json(&scene, 2, &[row(0), row(1), row(2)]);
+        let doc: serde_json::Value = serde_json::from_str(&json).unwrap();
+        let keys = [
+            "scene",
+            "steps",
+            "t",
+            "particles",
+            "F",
+            "F_per_particle_kBT_per_nm",
+            "S2",
+            "S2_local",
+            "E",
+            "area_fraction",
+            "strain_rate",
+            "mu_asm",
+            "closest_gap_min",
+            "predicted_error_max",
+        ];
+        assert!(doc.as_object().unwrap().keys().eq(keys), "{json}");
         // E' = 0.002 / ns, mu_asm = 0.1 * 1 / 0.002 = 50 mPa s; F = 41.14 pN
         // over 2 particles is 5 kBT/nm
-        assert!(json.contains("\"F_per_particle_kBT_per_nm\": 5"), "{json}");
-        let mu: f64 = json
-            .split("\"mu_asm\": ")
-            .nth(1)
-            .unwrap()
-            .split([',', '\n'])
-            .next()
-            .unwrap()
-            .parse()
-            .unwrap();
+        let f = doc["F_per_particle_kBT_per_nm"].as_f64().unwrap();
+        assert!((f - 5.0).abs() < 1e-15, "{json}");
+        let mu = doc["mu_asm"].as_f64().unwrap();
         assert!((mu - 50.0).abs() < 1e-9, "{mu}");
-        assert!(json.contains("\"S2_local\": null"));
-        assert!(json.contains("\"closest_gap_min\": 2,"), "{json}");
-        assert!(json.contains("\"predicted_error_max\": 0.002\n"), "{json}");
+        assert!(doc["S2_local"].is_null());
+        assert_eq!(doc["steps"], 2);
+        assert_eq!(doc["closest_gap_min"].as_f64(), Some(2.0));
+        assert_eq!(doc["predicted_error_max"].as_f64(), Some(0.002));
         let quoted = Scene {
             name: "a \"b\"".into(),
             ..scene
         };
         let json = summary_json(&quoted, 2, &[row(0)]);
-        assert!(
-            json.starts_with("{\n  \"scene\": \"a \\\"b\\\"\",\n"),
-            "{json}"
-        );
+        let doc: serde_json::Value = serde_json::from_str(&json).unwrap();
+        assert_eq!(doc["scene"], "a \"b\"");
     }
 }
