@@ -1,20 +1,34 @@
-//! Progress on stderr: the step, simulated time, free energy and an estimate
-//! of the time left from the mean wall time of the steps taken so far, at
-//! most one line every few seconds (and one at the end); and, for a picture
-//! that takes longer than that, how far its drawing is ([`Drawing`]).
+//! Progress on stderr. On a terminal, an `indicatif` bar: steps done of the
+//! run's, elapsed time and its estimate of the time left, the simulated time
+//! and free energy, and while a slow snapshot is drawn how far its field is.
+//! Elsewhere (a log file, a pipe: indicatif draws nothing there) a line at
+//! most every few seconds (and one at the end) with the same numbers, the
+//! time left from the mean wall time of the steps taken so far. Messages of
+//! the run go through [`Progress::say`], so that they do not cut the bar.
 
+use std::io::IsTerminal;
 use std::time::{Duration, Instant};
 
-/// Minimum wall time between two progress lines.
+use indicatif::{ProgressBar, ProgressStyle};
+
+/// Minimum wall time between two progress lines (and before a picture's
+/// first).
 const INTERVAL: Duration = Duration::from_secs(5);
+
+/// The bar's layout.
+const TEMPLATE: &str = "[{prefix}] {bar:30} step {pos}/{len}  {msg}  elapsed {elapsed}  ETA {eta}";
 
 pub struct Progress {
     name: String,
+    /// On a terminal, the bar; `None` writes lines (or nothing when quiet).
+    bar: Option<ProgressBar>,
     start: Instant,
     last: Option<Instant>,
     first_step: u64,
     total: u64,
     quiet: bool,
+    /// The free energy last reported, as shown.
+    energy: String,
 }
 
 /// `h:mm:ss` or `m:ss`.
@@ -29,18 +43,50 @@ pub fn clock(seconds: f64) -> String {
 impl Progress {
     /// Progress of steps `first_step..total`.
     pub fn new(name: &str, first_step: u64, total: u64, quiet: bool) -> Progress {
+        let bar = (!quiet && std::io::stderr().is_terminal()).then(|| {
+            let style = ProgressStyle::with_template(TEMPLATE)
+                .unwrap_or_else(|_| ProgressStyle::default_bar());
+            let bar = ProgressBar::new(total).with_style(style);
+            bar.set_prefix(name.to_owned());
+            bar.set_position(first_step);
+            bar.reset_eta();
+            bar
+        });
         Progress {
             name: name.to_owned(),
+            bar,
             start: Instant::now(),
             last: None,
             first_step,
             total,
             quiet,
+            energy: String::new(),
         }
     }
 
-    /// Reports reaching `step` at time `t` with free energy `f` (pN).
+    /// Writes `line` on stderr (above the bar on a terminal), quiet or not.
+    pub fn say(&self, line: &str) {
+        match &self.bar {
+            Some(bar) => bar.suspend(|| eprintln!("{line}")),
+            None => eprintln!("{line}"),
+        }
+    }
+
+    /// Reports reaching `step` at time `t`, with the free energy `f` (pN)
+    /// when it was evaluated there (the bar keeps showing the last one).
     pub fn update(&mut self, step: u64, t: f64, f: Option<f64>) {
+        let energy = f.map_or(String::new(), |f| format!("  F {f:.3} pN"));
+        if let Some(bar) = &self.bar {
+            if f.is_some() {
+                self.energy = energy;
+            }
+            bar.set_message(format!("t {t:.1} ns{}", self.energy));
+            bar.set_position(step);
+            if step == self.total {
+                bar.finish();
+            }
+            return;
+        }
         let now = Instant::now();
         let due = self.last.is_none_or(|l| now - l >= INTERVAL) || step == self.total;
         if self.quiet || !due {
@@ -53,7 +99,6 @@ impl Progress {
             0 => "?".to_owned(),
             _ => clock(elapsed / done as f64 * (self.total - step) as f64),
         };
-        let energy = f.map_or(String::new(), |f| format!("  F {f:.3} pN"));
         eprintln!(
             "[{}] step {step}/{}  t {t:.1} ns{energy}  elapsed {}  ETA {eta}",
             self.name,
@@ -61,38 +106,44 @@ impl Progress {
             clock(elapsed)
         );
     }
-}
 
-/// Progress of drawing one picture: a line at most every [`INTERVAL`], the
-/// first after one interval (a quick picture says nothing).
-pub struct Drawing<'a> {
-    what: &'a str,
-    start: Instant,
-    last: Instant,
-    quiet: bool,
-}
-
-impl<'a> Drawing<'a> {
-    /// Progress of drawing `what` (e.g. `"[name] snapshot of step 10"`).
-    pub fn new(what: &'a str, quiet: bool) -> Drawing<'a> {
+    /// The progress of drawing `what` (e.g. `"snapshot of step 10"`).
+    pub fn drawing<'a>(&'a self, what: &'a str) -> Drawing<'a> {
         let now = Instant::now();
         Drawing {
+            progress: self,
             what,
             start: now,
             last: now,
-            quiet,
         }
     }
+}
 
+/// Progress of drawing one picture: nothing before [`INTERVAL`] (a quick
+/// picture says nothing), then the bar's message or a line at most every
+/// [`INTERVAL`].
+pub struct Drawing<'a> {
+    progress: &'a Progress,
+    what: &'a str,
+    start: Instant,
+    last: Instant,
+}
+
+impl Drawing<'_> {
     /// Reports that the fraction `done` of the picture's field is drawn.
     pub fn update(&mut self, done: f64) {
         let now = Instant::now();
-        if self.quiet || now - self.last < INTERVAL {
+        if self.progress.quiet || now - self.last < INTERVAL {
             return;
         }
-        self.last = now;
-        let elapsed = (now - self.start).as_secs_f64();
-        eprintln!("{}", drawing_line(self.what, done, elapsed));
+        let line = drawing_line(self.what, done, (now - self.start).as_secs_f64());
+        match &self.progress.bar {
+            Some(bar) => bar.set_message(line),
+            None => {
+                self.last = now;
+                eprintln!("[{}] {line}", self.progress.name);
+            }
+        }
     }
 }
 
@@ -123,9 +174,11 @@ mod tests {
     #[test]
     fn drawing_line_format() {
         assert_eq!(
-            drawing_line("[a] snapshot of step 0", 0.25, 10.0),
-            "[a] snapshot of step 0: field 25%  elapsed 0:10  ETA 0:30"
+            drawing_line("snapshot of step 0", 0.25, 10.0),
+            "snapshot of step 0: field 25%  elapsed 0:10  ETA 0:30"
         );
         assert!(drawing_line("x", 0.0, 5.0).ends_with("ETA ?"));
+        // the bar's layout is one indicatif accepts
+        assert!(ProgressStyle::with_template(TEMPLATE).is_ok());
     }
 }

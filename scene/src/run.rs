@@ -14,7 +14,7 @@ use janus::{Options, Simulation};
 
 use crate::checkpoint::Checkpoint;
 use crate::output::{self, Layout, ParticleTable};
-use crate::progress::{Drawing, Progress};
+use crate::progress::Progress;
 use crate::scene::Scene;
 use crate::series::{self, Row};
 use crate::setup::{self, Start};
@@ -54,6 +54,7 @@ struct Runner<'a> {
     frames: Vec<String>,
     /// The accuracy model's estimate has exceeded the requested tolerance.
     warned: bool,
+    progress: Progress,
 }
 
 impl Runner<'_> {
@@ -111,7 +112,7 @@ impl Runner<'_> {
         }
         if let Some(w) = unresolved_warning(&self.job.scene.name, row, self.sim.options()) {
             self.warned = true;
-            eprintln!("{w}");
+            self.progress.say(&w);
         }
     }
 
@@ -126,12 +127,8 @@ impl Runner<'_> {
 
     fn snapshot(&mut self) -> Result<(), String> {
         let label = format!("{}  t = {:.1} ns", self.job.scene.name, self.sim.time());
-        let what = format!(
-            "[{}] snapshot of step {}",
-            self.job.scene.name,
-            self.sim.steps()
-        );
-        let mut drawing = Drawing::new(&what, self.job.quiet);
+        let what = format!("snapshot of step {}", self.sim.steps());
+        let mut drawing = self.progress.drawing(&what);
         let spec = &self.job.scene.output;
         let picture = snapshot(&mut self.sim, spec, &label, &mut |done| {
             drawing.update(done)
@@ -246,6 +243,8 @@ pub fn run_prepared(prepared: Prepared) -> Result<Summary, String> {
         rows,
         frames,
     } = prepared;
+    let spec = &job.scene.output;
+    let (steps, total) = (sim.steps(), job.scene.run.steps);
     let layout = Layout {
         dir: job.out.clone(),
     };
@@ -259,9 +258,8 @@ pub fn run_prepared(prepared: Prepared) -> Result<Summary, String> {
         rows,
         frames,
         warned: false,
+        progress: Progress::new(&job.scene.name, steps, total, job.quiet),
     };
-    let spec = &job.scene.output;
-    let total = job.scene.run.steps;
     if r.rows.last().map(|row| row.step) != Some(r.sim.steps()) {
         // a resume without the earlier series: both start at the checkpoint
         r.frames.clear();
@@ -276,7 +274,7 @@ pub fn run_prepared(prepared: Prepared) -> Result<Summary, String> {
     }
     if !job.quiet {
         let o = r.sim.options();
-        eprintln!(
+        r.progress.say(&format!(
             "{}: N = {} points per particle, GMRES tolerance {:.1e}{}",
             job.scene.name,
             o.points,
@@ -285,9 +283,8 @@ pub fn run_prepared(prepared: Prepared) -> Result<Summary, String> {
                 Some(a) => format!(" (chosen for the tolerance {:e})", a.tolerance),
                 None => String::new(),
             }
-        );
+        ));
     }
-    let mut progress = Progress::new(&job.scene.name, r.sim.steps(), total, job.quiet);
     // a failed step or refinement: the plots of what there is, and the message
     let stopped = |r: &Runner, what: String| {
         let _ = output::write_plots(&r.layout, &job.scene.name, &r.rows);
@@ -313,12 +310,12 @@ pub fn run_prepared(prepared: Prepared) -> Result<Summary, String> {
         if job.scene.refine {
             match r.sim.refine() {
                 Ok(None) => {}
-                Ok(Some(n)) if !job.quiet => eprintln!(
+                Ok(Some(n)) if !job.quiet => r.progress.say(&format!(
                     "{}: step {}: the closest pair is {:.4} nm apart: N = {n} points per particle",
                     job.scene.name,
                     r.sim.steps(),
                     r.sim.disks().min_gap()
-                ),
+                )),
                 Ok(Some(_)) => {}
                 Err(e) => {
                     let what = format!("refining the points after step {}: {e}", r.sim.steps());
@@ -333,7 +330,7 @@ pub fn run_prepared(prepared: Prepared) -> Result<Summary, String> {
         if (spec.snapshots > 0 && k.is_multiple_of(spec.snapshots)) || k == total {
             r.snapshot()?;
         }
-        progress.update(
+        r.progress.update(
             k,
             r.sim.time(),
             r.rows.last().filter(|row| row.step == k).map(|row| row.f),
