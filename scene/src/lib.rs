@@ -1,5 +1,5 @@
 //! The scene runner of janus: reads a TOML scene, runs it on the kernel, and
-//! writes the time series, particle states, snapshots, plots and checkpoints
+//! writes the time series, particle states and trajectory, snapshots, plots and checkpoints
 //! of `docs/scenes.md`. `cargo run --release --example scene` calls
 //! [`cli::main`]; the tests call [`run::run`] directly.
 
