@@ -1,5 +1,6 @@
 //! The trajectory as extended XYZ (`trajectory.xyz`), the format ASE
-//! (`ase.io.read(path, index=":")`) and OVITO read: one frame per output step,
+//! (`ase.io.read(path, index=":")`, tested by `python/tests/test_trajectory.py`)
+//! and OVITO read (not tried here): one frame per output step,
 //! each two header lines and one line per particle,
 //!
 //! ```text
