@@ -104,7 +104,7 @@ mod tests {
     }
 
     /// Every file the runner writes goes through [`atomic_write`]: no other
-    /// source file creates or writes a file.
+    /// source file creates or writes a file (nor has plotters write one).
     #[test]
     fn the_runner_writes_files_only_here() {
         let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
@@ -115,7 +115,10 @@ mod tests {
                 continue;
             }
             let text = std::fs::read_to_string(&path).unwrap();
-            for call in ["fs::write", "File::create", "OpenOptions", "fs::rename"] {
+            // plotters' backends write their own files when given a path
+            let plotters = ["BitMapBackend::new", "SVGBackend::new"];
+            let calls = ["fs::write", "File::create", "OpenOptions", "fs::rename"];
+            for call in calls.into_iter().chain(plotters) {
                 assert!(!text.contains(call), "{} uses {call}", path.display());
             }
             checked += 1;
