@@ -1,5 +1,5 @@
 //! The scene runner of janus: reads a TOML scene, runs it on the kernel, and
-//! writes the time series, particle states, snapshots, plots and checkpoints
+//! writes the time series, particle states and trajectory, snapshots, plots and checkpoints
 //! of `docs/scenes.md`. `cargo run --release --example scene` calls
 //! [`cli::main`]; the tests call [`run::run`] directly.
 
@@ -7,14 +7,12 @@ pub mod atomic;
 pub mod checkpoint;
 pub mod cli;
 pub mod colormap;
-pub mod font;
 pub mod kernel_error;
 pub mod output;
 pub mod parse;
+pub mod picture;
 pub mod plot;
-pub mod png;
 pub mod progress;
-pub mod raster;
 pub mod run;
 pub mod scene;
 pub mod series;
@@ -24,3 +22,5 @@ pub mod streamlines;
 pub mod summary;
 pub mod syntax;
 pub mod table;
+pub mod trajectory;
+pub mod typeface;
