@@ -3,10 +3,12 @@
 
 use crate::accuracy::predicted_error;
 use crate::check::{finite_of_length, length};
+use crate::diagnostics::order::particle_local_s2;
 use crate::diagnostics::{area, order, strain};
 use crate::geometry::Disks;
 use crate::simulation::{Energy, Simulation};
 use crate::stokes::fluid_velocity;
+use crate::yukawa::density::density;
 use crate::Error;
 
 const NO_HYDROPHOBIC: Error = Error::InvalidParameter {
@@ -125,6 +127,117 @@ impl Simulation {
                     uy[k] += v;
                 }
             }
+        }
+        Ok(())
+    }
+}
+
+impl Simulation {
+    /// `u` and its gradient `(gx, gy)` (1/nm) at targets outside the
+    /// particles, for the current state. Errors as
+    /// [`Simulation::order_parameter`]; nothing is written on error.
+    pub fn order_parameter_gradient(
+        &mut self,
+        tx: &[f64],
+        ty: &[f64],
+        u: &mut [f64],
+        gx: &mut [f64],
+        gy: &mut [f64],
+    ) -> Result<(), Error> {
+        if self.yukawa.is_none() {
+            return Err(NO_HYDROPHOBIC);
+        }
+        self.dynamics()?;
+        self.yukawa
+            .as_ref()
+            .ok_or(NO_HYDROPHOBIC)?
+            .evaluate(tx, ty, u, Some((gx, gy)))
+    }
+
+    /// The normal derivative `du/dnu = grad u . nu` (outward normal `nu`,
+    /// 1/nm) on every particle's boundary at its `N` nodes
+    /// (`psi_k = 2 pi k / N` from the director), `out[i N + k]`, for the
+    /// current state: the exterior field's Fourier–Bessel series
+    /// differentiated exactly. Errors: hydrophobic attraction off
+    /// (`InvalidParameter`), `out` not of length `Nb N`.
+    pub fn boundary_normal_derivative(&mut self, out: &mut [f64]) -> Result<(), Error> {
+        if self.yukawa.is_none() {
+            return Err(NO_HYDROPHOBIC);
+        }
+        let n = self.options.points;
+        length(self.len() * n, out.len())?;
+        self.dynamics()?;
+        let solver = self.yukawa.as_ref().ok_or(NO_HYDROPHOBIC)?;
+        for (i, row) in out.chunks_mut(n).enumerate() {
+            let s = solver.source(i);
+            for (k, v) in row.iter_mut().enumerate() {
+                let (c, sn) = self.fourier.node(k);
+                let (nx, ny) = (
+                    s.cos_theta * c - s.sin_theta * sn,
+                    s.sin_theta * c + s.cos_theta * sn,
+                );
+                let f = solver.field_at(s.x + s.radius * nx, s.y + s.radius * ny);
+                *v = f.gx * nx + f.gy * ny;
+            }
+        }
+        Ok(())
+    }
+
+    /// The screened-Laplace double-layer density `sigma` of the current
+    /// state (`u = sum_j D_j[sigma_j]`, [`crate::yukawa::density`]) at every
+    /// particle's `N` nodes, `out[i N + k]`. Errors: hydrophobic attraction
+    /// off (`InvalidParameter`), `out` not of length `Nb N`.
+    pub fn screened_laplace_density(&mut self, out: &mut [f64]) -> Result<(), Error> {
+        if self.yukawa.is_none() {
+            return Err(NO_HYDROPHOBIC);
+        }
+        let n = self.options.points;
+        length(self.len() * n, out.len())?;
+        self.dynamics()?;
+        let solver = self.yukawa.as_ref().ok_or(NO_HYDROPHOBIC)?;
+        for (j, row) in out.chunks_mut(n).enumerate() {
+            density(solver, &self.fourier, j, &mut self.scratch.density, row)?;
+        }
+        Ok(())
+    }
+
+    /// The Stokes solve's density of the current state: the trace `Y` of
+    /// the second-kind mobility system
+    /// ([`crate::stokes::MobilityWorkspace::density`]) at every particle's
+    /// `N` nodes, global frame, `(yx[i N + k], yy[i N + k])` (nm/ns).
+    /// Errors: hydrodynamics off (`InvalidParameter`), lengths other than
+    /// `Nb N`.
+    pub fn stokes_density(&mut self, yx: &mut [f64], yy: &mut [f64]) -> Result<(), Error> {
+        if self.mobility.is_none() {
+            return Err(NO_HYDRODYNAMICS);
+        }
+        let n = self.options.points;
+        length(self.len() * n, yx.len())?;
+        length(self.len() * n, yy.len())?;
+        self.dynamics()?;
+        let ws = self.mobility.as_ref().ok_or(NO_HYDRODYNAMICS)?;
+        for (i, (x, y)) in yx.chunks_mut(n).zip(yy.chunks_mut(n)).enumerate() {
+            ws.density(i, x, y)?;
+        }
+        Ok(())
+    }
+
+    /// Each particle's local order, the term of `S2~` (eq. localS2, cut-off
+    /// `4c` as in [`Diagnostics::local_s2`]), `(3 cos^2(theta_i -
+    /// theta_bar_i) - 1) / 2` in `[-1/2, 1]`, into `s2[i]`, and its
+    /// neighbours within the cut-off into `neighbours[i]`; an isolated
+    /// particle (no neighbour) gets `s2[i] = 0` and is left out of the mean.
+    /// Errors: lengths other than `Nb`. Allocates nothing.
+    pub fn local_order(&self, s2: &mut [f64], neighbours: &mut [usize]) -> Result<(), Error> {
+        let nb = self.len();
+        length(nb, s2.len())?;
+        length(nb, neighbours.len())?;
+        let cutoff = 4.0 * self.diagnostic_radius();
+        let s = &self.state;
+        for i in 0..nb {
+            let (value, count) = particle_local_s2(&s.x, &s.y, &s.theta, cutoff, i);
+            s2[i] = value.unwrap_or(0.0);
+            neighbours[i] = count;
         }
         Ok(())
     }

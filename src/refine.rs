@@ -22,7 +22,7 @@ impl Simulation {
     /// re-resolves the knob for a design gap of [`REFINE_GAP_FRACTION`] of
     /// the closest gap and rebuilds the workspaces for the new points
     /// (allocating: call it between steps), keeping the state, the
-    /// Adams–Bashforth history and the strain reference. Returns the new
+    /// Adams–Bashforth history, the external forces and the strain reference. Returns the new
     /// points per particle; `None` when the points suffice or without the
     /// knob. Errors: a gap that needs more than 1024 points, memory; on error
     /// nothing changes.
@@ -50,6 +50,7 @@ impl Simulation {
         };
         let mut next = Simulation::build(self.params, options, &self.flow, particles)?;
         next.set_state_view(self.state_view())?;
+        next.external.clone_from(&self.external);
         next.reference_x.copy_from_slice(&self.reference_x);
         next.reference_y.copy_from_slice(&self.reference_y);
         next.flow = core::mem::replace(&mut self.flow, Flow::None);

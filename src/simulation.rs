@@ -8,6 +8,7 @@ use alloc::vec::Vec;
 
 use crate::accuracy::{resolve, Accuracy};
 use crate::check::{finite_of_length, length, positive};
+use crate::external::External;
 use crate::flow::Flow;
 use crate::geometry::{Disks, Fourier};
 use crate::solve::GmresParams;
@@ -99,9 +100,9 @@ impl Particles<'_> {
     }
 }
 
-/// Everything that evolves: positions, angles, time, and what AB2 needs from
-/// the previous step. Saving a `State` after step `k` and restoring it
-/// continues the run bit for bit.
+/// Everything that evolves: positions, angles, time, what AB2 needs from
+/// the previous step, and the host's external forces. Saving a `State` after
+/// step `k` and restoring it continues the run bit for bit.
 #[derive(Debug, Clone, PartialEq)]
 pub struct State {
     pub time: f64,
@@ -112,6 +113,9 @@ pub struct State {
     /// Velocities of the previous step and its `dt`; `None` before the first
     /// step (which is then forward Euler).
     pub previous: Option<Previous>,
+    /// The external forces and torques in effect ([`crate::external`]);
+    /// `None` when they are all zero (the default).
+    pub external: Option<External>,
 }
 
 impl State {
@@ -134,7 +138,8 @@ impl State {
 }
 
 /// The state borrowed from a simulation, without copying (see
-/// [`Simulation::state_view`]).
+/// [`Simulation::state_view`]); the external forces are borrowed apart
+/// ([`Simulation::external_forces`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StateView<'a> {
     pub time: f64,
@@ -179,8 +184,9 @@ impl Energy {
     }
 }
 
-/// Forces, torques and velocities at the current state.
-#[derive(Debug, Clone)]
+/// Forces, torques and velocities at the current state (forces and torques
+/// include the external ones).
+#[derive(Debug, Clone, Default)]
 pub struct Dynamics {
     pub fx: Vec<f64>,
     pub fy: Vec<f64>,
@@ -279,6 +285,8 @@ pub(crate) struct Scratch {
     /// Background velocity at the nodes, index `i N + k`.
     pub flow_x: Vec<f64>,
     pub flow_y: Vec<f64>,
+    /// Scratch of the screened-Laplace density (`yukawa::density`).
+    pub density: Vec<f64>,
     /// The state after the step, before it is accepted.
     pub next: StateBuffers,
 }
@@ -291,6 +299,8 @@ pub struct Simulation {
     pub(crate) b: Vec<f64>,
     pub(crate) radius: Vec<f64>,
     pub(crate) state: StateBuffers,
+    /// The host's forces and torques, added by every step.
+    pub(crate) external: External,
     /// Reference positions of the strain parameter.
     pub(crate) reference_x: Vec<f64>,
     pub(crate) reference_y: Vec<f64>,
@@ -374,6 +384,7 @@ impl Simulation {
             reference_x: particles.x.to_vec(),
             reference_y: particles.y.to_vec(),
             state,
+            external: External::zeros(nb),
             dynamics: Dynamics::zeros(nb),
             fresh: false,
             last_report: Default::default(),
@@ -387,6 +398,7 @@ impl Simulation {
                 repulsion_y: vec![0.0; nb],
                 flow_x: vec![0.0; flow_len],
                 flow_y: vec![0.0; flow_len],
+                density: vec![0.0; crate::yukawa::density::density_scratch(n)],
                 next,
             },
         })
@@ -442,10 +454,12 @@ impl Simulation {
                 vy: p.vy.to_vec(),
                 omega: p.omega.to_vec(),
             }),
+            external: self.saved_external(),
         }
     }
 
-    /// The current state, borrowed (allocates nothing).
+    /// The current state, borrowed (allocates nothing); the external forces
+    /// are not part of the view ([`Simulation::external_forces`]).
     pub fn state_view(&self) -> StateView<'_> {
         self.state.view()
     }
@@ -470,14 +484,18 @@ impl Simulation {
         }
     }
 
-    /// Replaces the state (e.g. from a checkpoint). Checked first: lengths,
-    /// finite values, no overlap, a positive previous `dt`; on error nothing
-    /// changes.
+    /// Replaces the state (e.g. from a checkpoint), external forces included
+    /// (`None`: zeros). Checked first: lengths, finite values, no overlap, a
+    /// positive previous `dt`; on error nothing changes.
     pub fn set_state(&mut self, state: &State) -> Result<(), Error> {
-        self.set_state_view(state.view())
+        self.check_external(state)?;
+        self.set_state_view(state.view())?;
+        self.restore_external(state);
+        Ok(())
     }
 
-    /// [`Simulation::set_state`] from borrowed arrays (allocates nothing).
+    /// [`Simulation::set_state`] from borrowed arrays (allocates nothing),
+    /// leaving the external forces as they are.
     pub fn set_state_view(&mut self, state: StateView) -> Result<(), Error> {
         let nb = self.len();
         for len in [state.x.len(), state.y.len(), state.theta.len()] {

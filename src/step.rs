@@ -2,11 +2,14 @@
 //! only the stages the scene switched on:
 //!
 //! 1. hydrophobic: screened-Laplace solve, forces, torques, energy (eqs. SL–FandTdef);
-//! 2. repulsion: pair forces and energy;
+//! 2. repulsion: pair forces and energy; then the host's external forces
+//!    ([`crate::external`]) added;
 //! 3. background flow: sampled at the collocation nodes;
 //! 4. mobility: rigid velocities from forces, torques and flow (eqs. stokes–force),
 //!    the many-body solve with hydrodynamics on, the isolated-disk mobility off;
 //! 5. advance: Adams–Bashforth 2 on positions and angles (Euler on the first step).
+//!
+//! Stages 1, 2 and 4 are the public parts of [`crate::parts`].
 //!
 //! A step whose solve fails, or whose new positions would overlap, returns the
 //! error and leaves the state exactly as it was: the caller may retry with a
@@ -14,12 +17,9 @@
 
 use crate::check::positive;
 use crate::clock::Clock;
-use crate::repulsion::repulsion;
-use crate::simulation::Simulation;
-use crate::stokes::{isolated_mobility, solve_mobility, MobilityInput};
+use crate::simulation::{Dynamics, Energy, Simulation};
 use crate::timestep::adams_bashforth2;
-use crate::yukawa::{hydrophobic_forces, VALUES_PER_DISK};
-use crate::{Error, Params};
+use crate::Error;
 
 /// Iterations and final relative residual of one GMRES solve.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -162,108 +162,80 @@ impl Simulation {
         Ok(())
     }
 
-    /// Forces, torques, energy and velocities at the current state. On error
-    /// the state is unchanged and the results are marked stale.
+    /// Forces, torques, energy and velocities at the current state, from the
+    /// step's parts ([`crate::parts`]). On error the state is unchanged and
+    /// the results are marked stale.
     pub(crate) fn compute(&mut self, clock: Option<&dyn Clock>) -> Result<StepReport, Error> {
         self.fresh = false;
+        let mut d = core::mem::take(&mut self.dynamics);
+        let result = self.compute_into(&mut d, clock);
+        self.dynamics = d;
+        let report = result?;
+        self.fresh = true;
+        self.last_report = report;
+        Ok(report)
+    }
+
+    /// [`Simulation::compute`] into `d`.
+    fn compute_into(
+        &mut self,
+        d: &mut Dynamics,
+        clock: Option<&dyn Clock>,
+    ) -> Result<StepReport, Error> {
         let mut report = StepReport::default();
         let mut times = StageTimes::default();
         let mut watch = Stopwatch::new(clock);
-        let Params {
-            rho,
-            gamma,
-            repulsion_modulus,
-            repulsion_distance,
-            mu,
-        } = self.params;
         let nb = self.len();
-        let n = self.options.points;
-        let disks = crate::geometry::Disks {
-            x: &self.state.x,
-            y: &self.state.y,
-            theta: &self.state.theta,
-            radius: &self.radius,
-        };
-        let d = &mut self.dynamics;
-        d.fx.fill(0.0);
-        d.fy.fill(0.0);
-        d.torque.fill(0.0);
-        d.energy = Default::default();
 
-        if let (Some(solver), Some(work)) = (&mut self.yukawa, &mut self.scratch.forces) {
-            let before = solver.evaluations();
-            let info = solver.solve(&disks, &self.b, rho)?;
-            let out = &mut self.scratch.hydrophobic;
-            let force_evaluations = hydrophobic_forces(solver, gamma, work, out)?;
-            for (i, o) in out.chunks(VALUES_PER_DISK).enumerate() {
-                d.fx[i] = o[0];
-                d.fy[i] = o[1];
-                d.torque[i] = o[2];
-                d.energy.hydrophobic += o[3];
-            }
-            report.hydrophobic = Some(SolveReport {
-                iterations: info.iterations,
-                residual: info.residual,
-            });
-            report.counts.screened_laplace = solver.evaluations() - before + force_evaluations;
-        }
+        let hydrophobic = self.hydrophobic_forces(&mut d.fx, &mut d.fy, &mut d.torque)?;
+        d.energy = Energy {
+            hydrophobic: hydrophobic.energy,
+            repulsion: 0.0,
+        };
+        report.hydrophobic = hydrophobic.solve;
+        report.counts.screened_laplace = hydrophobic.evaluations;
         times.hydrophobic = watch.lap();
 
         if self.options.effects.repulsion {
-            let (rx, ry) = (&mut self.scratch.repulsion_x, &mut self.scratch.repulsion_y);
-            d.energy.repulsion = repulsion(&disks, repulsion_modulus, repulsion_distance, rx, ry)?;
-            for i in 0..nb {
-                d.fx[i] += rx[i];
-                d.fy[i] += ry[i];
+            let (mut rx, mut ry) = (
+                core::mem::take(&mut self.scratch.repulsion_x),
+                core::mem::take(&mut self.scratch.repulsion_y),
+            );
+            let energy = self.repulsion_into(&mut rx, &mut ry);
+            if energy.is_ok() {
+                for i in 0..nb {
+                    d.fx[i] += rx[i];
+                    d.fy[i] += ry[i];
+                }
             }
+            (self.scratch.repulsion_x, self.scratch.repulsion_y) = (rx, ry);
+            d.energy.repulsion = energy?;
             report.repulsion = true;
         }
         times.repulsion = watch.lap();
 
-        let background = if self.flow.is_none() {
-            None
-        } else {
-            let (bx, by) = (&mut self.scratch.flow_x, &mut self.scratch.flow_y);
+        if !self.external.is_zero() {
+            let e = &self.external;
             for i in 0..nb {
-                for k in 0..n {
-                    let (c, s) = self.fourier.node(k);
-                    let [px, py] = disks.node(i, c, s);
-                    let [u, v] = self.flow.velocity(px, py);
-                    bx[i * n + k] = u;
-                    by[i * n + k] = v;
-                }
+                d.fx[i] += e.fx[i];
+                d.fy[i] += e.fy[i];
+                d.torque[i] += e.torque[i];
             }
-            report.flow = true;
-            report.counts.flow_samples = (nb * n) as u64;
-            Some((&bx[..], &by[..]))
-        };
+        }
+
+        report.counts.flow_samples = self.sample_flow();
+        report.flow = report.counts.flow_samples > 0;
         times.flow = watch.lap();
 
-        let input = MobilityInput {
-            disks,
-            mu,
-            fx: &d.fx,
-            fy: &d.fy,
-            torque: &d.torque,
-            background,
-        };
-        match &mut self.mobility {
-            Some(ws) => {
-                let info = solve_mobility(ws, &input, &mut d.vx, &mut d.vy, &mut d.omega)?;
-                report.mobility = Some(SolveReport {
-                    iterations: info.iterations,
-                    residual: info.residual,
-                });
-                report.counts.stokes = info.evaluations;
-            }
-            None => isolated_mobility(&input, &self.fourier, &mut d.vx, &mut d.vy, &mut d.omega)?,
-        }
+        let forces = [&d.fx[..], &d.fy[..], &d.torque[..]];
+        let velocities = [&mut d.vx[..], &mut d.vy[..], &mut d.omega[..]];
+        let (mobility, evaluations) = self.mobility_into(forces, velocities)?;
+        report.mobility = mobility;
+        report.counts.stokes = evaluations;
         times.mobility = watch.lap();
         if clock.is_some() {
             report.seconds = Some(times);
         }
-        self.fresh = true;
-        self.last_report = report;
         Ok(report)
     }
 }

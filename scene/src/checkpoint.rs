@@ -11,10 +11,16 @@
 //! accept it as it is), and values no run can have written: non-finite
 //! numbers, radii, time step or design gap that are not positive, arrays of
 //! different lengths.
+//!
+//! External forces and torques (`State::external`, set through the kernel's
+//! API) are saved in a `[state.external]` table (`fx`, `fy`, `torque`), written
+//! only when they are not all zero, so that a run without them writes the
+//! same checkpoint as before.
 
 use std::fmt::Write as _;
 use std::path::Path;
 
+use janus::external::External;
 use janus::simulation::{Previous, State};
 use toml::{Table, Value};
 
@@ -114,6 +120,12 @@ impl Checkpoint {
             hex_array(&mut out, "vy", &p.vy);
             hex_array(&mut out, "omega", &p.omega);
         }
+        if let Some(e) = &s.external {
+            let _ = writeln!(out, "\n[state.external]");
+            hex_array(&mut out, "fx", &e.fx);
+            hex_array(&mut out, "fy", &e.fy);
+            hex_array(&mut out, "torque", &e.torque);
+        }
         let _ = writeln!(out, "\n[particles]");
         hex_array(&mut out, "b", &self.b);
         hex_array(&mut out, "radius", &self.radius);
@@ -172,6 +184,17 @@ impl Checkpoint {
                 })
             }
         };
+        let external = match state.table.get("external") {
+            None => None,
+            Some(_) => {
+                let e = Part::of(state.table, "state.external")?;
+                Some(External {
+                    fx: e.numbers("fx", n, Valid::Finite)?,
+                    fy: e.numbers("fy", n, Valid::Finite)?,
+                    torque: e.numbers("torque", n, Valid::Finite)?,
+                })
+            }
+        };
         let steps = state
             .table
             .get("steps")
@@ -188,6 +211,7 @@ impl Checkpoint {
                 theta: state.numbers("theta", n, Valid::Finite)?,
                 x,
                 previous,
+                external,
             },
             b: particles.numbers("b", n, Valid::Finite)?,
             radius: particles.numbers("radius", n, Valid::Positive)?,
@@ -311,6 +335,11 @@ mod tests {
                     vy: odd.to_vec(),
                     omega: odd.to_vec(),
                 }),
+                external: Some(External {
+                    fx: odd.to_vec(),
+                    fy: odd.iter().map(|v| 2.0 * v).collect(),
+                    torque: odd.to_vec(),
+                }),
             },
             b: vec![1.0; 5],
             radius: vec![1.25; 5],
@@ -330,6 +359,7 @@ mod tests {
         let fresh = Checkpoint {
             state: State {
                 previous: None,
+                external: None,
                 ..c.state.clone()
             },
             design_gap: None,
@@ -386,7 +416,7 @@ mod tests {
     #[test]
     fn values_no_run_writes_are_refused() {
         type Spoil = fn(&mut Checkpoint);
-        let cases: [(&str, Spoil); 8] = [
+        let cases: [(&str, Spoil); 10] = [
             (
                 "[numerics] design_gap: must be a finite number > 0, found NaN",
                 |c| c.design_gap = Some(f64::NAN),
@@ -415,6 +445,13 @@ mod tests {
             }),
             ("[state.previous] omega: has 6 entries, x has 5", |c| {
                 c.state.previous.as_mut().unwrap().omega.push(0.0)
+            }),
+            (
+                "[state.external] fy[2]: must be a finite number, found NaN",
+                |c| c.state.external.as_mut().unwrap().fy[2] = f64::NAN,
+            ),
+            ("[state.external] torque: has 4 entries, x has 5", |c| {
+                c.state.external.as_mut().unwrap().torque.pop();
             }),
         ];
         for (want, spoil) in cases {

@@ -73,19 +73,36 @@ pub fn local_s2(x: &[f64], y: &[f64], theta: &[f64], cutoff: f64) -> Result<Opti
     let mut sum = 0.0;
     let mut kept = 0usize;
     for i in 0..n {
-        let near = (0..n).filter(|&j| libm::hypot(x[i] - x[j], y[i] - y[j]) < cutoff);
-        let (count, (c, s)) = (
-            near.clone().count(),
-            double_angle_sums(near.map(|j| theta[j])),
-        );
-        if count < 2 {
-            continue;
+        if let Some(s) = particle_local_s2(x, y, theta, cutoff, i).0 {
+            sum += s;
+            kept += 1;
         }
-        let cos = libm::cos(theta[i] - 0.5 * libm::atan2(s, c));
-        sum += 0.5 * (3.0 * cos * cos - 1.0);
-        kept += 1;
     }
     Ok((kept > 0).then(|| sum / kept as f64))
+}
+
+/// Particle `i`'s term of [`local_s2`],
+/// `(3 cos^2(theta_i - theta_bar_i) - 1) / 2` in `[-1/2, 1]`, and its
+/// neighbours within the cutoff (`j != i`); `None` for an isolated particle
+/// (no neighbour). Arrays of equal lengths, finite, `cutoff > 0` (checked by
+/// the callers).
+pub fn particle_local_s2(
+    x: &[f64],
+    y: &[f64],
+    theta: &[f64],
+    cutoff: f64,
+    i: usize,
+) -> (Option<f64>, usize) {
+    let near = (0..x.len()).filter(|&j| libm::hypot(x[i] - x[j], y[i] - y[j]) < cutoff);
+    let (count, (c, s)) = (
+        near.clone().count(),
+        double_angle_sums(near.map(|j| theta[j])),
+    );
+    if count < 2 {
+        return (None, count.saturating_sub(1));
+    }
+    let cos = libm::cos(theta[i] - 0.5 * libm::atan2(s, c));
+    (Some(0.5 * (3.0 * cos * cos - 1.0)), count - 1)
 }
 
 #[cfg(test)]

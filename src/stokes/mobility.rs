@@ -79,6 +79,28 @@ impl MobilityWorkspace {
     pub fn n_disks(&self) -> usize {
         self.frames.len()
     }
+
+    /// The solved density of disk `i`: the trace `Y` of the second-kind
+    /// system (module doc; [`super::exterior`]: `Y = M - v - omega (x - a)^perp`,
+    /// the free field's velocity on the circle minus the rigid motion) at its
+    /// `N` nodes, in the global frame, `(yx[k], yy[k])` (nm/ns). Errors: no
+    /// successful solve (`InvalidParameter`), lengths. Allocates nothing.
+    pub fn density(&self, i: usize, yx: &mut [f64], yy: &mut [f64]) -> Result<(), Error> {
+        if !self.solved {
+            return Err(Error::InvalidParameter {
+                what: "workspace holds no solved mobility problem",
+            });
+        }
+        let n = self.n_points();
+        length(n, yx.len())?;
+        length(n, yy.len())?;
+        let t = &self.traces[2 * n * i..2 * n * (i + 1)];
+        for k in 0..n {
+            let y = self.frames.phase[i] * Complex::new(t[k], t[n + k]);
+            (yx[k], yy[k]) = (y.re, y.im);
+        }
+        Ok(())
+    }
 }
 
 /// One mobility problem. Forces `F_i = (fx[i], fy[i])` and torques `torque[i]`

@@ -5,6 +5,7 @@
 
 pub mod basis;
 pub mod boundary_data;
+pub mod density;
 pub mod layer;
 pub mod potential;
 pub mod solve;

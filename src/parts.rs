@@ -1,0 +1,231 @@
+//! The parts of a step, each callable alone, for a host code that owns its
+//! integrator or adds forces of its own: the hydrophobic forces, torques and
+//! free energy (screened-Laplace solve + stress, eqs. SL_BIE2, FandTdef,
+//! free_energy2), the steric repulsion, and the mobility solve (given forces
+//! and torques, the rigid velocities; eqs. stokes–force). A step
+//! ([`Simulation::step`]) is made of these same functions:
+//!
+//! `F = (F_hyd + F_rep) + F_ext`, `T = T_hyd + T_ext`, `(v, omega) = M(F, T; u_inf)`,
+//!
+//! so each part equals the step's internal result bit for bit. Every part
+//! uses the simulation's own buffers and allocates nothing. A part whose
+//! effect is switched off writes zeros (the mobility of an isolated disk when
+//! hydrodynamics are off, as in the step).
+
+use crate::check::{finite_of_length, length};
+use crate::geometry::Disks;
+use crate::repulsion::repulsion;
+use crate::simulation::Simulation;
+use crate::step::SolveReport;
+use crate::stokes::{isolated_mobility, solve_mobility, MobilityInput};
+use crate::yukawa::{hydrophobic_forces, VALUES_PER_DISK};
+use crate::Error;
+
+/// What the hydrophobic part computed besides the forces.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct HydrophobicPart {
+    /// Hydrophobic free energy (eq. free_energy2), pN; 0 when the effect is off.
+    pub energy: f64,
+    /// The screened-Laplace GMRES solve; `None` when the effect is off.
+    pub solve: Option<SolveReport>,
+    /// Screened-Laplace kernel evaluations (solve and force stage).
+    pub evaluations: u64,
+}
+
+/// What the mobility part did besides the velocities.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct MobilityPart {
+    /// The many-body Stokes GMRES solve; `None` with hydrodynamics off.
+    pub solve: Option<SolveReport>,
+    /// Stokes kernel evaluations.
+    pub evaluations: u64,
+    /// Background-flow samples (0 without a flow).
+    pub flow_samples: u64,
+}
+
+/// `Err(LengthMismatch)` unless every array has `nb` entries.
+fn lengths(nb: usize, arrays: [&[f64]; 3]) -> Result<(), Error> {
+    arrays.iter().try_for_each(|a| length(nb, a.len()))
+}
+
+impl Simulation {
+    /// The hydrophobic forces `(fx, fy)` (pN) and torques (pN nm) on each
+    /// particle at the current state, written to the arrays (length `Nb`),
+    /// and the free energy with the solve's report. Zeros with hydrophobic
+    /// attraction off. Errors: `LengthMismatch`, `NoConvergence`; nothing is
+    /// written on error.
+    pub fn hydrophobic_forces(
+        &mut self,
+        fx: &mut [f64],
+        fy: &mut [f64],
+        torque: &mut [f64],
+    ) -> Result<HydrophobicPart, Error> {
+        lengths(self.len(), [fx, fy, torque])?;
+        let (Some(solver), Some(work)) = (&mut self.yukawa, &mut self.scratch.forces) else {
+            for v in [fx, fy, torque] {
+                v.fill(0.0);
+            }
+            return Ok(HydrophobicPart::default());
+        };
+        let disks = Disks {
+            x: &self.state.x,
+            y: &self.state.y,
+            theta: &self.state.theta,
+            radius: &self.radius,
+        };
+        let before = solver.evaluations();
+        let info = solver.solve(&disks, &self.b, self.params.rho)?;
+        let out = &mut self.scratch.hydrophobic;
+        let force_evaluations = hydrophobic_forces(solver, self.params.gamma, work, out)?;
+        let mut energy = 0.0;
+        for (i, o) in out.chunks(VALUES_PER_DISK).enumerate() {
+            fx[i] = o[0];
+            fy[i] = o[1];
+            torque[i] = o[2];
+            energy += o[3];
+        }
+        Ok(HydrophobicPart {
+            energy,
+            solve: Some(SolveReport {
+                iterations: info.iterations,
+                residual: info.residual,
+            }),
+            evaluations: solver.evaluations() - before + force_evaluations,
+        })
+    }
+
+    /// The steric repulsion forces (pN) at the current state and its energy
+    /// (pN); `torque` receives zeros (central forces). Zeros with repulsion
+    /// off. Errors: `LengthMismatch`; nothing is written on error.
+    pub fn repulsion_forces(
+        &mut self,
+        fx: &mut [f64],
+        fy: &mut [f64],
+        torque: &mut [f64],
+    ) -> Result<f64, Error> {
+        lengths(self.len(), [fx, fy, torque])?;
+        let energy = self.repulsion_into(fx, fy)?;
+        torque.fill(0.0);
+        Ok(energy)
+    }
+
+    /// The repulsion forces into `fx, fy` (zeros when off), its energy.
+    pub(crate) fn repulsion_into(&self, fx: &mut [f64], fy: &mut [f64]) -> Result<f64, Error> {
+        if !self.options.effects.repulsion {
+            fx.fill(0.0);
+            fy.fill(0.0);
+            return Ok(0.0);
+        }
+        let p = &self.params;
+        repulsion(
+            &self.disks(),
+            p.repulsion_modulus,
+            p.repulsion_distance,
+            fx,
+            fy,
+        )
+    }
+
+    /// The mobility solve at the current state: given forces `(fx, fy)` (pN)
+    /// and torques (pN nm) on each particle and the background flow at the
+    /// current time, the rigid velocities `(vx, vy)` (nm/ns) and angular
+    /// velocities `omega` (1/ns); the external forces are *not* added (pass
+    /// them in). With hydrodynamics off, each particle's isolated mobility.
+    /// Errors: `LengthMismatch`, `NonFinite` (naming `fx`, `fy` or
+    /// `torque`), `NoConvergence`; nothing is written on error. A later
+    /// [`Simulation::dynamics`] or field evaluation recomputes the step's own
+    /// forces.
+    #[allow(clippy::too_many_arguments)]
+    pub fn mobility(
+        &mut self,
+        fx: &[f64],
+        fy: &[f64],
+        torque: &[f64],
+        vx: &mut [f64],
+        vy: &mut [f64],
+        omega: &mut [f64],
+    ) -> Result<MobilityPart, Error> {
+        let nb = self.len();
+        finite_of_length("fx", fx, nb)?;
+        finite_of_length("fy", fy, nb)?;
+        finite_of_length("torque", torque, nb)?;
+        lengths(nb, [vx, vy, omega])?;
+        // The Stokes workspace will hold this solve, not the step's.
+        self.fresh = false;
+        let flow_samples = self.sample_flow();
+        let (solve, evaluations) = self.mobility_into([fx, fy, torque], [vx, vy, omega])?;
+        Ok(MobilityPart {
+            solve,
+            evaluations,
+            flow_samples,
+        })
+    }
+
+    /// The background velocity at every node into the scratch buffers;
+    /// returns the samples taken (0 without a flow).
+    pub(crate) fn sample_flow(&mut self) -> u64 {
+        if self.flow.is_none() {
+            return 0;
+        }
+        let (nb, n) = (self.len(), self.options.points);
+        let disks = Disks {
+            x: &self.state.x,
+            y: &self.state.y,
+            theta: &self.state.theta,
+            radius: &self.radius,
+        };
+        let (bx, by) = (&mut self.scratch.flow_x, &mut self.scratch.flow_y);
+        for i in 0..nb {
+            for k in 0..n {
+                let (c, s) = self.fourier.node(k);
+                let [px, py] = disks.node(i, c, s);
+                let [u, v] = self.flow.velocity(px, py);
+                bx[i * n + k] = u;
+                by[i * n + k] = v;
+            }
+        }
+        (nb * n) as u64
+    }
+
+    /// The mobility solve of `forces` with the sampled background (see
+    /// [`Simulation::sample_flow`]) into `velocities`: the GMRES report and
+    /// the Stokes evaluations.
+    pub(crate) fn mobility_into(
+        &mut self,
+        forces: [&[f64]; 3],
+        velocities: [&mut [f64]; 3],
+    ) -> Result<(Option<SolveReport>, u64), Error> {
+        let [fx, fy, torque] = forces;
+        let [vx, vy, omega] = velocities;
+        let input = MobilityInput {
+            disks: Disks {
+                x: &self.state.x,
+                y: &self.state.y,
+                theta: &self.state.theta,
+                radius: &self.radius,
+            },
+            mu: self.params.mu,
+            fx,
+            fy,
+            torque,
+            background: match self.flow.is_none() {
+                true => None,
+                false => Some((&self.scratch.flow_x[..], &self.scratch.flow_y[..])),
+            },
+        };
+        match &mut self.mobility {
+            Some(ws) => {
+                let info = solve_mobility(ws, &input, vx, vy, omega)?;
+                let report = SolveReport {
+                    iterations: info.iterations,
+                    residual: info.residual,
+                };
+                Ok((Some(report), info.evaluations))
+            }
+            None => {
+                isolated_mobility(&input, &self.fourier, vx, vy, omega)?;
+                Ok((None, 0))
+            }
+        }
+    }
+}
