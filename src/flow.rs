@@ -91,6 +91,24 @@ impl Flow {
             Flow::Custom(f) => f.velocity(x, y),
         }
     }
+
+    /// The velocity gradient `[du/dx, du/dy, dv/dx, dv/dy]` (1/ns) at
+    /// `(x, y)`: shear `[0, rate, 0, 0]`; Taylor–Green
+    /// `(V0/l) [sx sy, -cx cy, cx cy, -sx sy]` (`sx = sin(x/l)`, ...); `None`
+    /// for a caller's field, which gives velocities only.
+    pub fn gradient(&self, x: f64, y: f64) -> Option<[f64; 4]> {
+        match *self {
+            Flow::None => Some([0.0; 4]),
+            Flow::Shear { rate } => Some([0.0, rate, 0.0, 0.0]),
+            Flow::TaylorGreen { amplitude, length } => {
+                let (sx, cx) = libm::sincos(x / length);
+                let (sy, cy) = libm::sincos(y / length);
+                let a = amplitude / length;
+                Some([a * sx * sy, -a * cx * cy, a * cx * cy, -a * sx * sy])
+            }
+            Flow::Custom(_) => None,
+        }
+    }
 }
 
 #[cfg(test)]

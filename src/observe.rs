@@ -7,7 +7,7 @@ use crate::diagnostics::order::particle_local_s2;
 use crate::diagnostics::{area, order, strain};
 use crate::geometry::Disks;
 use crate::simulation::{Energy, Simulation};
-use crate::stokes::fluid_velocity;
+use crate::stokes::{fluid_velocity, fluid_velocity_gradient};
 use crate::yukawa::density::density;
 use crate::Error;
 
@@ -154,6 +154,52 @@ impl Simulation {
             .evaluate(tx, ty, u, Some((gx, gy)))
     }
 
+    /// The fluid velocity `(ux, uy)` and its gradient at targets, for the
+    /// current state, background flow included: `grad[0] = du/dx`,
+    /// `grad[1] = du/dy`, `grad[2] = dv/dx`, `grad[3] = dv/dy` (1/ns), each of
+    /// the targets' length; in closed form ([`crate::stokes::gradient`]); a
+    /// target inside a particle gets its rigid motion's. Errors:
+    /// hydrodynamics off, or a caller's background flow (whose gradient is
+    /// unknown) (`InvalidParameter`), lengths, non-finite targets; nothing is
+    /// written on error.
+    pub fn fluid_velocity_gradient(
+        &mut self,
+        tx: &[f64],
+        ty: &[f64],
+        ux: &mut [f64],
+        uy: &mut [f64],
+        grad: [&mut [f64]; 4],
+    ) -> Result<(), Error> {
+        if self.flow.gradient(0.0, 0.0).is_none() {
+            return Err(Error::InvalidParameter {
+                what: "the velocity gradient needs a background flow of known gradient (not a caller's field)",
+            });
+        }
+        let m = tx.len();
+        for g in &grad {
+            length(m, g.len())?;
+        }
+        self.fluid_velocity(tx, ty, ux, uy)?;
+        let ws = self.mobility.as_ref().ok_or(NO_HYDRODYNAMICS)?;
+        let [a, b, c, d] = grad;
+        fluid_velocity_gradient(ws, tx, ty, [&mut *a, &mut *b, &mut *c, &mut *d])?;
+        let disks = self.disks();
+        for k in 0..m {
+            if disks.containing(tx[k], ty[k]).is_some() {
+                continue;
+            }
+            if let Some(g) = self.flow.gradient(tx[k], ty[k]) {
+                for (out, g) in [&mut a[k], &mut b[k], &mut c[k], &mut d[k]]
+                    .into_iter()
+                    .zip(g)
+                {
+                    *out += g;
+                }
+            }
+        }
+        Ok(())
+    }
+
     /// The normal derivative `du/dnu = grad u . nu` (outward normal `nu`,
     /// 1/nm) on every particle's boundary at its `N` nodes
     /// (`psi_k = 2 pi k / N` from the director), `out[i N + k]`, for the
@@ -222,24 +268,21 @@ impl Simulation {
         Ok(())
     }
 
-    /// Each particle's local order, the term of `S2~` (eq. localS2, cut-off
-    /// `4c` as in [`Diagnostics::local_s2`]), `(3 cos^2(theta_i -
-    /// theta_bar_i) - 1) / 2` in `[-1/2, 1]`, into `s2[i]`, and its
-    /// neighbours within the cut-off into `neighbours[i]`; an isolated
-    /// particle (no neighbour) gets `s2[i] = 0` and is left out of the mean.
-    /// Errors: lengths other than `Nb`. Allocates nothing.
-    pub fn local_order(&self, s2: &mut [f64], neighbours: &mut [usize]) -> Result<(), Error> {
-        let nb = self.len();
-        length(nb, s2.len())?;
-        length(nb, neighbours.len())?;
+    /// Particle `i`'s local order, its term of `S2~` (eq. localS2, cut-off
+    /// `4c` as in [`Diagnostics::local_s2`], which is the mean of these
+    /// terms), `(3 cos^2(theta_i - theta_bar_i) - 1) / 2` in `[-1/2, 1]`
+    /// (`None` for an isolated particle, left out of the mean), and its
+    /// neighbours within the cut-off. Errors: `i` not a particle
+    /// (`InvalidParameter`). Allocates nothing.
+    pub fn local_order(&self, i: usize) -> Result<(Option<f64>, usize), Error> {
+        if i >= self.len() {
+            return Err(Error::InvalidParameter {
+                what: "particle index out of range",
+            });
+        }
         let cutoff = 4.0 * self.diagnostic_radius();
         let s = &self.state;
-        for i in 0..nb {
-            let (value, count) = particle_local_s2(&s.x, &s.y, &s.theta, cutoff, i);
-            s2[i] = value.unwrap_or(0.0);
-            neighbours[i] = count;
-        }
-        Ok(())
+        Ok(particle_local_s2(&s.x, &s.y, &s.theta, cutoff, i))
     }
 }
 

@@ -21,7 +21,9 @@ pub mod arena;
 mod blocks;
 mod boundary;
 mod executor;
+mod fields;
 mod flow;
+mod parts;
 mod simulation;
 pub mod status;
 mod structs;
@@ -29,6 +31,8 @@ mod structs;
 use core::ffi::c_char;
 
 pub use blocks::*;
+pub use fields::*;
+pub use parts::*;
 pub use simulation::*;
 pub use status::janus_status;
 pub use structs::*;

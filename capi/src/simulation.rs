@@ -20,8 +20,8 @@ use crate::structs::{self, janus_diagnostics, janus_options, janus_params, janus
 /// `janus_simulation_free`. One handle must not be used from two threads at
 /// once; distinct handles are independent and may be stepped concurrently.
 pub struct janus_simulation {
-    sim: Simulation,
-    exec: Executor,
+    pub(crate) sim: Simulation,
+    pub(crate) exec: Executor,
     /// The caller's buffer, for a handle made by `janus_simulation_create_in`.
     region: Option<arena::Carved>,
     /// Set while an operation runs; stays set if it panicked.
@@ -180,7 +180,7 @@ impl Recipe {
 ///
 /// # Safety
 /// `p` must be NULL or a live handle not used elsewhere during the call.
-unsafe fn on_handle<F>(p: *mut janus_simulation, f: F) -> janus_status
+pub(crate) unsafe fn on_handle<F>(p: *mut janus_simulation, f: F) -> janus_status
 where
     F: FnOnce(&mut janus_simulation) -> Result<(), janus_status>,
 {

@@ -55,6 +55,7 @@ pub mod complex;
 pub mod exterior;
 pub mod field;
 pub mod frames;
+pub mod gradient;
 pub mod interaction;
 pub mod isolated;
 pub mod layer;
@@ -63,5 +64,6 @@ pub mod singularity;
 
 pub use field::fluid_velocity;
 pub use frames::node_positions;
+pub use gradient::fluid_velocity_gradient;
 pub use isolated::isolated_mobility;
 pub use mobility::{solve_mobility, MobilityInfo, MobilityInput, MobilityWorkspace};
