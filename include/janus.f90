@@ -325,6 +325,96 @@ module janus
       integer(c_int32_t) :: janus_simulation_fluid_velocity
     end function
 
+    function janus_simulation_order_parameter_gradient(simulation, m, tx, ty, u, gx, gy) &
+        bind(c, name="janus_simulation_order_parameter_gradient")
+      import :: c_int32_t, c_int64_t, c_double, c_ptr
+      type(c_ptr), value :: simulation
+      integer(c_int64_t), value :: m
+      real(c_double), intent(in) :: tx(*), ty(*)
+      real(c_double), intent(out) :: u(*), gx(*), gy(*)
+      integer(c_int32_t) :: janus_simulation_order_parameter_gradient
+    end function
+
+    function janus_simulation_fluid_velocity_gradient(simulation, m, tx, ty, ux, uy, &
+        dudx, dudy, dvdx, dvdy) bind(c, name="janus_simulation_fluid_velocity_gradient")
+      import :: c_int32_t, c_int64_t, c_double, c_ptr
+      type(c_ptr), value :: simulation
+      integer(c_int64_t), value :: m
+      real(c_double), intent(in) :: tx(*), ty(*)
+      real(c_double), intent(out) :: ux(*), uy(*), dudx(*), dudy(*), dvdx(*), dvdy(*)
+      integer(c_int32_t) :: janus_simulation_fluid_velocity_gradient
+    end function
+
+    ! dudn: nb*n values, node k of particle i at i*n + k (n from janus_simulation_resolution)
+    function janus_simulation_boundary_normal_derivative(simulation, dudn) &
+        bind(c, name="janus_simulation_boundary_normal_derivative")
+      import :: c_int32_t, c_double, c_ptr
+      type(c_ptr), value :: simulation
+      real(c_double), intent(out) :: dudn(*)
+      integer(c_int32_t) :: janus_simulation_boundary_normal_derivative
+    end function
+
+    ! each output optional (absent = NULL, not wanted); nb*n values each
+    function janus_simulation_densities(simulation, sigma, yx, yy) &
+        bind(c, name="janus_simulation_densities")
+      import :: c_int32_t, c_double, c_ptr
+      type(c_ptr), value :: simulation
+      real(c_double), intent(out), optional :: sigma(*), yx(*), yy(*)
+      integer(c_int32_t) :: janus_simulation_densities
+    end function
+
+    function janus_simulation_local_order(simulation, s2, neighbours) &
+        bind(c, name="janus_simulation_local_order")
+      import :: c_int32_t, c_int64_t, c_double, c_ptr
+      type(c_ptr), value :: simulation
+      real(c_double), intent(out) :: s2(*)
+      integer(c_int64_t), intent(out) :: neighbours(*)
+      integer(c_int32_t) :: janus_simulation_local_order
+    end function
+
+    function janus_simulation_set_external_forces(simulation, fx, fy, torque) &
+        bind(c, name="janus_simulation_set_external_forces")
+      import :: c_int32_t, c_double, c_ptr
+      type(c_ptr), value :: simulation
+      real(c_double), intent(in) :: fx(*), fy(*), torque(*)
+      integer(c_int32_t) :: janus_simulation_set_external_forces
+    end function
+
+    function janus_simulation_get_external_forces(simulation, fx, fy, torque) &
+        bind(c, name="janus_simulation_get_external_forces")
+      import :: c_int32_t, c_double, c_ptr
+      type(c_ptr), value :: simulation
+      real(c_double), intent(out) :: fx(*), fy(*), torque(*)
+      integer(c_int32_t) :: janus_simulation_get_external_forces
+    end function
+
+    function janus_simulation_hydrophobic_forces(simulation, fx, fy, torque, energy, info) &
+        bind(c, name="janus_simulation_hydrophobic_forces")
+      import :: c_int32_t, c_double, c_ptr, janus_gmres_info
+      type(c_ptr), value :: simulation
+      real(c_double), intent(out) :: fx(*), fy(*), torque(*), energy
+      type(janus_gmres_info), intent(inout), optional :: info
+      integer(c_int32_t) :: janus_simulation_hydrophobic_forces
+    end function
+
+    function janus_simulation_repulsion_forces(simulation, fx, fy, torque, energy) &
+        bind(c, name="janus_simulation_repulsion_forces")
+      import :: c_int32_t, c_double, c_ptr
+      type(c_ptr), value :: simulation
+      real(c_double), intent(out) :: fx(*), fy(*), torque(*), energy
+      integer(c_int32_t) :: janus_simulation_repulsion_forces
+    end function
+
+    function janus_simulation_mobility(simulation, fx, fy, torque, vx, vy, omega, info) &
+        bind(c, name="janus_simulation_mobility")
+      import :: c_int32_t, c_double, c_ptr, janus_gmres_info
+      type(c_ptr), value :: simulation
+      real(c_double), intent(in) :: fx(*), fy(*), torque(*)
+      real(c_double), intent(out) :: vx(*), vy(*), omega(*)
+      type(janus_gmres_info), intent(inout), optional :: info
+      integer(c_int32_t) :: janus_simulation_mobility
+    end function
+
     function janus_status_message(status) bind(c, name="janus_status_message")
       import :: c_int32_t, c_ptr
       integer(c_int32_t), value :: status

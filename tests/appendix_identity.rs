@@ -7,15 +7,18 @@
 //! directly; here the identity, evaluated with the single layer of the solved
 //! densities, must give the same normal derivative (to round-off: both sides
 //! are exact for the trigonometric densities) and so the same free energy
-//! (eq. free_energy2).
+//! (eq. free_energy2). `Simulation::boundary_normal_derivative` (at the
+//! nodes) and `Simulation::screened_laplace_density` are checked here too.
 
 mod common;
 
 use std::f64::consts::PI;
 
 use common::*;
+use janus::flow::Flow;
 use janus::geometry::fourier::{eval_real, eval_real_derivative};
 use janus::simulation::DEFAULT_SERIES_TOL;
+use janus::simulation::{Effects, Options, Particles, Simulation};
 use janus::yukawa::layer::multipliers;
 use janus::yukawa::potential::{layer_potential, Layer};
 use janus::yukawa::stress::bandwidth;
@@ -31,6 +34,34 @@ fn compare(cfg: &Config, n: usize) {
     solver.solve(&cfg.disks(), &cfg.b, rho).unwrap();
     let nb = cfg.len();
     let h1 = n / 2 + 1;
+    // The simulation's normal derivative and density at the nodes, checked
+    // below against the identity and against sigma = w / lambda.
+    let mut sim = Simulation::new(
+        p,
+        Options {
+            points: n,
+            gmres: tight(),
+            effects: Effects {
+                hydrophobic: true,
+                repulsion: false,
+                hydrodynamics: false,
+            },
+            ..Options::default()
+        },
+        Flow::None,
+        Particles {
+            x: &cfg.x,
+            y: &cfg.y,
+            theta: &cfg.theta,
+            b: &cfg.b,
+            radius: &cfg.radius,
+        },
+    )
+    .unwrap();
+    let (mut sim_dudn, mut sim_sigma) = (vec![0.0; nb * n], vec![0.0; nb * n]);
+    sim.boundary_normal_derivative(&mut sim_dudn).unwrap();
+    sim.screened_laplace_density(&mut sim_sigma).unwrap();
+    let mut worst_sigma: f64 = 0.0;
 
     // Densities sigma_j = w_j / lambda, sampled on 4N nodes so that sigma t is
     // represented exactly.
@@ -51,6 +82,10 @@ fn compare(cfg: &Config, n: usize) {
             sigma[2 * k] /= lambda[k];
         }
         sigma[n - 1] /= lambda[n / 2];
+        for k in 0..n {
+            let at_node = eval_real(&sigma, 2.0 * PI * k as f64 / n as f64);
+            worst_sigma = worst_sigma.max((sim_sigma[j * n + k] - at_node).abs());
+        }
         for k in 0..fine {
             let psi = 2.0 * PI * k as f64 / fine as f64;
             let a = cfg.theta[j] + psi;
@@ -65,7 +100,8 @@ fn compare(cfg: &Config, n: usize) {
     let mut scale: f64 = 0.0;
     let (mut e_direct, mut e_identity) = (0.0, 0.0);
     for i in 0..nb {
-        let m = 2 * (bandwidth(&solver, i, DEFAULT_SERIES_TOL) + n / 2) + 2;
+        // a multiple of N, so that the nodes are among the angles
+        let m = (2 * (bandwidth(&solver, i, DEFAULT_SERIES_TOL) + n / 2) + 2).div_ceil(n) * n;
         let (mut tx, mut ty, mut direct, mut u) =
             (vec![0.0; m], vec![0.0; m], vec![0.0; m], vec![0.0; m]);
         let mut normals = vec![[0.0; 2]; m];
@@ -102,6 +138,10 @@ fn compare(cfg: &Config, n: usize) {
             let identity =
                 -(tnx * sx[k] + tny * sy[k]) / (rho * rho) + (tnx * gdx[k] + tny * gdy[k]);
             worst = worst.max((identity - direct[k]).abs());
+            if k % (m / n) == 0 {
+                let node = sim_dudn[i * n + k / (m / n)];
+                worst = worst.max((identity - node).abs());
+            }
             scale = scale.max(direct[k].abs());
             e_direct -= p.gamma * rho * u[k] * direct[k] * ds;
             e_identity -= p.gamma * rho * u[k] * identity * ds;
@@ -118,6 +158,9 @@ fn compare(cfg: &Config, n: usize) {
         worst / scale
     );
     assert!((e_identity - e_direct).abs() <= 1e-12 * e_direct);
+    // the same arithmetic on the same coefficients, up to the node angles'
+    // round-off (the density's modes are O(1), its values O(1/lambda))
+    assert!(worst_sigma <= 1e-13, "density off by {worst_sigma:e}");
     assert!((reported - e_direct).abs() <= 1e-13 * e_direct);
 }
 
