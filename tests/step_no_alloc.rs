@@ -34,3 +34,46 @@ fn steps_do_not_allocate() {
         assert_eq!(allocations, 0, "allocations during steps");
     }
 }
+
+/// The step's parts, the external forces and the fields allocate nothing
+/// either, with buffers the caller made beforehand.
+#[test]
+fn parts_and_fields_do_not_allocate() {
+    let c = random_box(8, 14.0, 14.0, 1.25, 0.5, 11).unwrap();
+    let b = vec![1.0; 8];
+    let flow = Flow::Shear { rate: 0.05 };
+    let mut sim =
+        Simulation::new(Params::default(), Options::default(), flow, c.particles(&b)).unwrap();
+    sim.step(0.2).unwrap();
+    let (nb, n) = (sim.len(), sim.options().points);
+    let ext = [vec![0.5; nb], vec![-0.25; nb], vec![0.125; nb]];
+    let mut f = [vec![0.0; nb], vec![0.0; nb], vec![0.0; nb]];
+    let mut v = [vec![0.0; nb], vec![0.0; nb], vec![0.0; nb]];
+    let mut nodes = [vec![0.0; nb * n], vec![0.0; nb * n], vec![0.0; nb * n]];
+    let (tx, ty) = ([30.0, -20.0], [1.0, 25.0]);
+    let mut t = [[0.0; 2]; 8];
+    let (allocations, ()) = allocations_in(|| {
+        sim.set_external_forces(janus::external::ExternalView {
+            fx: &ext[0],
+            fy: &ext[1],
+            torque: &ext[2],
+        })
+        .unwrap();
+        let [fx, fy, torque] = &mut f;
+        sim.hydrophobic_forces(fx, fy, torque).unwrap();
+        sim.repulsion_forces(fx, fy, torque).unwrap();
+        let [vx, vy, omega] = &mut v;
+        sim.mobility(fx, fy, torque, vx, vy, omega).unwrap();
+        sim.step(0.2).unwrap();
+        let [a, bb, cc] = &mut nodes;
+        sim.boundary_normal_derivative(a).unwrap();
+        sim.screened_laplace_density(a).unwrap();
+        sim.stokes_density(bb, cc).unwrap();
+        let [u, gx, gy, ux, uy, g0, g1, g2] = &mut t;
+        sim.order_parameter_gradient(&tx, &ty, u, gx, gy).unwrap();
+        sim.fluid_velocity_gradient(&tx, &ty, ux, uy, [g0, g1, g2, u])
+            .unwrap();
+        sim.local_order(3).unwrap();
+    });
+    assert_eq!(allocations, 0, "allocations in the parts and fields");
+}

@@ -1,12 +1,14 @@
 //! A step allocates nothing, for a handle on the heap and one in caller
 //! memory, with one and with two threads. The library's allocator counts
 //! every allocation on every thread; this binary holds one test so that
-//! nothing else allocates meanwhile.
+//! nothing else allocates meanwhile. The step's parts, the external forces
+//! and the fields at the nodes allocate nothing either.
 
 mod common;
 
 use common::*;
 use janus::*;
+use std::ptr::null_mut;
 
 #[test]
 fn steps_allocate_nothing() {
@@ -84,10 +86,68 @@ fn steps_allocate_nothing() {
                 0,
                 "get/set state allocated"
             );
+            parts_allocate_nothing(sim, threads);
         }
         unsafe {
             janus_simulation_free(heap);
             janus_simulation_free(carved);
         }
     }
+}
+
+/// The parts' and the per-node fields' entries on `sim` allocate nothing.
+fn parts_allocate_nothing(sim: *mut janus_simulation, threads: i64) {
+    let ext = [[0.5; 3], [-0.25; 3], [0.125; 3]];
+    let (mut f, mut v) = ([[0.0; 3]; 3], [[0.0; 3]; 3]);
+    let (mut e, mut info) = (0.0, unsafe { std::mem::zeroed() });
+    assert_eq!(
+        unsafe { janus_gmres_info_default(&mut info) },
+        janus_status::Ok
+    );
+    let mut nodes = vec![0.0; 3 * 3 * 16];
+    let (mut s2, mut near) = ([0.0; 3], [0i64; 3]);
+    let (tx, ty) = ([20.0, -20.0, 0.0], [0.0, 5.0, -30.0]);
+    let before = janus::arena::allocations();
+    let [fx, fy, ft] = &mut f;
+    let [vx, vy, om] = &mut v;
+    let (fx, fy, ft) = (fx.as_mut_ptr(), fy.as_mut_ptr(), ft.as_mut_ptr());
+    let (vx, vy, om) = (vx.as_mut_ptr(), vy.as_mut_ptr(), om.as_mut_ptr());
+    let p = nodes.as_mut_ptr();
+    let statuses = unsafe {
+        [
+            janus_simulation_set_external_forces(
+                sim,
+                ext[0].as_ptr(),
+                ext[1].as_ptr(),
+                ext[2].as_ptr(),
+            ),
+            janus_simulation_get_external_forces(sim, vx, vy, om),
+            janus_simulation_hydrophobic_forces(sim, fx, fy, ft, &mut e, &mut info),
+            janus_simulation_repulsion_forces(sim, fx, fy, ft, &mut e),
+            janus_simulation_mobility(sim, fx, fy, ft, vx, vy, om, &mut info),
+            janus_simulation_step(sim, 1e-4, null_mut()),
+            janus_simulation_boundary_normal_derivative(sim, p),
+            janus_simulation_densities(sim, p, p.add(48), p.add(96)),
+            janus_simulation_local_order(sim, s2.as_mut_ptr(), near.as_mut_ptr()),
+            janus_simulation_order_parameter_gradient(sim, 3, tx.as_ptr(), ty.as_ptr(), vx, vy, om),
+            janus_simulation_fluid_velocity_gradient(
+                sim,
+                3,
+                tx.as_ptr(),
+                ty.as_ptr(),
+                fx,
+                fy,
+                vx,
+                vy,
+                om,
+                ft,
+            ),
+        ]
+    };
+    let during = janus::arena::allocations() - before;
+    assert_eq!(statuses, [janus_status::Ok; 11]);
+    assert_eq!(
+        during, 0,
+        "{threads} threads: {during} allocations in the parts"
+    );
 }
