@@ -122,7 +122,11 @@ fn values(text: &str) -> Vec<f64> {
 
 /// What the scene programs print, computed through the Rust API.
 fn expected() -> Vec<f64> {
-    let mut sim = native(true);
+    expected_with(native(true))
+}
+
+/// What `sim` prints before its first step and after each of `STEPS`.
+fn expected_with(mut sim: kernel::Simulation) -> Vec<f64> {
     let mut out = observe_native(&mut sim);
     for _ in 0..STEPS {
         sim.step(DT).unwrap();
@@ -166,6 +170,26 @@ fn fortran_scene_matches_the_rust_api_bit_for_bit() {
     for threads in ["1", "2"] {
         assert_bits(&values(&run(Command::new(&exe).arg(threads))), &want);
     }
+}
+
+/// A host loop through the parts, with external forces (`host_parts.c`):
+/// its checks pass under valgrind and it steps as the Rust API does with the
+/// same external forces, bit for bit.
+#[test]
+fn host_parts_under_valgrind_match_the_rust_api() {
+    let dir = scratch("parts");
+    let exe = build(&dir, "host_parts.c", "host_parts");
+    let got = values(&valgrind(&exe, &[]));
+    let ext = [[0.4, -1.1, 0.25], [-0.7, 0.3, 0.9], [0.2, 0.6, -0.5]];
+    let mut sim = native(true);
+    let external = kernel::external::ExternalView {
+        fx: &ext[0],
+        fy: &ext[1],
+        torque: &ext[2],
+    };
+    sim.set_external_forces(external).unwrap();
+    assert_eq!(got.len(), 29 * (STEPS + 1));
+    assert_bits(&got, &expected_with(sim));
 }
 
 #[test]
