@@ -698,7 +698,7 @@ janus_status janus_adams_bashforth2(int64_t n,
 /**
  * The water order parameter `u` and its gradient `(gx[k], gy[k])` (1/nm) at
  * the `m` targets `(tx[k], ty[k])` (nm) outside every particle. Needs
- * hydrophobic attraction on.
+ * hydrophobic attraction on. Allocates nothing.
  *
  * Errors: INVALID_PARAMETER (hydrophobic off, a target inside a particle,
  * `m < 0`), NON_FINITE, NULL_POINTER; nothing is written on error.
@@ -722,7 +722,7 @@ janus_status janus_simulation_order_parameter_gradient(struct janus_simulation *
  * Stokeslets, rotlets and free fields); a target inside a particle gets its
  * rigid motion's (`dudy = -omega`, `dvdx = omega`). Needs hydrodynamics on
  * and a flow of known gradient (none, shear or Taylor–Green: not
- * JANUS_FLOW_CALLBACK).
+ * JANUS_FLOW_CALLBACK). Allocates nothing.
  *
  * Errors: INVALID_PARAMETER (hydrodynamics off, a callback flow, `m < 0`),
  * NON_FINITE, NULL_POINTER; nothing is written on error.
@@ -747,6 +747,7 @@ janus_status janus_simulation_fluid_velocity_gradient(struct janus_simulation *s
  * every particle's nodes, `dudn[i n + k]` (`nb * n` doubles; module doc):
  * the Fourier–Bessel series differentiated exactly, equal to the paper's
  * identity (eq. normal_deriv) to round-off. Needs hydrophobic attraction on.
+ * Allocates nothing.
  *
  * Errors: INVALID_PARAMETER (hydrophobic off), NULL_POINTER,
  * NO_CONVERGENCE.
@@ -768,6 +769,8 @@ janus_status janus_simulation_boundary_normal_derivative(struct janus_simulation
  *   `Y = M - v - omega (x - a)^perp` of each particle's force- and
  *   torque-free field `M` minus its rigid motion, in nm/ns, global frame;
  *   needs hydrodynamics (both or neither).
+ *
+ * Allocates nothing.
  *
  * Errors: INVALID_PARAMETER (a density whose effect is off, or only one of
  * `yx, yy`), NO_CONVERGENCE; nothing is written on error.

@@ -119,3 +119,125 @@ impl Simulation {
         (!self.external.is_zero()).then(|| self.external.clone())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::flow::Flow;
+    use crate::{Accuracy, Options, Params, Particles};
+
+    /// Three particles in shear, the accuracy knob on (so that `refine` can
+    /// rebuild), at spacing `d`.
+    fn three(d: f64) -> Simulation {
+        let (x, y, theta) = ([0.0, d, 0.5 * d], [0.0, 0.0, 0.9 * d], [0.3, 2.0, -1.2]);
+        let particles = Particles {
+            x: &x,
+            y: &y,
+            theta: &theta,
+            b: &[1.0; 3],
+            radius: &[1.25; 3],
+        };
+        let options = Options {
+            accuracy: Some(Accuracy {
+                tolerance: 1e-3,
+                design_gap: None,
+            }),
+            ..Options::default()
+        };
+        Simulation::new(
+            Params::default(),
+            options,
+            Flow::Shear { rate: 0.05 },
+            particles,
+        )
+        .unwrap()
+    }
+
+    const FX: [f64; 3] = [0.4, -1.1, 0.25];
+    const FY: [f64; 3] = [-0.7, 0.3, 0.9];
+    const T: [f64; 3] = [0.2, 0.6, -0.5];
+
+    fn view() -> ExternalView<'static> {
+        ExternalView {
+            fx: &FX,
+            fy: &FY,
+            torque: &T,
+        }
+    }
+
+    fn bits(sim: &mut Simulation) -> Vec<u64> {
+        let d = sim.dynamics().unwrap().clone();
+        [d.fx, d.fy, d.torque, d.vx, d.vy, d.omega]
+            .concat()
+            .iter()
+            .chain(&sim.state().x)
+            .map(|v| v.to_bits())
+            .collect()
+    }
+
+    /// The forces are added to the step's, saved by `state`, restored by
+    /// `set_state` (zeros for `None`), kept by `refine`; bad ones are refused
+    /// with nothing changed.
+    #[test]
+    fn held_saved_restored_and_checked() {
+        let mut sim = three(3.0);
+        let plain = sim.dynamics().unwrap().fx.clone();
+        assert_eq!(sim.state().external, None);
+        sim.set_external_forces(view()).unwrap();
+        let d = sim.dynamics().unwrap();
+        for i in 0..3 {
+            assert_eq!(d.fx[i].to_bits(), (plain[i] + FX[i]).to_bits());
+        }
+        sim.step(0.01).unwrap();
+        let saved = sim.state();
+        assert_eq!(saved.external.as_ref().unwrap().view(), view());
+        let mut resumed = three(3.0);
+        resumed.set_state(&saved).unwrap();
+        sim.step(0.01).unwrap();
+        resumed.step(0.01).unwrap();
+        assert_eq!(bits(&mut resumed), bits(&mut sim));
+
+        // refused: NaN, inf, wrong lengths; nothing changes
+        let before = bits(&mut sim);
+        let nan = [0.0, f64::NAN, 0.0];
+        for bad in [
+            ExternalView { fy: &nan, ..view() },
+            ExternalView {
+                torque: &[f64::INFINITY, 0.0, 0.0],
+                ..view()
+            },
+            ExternalView {
+                fx: &FX[..2],
+                ..view()
+            },
+        ] {
+            assert!(sim.set_external_forces(bad).is_err());
+        }
+        let mut spoiled = sim.state();
+        spoiled.external.as_mut().unwrap().fx[1] = f64::NAN;
+        assert!(matches!(
+            sim.set_state(&spoiled),
+            Err(Error::NonFinite {
+                what: "external fx",
+                index: 1
+            })
+        ));
+        assert_eq!(bits(&mut sim), before);
+        assert_eq!(sim.external_forces(), view());
+
+        // a state without external forces zeroes them
+        let mut cleared = sim.state();
+        cleared.external = None;
+        sim.set_state(&cleared).unwrap();
+        assert_eq!(sim.state().external, None);
+
+        // refinement keeps them
+        let mut close = three(2.56);
+        close.set_external_forces(view()).unwrap();
+        let mut packed = close.state();
+        (packed.x, packed.y) = (vec![0.0, 2.52, 1.26], vec![0.0, 0.0, 2.2]);
+        close.set_state(&packed).unwrap();
+        assert!(close.refine().unwrap().is_some());
+        assert_eq!(close.external_forces(), view());
+    }
+}

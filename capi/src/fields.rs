@@ -23,7 +23,7 @@ unsafe fn per_node<'a>(
 
 /// The water order parameter `u` and its gradient `(gx[k], gy[k])` (1/nm) at
 /// the `m` targets `(tx[k], ty[k])` (nm) outside every particle. Needs
-/// hydrophobic attraction on.
+/// hydrophobic attraction on. Allocates nothing.
 ///
 /// Errors: INVALID_PARAMETER (hydrophobic off, a target inside a particle,
 /// `m < 0`), NON_FINITE, NULL_POINTER; nothing is written on error.
@@ -63,7 +63,7 @@ pub unsafe extern "C" fn janus_simulation_order_parameter_gradient(
 /// Stokeslets, rotlets and free fields); a target inside a particle gets its
 /// rigid motion's (`dudy = -omega`, `dvdx = omega`). Needs hydrodynamics on
 /// and a flow of known gradient (none, shear or Taylor–Green: not
-/// JANUS_FLOW_CALLBACK).
+/// JANUS_FLOW_CALLBACK). Allocates nothing.
 ///
 /// Errors: INVALID_PARAMETER (hydrodynamics off, a callback flow, `m < 0`),
 /// NON_FINITE, NULL_POINTER; nothing is written on error.
@@ -106,6 +106,7 @@ pub unsafe extern "C" fn janus_simulation_fluid_velocity_gradient(
 /// every particle's nodes, `dudn[i n + k]` (`nb * n` doubles; module doc):
 /// the Fourier–Bessel series differentiated exactly, equal to the paper's
 /// identity (eq. normal_deriv) to round-off. Needs hydrophobic attraction on.
+/// Allocates nothing.
 ///
 /// Errors: INVALID_PARAMETER (hydrophobic off), NULL_POINTER,
 /// NO_CONVERGENCE.
@@ -137,6 +138,8 @@ pub unsafe extern "C" fn janus_simulation_boundary_normal_derivative(
 ///   `Y = M - v - omega (x - a)^perp` of each particle's force- and
 ///   torque-free field `M` minus its rigid motion, in nm/ns, global frame;
 ///   needs hydrodynamics (both or neither).
+///
+/// Allocates nothing.
 ///
 /// Errors: INVALID_PARAMETER (a density whose effect is off, or only one of
 /// `yx, yy`), NO_CONVERGENCE; nothing is written on error.
