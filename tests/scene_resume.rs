@@ -1,6 +1,7 @@
 //! Resume: running 200 steps equals running 100, stopping, and resuming from
 //! the checkpoint for 100 more, bit for bit (state, AB2 history, series);
-//! likewise across the accuracy knob's refinements of the points.
+//! likewise across the accuracy knob's refinements of the points, and with
+//! external forces (`[physics] external_*`, saved in the checkpoint).
 
 use std::path::Path;
 
@@ -201,6 +202,35 @@ fn an_interrupted_folder_resumes() {
         e.contains("series.csv: it ends at step 0, before the checkpoint's step 10")
             && e.contains("remove it"),
         "{e}"
+    );
+    let _ = std::fs::remove_dir_all(&tmp);
+}
+
+/// With a constant external force and torque: a resume continues bit for
+/// bit, the checkpoint holds them, and they moved the particles.
+#[test]
+fn a_resume_with_external_forces_continues_bit_for_bit() {
+    let tmp = std::env::temp_dir().join(format!("janus-scene-external-{}", std::process::id()));
+    let (straight, split, plain) = (tmp.join("straight"), tmp.join("split"), tmp.join("plain"));
+    let _ = std::fs::remove_dir_all(&tmp);
+    let text = SCENE.replace(
+        "[flow]",
+        "[physics]\nexternal_fx = 0.25\nexternal_fy = -0.5\nexternal_torque = 0.125\n[flow]",
+    );
+    let full = run(&job_of(&text, 50, &straight, None)).unwrap();
+    let half = run(&job_of(&text, 25, &split, None)).unwrap();
+    let checkpoint = Checkpoint::read(&split.join("checkpoint.toml")).unwrap();
+    let external = checkpoint.state.external.as_ref().unwrap();
+    assert!(external.fx.iter().all(|&f| f == 0.25) && external.torque[4] == 0.125);
+    assert_eq!(checkpoint, half.checkpoint);
+    let resumed = run(&job_of(&text, 50, &split, Some(checkpoint))).unwrap();
+    assert_same_states(&full.checkpoint.state, &resumed.checkpoint.state);
+    assert_eq!(strip(&full.rows), strip(&resumed.rows));
+    let without = run(&job(50, &plain, None)).unwrap();
+    assert_eq!(without.checkpoint.state.external, None);
+    assert_ne!(
+        bits(&without.checkpoint.state.x),
+        bits(&full.checkpoint.state.x)
     );
     let _ = std::fs::remove_dir_all(&tmp);
 }

@@ -50,7 +50,7 @@ pub fn parse_scene(file: &str, text: &str) -> Result<Scene, SceneError> {
     }
     top.string("description")?;
     let particles = particles(Section::new(file, "particles", section("particles")?))?;
-    let params = physics(Section::new(file, "physics", section("physics")?))?;
+    let (params, external) = physics(Section::new(file, "physics", section("physics")?))?;
     let effects = effects(Section::new(file, "effects", section("effects")?))?;
     let flow = flow(Section::new(file, "flow", section("flow")?))?;
     let (points, gmres, accuracy, refine) =
@@ -84,6 +84,7 @@ pub fn parse_scene(file: &str, text: &str) -> Result<Scene, SceneError> {
         name,
         particles,
         params,
+        external,
         effects,
         flow,
         points,
@@ -191,7 +192,8 @@ fn particles(s: Section) -> Result<ParticleSpec, SceneError> {
     })
 }
 
-fn physics(s: Section) -> Result<Params, SceneError> {
+/// The physical parameters and the constant external force and torque.
+fn physics(s: Section) -> Result<(Params, [f64; 3]), SceneError> {
     let d = Params::default();
     let modulus = s.finite("M", d.repulsion_modulus)?;
     if modulus < 0.0 {
@@ -204,8 +206,13 @@ fn physics(s: Section) -> Result<Params, SceneError> {
         repulsion_distance: s.positive("rho0", Some(d.repulsion_distance))?,
         mu: s.positive("mu", Some(d.mu))?,
     };
+    let external = [
+        s.finite("external_fx", 0.0)?,
+        s.finite("external_fy", 0.0)?,
+        s.finite("external_torque", 0.0)?,
+    ];
     s.finish()?;
-    Ok(p)
+    Ok((p, external))
 }
 
 fn effects(s: Section) -> Result<Effects, SceneError> {

@@ -100,6 +100,10 @@ pub struct Scene {
     pub name: String,
     pub particles: ParticleSpec,
     pub params: Params,
+    /// A constant external force `[fx, fy]` (pN) and torque (pN nm) on every
+    /// particle, added to the computed ones by every step
+    /// (`[physics] external_fx`, `external_fy`, `external_torque`; default 0).
+    pub external: [f64; 3],
     pub effects: Effects,
     pub flow: FlowSpec,
     pub points: usize,

@@ -6,6 +6,7 @@ use std::f64::consts::PI;
 use janus::config::lattice::square_lattice;
 use janus::config::random_box::random_box;
 use janus::config::vesicle::vesicle;
+use janus::external::ExternalView;
 use janus::flow::Flow;
 use janus::simulation::{Options, Particles, Simulation};
 use janus::Accuracy;
@@ -156,12 +157,25 @@ fn simulation_with(
         accuracy,
         ..Options::default()
     };
-    Simulation::new(
+    let mut sim = Simulation::new(
         scene.params,
         options,
         kernel_flow(scene.flow),
         start.particles(),
-    )
+    )?;
+    set_external(&mut sim, scene)?;
+    Ok(sim)
+}
+
+/// The scene's constant external force and torque on every particle.
+fn set_external(sim: &mut Simulation, scene: &Scene) -> Result<(), janus::Error> {
+    let [fx, fy, torque] = scene.external.map(|v| vec![v; sim.len()]);
+    let external = ExternalView {
+        fx: &fx,
+        fy: &fy,
+        torque: &torque,
+    };
+    sim.set_external_forces(external)
 }
 
 /// The simulation of `scene` continued from `checkpoint`, at the design gap
@@ -175,6 +189,9 @@ pub fn resumed(scene: &Scene, checkpoint: &Checkpoint) -> Result<Simulation, Str
     let mut sim =
         simulation_with(scene, accuracy, &Start::reference_of(checkpoint)).map_err(restoring)?;
     sim.set_state(&checkpoint.state).map_err(restoring)?;
+    // the scene's external force, as at the start (equal to the
+    // checkpoint's when the scene is unchanged)
+    set_external(&mut sim, scene).map_err(restoring)?;
     Ok(sim)
 }
 
