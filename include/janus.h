@@ -30,8 +30,9 @@
  *
  * Memory
  * - A simulation allocates everything it needs when it is created; a step
- *   allocates nothing, nor do get/set state. Field evaluation and the layer
- *   potentials allocate short-lived temporaries.
+ *   allocates nothing, nor do get/set state, the step's parts and external
+ *   forces, and field evaluation (tests/no_alloc.rs). The layer potentials
+ *   allocate short-lived temporaries.
  * - Caller memory: janus_simulation_workspace_size(params, options, nb, &bytes)
  *   then janus_simulation_create_in(..., memory, bytes, &sim). While the
  *   simulation is made, the library's allocator carves every allocation of
@@ -1041,6 +1042,7 @@ janus_status janus_simulation_refine(struct janus_simulation *simulation,
 
 /**
  * Advances the simulation by `dt` ns: the hydrophobic solve, repulsion,
+ * the external forces (`janus_simulation_set_external_forces`) added,
  * background flow, mobility solve at the current state (each stage only if
  * switched on) and one Adams–Bashforth 2 update of positions and angles
  * (forward Euler on the first step), `y += dt ((1 + r/2) f_n - (r/2) f_{n-1})`
@@ -1067,7 +1069,8 @@ janus_status janus_simulation_step(struct janus_simulation *simulation,
  * step `*previous_dt` and the velocities `previous_vx, previous_vy,
  * previous_omega` used in it (arrays of `nb`; zeros, and `*previous_dt = 0`,
  * when `*has_previous` is 0). Restoring these with `janus_simulation_set_state`
- * continues the run bit for bit. Allocates temporarily.
+ * continues the run bit for bit (with the external forces, which are saved
+ * apart: `janus_simulation_get_external_forces`). Allocates temporarily.
  *
  * # Safety
  * `simulation` must be NULL or a live handle; every other pointer NULL or
@@ -1090,6 +1093,8 @@ janus_status janus_simulation_get_state(struct janus_simulation *simulation,
  * `janus_simulation_get_state`); arguments as there, read. With
  * `has_previous` 0 the next step is forward Euler and `previous_dt`,
  * `previous_vx, previous_vy, previous_omega` are ignored (they may be NULL).
+ * The external forces are left as they are
+ * (`janus_simulation_set_external_forces`).
  *
  * Errors: NULL_POINTER, INVALID_PARAMETER (`steps < 0`), NON_FINITE,
  * NON_POSITIVE (`previous_dt`), OVERLAP. On error nothing changes.
@@ -1115,7 +1120,8 @@ janus_status janus_simulation_set_state(struct janus_simulation *simulation,
  * angular velocities `omega` (1/ns) at the current state, arrays of `nb`
  * doubles, and the free energy (eq. free_energy, pN) split into
  * `*energy_hydrophobic` and `*energy_repulsion`. Forces and torques are
- * those the hydrophobic stress and the repulsion apply to each particle;
+ * those the hydrophobic stress and the repulsion apply to each particle,
+ * plus the external ones (`janus_simulation_set_external_forces`);
  * velocities are the rigid motion they cause (with the background flow).
  * Computed if the state changed since the last step or call (then the next
  * step reuses them).
@@ -1161,7 +1167,7 @@ janus_status janus_simulation_set_reference(struct janus_simulation *simulation)
  * The water order parameter `u` (eq. SL: `-rho^2 Lap u + u = 0` outside the
  * particles, `u = g` on them) at the `m` targets `(tx[k], ty[k])` (nm),
  * outside every particle, written to `u[k]`. Needs hydrophobic attraction
- * switched on. Allocates temporarily.
+ * switched on. Allocates nothing.
  *
  * Errors: INVALID_PARAMETER (hydrophobic off, or a target inside a
  * particle), NON_FINITE, NULL_POINTER; nothing is written on error.
@@ -1180,7 +1186,7 @@ janus_status janus_simulation_order_parameter(struct janus_simulation *simulatio
  * The fluid velocity `(ux[k], uy[k])` (nm/ns) at the `m` targets
  * `(tx[k], ty[k])`, background flow included; a target inside a particle
  * gets that particle's rigid velocity. Needs hydrodynamics switched on.
- * Allocates temporarily.
+ * Allocates nothing.
  *
  * Errors: INVALID_PARAMETER (hydrodynamics off), NON_FINITE, NULL_POINTER.
  *

@@ -455,6 +455,7 @@ pub unsafe extern "C" fn janus_simulation_refine(
 }
 
 /// Advances the simulation by `dt` ns: the hydrophobic solve, repulsion,
+/// the external forces (`janus_simulation_set_external_forces`) added,
 /// background flow, mobility solve at the current state (each stage only if
 /// switched on) and one Adams–Bashforth 2 update of positions and angles
 /// (forward Euler on the first step), `y += dt ((1 + r/2) f_n - (r/2) f_{n-1})`
@@ -497,7 +498,8 @@ pub unsafe extern "C" fn janus_simulation_step(
 /// step `*previous_dt` and the velocities `previous_vx, previous_vy,
 /// previous_omega` used in it (arrays of `nb`; zeros, and `*previous_dt = 0`,
 /// when `*has_previous` is 0). Restoring these with `janus_simulation_set_state`
-/// continues the run bit for bit. Allocates temporarily.
+/// continues the run bit for bit (with the external forces, which are saved
+/// apart: `janus_simulation_get_external_forces`). Allocates temporarily.
 ///
 /// # Safety
 /// `simulation` must be NULL or a live handle; every other pointer NULL or
@@ -564,6 +566,8 @@ pub unsafe extern "C" fn janus_simulation_get_state(
 /// `janus_simulation_get_state`); arguments as there, read. With
 /// `has_previous` 0 the next step is forward Euler and `previous_dt`,
 /// `previous_vx, previous_vy, previous_omega` are ignored (they may be NULL).
+/// The external forces are left as they are
+/// (`janus_simulation_set_external_forces`).
 ///
 /// Errors: NULL_POINTER, INVALID_PARAMETER (`steps < 0`), NON_FINITE,
 /// NON_POSITIVE (`previous_dt`), OVERLAP. On error nothing changes.
@@ -615,7 +619,8 @@ pub unsafe extern "C" fn janus_simulation_set_state(
 /// angular velocities `omega` (1/ns) at the current state, arrays of `nb`
 /// doubles, and the free energy (eq. free_energy, pN) split into
 /// `*energy_hydrophobic` and `*energy_repulsion`. Forces and torques are
-/// those the hydrophobic stress and the repulsion apply to each particle;
+/// those the hydrophobic stress and the repulsion apply to each particle,
+/// plus the external ones (`janus_simulation_set_external_forces`);
 /// velocities are the rigid motion they cause (with the background flow).
 /// Computed if the state changed since the last step or call (then the next
 /// step reuses them).
@@ -719,7 +724,7 @@ pub unsafe extern "C" fn janus_simulation_set_reference(
 /// The water order parameter `u` (eq. SL: `-rho^2 Lap u + u = 0` outside the
 /// particles, `u = g` on them) at the `m` targets `(tx[k], ty[k])` (nm),
 /// outside every particle, written to `u[k]`. Needs hydrophobic attraction
-/// switched on. Allocates temporarily.
+/// switched on. Allocates nothing.
 ///
 /// Errors: INVALID_PARAMETER (hydrophobic off, or a target inside a
 /// particle), NON_FINITE, NULL_POINTER; nothing is written on error.
@@ -749,7 +754,7 @@ pub unsafe extern "C" fn janus_simulation_order_parameter(
 /// The fluid velocity `(ux[k], uy[k])` (nm/ns) at the `m` targets
 /// `(tx[k], ty[k])`, background flow included; a target inside a particle
 /// gets that particle's rigid velocity. Needs hydrodynamics switched on.
-/// Allocates temporarily.
+/// Allocates nothing.
 ///
 /// Errors: INVALID_PARAMETER (hydrodynamics off), NON_FINITE, NULL_POINTER.
 ///

@@ -149,3 +149,57 @@ fn local_order_averages_to_the_diagnostic() {
     assert_eq!(((s2[0] + s2[1]) + s2[2]) / 3.0, d.local_s2);
     unsafe { janus_simulation_free(sim) };
 }
+
+/// One disk under an external force and torque in shear: the Stokes
+/// density is the right-hand side, `Y = -(u_inf + S F + R T)` at the nodes
+/// (the system is solved by it exactly), with `S F = [-F ln c + (F +
+/// conj(F) e^{2 i phi}) / 2] / (4 pi mu)` and `R T = i T e^{i phi} / (4 pi mu c)`
+/// on the circle, `phi = theta + 2 pi k / N`. To 1e-14.
+#[test]
+fn the_stokes_density_of_one_disk_is_minus_its_loads_and_the_flow() {
+    use std::f64::consts::PI;
+    let (a, theta, c, gdot) = ([0.9, -0.4], 2.2, 1.25, 0.37);
+    let (f, t) = ([0.8, -1.7], 0.55);
+    let mut o = options(1, true);
+    (o.hydrophobic, o.repulsion, o.shear_rate) = (0, 0, gdot);
+    let mut sim = std::ptr::null_mut();
+    let s = unsafe {
+        janus_simulation_create(&params(), &o, 1, &a[0], &a[1], &theta, &0.0, &c, &mut sim)
+    };
+    assert_eq!(s, janus_status::Ok);
+    assert_eq!(
+        unsafe { janus_simulation_set_external_forces(sim, &f[0], &f[1], &t) },
+        janus_status::Ok
+    );
+    let n = 16;
+    let (mut yx, mut yy) = ([0.0; 16], [0.0; 16]);
+    let s = unsafe {
+        janus_simulation_densities(sim, std::ptr::null_mut(), yx.as_mut_ptr(), yy.as_mut_ptr())
+    };
+    assert_eq!(s, janus_status::Ok);
+    let s4 = 1.0 / (4.0 * PI);
+    for k in 0..n {
+        let phi = theta + 2.0 * PI * k as f64 / n as f64;
+        let (sp, cp) = phi.sin_cos();
+        let (s2, c2) = (2.0 * phi).sin_cos();
+        // conj(F) e^{2 i phi}
+        let (gx, gy) = (f[0] * c2 + f[1] * s2, f[0] * s2 - f[1] * c2);
+        let stokeslet = [
+            s4 * (-f[0] * c.ln() + 0.5 * (f[0] + gx)),
+            s4 * (-f[1] * c.ln() + 0.5 * (f[1] + gy)),
+        ];
+        let rotlet = [-t * s4 / c * sp, t * s4 / c * cp];
+        let flow = [gdot * (a[1] + c * sp), 0.0];
+        let want = [
+            -(flow[0] + stokeslet[0] + rotlet[0]),
+            -(flow[1] + stokeslet[1] + rotlet[1]),
+        ];
+        assert!(
+            (yx[k] - want[0]).abs() <= 1e-14 && (yy[k] - want[1]).abs() <= 1e-14,
+            "node {k}: ({}, {}) vs {want:?}",
+            yx[k],
+            yy[k]
+        );
+    }
+    unsafe { janus_simulation_free(sim) };
+}

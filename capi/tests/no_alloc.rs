@@ -142,10 +142,12 @@ fn parts_allocate_nothing(sim: *mut janus_simulation, threads: i64) {
                 om,
                 ft,
             ),
+            janus_simulation_order_parameter(sim, 3, tx.as_ptr(), ty.as_ptr(), vx),
+            janus_simulation_fluid_velocity(sim, 3, tx.as_ptr(), ty.as_ptr(), vx, vy),
         ]
     };
     let during = janus::arena::allocations() - before;
-    assert_eq!(statuses, [janus_status::Ok; 11]);
+    assert_eq!(statuses, [janus_status::Ok; 13]);
     assert_eq!(
         during, 0,
         "{threads} threads: {during} allocations in the parts"
