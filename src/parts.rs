@@ -229,3 +229,115 @@ impl Simulation {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::external::ExternalView;
+    use crate::flow::Flow;
+    use crate::{Effects, Options, Params, Particles};
+    use alloc::vec;
+    use alloc::vec::Vec;
+
+    fn three(effects: Effects) -> Simulation {
+        let (x, y, theta) = ([0.0, 2.9, 1.4], [0.0, 0.2, 2.6], [0.3, 2.0, -1.2]);
+        let particles = Particles {
+            x: &x,
+            y: &y,
+            theta: &theta,
+            b: &[1.0, 0.5, 0.0],
+            radius: &[1.25; 3],
+        };
+        let options = Options {
+            effects,
+            ..Options::default()
+        };
+        let flow = Flow::TaylorGreen {
+            amplitude: 0.1,
+            length: 2.0,
+        };
+        Simulation::new(Params::default(), options, flow, particles).unwrap()
+    }
+
+    /// `(F_hyd + F_rep) + F_ext`, `T_hyd + T_ext` through `mobility` are the
+    /// step's forces and velocities bit for bit, for every combination of
+    /// effects (an effect that is off gives zeros).
+    #[test]
+    fn the_parts_are_the_steps_stages() {
+        let ext = [[0.3, -0.2, 0.1], [0.05, 0.4, -0.6], [0.2, 0.0, -0.1]];
+        for bits in 0..8 {
+            let effects = Effects {
+                hydrophobic: bits & 1 != 0,
+                repulsion: bits & 2 != 0,
+                hydrodynamics: bits & 4 != 0,
+            };
+            let mut sim = three(effects);
+            let external = ExternalView {
+                fx: &ext[0],
+                fy: &ext[1],
+                torque: &ext[2],
+            };
+            sim.set_external_forces(external).unwrap();
+            let (mut h, mut r) = ([[9.0; 3]; 3], [[9.0; 3]; 3]);
+            let [hx, hy, ht] = &mut h;
+            let hyd = sim.hydrophobic_forces(hx, hy, ht).unwrap();
+            let [rx, ry, rt] = &mut r;
+            let rep = sim.repulsion_forces(rx, ry, rt).unwrap();
+            assert_eq!(hyd.solve.is_some(), effects.hydrophobic);
+            if !effects.hydrophobic {
+                assert_eq!((h, hyd.energy), ([[0.0; 3]; 3], 0.0));
+            }
+            assert_eq!(r[2], [0.0; 3]);
+            let f: [[f64; 3]; 3] = core::array::from_fn(|c| {
+                core::array::from_fn(|i| match c {
+                    2 => h[2][i] + ext[2][i],
+                    _ => (h[c][i] + r[c][i]) + ext[c][i],
+                })
+            });
+            let mut v = [[0.0; 3]; 3];
+            let [vx, vy, om] = &mut v;
+            let part = sim.mobility(&f[0], &f[1], &f[2], vx, vy, om).unwrap();
+            assert_eq!(part.solve.is_some(), effects.hydrodynamics);
+            assert_eq!(part.flow_samples, 3 * 16);
+            let d = sim.dynamics().unwrap();
+            let got = [&d.fx, &d.fy, &d.torque, &d.vx, &d.vy, &d.omega];
+            let want = [&f[0], &f[1], &f[2], &v[0], &v[1], &v[2]];
+            for (g, w) in got.iter().zip(want) {
+                let bits = |s: &[f64]| s.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                assert_eq!(bits(g), bits(w), "{effects:?}");
+            }
+            assert_eq!(d.energy.hydrophobic.to_bits(), hyd.energy.to_bits());
+            assert_eq!(d.energy.repulsion.to_bits(), rep.to_bits());
+        }
+    }
+
+    /// Wrong lengths and non-finite forces are refused by name; nothing is
+    /// written, and the step's results are unchanged.
+    #[test]
+    fn bad_input_writes_nothing() {
+        let mut sim = three(Effects::default());
+        let before = sim.dynamics().unwrap().vx.clone();
+        let (ok, short, nan) = ([1.0; 3], [1.0; 2], [0.0, f64::NAN, 0.0]);
+        let mut out = [vec![7.0; 3], vec![7.0; 3], vec![7.0; 3], vec![7.0; 2]];
+        let [a, b, c, s] = &mut out;
+        assert_eq!(
+            sim.hydrophobic_forces(a, s, c),
+            Err(Error::LengthMismatch {
+                expected: 3,
+                found: 2
+            })
+        );
+        assert!(sim.repulsion_forces(a, b, s).is_err());
+        assert!(sim.mobility(&ok, &short, &ok, a, b, c).is_err());
+        assert!(sim.mobility(&ok, &ok, &ok, a, b, s).is_err());
+        assert_eq!(
+            sim.mobility(&ok, &ok, &nan, a, b, c),
+            Err(Error::NonFinite {
+                what: "torque",
+                index: 1
+            })
+        );
+        assert!(out[..3].iter().flatten().all(|&v| v == 7.0));
+        assert_eq!(sim.dynamics().unwrap().vx, before);
+    }
+}
