@@ -172,6 +172,15 @@ fn fortran_scene_matches_the_rust_api_bit_for_bit() {
     }
 }
 
+/// The external forces of `host_parts.c` and `host_parts.f90`.
+fn host_external() -> kernel::external::ExternalView<'static> {
+    kernel::external::ExternalView {
+        fx: &[0.4, -1.1, 0.25],
+        fy: &[-0.7, 0.3, 0.9],
+        torque: &[0.2, 0.6, -0.5],
+    }
+}
+
 /// A host loop through the parts, with external forces (`host_parts.c`):
 /// its checks pass under valgrind and it steps as the Rust API does with the
 /// same external forces, bit for bit.
@@ -180,16 +189,33 @@ fn host_parts_under_valgrind_match_the_rust_api() {
     let dir = scratch("parts");
     let exe = build(&dir, "host_parts.c", "host_parts");
     let got = values(&valgrind(&exe, &[]));
-    let ext = [[0.4, -1.1, 0.25], [-0.7, 0.3, 0.9], [0.2, 0.6, -0.5]];
     let mut sim = native(true);
-    let external = kernel::external::ExternalView {
-        fx: &ext[0],
-        fy: &ext[1],
-        torque: &ext[2],
-    };
-    sim.set_external_forces(external).unwrap();
+    sim.set_external_forces(host_external()).unwrap();
     assert_eq!(got.len(), 29 * (STEPS + 1));
     assert_bits(&got, &expected_with(sim));
+}
+
+/// The parts through the Fortran module (`host_parts.f90`): forces and
+/// velocities before and after one step equal the Rust API's dynamics with
+/// the same external forces, bit for bit.
+#[test]
+fn fortran_parts_match_the_rust_api() {
+    let dir = scratch("fortran-parts");
+    let exe = build(&dir, "host_parts.f90", "host_parts_f90");
+    let got = values(&run(&mut Command::new(&exe)));
+    let mut sim = native(true);
+    sim.set_external_forces(host_external()).unwrap();
+    let mut want = Vec::new();
+    for step in 0..2 {
+        if step > 0 {
+            sim.step(DT).unwrap();
+        }
+        let d = sim.dynamics().unwrap();
+        for v in [&d.fx, &d.fy, &d.torque, &d.vx, &d.vy, &d.omega] {
+            want.extend_from_slice(v);
+        }
+    }
+    assert_bits(&got, &want);
 }
 
 #[test]
