@@ -203,3 +203,33 @@ fn the_stokes_density_of_one_disk_is_minus_its_loads_and_the_flow() {
     }
     unsafe { janus_simulation_free(sim) };
 }
+
+/// A callback flow gives velocities only: its gradient is refused, naming
+/// the reason, and nothing is written.
+#[test]
+fn the_gradient_of_a_callback_flow_is_refused() {
+    unsafe extern "C" fn shear(
+        _x: f64,
+        y: f64,
+        u: *mut f64,
+        v: *mut f64,
+        _user: *mut std::ffi::c_void,
+    ) {
+        unsafe { (*u, *v) = (SHEAR * y, 0.0) };
+    }
+    let mut o = options(1, true);
+    o.flow = janus_flow::Callback as i64;
+    o.flow_callback = Some(shear);
+    let sim = create(&o);
+    let mut out = [7.0; 6];
+    let [a, b, c, d, e, f] = &mut out;
+    let s =
+        unsafe { janus_simulation_fluid_velocity_gradient(sim, 1, &5.0, &4.0, a, b, c, d, e, f) };
+    assert_eq!(s, janus_status::InvalidParameter);
+    let mut text = [0 as std::ffi::c_char; 256];
+    unsafe { janus::status::janus_last_error_message(text.as_mut_ptr(), text.len()) };
+    let text = unsafe { std::ffi::CStr::from_ptr(text.as_ptr()) }.to_string_lossy();
+    assert!(text.contains("caller's field"), "{text}");
+    assert_eq!(out, [7.0; 6]);
+    unsafe { janus_simulation_free(sim) };
+}
