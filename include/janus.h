@@ -745,7 +745,9 @@ janus_status janus_simulation_fluid_velocity_gradient(struct janus_simulation *s
 
 /**
  * `u`'s normal derivative `du/dnu = grad u . nu` (outward normal, 1/nm) at
- * every particle's nodes, `dudn[i n + k]` (`nb * n` doubles; module doc):
+ * every particle's nodes, `dudn[i n + k]` (`nb * n` doubles: node `k` of
+ * particle `i`, at angle `2 pi k / n` from its director, `n` from
+ * `janus_simulation_resolution`):
  * the Fourier–Bessel series differentiated exactly, equal to the paper's
  * identity (eq. normal_deriv) to round-off. Needs hydrophobic attraction on.
  * Allocates nothing.
@@ -762,8 +764,9 @@ janus_status janus_simulation_boundary_normal_derivative(struct janus_simulation
 
 /**
  * The solved densities of the current state at every particle's nodes
- * (`nb * n` doubles each; module doc); each output may be NULL (not
- * wanted):
+ * (`nb * n` doubles each, node `k` of particle `i` at `i n + k`, as in
+ * `janus_simulation_boundary_normal_derivative`); each output may be NULL
+ * (not wanted):
  * - `sigma`: the screened-Laplace double-layer density,
  *   `u = sum_j D_j[sigma_j]` (eq. SL_BIE); needs hydrophobic attraction;
  * - `yx, yy`: the Stokes mobility system's density, the trace
