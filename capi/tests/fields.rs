@@ -5,9 +5,10 @@
 //! values each wrong by at most `delta`. We take `delta = 64 eps M` (`M` the
 //! largest value: a value is a sum over 3 disks of `N` terms, each correct to
 //! a few ulp of `M`), and `f'''` from the second difference of the exact
-//! gradient at the spacing `H = 0.05` (correct to `O((H/d)^2)`, a few per
-//! cent at the distances `d >= 0.4` of the targets below from the centres'
-//! singularities; we allow a factor 2). With `h = 2e-5` both terms are about
+//! gradient at the spacing `H = 0.05` (correct to `O((H/d)^2)`, about 1e-3
+//! at the distances `d >= 1.66` of the targets below from the particles'
+//! centres, where every term of the fields is singular; we allow a factor
+//! 2). With `h = 2e-5` both terms are about
 //! 1e-9 of the gradient: the bound is
 //! `2 h^2/6 |f'''| + 64 eps M / h`. A wrong formula is off by O(1).
 
