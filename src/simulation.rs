@@ -8,6 +8,7 @@ use alloc::vec::Vec;
 use crate::accuracy::{resolve, Accuracy};
 use crate::buffer::{copied, zeros, Footprint};
 use crate::check::{finite_of_length, length, positive, within};
+use crate::external::External;
 use crate::flow::Flow;
 use crate::geometry::fourier::check_points;
 use crate::geometry::{Disks, Fourier};
@@ -118,9 +119,9 @@ impl Particles<'_> {
     }
 }
 
-/// Everything that evolves: positions, angles, time, and what AB2 needs from
-/// the previous step. Saving a `State` after step `k` and restoring it
-/// continues the run bit for bit.
+/// Everything that evolves: positions, angles, time, what AB2 needs from
+/// the previous step, and the host's external forces. Saving a `State` after
+/// step `k` and restoring it continues the run bit for bit.
 #[derive(Debug, Clone, PartialEq)]
 pub struct State {
     pub time: f64,
@@ -131,6 +132,9 @@ pub struct State {
     /// Velocities of the previous step and its `dt`; `None` before the first
     /// step (which is then forward Euler).
     pub previous: Option<Previous>,
+    /// The external forces and torques in effect ([`crate::external`]);
+    /// `None` when they are all zero (the default).
+    pub external: Option<External>,
 }
 
 impl State {
@@ -153,7 +157,8 @@ impl State {
 }
 
 /// The state borrowed from a simulation, without copying (see
-/// [`Simulation::state_view`]).
+/// [`Simulation::state_view`]); the external forces are borrowed apart
+/// ([`Simulation::external_forces`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StateView<'a> {
     pub time: f64,
@@ -198,8 +203,9 @@ impl Energy {
     }
 }
 
-/// Forces, torques and velocities at the current state.
-#[derive(Debug, Clone)]
+/// Forces, torques and velocities at the current state (forces and torques
+/// include the external ones).
+#[derive(Debug, Clone, Default)]
 pub struct Dynamics {
     pub fx: Vec<f64>,
     pub fy: Vec<f64>,
@@ -298,6 +304,8 @@ pub(crate) struct Scratch {
     /// Background velocity at the nodes, index `i N + k`.
     pub flow_x: Vec<f64>,
     pub flow_y: Vec<f64>,
+    /// Scratch of the screened-Laplace density (`yukawa::density`).
+    pub density: Vec<f64>,
     /// The state after the step, before it is accepted.
     pub next: StateBuffers,
 }
@@ -328,6 +336,8 @@ pub struct Simulation {
     pub(crate) b: Vec<f64>,
     pub(crate) radius: Vec<f64>,
     pub(crate) state: StateBuffers,
+    /// The host's forces and torques, added by every step.
+    pub(crate) external: External,
     /// Reference positions of the strain parameter.
     pub(crate) reference_x: Vec<f64>,
     pub(crate) reference_y: Vec<f64>,
@@ -408,6 +418,7 @@ impl Simulation {
             reference_x: copied(particles.x)?,
             reference_y: copied(particles.y)?,
             state: StateBuffers::new(&particles)?,
+            external: External::zeros(nb)?,
             dynamics: Dynamics::zeros(nb)?,
             fresh: false,
             last_report: Default::default(),
@@ -421,6 +432,7 @@ impl Simulation {
                 repulsion_y: zeros(Some(nb))?,
                 flow_x: zeros(flow_len)?,
                 flow_y: zeros(flow_len)?,
+                density: zeros(Some(crate::yukawa::density::density_scratch(n)))?,
                 next: StateBuffers::new(&particles)?,
             },
         };
@@ -475,10 +487,14 @@ impl Simulation {
             state(),
             state(),
             Fourier::footprint(n),
-            // the scratch: hydrophobic values, repulsion, flow, next state
+            // the external forces and torques
+            Footprint::total([of_nb(), of_nb(), of_nb()]),
+            // the scratch: hydrophobic values, repulsion, flow, the density
+            // evaluation's scratch, next state
             nb.checked_mul(VALUES_PER_DISK)
                 .and_then(Footprint::of::<f64>),
             Footprint::total([of_nb(), of_nb(), flow_buffer(), flow_buffer()]),
+            Footprint::of::<f64>(crate::yukawa::density::density_scratch(n)),
             state(),
         ]);
         total.ok_or(Error::OutOfMemory { bytes: None })
@@ -534,10 +550,12 @@ impl Simulation {
                 vy: p.vy.to_vec(),
                 omega: p.omega.to_vec(),
             }),
+            external: self.saved_external(),
         }
     }
 
-    /// The current state, borrowed (allocates nothing).
+    /// The current state, borrowed (allocates nothing); the external forces
+    /// are not part of the view ([`Simulation::external_forces`]).
     pub fn state_view(&self) -> StateView<'_> {
         self.state.view()
     }
@@ -562,15 +580,19 @@ impl Simulation {
         }
     }
 
-    /// Replaces the state (e.g. from a checkpoint). Checked first: lengths,
-    /// finite values within their ranges (`Disks::validate`), no overlap, a
-    /// previous `dt` within [`crate::step::TIME_STEPS`]; on error nothing
-    /// changes.
+    /// Replaces the state (e.g. from a checkpoint), external forces included
+    /// (`None`: zeros). Checked first: lengths, finite values within their
+    /// ranges (`Disks::validate`), no overlap, a previous `dt` within
+    /// [`crate::step::TIME_STEPS`]; on error nothing changes.
     pub fn set_state(&mut self, state: &State) -> Result<(), Error> {
-        self.set_state_view(state.view())
+        self.check_external(state)?;
+        self.set_state_view(state.view())?;
+        self.restore_external(state);
+        Ok(())
     }
 
-    /// [`Simulation::set_state`] from borrowed arrays (allocates nothing).
+    /// [`Simulation::set_state`] from borrowed arrays (allocates nothing),
+    /// leaving the external forces as they are.
     pub fn set_state_view(&mut self, state: StateView) -> Result<(), Error> {
         let nb = self.len();
         for len in [state.x.len(), state.y.len(), state.theta.len()] {

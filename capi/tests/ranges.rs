@@ -247,8 +247,8 @@ unsafe extern "C" fn diagonal(n: i64, x: *const f64, y: *mut f64, _user: *mut c_
 /// Runs `janus_gmres` on the diagonal operator for `b`, from `x = 0`.
 fn solve(b: &[f64], tol: f64) -> (janus_status, Vec<f64>, janus_gmres_info) {
     let n = b.len() as i64;
-    let mut p: janus_gmres_params = unsafe { std::mem::zeroed() };
-    let mut info: janus_gmres_info = unsafe { std::mem::zeroed() };
+    let mut p: janus_gmres_params = common::sized();
+    let mut info: janus_gmres_info = common::sized();
     unsafe {
         assert_eq!(janus_gmres_params_default(&mut p), janus_status::Ok);
         assert_eq!(janus_gmres_info_default(&mut info), janus_status::Ok);

@@ -139,6 +139,7 @@ mod tests {
                 y: v(1.0 / 3.0, 2.0),
                 theta: v(0.0, std::f64::consts::FRAC_PI_2),
                 previous: None,
+                external: None,
             },
             b: v(1.0, 0.5),
             radius: v(1.25, 1.5),
