@@ -2,11 +2,13 @@
 //! arbitrary points and the diagnostics of paper section IV.
 
 use crate::accuracy::predicted_error;
-use crate::check::{finite_of_length, length};
+use crate::check::{finite_result, length, targets};
+use crate::diagnostics::order::particle_local_s2;
 use crate::diagnostics::{area, order, strain};
 use crate::geometry::Disks;
 use crate::simulation::{Energy, Simulation};
-use crate::stokes::fluid_velocity;
+use crate::stokes::{fluid_velocity, fluid_velocity_gradient};
+use crate::yukawa::density::density;
 use crate::Error;
 
 const NO_HYDROPHOBIC: Error = Error::InvalidParameter {
@@ -78,7 +80,9 @@ impl Simulation {
 
     /// The water order parameter `u` at targets outside the particles, for the
     /// current state. Errors: hydrophobic attraction switched off
-    /// (`InvalidParameter`), a target inside a particle, length mismatch.
+    /// (`InvalidParameter`), a target inside a particle, length mismatch,
+    /// targets not finite or beyond [`crate::geometry::disks::COORDINATES`],
+    /// a value that is not finite (never returned with success).
     pub fn order_parameter(&mut self, tx: &[f64], ty: &[f64], u: &mut [f64]) -> Result<(), Error> {
         if self.yukawa.is_none() {
             return Err(NO_HYDROPHOBIC);
@@ -92,7 +96,10 @@ impl Simulation {
 
     /// The fluid velocity at targets, for the current state; a target inside a
     /// particle gets its rigid velocity. Errors: hydrodynamics switched off
-    /// (`InvalidParameter`), length mismatch, non-finite targets.
+    /// (`InvalidParameter`), length mismatch, targets not finite
+    /// (`NonFinite`) or beyond [`crate::geometry::disks::COORDINATES`]
+    /// (`OutOfRange`), a velocity that is not finite (`NonFinite`, never
+    /// returned with success).
     pub fn fluid_velocity(
         &mut self,
         tx: &[f64],
@@ -104,8 +111,7 @@ impl Simulation {
             return Err(NO_HYDRODYNAMICS);
         }
         let m = tx.len();
-        finite_of_length("target x", tx, m)?;
-        finite_of_length("target y", ty, m)?;
+        targets(tx, ty)?;
         length(m, ux.len())?;
         length(m, uy.len())?;
         self.dynamics()?;
@@ -126,7 +132,162 @@ impl Simulation {
                 }
             }
         }
+        finite_result("fluid velocity x", ux)?;
+        finite_result("fluid velocity y", uy)
+    }
+}
+
+impl Simulation {
+    /// `u` and its gradient `(gx, gy)` (1/nm) at targets outside the
+    /// particles, for the current state. Errors as
+    /// [`Simulation::order_parameter`]; nothing is written on error.
+    pub fn order_parameter_gradient(
+        &mut self,
+        tx: &[f64],
+        ty: &[f64],
+        u: &mut [f64],
+        gx: &mut [f64],
+        gy: &mut [f64],
+    ) -> Result<(), Error> {
+        if self.yukawa.is_none() {
+            return Err(NO_HYDROPHOBIC);
+        }
+        self.dynamics()?;
+        self.yukawa
+            .as_ref()
+            .ok_or(NO_HYDROPHOBIC)?
+            .evaluate(tx, ty, u, Some((gx, gy)))
+    }
+
+    /// The fluid velocity `(ux, uy)` and its gradient at targets, for the
+    /// current state, background flow included: `grad[0] = du/dx`,
+    /// `grad[1] = du/dy`, `grad[2] = dv/dx`, `grad[3] = dv/dy` (1/ns), each of
+    /// the targets' length; in closed form ([`crate::stokes::gradient`]); a
+    /// target inside a particle gets its rigid motion's. Errors:
+    /// hydrodynamics off, or a caller's background flow (whose gradient is
+    /// unknown) (`InvalidParameter`), lengths, non-finite targets; nothing is
+    /// written on error.
+    pub fn fluid_velocity_gradient(
+        &mut self,
+        tx: &[f64],
+        ty: &[f64],
+        ux: &mut [f64],
+        uy: &mut [f64],
+        grad: [&mut [f64]; 4],
+    ) -> Result<(), Error> {
+        if self.flow.gradient(0.0, 0.0).is_none() {
+            return Err(Error::InvalidParameter {
+                what: "the velocity gradient needs a background flow of known gradient (not a caller's field)",
+            });
+        }
+        let m = tx.len();
+        for g in &grad {
+            length(m, g.len())?;
+        }
+        self.fluid_velocity(tx, ty, ux, uy)?;
+        let ws = self.mobility.as_ref().ok_or(NO_HYDRODYNAMICS)?;
+        let [a, b, c, d] = grad;
+        fluid_velocity_gradient(ws, tx, ty, [&mut *a, &mut *b, &mut *c, &mut *d])?;
+        let disks = self.disks();
+        for k in 0..m {
+            if disks.containing(tx[k], ty[k]).is_some() {
+                continue;
+            }
+            if let Some(g) = self.flow.gradient(tx[k], ty[k]) {
+                for (out, g) in [&mut a[k], &mut b[k], &mut c[k], &mut d[k]]
+                    .into_iter()
+                    .zip(g)
+                {
+                    *out += g;
+                }
+            }
+        }
         Ok(())
+    }
+
+    /// The normal derivative `du/dnu = grad u . nu` (outward normal `nu`,
+    /// 1/nm) on every particle's boundary at its `N` nodes
+    /// (`psi_k = 2 pi k / N` from the director), `out[i N + k]`, for the
+    /// current state: the exterior field's Fourier–Bessel series
+    /// differentiated exactly. Errors: hydrophobic attraction off
+    /// (`InvalidParameter`), `out` not of length `Nb N`.
+    pub fn boundary_normal_derivative(&mut self, out: &mut [f64]) -> Result<(), Error> {
+        if self.yukawa.is_none() {
+            return Err(NO_HYDROPHOBIC);
+        }
+        let n = self.options.points;
+        length(self.len() * n, out.len())?;
+        self.dynamics()?;
+        let solver = self.yukawa.as_ref().ok_or(NO_HYDROPHOBIC)?;
+        for (i, row) in out.chunks_mut(n).enumerate() {
+            let s = solver.source(i);
+            for (k, v) in row.iter_mut().enumerate() {
+                let (c, sn) = self.fourier.node(k);
+                let (nx, ny) = (
+                    s.cos_theta * c - s.sin_theta * sn,
+                    s.sin_theta * c + s.cos_theta * sn,
+                );
+                let f = solver.field_at(s.x + s.radius * nx, s.y + s.radius * ny);
+                *v = f.gx * nx + f.gy * ny;
+            }
+        }
+        Ok(())
+    }
+
+    /// The screened-Laplace double-layer density `sigma` of the current
+    /// state (`u = sum_j D_j[sigma_j]`, [`crate::yukawa::density`]) at every
+    /// particle's `N` nodes, `out[i N + k]`. Errors: hydrophobic attraction
+    /// off (`InvalidParameter`), `out` not of length `Nb N`.
+    pub fn screened_laplace_density(&mut self, out: &mut [f64]) -> Result<(), Error> {
+        if self.yukawa.is_none() {
+            return Err(NO_HYDROPHOBIC);
+        }
+        let n = self.options.points;
+        length(self.len() * n, out.len())?;
+        self.dynamics()?;
+        let solver = self.yukawa.as_ref().ok_or(NO_HYDROPHOBIC)?;
+        for (j, row) in out.chunks_mut(n).enumerate() {
+            density(solver, &self.fourier, j, &mut self.scratch.density, row)?;
+        }
+        Ok(())
+    }
+
+    /// The Stokes solve's density of the current state: the trace `Y` of
+    /// the second-kind mobility system
+    /// ([`crate::stokes::MobilityWorkspace::density`]) at every particle's
+    /// `N` nodes, global frame, `(yx[i N + k], yy[i N + k])` (nm/ns).
+    /// Errors: hydrodynamics off (`InvalidParameter`), lengths other than
+    /// `Nb N`.
+    pub fn stokes_density(&mut self, yx: &mut [f64], yy: &mut [f64]) -> Result<(), Error> {
+        if self.mobility.is_none() {
+            return Err(NO_HYDRODYNAMICS);
+        }
+        let n = self.options.points;
+        length(self.len() * n, yx.len())?;
+        length(self.len() * n, yy.len())?;
+        self.dynamics()?;
+        let ws = self.mobility.as_ref().ok_or(NO_HYDRODYNAMICS)?;
+        for (i, (x, y)) in yx.chunks_mut(n).zip(yy.chunks_mut(n)).enumerate() {
+            ws.density(i, x, y)?;
+        }
+        Ok(())
+    }
+
+    /// Particle `i`'s local order, its term of `S2~` (eq. localS2, cut-off
+    /// `4c` as in [`Diagnostics::local_s2`], which is the mean of these
+    /// terms), `(3 cos^2(theta_i - theta_bar_i) - 1) / 2` in `[-1/2, 1]`
+    /// (`None` for an isolated particle, left out of the mean), and its
+    /// neighbours within the cut-off. Errors: `i` not a particle
+    /// (`InvalidParameter`). Allocates nothing.
+    pub fn local_order(&self, i: usize) -> Result<(Option<f64>, usize), Error> {
+        if i >= self.len() {
+            return Err(Error::InvalidParameter {
+                what: "particle index out of range",
+            });
+        }
+        let cutoff = 4.0 * self.diagnostic_radius();
+        let s = &self.state;
+        Ok(particle_local_s2(&s.x, &s.y, &s.theta, cutoff, i))
     }
 }
 

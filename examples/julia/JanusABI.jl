@@ -73,9 +73,11 @@ const JANUS_STATUS_LENGTH_MISMATCH = janus_status(7)
 const JANUS_STATUS_NON_FINITE = janus_status(8)
 """A radius, length, modulus or time step that must be positive is not."""
 const JANUS_STATUS_NON_POSITIVE = janus_status(9)
-"""A parameter or option outside its admissible range."""
+"""A parameter or option outside its admissible range (the detail names
+it, its value and the range)."""
 const JANUS_STATUS_INVALID_PARAMETER = janus_status(10)
-"""Two particles overlap or touch."""
+"""Two particles overlap or touch, or a step would move two particles
+through each other (retry with a smaller `dt`)."""
 const JANUS_STATUS_OVERLAP = janus_status(11)
 """An iterative solve stopped before reaching its tolerance."""
 const JANUS_STATUS_NO_CONVERGENCE = janus_status(12)
@@ -136,7 +138,7 @@ const janus_velocity_fn = Ptr{Cvoid}
 struct janus_gmres_params
     # `sizeof(janus_gmres_params)` of the caller's header.
     struct_size::Csize_t
-    # Stop when `||b - A x|| <= tol ||b||` (> 0). Default 1e-13.
+    # Stop when `||b - A x|| <= tol ||b||`, in (0, 1). Default 1e-13.
     tol::Cdouble
     # Krylov dimension before restart (>= 1). Default 40.
     restart::Int64
@@ -160,19 +162,31 @@ end
 """A zeroed `janus_gmres_info` whose `struct_size` is `sizeof(janus_gmres_info)`."""
 janus_gmres_info() = janus_gmres_info(sizeof(janus_gmres_info), 0, 0)
 
-"""Physical parameters (paper section III). Units: nm, ns, pN."""
+"""Physical parameters (paper section III). Units: nm, ns, pN. Each has a
+valid range; `janus_simulation_create` refuses a value outside it with
+INVALID_PARAMETER naming the parameter (NON_FINITE, NON_POSITIVE for NaN,
+infinite or non-positive values)."""
 struct janus_params
     # `sizeof(janus_params)` of the caller's header.
     struct_size::Csize_t
-    # Screening length `rho` of the water order parameter, nm (> 0). Default 5.
+    # Screening length `rho` of the water order parameter, nm. Valid:
+    # `rho / c` in [1e-4, 1e6] for every radius `c` (below, a step's time
+    # grows like `c / rho` without bound; above, forces grow like `rho / c`,
+    # tested converged to 1e8). Default 5.
     rho::Cdouble
-    # Interfacial tension `gamma`, pN/nm (> 0). Default 4.1.
+    # Interfacial tension `gamma`, pN/nm, in (0, 1e6] (forces are
+    # proportional to it; the bound keeps them and the velocities far from
+    # overflow). Default 4.1.
     gamma::Cdouble
-    # Repulsion modulus `M`, pN (>= 0). Default 2.
+    # Repulsion modulus `M`, pN, in [0, 1e6] (as `gamma`). Default 2.
     repulsion_modulus::Cdouble
-    # Repulsion distance `rho0`, nm (> 0). Default 0.5.
+    # Repulsion distance `rho0`, nm, in [1e-3, 1e3] (the range of the
+    # radii; the repulsion force is `M / rho0` times an order-one profile).
+    # Default 0.5.
     repulsion_distance::Cdouble
-    # Solvent viscosity `mu`, pN ns / nm^2 (> 0). Default 1 (water).
+    # Solvent viscosity `mu`, pN ns / nm^2, in [1e-6, 1e6] (velocities are
+    # proportional to `1/mu`: at 1e-310 they were infinite). Default 1
+    # (water).
     mu::Cdouble
 end
 
@@ -185,7 +199,8 @@ struct janus_options
     struct_size::Csize_t
     # Collocation points per particle `N`, even and >= 8. Default 16.
     points::Int64
-    # GMRES relative residual tolerance of both solves (> 0). Default 1e-13.
+    # GMRES relative residual tolerance of both solves, in (0, 1) (at 1,
+    # `x = 0` meets it after no iteration: a wrong answer). Default 1e-13.
     gmres_tol::Cdouble
     # GMRES restart length (>= 1). Default 40.
     gmres_restart::Int64
@@ -200,11 +215,15 @@ struct janus_options
     hydrodynamics::Int64
     # A `janus_flow` value. Default `JANUS_FLOW_NONE`.
     flow::Int64
-    # Shear rate `gdot`, 1/ns, for `JANUS_FLOW_SHEAR`. Default 0.
+    # Shear rate `gdot`, 1/ns, for `JANUS_FLOW_SHEAR`, in [-1e6, 1e6] (with
+    # coordinates within 1e6 nm every background velocity stays finite).
+    # Default 0.
     shear_rate::Cdouble
-    # Taylor–Green amplitude `V0`, nm/ns. Default 0.
+    # Taylor–Green amplitude `V0`, nm/ns, in [-1e6, 1e6]. Default 0.
     taylor_green_amplitude::Cdouble
-    # Taylor–Green cell length `l`, nm (> 0). Default 2.
+    # Taylor–Green cell length `l`, nm, in [1e-3, 1e6] (below, a cell is
+    # smaller than any particle and its phase at the largest coordinates is
+    # rounded by more than 1e-7 rad). Default 2.
     taylor_green_length::Cdouble
     # The velocity field for `JANUS_FLOW_CALLBACK`; NULL otherwise. It is
     # called from the handle's worker thread during steps and field
@@ -228,11 +247,13 @@ struct janus_options
     # forces, torques and velocities; `janus_simulation_create` then picks
     # `points`, `gmres_tol` and `series_tol` from it and the particles,
     # replacing the values given (read them back with
-    # `janus_simulation_resolution`). 0 = off. Default 0.
+    # `janus_simulation_resolution`). 0 = off; NaN or infinite is
+    # NON_FINITE, other values outside (0, 1) INVALID_PARAMETER. Default 0.
     tolerance::Cdouble
     # With `tolerance`: the smallest surface gap (nm) to resolve; 0 = the
     # particles' own closest pair (nonzero without `tolerance` is
-    # INVALID_PARAMETER). Default 0.
+    # INVALID_PARAMETER; NaN or infinite NON_FINITE; negative
+    # NON_POSITIVE). Default 0.
     design_gap::Cdouble
 end
 
@@ -351,9 +372,16 @@ ty[k])` on or outside the circles (on circle `j`: the exterior limit, for
 `D` `sigma/2 + PV D[sigma]`); values go to `out[k]`, and the gradient to
 `grad_x[k], grad_y[k]` unless both are NULL. `layer` is a `janus_layer`.
 
-Errors: NULL_POINTER, NO_PARTICLES, BAD_POINT_COUNT, NON_FINITE,
-NON_POSITIVE (`rho`, radii), OVERLAP, INVALID_PARAMETER (a target inside a
-disk, an unknown `layer`). Allocates temporarily, fallibly (OUT_OF_MEMORY).
+Ranges as for `janus_simulation_create`: coordinates (disks and targets)
+and angles within `|v| <= 1e6`, radii in [1e-3, 1e3] nm, `rho / c` in
+[1e-4, 1e6] for every radius `c` (below, the Bessel ratio recurrence runs
+about `2 c / rho` steps: unbounded time).
+
+Errors: NULL_POINTER, NO_PARTICLES, BAD_POINT_COUNT, NON_FINITE (an input,
+or a result that is not finite: never returned with success),
+NON_POSITIVE (`rho`, radii), OVERLAP, INVALID_PARAMETER (a value out of
+range, a target inside a disk, an unknown `layer`). Allocates
+temporarily, fallibly (OUT_OF_MEMORY).
 
 # Safety
 Arrays must be NULL or valid for their stated lengths; outputs must not
@@ -376,8 +404,11 @@ into `(ux[k], uy[k])`. Disks and density layout as for
 On a circle: the exterior limit `eta/2 + D[eta]`; inside a disk: the
 interior field.
 
-Errors: NULL_POINTER, NO_PARTICLES, BAD_POINT_COUNT, NON_FINITE,
-NON_POSITIVE, OVERLAP, LENGTH_MISMATCH. Allocates temporarily, fallibly (OUT_OF_MEMORY).
+Errors: NULL_POINTER, NO_PARTICLES, BAD_POINT_COUNT, NON_FINITE (an input,
+or a result that is not finite: never returned with success),
+NON_POSITIVE, OVERLAP, LENGTH_MISMATCH, INVALID_PARAMETER (coordinates,
+angles or radii outside the ranges of `janus_simulation_create`, targets
+beyond `|t| <= 1e6` nm). Allocates temporarily, fallibly (OUT_OF_MEMORY).
 
 # Safety
 Arrays must be NULL or valid for their stated lengths; outputs must not
@@ -397,8 +428,9 @@ The Stokes single layer `S[f](x) = (1/(4 pi mu)) int (-log|r| I + r r^T /
 `m` targets, into `(ux[k], uy[k])` (nm/ns), viscosity `mu` (pN ns/nm^2).
 Layout as for `janus_stokes_double_layer`; continuous across the circles.
 
-Errors: those of `janus_stokes_double_layer`, and NON_FINITE or
-NON_POSITIVE for `mu`. Allocates temporarily, fallibly (OUT_OF_MEMORY).
+Errors: those of `janus_stokes_double_layer`, and NON_FINITE,
+NON_POSITIVE or INVALID_PARAMETER (outside [1e-6, 1e6]) for `mu`.
+Allocates temporarily, fallibly (OUT_OF_MEMORY).
 
 # Safety
 Arrays must be NULL or valid for their stated lengths; outputs must not
@@ -434,7 +466,11 @@ end
 
 Solves `A x = b` by restarted GMRES(m) (modified Gram–Schmidt applied
 twice, Givens rotations; convergence declared on the true residual
-`||b - A x|| <= tol ||b||`). `matvec(n, v, w, user)` writes `w = A v`;
+`||b - A x|| <= tol ||b||`, `tol` in (0, 1)). The iteration runs on the
+problem scaled by a power of two, exactly: as given when the largest
+`|b_i|` lies in [2^-200, 2^200), else scaled so that it lies in [1, 2);
+so any finite right-hand side, subnormal to `DBL_MAX`, is solved without
+overflow or underflow of a norm. An all-zero `b` gives `x = 0` at once. `matvec(n, v, w, user)` writes `w = A v`;
 `b` and `x` hold `n` doubles, `x` the initial guess on entry and the
 solution on exit; `work` holds `work_len` doubles, at least
 `janus_gmres_workspace_size`. Allocates nothing. `info` may be NULL; else
@@ -444,8 +480,12 @@ true relative residual, also on NO_CONVERGENCE (then `x` holds the last
 iterate).
 
 Errors: NULL_POINTER, BAD_STRUCT_SIZE, NO_PARTICLES (`n <= 0`),
-BUFFER_TOO_SMALL, INVALID_PARAMETER (tolerance, restart, `max_iters < 0`),
-NON_FINITE (`b`, `x`, or `A x`), NO_CONVERGENCE.
+BUFFER_TOO_SMALL, INVALID_PARAMETER (tolerance outside (0, 1), restart,
+`max_iters < 0`, an initial guess beyond about `DBL_MAX` times the
+largest `|b_i|`, which only a right-hand side below 2^-200 can meet),
+NON_FINITE (the right-hand
+side `b`, the initial guess `x`, `A x`, or a solution beyond `DBL_MAX`),
+NO_CONVERGENCE.
 
 # Safety
 `b` must be readable and `x` writable for `n` doubles, `work` writable
@@ -465,8 +505,12 @@ One Adams–Bashforth 2 step of `y' = f` in place on `n` values:
 AB2, second order); with `f_prev` NULL, forward Euler `y += dt f` and
 `dt_prev` is ignored.
 
-Errors: NULL_POINTER (`y`, `f`), NO_PARTICLES (`n <= 0`), NON_FINITE or
-NON_POSITIVE (`dt`, or `dt_prev` when `f_prev` is given).
+Errors, with `y` untouched: NULL_POINTER (`y`, `f`), NO_PARTICLES
+(`n <= 0`), NON_FINITE (an entry of `y`, `f` or `f_prev`, or an update
+that is not finite: the rates times `dt` overflow), NON_FINITE or
+NON_POSITIVE (`dt`, or `dt_prev` when `f_prev` is given),
+INVALID_PARAMETER (`dt / dt_prev` above 1e6: the previous rates enter
+with weight `r/2`, so their rounding would dominate the update).
 
 # Safety
 `y` must be writable and `f`, `f_prev` (unless NULL) readable for `n`
@@ -479,6 +523,243 @@ function janus_adams_bashforth2(n, y, f, f_prev, dt_prev, dt)
 end
 
 """
+    janus_simulation_order_parameter_gradient(simulation, m, tx, ty, u, gx, gy)
+
+The water order parameter `u` and its gradient `(gx[k], gy[k])` (1/nm) at
+the `m` targets `(tx[k], ty[k])` (nm) outside every particle. Needs
+hydrophobic attraction on. Allocates nothing.
+
+Errors: INVALID_PARAMETER (hydrophobic off, a target inside a particle,
+`m < 0`), NON_FINITE, NULL_POINTER; nothing is written on error.
+
+# Safety
+`simulation` must be NULL or a live handle; `tx, ty` NULL or readable,
+`u, gx, gy` NULL or writable for `m` doubles.
+
+C: `janus_status janus_simulation_order_parameter_gradient(struct janus_simulation *simulation, int64_t m, const double *tx, const double *ty, double *u, double *gx, double *gy)`
+"""
+function janus_simulation_order_parameter_gradient(simulation, m, tx, ty, u, gx, gy)
+    ccall((:janus_simulation_order_parameter_gradient, libjanus), janus_status, (Ptr{janus_simulation}, Int64, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}), simulation, m, tx, ty, u, gx, gy)
+end
+
+"""
+    janus_simulation_fluid_velocity_gradient(simulation, m, tx, ty, ux, uy, dudx, dudy, dvdx, dvdy)
+
+The fluid velocity `(ux[k], uy[k])` (nm/ns) and its gradient
+`dudx, dudy, dvdx, dvdy` (1/ns) at the `m` targets `(tx[k], ty[k])`,
+background flow included, in closed form (Wirtinger derivatives of the
+Stokeslets, rotlets and free fields); a target inside a particle gets its
+rigid motion's (`dudy = -omega`, `dvdx = omega`). Needs hydrodynamics on
+and a flow of known gradient (none, shear or Taylor–Green: not
+JANUS_FLOW_CALLBACK). Allocates nothing.
+
+Errors: INVALID_PARAMETER (hydrodynamics off, a callback flow, `m < 0`),
+NON_FINITE, NULL_POINTER; nothing is written on error.
+
+# Safety
+`simulation` must be NULL or a live handle; `tx, ty` NULL or readable,
+the outputs NULL or writable for `m` doubles.
+
+C: `janus_status janus_simulation_fluid_velocity_gradient(struct janus_simulation *simulation, int64_t m, const double *tx, const double *ty, double *ux, double *uy, double *dudx, double *dudy, double *dvdx, double *dvdy)`
+"""
+function janus_simulation_fluid_velocity_gradient(simulation, m, tx, ty, ux, uy, dudx, dudy, dvdx, dvdy)
+    ccall((:janus_simulation_fluid_velocity_gradient, libjanus), janus_status, (Ptr{janus_simulation}, Int64, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}), simulation, m, tx, ty, ux, uy, dudx, dudy, dvdx, dvdy)
+end
+
+"""
+    janus_simulation_boundary_normal_derivative(simulation, dudn)
+
+`u`'s normal derivative `du/dnu = grad u . nu` (outward normal, 1/nm) at
+every particle's nodes, `dudn[i n + k]` (`nb * n` doubles: node `k` of
+particle `i`, at angle `2 pi k / n` from its director, `n` from
+`janus_simulation_resolution`):
+the Fourier–Bessel series differentiated exactly, equal to the paper's
+identity (eq. normal_deriv) to round-off. Needs hydrophobic attraction on.
+Allocates nothing.
+
+Errors: INVALID_PARAMETER (hydrophobic off), NULL_POINTER,
+NO_CONVERGENCE.
+
+# Safety
+`simulation` must be NULL or a live handle; `dudn` NULL or writable for
+`nb * n` doubles.
+
+C: `janus_status janus_simulation_boundary_normal_derivative(struct janus_simulation *simulation, double *dudn)`
+"""
+function janus_simulation_boundary_normal_derivative(simulation, dudn)
+    ccall((:janus_simulation_boundary_normal_derivative, libjanus), janus_status, (Ptr{janus_simulation}, Ptr{Cdouble}), simulation, dudn)
+end
+
+"""
+    janus_simulation_densities(simulation, sigma, yx, yy)
+
+The solved densities of the current state at every particle's nodes
+(`nb * n` doubles each, node `k` of particle `i` at `i n + k`, as in
+`janus_simulation_boundary_normal_derivative`); each output may be NULL
+(not wanted):
+- `sigma`: the screened-Laplace double-layer density,
+  `u = sum_j D_j[sigma_j]` (eq. SL_BIE); needs hydrophobic attraction;
+- `yx, yy`: the Stokes mobility system's density, the trace
+  `Y = M - v - omega (x - a)^perp` of each particle's force- and
+  torque-free field `M` minus its rigid motion, in nm/ns, global frame;
+  needs hydrodynamics (both or neither).
+
+Allocates nothing.
+
+Errors: INVALID_PARAMETER (a density whose effect is off, or only one of
+`yx, yy`), NO_CONVERGENCE; nothing is written on error.
+
+# Safety
+`simulation` must be NULL or a live handle; each output NULL or writable
+for `nb * n` doubles.
+
+C: `janus_status janus_simulation_densities(struct janus_simulation *simulation, double *sigma, double *yx, double *yy)`
+"""
+function janus_simulation_densities(simulation, sigma, yx, yy)
+    ccall((:janus_simulation_densities, libjanus), janus_status, (Ptr{janus_simulation}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}), simulation, sigma, yx, yy)
+end
+
+"""
+    janus_simulation_local_order(simulation, s2, neighbours)
+
+Each particle's local order: its term of `S2~` (eq. localS2, neighbours
+within 4c, c the largest radius; `janus_diagnostics.local_s2` is their
+mean over non-isolated particles), `(3 cos^2(theta_i - theta_bar_i) - 1)/2`
+in [-1/2, 1], into `s2[i]`, and its number of neighbours within the
+cut-off into `neighbours[i]` (arrays of `nb`); an isolated particle (no
+neighbour) gets `s2[i] = 0`. Allocates nothing.
+
+Errors: NULL_POINTER (nothing is written).
+
+# Safety
+`simulation` must be NULL or a live handle; `s2` NULL or writable for
+`nb` doubles, `neighbours` for `nb` int64_t.
+
+C: `janus_status janus_simulation_local_order(struct janus_simulation *simulation, double *s2, int64_t *neighbours)`
+"""
+function janus_simulation_local_order(simulation, s2, neighbours)
+    ccall((:janus_simulation_local_order, libjanus), janus_status, (Ptr{janus_simulation}, Ptr{Cdouble}, Ptr{Int64}), simulation, s2, neighbours)
+end
+
+"""
+    janus_simulation_set_external_forces(simulation, fx, fy, torque)
+
+Sets the external forces `(fx[i], fy[i])` (pN) and torques `torque[i]`
+(pN nm) on each particle (arrays of `nb` doubles, copied): held until
+changed (zero at creation), added to the computed ones by every
+`janus_simulation_step` and by `janus_simulation_dynamics`,
+`F = (F_hydrophobic + F_repulsion) + F_external`,
+`T = T_hydrophobic + T_external`; part of the state a checkpoint saves
+(`janus_simulation_get_external_forces`; `janus_simulation_set_state`
+leaves them as they are). Allocates nothing.
+
+Errors: NULL_POINTER, NON_FINITE (NaN or infinite, naming the array and
+the index); on error nothing changes.
+
+# Safety
+`simulation` must be NULL or a live handle; each array NULL or readable
+for `nb` doubles.
+
+C: `janus_status janus_simulation_set_external_forces(struct janus_simulation *simulation, const double *fx, const double *fy, const double *torque)`
+"""
+function janus_simulation_set_external_forces(simulation, fx, fy, torque)
+    ccall((:janus_simulation_set_external_forces, libjanus), janus_status, (Ptr{janus_simulation}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}), simulation, fx, fy, torque)
+end
+
+"""
+    janus_simulation_get_external_forces(simulation, fx, fy, torque)
+
+Reads the external forces (pN) and torques (pN nm) in effect into arrays
+of `nb` doubles (zeros unless set). Allocates nothing.
+
+Errors: NULL_POINTER (nothing is written).
+
+# Safety
+`simulation` must be NULL or a live handle; each array NULL or writable
+for `nb` doubles.
+
+C: `janus_status janus_simulation_get_external_forces(struct janus_simulation *simulation, double *fx, double *fy, double *torque)`
+"""
+function janus_simulation_get_external_forces(simulation, fx, fy, torque)
+    ccall((:janus_simulation_get_external_forces, libjanus), janus_status, (Ptr{janus_simulation}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}), simulation, fx, fy, torque)
+end
+
+"""
+    janus_simulation_hydrophobic_forces(simulation, fx, fy, torque, energy, info)
+
+The hydrophobic part alone at the current configuration: the
+screened-Laplace solve (eq. SL_BIE2) and the stress forces (eq. FandTdef):
+forces `fx, fy` (pN) and torques (pN nm), arrays of `nb` doubles, and the
+free energy `*energy` (eq. free_energy2, pN). `info` may be NULL; else its
+`struct_size` must be set (`janus_gmres_info_default`) and it receives
+the solve's GMRES report. With hydrophobic attraction switched off: zeros,
+and iterations -1, residual 0. Allocates nothing.
+
+Errors: NULL_POINTER, BAD_STRUCT_SIZE, NO_CONVERGENCE; nothing is written
+on error.
+
+# Safety
+`simulation` must be NULL or a live handle; arrays NULL or writable for
+`nb` doubles; `energy` NULL or writable; `info` NULL or valid for its
+`struct_size`.
+
+C: `janus_status janus_simulation_hydrophobic_forces(struct janus_simulation *simulation, double *fx, double *fy, double *torque, double *energy, struct janus_gmres_info *info)`
+"""
+function janus_simulation_hydrophobic_forces(simulation, fx, fy, torque, energy, info)
+    ccall((:janus_simulation_hydrophobic_forces, libjanus), janus_status, (Ptr{janus_simulation}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{janus_gmres_info}), simulation, fx, fy, torque, energy, info)
+end
+
+"""
+    janus_simulation_repulsion_forces(simulation, fx, fy, torque, energy)
+
+The steric repulsion alone at the current configuration: forces `fx, fy`
+(pN), torques (zero: central forces; written for symmetry with
+`janus_simulation_hydrophobic_forces`), arrays of `nb` doubles, and its
+energy `*energy` (pN). Zeros with repulsion switched off. Allocates
+nothing.
+
+Errors: NULL_POINTER; nothing is written on error.
+
+# Safety
+`simulation` must be NULL or a live handle; arrays NULL or writable for
+`nb` doubles; `energy` NULL or writable.
+
+C: `janus_status janus_simulation_repulsion_forces(struct janus_simulation *simulation, double *fx, double *fy, double *torque, double *energy)`
+"""
+function janus_simulation_repulsion_forces(simulation, fx, fy, torque, energy)
+    ccall((:janus_simulation_repulsion_forces, libjanus), janus_status, (Ptr{janus_simulation}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}), simulation, fx, fy, torque, energy)
+end
+
+"""
+    janus_simulation_mobility(simulation, fx, fy, torque, vx, vy, omega, info)
+
+The mobility solve at the current configuration (eqs. stokes–force):
+given forces `fx, fy` (pN) and torques (pN nm) on each particle, and the
+handle's background flow at the current time, the rigid velocities
+`vx, vy` (nm/ns) and angular velocities `omega` (1/ns); arrays of `nb`
+doubles, outputs not overlapping inputs. The handle's external forces are
+not added: pass the total. With hydrodynamics off, each particle's
+isolated-disk mobility, as in a step. `info` may be NULL; else its
+`struct_size` must be set, and it receives the Stokes GMRES report
+(iterations -1, residual 0 when hydrodynamics are off). Allocates
+nothing. Afterwards `janus_simulation_dynamics` and the fields recompute
+the step's own forces.
+
+Errors: NULL_POINTER, NON_FINITE (naming fx, fy or torque and the index),
+BAD_STRUCT_SIZE, NO_CONVERGENCE; nothing is written on error.
+
+# Safety
+`simulation` must be NULL or a live handle; inputs NULL or readable and
+outputs NULL or writable for `nb` doubles; `info` NULL or valid for its
+`struct_size`.
+
+C: `janus_status janus_simulation_mobility(struct janus_simulation *simulation, const double *fx, const double *fy, const double *torque, double *vx, double *vy, double *omega, struct janus_gmres_info *info)`
+"""
+function janus_simulation_mobility(simulation, fx, fy, torque, vx, vy, omega, info)
+    ccall((:janus_simulation_mobility, libjanus), janus_status, (Ptr{janus_simulation}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{janus_gmres_info}), simulation, fx, fy, torque, vx, vy, omega, info)
+end
+
+"""
     janus_simulation_create(params, options, nb, x, y, theta, b, radius, out)
 
 Creates a simulation of `nb` particles on the heap.
@@ -486,7 +767,14 @@ Creates a simulation of `nb` particles on the heap.
 Particles: centres `(x[i], y[i])` in nm, director angles `theta[i]` in
 radians, boundary shifts `b[i]` (eq. bc-type; dimensionless), radii
 `radius[i]` in nm (the paper's 1.25); five separate arrays of length `nb`,
-copied. `params` and `options` are read and may be discarded afterwards
+copied. Valid ranges (outside: INVALID_PARAMETER naming the array and
+index): `|x|, |y|, |theta| <= 1e6` (coordinates are rounded to 1.1e-10
+there, far below any gap resolved), `b` in [-1e3, 1e3] (beyond, `g` is
+uniform to 1e-3; `b^2` overflowed from 1.3e154), radii in [1e-3, 1e3] nm
+with the largest at most 10 times the smallest (the force stage's
+translated series need about `39 / ln(1 + c_j / c_i)` modes at contact,
+at most 512); `params` as documented at `janus_params`, `options` at
+`janus_options`. `params` and `options` are read and may be discarded afterwards
 (except what `options.flow_user` points to). On success `*out` is the new
 handle; free it with `janus_simulation_free`. On failure `*out` is left
 unchanged.
@@ -669,6 +957,7 @@ end
     janus_simulation_step(simulation, dt, report)
 
 Advances the simulation by `dt` ns: the hydrophobic solve, repulsion,
+the external forces (`janus_simulation_set_external_forces`) added,
 background flow, mobility solve at the current state (each stage only if
 switched on) and one Adams–Bashforth 2 update of positions and angles
 (forward Euler on the first step), `y += dt ((1 + r/2) f_n - (r/2) f_{n-1})`
@@ -676,9 +965,22 @@ with `r = dt / dt_prev`. Allocates nothing. `report` may be NULL; else
 its `struct_size` must be set (`sizeof(janus_step_report)`, or an older
 header's), and its first `struct_size` bytes receive what the step did.
 
-Errors: NON_FINITE or NON_POSITIVE (`dt`), NO_CONVERGENCE, OVERLAP (the
-step would make particles overlap: retry with a smaller `dt`),
-BAD_STRUCT_SIZE. On error the state is exactly as before.
+The new state is computed aside and accepted only when it is valid:
+`dt` in [1e-6, 1e6] ns and `dt / dt_prev <= 1e6` (AB2 amplifies the
+previous rates' rounding `r/2` times), every new coordinate and angle
+finite and within `|v| <= 1e6`, no pair overlapping at the end of the
+step nor at any moment of the straight-line motion from the old centres
+to the new ones (the minimum over `t` in [0, 1] of the pair distance: a
+step must not carry particles through each other). A step that breaks a
+rule is refused, not split; these checks change nothing in an accepted
+step.
+
+Errors: NON_FINITE or NON_POSITIVE (`dt`), NON_FINITE (a computed force,
+velocity or energy that is not finite), INVALID_PARAMETER (`dt` or
+`dt / dt_prev` out of range, a coordinate leaving its range),
+NO_CONVERGENCE, OVERLAP (the step would make particles overlap, or move
+them through each other: retry with a smaller `dt`), BAD_STRUCT_SIZE.
+On error the state is exactly as before.
 
 # Safety
 `simulation` must be NULL or a live handle; `report` NULL or valid for
@@ -699,7 +1001,8 @@ continue: `*has_previous` (1 after the first step, else 0), the previous
 step `*previous_dt` and the velocities `previous_vx, previous_vy,
 previous_omega` used in it (arrays of `nb`; zeros, and `*previous_dt = 0`,
 when `*has_previous` is 0). Restoring these with `janus_simulation_set_state`
-continues the run bit for bit. Allocates temporarily.
+continues the run bit for bit (with the external forces, which are saved
+apart: `janus_simulation_get_external_forces`). Allocates temporarily.
 
 # Safety
 `simulation` must be NULL or a live handle; every other pointer NULL or
@@ -718,9 +1021,13 @@ Replaces the state (for example from a checkpoint written with
 `janus_simulation_get_state`); arguments as there, read. With
 `has_previous` 0 the next step is forward Euler and `previous_dt`,
 `previous_vx, previous_vy, previous_omega` are ignored (they may be NULL).
+The external forces are left as they are
+(`janus_simulation_set_external_forces`).
 
-Errors: NULL_POINTER, INVALID_PARAMETER (`steps < 0`), NON_FINITE,
-NON_POSITIVE (`previous_dt`), OVERLAP. On error nothing changes.
+Errors: NULL_POINTER, INVALID_PARAMETER (`steps < 0`, a coordinate or
+`previous_dt` outside its range: see `janus_simulation_create` and
+`janus_simulation_step`), NON_FINITE, NON_POSITIVE (`previous_dt`),
+OVERLAP. On error nothing changes.
 
 # Safety
 `simulation` must be NULL or a live handle; every array NULL or readable
@@ -739,7 +1046,8 @@ Forces `fx, fy` (pN), torques (pN nm), velocities `vx, vy` (nm/ns) and
 angular velocities `omega` (1/ns) at the current state, arrays of `nb`
 doubles, and the free energy (eq. free_energy, pN) split into
 `*energy_hydrophobic` and `*energy_repulsion`. Forces and torques are
-those the hydrophobic stress and the repulsion apply to each particle;
+those the hydrophobic stress and the repulsion apply to each particle,
+plus the external ones (`janus_simulation_set_external_forces`);
 velocities are the rigid motion they cause (with the background flow).
 Computed if the state changed since the last step or call (then the next
 step reuses them).
@@ -797,10 +1105,12 @@ end
 The water order parameter `u` (eq. SL: `-rho^2 Lap u + u = 0` outside the
 particles, `u = g` on them) at the `m` targets `(tx[k], ty[k])` (nm),
 outside every particle, written to `u[k]`. Needs hydrophobic attraction
-switched on. Allocates temporarily.
+switched on. Allocates nothing.
 
-Errors: INVALID_PARAMETER (hydrophobic off, or a target inside a
-particle), NON_FINITE, NULL_POINTER; nothing is written on error.
+Errors: INVALID_PARAMETER (hydrophobic off, a target inside a particle
+or beyond `|t| <= 1e6` nm), NON_FINITE (a target, or a value that is not
+finite: then `u` is undefined; never returned with success),
+NULL_POINTER; nothing is written on any other error.
 
 # Safety
 `simulation` must be NULL or a live handle; `tx, ty` NULL or readable
@@ -818,9 +1128,11 @@ end
 The fluid velocity `(ux[k], uy[k])` (nm/ns) at the `m` targets
 `(tx[k], ty[k])`, background flow included; a target inside a particle
 gets that particle's rigid velocity. Needs hydrodynamics switched on.
-Allocates temporarily.
+Allocates nothing.
 
-Errors: INVALID_PARAMETER (hydrodynamics off), NON_FINITE, NULL_POINTER.
+Errors: INVALID_PARAMETER (hydrodynamics off, a target beyond
+`|t| <= 1e6` nm), NON_FINITE (a target, or a velocity that is not
+finite: never returned with success), NULL_POINTER.
 
 # Safety
 `simulation` must be NULL or a live handle; `tx, ty` NULL or readable

@@ -50,7 +50,18 @@ pub fn parse_scene(file: &str, text: &str) -> Result<Scene, SceneError> {
     }
     top.string("description")?;
     let particles = particles(Section::new(file, "particles", section("particles")?))?;
-    let params = physics(Section::new(file, "physics", section("physics")?))?;
+    let (params, external) = physics(Section::new(file, "physics", section("physics")?))?;
+    if !matches!(particles.initial, Initial::Checkpoint { .. }) {
+        // the kernel's ranges that join the physics to the particles
+        let (physics, p) = (
+            Section::new(file, "physics", section("physics")?),
+            Section::new(file, "particles", section("particles")?),
+        );
+        janus::params::screening(params.rho, &[particles.radius])
+            .map_err(|e| range_error(&physics, "rho", e))?;
+        janus::params::shifts(&[particles.b.unwrap_or(0.0)])
+            .map_err(|e| range_error(&p, "b", e))?;
+    }
     let effects = effects(Section::new(file, "effects", section("effects")?))?;
     let flow = flow(Section::new(file, "flow", section("flow")?))?;
     let (points, gmres, accuracy, refine) =
@@ -84,6 +95,7 @@ pub fn parse_scene(file: &str, text: &str) -> Result<Scene, SceneError> {
         name,
         particles,
         params,
+        external,
         effects,
         flow,
         points,
@@ -191,7 +203,8 @@ fn particles(s: Section) -> Result<ParticleSpec, SceneError> {
     })
 }
 
-fn physics(s: Section) -> Result<Params, SceneError> {
+/// The physical parameters and the constant external force and torque.
+fn physics(s: Section) -> Result<(Params, [f64; 3]), SceneError> {
     let d = Params::default();
     let modulus = s.finite("M", d.repulsion_modulus)?;
     if modulus < 0.0 {
@@ -204,8 +217,41 @@ fn physics(s: Section) -> Result<Params, SceneError> {
         repulsion_distance: s.positive("rho0", Some(d.repulsion_distance))?,
         mu: s.positive("mu", Some(d.mu))?,
     };
+    p.validate().map_err(|e| {
+        let key = match e {
+            janus::Error::OutOfRange {
+                what: "repulsion_modulus",
+                ..
+            } => "M",
+            janus::Error::OutOfRange {
+                what: "repulsion_distance",
+                ..
+            } => "rho0",
+            janus::Error::OutOfRange { what, .. } => what,
+            _ => "",
+        };
+        range_error(&s, key, e)
+    })?;
+    let external = [
+        s.finite("external_fx", 0.0)?,
+        s.finite("external_fy", 0.0)?,
+        s.finite("external_torque", 0.0)?,
+    ];
     s.finish()?;
-    Ok(p)
+    Ok((p, external))
+}
+
+/// The kernel's range error `e` as an error about `key` of section `s`.
+fn range_error(s: &Section, key: &str, e: janus::Error) -> SceneError {
+    match e {
+        janus::Error::OutOfRange {
+            what, value, range, ..
+        } if what == key => s.error(key, format!("must lie in {range}, found {value:e}")),
+        janus::Error::OutOfRange {
+            what, value, range, ..
+        } => s.error(key, format!("{what} must lie in {range}, found {value:e}")),
+        e => s.error(key, e),
+    }
 }
 
 fn effects(s: Section) -> Result<Effects, SceneError> {
@@ -229,6 +275,19 @@ fn flow(s: Section) -> Result<FlowSpec, SceneError> {
             length: s.positive("length", Some(2.0))?,
         },
     };
+    crate::setup::kernel_flow(f).validate().map_err(|e| {
+        let key = match e {
+            janus::Error::OutOfRange {
+                what: "shear rate", ..
+            } => "rate",
+            janus::Error::OutOfRange {
+                what: "Taylor-Green amplitude",
+                ..
+            } => "amplitude",
+            _ => "length",
+        };
+        range_error(&s, key, e)
+    })?;
     s.finish()?;
     Ok(f)
 }
@@ -295,6 +354,10 @@ fn numerics(s: Section) -> Result<(usize, GmresParams, Option<Accuracy>, bool), 
 
 fn run(s: Section) -> Result<RunSpec, SceneError> {
     let dt = s.positive("dt", Some(0.2))?;
+    if !(janus::step::TIME_STEPS.0..=janus::step::TIME_STEPS.1).contains(&dt) {
+        let range = janus::step::TIME_STEP_RANGE;
+        return Err(s.error("dt", format!("must lie in {range}, found {dt:e}")));
+    }
     let steps = match (s.number("steps")?, s.number("t_end")?) {
         (Some(_), Some(_)) => return Err(s.error("t_end", "give either steps or t_end, not both")),
         (None, None) => return Err(s.error("steps", "missing (give steps or t_end)")),
