@@ -99,10 +99,22 @@ pub fn compile(dir: &Path, src: &Path, exe: &str) -> PathBuf {
 
 /// `exe args` under valgrind: any memory error or leak fails.
 pub fn valgrind(exe: &Path, args: &[&str]) -> String {
+    run(valgrind_command(exe).args(args))
+}
+
+/// `exe` under valgrind, its arguments (and working directory) to be added:
+/// any memory error or leak fails the run. Full stacks (50 frames), so that
+/// the suppressions of `ffi-tests/valgrind.supp` can name outermost frames.
+pub fn valgrind_command(exe: &Path) -> Command {
     let supp = root().join("ffi-tests/valgrind.supp");
-    run(Command::new("valgrind")
-        .args(["-q", "--error-exitcode=1", "--leak-check=full"])
-        .arg(format!("--suppressions={}", supp.display()))
-        .arg(exe)
-        .args(args))
+    let mut cmd = Command::new("valgrind");
+    cmd.args([
+        "-q",
+        "--error-exitcode=1",
+        "--leak-check=full",
+        "--num-callers=50",
+    ])
+    .arg(format!("--suppressions={}", supp.display()))
+    .arg(exe);
+    cmd
 }
