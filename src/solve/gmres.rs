@@ -131,7 +131,8 @@ pub fn gmres_scratch(dim: usize, restart: usize) -> usize {
 /// During the solve: `NoConvergence` with the true relative residual when
 /// `max_iters` inner iterations did not reach `tol` (`x` holds the last
 /// iterate), `NonFinite { what: "A x", .. }` when the operator returns a
-/// non-finite value (`x` holds the last finite iterate), `NonFinite { what:
+/// non-finite value (`x` holds the last finite iterate: the initial guess
+/// as given, bit for bit, when the first product fails), `NonFinite { what:
 /// "GMRES solution x", .. }` when the solution exceeds `f64::MAX`.
 ///
 /// `b = 0` (every entry zero) gives `x = 0` after no iterations. Allocates
@@ -158,6 +159,9 @@ pub fn gmres(
             what: "GMRES initial guess x too large beside the right-hand side (|x| / max |b| beyond about 1e308)",
         });
     }
+    if k != 0 && x.iter().any(|&v| libm::scalbn(libm::scalbn(v, -k), k) != v) {
+        initial_product(op, k, x, work)?;
+    }
     scale_by_power_of_two(x, -k);
     let result = iterate(op, b, k, x, params, work);
     scale_by_power_of_two(x, k);
@@ -167,6 +171,25 @@ pub fn gmres(
             index,
         }),
         _ => result,
+    }
+}
+
+/// Checks `A (x / 2^k)` for finiteness in `work` (at least `2 n` long),
+/// leaving `x` alone. Needed when scaling `x` by `2^-k` rounds some of its
+/// entries (subnormal results): scaling back would not restore the caller's
+/// guess, so a first product that is not finite must be found before `x` is
+/// touched (`NonFinite { what: "A x", .. }` with `x` as given).
+fn initial_product(op: &mut dyn LinOp, k: i32, x: &[f64], work: &mut [f64]) -> Result<(), Error> {
+    let n = x.len();
+    let (product, rest) = work.split_at_mut(n);
+    let scaled = &mut rest[..n];
+    for (s, &v) in scaled.iter_mut().zip(x) {
+        *s = libm::scalbn(v, -k);
+    }
+    op.apply(product, scaled);
+    match first_non_finite(product) {
+        Some(index) => Err(Error::NonFinite { what: "A x", index }),
+        None => Ok(()),
     }
 }
 
@@ -810,6 +833,36 @@ mod tests {
             })
         );
         assert!(x.iter().all(|t| t.is_finite()));
+    }
+
+    /// Found by the C ABI's fuzz: a right-hand side near `f64::MAX` (scaled
+    /// by `2^-1023`) turned the initial guess's entries of order one
+    /// subnormal, and a non-finite first product returned them scaled back,
+    /// rounded: the failed call changed `x`.
+    #[test]
+    fn a_failed_first_product_leaves_a_scaled_guess_as_given() {
+        let n = 3;
+        let mut op = FnOp {
+            dim: n,
+            f: |out: &mut [f64], _: &[f64]| out.fill(f64::NAN),
+        };
+        let b = [1e-12, 1.5e308, -8.7e307];
+        let x0 = [0.0, -0.8978897019088781, 0.4542889781152284];
+        assert_ne!(libm::scalbn(libm::scalbn(x0[1], -1023), 1023), x0[1]);
+        let mut x = x0;
+        let mut work = vec![0.0; gmres_scratch(n, 1)];
+        let params = GmresParams {
+            restart: 1,
+            ..GmresParams::default()
+        };
+        assert_eq!(
+            gmres(&mut op, &b, &mut x, &params, &mut work),
+            Err(Error::NonFinite {
+                what: "A x",
+                index: 0
+            })
+        );
+        assert_eq!(x.map(f64::to_bits), x0.map(f64::to_bits));
     }
 
     #[test]
