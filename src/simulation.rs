@@ -564,8 +564,8 @@ impl Simulation {
 
     /// Replaces the state (e.g. from a checkpoint). Checked first: lengths,
     /// finite values within their ranges (`Disks::validate`), no overlap, a
-    /// previous `dt` within [`crate::step::TIME_STEPS`]; on error nothing
-    /// changes.
+    /// step count within [`crate::step::STEP_COUNT_MAX`], a previous `dt`
+    /// within [`crate::step::TIME_STEPS`]; on error nothing changes.
     pub fn set_state(&mut self, state: &State) -> Result<(), Error> {
         self.set_state_view(state.view())
     }
@@ -583,6 +583,7 @@ impl Simulation {
             radius: &self.radius,
         };
         disks.validate()?;
+        crate::step::step_count(state.steps)?;
         if !state.time.is_finite() {
             return Err(Error::NonFinite {
                 what: "time",

@@ -14,6 +14,8 @@
 //!
 //! - every force, torque, velocity and energy of the stages is finite (else
 //!   `NonFinite` naming it: never returned by `dynamics` either);
+//! - the step count stays within [`STEP_COUNT_MAX`] (else `OutOfRange`,
+//!   before anything is computed);
 //! - `dt` lies in [`TIME_STEPS`] and, after a first step, `dt / dt_prev` is at
 //!   most [`crate::timestep::MAX_STEP_RATIO`] (else `OutOfRange`);
 //! - every new position and angle is finite and within
@@ -45,6 +47,29 @@ use crate::{Error, Params};
 pub const TIME_STEPS: (f64, f64) = (1e-6, 1e6);
 /// [`TIME_STEPS`] in words, for errors.
 pub const TIME_STEP_RANGE: &str = "[1e-6, 1e6] ns";
+
+/// The largest step count a state may hold: `2^53`, the largest up to which
+/// every count is exact as a double (as tables and JSON readers hold it).
+/// `Simulation::set_state` refuses more, and a step that would count past it
+/// is refused (`OutOfRange` naming `steps`); a run reaches it after 285
+/// years of one step per microsecond. (The C ABI's `int64_t steps` wrapped
+/// negative past `2^63 - 1`.)
+pub const STEP_COUNT_MAX: u64 = 1 << 53;
+/// `[0, STEP_COUNT_MAX]` in words, for errors.
+pub const STEP_COUNT_RANGE: &str = "[0, 2^53]";
+
+/// `OutOfRange` naming `steps` when `steps` exceeds [`STEP_COUNT_MAX`].
+pub(crate) fn step_count(steps: u64) -> Result<(), Error> {
+    match steps <= STEP_COUNT_MAX {
+        true => Ok(()),
+        false => Err(Error::OutOfRange {
+            what: "steps",
+            index: 0,
+            value: steps as f64,
+            range: STEP_COUNT_RANGE,
+        }),
+    }
+}
 
 /// Iterations and final relative residual of one GMRES solve.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -142,6 +167,7 @@ impl Simulation {
     ) -> Result<StepReport, Error> {
         positive("dt", dt)?;
         within("dt", 0, dt, TIME_STEPS, TIME_STEP_RANGE)?;
+        step_count(self.state.steps.saturating_add(1))?;
         let mut report = match self.fresh {
             true => self.last_report,
             false => self.compute(clock)?,

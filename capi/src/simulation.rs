@@ -633,7 +633,8 @@ pub unsafe extern "C" fn janus_simulation_refine(
 ///
 /// Errors: NON_FINITE or NON_POSITIVE (`dt`), NON_FINITE (a computed force,
 /// velocity or energy that is not finite), INVALID_PARAMETER (`dt` or
-/// `dt / dt_prev` out of range, a coordinate leaving its range),
+/// `dt / dt_prev` out of range, a coordinate leaving its range, the step
+/// count passing 2^53),
 /// NO_CONVERGENCE, OVERLAP (the step would make particles overlap, or move
 /// them through each other: retry with a smaller `dt`), BAD_STRUCT_SIZE.
 /// On error the state is exactly as before.
@@ -737,10 +738,12 @@ pub unsafe extern "C" fn janus_simulation_get_state(
 /// `has_previous` 0 the next step is forward Euler and `previous_dt`,
 /// `previous_vx, previous_vy, previous_omega` are ignored (they may be NULL).
 ///
-/// Errors: NULL_POINTER, INVALID_PARAMETER (`steps < 0`, a coordinate or
-/// `previous_dt` outside its range: see `janus_simulation_create` and
-/// `janus_simulation_step`), NON_FINITE, NON_POSITIVE (`previous_dt`),
-/// OVERLAP. On error nothing changes.
+/// Errors: NULL_POINTER, INVALID_PARAMETER (`steps` outside [0, 2^53] (a
+/// count exact as a double, which a run never reaches; the step that would
+/// count past it is refused too), a coordinate or `previous_dt` outside its
+/// range: see `janus_simulation_create` and `janus_simulation_step`),
+/// NON_FINITE, NON_POSITIVE (`previous_dt`), OVERLAP. On error nothing
+/// changes.
 ///
 /// # Safety
 /// `simulation` must be NULL or a live handle; every array NULL or readable

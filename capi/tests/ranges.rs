@@ -155,6 +155,56 @@ fn bad_time_steps_are_refused_and_the_run_goes_on() {
     unsafe { janus_simulation_free(sim) };
 }
 
+/// Sets the state of `sim` to its own with the step count `steps`.
+fn set_steps(sim: *mut janus_simulation, steps: i64) -> janus_status {
+    let s = state(sim);
+    unsafe {
+        janus_simulation_set_state(
+            sim,
+            s[0],
+            steps,
+            s[3..].as_ptr(),
+            s[6..].as_ptr(),
+            s[9..].as_ptr(),
+            0,
+            0.0,
+            null_mut(),
+            null_mut(),
+            null_mut(),
+        )
+    }
+}
+
+/// Found by the fuzz: `set_state` accepted `steps = INT64_MAX`, and the
+/// next step's counter wrapped negative. Counts beyond 2^53 are refused
+/// naming `steps`, the state unchanged; at 2^53 the state is accepted and
+/// the step that would count past it refused, the state unchanged.
+#[test]
+fn step_counts_beyond_two_to_the_53_are_refused() {
+    let sim = create(&options(1, true));
+    step(sim);
+    let before = state(sim);
+    for steps in [i64::MAX, i64::MAX - 1, (1 << 53) + 1] {
+        refused(
+            set_steps(sim, steps),
+            janus_status::InvalidParameter,
+            "steps",
+        );
+        assert_bits(&state(sim), &before);
+    }
+    assert_eq!(set_steps(sim, 1 << 53), janus_status::Ok);
+    let at_max = state(sim);
+    assert_eq!(at_max[1], (1u64 << 53) as f64);
+    let s = unsafe { janus_simulation_step(sim, 0.01, null_mut()) };
+    refused(s, janus_status::InvalidParameter, "steps");
+    assert!(last_error().contains("2^53"), "{}", last_error());
+    assert_bits(&state(sim), &at_max);
+    assert_eq!(set_steps(sim, (1 << 53) - 1), janus_status::Ok);
+    step(sim);
+    assert_eq!(state(sim)[1], (1u64 << 53) as f64);
+    unsafe { janus_simulation_free(sim) };
+}
+
 /// The fluid velocity at a target of 1.7e308 was NaN with OK.
 #[test]
 fn field_targets_beyond_the_coordinate_range_are_refused() {
@@ -247,8 +297,8 @@ unsafe extern "C" fn diagonal(n: i64, x: *const f64, y: *mut f64, _user: *mut c_
 /// Runs `janus_gmres` on the diagonal operator for `b`, from `x = 0`.
 fn solve(b: &[f64], tol: f64) -> (janus_status, Vec<f64>, janus_gmres_info) {
     let n = b.len() as i64;
-    let mut p: janus_gmres_params = unsafe { std::mem::zeroed() };
-    let mut info: janus_gmres_info = unsafe { std::mem::zeroed() };
+    let mut p: janus_gmres_params = sized();
+    let mut info: janus_gmres_info = sized();
     unsafe {
         assert_eq!(janus_gmres_params_default(&mut p), janus_status::Ok);
         assert_eq!(janus_gmres_info_default(&mut info), janus_status::Ok);
