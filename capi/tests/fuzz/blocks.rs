@@ -6,7 +6,7 @@
 //! tolerance.
 
 use core::ffi::c_void;
-use core::mem::size_of;
+use core::mem::{offset_of, size_of};
 use std::ffi::CStr;
 use std::ptr::null_mut;
 
@@ -15,6 +15,7 @@ use janus::*;
 
 use super::draw::{Draw, HOSTILE_COUNTS, NON_POSITIVE_COUNTS};
 use super::findings::{finite, Call, Tally, Violation};
+use super::handle::{OPTIONS_PREFIXES, PARAMS_PREFIXES};
 
 /// At most this many disks in a layer potential.
 const DISKS: usize = 3;
@@ -223,6 +224,7 @@ fn gmres_solve(d: &mut Draw, t: &mut Tally) {
     let x0 = d.reals_sparse("x", &x0);
     let mut x = x0.clone();
     let mut p: janus_gmres_params = unsafe { std::mem::zeroed() };
+    p.struct_size = size_of::<janus_gmres_params>();
     unsafe { janus_gmres_params_default(&mut p) };
     p.struct_size = d.struct_size("params.struct_size", size_of::<janus_gmres_params>(), &[16]);
     p.tol = d.real_of("params.tol", &[1e-13, 1e-10, 1e-6]);
@@ -238,6 +240,7 @@ fn gmres_solve(d: &mut Draw, t: &mut Tally) {
     );
     let mut work = vec![0.0; needed + 8];
     let mut info: janus_gmres_info = unsafe { std::mem::zeroed() };
+    info.struct_size = size_of::<janus_gmres_info>();
     unsafe { janus_gmres_info_default(&mut info) };
     info.struct_size = d.struct_size("info.struct_size", size_of::<janus_gmres_info>(), &[16]);
     let matvec: janus_matvec_fn = match d.hostile("matvec pointer") {
@@ -347,17 +350,41 @@ fn adams_bashforth(d: &mut Draw, t: &mut Tally) {
 }
 
 /// Each `*_default` (on a struct, or NULL), a status message, and the last
-/// error into a drawn buffer.
+/// error into a drawn buffer. ABI 2: `*_default` reads the caller's
+/// `struct_size`; a valid one (the struct's size or an older prefix's) gets
+/// exactly that prefix of the defaults written, every other byte kept; any
+/// other size is BAD_STRUCT_SIZE with nothing written.
 fn defaults_and_messages(d: &mut Draw, t: &mut Tally) {
     macro_rules! default_of {
-        ($t:ty, $f:ident) => {{
-            let mut v: $t = unsafe { std::mem::zeroed() };
-            let p = d.pointer(stringify!($f), &mut v as *mut $t);
-            let c = call(d, stringify!($f), format!("NULL: {}", p.is_null()));
+        ($t:ty, $f:ident, $prefixes:expr) => {{
+            const SIZE: usize = size_of::<$t>();
+            // The defaults, from a struct of this library's size.
+            let mut full = [0u8; SIZE];
+            full[..8].copy_from_slice(&SIZE.to_ne_bytes());
+            let status = unsafe { $f(full.as_mut_ptr().cast::<$t>()) };
+            assert_eq!(status, janus_status::Ok);
+            // The caller's struct: a pattern, then its drawn size.
+            let size = d.struct_size(concat!(stringify!($t), ".struct_size"), SIZE, $prefixes);
+            let mut v = [0xa5u8; SIZE];
+            v[..8].copy_from_slice(&size.to_ne_bytes());
+            let before = v;
+            let p = d.pointer(stringify!($f), v.as_mut_ptr().cast::<$t>());
+            let c = call(
+                d,
+                stringify!($f),
+                format!("struct_size {size}, NULL: {}", p.is_null()),
+            );
             let status = t.call(&c, || unsafe { $f(p) });
-            let wrong = match p.is_null() {
-                true => status != janus_status::NullPointer,
-                false => status != janus_status::Ok || v.struct_size != size_of::<$t>(),
+            let valid = size == SIZE || $prefixes.contains(&size);
+            let wrong = match (p.is_null(), valid) {
+                (true, _) => status != janus_status::NullPointer || v != before,
+                (false, false) => status != janus_status::BadStructSize || v != before,
+                (false, true) => {
+                    status != janus_status::Ok
+                        || v[..8] != before[..8]
+                        || v[8..size] != full[8..size]
+                        || v[size..] != before[size..]
+                }
             };
             if wrong {
                 t.flag(&c, Violation::WrongResult);
@@ -365,12 +392,24 @@ fn defaults_and_messages(d: &mut Draw, t: &mut Tally) {
         }};
     }
     match d.below(7) {
-        0 => default_of!(janus_params, janus_params_default),
-        1 => default_of!(janus_options, janus_options_default),
-        2 => default_of!(janus_gmres_params, janus_gmres_params_default),
-        3 => default_of!(janus_gmres_info, janus_gmres_info_default),
-        4 => default_of!(janus_step_report, janus_step_report_default),
-        5 => default_of!(janus_diagnostics, janus_diagnostics_default),
+        0 => default_of!(janus_params, janus_params_default, &PARAMS_PREFIXES),
+        1 => default_of!(janus_options, janus_options_default, &OPTIONS_PREFIXES),
+        2 => default_of!(
+            janus_gmres_params,
+            janus_gmres_params_default,
+            &[offset_of!(janus_gmres_params, restart)]
+        ),
+        3 => default_of!(janus_gmres_info, janus_gmres_info_default, &[16]),
+        4 => default_of!(
+            janus_step_report,
+            janus_step_report_default,
+            &[offset_of!(janus_step_report, seconds_hydrophobic)]
+        ),
+        5 => default_of!(
+            janus_diagnostics,
+            janus_diagnostics_default,
+            &[offset_of!(janus_diagnostics, closest_gap)]
+        ),
         _ => {
             let status = d.pick(&[0, 3, 13, 14, -1, i32::MIN, i32::MAX]);
             let text = unsafe { CStr::from_ptr(janus_status_message(status)) };

@@ -45,42 +45,17 @@ pub enum Violation {
 /// beyond this bound is a hang in the making, not a slow machine.
 pub const CALL_TIME_BOUND: Duration = Duration::from_secs(20);
 
-/// Inputs the generator keeps out because, on today's code, they take the
-/// test process down or do not return (a crash or a hang cannot be collected
-/// as a finding).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Guard {
-    /// A radius `c > 1e5 rho` (a screening length near 0, or a huge
-    /// radius): the first step loops about `2 c / rho` times.
-    TinyRho,
-    /// `janus_simulation_workspace_size` with `nb > 64` (it builds the
-    /// simulation it measures: `nb = 2^40` aborts the process).
-    HugeSizeQuery,
-    /// `options.threads > 4` (100 000 threads: creation does not return).
-    HugeThreads,
-}
-
-/// What a known open defect does to the fuzz.
-#[derive(Debug, Clone, Copy)]
-pub enum Rule {
-    /// The generator keeps these inputs out.
-    Avoid(Guard),
-    /// A finding of this kind, at an entry whose name starts with `entry`,
-    /// when one of `parameters` was drawn hostile (any input if empty), is
-    /// tolerated.
-    Tolerate {
-        entry: &'static str,
-        violation: Violation,
-        parameters: &'static [&'static str],
-    },
-}
-
-/// A known open defect: the item of issue 11, what it is, and its rule.
+/// A known open defect: the item of issue 11 (or where it was found),
+/// what it is, and the findings it tolerates: those of `violation` at an
+/// entry whose name starts with `entry`, when one of `parameters` was drawn
+/// hostile (any input if empty).
 #[derive(Debug, Clone, Copy)]
 pub struct Known {
     pub item: &'static str,
     pub what: &'static str,
-    pub rule: Rule,
+    pub entry: &'static str,
+    pub violation: Violation,
+    pub parameters: &'static [&'static str],
 }
 
 /// One call about to be made: its entry, the parameters drawn hostile, and
@@ -103,20 +78,10 @@ pub struct Finding {
 }
 
 impl Finding {
-    fn matches(&self, rule: &Rule) -> bool {
-        match *rule {
-            Rule::Avoid(_) => false,
-            Rule::Tolerate {
-                entry,
-                violation,
-                parameters,
-            } => {
-                self.entry.starts_with(entry)
-                    && violation == self.violation
-                    && (parameters.is_empty()
-                        || parameters.iter().any(|p| self.hostile.contains(p)))
-            }
-        }
+    fn matches(&self, k: &Known) -> bool {
+        self.entry.starts_with(k.entry)
+            && k.violation == self.violation
+            && (k.parameters.is_empty() || k.parameters.iter().any(|p| self.hostile.contains(p)))
     }
 }
 
@@ -128,8 +93,6 @@ pub struct Tally {
     pub findings: Vec<Finding>,
     /// Per known defect (its index): tolerated findings and the first one.
     tolerated: BTreeMap<usize, (u64, Finding)>,
-    /// Per known defect (its index): inputs kept out.
-    avoided: BTreeMap<usize, u64>,
     slowest: (Duration, &'static str),
     /// Calls per entry.
     by_entry: BTreeMap<&'static str, u64>,
@@ -143,22 +106,9 @@ impl Tally {
             calls: 0,
             findings: Vec::new(),
             tolerated: BTreeMap::new(),
-            avoided: BTreeMap::new(),
             slowest: (Duration::ZERO, ""),
             by_entry: BTreeMap::new(),
         }
-    }
-
-    /// True (and counted) when the known defects keep `guard` out.
-    pub fn avoids(&mut self, guard: Guard) -> bool {
-        let known = self
-            .known
-            .iter()
-            .position(|k| matches!(k.rule, Rule::Avoid(g) if g == guard));
-        if let Some(k) = known {
-            *self.avoided.entry(k).or_default() += 1;
-        }
-        known.is_some()
     }
 
     /// Makes the call `f` described by `call`: counts and times it, and
@@ -209,13 +159,13 @@ impl Tally {
 
     /// Records a broken invariant: tolerated if a known defect matches it.
     fn record(&mut self, finding: Finding) {
-        match self.known.iter().position(|k| finding.matches(&k.rule)) {
+        match self.known.iter().position(|k| finding.matches(k)) {
             Some(k) => self.tolerated.entry(k).or_insert((0, finding)).0 += 1,
             None => self.findings.push(finding),
         }
     }
 
-    /// The summary: counts, findings, what was tolerated and avoided.
+    /// The summary: counts, findings, and what was tolerated.
     pub fn report(&self, name: &str) -> String {
         let mut s = String::new();
         let tolerated: u64 = self.tolerated.values().map(|t| t.0).sum();
@@ -242,26 +192,16 @@ impl Tally {
             );
         }
         for (i, k) in self.known.iter().enumerate() {
-            match (self.tolerated.get(&i), self.avoided.get(&i)) {
-                (Some((n, f)), _) => {
-                    let _ = writeln!(
-                        s,
-                        "  tolerated (issue 11 item {}, {}): {n} x {:?} in {}, e.g. {}",
-                        k.item,
-                        k.what,
-                        f.violation,
-                        f.entry,
-                        f.input.chars().take(240).collect::<String>()
-                    );
-                }
-                (None, Some(n)) => {
-                    let _ = writeln!(
-                        s,
-                        "  avoided (issue 11 item {}, {}): {n} inputs kept out",
-                        k.item, k.what
-                    );
-                }
-                (None, None) => {}
+            if let Some((n, f)) = self.tolerated.get(&i) {
+                let _ = writeln!(
+                    s,
+                    "  tolerated (issue 11 item {}, {}): {n} x {:?} in {}, e.g. {}",
+                    k.item,
+                    k.what,
+                    f.violation,
+                    f.entry,
+                    f.input.chars().take(240).collect::<String>()
+                );
             }
         }
         s

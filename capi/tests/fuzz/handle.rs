@@ -13,7 +13,7 @@ use std::ptr::null_mut;
 use janus::*;
 
 use super::draw::{Draw, HOSTILE_COUNTS, NON_POSITIVE_COUNTS};
-use super::findings::{finite, Call, Guard, Tally, Violation};
+use super::findings::{finite, Call, Tally, Violation};
 
 /// Particle arrays hold this many particles; a drawn `nb` never exceeds it.
 const CAPACITY: usize = 4;
@@ -26,13 +26,13 @@ const TARGETS: usize = 3;
 const UNWRITTEN: u64 = 0x7ff4_dead_beef_cafe;
 
 /// The older prefixes of `janus_params` (valid `struct_size` values).
-const PARAMS_PREFIXES: [usize; 2] = [
+pub const PARAMS_PREFIXES: [usize; 2] = [
     offset_of!(janus_params, gamma),
     offset_of!(janus_params, mu),
 ];
 
 /// The older prefixes of `janus_options`.
-const OPTIONS_PREFIXES: [usize; 4] = [
+pub const OPTIONS_PREFIXES: [usize; 4] = [
     offset_of!(janus_options, flow),
     offset_of!(janus_options, threads),
     offset_of!(janus_options, tolerance),
@@ -85,9 +85,11 @@ struct Recipe {
 }
 
 impl Recipe {
-    fn draw(d: &mut Draw, t: &mut Tally) -> Recipe {
+    fn draw(d: &mut Draw) -> Recipe {
         let mut p: janus_params = unsafe { std::mem::zeroed() };
         let mut o: janus_options = unsafe { std::mem::zeroed() };
+        p.struct_size = size_of::<janus_params>();
+        o.struct_size = size_of::<janus_options>();
         unsafe {
             janus_params_default(&mut p);
             janus_options_default(&mut o);
@@ -143,11 +145,8 @@ impl Recipe {
         o.threads = d.int(
             "options.threads",
             &[1, 1, 2, 0],
-            &[-1, i64::MIN, 100_000, i64::MAX],
+            &[-1, i64::MIN, 257, 100_000, i64::MAX],
         );
-        if o.threads > 4 && t.avoids(Guard::HugeThreads) {
-            o.threads = 1;
-        }
         o.series_tol = d.real_of("options.series_tol", &[1e-17, 1e-12]);
         o.tolerance = d.real_of("options.tolerance", &[0.0, 0.0, 0.0, 1e-2, 1e-4, 1e-6]);
         o.design_gap = d.real("options.design_gap", 0.0);
@@ -166,17 +165,6 @@ impl Recipe {
                 arrays[k].push(d.real(name, valid[k]));
             }
         }
-        // The force stage loops about 2 c / rho times.
-        let radius = &mut arrays[4];
-        let rho = p.rho;
-        let slow = |c: &f64| c.is_finite() && *c > 0.0 && *c > 1e5 * rho;
-        if p.rho > 0.0 && radius.iter().any(slow) && t.avoids(Guard::TinyRho) {
-            p.rho = 5.0;
-            radius
-                .iter_mut()
-                .filter(|c| slow(c))
-                .for_each(|c| *c = 1.25);
-        }
         Recipe {
             params: p,
             options: o,
@@ -186,19 +174,82 @@ impl Recipe {
         }
     }
 
-    /// The parameter of an OK creation that issue 11 says must be refused.
+    /// The first parameter of an OK creation outside its documented range
+    /// (the header's `janus_params`, `janus_options` and
+    /// `janus_simulation_create`): such a creation must have failed. A field
+    /// beyond the caller's `struct_size` is not read (it takes its default).
     fn out_of_range(&self) -> Option<&'static str> {
         let (p, o) = (&self.params, &self.options);
         let nb = self.nb.clamp(0, CAPACITY as i64) as usize;
-        if o.tolerance == 0.0 && o.gmres_tol >= 1.0 {
-            Some("options.gmres_tol")
-        } else if self.arrays[3][..nb].iter().any(|b| b.abs() >= 1e154) {
-            Some("b")
-        } else if p.mu <= 1e-300 {
-            Some("params.mu")
-        } else {
-            None
-        }
+        let [x, y, theta, b, radius] = self.arrays.each_ref().map(|a| &a[..nb]);
+        let in_p = |offset: usize| offset < p.struct_size;
+        let in_o = |offset: usize| offset < o.struct_size;
+        let within = |v: f64, lo: f64, hi: f64| (lo..=hi).contains(&v);
+        let all_within = |a: &[f64], lo, hi| a.iter().all(|&v| within(v, lo, hi));
+        let tolerance = match in_o(offset_of!(janus_options, tolerance)) {
+            true => o.tolerance,
+            false => 0.0,
+        };
+        let flow = match in_o(offset_of!(janus_options, flow)) {
+            true => o.flow,
+            false => 0,
+        };
+        let (small, large) = radius
+            .iter()
+            .fold((f64::INFINITY, 0.0f64), |(s, l), &c| (s.min(c), l.max(c)));
+        let ranges = [
+            ("x", all_within(x, -1e6, 1e6)),
+            ("y", all_within(y, -1e6, 1e6)),
+            ("theta", all_within(theta, -1e6, 1e6)),
+            ("b", all_within(b, -1e3, 1e3)),
+            (
+                "radius",
+                all_within(radius, 1e-3, 1e3) && large <= 10.0 * small,
+            ),
+            (
+                "params.rho",
+                radius.iter().all(|c| within(p.rho / c, 1e-4, 1e6)),
+            ),
+            (
+                "params.gamma",
+                !in_p(offset_of!(janus_params, gamma)) || p.gamma > 0.0 && p.gamma <= 1e6,
+            ),
+            (
+                "params.repulsion_modulus",
+                !in_p(offset_of!(janus_params, repulsion_modulus))
+                    || within(p.repulsion_modulus, 0.0, 1e6),
+            ),
+            (
+                "params.repulsion_distance",
+                !in_p(offset_of!(janus_params, repulsion_distance))
+                    || within(p.repulsion_distance, 1e-3, 1e3),
+            ),
+            (
+                "params.mu",
+                !in_p(offset_of!(janus_params, mu)) || within(p.mu, 1e-6, 1e6),
+            ),
+            (
+                "options.gmres_tol",
+                tolerance > 0.0 || o.gmres_tol > 0.0 && o.gmres_tol < 1.0,
+            ),
+            (
+                "options.threads",
+                !in_o(offset_of!(janus_options, threads)) || within(o.threads as f64, 0.0, 256.0),
+            ),
+            (
+                "options.shear_rate",
+                flow != 1 || within(o.shear_rate, -1e6, 1e6),
+            ),
+            (
+                "options.taylor_green_amplitude",
+                flow != 2 || within(o.taylor_green_amplitude, -1e6, 1e6),
+            ),
+            (
+                "options.taylor_green_length",
+                flow != 2 || within(o.taylor_green_length, 1e-3, 1e6),
+            ),
+        ];
+        ranges.iter().find(|r| !r.1).map(|r| r.0)
     }
 
     fn describe(&self) -> String {
@@ -310,7 +361,7 @@ fn untouched(v: &[f64]) -> bool {
 /// One fuzz input: a creation, and if it succeeds, a sequence of calls on
 /// the handle, then its release.
 pub fn run(d: &mut Draw, t: &mut Tally) {
-    let recipe = Recipe::draw(d, t);
+    let recipe = Recipe::draw(d);
     let hostile = d.take_hostile();
     let Some(mut h) = create(d, t, recipe, hostile) else {
         return;
@@ -435,9 +486,6 @@ fn size_query(
             1 << 61,
             i64::MAX,
         ]);
-        if nb > 64 && t.avoids(Guard::HugeSizeQuery) {
-            nb = recipe.nb;
-        }
     }
     let mut bytes = usize::MAX;
     let bytes_ptr = d.pointer("bytes", &mut bytes as *mut usize);
@@ -456,6 +504,12 @@ fn size_query(
         if bytes != usize::MAX {
             t.flag(&call, Violation::ChangedOnError);
         }
+        return None;
+    }
+    // Every particle takes more than 8 bytes: beyond 2^61 of them the size
+    // overflows `size_t` (OUT_OF_MEMORY).
+    if nb >= 1 << 61 {
+        t.flag(&call, Violation::WrongResult);
         return None;
     }
     // At most four particles of at most 1024 points: far below a gigabyte.
@@ -599,8 +653,10 @@ fn operate(d: &mut Draw, t: &mut Tally, h: &mut Handle) -> bool {
             input: format!("during {}: {}", o.call.entry, o.call.input),
         };
         t.count(c.entry);
-        if inner == janus_status::Panic {
-            t.flag(&c, Violation::Panic);
+        match inner {
+            janus_status::Reentrant => {}
+            janus_status::Panic => t.flag(&c, Violation::Panic),
+            _ => t.flag(&c, Violation::WrongResult),
         }
     }
     if o.status == janus_status::Panic {
@@ -660,6 +716,7 @@ fn step(d: &mut Draw, t: &mut Tally, h: &Handle, sim: *mut janus_simulation) -> 
     let dt = d.real_in("dt", 0.001, 0.05);
     let valid_dt = !d.drew_hostile("dt");
     let mut report: janus_step_report = unsafe { std::mem::zeroed() };
+    report.struct_size = size_of::<janus_step_report>();
     unsafe { janus_step_report_default(&mut report) };
     let u = f64::from_bits(UNWRITTEN);
     (report.hydrophobic_residual, report.mobility_residual) = (u, u);
@@ -744,8 +801,8 @@ fn set_state(
         .collect();
     let steps = d.int(
         "set_state.steps",
-        &[now.counts[0], 0, 5],
-        &[-1, i64::MIN, i64::MAX],
+        &[now.counts[0], 0, 5, 1 << 53],
+        &[-1, i64::MIN, i64::MAX, (1 << 53) + 1],
     );
     let has = d.int("set_state.has_previous", &[0, 1], &[2, -1, i64::MIN]);
     let p: Vec<*const f64> = arrays
@@ -810,6 +867,7 @@ fn dynamics(d: &mut Draw, t: &mut Tally, h: &Handle, sim: *mut janus_simulation)
 /// `janus_simulation_diagnostics` with a drawn struct size.
 fn diagnostics(d: &mut Draw, t: &mut Tally, h: &Handle, sim: *mut janus_simulation) -> Outcome {
     let mut g: janus_diagnostics = unsafe { std::mem::zeroed() };
+    g.struct_size = size_of::<janus_diagnostics>();
     unsafe { janus_diagnostics_default(&mut g) };
     let u = f64::from_bits(UNWRITTEN);
     (
