@@ -289,7 +289,10 @@ pub unsafe extern "C" fn janus_gmres_workspace_size(
 /// largest `|b_i|`, which only a right-hand side below 2^-200 can meet),
 /// NON_FINITE (the right-hand
 /// side `b`, the initial guess `x`, `A x`, or a solution beyond `DBL_MAX`),
-/// NO_CONVERGENCE.
+/// NO_CONVERGENCE. On an error `x` is as given, bit for bit, unless the
+/// iteration had begun: NO_CONVERGENCE and a non-finite `A x` after the
+/// first product leave the last finite iterate, a solution beyond
+/// `DBL_MAX` the overflowed one.
 ///
 /// # Safety
 /// `b` must be readable and `x` writable for `n` doubles, `work` writable
