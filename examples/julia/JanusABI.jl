@@ -485,7 +485,10 @@ BUFFER_TOO_SMALL, INVALID_PARAMETER (tolerance outside (0, 1), restart,
 largest `|b_i|`, which only a right-hand side below 2^-200 can meet),
 NON_FINITE (the right-hand
 side `b`, the initial guess `x`, `A x`, or a solution beyond `DBL_MAX`),
-NO_CONVERGENCE.
+NO_CONVERGENCE. On an error `x` is as given, bit for bit, unless the
+iteration had begun: NO_CONVERGENCE and a non-finite `A x` after the
+first product leave the last finite iterate, a solution beyond
+`DBL_MAX` the overflowed one.
 
 # Safety
 `b` must be readable and `x` writable for `n` doubles, `work` writable
@@ -739,7 +742,8 @@ step.
 
 Errors: NON_FINITE or NON_POSITIVE (`dt`), NON_FINITE (a computed force,
 velocity or energy that is not finite), INVALID_PARAMETER (`dt` or
-`dt / dt_prev` out of range, a coordinate leaving its range),
+`dt / dt_prev` out of range, a coordinate leaving its range, the step
+count passing 2^53),
 NO_CONVERGENCE, OVERLAP (the step would make particles overlap, or move
 them through each other: retry with a smaller `dt`), BAD_STRUCT_SIZE.
 On error the state is exactly as before.
@@ -783,10 +787,12 @@ Replaces the state (for example from a checkpoint written with
 `has_previous` 0 the next step is forward Euler and `previous_dt`,
 `previous_vx, previous_vy, previous_omega` are ignored (they may be NULL).
 
-Errors: NULL_POINTER, INVALID_PARAMETER (`steps < 0`, a coordinate or
-`previous_dt` outside its range: see `janus_simulation_create` and
-`janus_simulation_step`), NON_FINITE, NON_POSITIVE (`previous_dt`),
-OVERLAP. On error nothing changes.
+Errors: NULL_POINTER, INVALID_PARAMETER (`steps` outside [0, 2^53] (a
+count exact as a double, which a run never reaches; the step that would
+count past it is refused too), a coordinate or `previous_dt` outside its
+range: see `janus_simulation_create` and `janus_simulation_step`),
+NON_FINITE, NON_POSITIVE (`previous_dt`), OVERLAP. On error nothing
+changes.
 
 # Safety
 `simulation` must be NULL or a live handle; every array NULL or readable
