@@ -42,7 +42,7 @@ const INPUT_TIME_BOUND: Duration = Duration::from_secs(20);
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Violation {
     Panic,
-    /// A TOML syntax error without its line.
+    /// A TOML syntax error that does not start with `file:LINE:COLUMN:`.
     SyntaxErrorWithoutLine,
     /// An error that does not start with the file and name a key (`[section]
     /// key:` or a top-level `key:`).
@@ -54,31 +54,10 @@ enum Violation {
     Slow,
 }
 
-/// Defects of issue 11 open on this branch that this fuzz finds: tolerated,
-/// counted and printed. Fixed on another branch; empty this list after
-/// merging it, and each becomes a failure again.
-const KNOWN_OPEN_DEFECTS: &[(&str, Violation, &str)] = &[
-    (
-        "6",
-        Violation::SyntaxErrorWithoutLine,
-        "TOML syntax errors carry no line number",
-    ),
-    (
-        "6",
-        Violation::ErrorWithoutKey,
-        "setup errors name only the section",
-    ),
-    (
-        "6",
-        Violation::NameEscapes,
-        "a scene name of \"..\" or \".\" leaves the output folder",
-    ),
-    (
-        "6",
-        Violation::CorruptCheckpointAccepted,
-        "checkpoints have no checksum",
-    ),
-];
+/// Defects of issue 11 still open that this fuzz finds: each entry
+/// tolerates (counts and prints) the findings of its kind. Empty: every
+/// defect the fuzz found is fixed, and any finding fails the test.
+const KNOWN_OPEN_DEFECTS: &[(&str, Violation, &str)] = &[];
 
 /// Values tried in place of a key's value.
 const HOSTILE_VALUES: [&str; 24] = [
@@ -218,6 +197,18 @@ impl Fuzz {
     }
 }
 
+/// Whether a syntax `error` (about `file`) starts with its place,
+/// `file:LINE:COLUMN:` (`janus_scene::syntax`).
+fn located(file: &str, error: &str) -> bool {
+    let Some(rest) = error.strip_prefix(&format!("{file}:")) else {
+        return false;
+    };
+    let mut parts = rest.splitn(3, ':');
+    let number =
+        |p: Option<&str>| p.is_some_and(|p| !p.is_empty() && p.bytes().all(|b| b.is_ascii_digit()));
+    number(parts.next()) && number(parts.next()) && parts.next().is_some()
+}
+
 /// Whether `error` (about `file`) names its key: `file: [section] key: ...`
 /// or `file: key: ...`.
 fn names_key(file: &str, error: &str) -> bool {
@@ -256,7 +247,7 @@ fn scene_input(f: &mut Fuzz, file: &str, text: &str) {
         Err(e) => {
             let e = e.to_string();
             if text.parse::<toml::Table>().is_err() {
-                if !e.contains("line") {
+                if !located(file, &e) {
                     f.flag(Violation::SyntaxErrorWithoutLine, e);
                 }
             } else if !names_key(file, &e) {
