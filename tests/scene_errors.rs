@@ -336,6 +336,13 @@ fn setup_errors_name_the_key_and_write_nothing() {
             "s.toml: [particles] path: no/such/checkpoint.toml: cannot read: No such file or \
              directory (os error 2)",
         ),
+        // issue 11: a device was read without end; a directory likewise
+        (
+            "kind = \"list\"\nx = [0.0, 3.0]\ny = [0.0, 0.0]\ntheta = [0.0, 3.141592653589793]",
+            "kind = \"checkpoint\"\npath = \"/dev/zero\"",
+            "s.toml: [particles] path: /dev/zero: a device, pipe or socket, not a regular file: a \
+             checkpoint must be a file",
+        ),
     ] {
         let mut text = SHORT.replace(from, to);
         if want.contains("tolerance") {

@@ -4,7 +4,7 @@
 //! keys added, names that leave the output folder, truncation), fed to the
 //! parser and, when they parse, to the setup (initial particles and the
 //! simulation, not a step). Invariants: no panic, an error names the file and
-//! its key (a TOML syntax error its line), a scene name stays inside the
+//! its key (a TOML syntax error its line and column), a scene name stays inside the
 //! output folder, a changed checkpoint is refused or reads back unchanged,
 //! no input beyond a time bound.
 //!
@@ -60,7 +60,7 @@ enum Violation {
 const KNOWN_OPEN_DEFECTS: &[(&str, Violation, &str)] = &[];
 
 /// Values tried in place of a key's value.
-const HOSTILE_VALUES: [&str; 24] = [
+const HOSTILE_VALUES: [&str; 25] = [
     "nan",
     "inf",
     "-inf",
@@ -82,6 +82,7 @@ const HOSTILE_VALUES: [&str; 24] = [
     "\"..\"",
     "\".\"",
     "\"/tmp\"",
+    "\"/dev/zero\"",
     "\"\"",
     "1979-05-27",
     "\"a/../..\"",

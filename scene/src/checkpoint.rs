@@ -18,6 +18,8 @@ use std::path::Path;
 use janus::simulation::{Previous, State};
 use toml::{Table, Value};
 
+use crate::input_file::{read_text, MAX_CHECKPOINT_BYTES};
+
 /// Format tag of the first line.
 const FORMAT: &str = "janus-checkpoint-2";
 /// The older format, without a checksum.
@@ -131,10 +133,10 @@ impl Checkpoint {
         crate::output::write(path, self.to_toml())
     }
 
-    /// Reads a checkpoint written by [`Checkpoint::write`].
+    /// Reads a checkpoint written by [`Checkpoint::write`]: a regular file
+    /// of at most [`MAX_CHECKPOINT_BYTES`] ([`crate::input_file`]).
     pub fn read(path: &Path) -> Result<Checkpoint, String> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+        let text = read_text(path, MAX_CHECKPOINT_BYTES, "checkpoint")?;
         Checkpoint::parse(&text).map_err(|e| format!("{}: {e}", path.display()))
     }
 
@@ -366,6 +368,40 @@ mod tests {
         assert!(Checkpoint::parse(&none)
             .unwrap_err()
             .contains("second line"));
+    }
+
+    /// The checksum covers everything that is read back, the stored scene
+    /// text included (issue 11: the fuzz's author saw a change of only the
+    /// scene text flagged): every one-bit change of every byte (of the seven
+    /// that keep the text ASCII) is refused, or reads back the same data
+    /// (a hex digit of the checksum changing case).
+    #[test]
+    fn every_one_bit_change_is_refused_or_reads_the_same() {
+        let c = example();
+        let text = c.to_toml();
+        assert!(text.is_ascii());
+        let scene_at = text.find("scene = ").unwrap();
+        let mut refused = 0;
+        for at in 0..text.len() {
+            for bit in 0..7 {
+                let mut bytes = text.clone().into_bytes();
+                bytes[at] ^= 1 << bit;
+                let changed = String::from_utf8(bytes).unwrap();
+                match Checkpoint::parse(&changed) {
+                    Err(_) => refused += 1,
+                    Ok(back) => assert!(
+                        format!("{back:?}") == format!("{c:?}") && at < scene_at,
+                        "byte {at}, bit {bit}: {changed}"
+                    ),
+                }
+            }
+        }
+        // only the checksum's eight hex digits may change case
+        assert!(
+            refused >= 7 * text.len() - 8,
+            "{refused} of {}",
+            7 * text.len()
+        );
     }
 
     #[test]

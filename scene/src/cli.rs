@@ -6,6 +6,7 @@
 use std::path::PathBuf;
 
 use crate::checkpoint::Checkpoint;
+use crate::input_file::{read_text, MAX_SCENE_BYTES};
 use crate::parse::parse_scene;
 use crate::run::{prepare, run_prepared, Job};
 
@@ -73,7 +74,7 @@ pub fn job(args: &Args) -> Result<Job, String> {
     let (file, text) = match (&args.scene, &resume) {
         (Some(path), _) => (
             path.display().to_string(),
-            std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?,
+            read_text(path, MAX_SCENE_BYTES, "scene")?,
         ),
         (None, Some(c)) => (c.scene_file.clone(), c.scene_text.clone()),
         (None, None) => ("scenes/default.toml".to_owned(), DEFAULT_SCENE.to_owned()),
