@@ -97,6 +97,16 @@ fn limits_are_statuses_under_valgrind_and_a_memory_limit() {
     assert!(out.contains("all statuses as documented"), "{out}");
 }
 
+/// Issue 11's out-of-range inputs from C (`ffi-tests/ranges.c`): refused
+/// naming the parameter, the state unchanged, or answered correctly.
+#[test]
+fn out_of_range_inputs_are_refused_from_c_under_valgrind() {
+    let dir = scratch("ranges");
+    let exe = build(&dir, "ranges.c", "ranges");
+    let out = valgrind(&exe, &[]);
+    assert!(out.contains("ranges: all statuses as documented"), "{out}");
+}
+
 /// A program built against the first ABI's shorter structs, each ending at
 /// an inaccessible page: every `janus_*_default`, a create, steps with a
 /// report, diagnostics and GMRES touch no byte outside its structs, bad
