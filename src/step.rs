@@ -14,8 +14,8 @@
 //!
 //! - every force, torque, velocity and energy of the stages is finite (else
 //!   `NonFinite` naming it: never returned by `dynamics` either);
-//! - the step count stays within [`STEP_COUNT_MAX`] (else `OutOfRange`,
-//!   before anything is computed);
+//! - the step count stays within [`STEP_COUNT_MAX`] (else
+//!   `InvalidParameter`, before anything is computed);
 //! - `dt` lies in [`TIME_STEPS`] and, after a first step, `dt / dt_prev` is at
 //!   most [`crate::timestep::MAX_STEP_RATIO`] (else `OutOfRange`);
 //! - every new position and angle is finite and within
@@ -50,8 +50,9 @@ pub const TIME_STEP_RANGE: &str = "[1e-6, 1e6] ns";
 
 /// The largest step count a state may hold: `2^53`, the largest up to which
 /// every count is exact as a double (as tables and JSON readers hold it).
-/// `Simulation::set_state` refuses more, and a step that would count past it
-/// is refused (`OutOfRange` naming `steps`); a run reaches it after 285
+/// `Simulation::set_state` refuses more (`OutOfRange` naming `steps`), and a
+/// step that would count past it is refused (`InvalidParameter` naming
+/// `steps`); a run reaches it after 285
 /// years of one step per microsecond. (The C ABI's `int64_t steps` wrapped
 /// negative past `2^63 - 1`.)
 pub const STEP_COUNT_MAX: u64 = 1 << 53;
@@ -167,7 +168,11 @@ impl Simulation {
     ) -> Result<StepReport, Error> {
         positive("dt", dt)?;
         within("dt", 0, dt, TIME_STEPS, TIME_STEP_RANGE)?;
-        step_count(self.state.steps.saturating_add(1))?;
+        if self.state.steps >= STEP_COUNT_MAX {
+            return Err(Error::InvalidParameter {
+                what: "steps: the step count is at its largest, 2^53; set_state a smaller one",
+            });
+        }
         let mut report = match self.fresh {
             true => self.last_report,
             false => self.compute(clock)?,
