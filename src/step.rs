@@ -52,9 +52,8 @@ pub const TIME_STEP_RANGE: &str = "[1e-6, 1e6] ns";
 /// every count is exact as a double (as tables and JSON readers hold it).
 /// `Simulation::set_state` refuses more (`OutOfRange` naming `steps`), and a
 /// step that would count past it is refused (`InvalidParameter` naming
-/// `steps`); a run reaches it after 285
-/// years of one step per microsecond. (The C ABI's `int64_t steps` wrapped
-/// negative past `2^63 - 1`.)
+/// `steps`); a run reaches it after 285 years of one step per microsecond.
+/// (The C ABI's `int64_t steps` wrapped negative past `2^63 - 1`.)
 pub const STEP_COUNT_MAX: u64 = 1 << 53;
 /// `[0, STEP_COUNT_MAX]` in words, for errors.
 pub const STEP_COUNT_RANGE: &str = "[0, 2^53]";
