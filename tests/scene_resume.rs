@@ -218,6 +218,16 @@ fn an_interrupted_folder_resumes() {
             && e.contains("remove it"),
         "{e}"
     );
+
+    // a series that is not a regular file (a FIFO would block a plain read)
+    std::fs::remove_file(&series).unwrap();
+    std::fs::create_dir(&series).unwrap();
+    let checkpoint = Checkpoint::read(&split.join("checkpoint.toml")).unwrap();
+    let e = run(&job_of(CLOSING, 20, &split, Some(checkpoint))).unwrap_err();
+    assert!(
+        e.contains("series.csv: a directory, not a regular file") && e.contains("remove it"),
+        "{e}"
+    );
     let _ = std::fs::remove_dir_all(&tmp);
 }
 

@@ -7,6 +7,7 @@ pub mod atomic;
 pub mod checkpoint;
 pub mod cli;
 pub mod colormap;
+pub mod input_file;
 pub mod kernel_error;
 pub mod output;
 pub mod parse;

@@ -215,8 +215,14 @@ fn up_to_checkpoint<T>(
     what: &str,
     read: impl FnOnce(&str) -> Result<Vec<T>, String>,
 ) -> Result<Vec<T>, String> {
-    match std::fs::read_to_string(path) {
-        Err(_) => Ok(Vec::new()),
+    if std::fs::symlink_metadata(path).is_err() {
+        return Ok(Vec::new());
+    }
+    match crate::input_file::read_text(path, crate::input_file::MAX_OUTPUT_BYTES, what) {
+        Err(e) => Err(format!(
+            "{e}: remove it (the {what} then starts at the checkpoint) \
+             or resume into another folder (--out)"
+        )),
         Ok(text) => read(&text).map_err(|e| {
             format!(
                 "{}: {e}: remove it (the {what} then starts at the checkpoint) \
