@@ -14,6 +14,7 @@
 //! functions. Julia itself never runs here.
 
 mod c_header;
+mod generated;
 mod layout;
 mod toolchain;
 
@@ -260,15 +261,7 @@ const libjanus = get(ENV, \"JANUS_LIB\", \"libjanus\")\n",
 #[test]
 fn julia_binding_is_generated_from_the_header() {
     let fresh = generate(&c_header::janus_h());
-    let path = root().join(GENERATED);
-    if std::env::var_os("JANUS_BLESS_JULIA").is_some() {
-        std::fs::write(&path, &fresh).unwrap();
-    }
-    let checked_in = std::fs::read_to_string(&path).unwrap_or_default();
-    assert!(
-        checked_in == fresh,
-        "{GENERATED} is stale: run JANUS_BLESS_JULIA=1 cargo test -p janus-capi --test julia"
-    );
+    generated::assert_fresh(GENERATED, &fresh, "JANUS_BLESS_JULIA", "julia");
 }
 
 // ------------------------------------------------ reading the Julia back
