@@ -2,7 +2,9 @@
  * and observed through include/janus.h.
  *
  *   cc examples/c/driver.c $(pkg-config --cflags --libs janus) -o driver
- *   ./driver          (LD_LIBRARY_PATH=PREFIX/lib if PREFIX is not a system path)
+ *   ./driver [STEPS]  (LD_LIBRARY_PATH=PREFIX/lib if PREFIX is not a system path)
+ *
+ * STEPS: the number of steps of 0.01 ns (default 10).
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -18,8 +20,14 @@ static void check(janus_status s, const char *what) {
     }
 }
 
-int main(void) {
+int main(int argc, char **argv) {
     enum { NB = 4 };
+    char *end = NULL;
+    long steps = argc > 1 ? strtol(argv[1], &end, 10) : 10;
+    if (argc > 2 || (end && *end) || steps < 0 || steps > 1000000) {
+        fprintf(stderr, "usage: driver [STEPS], STEPS in 0..=1000000\n");
+        return 2;
+    }
     /* Separate arrays of NB values: centres (nm), director angles, shifts b, radii (nm). */
     const double x[NB] = {0.0, 2.7, 0.0, 2.7}, y[NB] = {0.0, 0.0, 2.7, 2.7};
     const double theta[NB] = {0.0, 3.14159, 1.5708, -1.5708}, b[NB] = {0, 0, 0, 0};
@@ -39,15 +47,15 @@ int main(void) {
     janus_step_report report;
     report.struct_size = sizeof report;
     check(janus_step_report_default(&report), "report");
-    for (int k = 0; k < 10; k++) check(janus_simulation_step(sim, 0.01, &report), "step");
+    for (long k = 0; k < steps; k++) check(janus_simulation_step(sim, 0.01, &report), "step");
     double fx[NB], fy[NB], tq[NB], vx[NB], vy[NB], om[NB], eh, er;
     check(janus_simulation_dynamics(sim, fx, fy, tq, vx, vy, om, &eh, &er), "dynamics");
     janus_diagnostics d;
     d.struct_size = sizeof d;
     check(janus_diagnostics_default(&d), "diagnostics");
     check(janus_simulation_diagnostics(sim, &d), "diagnostics");
-    printf("after 10 steps: energy %.6f pN (hydrophobic %.6f), S2 %.4f, GMRES %lld + %lld iterations\n",
-           eh + er, eh, d.s2, (long long)report.hydrophobic_iterations,
+    printf("after %ld steps: energy %.6f pN (hydrophobic %.6f), S2 %.4f, GMRES %lld + %lld iterations\n",
+           steps, eh + er, eh, d.s2, (long long)report.hydrophobic_iterations,
            (long long)report.mobility_iterations);
     for (int i = 0; i < NB; i++)
         printf("particle %d: F = (%+.5f, %+.5f) pN, v = (%+.6f, %+.6f) nm/ns\n", i, fx[i], fy[i],

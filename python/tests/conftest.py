@@ -1,0 +1,59 @@
+"""Shared by the tests: the repository root, bit patterns of float arrays,
+and what the scene runner (the Rust API) wrote: its checkpoint's state, in
+the hex bits of every f64, and its per-particle files, whose numbers are the
+shortest decimals that round-trip (so they are read back exactly)."""
+
+from __future__ import annotations
+
+import tomllib
+from pathlib import Path
+from typing import Any, Dict
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def bits(values: Any) -> np.ndarray:
+    """The IEEE bits of float64 values, to compare bit for bit (NaN too)."""
+    return np.atleast_1d(np.asarray(values, dtype=np.float64)).view(np.uint64)
+
+
+def assert_bits(got: Any, want: Any, what: str) -> None:
+    g, w = bits(got), bits(want)
+    assert g.shape == w.shape, f"{what}: shapes {g.shape} and {w.shape}"
+    differ = np.flatnonzero(g != w)
+    assert differ.size == 0, (
+        f"{what}: {differ.size} of {g.size} values differ, first at {differ[0]}: "
+        f"{np.atleast_1d(got)[differ[0]]!r} vs {np.atleast_1d(want)[differ[0]]!r}"
+    )
+
+
+def hex_floats(values: Any) -> np.ndarray:
+    """The f64 values of a checkpoint's hex strings (one or a list)."""
+    words = [values] if isinstance(values, str) else values
+    return np.array([int(w, 16) for w in words], dtype=np.uint64).view(np.float64)
+
+
+def checkpoint_state(path: Path) -> Dict[str, Any]:
+    """The ``[state]`` of a runner checkpoint, every f64 decoded from its bits."""
+    with open(path, "rb") as f:
+        c = tomllib.load(f)
+    s, p = c["state"], c["state"]["previous"]
+    return {
+        "steps": s["steps"],
+        "time": hex_floats(s["time"])[0],
+        "x": hex_floats(s["x"]),
+        "y": hex_floats(s["y"]),
+        "theta": hex_floats(s["theta"]),
+        "previous_dt": hex_floats(p["dt"])[0],
+        "previous_vx": hex_floats(p["vx"]),
+        "previous_vy": hex_floats(p["vy"]),
+        "previous_omega": hex_floats(p["omega"]),
+    }
+
+
+def particles_file(path: Path) -> Dict[str, np.ndarray]:
+    """A runner ``particles/step_*.csv``: one float64 array per column."""
+    table = np.genfromtxt(path, delimiter=",", names=True, dtype=np.float64)
+    return {name: np.asarray(table[name]) for name in table.dtype.names}
