@@ -233,13 +233,14 @@ class Simulation:
     def set_state(self, state: State) -> None:
         """Replaces the state by one ``state`` returned: the run then
         continues bit for bit as from there."""
+        handle = self._live()
         arrays = [
             vector(name, getattr(state, name), self.nb)
             for name in ("x", "y", "theta", "previous_vx", "previous_vy", "previous_omega")
         ]
         check(
             lib().janus_simulation_set_state(
-                self._live(), float(state.time), int(state.steps), *map(pointer, arrays[:3]),
+                handle, float(state.time), int(state.steps), *map(pointer, arrays[:3]),
                 int(bool(state.has_previous)), float(state.previous_dt),
                 *map(pointer, arrays[3:]),
             )
