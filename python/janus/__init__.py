@@ -40,7 +40,7 @@ from .errors import (
     SceneError,
     ThreadPoolError,
 )
-from .scene import SceneRun, read_series, run_scene
+from .scene import SceneRun, read_particles, read_series, run_scene
 from .settings import FLOWS, Options, Params, default_options, default_params
 from .simulation import Diagnostics, Dynamics, Resolution, Simulation, State, StepReport
 
@@ -76,6 +76,7 @@ __all__ = [
     "ThreadPoolError",
     "default_options",
     "default_params",
+    "read_particles",
     "read_series",
     "run_scene",
     "version",

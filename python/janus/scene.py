@@ -52,6 +52,13 @@ def read_series(path: PathLike) -> Dict[str, np.ndarray]:
     }
 
 
+def read_particles(path: PathLike) -> Dict[str, np.ndarray]:
+    """A runner ``particles/step_NNNNNNN.csv`` (columns ``i, x, y, theta, b,
+    radius, vx, vy, omega, fx, fy, torque``) as one float64 array per
+    column, read back exactly like ``read_series``."""
+    return read_series(path)
+
+
 def run_scene(
     scene: Optional[PathLike] = None,
     *,

@@ -1,7 +1,6 @@
 """Shared by the tests: the repository root, bit patterns of float arrays,
-and what the scene runner (the Rust API) wrote: its checkpoint's state, in
-the hex bits of every f64, and its per-particle files, whose numbers are the
-shortest decimals that round-trip (so they are read back exactly)."""
+and the state in a checkpoint of the scene runner (the Rust API), whose
+every f64 is written as the hex digits of its bits."""
 
 from __future__ import annotations
 
@@ -52,8 +51,3 @@ def checkpoint_state(path: Path) -> Dict[str, Any]:
         "previous_omega": hex_floats(p["omega"]),
     }
 
-
-def particles_file(path: Path) -> Dict[str, np.ndarray]:
-    """A runner ``particles/step_*.csv``: one float64 array per column."""
-    table = np.genfromtxt(path, delimiter=",", names=True, dtype=np.float64)
-    return {name: np.asarray(table[name]) for name in table.dtype.names}

@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 
 import janus
-from conftest import assert_bits, checkpoint_state, particles_file
+from conftest import assert_bits, checkpoint_state
 
 # Columns of series.csv and the diagnostics field each one records.
 SERIES = {
@@ -65,7 +65,7 @@ def compare_run(out: Path, run: janus.SceneRun, sim: janus.Simulation, dt: float
             sim.step(dt)
         if step not in rows:
             continue
-        want = particles_file(out / "particles" / f"step_{step:07d}.csv")
+        want = janus.read_particles(out / "particles" / f"step_{step:07d}.csv")
         state, d = sim.state, sim.dynamics()
         for name, got in [("x", state.x), ("y", state.y), ("theta", state.theta),
                           ("vx", d.vx), ("vy", d.vy), ("omega", d.omega),
@@ -89,7 +89,7 @@ def compare_run(out: Path, run: janus.SceneRun, sim: janus.Simulation, dt: float
 
 
 def start(out: Path) -> dict:
-    return particles_file(out / "particles" / "step_0000000.csv")
+    return janus.read_particles(out / "particles" / "step_0000000.csv")
 
 
 def test_default_scene_first_steps_equal_the_rust_api(tmp_path: Path) -> None:
