@@ -167,14 +167,7 @@ from typing import Any, ClassVar, Dict, Tuple\n",
         let name = ident(&e.name);
         write!(o, "\n{}{name} = {}\n", comment(&e.doc, ""), ctype(&e.repr)).unwrap();
         for v in &e.variants {
-            write!(
-                o,
-                "{}{} = {}\n",
-                comment(&v.doc, ""),
-                ident(&v.name),
-                v.value
-            )
-            .unwrap();
+            writeln!(o, "{}{} = {}", comment(&v.doc, ""), ident(&v.name), v.value).unwrap();
         }
     }
     for (name, doc) in &h.opaque {

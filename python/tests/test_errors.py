@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from pathlib import Path
 from typing import Any, Callable
 
 import numpy as np
@@ -220,3 +221,18 @@ def test_a_flow_calling_back_into_its_handle_is_reentrant() -> None:
     package_raises(janus.ReentrantError, lambda: s.step(0.01), "inside another call")
     assert s.state.steps == 0
     del holder["sim"]
+
+
+def test_a_bad_scene_raises_the_runners_message(tmp_path: Path) -> None:
+    scene = tmp_path / "bad.toml"
+    scene.write_text('[particles]\nkind = "list"\nx = [0.0]\ny = [0.0]\ntheta = [0.0]\n'
+                     'b = 1.0\n[run]\nsteps = 2\ndt = -0.1\n')
+    with pytest.raises(janus.SceneError) as info:
+        janus.run_scene(scene, out=tmp_path / "out")
+    e = info.value
+    assert e.exit_code == 2 and e.status is None
+    assert "[run] dt" in e.detail and "bad.toml" in e.detail, e.detail
+    assert not (tmp_path / "out").exists()
+    with pytest.raises(janus.SceneError) as info:
+        janus.run_scene(out=tmp_path / "out", steps=0)
+    assert "--steps" in info.value.detail

@@ -97,9 +97,16 @@ def test_default_scene_first_steps_equal_the_rust_api(tmp_path: Path) -> None:
     run = janus.run_scene(out=out, steps=2)
     p = start(out)
     assert p["x"].size == 60
+    assert list(run.series["step"]) == [0, 2] and run.summary["particles"] == 60
     with janus.Simulation(p["x"], p["y"], p["theta"], p["b"], p["radius"]) as sim:
         compared = compare_run(out, run, sim, dt=0.2)
-    assert compared == 2 * (9 * 60 + len(SERIES) + 1)
+        assert compared == 2 * (9 * 60 + len(SERIES) + 1)
+        # The runner resumed from its checkpoint to step 4; Python goes on.
+        resumed = janus.run_scene(out=out, steps=4, resume=out / "checkpoint.toml")
+        assert list(resumed.series["step"]) == [0, 2, 4]
+        sim.set_state(janus.State(0.0, 0, p["x"], p["y"], p["theta"], False, 0.0,
+                                  *[np.zeros(60)] * 3))
+        compare_run(out, resumed, sim, dt=0.2)
 
 
 @pytest.mark.parametrize("threads", [1, 2])
