@@ -32,7 +32,13 @@ def lib() -> ctypes.CDLL:
     """
     global _lib
     if _lib is None:
-        loaded = _abi.bind(ctypes.CDLL(str(library_path())))
+        try:
+            loaded = _abi.bind(ctypes.CDLL(str(library_path())))
+        except OSError as e:
+            raise OSError(
+                f"{e}: build and install the library with python3 -m pip install ./python "
+                "from the janus checkout, or set JANUS_LIB to a libjanus.so"
+            ) from e
         version = loaded.janus_abi_version()
         if version != _abi.JANUS_ABI_VERSION:
             raise ImportError(

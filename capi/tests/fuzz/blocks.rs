@@ -352,6 +352,8 @@ fn defaults_and_messages(d: &mut Draw, t: &mut Tally) {
     macro_rules! default_of {
         ($t:ty, $f:ident) => {{
             let mut v: $t = unsafe { std::mem::zeroed() };
+            // ABI 2: the caller sets struct_size before janus_*_default.
+            v.struct_size = size_of::<$t>();
             let p = d.pointer(stringify!($f), &mut v as *mut $t);
             let c = call(d, stringify!($f), format!("NULL: {}", p.is_null()));
             let status = t.call(&c, || unsafe { $f(p) });
