@@ -22,7 +22,7 @@ from ._arrays import output, per_particle, pointer, targets, vector
 from ._library import lib
 from .errors import NullPointerError, check
 from .flow import CallbackFlow, VelocityField
-from .settings import FLOWS, Options, Params, resolve
+from .settings import Options, Params, resolve
 
 StepReport = _abi.StepReport
 Diagnostics = _abi.Diagnostics
@@ -298,6 +298,3 @@ class Simulation:
             pointer(ux.reshape(-1)), pointer(uy.reshape(-1)),
         )
         return ux, uy
-
-
-
