@@ -75,6 +75,9 @@ def test_every_failure_status_has_its_class() -> None:
             "flow_callback"),
         (janus.NonPositiveError, lambda: sim(params={"rho": -1.0}), "rho"),
         (janus.NonFiniteError, lambda: sim(params={"mu": math.inf}), "mu"),
+        (janus.InvalidParameterError, lambda: sim(params={"mu": 1e-305}), "mu"),
+        (janus.InvalidParameterError, lambda: sim(b=1e200), "b[0]"),
+        (janus.InvalidParameterError, lambda: sim(options={"gmres_tol": 2.0}), "GMRES tol"),
     ],
 )
 def test_creation_failures_carry_the_library_message(cls: type, make: Callable, named: str) -> None:
@@ -91,6 +94,8 @@ def test_failed_calls_leave_the_simulation_as_it_was() -> None:
     library_raises(janus.InvalidParameterError, lambda: s.set_state(bad), "steps")
     bad = dataclasses.replace(before, x=np.array([0.0, 3.0, math.nan]))
     library_raises(janus.NonFiniteError, lambda: s.set_state(bad), "x[2]")
+    bad = dataclasses.replace(before, x=np.array([0.0, 1.0, 5.0]))
+    library_raises(janus.OverlapError, lambda: s.set_state(bad), "particles 0 and 1")
     bad = dataclasses.replace(before, previous_dt=0.0)
     library_raises(janus.NonPositiveError, lambda: s.set_state(bad), "previous dt")
     library_raises(janus.InvalidParameterError, lambda: s.order_parameter([0.1], [0.1]),

@@ -51,6 +51,17 @@ pub fn parse_scene(file: &str, text: &str) -> Result<Scene, SceneError> {
     top.string("description")?;
     let particles = particles(Section::new(file, "particles", section("particles")?))?;
     let params = physics(Section::new(file, "physics", section("physics")?))?;
+    if !matches!(particles.initial, Initial::Checkpoint { .. }) {
+        // the kernel's ranges that join the physics to the particles
+        let (physics, p) = (
+            Section::new(file, "physics", section("physics")?),
+            Section::new(file, "particles", section("particles")?),
+        );
+        janus::params::screening(params.rho, &[particles.radius])
+            .map_err(|e| range_error(&physics, "rho", e))?;
+        janus::params::shifts(&[particles.b.unwrap_or(0.0)])
+            .map_err(|e| range_error(&p, "b", e))?;
+    }
     let effects = effects(Section::new(file, "effects", section("effects")?))?;
     let flow = flow(Section::new(file, "flow", section("flow")?))?;
     let (points, gmres, accuracy, refine) =
@@ -204,8 +215,36 @@ fn physics(s: Section) -> Result<Params, SceneError> {
         repulsion_distance: s.positive("rho0", Some(d.repulsion_distance))?,
         mu: s.positive("mu", Some(d.mu))?,
     };
+    p.validate().map_err(|e| {
+        let key = match e {
+            janus::Error::OutOfRange {
+                what: "repulsion_modulus",
+                ..
+            } => "M",
+            janus::Error::OutOfRange {
+                what: "repulsion_distance",
+                ..
+            } => "rho0",
+            janus::Error::OutOfRange { what, .. } => what,
+            _ => "",
+        };
+        range_error(&s, key, e)
+    })?;
     s.finish()?;
     Ok(p)
+}
+
+/// The kernel's range error `e` as an error about `key` of section `s`.
+fn range_error(s: &Section, key: &str, e: janus::Error) -> SceneError {
+    match e {
+        janus::Error::OutOfRange {
+            what, value, range, ..
+        } if what == key => s.error(key, format!("must lie in {range}, found {value:e}")),
+        janus::Error::OutOfRange {
+            what, value, range, ..
+        } => s.error(key, format!("{what} must lie in {range}, found {value:e}")),
+        e => s.error(key, e),
+    }
 }
 
 fn effects(s: Section) -> Result<Effects, SceneError> {
@@ -229,6 +268,19 @@ fn flow(s: Section) -> Result<FlowSpec, SceneError> {
             length: s.positive("length", Some(2.0))?,
         },
     };
+    crate::setup::kernel_flow(f).validate().map_err(|e| {
+        let key = match e {
+            janus::Error::OutOfRange {
+                what: "shear rate", ..
+            } => "rate",
+            janus::Error::OutOfRange {
+                what: "Taylor-Green amplitude",
+                ..
+            } => "amplitude",
+            _ => "length",
+        };
+        range_error(&s, key, e)
+    })?;
     s.finish()?;
     Ok(f)
 }
@@ -295,6 +347,10 @@ fn numerics(s: Section) -> Result<(usize, GmresParams, Option<Accuracy>, bool), 
 
 fn run(s: Section) -> Result<RunSpec, SceneError> {
     let dt = s.positive("dt", Some(0.2))?;
+    if !(janus::step::TIME_STEPS.0..=janus::step::TIME_STEPS.1).contains(&dt) {
+        let range = janus::step::TIME_STEP_RANGE;
+        return Err(s.error("dt", format!("must lie in {range}, found {dt:e}")));
+    }
     let steps = match (s.number("steps")?, s.number("t_end")?) {
         (Some(_), Some(_)) => return Err(s.error("t_end", "give either steps or t_end, not both")),
         (None, None) => return Err(s.error("steps", "missing (give steps or t_end)")),
