@@ -31,9 +31,9 @@ pub struct janus_simulation {
 }
 
 /// What a handle holds.
-struct Handle {
-    sim: Simulation,
-    exec: Executor,
+pub(crate) struct Handle {
+    pub(crate) sim: Simulation,
+    pub(crate) exec: Executor,
     /// The caller's buffer, for a handle made by `janus_simulation_create_in`.
     region: Option<arena::Carved>,
 }
@@ -272,7 +272,7 @@ impl Drop for EndOfCall<'_> {
 ///
 /// # Safety
 /// `p` must be NULL or a live handle.
-unsafe fn on_handle<F>(p: *mut janus_simulation, f: F) -> janus_status
+pub(crate) unsafe fn on_handle<F>(p: *mut janus_simulation, f: F) -> janus_status
 where
     F: FnOnce(&mut Handle) -> Result<(), janus_status>,
 {
@@ -614,6 +614,7 @@ pub unsafe extern "C" fn janus_simulation_refine(
 }
 
 /// Advances the simulation by `dt` ns: the hydrophobic solve, repulsion,
+/// the external forces (`janus_simulation_set_external_forces`) added,
 /// background flow, mobility solve at the current state (each stage only if
 /// switched on) and one Adams–Bashforth 2 update of positions and angles
 /// (forward Euler on the first step), `y += dt ((1 + r/2) f_n - (r/2) f_{n-1})`
@@ -669,7 +670,8 @@ pub unsafe extern "C" fn janus_simulation_step(
 /// step `*previous_dt` and the velocities `previous_vx, previous_vy,
 /// previous_omega` used in it (arrays of `nb`; zeros, and `*previous_dt = 0`,
 /// when `*has_previous` is 0). Restoring these with `janus_simulation_set_state`
-/// continues the run bit for bit. Allocates temporarily.
+/// continues the run bit for bit (with the external forces, which are saved
+/// apart: `janus_simulation_get_external_forces`). Allocates temporarily.
 ///
 /// # Safety
 /// `simulation` must be NULL or a live handle; every other pointer NULL or
@@ -736,6 +738,8 @@ pub unsafe extern "C" fn janus_simulation_get_state(
 /// `janus_simulation_get_state`); arguments as there, read. With
 /// `has_previous` 0 the next step is forward Euler and `previous_dt`,
 /// `previous_vx, previous_vy, previous_omega` are ignored (they may be NULL).
+/// The external forces are left as they are
+/// (`janus_simulation_set_external_forces`).
 ///
 /// Errors: NULL_POINTER, INVALID_PARAMETER (`steps < 0`, a coordinate or
 /// `previous_dt` outside its range: see `janus_simulation_create` and
@@ -789,7 +793,8 @@ pub unsafe extern "C" fn janus_simulation_set_state(
 /// angular velocities `omega` (1/ns) at the current state, arrays of `nb`
 /// doubles, and the free energy (eq. free_energy, pN) split into
 /// `*energy_hydrophobic` and `*energy_repulsion`. Forces and torques are
-/// those the hydrophobic stress and the repulsion apply to each particle;
+/// those the hydrophobic stress and the repulsion apply to each particle,
+/// plus the external ones (`janus_simulation_set_external_forces`);
 /// velocities are the rigid motion they cause (with the background flow).
 /// Computed if the state changed since the last step or call (then the next
 /// step reuses them).
@@ -896,7 +901,7 @@ pub unsafe extern "C" fn janus_simulation_set_reference(
 /// The water order parameter `u` (eq. SL: `-rho^2 Lap u + u = 0` outside the
 /// particles, `u = g` on them) at the `m` targets `(tx[k], ty[k])` (nm),
 /// outside every particle, written to `u[k]`. Needs hydrophobic attraction
-/// switched on. Allocates temporarily.
+/// switched on. Allocates nothing.
 ///
 /// Errors: INVALID_PARAMETER (hydrophobic off, a target inside a particle
 /// or beyond `|t| <= 1e6` nm), NON_FINITE (a target, or a value that is not
@@ -928,7 +933,7 @@ pub unsafe extern "C" fn janus_simulation_order_parameter(
 /// The fluid velocity `(ux[k], uy[k])` (nm/ns) at the `m` targets
 /// `(tx[k], ty[k])`, background flow included; a target inside a particle
 /// gets that particle's rigid velocity. Needs hydrodynamics switched on.
-/// Allocates temporarily.
+/// Allocates nothing.
 ///
 /// Errors: INVALID_PARAMETER (hydrodynamics off, a target beyond
 /// `|t| <= 1e6` nm), NON_FINITE (a target, or a velocity that is not

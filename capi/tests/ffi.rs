@@ -29,7 +29,11 @@ fn values(text: &str) -> Vec<f64> {
 
 /// What the scene programs print, computed through the Rust API.
 fn expected() -> Vec<f64> {
-    let mut sim = native(true);
+    expected_with(native(true))
+}
+
+/// What `sim` prints before its first step and after each of `STEPS`.
+fn expected_with(mut sim: kernel::Simulation) -> Vec<f64> {
     let mut out = observe_native(&mut sim);
     for _ in 0..STEPS {
         sim.step(DT).unwrap();
@@ -73,6 +77,52 @@ fn fortran_scene_matches_the_rust_api_bit_for_bit() {
     for threads in ["1", "2"] {
         assert_bits(&values(&run(Command::new(&exe).arg(threads))), &want);
     }
+}
+
+/// The external forces of `host_parts.c` and `host_parts.f90`.
+fn host_external() -> kernel::external::ExternalView<'static> {
+    kernel::external::ExternalView {
+        fx: &[0.4, -1.1, 0.25],
+        fy: &[-0.7, 0.3, 0.9],
+        torque: &[0.2, 0.6, -0.5],
+    }
+}
+
+/// A host loop through the parts, with external forces (`host_parts.c`):
+/// its checks pass under valgrind and it steps as the Rust API does with the
+/// same external forces, bit for bit.
+#[test]
+fn host_parts_under_valgrind_match_the_rust_api() {
+    let dir = scratch("parts");
+    let exe = build(&dir, "host_parts.c", "host_parts");
+    let got = values(&valgrind(&exe, &[]));
+    let mut sim = native(true);
+    sim.set_external_forces(host_external()).unwrap();
+    assert_eq!(got.len(), 29 * (STEPS + 1));
+    assert_bits(&got, &expected_with(sim));
+}
+
+/// The parts through the Fortran module (`host_parts.f90`): forces and
+/// velocities before and after one step equal the Rust API's dynamics with
+/// the same external forces, bit for bit.
+#[test]
+fn fortran_parts_match_the_rust_api() {
+    let dir = scratch("fortran-parts");
+    let exe = build(&dir, "host_parts.f90", "host_parts_f90");
+    let got = values(&run(&mut Command::new(&exe)));
+    let mut sim = native(true);
+    sim.set_external_forces(host_external()).unwrap();
+    let mut want = Vec::new();
+    for step in 0..2 {
+        if step > 0 {
+            sim.step(DT).unwrap();
+        }
+        let d = sim.dynamics().unwrap();
+        for v in [&d.fx, &d.fy, &d.torque, &d.vx, &d.vy, &d.omega] {
+            want.extend_from_slice(v);
+        }
+    }
+    assert_bits(&got, &want);
 }
 
 #[test]

@@ -50,7 +50,7 @@ pub fn parse_scene(file: &str, text: &str) -> Result<Scene, SceneError> {
     }
     top.string("description")?;
     let particles = particles(Section::new(file, "particles", section("particles")?))?;
-    let params = physics(Section::new(file, "physics", section("physics")?))?;
+    let (params, external) = physics(Section::new(file, "physics", section("physics")?))?;
     if !matches!(particles.initial, Initial::Checkpoint { .. }) {
         // the kernel's ranges that join the physics to the particles
         let (physics, p) = (
@@ -95,6 +95,7 @@ pub fn parse_scene(file: &str, text: &str) -> Result<Scene, SceneError> {
         name,
         particles,
         params,
+        external,
         effects,
         flow,
         points,
@@ -202,7 +203,8 @@ fn particles(s: Section) -> Result<ParticleSpec, SceneError> {
     })
 }
 
-fn physics(s: Section) -> Result<Params, SceneError> {
+/// The physical parameters and the constant external force and torque.
+fn physics(s: Section) -> Result<(Params, [f64; 3]), SceneError> {
     let d = Params::default();
     let modulus = s.finite("M", d.repulsion_modulus)?;
     if modulus < 0.0 {
@@ -230,8 +232,13 @@ fn physics(s: Section) -> Result<Params, SceneError> {
         };
         range_error(&s, key, e)
     })?;
+    let external = [
+        s.finite("external_fx", 0.0)?,
+        s.finite("external_fy", 0.0)?,
+        s.finite("external_torque", 0.0)?,
+    ];
     s.finish()?;
-    Ok(p)
+    Ok((p, external))
 }
 
 /// The kernel's range error `e` as an error about `key` of section `s`.
