@@ -729,6 +729,163 @@ PROTOTYPES: Dict[str, Tuple[Any, Tuple[Any, ...]]] = {
     # doubles, `y` overlapping neither.
     # C: janus_status janus_adams_bashforth2(int64_t n, double *y, const double *f, const double *f_prev, double dt_prev, double dt)
     "janus_adams_bashforth2": (janus_status, (C.c_int64, C.POINTER(C.c_double), C.POINTER(C.c_double), C.POINTER(C.c_double), C.c_double, C.c_double,)),
+    # The water order parameter `u` and its gradient `(gx[k], gy[k])` (1/nm) at
+    # the `m` targets `(tx[k], ty[k])` (nm) outside every particle. Needs
+    # hydrophobic attraction on. Allocates nothing.
+    #
+    # Errors: INVALID_PARAMETER (hydrophobic off, a target inside a particle,
+    # `m < 0`), NON_FINITE, NULL_POINTER; nothing is written on error.
+    #
+    # # Safety
+    # `simulation` must be NULL or a live handle; `tx, ty` NULL or readable,
+    # `u, gx, gy` NULL or writable for `m` doubles.
+    # C: janus_status janus_simulation_order_parameter_gradient(struct janus_simulation *simulation, int64_t m, const double *tx, const double *ty, double *u, double *gx, double *gy)
+    "janus_simulation_order_parameter_gradient": (janus_status, (C.POINTER(janus_simulation), C.c_int64, C.POINTER(C.c_double), C.POINTER(C.c_double), C.POINTER(C.c_double), C.POINTER(C.c_double), C.POINTER(C.c_double),)),
+    # The fluid velocity `(ux[k], uy[k])` (nm/ns) and its gradient
+    # `dudx, dudy, dvdx, dvdy` (1/ns) at the `m` targets `(tx[k], ty[k])`,
+    # background flow included, in closed form (Wirtinger derivatives of the
+    # Stokeslets, rotlets and free fields); a target inside a particle gets its
+    # rigid motion's (`dudy = -omega`, `dvdx = omega`). Needs hydrodynamics on
+    # and a flow of known gradient (none, shear or Taylor–Green: not
+    # JANUS_FLOW_CALLBACK). Allocates nothing.
+    #
+    # Errors: INVALID_PARAMETER (hydrodynamics off, a callback flow, `m < 0`),
+    # NON_FINITE, NULL_POINTER; nothing is written on error.
+    #
+    # # Safety
+    # `simulation` must be NULL or a live handle; `tx, ty` NULL or readable,
+    # the outputs NULL or writable for `m` doubles.
+    # C: janus_status janus_simulation_fluid_velocity_gradient(struct janus_simulation *simulation, int64_t m, const double *tx, const double *ty, double *ux, double *uy, double *dudx, double *dudy, double *dvdx, double *dvdy)
+    "janus_simulation_fluid_velocity_gradient": (janus_status, (C.POINTER(janus_simulation), C.c_int64, C.POINTER(C.c_double), C.POINTER(C.c_double), C.POINTER(C.c_double), C.POINTER(C.c_double), C.POINTER(C.c_double), C.POINTER(C.c_double), C.POINTER(C.c_double), C.POINTER(C.c_double),)),
+    # `u`'s normal derivative `du/dnu = grad u . nu` (outward normal, 1/nm) at
+    # every particle's nodes, `dudn[i n + k]` (`nb * n` doubles: node `k` of
+    # particle `i`, at angle `2 pi k / n` from its director, `n` from
+    # `janus_simulation_resolution`):
+    # the Fourier–Bessel series differentiated exactly, equal to the paper's
+    # identity (eq. normal_deriv) to round-off. Needs hydrophobic attraction on.
+    # Allocates nothing.
+    #
+    # Errors: INVALID_PARAMETER (hydrophobic off), NULL_POINTER,
+    # NO_CONVERGENCE.
+    #
+    # # Safety
+    # `simulation` must be NULL or a live handle; `dudn` NULL or writable for
+    # `nb * n` doubles.
+    # C: janus_status janus_simulation_boundary_normal_derivative(struct janus_simulation *simulation, double *dudn)
+    "janus_simulation_boundary_normal_derivative": (janus_status, (C.POINTER(janus_simulation), C.POINTER(C.c_double),)),
+    # The solved densities of the current state at every particle's nodes
+    # (`nb * n` doubles each, node `k` of particle `i` at `i n + k`, as in
+    # `janus_simulation_boundary_normal_derivative`); each output may be NULL
+    # (not wanted):
+    # - `sigma`: the screened-Laplace double-layer density,
+    #   `u = sum_j D_j[sigma_j]` (eq. SL_BIE); needs hydrophobic attraction;
+    # - `yx, yy`: the Stokes mobility system's density, the trace
+    #   `Y = M - v - omega (x - a)^perp` of each particle's force- and
+    #   torque-free field `M` minus its rigid motion, in nm/ns, global frame;
+    #   needs hydrodynamics (both or neither).
+    #
+    # Allocates nothing.
+    #
+    # Errors: INVALID_PARAMETER (a density whose effect is off, or only one of
+    # `yx, yy`), NO_CONVERGENCE; nothing is written on error.
+    #
+    # # Safety
+    # `simulation` must be NULL or a live handle; each output NULL or writable
+    # for `nb * n` doubles.
+    # C: janus_status janus_simulation_densities(struct janus_simulation *simulation, double *sigma, double *yx, double *yy)
+    "janus_simulation_densities": (janus_status, (C.POINTER(janus_simulation), C.POINTER(C.c_double), C.POINTER(C.c_double), C.POINTER(C.c_double),)),
+    # Each particle's local order: its term of `S2~` (eq. localS2, neighbours
+    # within 4c, c the largest radius; `janus_diagnostics.local_s2` is their
+    # mean over non-isolated particles), `(3 cos^2(theta_i - theta_bar_i) - 1)/2`
+    # in [-1/2, 1], into `s2[i]`, and its number of neighbours within the
+    # cut-off into `neighbours[i]` (arrays of `nb`); an isolated particle (no
+    # neighbour) gets `s2[i] = 0`. Allocates nothing.
+    #
+    # Errors: NULL_POINTER (nothing is written).
+    #
+    # # Safety
+    # `simulation` must be NULL or a live handle; `s2` NULL or writable for
+    # `nb` doubles, `neighbours` for `nb` int64_t.
+    # C: janus_status janus_simulation_local_order(struct janus_simulation *simulation, double *s2, int64_t *neighbours)
+    "janus_simulation_local_order": (janus_status, (C.POINTER(janus_simulation), C.POINTER(C.c_double), C.POINTER(C.c_int64),)),
+    # Sets the external forces `(fx[i], fy[i])` (pN) and torques `torque[i]`
+    # (pN nm) on each particle (arrays of `nb` doubles, copied): held until
+    # changed (zero at creation), added to the computed ones by every
+    # `janus_simulation_step` and by `janus_simulation_dynamics`,
+    # `F = (F_hydrophobic + F_repulsion) + F_external`,
+    # `T = T_hydrophobic + T_external`; part of the state a checkpoint saves
+    # (`janus_simulation_get_external_forces`; `janus_simulation_set_state`
+    # leaves them as they are). Allocates nothing.
+    #
+    # Errors: NULL_POINTER, NON_FINITE (NaN or infinite, naming the array and
+    # the index); on error nothing changes.
+    #
+    # # Safety
+    # `simulation` must be NULL or a live handle; each array NULL or readable
+    # for `nb` doubles.
+    # C: janus_status janus_simulation_set_external_forces(struct janus_simulation *simulation, const double *fx, const double *fy, const double *torque)
+    "janus_simulation_set_external_forces": (janus_status, (C.POINTER(janus_simulation), C.POINTER(C.c_double), C.POINTER(C.c_double), C.POINTER(C.c_double),)),
+    # Reads the external forces (pN) and torques (pN nm) in effect into arrays
+    # of `nb` doubles (zeros unless set). Allocates nothing.
+    #
+    # Errors: NULL_POINTER (nothing is written).
+    #
+    # # Safety
+    # `simulation` must be NULL or a live handle; each array NULL or writable
+    # for `nb` doubles.
+    # C: janus_status janus_simulation_get_external_forces(struct janus_simulation *simulation, double *fx, double *fy, double *torque)
+    "janus_simulation_get_external_forces": (janus_status, (C.POINTER(janus_simulation), C.POINTER(C.c_double), C.POINTER(C.c_double), C.POINTER(C.c_double),)),
+    # The hydrophobic part alone at the current configuration: the
+    # screened-Laplace solve (eq. SL_BIE2) and the stress forces (eq. FandTdef):
+    # forces `fx, fy` (pN) and torques (pN nm), arrays of `nb` doubles, and the
+    # free energy `*energy` (eq. free_energy2, pN). `info` may be NULL; else its
+    # `struct_size` must be set (`janus_gmres_info_default`) and it receives
+    # the solve's GMRES report. With hydrophobic attraction switched off: zeros,
+    # and iterations -1, residual 0. Allocates nothing.
+    #
+    # Errors: NULL_POINTER, BAD_STRUCT_SIZE, NO_CONVERGENCE; nothing is written
+    # on error.
+    #
+    # # Safety
+    # `simulation` must be NULL or a live handle; arrays NULL or writable for
+    # `nb` doubles; `energy` NULL or writable; `info` NULL or valid for its
+    # `struct_size`.
+    # C: janus_status janus_simulation_hydrophobic_forces(struct janus_simulation *simulation, double *fx, double *fy, double *torque, double *energy, struct janus_gmres_info *info)
+    "janus_simulation_hydrophobic_forces": (janus_status, (C.POINTER(janus_simulation), C.POINTER(C.c_double), C.POINTER(C.c_double), C.POINTER(C.c_double), C.POINTER(C.c_double), C.POINTER(janus_gmres_info),)),
+    # The steric repulsion alone at the current configuration: forces `fx, fy`
+    # (pN), torques (zero: central forces; written for symmetry with
+    # `janus_simulation_hydrophobic_forces`), arrays of `nb` doubles, and its
+    # energy `*energy` (pN). Zeros with repulsion switched off. Allocates
+    # nothing.
+    #
+    # Errors: NULL_POINTER; nothing is written on error.
+    #
+    # # Safety
+    # `simulation` must be NULL or a live handle; arrays NULL or writable for
+    # `nb` doubles; `energy` NULL or writable.
+    # C: janus_status janus_simulation_repulsion_forces(struct janus_simulation *simulation, double *fx, double *fy, double *torque, double *energy)
+    "janus_simulation_repulsion_forces": (janus_status, (C.POINTER(janus_simulation), C.POINTER(C.c_double), C.POINTER(C.c_double), C.POINTER(C.c_double), C.POINTER(C.c_double),)),
+    # The mobility solve at the current configuration (eqs. stokes–force):
+    # given forces `fx, fy` (pN) and torques (pN nm) on each particle, and the
+    # handle's background flow at the current time, the rigid velocities
+    # `vx, vy` (nm/ns) and angular velocities `omega` (1/ns); arrays of `nb`
+    # doubles, outputs not overlapping inputs. The handle's external forces are
+    # not added: pass the total. With hydrodynamics off, each particle's
+    # isolated-disk mobility, as in a step. `info` may be NULL; else its
+    # `struct_size` must be set, and it receives the Stokes GMRES report
+    # (iterations -1, residual 0 when hydrodynamics are off). Allocates
+    # nothing. Afterwards `janus_simulation_dynamics` and the fields recompute
+    # the step's own forces.
+    #
+    # Errors: NULL_POINTER, NON_FINITE (naming fx, fy or torque and the index),
+    # BAD_STRUCT_SIZE, NO_CONVERGENCE; nothing is written on error.
+    #
+    # # Safety
+    # `simulation` must be NULL or a live handle; inputs NULL or readable and
+    # outputs NULL or writable for `nb` doubles; `info` NULL or valid for its
+    # `struct_size`.
+    # C: janus_status janus_simulation_mobility(struct janus_simulation *simulation, const double *fx, const double *fy, const double *torque, double *vx, double *vy, double *omega, struct janus_gmres_info *info)
+    "janus_simulation_mobility": (janus_status, (C.POINTER(janus_simulation), C.POINTER(C.c_double), C.POINTER(C.c_double), C.POINTER(C.c_double), C.POINTER(C.c_double), C.POINTER(C.c_double), C.POINTER(C.c_double), C.POINTER(janus_gmres_info),)),
     # Creates a simulation of `nb` particles on the heap.
     #
     # Particles: centres `(x[i], y[i])` in nm, director angles `theta[i]` in
@@ -860,6 +1017,7 @@ PROTOTYPES: Dict[str, Tuple[Any, Tuple[Any, ...]]] = {
     # C: janus_status janus_simulation_refine(struct janus_simulation *simulation, int64_t *points)
     "janus_simulation_refine": (janus_status, (C.POINTER(janus_simulation), C.POINTER(C.c_int64),)),
     # Advances the simulation by `dt` ns: the hydrophobic solve, repulsion,
+    # the external forces (`janus_simulation_set_external_forces`) added,
     # background flow, mobility solve at the current state (each stage only if
     # switched on) and one Adams–Bashforth 2 update of positions and angles
     # (forward Euler on the first step), `y += dt ((1 + r/2) f_n - (r/2) f_{n-1})`
@@ -895,7 +1053,8 @@ PROTOTYPES: Dict[str, Tuple[Any, Tuple[Any, ...]]] = {
     # step `*previous_dt` and the velocities `previous_vx, previous_vy,
     # previous_omega` used in it (arrays of `nb`; zeros, and `*previous_dt = 0`,
     # when `*has_previous` is 0). Restoring these with `janus_simulation_set_state`
-    # continues the run bit for bit. Allocates temporarily.
+    # continues the run bit for bit (with the external forces, which are saved
+    # apart: `janus_simulation_get_external_forces`). Allocates temporarily.
     #
     # # Safety
     # `simulation` must be NULL or a live handle; every other pointer NULL or
@@ -906,6 +1065,8 @@ PROTOTYPES: Dict[str, Tuple[Any, Tuple[Any, ...]]] = {
     # `janus_simulation_get_state`); arguments as there, read. With
     # `has_previous` 0 the next step is forward Euler and `previous_dt`,
     # `previous_vx, previous_vy, previous_omega` are ignored (they may be NULL).
+    # The external forces are left as they are
+    # (`janus_simulation_set_external_forces`).
     #
     # Errors: NULL_POINTER, INVALID_PARAMETER (`steps < 0`, a coordinate or
     # `previous_dt` outside its range: see `janus_simulation_create` and
@@ -921,7 +1082,8 @@ PROTOTYPES: Dict[str, Tuple[Any, Tuple[Any, ...]]] = {
     # angular velocities `omega` (1/ns) at the current state, arrays of `nb`
     # doubles, and the free energy (eq. free_energy, pN) split into
     # `*energy_hydrophobic` and `*energy_repulsion`. Forces and torques are
-    # those the hydrophobic stress and the repulsion apply to each particle;
+    # those the hydrophobic stress and the repulsion apply to each particle,
+    # plus the external ones (`janus_simulation_set_external_forces`);
     # velocities are the rigid motion they cause (with the background flow).
     # Computed if the state changed since the last step or call (then the next
     # step reuses them).
@@ -955,7 +1117,7 @@ PROTOTYPES: Dict[str, Tuple[Any, Tuple[Any, ...]]] = {
     # The water order parameter `u` (eq. SL: `-rho^2 Lap u + u = 0` outside the
     # particles, `u = g` on them) at the `m` targets `(tx[k], ty[k])` (nm),
     # outside every particle, written to `u[k]`. Needs hydrophobic attraction
-    # switched on. Allocates temporarily.
+    # switched on. Allocates nothing.
     #
     # Errors: INVALID_PARAMETER (hydrophobic off, a target inside a particle
     # or beyond `|t| <= 1e6` nm), NON_FINITE (a target, or a value that is not
@@ -970,7 +1132,7 @@ PROTOTYPES: Dict[str, Tuple[Any, Tuple[Any, ...]]] = {
     # The fluid velocity `(ux[k], uy[k])` (nm/ns) at the `m` targets
     # `(tx[k], ty[k])`, background flow included; a target inside a particle
     # gets that particle's rigid velocity. Needs hydrodynamics switched on.
-    # Allocates temporarily.
+    # Allocates nothing.
     #
     # Errors: INVALID_PARAMETER (hydrodynamics off, a target beyond
     # `|t| <= 1e6` nm), NON_FINITE (a target, or a velocity that is not
