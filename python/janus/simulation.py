@@ -13,7 +13,7 @@ from __future__ import annotations
 import ctypes
 import dataclasses
 import weakref
-from typing import Any, Callable, Mapping, NamedTuple, Optional, Tuple, Union
+from typing import Any, Callable, List, Mapping, NamedTuple, Optional, Tuple, Union
 
 import numpy as np
 
@@ -26,6 +26,7 @@ from .settings import Options, Params, resolve
 
 StepReport = _abi.StepReport
 Diagnostics = _abi.Diagnostics
+GmresInfo = _abi.GmresInfo
 
 
 @dataclasses.dataclass
@@ -75,6 +76,58 @@ class Resolution(NamedTuple):
     points: int
     gmres_tol: float
     series_tol: float
+
+
+@dataclasses.dataclass
+class Forces:
+    """One part of the forces at the current configuration: ``fx, fy`` (pN)
+    and torques (pN nm) per particle, its energy (pN), and for the
+    hydrophobic part the GMRES report of its solve."""
+
+    fx: np.ndarray
+    fy: np.ndarray
+    torque: np.ndarray
+    energy: float
+    gmres: Optional[GmresInfo]
+
+
+@dataclasses.dataclass
+class Motion:
+    """Rigid velocities ``vx, vy`` (nm/ns) and angular velocities ``omega``
+    (1/ns) of a mobility solve, with its GMRES report."""
+
+    vx: np.ndarray
+    vy: np.ndarray
+    omega: np.ndarray
+    gmres: GmresInfo
+
+
+class VelocityGradient(NamedTuple):
+    """The fluid velocity ``(ux, uy)`` (nm/ns) and its gradient (1/ns)."""
+
+    ux: np.ndarray
+    uy: np.ndarray
+    dudx: np.ndarray
+    dudy: np.ndarray
+    dvdx: np.ndarray
+    dvdy: np.ndarray
+
+
+class Densities(NamedTuple):
+    """The solved boundary densities, arrays ``(nb, N)`` (``None`` where the
+    effect is off): ``sigma`` of ``u = sum_j D_j[sigma_j]``, and the Stokes
+    mobility density ``(yx, yy)`` (nm/ns)."""
+
+    sigma: Optional[np.ndarray]
+    yx: Optional[np.ndarray]
+    yy: Optional[np.ndarray]
+
+
+def _gmres_info() -> Any:
+    """A ``janus_gmres_info`` ready to receive a report."""
+    info = _abi.janus_gmres_info(struct_size=ctypes.sizeof(_abi.janus_gmres_info))
+    check(lib().janus_gmres_info_default(info))
+    return info
 
 
 def _free(handle: Any, _keep: Any) -> None:
@@ -269,6 +322,67 @@ class Simulation:
         check(lib().janus_simulation_refine(self._live(), ctypes.byref(points)))
         return points.value
 
+    # ------------------------------------------------------ the step's parts
+
+    @property
+    def external_forces(self) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The external forces ``(fx, fy)`` (pN) and torques (pN nm) in
+        effect, new arrays (zeros unless set)."""
+        fx, fy, torque = (np.empty(self.nb) for _ in range(3))
+        check(
+            lib().janus_simulation_get_external_forces(
+                self._live(), pointer(fx), pointer(fy), pointer(torque)
+            )
+        )
+        return fx, fy, torque
+
+    def set_external_forces(self, fx: Any = 0.0, fy: Any = 0.0, torque: Any = 0.0) -> None:
+        """Sets the external forces (pN) and torques (pN nm) on the particles
+        (arrays of ``nb``, or one number for all), held until changed and
+        added to the computed ones by every ``step`` and by ``dynamics``:
+        ``F = (F_hydrophobic + F_repulsion) + F_external``. ``set_state``
+        leaves them as they are."""
+        arrays = self._per_particle(fx=fx, fy=fy, torque=torque)
+        check(lib().janus_simulation_set_external_forces(self._live(), *map(pointer, arrays)))
+
+    def hydrophobic_forces(self) -> Forces:
+        """The hydrophobic part alone at the current configuration: the
+        screened-Laplace solve, its stress forces and torques and the free
+        energy, with the solve's GMRES report."""
+        return self._forces(lib().janus_simulation_hydrophobic_forces, gmres=True)
+
+    def repulsion_forces(self) -> Forces:
+        """The steric repulsion alone at the current configuration (central
+        forces: zero torques) and its energy."""
+        return self._forces(lib().janus_simulation_repulsion_forces, gmres=False)
+
+    def _forces(self, function: Callable[..., int], gmres: bool) -> Forces:
+        fx, fy, torque = (np.empty(self.nb) for _ in range(3))
+        energy = ctypes.c_double()
+        info = [_gmres_info()] if gmres else []
+        check(
+            function(self._live(), pointer(fx), pointer(fy), pointer(torque),
+                     ctypes.byref(energy), *info)
+        )
+        return Forces(fx, fy, torque, energy.value, GmresInfo.from_c(info[0]) if gmres else None)
+
+    def mobility(self, fx: Any, fy: Any, torque: Any) -> Motion:
+        """The rigid velocities ``vx, vy`` (nm/ns) and angular velocities
+        ``omega`` (1/ns) that forces ``fx, fy`` (pN) and torques (pN nm)
+        cause at the current configuration, background flow included. The
+        external forces are not added: pass the total."""
+        forces = self._per_particle(fx=fx, fy=fy, torque=torque)
+        vx, vy, omega = (np.empty(self.nb) for _ in range(3))
+        info = _gmres_info()
+        self._call(
+            lib().janus_simulation_mobility, *map(pointer, forces), pointer(vx), pointer(vy),
+            pointer(omega), info,
+        )
+        return Motion(vx, vy, omega, GmresInfo.from_c(info))
+
+    def _per_particle(self, **arrays: Any) -> List[np.ndarray]:
+        return [per_particle(name, values, self.nb) for name, values in arrays.items()]
+
     # ------------------------------------------------------------- fields
 
     def order_parameter(self, tx: Any, ty: Any, out: Optional[np.ndarray] = None) -> np.ndarray:
@@ -298,3 +412,68 @@ class Simulation:
             pointer(ux.reshape(-1)), pointer(uy.reshape(-1)),
         )
         return ux, uy
+
+    def order_parameter_gradient(
+        self, tx: Any, ty: Any
+    ) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``u`` and its gradient ``(du/dx, du/dy)`` (1/nm) at the targets
+        ``(tx, ty)`` (arrays of one shape, outside every particle), arrays of
+        that shape. Needs hydrophobic attraction."""
+        fx, fy, shape = targets(tx, ty)
+        out = [np.empty(shape) for _ in range(3)]
+        check(
+            lib().janus_simulation_order_parameter_gradient(
+                self._live(), fx.shape[0], pointer(fx), pointer(fy),
+                *(pointer(a.reshape(-1)) for a in out),
+            )
+        )
+        return out[0], out[1], out[2]
+
+    def fluid_velocity_gradient(self, tx: Any, ty: Any) -> VelocityGradient:
+        """The fluid velocity and its gradient (closed form) at the targets
+        ``(tx, ty)``, arrays of their shape. Needs hydrodynamics and a flow of
+        known gradient (none, shear or Taylor–Green; not a Python flow)."""
+        fx, fy, shape = targets(tx, ty)
+        out = [np.empty(shape) for _ in range(6)]
+        check(
+            lib().janus_simulation_fluid_velocity_gradient(
+                self._live(), fx.shape[0], pointer(fx), pointer(fy),
+                *(pointer(a.reshape(-1)) for a in out),
+            )
+        )
+        return VelocityGradient(*out)
+
+    def boundary_normal_derivative(self) -> np.ndarray:
+        """``du/dnu`` (1/nm, outward normal) at every particle's nodes: an
+        array ``(nb, N)``, node ``k`` of particle ``i`` at angle ``2 pi k /
+        N`` from its director. Needs hydrophobic attraction."""
+        out = np.empty((self.nb, self.resolution.points))
+        check(lib().janus_simulation_boundary_normal_derivative(self._live(), pointer(out)))
+        return out
+
+    def densities(self) -> Densities:
+        """The solved densities of the current state at every particle's
+        nodes, arrays ``(nb, N)``: ``sigma`` (screened Laplace, ``None``
+        without hydrophobic attraction) and ``yx, yy`` (Stokes, ``None``
+        without hydrodynamics)."""
+        shape = (self.nb, self.resolution.points)
+        o = self.options
+        sigma = np.empty(shape) if o.hydrophobic else None
+        yx, yy = (np.empty(shape), np.empty(shape)) if o.hydrodynamics else (None, None)
+        self._call(
+            lib().janus_simulation_densities, *(None if a is None else pointer(a)
+                                                for a in (sigma, yx, yy)),
+        )
+        return Densities(sigma, yx, yy)
+
+    def local_order(self) -> Tuple[np.ndarray, np.ndarray]:
+        """Each particle's term of ``S2~`` (in [-1/2, 1]; 0 when isolated)
+        and its number of neighbours within ``4c``."""
+        s2 = np.empty(self.nb)
+        neighbours = np.empty(self.nb, dtype=np.int64)
+        check(
+            lib().janus_simulation_local_order(
+                self._live(), pointer(s2), neighbours.ctypes.data_as(ctypes.POINTER(ctypes.c_int64))
+            )
+        )
+        return s2, neighbours

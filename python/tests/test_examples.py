@@ -50,8 +50,11 @@ def test_host_loop_runs_its_own_loop_and_resumes_bit_for_bit(tmp_path: Path) -> 
     assert "restored checkpoint continues bit for bit: True" in log
     series = np.genfromtxt(out / "series.csv", delimiter=",", names=True)
     assert series.shape == (50,)
-    # The rate recorded is the loop's sine at the start of each step.
+    # The rate and the trap's focus recorded are the loop's at the start of
+    # each step; the trap force is on (it pulls particle 0 by 20 pN/nm).
     start = series["t_ns"] - 0.05
-    np.testing.assert_allclose(series["shear_rate_per_ns"], 0.2 * np.sin(2 * np.pi * start / 5),
-                               rtol=0, atol=1e-12)
-    assert picture(out / "strain.png").shape[1] > 400
+    np.testing.assert_allclose(series["shear_rate_per_ns"],
+                               0.05 * np.sin(2 * np.pi * start / 5), rtol=0, atol=1e-12)
+    np.testing.assert_allclose(series["trap_x_nm"], -0.2 * start, rtol=0, atol=1e-12)
+    assert np.abs(series["trap_fx_pN"][1:]).min() > 0
+    assert picture(out / "host_loop.png").shape[1] > 400

@@ -6,7 +6,8 @@ velocities, forces, torques; shortest round-trip decimals, read back
 exactly), its ``series.csv`` (energies, order, strain, ... likewise) and its
 checkpoint (the final state with Adams–Bashforth's memory, in hex bits).
 Python starts from the runner's initial state, steps with the same ``dt``
-and must reproduce every one of those numbers to the last bit.
+(with the scene's external forces, when it has them) and must reproduce
+every one of those numbers to the last bit.
 """
 
 from __future__ import annotations
@@ -109,15 +110,23 @@ def test_default_scene_first_steps_equal_the_rust_api(tmp_path: Path) -> None:
         compare_run(out, resumed, sim, dt=0.2)
 
 
-@pytest.mark.parametrize("threads", [1, 2])
-def test_six_particle_cluster_equals_the_rust_api(tmp_path: Path, threads: int) -> None:
+# The same with a constant external force and torque on every particle.
+EXTERNAL = "[physics]\nexternal_fx = 0.3\nexternal_fy = -0.2\nexternal_torque = 0.1\n"
+
+
+@pytest.mark.parametrize("threads, external", [(1, False), (2, False), (1, True)])
+def test_six_particle_cluster_equals_the_rust_api(
+    tmp_path: Path, threads: int, external: bool
+) -> None:
     scene = tmp_path / "six.toml"
-    scene.write_text(SIX_CLUSTER)
+    scene.write_text(SIX_CLUSTER + (EXTERNAL if external else ""))
     out = tmp_path / "six"
     run = janus.run_scene(scene, out=out)
     p = start(out)
     np.testing.assert_array_equal(p["x"], [0.0, 3.1, 1.55, 4.9, -1.85, 1.2])
     sim = janus.Simulation(p["x"], p["y"], p["theta"], p["b"], p["radius"], flow="shear",
                            options={"shear_rate": 0.05}, threads=threads)
+    if external:
+        sim.set_external_forces(0.3, -0.2, 0.1)
     assert compare_run(out, run, sim, dt=0.05) == 5 * (9 * 6 + len(SERIES) + 1)
     sim.close()
