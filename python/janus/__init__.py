@@ -6,8 +6,11 @@ A thin ctypes layer over ``libjanus``, the kernel's C ABI:
 
 - ``Simulation(x, y, theta, b, radius, params=..., options=...)`` with
   ``step``, ``dynamics``, ``diagnostics``, ``state`` / ``set_state``,
-  ``order_parameter``, ``fluid_velocity``, ``refine``; NumPy arrays in and
-  out; results equal the Rust API's bit for bit;
+  ``refine``; the step's parts (``set_external_forces``,
+  ``hydrophobic_forces``, ``repulsion_forces``, ``mobility``) and the fields
+  (``order_parameter``, ``fluid_velocity``, their gradients, ``du/dn``, the
+  densities, the local order); NumPy arrays in and out; results equal the
+  Rust API's bit for bit;
 - ``default_params``, ``default_options``: the library's defaults, changed by
   keyword; the accuracy knob is ``tolerance=``;
 - ``run_scene``: a scene file through the scene runner, its time series as
@@ -42,7 +45,19 @@ from .errors import (
 )
 from .scene import SceneRun, read_particles, read_series, run_scene
 from .settings import FLOWS, Options, Params, default_options, default_params
-from .simulation import Diagnostics, Dynamics, Resolution, Simulation, State, StepReport
+from .simulation import (
+    Densities,
+    Diagnostics,
+    Dynamics,
+    Forces,
+    GmresInfo,
+    Motion,
+    Resolution,
+    Simulation,
+    State,
+    StepReport,
+    VelocityGradient,
+)
 
 __version__ = "0.1.0"
 
@@ -50,12 +65,16 @@ __all__ = [
     "BadPointCountError",
     "BadStructSizeError",
     "BufferTooSmallError",
+    "Densities",
     "Diagnostics",
     "Dynamics",
     "FLOWS",
+    "Forces",
+    "GmresInfo",
     "InvalidParameterError",
     "JanusError",
     "LengthMismatchError",
+    "Motion",
     "NoConvergenceError",
     "NonFiniteError",
     "NonPositiveError",
@@ -74,6 +93,7 @@ __all__ = [
     "State",
     "StepReport",
     "ThreadPoolError",
+    "VelocityGradient",
     "default_options",
     "default_params",
     "read_particles",
