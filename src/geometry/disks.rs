@@ -24,14 +24,39 @@ pub const RADII: (f64, f64) = (1e-3, 1e3);
 /// [`RADII`] in words, for errors.
 pub const RADIUS_RANGE: &str = "[1e-3, 1e3] nm";
 
-/// Relative distance inside a circle below which a point still counts as on
-/// the circle: the rounding of a point computed as `a + c e^{i phi}`.
-pub const ON_CIRCLE: f64 = 1e-12;
+/// Units of `eps |coordinates|` within which a point's distance from a
+/// circle's centre counts as equal to its radius (see [`strictly_inside`]). Why 16:
+/// a node computed as `a + c (cos t, sin t)` is off the exact circle by at
+/// most `sqrt(2) (1.5 c + 0.5 M) eps` (`cos`, `sin` within one ulp, the
+/// product and the sum rounded once each; `M = max(|a|, |t|, c)` in the max
+/// norm), and `hypot(t - a)` adds at most `1.7 eps c`: at most `4.6 eps M`
+/// in all. 16 leaves room for a few more roundings of the same size (a node
+/// turned by the director first, say) and still lies 1e-7 of the smallest
+/// radius below any distance a resolution resolves.
+pub const ON_CIRCLE_ULPS: f64 = 16.0;
+
+/// The half-width of the band around the circle of centre `(cx, cy)` and
+/// radius `radius` in which `(px, py)` counts as on it:
+/// `16 eps max(|cx|, |cy|, |px|, |py|, radius)` ([`ON_CIRCLE_ULPS`]), the
+/// rounding of the coordinates, relative to their magnitude (not absolute,
+/// not relative to the radius alone: a circle centred at 1e6 nm carries
+/// `1e6 eps` of rounding whatever its radius).
+pub fn on_circle_band(px: f64, py: f64, cx: f64, cy: f64, radius: f64) -> f64 {
+    let magnitude = [cx, cy, px, py]
+        .iter()
+        .fold(radius.abs(), |m, v| m.max(v.abs()));
+    ON_CIRCLE_ULPS * f64::EPSILON * magnitude
+}
 
 /// True if `(px, py)` lies inside the circle of centre `(cx, cy)` and radius
-/// `radius` by more than the rounding [`ON_CIRCLE`].
+/// `radius` by more than the rounding of the coordinates:
+/// `|p - a| < c - 16 eps max(|a|, |p|, c)` ([`on_circle_band`]). A point
+/// on the circle to that rounding, `| |p - a| - c | <= 16 eps max(|a|, |p|,
+/// c)`, counts as outside (the layer potentials give it the exterior
+/// limit).
 pub fn strictly_inside(px: f64, py: f64, cx: f64, cy: f64, radius: f64) -> bool {
-    libm::hypot(px - cx, py - cy) < radius * (1.0 - ON_CIRCLE)
+    let distance = libm::hypot(px - cx, py - cy);
+    distance < radius - on_circle_band(px, py, cx, cy, radius)
 }
 
 /// `Nb` disks: centres `(x[i], y[i])`, director angles `theta[i]`, radii

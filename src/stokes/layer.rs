@@ -66,8 +66,10 @@
 //! The interpolant uses modes `-N/2 ..= N/2` with the Nyquist mode split
 //! evenly between `+-N/2` (`a_{N/2} cos(N alpha / 2)` per component, as in
 //! [`crate::geometry::fourier`]), so it is real for real components. A target
-//! on a circle (`|x - a| = c`, to within `8 eps c`, so node positions computed
-//! in the global frame qualify) gets the exterior limit: `+1/2 eta + D[eta]`
+//! on a circle (`| |x - a| - c | <= 16 eps max(|a|, |x|, c)`, the rounding
+//! of the coordinates: [`crate::geometry::disks::on_circle_band`]; so node
+//! positions `a + c e^{i phi}` computed in the global frame qualify, however
+//! far from the origin) gets the exterior limit: `+1/2 eta + D[eta]`
 //! for the double layer, the (continuous) value for the single layer. A
 //! target strictly inside a disk gets that disk's interior field. Cost
 //! `O(Nb N^2 + Nb N M)` for `M` targets; the sums are evaluated by Horner's
@@ -76,6 +78,7 @@
 use super::complex::Complex;
 use crate::buffer::zeros;
 use crate::check::{finite_of_length, finite_result, targets};
+use crate::geometry::disks::strictly_inside;
 use crate::geometry::{Disks, Fourier};
 use crate::Error;
 
@@ -128,11 +131,6 @@ pub fn single_layer(
     let targets = Targets { tx, ty, ux, uy };
     evaluate(disks, n, Layer::Single { mu }, (f_x, f_y), targets)
 }
-
-/// `|z|^2` from which a target counts as on or outside the circle: a point
-/// computed on the circle (a node, say) lands within a few ulps of
-/// `|z|^2 = 1`, on either side.
-const ON_CIRCLE: f64 = 1.0 - 16.0 * f64::EPSILON;
 
 #[derive(Clone, Copy)]
 enum Layer {
@@ -189,7 +187,7 @@ fn evaluate(
         for m in 0..len {
             let zeta = Complex::new(t.tx[m], t.ty[m]) - center;
             let z = (phase.conj() * zeta).scale(1.0 / c);
-            let outside = z.norm_sqr() >= ON_CIRCLE;
+            let outside = !strictly_inside(t.tx[m], t.ty[m], center.re, center.im, c);
             let u = match (layer, outside) {
                 (Layer::Double, true) => double_outside(&modes, z),
                 (Layer::Double, false) => double_inside(&modes, z),
