@@ -44,6 +44,7 @@ module janus
   integer(c_int32_t), parameter :: JANUS_STATUS_THREAD_POOL = 13
   integer(c_int32_t), parameter :: JANUS_STATUS_OUT_OF_MEMORY = 14
   integer(c_int32_t), parameter :: JANUS_STATUS_REENTRANT = 15
+  integer(c_int32_t), parameter :: JANUS_STATUS_CALLBACK_FAILED = 16
 
   ! The most threads a handle's pool may have (janus_options%threads).
   integer(c_int64_t), parameter :: JANUS_MAX_THREADS = 256
@@ -131,6 +132,21 @@ module janus
     real(c_double) :: predicted_error
   end type
 
+  ! The matrix-vector callback of janus_gmres_checked (the C typedef
+  ! janus_matvec_status_fn): write y = A x and return 0, or return any other
+  ! value to stop GMRES (JANUS_STATUS_CALLBACK_FAILED). Pass c_funloc of a
+  ! procedure with this interface.
+  abstract interface
+    function janus_matvec_status_fn(n, x, y, user) bind(c)
+      import :: c_int32_t, c_int64_t, c_double, c_ptr
+      integer(c_int64_t), value :: n
+      real(c_double), intent(in) :: x(n)
+      real(c_double), intent(out) :: y(n)
+      type(c_ptr), value :: user
+      integer(c_int32_t) :: janus_matvec_status_fn
+    end function
+  end interface
+
   interface
     function janus_version() bind(c, name="janus_version")
       import :: c_ptr
@@ -192,6 +208,23 @@ module janus
       type(janus_gmres_params), intent(in) :: params
       type(janus_gmres_info), intent(inout), optional :: info
       integer(c_int32_t) :: janus_gmres
+    end function
+
+    ! matvec: c_funloc of a bind(c) function with the interface
+    ! janus_matvec_status_fn (below): 0 after writing y = A x, any other
+    ! value stops GMRES with JANUS_STATUS_CALLBACK_FAILED, x unchanged.
+    ! work: janus_gmres_workspace_size + n doubles.
+    function janus_gmres_checked(n, matvec, user, b, x, params, work, work_len, info) &
+        bind(c, name="janus_gmres_checked")
+      import :: c_int32_t, c_int64_t, c_double, c_funptr, c_ptr, janus_gmres_params, janus_gmres_info
+      integer(c_int64_t), value :: n, work_len
+      type(c_funptr), value :: matvec
+      type(c_ptr), value :: user
+      real(c_double), intent(in) :: b(*)
+      real(c_double), intent(inout) :: x(*), work(*)
+      type(janus_gmres_params), intent(in) :: params
+      type(janus_gmres_info), intent(inout), optional :: info
+      integer(c_int32_t) :: janus_gmres_checked
     end function
 
     function janus_adams_bashforth2(n, y, f, f_prev, dt_prev, dt) bind(c, name="janus_adams_bashforth2")

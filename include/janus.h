@@ -172,6 +172,12 @@ enum janus_status
    * once. The call did nothing; the handle stays usable.
    */
   JANUS_STATUS_REENTRANT = 15,
+  /**
+   * A caller's callback reported a failure (a non-zero return of the
+   * matrix–vector callback of `janus_gmres_checked`; the detail gives its
+   * code and the call at which it came). The call stopped there.
+   */
+  JANUS_STATUS_CALLBACK_FAILED = 16,
 };
 #ifndef __cplusplus
 #if __STDC_VERSION__ >= 202311L
@@ -300,6 +306,17 @@ typedef struct janus_gmres_info {
    */
   double residual;
 } janus_gmres_info;
+
+/**
+ * A caller's linear operator that can fail: writes `y = A x` for vectors of
+ * length `n` and returns 0, or returns any other value to report a failure
+ * (then `y` is ignored and GMRES stops at once: `janus_gmres_checked`).
+ * `user` is passed through untouched. Must not unwind or `longjmp` out.
+ */
+typedef int32_t (*janus_matvec_status_fn)(int64_t n,
+                                          const double *x,
+                                          double *y,
+                                          void *user);
 
 /**
  * Physical parameters (paper section III). Units: nm, ns, pN. Each has a
@@ -582,7 +599,7 @@ typedef struct janus_diagnostics {
 /**
  * Every status, in order of value.
  */
-#define janus_status_ALL { janus_status_Ok, janus_status_NullPointer, janus_status_BadStructSize, janus_status_Panic, janus_status_BufferTooSmall, janus_status_BadPointCount, janus_status_NoParticles, janus_status_LengthMismatch, janus_status_NonFinite, janus_status_NonPositive, janus_status_InvalidParameter, janus_status_Overlap, janus_status_NoConvergence, janus_status_ThreadPool, janus_status_OutOfMemory, janus_status_Reentrant, }
+#define janus_status_ALL { janus_status_Ok, janus_status_NullPointer, janus_status_BadStructSize, janus_status_Panic, janus_status_BufferTooSmall, janus_status_BadPointCount, janus_status_NoParticles, janus_status_LengthMismatch, janus_status_NonFinite, janus_status_NonPositive, janus_status_InvalidParameter, janus_status_Overlap, janus_status_NoConvergence, janus_status_ThreadPool, janus_status_OutOfMemory, janus_status_Reentrant, janus_status_CallbackFailed, }
 
 #ifdef __cplusplus
 extern "C" {
@@ -759,6 +776,35 @@ janus_status janus_gmres(int64_t n,
                          double *work,
                          int64_t work_len,
                          struct janus_gmres_info *info);
+
+/**
+ * `janus_gmres` with a matrix–vector callback that returns a status: the
+ * same solve, but `matvec(n, v, w, user)` returns 0 after writing `w = A v`,
+ * and any other value stops GMRES at that call with CALLBACK_FAILED, whose
+ * detail (`janus_last_error_message`) gives the callback's code and the
+ * number of the call (1 is the product of the initial residual); the
+ * callback is not called again. `work` holds at least
+ * `janus_gmres_workspace_size(n, restart) + n` doubles: the iteration runs
+ * on a copy of `x` in the last `n` of them, so that `x` is unchanged on
+ * every error (CALLBACK_FAILED, NON_FINITE `A x`, ...) except
+ * NO_CONVERGENCE, which, as in `janus_gmres`, leaves the last iterate in
+ * `x` and writes `info`. On other errors `info` is not written.
+ *
+ * Errors: those of `janus_gmres` (BUFFER_TOO_SMALL for a `work` below the
+ * size above), and CALLBACK_FAILED.
+ *
+ * # Safety
+ * As for `janus_gmres`.
+ */
+janus_status janus_gmres_checked(int64_t n,
+                                 janus_matvec_status_fn matvec,
+                                 void *user,
+                                 const double *b,
+                                 double *x,
+                                 const struct janus_gmres_params *params,
+                                 double *work,
+                                 int64_t work_len,
+                                 struct janus_gmres_info *info);
 
 /**
  * One Adams–Bashforth 2 step of `y' = f` in place on `n` values:

@@ -30,6 +30,13 @@ pub enum janus_layer {
 pub type janus_matvec_fn =
     Option<unsafe extern "C" fn(n: i64, x: *const f64, y: *mut f64, user: *mut c_void)>;
 
+/// A caller's linear operator that can fail: writes `y = A x` for vectors of
+/// length `n` and returns 0, or returns any other value to report a failure
+/// (then `y` is ignored and GMRES stops at once: `janus_gmres_checked`).
+/// `user` is passed through untouched. Must not unwind or `longjmp` out.
+pub type janus_matvec_status_fn =
+    Option<unsafe extern "C" fn(n: i64, x: *const f64, y: *mut f64, user: *mut c_void) -> i32>;
+
 /// The disks of `nb` separate arrays.
 ///
 /// # Safety
@@ -313,44 +320,174 @@ pub unsafe extern "C" fn janus_gmres(
                 format_args!("matvec is NULL"),
             ));
         };
-        let dim = positive_count(n, "n")?;
+        let apply = |out: &mut [f64], v: &[f64]| {
+            // SAFETY: the caller's contract: `matvec` reads and writes `n` doubles.
+            unsafe { matvec(n, v.as_ptr(), out.as_mut_ptr(), user) }
+        };
+        let arrays = GmresArrays {
+            n,
+            b,
+            x,
+            params,
+            work,
+            work_len,
+            info,
+        };
         // SAFETY: the caller's contract, forwarded.
-        unsafe {
-            let p = structs::read(params, "params")?;
-            if !info.is_null() {
-                structs::check(info, "info")?;
+        unsafe { solve(arrays, false, apply) }
+    })
+}
+
+/// `janus_gmres` with a matrix–vector callback that returns a status: the
+/// same solve, but `matvec(n, v, w, user)` returns 0 after writing `w = A v`,
+/// and any other value stops GMRES at that call with CALLBACK_FAILED, whose
+/// detail (`janus_last_error_message`) gives the callback's code and the
+/// number of the call (1 is the product of the initial residual); the
+/// callback is not called again. `work` holds at least
+/// `janus_gmres_workspace_size(n, restart) + n` doubles: the iteration runs
+/// on a copy of `x` in the last `n` of them, so that `x` is unchanged on
+/// every error (CALLBACK_FAILED, NON_FINITE `A x`, ...) except
+/// NO_CONVERGENCE, which, as in `janus_gmres`, leaves the last iterate in
+/// `x` and writes `info`. On other errors `info` is not written.
+///
+/// Errors: those of `janus_gmres` (BUFFER_TOO_SMALL for a `work` below the
+/// size above), and CALLBACK_FAILED.
+///
+/// # Safety
+/// As for `janus_gmres`.
+#[no_mangle]
+pub unsafe extern "C" fn janus_gmres_checked(
+    n: i64,
+    matvec: janus_matvec_status_fn,
+    user: *mut c_void,
+    b: *const f64,
+    x: *mut f64,
+    params: *const janus_gmres_params,
+    work: *mut f64,
+    work_len: i64,
+    info: *mut janus_gmres_info,
+) -> janus_status {
+    guard(|| {
+        let Some(matvec) = matvec else {
+            return Err(fail(
+                janus_status::NullPointer,
+                format_args!("matvec is NULL"),
+            ));
+        };
+        let (mut calls, mut failure) = (0u64, None);
+        let apply = |out: &mut [f64], v: &[f64]| {
+            calls += 1;
+            // SAFETY: the caller's contract: `matvec` reads and writes `n` doubles.
+            let code = unsafe { matvec(n, v.as_ptr(), out.as_mut_ptr(), user) };
+            if code != 0 {
+                failure = Some((code, calls));
+                // A non-finite product stops the kernel's GMRES at once: the
+                // callback is not called again.
+                out.fill(f64::NAN);
             }
-            let (b, x) = (input(b, dim, "b")?, output(x, dim, "x")?);
-            let work = output(work, count(work_len, "work_len")?, "work")?;
-            let params = GmresParams {
-                tol: p.tol,
-                restart: count(p.restart, "params.restart")?,
-                max_iters: count(p.max_iters, "params.max_iters")?,
-            };
-            let mut op = FnOp {
-                dim,
-                f: |out: &mut [f64], v: &[f64]| matvec(n, v.as_ptr(), out.as_mut_ptr(), user),
-            };
-            let result = gmres(&mut op, b, x, &params, work);
-            let (iterations, residual) = match result {
-                Ok(i) => (i.iterations, i.residual),
-                Err(Error::NoConvergence {
-                    iterations,
-                    residual,
-                }) => (iterations, residual),
-                Err(e) => return Err(fail_with(e)),
-            };
-            if !info.is_null() {
-                let value = janus_gmres_info {
-                    struct_size: 0,
-                    iterations: iterations as i64,
-                    residual,
-                };
-                structs::write(info, value, "info")?;
-            }
-            result.map(|_| ()).map_err(fail_with)
+        };
+        let arrays = GmresArrays {
+            n,
+            b,
+            x,
+            params,
+            work,
+            work_len,
+            info,
+        };
+        // SAFETY: the caller's contract, forwarded.
+        let result = unsafe { solve(arrays, true, apply) };
+        match failure {
+            Some((code, call)) => Err(fail(
+                janus_status::CallbackFailed,
+                format_args!(
+                    "the matvec callback returned {code} at call {call}: GMRES stopped there, x unchanged"
+                ),
+            )),
+            None => result,
         }
     })
+}
+
+/// The caller's arguments of a GMRES entry, unchecked.
+struct GmresArrays {
+    n: i64,
+    b: *const f64,
+    x: *mut f64,
+    params: *const janus_gmres_params,
+    work: *mut f64,
+    work_len: i64,
+    info: *mut janus_gmres_info,
+}
+
+/// The GMRES entries' solve with `apply` as `A`: checks the arguments, runs
+/// the kernel's GMRES, writes `info` (on success and NO_CONVERGENCE). With
+/// `keep_x`, `work` holds `n` more doubles, the iteration runs on a copy of
+/// `x` there, and `x` receives the result only on success and
+/// NO_CONVERGENCE.
+///
+/// # Safety
+/// The contract of `janus_gmres` on `arrays`.
+unsafe fn solve(
+    arrays: GmresArrays,
+    keep_x: bool,
+    apply: impl FnMut(&mut [f64], &[f64]),
+) -> Result<(), janus_status> {
+    let dim = positive_count(arrays.n, "n")?;
+    // SAFETY: the caller's contract, forwarded.
+    unsafe {
+        let p = structs::read(arrays.params, "params")?;
+        if !arrays.info.is_null() {
+            structs::check(arrays.info, "info")?;
+        }
+        let (b, x) = (input(arrays.b, dim, "b")?, output(arrays.x, dim, "x")?);
+        let work = output(arrays.work, count(arrays.work_len, "work_len")?, "work")?;
+        let params = GmresParams {
+            tol: p.tol,
+            restart: count(p.restart, "params.restart")?,
+            max_iters: count(p.max_iters, "params.max_iters")?,
+        };
+        let mut op = FnOp { dim, f: apply };
+        let result = match keep_x {
+            false => gmres(&mut op, b, x, &params, work),
+            true => {
+                let needed = gmres_scratch(dim, params.restart).saturating_add(dim);
+                if work.len() < needed {
+                    return Err(fail(
+                        janus_status::BufferTooSmall,
+                        format_args!(
+                            "work holds {} doubles; janus_gmres_checked needs {needed} (janus_gmres_workspace_size + n)",
+                            work.len()
+                        ),
+                    ));
+                }
+                let (work, copy) = work[..needed].split_at_mut(needed - dim);
+                copy.copy_from_slice(x);
+                let result = gmres(&mut op, b, copy, &params, work);
+                if matches!(result, Ok(_) | Err(Error::NoConvergence { .. })) {
+                    x.copy_from_slice(copy);
+                }
+                result
+            }
+        };
+        let (iterations, residual) = match result {
+            Ok(i) => (i.iterations, i.residual),
+            Err(Error::NoConvergence {
+                iterations,
+                residual,
+            }) => (iterations, residual),
+            Err(e) => return Err(fail_with(e)),
+        };
+        if !arrays.info.is_null() {
+            let value = janus_gmres_info {
+                struct_size: 0,
+                iterations: iterations as i64,
+                residual,
+            };
+            structs::write(arrays.info, value, "info")?;
+        }
+        result.map(|_| ()).map_err(fail_with)
+    }
 }
 
 /// One Adams–Bashforth 2 step of `y' = f` in place on `n` values:

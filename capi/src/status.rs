@@ -56,11 +56,15 @@ pub enum janus_status {
     /// called back into its own handle, or two threads used one handle at
     /// once. The call did nothing; the handle stays usable.
     Reentrant = 15,
+    /// A caller's callback reported a failure (a non-zero return of the
+    /// matrix–vector callback of `janus_gmres_checked`; the detail gives its
+    /// code and the call at which it came). The call stopped there.
+    CallbackFailed = 16,
 }
 
 impl janus_status {
     /// Every status, in order of value.
-    pub const ALL: [janus_status; 16] = [
+    pub const ALL: [janus_status; 17] = [
         janus_status::Ok,
         janus_status::NullPointer,
         janus_status::BadStructSize,
@@ -77,6 +81,7 @@ impl janus_status {
         janus_status::ThreadPool,
         janus_status::OutOfMemory,
         janus_status::Reentrant,
+        janus_status::CallbackFailed,
     ];
 
     /// The static, NUL-terminated message of this status.
@@ -102,6 +107,7 @@ impl janus_status {
             janus_status::ThreadPool => "the thread pool could not be created\0",
             janus_status::OutOfMemory => "memory could not be reserved (the size overflows, or the system refused)\0",
             janus_status::Reentrant => "the handle is already inside a call (re-entered from its flow callback, or used by two threads)\0",
+            janus_status::CallbackFailed => "a caller's callback reported a failure\0",
         }
     }
 }

@@ -90,6 +90,10 @@ const JANUS_STATUS_OUT_OF_MEMORY = janus_status(14)
 called back into its own handle, or two threads used one handle at
 once. The call did nothing; the handle stays usable."""
 const JANUS_STATUS_REENTRANT = janus_status(15)
+"""A caller's callback reported a failure (a non-zero return of the
+matrix–vector callback of `janus_gmres_checked`; the detail gives its
+code and the call at which it came). The call stopped there."""
+const JANUS_STATUS_CALLBACK_FAILED = janus_status(16)
 
 """The kind of background flow, for `janus_options.flow`."""
 const janus_flow = Int64
@@ -125,6 +129,14 @@ mutable struct janus_simulation end
 
 C: `void (*)(int64_t n, const double *x, double *y, void *user)`; make one with `@cfunction`."""
 const janus_matvec_fn = Ptr{Cvoid}
+
+"""A caller's linear operator that can fail: writes `y = A x` for vectors of
+length `n` and returns 0, or returns any other value to report a failure
+(then `y` is ignored and GMRES stops at once: `janus_gmres_checked`).
+`user` is passed through untouched. Must not unwind or `longjmp` out.
+
+C: `int32_t (*)(int64_t n, const double *x, double *y, void *user)`; make one with `@cfunction`."""
+const janus_matvec_status_fn = Ptr{Cvoid}
 
 """A background velocity field supplied by the caller: writes the velocity
 `(*u, *v)` in nm/ns at the point `(x, y)` in nm. `user` is the
@@ -495,6 +507,33 @@ C: `janus_status janus_gmres(int64_t n, janus_matvec_fn matvec, void *user, cons
 """
 function janus_gmres(n, matvec, user, b, x, params, work, work_len, info)
     ccall((:janus_gmres, libjanus), janus_status, (Int64, janus_matvec_fn, Ptr{Cvoid}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{janus_gmres_params}, Ptr{Cdouble}, Int64, Ptr{janus_gmres_info}), n, matvec, user, b, x, params, work, work_len, info)
+end
+
+"""
+    janus_gmres_checked(n, matvec, user, b, x, params, work, work_len, info)
+
+`janus_gmres` with a matrix–vector callback that returns a status: the
+same solve, but `matvec(n, v, w, user)` returns 0 after writing `w = A v`,
+and any other value stops GMRES at that call with CALLBACK_FAILED, whose
+detail (`janus_last_error_message`) gives the callback's code and the
+number of the call (1 is the product of the initial residual); the
+callback is not called again. `work` holds at least
+`janus_gmres_workspace_size(n, restart) + n` doubles: the iteration runs
+on a copy of `x` in the last `n` of them, so that `x` is unchanged on
+every error (CALLBACK_FAILED, NON_FINITE `A x`, ...) except
+NO_CONVERGENCE, which, as in `janus_gmres`, leaves the last iterate in
+`x` and writes `info`. On other errors `info` is not written.
+
+Errors: those of `janus_gmres` (BUFFER_TOO_SMALL for a `work` below the
+size above), and CALLBACK_FAILED.
+
+# Safety
+As for `janus_gmres`.
+
+C: `janus_status janus_gmres_checked(int64_t n, janus_matvec_status_fn matvec, void *user, const double *b, double *x, const struct janus_gmres_params *params, double *work, int64_t work_len, struct janus_gmres_info *info)`
+"""
+function janus_gmres_checked(n, matvec, user, b, x, params, work, work_len, info)
+    ccall((:janus_gmres_checked, libjanus), janus_status, (Int64, janus_matvec_status_fn, Ptr{Cvoid}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{janus_gmres_params}, Ptr{Cdouble}, Int64, Ptr{janus_gmres_info}), n, matvec, user, b, x, params, work, work_len, info)
 end
 
 """
