@@ -33,6 +33,15 @@ static void identity(int64_t n, const double *x, double *y, void *user) {
     for (int64_t k = 0; k < n; k++) y[k] = 2.0 * x[k];
 }
 
+/* y = diag(1, 2, .., n) x; returns -7 at call *user (a counter of calls
+ * follows it), 0 before. */
+static int32_t failing(int64_t n, const double *x, double *y, void *user) {
+    int64_t *c = user;
+    if (++c[1] == c[0]) return -7;
+    for (int64_t k = 0; k < n; k++) y[k] = (double)(k + 1) * x[k];
+    return 0;
+}
+
 static janus_simulation *make(const janus_params *p, const janus_options *o) {
     janus_simulation *sim = NULL;
     EXPECT(janus_simulation_create(p, o, NB, X, Y, THETA, B, R, &sim), JANUS_STATUS_OK);
@@ -210,6 +219,43 @@ int main(void) {
         if (info.iterations != 1 || fabs(xvec[3] - 2.0) > 1e-14) {
             fprintf(stderr, "gmres: %lld iterations, x[3] = %g\n", (long long)info.iterations, xvec[3]);
             failures++;
+        }
+        /* janus_gmres_checked: a callback failing at call k stops GMRES there,
+         * x and info untouched; without a failure it solves. */
+        for (int64_t k = 1; k <= 4; k++) {
+            int64_t counter[2] = {k, 0};
+            double guess[4] = {0.5, -1, 2, 0.25};
+            janus_gmres_info untouched = info;
+            untouched.iterations = -5;
+            EXPECT(janus_gmres_checked(4, failing, counter, bvec, guess, &gp, work, len + 4,
+                                       &untouched),
+                   JANUS_STATUS_CALLBACK_FAILED);
+            char detail[256], want[256];
+            janus_last_error_message(detail, sizeof detail);
+            snprintf(want, sizeof want,
+                     "the matvec callback returned -7 at call %lld: GMRES stopped there, x unchanged",
+                     (long long)k);
+            if (counter[1] != k || guess[0] != 0.5 || guess[1] != -1 || guess[2] != 2 ||
+                guess[3] != 0.25 || untouched.iterations != -5 || strcmp(detail, want) != 0) {
+                fprintf(stderr, "gmres_checked failing at call %lld: %lld calls, x[0] = %g, %s\n",
+                        (long long)k, (long long)counter[1], guess[0], detail);
+                failures++;
+            }
+        }
+        {
+            int64_t counter[2] = {0, 0};
+            double guess[4] = {0, 0, 0, 0};
+            EXPECT(janus_gmres_checked(4, failing, counter, bvec, guess, &gp, work, len + 3, &info),
+                   JANUS_STATUS_BUFFER_TOO_SMALL);
+            EXPECT(janus_gmres_checked(4, NULL, counter, bvec, guess, &gp, work, len + 4, &info),
+                   JANUS_STATUS_NULL_POINTER);
+            EXPECT(janus_gmres_checked(4, failing, counter, bvec, guess, &gp, work, len + 4, &info),
+                   JANUS_STATUS_OK);
+            for (int i = 0; i < 4; i++)
+                if (fabs(guess[i] - bvec[i] / (i + 1)) > 1e-14) {
+                    fprintf(stderr, "gmres_checked: x[%d] = %g\n", i, guess[i]);
+                    failures++;
+                }
         }
         double yv[2] = {1, 1}, f[2] = {1, 2};
         EXPECT(janus_adams_bashforth2(2, yv, f, NULL, 0.0, 0.0), JANUS_STATUS_NON_POSITIVE);

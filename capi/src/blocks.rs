@@ -85,6 +85,13 @@ fn nodes(nb: i64, n: i64) -> Result<usize, janus_status> {
 /// ty[k])` on or outside the circles (on circle `j`: the exterior limit, for
 /// `D` `sigma/2 + PV D[sigma]`); values go to `out[k]`, and the gradient to
 /// `grad_x[k], grad_y[k]` unless both are NULL. `layer` is a `janus_layer`.
+/// `nu` is the outward unit normal of each circle. On-circle rule (every
+/// layer-potential entry): a target `t` counts as on circle `j` (centre `a`,
+/// radius `c`) when `| |t - a| - c | <= 16 eps max(|a_x|, |a_y|, |t_x|,
+/// |t_y|, c)`, `eps = DBL_EPSILON`: the rounding of the coordinates, however
+/// far from the origin (a node computed as `a + c (cos t, sin t)` is within
+/// `4.6 eps` of that magnitude); closer to the centre than that it is
+/// inside.
 ///
 /// Ranges as for `janus_simulation_create`: coordinates (disks and targets)
 /// and angles within `|v| <= 1e6`, radii in [1e-3, 1e3] nm, `rho / c` in
@@ -154,8 +161,10 @@ pub unsafe extern "C" fn janus_screened_laplace_layer(
 /// velocity), of a density `(eta_x, eta_y)` on `nb` circles at `m` targets,
 /// into `(ux[k], uy[k])`. Disks and density layout as for
 /// `janus_screened_laplace_layer` (each density component `n * nb` values).
-/// On a circle: the exterior limit `eta/2 + D[eta]`; inside a disk: the
-/// interior field.
+/// `nu` is the outward unit normal. On a circle (the on-circle rule of
+/// `janus_screened_laplace_layer`: to `16 eps` of the coordinates'
+/// magnitude): the exterior limit `eta/2 + D[eta]`; inside a disk by more:
+/// the interior field.
 ///
 /// Errors: NULL_POINTER, NO_PARTICLES, BAD_POINT_COUNT, NON_FINITE (an input,
 /// or a result that is not finite: never returned with success),
@@ -200,7 +209,9 @@ pub unsafe extern "C" fn janus_stokes_double_layer(
 /// The Stokes single layer `S[f](x) = (1/(4 pi mu)) int (-log|r| I + r r^T /
 /// |r|^2) f(y) ds_y` of a density `(f_x, f_y)` (pN/nm) on `nb` circles at
 /// `m` targets, into `(ux[k], uy[k])` (nm/ns), viscosity `mu` (pN ns/nm^2).
-/// Layout as for `janus_stokes_double_layer`; continuous across the circles.
+/// Layout as for `janus_stokes_double_layer`; continuous across the circles
+/// (a target on a circle by the on-circle rule of
+/// `janus_screened_laplace_layer` gets the exterior expansion's value).
 ///
 /// Errors: those of `janus_stokes_double_layer`, and NON_FINITE,
 /// NON_POSITIVE or INVALID_PARAMETER (outside [1e-6, 1e6]) for `mu`.

@@ -37,7 +37,12 @@ unsafe extern "C" fn counted(n: i64, x: *const f64, y: *mut f64, user: *mut c_vo
         )
     };
     for i in 0..n as usize {
-        y[i] = (i + 1) as f64 * x[i] + if i + 1 < n as usize { 0.5 * x[i + 1] } else { 0.0 };
+        y[i] = (i + 1) as f64 * x[i]
+            + if i + 1 < n as usize {
+                0.5 * x[i + 1]
+            } else {
+                0.0
+            };
     }
     0
 }
@@ -125,7 +130,11 @@ fn a_callback_failing_at_call_k_stops_gmres_there_and_leaves_x_unchanged() {
         assert_eq!(s, janus_status::CallbackFailed, "failure at call {fail_at}");
         assert_eq!(c.calls, fail_at, "GMRES went on after the failure");
         assert_eq!(x.map(f64::to_bits), GUESS.map(f64::to_bits), "x changed");
-        assert_eq!((info.iterations, info.residual), (-99, -1.5), "info written");
+        assert_eq!(
+            (info.iterations, info.residual),
+            (-99, -1.5),
+            "info written"
+        );
         let detail = last_error();
         assert_eq!(
             detail,

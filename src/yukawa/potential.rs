@@ -12,7 +12,10 @@
 //! of disk `j`. Both are exact Fourier–Bessel series ([`super::layer`]), so a
 //! target may sit arbitrarily close to a circle; on circle `j` itself the value
 //! is the exterior limit (for `D`: `sigma/2 + PV D[sigma]`, eq. SL_BIE2; `S` is
-//! continuous). Targets strictly inside a disk are an error.
+//! continuous), `nu` the outward normal. A target counts as on circle `j`
+//! when `| |x - a_j| - c_j | <= 16 eps max(|a_j|, |x|, c_j)` (the rounding
+//! of the coordinates: [`crate::geometry::disks::on_circle_band`]); targets
+//! inside a disk by more are an error.
 
 use super::basis::{bessel_k_ratios, field, FieldValue, SourceDisk};
 use super::layer::multipliers;
