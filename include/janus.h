@@ -172,6 +172,12 @@ enum janus_status
    * once. The call did nothing; the handle stays usable.
    */
   JANUS_STATUS_REENTRANT = 15,
+  /**
+   * A caller's callback reported a failure (a non-zero return of the
+   * matrix–vector callback of `janus_gmres_checked`; the detail gives its
+   * code and the call at which it came). The call stopped there.
+   */
+  JANUS_STATUS_CALLBACK_FAILED = 16,
 };
 #ifndef __cplusplus
 #if __STDC_VERSION__ >= 202311L
@@ -300,6 +306,17 @@ typedef struct janus_gmres_info {
    */
   double residual;
 } janus_gmres_info;
+
+/**
+ * A caller's linear operator that can fail: writes `y = A x` for vectors of
+ * length `n` and returns 0, or returns any other value to report a failure
+ * (then `y` is ignored and GMRES stops at once: `janus_gmres_checked`).
+ * `user` is passed through untouched. Must not unwind or `longjmp` out.
+ */
+typedef int32_t (*janus_matvec_status_fn)(int64_t n,
+                                          const double *x,
+                                          double *y,
+                                          void *user);
 
 /**
  * Physical parameters (paper section III). Units: nm, ns, pN. Each has a
@@ -582,7 +599,7 @@ typedef struct janus_diagnostics {
 /**
  * Every status, in order of value.
  */
-#define janus_status_ALL { janus_status_Ok, janus_status_NullPointer, janus_status_BadStructSize, janus_status_Panic, janus_status_BufferTooSmall, janus_status_BadPointCount, janus_status_NoParticles, janus_status_LengthMismatch, janus_status_NonFinite, janus_status_NonPositive, janus_status_InvalidParameter, janus_status_Overlap, janus_status_NoConvergence, janus_status_ThreadPool, janus_status_OutOfMemory, janus_status_Reentrant, }
+#define janus_status_ALL { janus_status_Ok, janus_status_NullPointer, janus_status_BadStructSize, janus_status_Panic, janus_status_BufferTooSmall, janus_status_BadPointCount, janus_status_NoParticles, janus_status_LengthMismatch, janus_status_NonFinite, janus_status_NonPositive, janus_status_InvalidParameter, janus_status_Overlap, janus_status_NoConvergence, janus_status_ThreadPool, janus_status_OutOfMemory, janus_status_Reentrant, janus_status_CallbackFailed, }
 
 #ifdef __cplusplus
 extern "C" {
@@ -613,6 +630,13 @@ uint32_t janus_abi_version(void);
  * ty[k])` on or outside the circles (on circle `j`: the exterior limit, for
  * `D` `sigma/2 + PV D[sigma]`); values go to `out[k]`, and the gradient to
  * `grad_x[k], grad_y[k]` unless both are NULL. `layer` is a `janus_layer`.
+ * `nu` is the outward unit normal of each circle. On-circle rule (every
+ * layer-potential entry): a target `t` counts as on circle `j` (centre `a`,
+ * radius `c`) when `| |t - a| - c | <= 16 eps max(|a_x|, |a_y|, |t_x|,
+ * |t_y|, c)`, `eps = DBL_EPSILON`: the rounding of the coordinates, however
+ * far from the origin (a node computed as `a + c (cos t, sin t)` is within
+ * `4.6 eps` of that magnitude); closer to the centre than that it is
+ * inside.
  *
  * Ranges as for `janus_simulation_create`: coordinates (disks and targets)
  * and angles within `|v| <= 1e6`, radii in [1e-3, 1e3] nm, `rho / c` in
@@ -651,8 +675,10 @@ janus_status janus_screened_laplace_layer(int64_t layer,
  * velocity), of a density `(eta_x, eta_y)` on `nb` circles at `m` targets,
  * into `(ux[k], uy[k])`. Disks and density layout as for
  * `janus_screened_laplace_layer` (each density component `n * nb` values).
- * On a circle: the exterior limit `eta/2 + D[eta]`; inside a disk: the
- * interior field.
+ * `nu` is the outward unit normal. On a circle (the on-circle rule of
+ * `janus_screened_laplace_layer`: to `16 eps` of the coordinates'
+ * magnitude): the exterior limit `eta/2 + D[eta]`; inside a disk by more:
+ * the interior field.
  *
  * Errors: NULL_POINTER, NO_PARTICLES, BAD_POINT_COUNT, NON_FINITE (an input,
  * or a result that is not finite: never returned with success),
@@ -682,7 +708,9 @@ janus_status janus_stokes_double_layer(int64_t nb,
  * The Stokes single layer `S[f](x) = (1/(4 pi mu)) int (-log|r| I + r r^T /
  * |r|^2) f(y) ds_y` of a density `(f_x, f_y)` (pN/nm) on `nb` circles at
  * `m` targets, into `(ux[k], uy[k])` (nm/ns), viscosity `mu` (pN ns/nm^2).
- * Layout as for `janus_stokes_double_layer`; continuous across the circles.
+ * Layout as for `janus_stokes_double_layer`; continuous across the circles
+ * (a target on a circle by the on-circle rule of
+ * `janus_screened_laplace_layer` gets the exterior expansion's value).
  *
  * Errors: those of `janus_stokes_double_layer`, and NON_FINITE,
  * NON_POSITIVE or INVALID_PARAMETER (outside [1e-6, 1e6]) for `mu`.
@@ -762,6 +790,35 @@ janus_status janus_gmres(int64_t n,
                          double *work,
                          int64_t work_len,
                          struct janus_gmres_info *info);
+
+/**
+ * `janus_gmres` with a matrix–vector callback that returns a status: the
+ * same solve, but `matvec(n, v, w, user)` returns 0 after writing `w = A v`,
+ * and any other value stops GMRES at that call with CALLBACK_FAILED, whose
+ * detail (`janus_last_error_message`) gives the callback's code and the
+ * number of the call (1 is the product of the initial residual); the
+ * callback is not called again. `work` holds at least
+ * `janus_gmres_workspace_size(n, restart) + n` doubles: the iteration runs
+ * on a copy of `x` in the last `n` of them, so that `x` is unchanged on
+ * every error (CALLBACK_FAILED, NON_FINITE `A x`, ...) except
+ * NO_CONVERGENCE, which, as in `janus_gmres`, leaves the last iterate in
+ * `x` and writes `info`. On other errors `info` is not written.
+ *
+ * Errors: those of `janus_gmres` (BUFFER_TOO_SMALL for a `work` below the
+ * size above), and CALLBACK_FAILED.
+ *
+ * # Safety
+ * As for `janus_gmres`.
+ */
+janus_status janus_gmres_checked(int64_t n,
+                                 janus_matvec_status_fn matvec,
+                                 void *user,
+                                 const double *b,
+                                 double *x,
+                                 const struct janus_gmres_params *params,
+                                 double *work,
+                                 int64_t work_len,
+                                 struct janus_gmres_info *info);
 
 /**
  * One Adams–Bashforth 2 step of `y' = f` in place on `n` values:

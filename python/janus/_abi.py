@@ -91,6 +91,10 @@ JANUS_STATUS_OUT_OF_MEMORY = 14
 # called back into its own handle, or two threads used one handle at
 # once. The call did nothing; the handle stays usable.
 JANUS_STATUS_REENTRANT = 15
+# A caller's callback reported a failure (a non-zero return of the
+# matrix–vector callback of `janus_gmres_checked`; the detail gives its
+# code and the call at which it came). The call stopped there.
+JANUS_STATUS_CALLBACK_FAILED = 16
 
 # The kind of background flow, for `janus_options.flow`.
 janus_flow = C.c_int64
@@ -126,6 +130,13 @@ and may be stepped concurrently."""
 # `user` is passed through untouched. Must not unwind or `longjmp` out.
 # C: void (*)(int64_t n, const double *x, double *y, void *user)
 janus_matvec_fn = C.CFUNCTYPE(None, C.c_int64, C.POINTER(C.c_double), C.POINTER(C.c_double), C.c_void_p)
+
+# A caller's linear operator that can fail: writes `y = A x` for vectors of
+# length `n` and returns 0, or returns any other value to report a failure
+# (then `y` is ignored and GMRES stops at once: `janus_gmres_checked`).
+# `user` is passed through untouched. Must not unwind or `longjmp` out.
+# C: int32_t (*)(int64_t n, const double *x, double *y, void *user)
+janus_matvec_status_fn = C.CFUNCTYPE(C.c_int32, C.c_int64, C.POINTER(C.c_double), C.POINTER(C.c_double), C.c_void_p)
 
 # A background velocity field supplied by the caller: writes the velocity
 # `(*u, *v)` in nm/ns at the point `(x, y)` in nm. `user` is the
@@ -623,6 +634,13 @@ PROTOTYPES: Dict[str, Tuple[Any, Tuple[Any, ...]]] = {
     # ty[k])` on or outside the circles (on circle `j`: the exterior limit, for
     # `D` `sigma/2 + PV D[sigma]`); values go to `out[k]`, and the gradient to
     # `grad_x[k], grad_y[k]` unless both are NULL. `layer` is a `janus_layer`.
+    # `nu` is the outward unit normal of each circle. On-circle rule (every
+    # layer-potential entry): a target `t` counts as on circle `j` (centre `a`,
+    # radius `c`) when `| |t - a| - c | <= 16 eps max(|a_x|, |a_y|, |t_x|,
+    # |t_y|, c)`, `eps = DBL_EPSILON`: the rounding of the coordinates, however
+    # far from the origin (a node computed as `a + c (cos t, sin t)` is within
+    # `4.6 eps` of that magnitude); closer to the centre than that it is
+    # inside.
     #
     # Ranges as for `janus_simulation_create`: coordinates (disks and targets)
     # and angles within `|v| <= 1e6`, radii in [1e-3, 1e3] nm, `rho / c` in
@@ -645,8 +663,10 @@ PROTOTYPES: Dict[str, Tuple[Any, Tuple[Any, ...]]] = {
     # velocity), of a density `(eta_x, eta_y)` on `nb` circles at `m` targets,
     # into `(ux[k], uy[k])`. Disks and density layout as for
     # `janus_screened_laplace_layer` (each density component `n * nb` values).
-    # On a circle: the exterior limit `eta/2 + D[eta]`; inside a disk: the
-    # interior field.
+    # `nu` is the outward unit normal. On a circle (the on-circle rule of
+    # `janus_screened_laplace_layer`: to `16 eps` of the coordinates'
+    # magnitude): the exterior limit `eta/2 + D[eta]`; inside a disk by more:
+    # the interior field.
     #
     # Errors: NULL_POINTER, NO_PARTICLES, BAD_POINT_COUNT, NON_FINITE (an input,
     # or a result that is not finite: never returned with success),
@@ -662,7 +682,9 @@ PROTOTYPES: Dict[str, Tuple[Any, Tuple[Any, ...]]] = {
     # The Stokes single layer `S[f](x) = (1/(4 pi mu)) int (-log|r| I + r r^T /
     # |r|^2) f(y) ds_y` of a density `(f_x, f_y)` (pN/nm) on `nb` circles at
     # `m` targets, into `(ux[k], uy[k])` (nm/ns), viscosity `mu` (pN ns/nm^2).
-    # Layout as for `janus_stokes_double_layer`; continuous across the circles.
+    # Layout as for `janus_stokes_double_layer`; continuous across the circles
+    # (a target on a circle by the on-circle rule of
+    # `janus_screened_laplace_layer` gets the exterior expansion's value).
     #
     # Errors: those of `janus_stokes_double_layer`, and NON_FINITE,
     # NON_POSITIVE or INVALID_PARAMETER (outside [1e-6, 1e6]) for `mu`.
@@ -705,13 +727,35 @@ PROTOTYPES: Dict[str, Tuple[Any, Tuple[Any, ...]]] = {
     # largest `|b_i|`, which only a right-hand side below 2^-200 can meet),
     # NON_FINITE (the right-hand
     # side `b`, the initial guess `x`, `A x`, or a solution beyond `DBL_MAX`),
-    # NO_CONVERGENCE.
+    # NO_CONVERGENCE. On an error `x` is as given, bit for bit, unless the
+    # iteration had begun: NO_CONVERGENCE and a non-finite `A x` after the
+    # first product leave the last finite iterate, a solution beyond
+    # `DBL_MAX` the overflowed one.
     #
     # # Safety
     # `b` must be readable and `x` writable for `n` doubles, `work` writable
     # for `work_len`, none overlapping; `matvec` must behave as documented.
     # C: janus_status janus_gmres(int64_t n, janus_matvec_fn matvec, void *user, const double *b, double *x, const struct janus_gmres_params *params, double *work, int64_t work_len, struct janus_gmres_info *info)
     "janus_gmres": (janus_status, (C.c_int64, janus_matvec_fn, C.c_void_p, C.POINTER(C.c_double), C.POINTER(C.c_double), C.POINTER(janus_gmres_params), C.POINTER(C.c_double), C.c_int64, C.POINTER(janus_gmres_info),)),
+    # `janus_gmres` with a matrix–vector callback that returns a status: the
+    # same solve, but `matvec(n, v, w, user)` returns 0 after writing `w = A v`,
+    # and any other value stops GMRES at that call with CALLBACK_FAILED, whose
+    # detail (`janus_last_error_message`) gives the callback's code and the
+    # number of the call (1 is the product of the initial residual); the
+    # callback is not called again. `work` holds at least
+    # `janus_gmres_workspace_size(n, restart) + n` doubles: the iteration runs
+    # on a copy of `x` in the last `n` of them, so that `x` is unchanged on
+    # every error (CALLBACK_FAILED, NON_FINITE `A x`, ...) except
+    # NO_CONVERGENCE, which, as in `janus_gmres`, leaves the last iterate in
+    # `x` and writes `info`. On other errors `info` is not written.
+    #
+    # Errors: those of `janus_gmres` (BUFFER_TOO_SMALL for a `work` below the
+    # size above), and CALLBACK_FAILED.
+    #
+    # # Safety
+    # As for `janus_gmres`.
+    # C: janus_status janus_gmres_checked(int64_t n, janus_matvec_status_fn matvec, void *user, const double *b, double *x, const struct janus_gmres_params *params, double *work, int64_t work_len, struct janus_gmres_info *info)
+    "janus_gmres_checked": (janus_status, (C.c_int64, janus_matvec_status_fn, C.c_void_p, C.POINTER(C.c_double), C.POINTER(C.c_double), C.POINTER(janus_gmres_params), C.POINTER(C.c_double), C.c_int64, C.POINTER(janus_gmres_info),)),
     # One Adams–Bashforth 2 step of `y' = f` in place on `n` values:
     # `y += dt ((1 + r/2) f - (r/2) f_prev)`, `r = dt / dt_prev` (variable-step
     # AB2, second order); with `f_prev` NULL, forward Euler `y += dt f` and
@@ -1037,7 +1081,8 @@ PROTOTYPES: Dict[str, Tuple[Any, Tuple[Any, ...]]] = {
     #
     # Errors: NON_FINITE or NON_POSITIVE (`dt`), NON_FINITE (a computed force,
     # velocity or energy that is not finite), INVALID_PARAMETER (`dt` or
-    # `dt / dt_prev` out of range, a coordinate leaving its range),
+    # `dt / dt_prev` out of range, a coordinate leaving its range, the step
+    # count passing 2^53),
     # NO_CONVERGENCE, OVERLAP (the step would make particles overlap, or move
     # them through each other: retry with a smaller `dt`), BAD_STRUCT_SIZE.
     # On error the state is exactly as before.
@@ -1068,10 +1113,12 @@ PROTOTYPES: Dict[str, Tuple[Any, Tuple[Any, ...]]] = {
     # The external forces are left as they are
     # (`janus_simulation_set_external_forces`).
     #
-    # Errors: NULL_POINTER, INVALID_PARAMETER (`steps < 0`, a coordinate or
-    # `previous_dt` outside its range: see `janus_simulation_create` and
-    # `janus_simulation_step`), NON_FINITE, NON_POSITIVE (`previous_dt`),
-    # OVERLAP. On error nothing changes.
+    # Errors: NULL_POINTER, INVALID_PARAMETER (`steps` outside [0, 2^53] (a
+    # count exact as a double, which a run never reaches; the step that would
+    # count past it is refused too), a coordinate or `previous_dt` outside its
+    # range: see `janus_simulation_create` and `janus_simulation_step`),
+    # NON_FINITE, NON_POSITIVE (`previous_dt`), OVERLAP. On error nothing
+    # changes.
     #
     # # Safety
     # `simulation` must be NULL or a live handle; every array NULL or readable
