@@ -98,6 +98,13 @@ class ReentrantError(JanusError):
     status = _abi.JANUS_STATUS_REENTRANT
 
 
+class CallbackFailedError(JanusError):
+    """A caller's callback reported a failure (``janus_gmres_checked``'s
+    matrix-vector product returned non-zero)."""
+
+    status = _abi.JANUS_STATUS_CALLBACK_FAILED
+
+
 class SceneError(JanusError):
     """A scene run failed: ``exit_code`` 2 (nothing ran: a bad scene, arguments
     or checkpoint) or 1 (the run failed after it began); ``detail`` is the
