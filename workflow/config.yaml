@@ -6,6 +6,7 @@
 #   quantities   summary.json keys tabulated (docs/scenes.md)
 #   series       series.csv columns tabulated at each of `times` (ns) and plotted
 #   paper        the paper's values, by quantity (plotted, and checked against our spread)
+#   single_seed  a seed whose own value the tables give beside the statistics (the single run)
 #   runtime      minutes per member asked of Slurm (default 60); mem_mb (default 1000)
 runner: target/release/examples/scene
 runs: out/ensembles
@@ -25,4 +26,5 @@ ensembles:
     series: [F, S2_local]
     times: [20, 60]
     paper: {F_per_particle_kBT_per_nm: 0.55}
+    single_seed: 1
     runtime: 30

@@ -11,6 +11,9 @@ members are counted apart, `n_null`):
 - spread: the smallest and largest `x_i`; and whether the paper's value lies
   in `[min, max]`.
 
+With `single_seed`, the tables also give that seed's own value: the
+single run the ensemble extends.
+
 Quantities: the `summary.json` keys of the ensemble's `quantities`, and for
 each time `T` of `times` the `series.csv` columns of `series` in the row
 with `|t - T| <= 1e-6` ns (named `COLUMN@T`). The free-energy columns
@@ -22,8 +25,8 @@ Writes, in the report folder: `ENSEMBLE.csv` (one row per point and
 quantity), `ENSEMBLE_members.csv` (one row per member), `ENSEMBLE_table.md`
 (the table alone, spliced into docs/reproduction.md by
 `include_tables.py`), `ENSEMBLE.md` (table, members, plots) and the plots
-`img/ENSEMBLE.png` (each quantity against the points: mean with its
-standard error, the spread, the paper's value) and `img/ENSEMBLE_series.png`
+`img/ENSEMBLE.png` (each quantity against the points: the members, their
+mean with its standard error, the spread, the paper's value) and `img/ENSEMBLE_series.png`
 (each series column against `t`: every member, the mean and its standard
 error).
 """
@@ -114,16 +117,14 @@ def aggregate(spec, members):
         by_point.setdefault(m["point"], (m["params"], []))[1].append(values)
         series.setdefault(m["point"], []).append(s)
     rows = []
+    single = spec.get("single_seed")
     for point, (params, values) in by_point.items():
+        seeds = [m["seed"] for m in member_rows if m["point"] == point]
         for key in values[0]:
-            rows.append(
-                {
-                    "point": point,
-                    **params,
-                    "quantity": key,
-                    **stats([v[key] for v in values], paper.get(key.split("@")[0])),
-                }
-            )
+            row = {"point": point, **params, "quantity": key}
+            if single is not None:
+                row["single"] = values[seeds.index(single)][key] if single in seeds else None
+            rows.append({**row, **stats([v[key] for v in values], paper.get(key.split("@")[0]))})
     return rows, member_rows, series
 
 
@@ -144,13 +145,15 @@ def markdown_table(header, rows):
     return "\n".join(lines) + "\n"
 
 
-def table_md(rows):
-    """The summary table: per point and quantity, mean ± standard error,
-    n, spread, paper."""
+def table_md(spec, rows):
+    """The summary table: per point and quantity, the `single_seed`
+    member's value (when the ensemble names one: the single run it
+    extends), mean ± standard error, n, spread, paper."""
     cells = [
         {
             "point": r["point"],
             "quantity": f"`{r['quantity']}`",
+            **({f"seed {spec['single_seed']} alone": r["single"]} if "single" in r else {}),
             "mean ± standard error": f"{fmt(r['mean'])} ± {fmt(r['sem'])}",
             "n": r["n"] if not r["n_null"] else f"{r['n']} (+{r['n_null']} null)",
             "std": r["std"],
@@ -171,15 +174,23 @@ def write_csv(path, rows):
         w.writerows({k: ("" if r.get(k) is None else r.get(k)) for k in header} for r in rows)
 
 
-def plot_quantities(path, name, rows):
-    """Each quantity against the points: mean ± standard error (error
-    bar), the spread (grey bar), the paper's value (red cross)."""
+def plot_quantities(path, name, rows, member_rows):
+    """Each quantity against the points: every member (grey dot), the
+    spread (grey bar), mean ± standard error (error bar), the paper's value
+    (red cross); four panels a row."""
     quantities = list(dict.fromkeys(r["quantity"] for r in rows))
-    fig, axes = plt.subplots(1, len(quantities), figsize=(3.2 * len(quantities), 3.4), squeeze=False)
-    for ax, q in zip(axes[0], quantities):
+    ncols = min(4, len(quantities))
+    nrows = -(-len(quantities) // ncols)
+    fig, axes = plt.subplots(nrows, ncols, figsize=(3.4 * ncols, 3.0 * nrows), squeeze=False)
+    for ax in axes.flat[len(quantities):]:
+        ax.set_visible(False)
+    for ax, q in zip(axes.flat, quantities):
         sel = [r for r in rows if r["quantity"] == q and r["n"]]
         x = range(len(sel))
-        ax.vlines(x, [r["min"] for r in sel], [r["max"] for r in sel], color="0.75", lw=8, label="spread")
+        for i, r in zip(x, sel):
+            ys = [m[q] for m in member_rows if m["point"] == r["point"] and m[q] is not None]
+            ax.plot([i + 0.15] * len(ys), ys, ".", color="0.45", ms=4, label="members" if i == 0 else None)
+        ax.vlines(x, [r["min"] for r in sel], [r["max"] for r in sel], color="0.8", lw=8, label="spread")
         ax.errorbar(x, [r["mean"] for r in sel], yerr=[r["sem"] or 0 for r in sel], fmt="o", color="C0",
                     capsize=4, label="mean ± s.e.")
         px = [i for i, r in zip(x, sel) if r["paper"] is not None]
@@ -242,7 +253,7 @@ def write_report(name, spec, members, report):
     rows, member_rows, series = aggregate(spec, members)
     write_csv(report / f"{name}.csv", rows)
     write_csv(report / f"{name}_members.csv", member_rows)
-    table = table_md(rows)
+    table = table_md(spec, rows)
     (report / f"{name}_table.md").write_text(table)
     seeds = sorted({m["seed"] for m in members})
     head = list(member_rows[0])
@@ -259,7 +270,7 @@ def write_report(name, spec, members, report):
         f"![{name}, series](img/{name}_series.png)\n",
     ]
     (report / f"{name}.md").write_text("\n".join(page))
-    plot_quantities(report / "img" / f"{name}.png", name, rows)
+    plot_quantities(report / "img" / f"{name}.png", name, rows, member_rows)
     plot_series(report / "img" / f"{name}_series.png", name, spec, series)
 
 

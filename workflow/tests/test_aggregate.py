@@ -34,6 +34,7 @@ SPEC = {
     "series": ["F"],
     "times": [1],
     "paper": {"F_per_particle_kBT_per_nm": 1.7, "mu_asm": 2.0},
+    "single_seed": 2,
 }
 
 # numpy on the fixture: (mean, std, sem, min, max)
@@ -63,6 +64,7 @@ def test_the_fixture_ensemble_gives_numpys_mean_standard_error_and_spread():
     for r in rows:
         mean, std, sem, lo, hi = EXPECTED[r["quantity"]]
         assert r["n"] == 3 and r["n_null"] == 0
+        assert r["single"] == [m for m in member_rows if m["seed"] == 2][0][r["quantity"]]
         # the same formulas in another order and the runner's kBT/nm factor
         # against 1 / (10 x 4.114): a few ulps
         for got, want in ((r["mean"], mean), (r["std"], std), (r["sem"], sem), (r["min"], lo), (r["max"], hi)):
@@ -79,7 +81,7 @@ def test_the_report_files_hold_the_table(tmp_path):
     aggregate.write_report("fixture", SPEC, fixture_members(), tmp_path)
     table = (tmp_path / "fixture_table.md").read_text().splitlines()
     assert len(table) == 2 + len(EXPECTED)
-    assert "| rate0.05 | `F_per_particle_kBT_per_nm` | 1.721 ± 0.07092 | 3 | 0.1228 | 1.588 – 1.829 | 1.7 | yes |" in table
+    assert "| rate0.05 | `F_per_particle_kBT_per_nm` | 1.588 | 1.721 ± 0.07092 | 3 | 0.1228 | 1.588 – 1.829 | 1.7 | yes |" in table
     csv_rows = (tmp_path / "fixture.csv").read_text().splitlines()
     assert csv_rows[0].split(",")[:3] == ["point", "rate", "quantity"] and len(csv_rows) == 1 + len(EXPECTED)
     assert len((tmp_path / "fixture_members.csv").read_text().splitlines()) == 4

@@ -43,7 +43,6 @@ def sweep(tmp_path_factory):
         runner: {RUNNER}
         runs: runs
         report: report
-        document: ""
         ensembles:
           tiny:
             template: {ROOT / "workflow" / "templates" / "shear_box.toml"}
