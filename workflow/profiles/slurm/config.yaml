@@ -8,13 +8,18 @@
 # ensemble's `runtime` in workflow/config.yaml); building, templating and
 # aggregating run on the login node (the Snakefile's localrules). The
 # repository must be on a file system the compute nodes share. Set
-# slurm_partition and slurm_account to your cluster's. Not run on a cluster
-# here: this machine has no Slurm.
+# slurm_partition and slurm_account to your cluster's. keep-going: a member
+# that fails (its log, RUNS/logs/, says why) does not stop the others.
+# Not run on a cluster: this machine has no Slurm. What was tried here is
+# the dry run, `snakemake --profile workflow/profiles/slurm -n` (Snakemake
+# 9.27.1, snakemake-executor-plugin-slurm 2.8.0), which reads this profile
+# and plans the jobs.
 executor: slurm
 jobs: 200
 latency-wait: 60
 rerun-incomplete: true
 retries: 1
+keep-going: true
 default-resources:
   slurm_partition: "compute"
   slurm_account: "your_account"
