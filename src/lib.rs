@@ -42,6 +42,7 @@ extern crate alloc;
 extern crate std;
 
 pub mod accuracy;
+pub mod brownian;
 pub mod buffer;
 mod check;
 pub mod clock;

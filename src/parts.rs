@@ -195,6 +195,19 @@ impl Simulation {
         forces: [&[f64]; 3],
         velocities: [&mut [f64]; 3],
     ) -> Result<(Option<SolveReport>, u64), Error> {
+        let with_flow = !self.flow.is_none();
+        self.grand_mobility_into(forces, velocities, with_flow)
+    }
+
+    /// [`Simulation::mobility_into`], with the sampled background flow only
+    /// if `with_flow` (without it: the grand mobility `M` alone, applied to
+    /// the forces).
+    pub(crate) fn grand_mobility_into(
+        &mut self,
+        forces: [&[f64]; 3],
+        velocities: [&mut [f64]; 3],
+        with_flow: bool,
+    ) -> Result<(Option<SolveReport>, u64), Error> {
         let [fx, fy, torque] = forces;
         let [vx, vy, omega] = velocities;
         let input = MobilityInput {
@@ -208,9 +221,9 @@ impl Simulation {
             fx,
             fy,
             torque,
-            background: match self.flow.is_none() {
-                true => None,
-                false => Some((&self.scratch.flow_x[..], &self.scratch.flow_y[..])),
+            background: match with_flow {
+                false => None,
+                true => Some((&self.scratch.flow_x[..], &self.scratch.flow_y[..])),
             },
         };
         match &mut self.mobility {

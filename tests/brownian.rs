@@ -1,0 +1,312 @@
+//! Thermal fluctuations (issue 16, `janus::brownian`): the property the noise
+//! relies on (the grand mobility projected on zero net force is positive
+//! semi-definite where the full one is not), the Lanczos square root against
+//! a dense eigen-decomposition, fluctuation–dissipation for a single disk and
+//! a pair, reproducibility and bad input.
+
+mod common;
+
+use common::*;
+use janus::brownian::eigen::symmetric_eigen;
+use janus::brownian::projection::{project_net_force, ThermalWorkspace};
+use janus::brownian::stream::{fill_normal, Stream};
+use janus::flow::Flow;
+use janus::simulation::{Options, Particles, Simulation};
+use janus::{Error, Params};
+use std::f64::consts::PI;
+
+const KBT: f64 = 4.11;
+
+fn simulation(c: &Config, points: usize) -> Simulation {
+    let particles = Particles {
+        x: &c.x,
+        y: &c.y,
+        theta: &c.theta,
+        b: &c.b,
+        radius: &c.radius,
+    };
+    let options = Options {
+        points,
+        ..Options::default()
+    };
+    Simulation::new(Params::default(), options, Flow::None, particles).unwrap()
+}
+
+/// The grand mobility, row-major `3 nb x 3 nb` in the layout
+/// `[x.., y.., theta..]`, column by column through `Simulation::mobility`.
+fn grand_mobility(sim: &mut Simulation) -> Vec<f64> {
+    let nb = sim.len();
+    let n = 3 * nb;
+    let mut m = vec![0.0; n * n];
+    for col in 0..n {
+        let mut f = vec![0.0; n];
+        f[col] = 1.0;
+        let mut u = vec![0.0; n];
+        let (ux, rest) = u.split_at_mut(nb);
+        let (uy, om) = rest.split_at_mut(nb);
+        sim.mobility(&f[..nb], &f[nb..2 * nb], &f[2 * nb..], ux, uy, om)
+            .unwrap();
+        for row in 0..n {
+            m[row * n + col] = u[row];
+        }
+    }
+    m
+}
+
+/// `P M P` (the projector applied to columns, then rows), symmetrised.
+fn projected(m: &[f64], n: usize) -> Vec<f64> {
+    let mut a = m.to_vec();
+    let mut col = vec![0.0; n];
+    for j in 0..n {
+        (0..n).for_each(|i| col[i] = a[i * n + j]);
+        project_net_force(&mut col);
+        (0..n).for_each(|i| a[i * n + j] = col[i]);
+    }
+    for i in 0..n {
+        project_net_force(&mut a[i * n..(i + 1) * n]);
+    }
+    symmetrised(&a, n)
+}
+
+fn symmetrised(a: &[f64], n: usize) -> Vec<f64> {
+    let mut s = vec![0.0; n * n];
+    for i in 0..n {
+        for j in 0..n {
+            s[i * n + j] = 0.5 * (a[i * n + j] + a[j * n + i]);
+        }
+    }
+    s
+}
+
+/// Eigenvalues, ascending, of a symmetric matrix.
+fn eigenvalues(a: &[f64], n: usize) -> Vec<f64> {
+    let (mut d, mut v) = (a.to_vec(), vec![0.0; n * n]);
+    symmetric_eigen(n, &mut d, &mut v);
+    let mut lambda: Vec<f64> = (0..n).map(|i| d[i * n + i]).collect();
+    lambda.sort_by(f64::total_cmp);
+    lambda
+}
+
+fn max_abs(v: &[f64]) -> f64 {
+    v.iter().fold(0.0f64, |m, x| m.max(x.abs()))
+}
+
+/// Issue 16: a six-disk cluster's 18 x 18 mobility has two negative
+/// eigenvalues beside 16 positive ones (the issue quotes -0.55 and -0.44 for
+/// its cluster; this one, `six_cluster`, has -0.414 and -0.397); on the
+/// zero-net-force subspace it is positive semi-definite: its two null
+/// directions (the net-force modes) at round-off, the 16 others positive.
+#[test]
+fn projected_mobility_of_six_disks_is_positive_semidefinite() {
+    let c = six_cluster();
+    let mut sim = simulation(&c, 32);
+    let n = 18;
+    let m = grand_mobility(&mut sim);
+    let full = eigenvalues(&symmetrised(&m, n), n);
+    println!("full M eigenvalues {full:.3?}");
+    assert!(full[0] < 0.0 && full[1] < 0.0 && full[2] > 0.0, "{full:?}");
+    let proj = eigenvalues(&projected(&m, n), n);
+    println!("P M P eigenvalues {proj:.3?}");
+    let round_off = 1e3 * f64::EPSILON * proj[n - 1];
+    assert!(
+        proj[0].abs() <= round_off && proj[1].abs() <= round_off,
+        "{proj:?}"
+    );
+    assert!(proj[2] > 1e3 * round_off, "{proj:?}");
+}
+
+/// The Lanczos square root through the mobility solve against the dense
+/// `(P M P)^{1/2} P W` of the matrix built column by column. Bound: the
+/// Lanczos stop (`10 * gmres tol`) plus the effect of `M`'s asymmetry `e`
+/// (relative, measured) on a square root, `|A^{1/2} - B^{1/2}| <= |A - B| /
+/// (2 sqrt(lambda_min))`, i.e. `(e / 2) sqrt(kappa)` relative, `kappa` the
+/// condition number on the subspace; times 10 for the stop's estimate.
+#[test]
+fn lanczos_square_root_matches_the_dense_one() {
+    let c = six_cluster();
+    let mut sim = simulation(&c, 32);
+    let (nb, n) = (6, 18);
+    let m = grand_mobility(&mut sim);
+    let a = projected(&m, n);
+    let asym =
+        (0..n * n).fold(0.0f64, |e, k| e.max((m[k] - m[(k % n) * n + k / n]).abs())) / max_abs(&m);
+    let (mut d, mut v) = (a.clone(), vec![0.0; n * n]);
+    symmetric_eigen(n, &mut d, &mut v);
+    let lambda: Vec<f64> = (0..n).map(|i| d[i * n + i].max(0.0)).collect();
+    let mut sorted = lambda.clone();
+    sorted.sort_by(f64::total_cmp);
+    let kappa = sorted[n - 1] / sorted[2];
+    let (dt, seed, step) = (0.5, 42, 7);
+    let mut w = vec![0.0; n];
+    fill_normal(seed, step, Stream::Noise, &mut w);
+    project_net_force(&mut w);
+    let scale = (2.0 * KBT / dt).sqrt();
+    let dense: Vec<f64> = (0..n)
+        .map(|i| {
+            scale
+                * (0..n)
+                    .map(|l| {
+                        v[i * n + l]
+                            * lambda[l].sqrt()
+                            * (0..n).map(|j| v[j * n + l] * w[j]).sum::<f64>()
+                    })
+                    .sum::<f64>()
+        })
+        .collect();
+    let mut ws = ThermalWorkspace::new(nb, 60).unwrap();
+    let mut u = vec![0.0; n];
+    let (ux, rest) = u.split_at_mut(nb);
+    let (uy, om) = rest.split_at_mut(nb);
+    let report = sim
+        .thermal_velocities(KBT, dt, (seed, step), &mut ws, ux, uy, om)
+        .unwrap();
+    let err = u
+        .iter()
+        .zip(&dense)
+        .fold(0.0f64, |e, (a, b)| e.max((a - b).abs()))
+        / max_abs(&dense);
+    let bound = 10.0 * (10.0 * sim.options().gmres.tol + 0.5 * asym * kappa.sqrt());
+    println!("Lanczos: {report:?}, error {err:.2e}, bound {bound:.2e} (asymmetry {asym:.1e}, kappa {kappa:.1})");
+    assert!(err <= bound, "error {err:e} > {bound:e}");
+    // Rank 16; the products are exact only to the GMRES tolerance, so the
+    // last basis vector may be noise: with full re-orthogonalisation the
+    // space is exhausted at the dimension at the latest.
+    assert!(
+        report.products <= n,
+        "{} products in dimension {n}",
+        report.products
+    );
+    for part in [&u[..nb], &u[nb..2 * nb]] {
+        assert!(
+            part.iter().sum::<f64>().abs() <= 1e-13 * max_abs(&u),
+            "net velocity"
+        );
+    }
+}
+
+/// Sample covariance of `samples` draws of one step's thermal velocities.
+fn sample_covariance(sim: &mut Simulation, dt: f64, samples: u64) -> Vec<f64> {
+    let nb = sim.len();
+    let n = 3 * nb;
+    let mut ws = ThermalWorkspace::new(nb, 40).unwrap();
+    let mut cov = vec![0.0; n * n];
+    let mut u = vec![0.0; n];
+    for s in 0..samples {
+        let (ux, rest) = u.split_at_mut(nb);
+        let (uy, om) = rest.split_at_mut(nb);
+        sim.thermal_velocities(KBT, dt, (5, s), &mut ws, ux, uy, om)
+            .unwrap();
+        for i in 0..n {
+            for j in 0..n {
+                cov[i * n + j] += u[i] * u[j];
+            }
+        }
+    }
+    cov.iter_mut().for_each(|c| *c /= samples as f64);
+    cov
+}
+
+/// Fluctuation–dissipation: every entry of the sample covariance of the
+/// thermal velocities equals `2 kBT (P M P)_ij / dt` within 5 standard
+/// errors, `se_ij = sqrt((S_ii S_jj + S_ij^2) / samples)` (the variance of
+/// a product of two jointly normal variables), for a pair at gap 0.5 nm.
+#[test]
+fn covariance_of_a_pair_is_2_kbt_m_over_dt() {
+    let c = pair(0.5, 0.3, 2.0, 1.0);
+    let mut sim = simulation(&c, 16);
+    let n = 6;
+    let dt = 0.2;
+    let target: Vec<f64> = projected(&grand_mobility(&mut sim), n)
+        .iter()
+        .map(|a| 2.0 * KBT * a / dt)
+        .collect();
+    let samples = 4000;
+    let cov = sample_covariance(&mut sim, dt, samples);
+    for i in 0..n {
+        for j in 0..n {
+            let s = (target[i * n + i] * target[j * n + j] + target[i * n + j].powi(2))
+                / samples as f64;
+            let (got, want) = (cov[i * n + j], target[i * n + j]);
+            assert!(
+                (got - want).abs() <= 5.0 * s.sqrt() + 1e-12 * max_abs(&target),
+                "C[{i}][{j}] = {got:e}, 2 kBT M/dt = {want:e}, se {:e}",
+                s.sqrt()
+            );
+        }
+    }
+}
+
+/// An isolated disk has only net-force translational modes: it does not
+/// translate (exactly zero), and rotates with variance `2 kBT / (4 pi mu c^2
+/// dt)`, within 5 standard errors (`var sqrt(2 / samples)`).
+#[test]
+fn isolated_disk_rotates_at_its_mobility_and_does_not_translate() {
+    let c = Config {
+        x: vec![0.0],
+        y: vec![0.0],
+        theta: vec![0.4],
+        radius: vec![1.25],
+        b: vec![1.0],
+    };
+    let mut sim = simulation(&c, 16);
+    let dt = 0.2;
+    let samples = 4000;
+    let cov = sample_covariance(&mut sim, dt, samples);
+    assert_eq!(&cov[..8], &[0.0; 8]);
+    let mu = Params::default().mu;
+    let want = 2.0 * KBT / (4.0 * PI * mu * 1.25 * 1.25 * dt);
+    let se = want * (2.0 / samples as f64).sqrt();
+    assert!(
+        (cov[8] - want).abs() <= 5.0 * se,
+        "var {} want {want} se {se}",
+        cov[8]
+    );
+}
+
+/// Same `(seed, step)`, same velocities bit for bit; another step, others.
+#[test]
+fn thermal_velocities_repeat_bit_for_bit() {
+    let c = pair(0.5, 0.3, 2.0, 1.0);
+    let mut sim = simulation(&c, 16);
+    let mut ws = ThermalWorkspace::new(2, 20).unwrap();
+    let mut draw = |step| {
+        let (mut vx, mut vy, mut om) = ([0.0; 2], [0.0; 2], [0.0; 2]);
+        sim.thermal_velocities(KBT, 0.2, (9, step), &mut ws, &mut vx, &mut vy, &mut om)
+            .unwrap();
+        [vx, vy, om].map(|v| v.map(f64::to_bits))
+    };
+    let a = draw(3);
+    assert_eq!(a, draw(3));
+    assert_ne!(a, draw(4));
+}
+
+/// Negative, NaN, infinite and huge temperatures, a bad `dt`, wrong lengths
+/// and a square root that cannot converge in its budget: refused naming the
+/// parameter, nothing written, the state unchanged.
+#[test]
+fn bad_input_is_refused_and_changes_nothing() {
+    let c = six_cluster();
+    let mut sim = simulation(&c, 16);
+    let before = sim.state();
+    let mut ws = ThermalWorkspace::new(6, 40).unwrap();
+    let (mut vx, mut vy, mut om) = ([7.0; 6], [7.0; 6], [7.0; 6]);
+    let mut call = |sim: &mut Simulation, ws: &mut ThermalWorkspace, kbt: f64, dt: f64| {
+        sim.thermal_velocities(kbt, dt, (1, 1), ws, &mut vx, &mut vy, &mut om)
+    };
+    for kbt in [-1.0, -1e-300, f64::NAN, f64::INFINITY, 101.0, 1e300] {
+        let e = call(&mut sim, &mut ws, kbt, 0.2).unwrap_err();
+        assert!(e.to_string().contains("kBT"), "{kbt}: {e}");
+    }
+    for dt in [0.0, -1.0, f64::NAN, 1e300] {
+        let e = call(&mut sim, &mut ws, KBT, dt).unwrap_err();
+        assert!(e.to_string().contains("dt"), "{dt}: {e}");
+    }
+    let mut short = ThermalWorkspace::new(6, 2).unwrap();
+    let e = call(&mut sim, &mut short, KBT, 0.2).unwrap_err();
+    assert!(matches!(e, Error::NoConvergence { .. }), "{e}");
+    let mut wrong = ThermalWorkspace::new(5, 40).unwrap();
+    let e = call(&mut sim, &mut wrong, KBT, 0.2).unwrap_err();
+    assert!(matches!(e, Error::LengthMismatch { .. }), "{e}");
+    assert_eq!([vx, vy, om], [[7.0; 6]; 3]);
+    assert_eq!(sim.state(), before);
+}
