@@ -8,8 +8,9 @@ mod common;
 
 use common::*;
 use janus::brownian::eigen::symmetric_eigen;
-use janus::brownian::projection::{project_net_force, ThermalWorkspace};
+use janus::brownian::projection::project_net_force;
 use janus::brownian::stream::{fill_normal, Stream};
+use janus::brownian::workspace::ThermalWorkspace;
 use janus::flow::Flow;
 use janus::simulation::{Options, Particles, Simulation};
 use janus::{Error, Params};
@@ -309,4 +310,76 @@ fn bad_input_is_refused_and_changes_nothing() {
     assert!(matches!(e, Error::LengthMismatch { .. }), "{e}");
     assert_eq!([vx, vy, om], [[7.0; 6]; 3]);
     assert_eq!(sim.state(), before);
+}
+
+/// `kBT div (P M P)` by central differences of the dense `P M P` (built
+/// column by column) in each coordinate, step `h`: error `O(h^2)`.
+fn divergence(c: &Config, points: usize, h: f64) -> Vec<f64> {
+    let nb = c.len();
+    let n = 3 * nb;
+    let mut div = vec![0.0; n];
+    for j in 0..n {
+        let at = |s: f64| {
+            let mut d = c.clone();
+            [&mut d.x, &mut d.y, &mut d.theta][j / nb][j % nb] += s;
+            projected(&grand_mobility(&mut simulation(&d, points)), n)
+        };
+        let (plus, minus) = (at(h), at(-h));
+        for i in 0..n {
+            div[i] += KBT * (plus[i * n + j] - minus[i * n + j]) / (2.0 * h);
+        }
+    }
+    div
+}
+
+/// The drift: the mean of the random finite differences over 8000 samples
+/// equals `kBT div (P M P)` from central differences (`h = 1e-3`, error
+/// ~1e-6 relative) within 5 standard errors (from the samples' own
+/// variance), for a pair at gap 0.4 nm whose mobility changes with the gap;
+/// the relative components are at least 10 standard errors from zero (so the
+/// test sees the drift, not only noise).
+#[test]
+fn random_finite_differences_average_to_kbt_div_m() {
+    let c = pair(0.4, 0.3, 2.0, 1.0);
+    let (nb, n) = (2, 6);
+    let div = divergence(&c, 16, 1e-3);
+    let mut sim = simulation(&c, 16);
+    let before = sim.state();
+    let mut ws = ThermalWorkspace::new(nb, 20).unwrap();
+    let samples = 8000;
+    let (mut sum, mut sq) = (vec![0.0; n], vec![0.0; n]);
+    for s in 0..samples {
+        let (mut vx, mut vy, mut om) = ([0.0; 2], [0.0; 2], [0.0; 2]);
+        sim.thermal_drift(KBT, (11, s), &mut ws, &mut vx, &mut vy, &mut om)
+            .unwrap();
+        for (k, v) in [vx, vy, om].concat().iter().enumerate() {
+            sum[k] += v;
+            sq[k] += v * v;
+        }
+    }
+    assert_eq!(sim.state(), before, "the state is restored bit for bit");
+    let sf = samples as f64;
+    let mut se0 = 0.0;
+    for k in 0..n {
+        let mean = sum[k] / sf;
+        let se = ((sq[k] / sf - mean * mean) / sf).sqrt();
+        println!(
+            "drift[{k}]: {mean:.4e} (se {se:.1e}), kBT div A {:.4e}",
+            div[k]
+        );
+        assert!(
+            (mean - div[k]).abs() <= 5.0 * se + 1e-5 * max_abs(&div),
+            "component {k}"
+        );
+        if k == 0 {
+            se0 = se;
+        }
+    }
+    // The pair lies along x: the drift of its gap, opposite on the two.
+    assert!(
+        div[0].abs() > 10.0 * se0,
+        "drift {} against se {se0}",
+        div[0]
+    );
+    assert!((div[0] + div[1]).abs() <= 1e-9 * div[0].abs());
 }

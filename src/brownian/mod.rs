@@ -96,11 +96,15 @@
 //! [`stream`] (the normals), [`eigen`] (the small symmetric
 //! eigen-decomposition), [`lanczos`] (the square root with its workspace),
 //! [`projection`] (`P`, and the noise velocities of a simulation,
-//! [`crate::Simulation::thermal_velocities`]). Not yet: the drift, the
-//! temperature in `Params`, the C ABI and the scenes, the step's switch to
-//! Euler–Maruyama.
+//! [`crate::Simulation::thermal_velocities`]), [`drift`] (one random finite
+//! difference, [`crate::Simulation::thermal_drift`]), [`workspace`] (their
+//! buffers). Not yet: the temperature in `Params`, the C ABI and the scenes,
+//! the step's switch to Euler–Maruyama; a host integrator can already
+//! advance `q += dt (M F + D) + dt U` with these parts.
 
+pub mod drift;
 pub mod eigen;
 pub mod lanczos;
 pub mod projection;
 pub mod stream;
+pub mod workspace;

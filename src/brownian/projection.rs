@@ -7,11 +7,9 @@
 //! so `E[U U^T] = 2 kBT A / dt` and `sum_i U_x,i = sum_i U_y,i = 0`.
 //! Generalised vectors are laid out `[x_0..x_{Nb-1}, y_0.., theta_0..]`.
 
-use alloc::vec::Vec;
-
-use crate::brownian::lanczos::{lanczos_sqrt, LanczosReport, LanczosWorkspace};
+use crate::brownian::lanczos::{lanczos_sqrt, LanczosReport};
 use crate::brownian::stream::{fill_normal, Stream};
-use crate::buffer::zeros;
+use crate::brownian::workspace::ThermalWorkspace;
 use crate::check::{length, positive, within};
 use crate::simulation::Simulation;
 use crate::Error;
@@ -32,31 +30,6 @@ pub fn project_net_force(v: &mut [f64]) {
         for x in part {
             *x -= mean;
         }
-    }
-}
-
-/// The buffers of [`Simulation::thermal_velocities`] for `nb` particles: a
-/// Lanczos workspace of dimension `3 nb` and at most `max` products, and two
-/// generalised vectors.
-#[derive(Debug, Clone)]
-pub struct ThermalWorkspace {
-    lanczos: LanczosWorkspace,
-    noise: Vec<f64>,
-    root: Vec<f64>,
-    input: Vec<f64>,
-}
-
-impl ThermalWorkspace {
-    /// Buffers for `nb` particles and at most `max >= 1` mobility solves per
-    /// square root; allocated fallibly.
-    pub fn new(nb: usize, max: usize) -> Result<Self, Error> {
-        let n = nb.checked_mul(3);
-        Ok(ThermalWorkspace {
-            lanczos: LanczosWorkspace::new(n.ok_or(Error::OutOfMemory { bytes: None })?, max)?,
-            noise: zeros(n)?,
-            root: zeros(n)?,
-            input: zeros(n)?,
-        })
     }
 }
 
@@ -102,17 +75,7 @@ impl Simulation {
         project_net_force(&mut ws.noise);
         let tol = (10.0 * self.options.gmres.tol).min(0.5);
         let input = &mut ws.input;
-        let mut apply = |v: &[f64], av: &mut [f64]| -> Result<(), Error> {
-            input.copy_from_slice(v);
-            project_net_force(input);
-            let (f, rest) = input.split_at(nb);
-            let (g, t) = rest.split_at(nb);
-            let (ux, rest) = av.split_at_mut(nb);
-            let (uy, om) = rest.split_at_mut(nb);
-            self.grand_mobility_into([f, g, t], [ux, uy, om], false)?;
-            project_net_force(av);
-            Ok(())
-        };
+        let mut apply = |v: &[f64], av: &mut [f64]| self.projected_mobility(input, v, av);
         let report = lanczos_sqrt(&mut ws.lanczos, &ws.noise, &mut ws.root, tol, &mut apply)?;
         let scale = libm::sqrt(2.0 * kbt / dt);
         for (out, part) in [vx, vy, omega].into_iter().zip(ws.root.chunks(nb)) {
@@ -121,5 +84,25 @@ impl Simulation {
             }
         }
         Ok(report)
+    }
+
+    /// `av = P M P v` at the current state (no background flow), `input` a
+    /// scratch vector of the same length `3 nb`.
+    pub(crate) fn projected_mobility(
+        &mut self,
+        input: &mut [f64],
+        v: &[f64],
+        av: &mut [f64],
+    ) -> Result<(), Error> {
+        let nb = self.len();
+        input.copy_from_slice(v);
+        project_net_force(input);
+        let (f, rest) = input.split_at(nb);
+        let (g, t) = rest.split_at(nb);
+        let (ux, rest) = av.split_at_mut(nb);
+        let (uy, om) = rest.split_at_mut(nb);
+        self.grand_mobility_into([f, g, t], [ux, uy, om], false)?;
+        project_net_force(av);
+        Ok(())
     }
 }
