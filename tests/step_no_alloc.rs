@@ -77,3 +77,31 @@ fn parts_and_fields_do_not_allocate() {
     });
     assert_eq!(allocations, 0, "allocations in the parts and fields");
 }
+
+/// The thermal parts (`janus::brownian`: the Lanczos square root through
+/// the mobility solve, the random finite difference) allocate nothing with
+/// a workspace made beforehand.
+#[test]
+fn thermal_parts_do_not_allocate() {
+    let c = random_box(8, 14.0, 14.0, 1.25, 0.5, 11).unwrap();
+    let b = vec![1.0; 8];
+    let mut sim = Simulation::new(
+        Params::default(),
+        Options::default(),
+        Flow::None,
+        c.particles(&b),
+    )
+    .unwrap();
+    let mut ws = janus::brownian::workspace::ThermalWorkspace::new(8, 48).unwrap();
+    let mut v = [vec![0.0; 8], vec![0.0; 8], vec![0.0; 8]];
+    let (allocations, ()) = allocations_in(|| {
+        for step in 0..2 {
+            let [vx, vy, omega] = &mut v;
+            sim.thermal_velocities(4.11, 0.2, (1, step), &mut ws, vx, vy, omega)
+                .unwrap();
+            sim.thermal_drift(4.11, (1, step), &mut ws, vx, vy, omega)
+                .unwrap();
+        }
+    });
+    assert_eq!(allocations, 0, "allocations in the thermal parts");
+}

@@ -48,3 +48,40 @@ fn run(threads: usize) -> Vec<u64> {
 fn one_and_two_threads_agree_bit_for_bit() {
     assert_eq!(run(1), run(2));
 }
+
+/// The thermal parts (`janus::brownian`) on `threads` threads: noise and
+/// drift velocities of three draws, as bits.
+fn thermal(threads: usize) -> Vec<u64> {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap();
+    pool.install(|| {
+        let c = random_box(12, 16.0, 16.0, 1.25, 0.5, 21).unwrap();
+        let b = vec![1.0; 12];
+        let mut sim = Simulation::new(
+            Params::default(),
+            Options::default(),
+            Flow::None,
+            c.particles(&b),
+        )
+        .unwrap();
+        let mut ws = janus::brownian::workspace::ThermalWorkspace::new(12, 72).unwrap();
+        let mut bits = Vec::new();
+        for step in 0..3 {
+            let (mut vx, mut vy, mut om) = (vec![0.0; 12], vec![0.0; 12], vec![0.0; 12]);
+            sim.thermal_velocities(4.11, 0.2, (8, step), &mut ws, &mut vx, &mut vy, &mut om)
+                .unwrap();
+            bits.extend(vx.iter().chain(&vy).chain(&om).map(|v| v.to_bits()));
+            sim.thermal_drift(4.11, (8, step), &mut ws, &mut vx, &mut vy, &mut om)
+                .unwrap();
+            bits.extend(vx.iter().chain(&vy).chain(&om).map(|v| v.to_bits()));
+        }
+        bits
+    })
+}
+
+#[test]
+fn thermal_parts_agree_bit_for_bit_on_one_and_two_threads() {
+    assert_eq!(thermal(1), thermal(2));
+}
