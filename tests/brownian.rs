@@ -210,18 +210,15 @@ fn sample_covariance(sim: &mut Simulation, dt: f64, samples: u64) -> Vec<f64> {
 /// Fluctuation–dissipation: every entry of the sample covariance of the
 /// thermal velocities equals `2 kBT (P M P)_ij / dt` within 5 standard
 /// errors, `se_ij = sqrt((S_ii S_jj + S_ij^2) / samples)` (the variance of
-/// a product of two jointly normal variables), for a pair at gap 0.5 nm.
-#[test]
-fn covariance_of_a_pair_is_2_kbt_m_over_dt() {
-    let c = pair(0.5, 0.3, 2.0, 1.0);
-    let mut sim = simulation(&c, 16);
-    let n = 6;
+/// a product of two jointly normal variables).
+fn check_covariance(c: &Config, samples: u64) {
+    let mut sim = simulation(c, 16);
+    let n = 3 * c.len();
     let dt = 0.2;
     let target: Vec<f64> = projected(&grand_mobility(&mut sim), n)
         .iter()
         .map(|a| 2.0 * KBT * a / dt)
         .collect();
-    let samples = 4000;
     let cov = sample_covariance(&mut sim, dt, samples);
     for i in 0..n {
         for j in 0..n {
@@ -235,6 +232,19 @@ fn covariance_of_a_pair_is_2_kbt_m_over_dt() {
             );
         }
     }
+}
+
+/// A pair at gap 0.5 nm, 4000 samples.
+#[test]
+fn covariance_of_a_pair_is_2_kbt_m_over_dt() {
+    check_covariance(&pair(0.5, 0.3, 2.0, 1.0), 4000);
+}
+
+/// The six-disk cluster (18 x 18, 324 entries), 600 samples (17 mobility
+/// solves each).
+#[test]
+fn covariance_of_six_disks_is_2_kbt_m_over_dt() {
+    check_covariance(&six_cluster(), 600);
 }
 
 /// An isolated disk has only net-force translational modes: it does not
