@@ -393,3 +393,31 @@ fn random_finite_differences_average_to_kbt_div_m() {
     );
     assert!((div[0] + div[1]).abs() <= 1e-9 * div[0].abs());
 }
+
+/// Resume: the thermal parts depend on the state and `(seed, step)` only, so
+/// a simulation restored from a saved state (the counter `steps` included)
+/// draws the same noise and drift, bit for bit, as the one that ran on.
+#[test]
+fn a_restored_state_draws_the_same_noise() {
+    let c = pair(0.5, 0.3, 2.0, 1.0);
+    let mut ran = simulation(&c, 16);
+    for _ in 0..3 {
+        ran.step(0.2).unwrap();
+    }
+    let saved = ran.state();
+    let mut resumed = simulation(&c, 16);
+    resumed.set_state(&saved).unwrap();
+    let draw = |sim: &mut Simulation| {
+        let mut ws = ThermalWorkspace::new(2, 20).unwrap();
+        let step = sim.state().steps;
+        let (mut a, mut b) = ([[0.0; 2]; 3], [[0.0; 2]; 3]);
+        let [vx, vy, om] = &mut a;
+        sim.thermal_velocities(KBT, 0.2, (3, step), &mut ws, vx, vy, om)
+            .unwrap();
+        let [dx, dy, dom] = &mut b;
+        sim.thermal_drift(KBT, (3, step), &mut ws, dx, dy, dom)
+            .unwrap();
+        [a, b].map(|v| v.map(|w| w.map(f64::to_bits)))
+    };
+    assert_eq!(draw(&mut ran), draw(&mut resumed));
+}
