@@ -7,8 +7,10 @@
 //!
 //! so `E[D] = kBT sum_j d_j A_ij + O(delta^2)`. `delta` = [`RFD_STEP`] times
 //! the smallest radius (nm for the translations, rad for the angles): the
-//! `O(delta^2)` bias is then below 1e-8 relative, while the solves' relative
-//! error `t` (GMRES tolerance) enters as `t / 1e-4`. Two mobility solves.
+//! bias is about `(delta / l)^2` relative, `l` the length on which `M`
+//! varies (the smallest gap: 1e-7 at a gap of 0.4 nm), while the solves'
+//! relative error `t` (GMRES tolerance) enters as `t l / delta` (3e-10 there
+//! at the default `t = 1e-13`). Two mobility solves.
 
 use crate::brownian::projection::{KBT, KBT_RANGE};
 use crate::brownian::stream::{fill_normal, Stream};
