@@ -206,3 +206,99 @@ fn ritz_sqrt(ws: &mut LanczosWorkspace, k: usize, tol: f64) -> Result<(), Error>
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::rng::Rng;
+    use alloc::vec;
+
+    /// `A^{1/2} b` of a dense symmetric matrix through its eigen-decomposition.
+    fn dense_sqrt(k: usize, a: &[f64], b: &[f64]) -> Vec<f64> {
+        let (mut d, mut v) = (a.to_vec(), vec![0.0; k * k]);
+        symmetric_eigen(k, &mut d, &mut v);
+        (0..k)
+            .map(|i| {
+                (0..k)
+                    .map(|l| {
+                        let c: f64 = (0..k).map(|j| v[j * k + l] * b[j]).sum();
+                        v[i * k + l] * libm::sqrt(d[l * k + l].max(0.0)) * c
+                    })
+                    .sum()
+            })
+            .collect()
+    }
+
+    /// Random `B B^T` (full rank, and rank `k/2`), condition up to ~1e3:
+    /// Lanczos at `tol = 1e-12` within `1e-9` of the dense root (the stop
+    /// estimates the error of the previous iterate; convergence is
+    /// geometric, so the error is below the last change), plus, for a
+    /// singular `A`, `sqrt(k eps |A|) |b|`.
+    #[test]
+    fn matches_the_dense_root_of_random_semidefinite_matrices() {
+        let mut rng = Rng::new(17);
+        for (k, rank) in [(12, 12), (30, 30), (30, 15)] {
+            let bm: Vec<f64> = (0..k * rank).map(|_| rng.uniform() - 0.5).collect();
+            let mut a = vec![0.0; k * k];
+            for i in 0..k {
+                for j in 0..k {
+                    a[i * k + j] = (0..rank).map(|l| bm[i * rank + l] * bm[j * rank + l]).sum();
+                }
+            }
+            let b: Vec<f64> = (0..k).map(|_| rng.uniform() - 0.5).collect();
+            let want = dense_sqrt(k, &a, &b);
+            let mut ws = LanczosWorkspace::new(k, k).unwrap();
+            let mut out = vec![0.0; k];
+            let mut apply = |v: &[f64], av: &mut [f64]| {
+                for i in 0..k {
+                    av[i] = (0..k).map(|j| a[i * k + j] * v[j]).sum();
+                }
+                Ok(())
+            };
+            let report = lanczos_sqrt(&mut ws, &b, &mut out, 1e-12, &mut apply).unwrap();
+            let scale = want.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            let err = out
+                .iter()
+                .zip(&want)
+                .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
+            // The square root is not Lipschitz at 0: eigenvalues at round-off
+            // `k eps |A|` (rank-deficient `A`) give roots of its square root.
+            let lambda_max = k as f64 * a.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            let floor = libm::sqrt(k as f64 * f64::EPSILON * lambda_max) * norm(&b);
+            assert!(
+                err <= 1e-9 * scale + floor,
+                "k {k} rank {rank}: {err:e} ({report:?})"
+            );
+            assert!(report.products <= k);
+        }
+    }
+
+    /// An indefinite operator is refused, a budget too small is
+    /// `NoConvergence`, a zero vector gives zero; `out` untouched on error.
+    #[test]
+    fn refuses_indefinite_operators_and_short_budgets() {
+        let diag = [1.0, -1.0, 0.5, 2.0];
+        let mut apply = |v: &[f64], av: &mut [f64]| {
+            for i in 0..4 {
+                av[i] = diag[i] * v[i];
+            }
+            Ok(())
+        };
+        let mut out = [9.0; 4];
+        let mut ws = LanczosWorkspace::new(4, 4).unwrap();
+        let e = lanczos_sqrt(&mut ws, &[1.0; 4], &mut out, 1e-12, &mut apply).unwrap_err();
+        assert!(matches!(e, Error::InvalidParameter { .. }), "{e}");
+        let mut positive = |v: &[f64], av: &mut [f64]| {
+            for i in 0..4 {
+                av[i] = diag[i].abs() * (i + 1) as f64 * v[i];
+            }
+            Ok(())
+        };
+        let mut short = LanczosWorkspace::new(4, 2).unwrap();
+        let e = lanczos_sqrt(&mut short, &[1.0; 4], &mut out, 1e-12, &mut positive).unwrap_err();
+        assert!(matches!(e, Error::NoConvergence { .. }), "{e}");
+        assert_eq!(out, [9.0; 4]);
+        lanczos_sqrt(&mut ws, &[0.0; 4], &mut out, 1e-12, &mut positive).unwrap();
+        assert_eq!(out, [0.0; 4]);
+    }
+}
