@@ -26,7 +26,7 @@
 //!
 //! (`P` the Euclidean orthogonal projector; torques are untouched, the net
 //! torque is not projected out). `A` is symmetric positive semi-definite
-//! (tested: [`projection`]'s tests build `M` column by column through the
+//! (tested in `tests/brownian.rs`, `M` built column by column through the
 //! mobility solve), and the noise velocity is `sqrt(2 kBT / dt) A^{1/2} W`
 //! with `W` standard normal. Because the Krylov vectors below start from
 //! `P W` and `A = P A = A P`, every random translational velocity has zero
