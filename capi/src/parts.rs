@@ -13,6 +13,45 @@ use crate::simulation::{janus_simulation, on_handle};
 use crate::status::{fail_with, janus_status};
 use crate::structs::{self, janus_gmres_info};
 
+/// The names of the force and torque arrays.
+const LOADS: [&str; 3] = ["fx", "fy", "torque"];
+
+/// Three caller arrays of `nb` doubles to write, named `names`.
+///
+/// # Safety
+/// Each pointer NULL or writable for `nb` doubles.
+unsafe fn outputs3<'a>(
+    [a, b, c]: [*mut f64; 3],
+    nb: usize,
+    names: [&str; 3],
+) -> Result<[&'a mut [f64]; 3], janus_status> {
+    unsafe {
+        Ok([
+            output(a, nb, names[0])?,
+            output(b, nb, names[1])?,
+            output(c, nb, names[2])?,
+        ])
+    }
+}
+
+/// Three caller arrays of `nb` doubles to read, named `names`.
+///
+/// # Safety
+/// Each pointer NULL or readable for `nb` doubles.
+unsafe fn inputs3<'a>(
+    [a, b, c]: [*const f64; 3],
+    nb: usize,
+    names: [&str; 3],
+) -> Result<[&'a [f64]; 3], janus_status> {
+    unsafe {
+        Ok([
+            input(a, nb, names[0])?,
+            input(b, nb, names[1])?,
+            input(c, nb, names[2])?,
+        ])
+    }
+}
+
 /// Refuses a bad `info` (NULL is fine) before anything runs.
 ///
 /// # Safety
@@ -70,11 +109,8 @@ pub unsafe extern "C" fn janus_simulation_set_external_forces(
     unsafe {
         on_handle(simulation, |h| {
             let nb = h.sim.len();
-            let external = ExternalView {
-                fx: input(fx, nb, "fx")?,
-                fy: input(fy, nb, "fy")?,
-                torque: input(torque, nb, "torque")?,
-            };
+            let [fx, fy, torque] = inputs3([fx, fy, torque], nb, LOADS)?;
+            let external = ExternalView { fx, fy, torque };
             h.sim.set_external_forces(external).map_err(fail_with)
         })
     }
@@ -98,11 +134,7 @@ pub unsafe extern "C" fn janus_simulation_get_external_forces(
     unsafe {
         on_handle(simulation, |h| {
             let nb = h.sim.len();
-            let outputs = [
-                output(fx, nb, "fx")?,
-                output(fy, nb, "fy")?,
-                output(torque, nb, "torque")?,
-            ];
+            let outputs = outputs3([fx, fy, torque], nb, LOADS)?;
             let e = h.sim.external_forces();
             for (o, v) in outputs.into_iter().zip([e.fx, e.fy, e.torque]) {
                 o.copy_from_slice(v);
@@ -139,11 +171,7 @@ pub unsafe extern "C" fn janus_simulation_hydrophobic_forces(
     unsafe {
         on_handle(simulation, |h| {
             let nb = h.sim.len();
-            let (fx, fy, torque) = (
-                output(fx, nb, "fx")?,
-                output(fy, nb, "fy")?,
-                output(torque, nb, "torque")?,
-            );
+            let [fx, fy, torque] = outputs3([fx, fy, torque], nb, LOADS)?;
             crate::boundary::non_null(energy, "energy")?;
             check_info(info)?;
             let (exec, sim) = (&h.exec, &mut h.sim);
@@ -178,11 +206,7 @@ pub unsafe extern "C" fn janus_simulation_repulsion_forces(
     unsafe {
         on_handle(simulation, |h| {
             let nb = h.sim.len();
-            let (fx, fy, torque) = (
-                output(fx, nb, "fx")?,
-                output(fy, nb, "fy")?,
-                output(torque, nb, "torque")?,
-            );
+            let [fx, fy, torque] = outputs3([fx, fy, torque], nb, LOADS)?;
             crate::boundary::non_null(energy, "energy")?;
             let e = h.sim.repulsion_forces(fx, fy, torque).map_err(fail_with)?;
             store(energy, e, "energy")
@@ -223,16 +247,8 @@ pub unsafe extern "C" fn janus_simulation_mobility(
     unsafe {
         on_handle(simulation, |h| {
             let nb = h.sim.len();
-            let (fx, fy, torque) = (
-                input(fx, nb, "fx")?,
-                input(fy, nb, "fy")?,
-                input(torque, nb, "torque")?,
-            );
-            let (vx, vy, omega) = (
-                output(vx, nb, "vx")?,
-                output(vy, nb, "vy")?,
-                output(omega, nb, "omega")?,
-            );
+            let [fx, fy, torque] = inputs3([fx, fy, torque], nb, LOADS)?;
+            let [vx, vy, omega] = outputs3([vx, vy, omega], nb, ["vx", "vy", "omega"])?;
             check_info(info)?;
             let (exec, sim) = (&h.exec, &mut h.sim);
             let part = exec
