@@ -31,9 +31,10 @@ const MAX_NODES: usize = 1026;
 
 /// One fuzz input: one of the building blocks.
 pub fn run(d: &mut Draw, t: &mut Tally) {
-    match d.below(6) {
+    match d.below(7) {
         0 | 1 => layer(d, t),
-        2 => gmres_solve(d, t),
+        2 => gmres_solve(d, t, Matvec::Void),
+        6 => gmres_solve(d, t, Matvec::Checked),
         3 => gmres_size(d, t),
         4 => adams_bashforth(d, t),
         _ => defaults_and_messages(d, t),
@@ -149,6 +150,30 @@ struct Operator {
     a: Vec<f64>,
     /// Write NaN instead of `A x` (a hostile operator).
     nan: bool,
+    /// With `janus_gmres_checked`: the call (from 1) at which the callback
+    /// returns a failure, if any, and the calls made so far.
+    fail_at: Option<usize>,
+    calls: std::cell::Cell<usize>,
+}
+
+/// Which GMRES entry a fuzz input calls.
+#[derive(Clone, Copy, PartialEq)]
+enum Matvec {
+    /// `janus_gmres`, whose callback returns nothing.
+    Void,
+    /// `janus_gmres_checked`, whose callback returns a status.
+    Checked,
+}
+
+/// The checked callback: `A x`, or the code 7 at the call `fail_at`.
+unsafe extern "C" fn apply_checked(n: i64, x: *const f64, y: *mut f64, user: *mut c_void) -> i32 {
+    let op = unsafe { &*(user as *const Operator) };
+    op.calls.set(op.calls.get() + 1);
+    if op.fail_at == Some(op.calls.get()) {
+        return 7;
+    }
+    unsafe { apply(n, x, y, user) };
+    0
 }
 
 unsafe extern "C" fn apply(n: i64, x: *const f64, y: *mut f64, user: *mut c_void) {
@@ -194,9 +219,11 @@ fn true_residual(op: &Operator, b: &[f64], x: &[f64]) -> f64 {
     r / norm(&mut sb.iter().copied())
 }
 
-/// `janus_gmres` on a drawn right-hand side, start, parameters and
-/// workspace; an OK `x` must meet the tolerance.
-fn gmres_solve(d: &mut Draw, t: &mut Tally) {
+/// `janus_gmres` (or `janus_gmres_checked`, whose callback may fail at a
+/// drawn call) on a drawn right-hand side, start, parameters and workspace;
+/// an OK `x` must meet the tolerance, a failed callback must stop GMRES at
+/// once with `x` unchanged.
+fn gmres_solve(d: &mut Draw, t: &mut Tally, entry: Matvec) {
     let n = 1 + d.below(UNKNOWNS);
     let mut a = vec![0.0; n * n];
     for i in 0..n {
@@ -211,6 +238,11 @@ fn gmres_solve(d: &mut Draw, t: &mut Tally) {
         n,
         a,
         nan: d.hostile("matvec"),
+        fail_at: match entry == Matvec::Checked && d.chance(0.3) {
+            true => Some(1 + d.below(8)),
+            false => None,
+        },
+        calls: std::cell::Cell::new(0),
     };
     let scale = d.real("b scale", 1.0);
     let b: Vec<f64> = (0..n).map(|_| d.uniform(-1.0, 1.0) * scale).collect();
@@ -232,7 +264,15 @@ fn gmres_solve(d: &mut Draw, t: &mut Tally) {
     // A cost parameter: at most 1000 iterations of at most 16 unknowns.
     p.max_iters = d.int("params.max_iters", &[100, 1000], &[0, 1, -1, i64::MIN]);
     let k = (p.restart.clamp(1, n as i64)) as usize;
-    let needed = (k + 1) * n + (k + 1) * k + 2 * k + (k + 1);
+    let needed = (k + 1) * n
+        + (k + 1) * k
+        + 2 * k
+        + (k + 1)
+        + match entry {
+            // the checked entry solves on a copy of x at the end of work
+            Matvec::Checked => n,
+            Matvec::Void => 0,
+        };
     let work_len = d.int(
         "work_len",
         &[needed as i64, needed as i64 + 8],
@@ -243,10 +283,7 @@ fn gmres_solve(d: &mut Draw, t: &mut Tally) {
     info.struct_size = size_of::<janus_gmres_info>();
     unsafe { janus_gmres_info_default(&mut info) };
     info.struct_size = d.struct_size("info.struct_size", size_of::<janus_gmres_info>(), &[16]);
-    let matvec: janus_matvec_fn = match d.hostile("matvec pointer") {
-        true => None,
-        false => Some(apply),
-    };
+    let null_matvec = d.hostile("matvec pointer");
     let user = &op as *const Operator as *mut c_void;
     let pb = d.pointer("b", b.as_ptr() as *mut f64) as *const f64;
     let px = d.pointer("x", x.as_mut_ptr());
@@ -257,13 +294,36 @@ fn gmres_solve(d: &mut Draw, t: &mut Tally) {
         false => &mut info as *mut janus_gmres_info,
     };
     let input = format!(
-        "n {n}, b {b:?}, x0 {x0:?}, tol {:e}, restart {}, max_iters {}, work_len {work_len} (needs {needed}), nan matvec {}",
-        p.tol, p.restart, p.max_iters, op.nan
+        "n {n}, b {b:?}, x0 {x0:?}, tol {:e}, restart {}, max_iters {}, work_len {work_len} (needs {needed}), nan matvec {}, failing call {:?}",
+        p.tol, p.restart, p.max_iters, op.nan, op.fail_at
     );
-    let c = call(d, "janus_gmres", input);
-    let status = t.call(&c, || unsafe {
-        janus_gmres(n as i64, matvec, user, pb, px, pp, pw, work_len, pi)
-    });
+    let (name, status) = match entry {
+        Matvec::Void => {
+            let matvec: janus_matvec_fn = (!null_matvec).then_some(apply);
+            let c = call(d, "janus_gmres", input);
+            let s = t.call(&c, || unsafe {
+                janus_gmres(n as i64, matvec, user, pb, px, pp, pw, work_len, pi)
+            });
+            (c, s)
+        }
+        Matvec::Checked => {
+            let matvec: janus_matvec_status_fn = (!null_matvec).then_some(apply_checked);
+            let c = call(d, "janus_gmres_checked", input);
+            let s = t.call(&c, || unsafe {
+                janus_gmres_checked(n as i64, matvec, user, pb, px, pp, pw, work_len, pi)
+            });
+            (c, s)
+        }
+    };
+    let c = name;
+    // A failed callback stops GMRES at that call, and only then is the
+    // status CALLBACK_FAILED.
+    let failed = op.fail_at.is_some_and(|k| op.calls.get() >= k);
+    if failed != (status == janus_status::CallbackFailed)
+        || (failed && op.calls.get() != op.fail_at.unwrap())
+    {
+        t.flag(&c, Violation::WrongResult);
+    }
     let mut outputs = x.clone();
     outputs.push(info.residual);
     let mut before = x0.clone();
