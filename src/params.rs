@@ -10,6 +10,7 @@
 //! | `b` | `[-1e3, 1e3]` | [`SHIFTS`] |
 //! | radii (nm), their ratio | `[1e-3, 1e3]`, largest/smallest `<= 10` | [`crate::geometry::disks::RADII`], [`RADIUS_RATIO_MAX`] |
 
+use crate::brownian::projection::{KBT, KBT_RANGE};
 use crate::check::{all_within, positive, within};
 use crate::Error;
 
@@ -83,6 +84,11 @@ pub struct Params {
     pub repulsion_distance: f64,
     /// Solvent viscosity `mu`, pN ns / nm^2.
     pub mu: f64,
+    /// Thermal energy `kBT`, pN nm, in [`crate::brownian::projection::KBT`]
+    /// (`[0, 100]`; room temperature 4.11). `0` (the default) switches thermal
+    /// noise off: the step is then the deterministic AB2 step; above `0` it
+    /// is the Euler–Maruyama step of [`crate::brownian`] ([`crate::step`]).
+    pub kbt: f64,
 }
 
 /// The paper's particle radius `c`, nm.
@@ -96,6 +102,7 @@ impl Default for Params {
             repulsion_modulus: 2.0,
             repulsion_distance: 0.5,
             mu: 1.0,
+            kbt: 0.0,
         }
     }
 }
@@ -117,6 +124,7 @@ impl Params {
             REPULSION_DISTANCE_RANGE,
         )?;
         viscosity(self.mu)?;
+        within("kbt", 0, self.kbt, KBT, KBT_RANGE)?;
         if !self.repulsion_modulus.is_finite() {
             return Err(Error::NonFinite {
                 what: "repulsion_modulus",

@@ -6,6 +6,7 @@
 use alloc::vec::Vec;
 
 use crate::accuracy::{resolve, Accuracy};
+use crate::brownian::workspace::ThermalStep;
 use crate::buffer::{copied, zeros, Footprint};
 use crate::check::{finite_of_length, length, positive, within};
 use crate::external::External;
@@ -64,7 +65,15 @@ pub struct Options {
     /// ([`crate::accuracy`]), replacing the values given here;
     /// [`Simulation::options`] then shows the chosen ones. Default `None`.
     pub accuracy: Option<Accuracy>,
+    /// The seed of the thermal noise's counter-based stream
+    /// ([`crate::brownian::stream`]): step `n`'s normals are a function of
+    /// `(thermal_seed, n)` alone. Used only when `Params::kbt > 0`; default
+    /// [`DEFAULT_THERMAL_SEED`].
+    pub thermal_seed: u64,
 }
+
+/// The default [`Options::thermal_seed`].
+pub const DEFAULT_THERMAL_SEED: u64 = 16;
 
 impl Options {
     /// These options with the accuracy knob's choice for `disks`
@@ -92,6 +101,7 @@ impl Default for Options {
             effects: Effects::default(),
             series_tol: DEFAULT_SERIES_TOL,
             accuracy: None,
+            thermal_seed: DEFAULT_THERMAL_SEED,
         }
     }
 }
@@ -349,6 +359,8 @@ pub struct Simulation {
     pub(crate) fourier: Fourier,
     pub(crate) yukawa: Option<ScreenedLaplace>,
     pub(crate) mobility: Option<MobilityWorkspace>,
+    /// The Euler–Maruyama step's buffers, when `params.kbt > 0`.
+    pub(crate) thermal: Option<ThermalStep>,
     pub(crate) scratch: Scratch,
 }
 
@@ -408,6 +420,10 @@ impl Simulation {
             true => Some(MobilityWorkspace::new(n, nb, options.gmres)?),
             false => None,
         };
+        let thermal = match params.kbt > 0.0 {
+            true => Some(ThermalStep::new(nb)?),
+            false => None,
+        };
         let flow_len = flow_len(flow, n, nb);
         let sim = Simulation {
             params,
@@ -425,6 +441,7 @@ impl Simulation {
             fourier: Fourier::new(n)?,
             yukawa,
             mobility,
+            thermal,
             scratch: Scratch {
                 hydrophobic: zeros(nb.checked_mul(VALUES_PER_DISK))?,
                 forces,
@@ -455,7 +472,8 @@ impl Simulation {
     /// knob the points depend on the particles: pass the options
     /// [`Options::resolved`] for them. Errors: those of [`Simulation::new`]
     /// that need no particles, and [`Error::OutOfMemory`] with no size when
-    /// the size overflows.
+    /// the size overflows. With `params.kbt > 0`, the thermal step's
+    /// buffers too ([`ThermalStep`]).
     pub fn footprint(
         params: &Params,
         options: &Options,
@@ -480,6 +498,10 @@ impl Simulation {
             },
             match effects.hydrodynamics {
                 true => MobilityWorkspace::footprint(n, nb, restart),
+                false => Some(Footprint::default()),
+            },
+            match params.kbt > 0.0 {
+                true => ThermalStep::footprint(nb),
                 false => Some(Footprint::default()),
             },
             // b, radius, the reference positions, the state, the dynamics

@@ -7,9 +7,26 @@
 //! 3. background flow: sampled at the collocation nodes;
 //! 4. mobility: rigid velocities from forces, torques and flow (eqs. stokes–force),
 //!    the many-body solve with hydrodynamics on, the isolated-disk mobility off;
-//! 5. advance: Adams–Bashforth 2 on positions and angles (Euler on the first step).
+//! 5. thermal, only when `Params::kbt > 0`: the noise velocities
+//!    `U = sqrt(2 kBT / dt) A^{1/2} P W` and one random-finite-difference
+//!    sample `D` of the drift `kBT div A`, `A = P M P` the grand mobility on
+//!    the zero-net-force subspace, from the stream `(Options::thermal_seed,
+//!    steps)` ([`crate::brownian`]; `3 + L` mobility solves, `L <=`
+//!    [`crate::brownian::workspace::THERMAL_PRODUCTS_MAX`] the Lanczos
+//!    products, reported in [`StepReport::thermal`]);
+//! 6. advance: with `kbt = 0`, Adams–Bashforth 2 on positions and angles
+//!    (Euler on the first step), second order; with `kbt > 0`,
+//!    Euler–Maruyama, `q_{n+1} = q_n + dt (M F + D) + dt U`, **weak order 1**
+//!    (AB2 would correlate consecutive steps' noise). With `kbt = 0` nothing
+//!    of stage 5 runs and the step is bit for bit the deterministic one.
+//!    The state keeps the deterministic velocities `M F` as the previous
+//!    step's, as without noise.
 //!
-//! Stages 1, 2 and 4 are the public parts of [`crate::parts`].
+//! Stages 1, 2 and 4 are the public parts of [`crate::parts`]. The thermal
+//! stage's random numbers depend on `(seed, steps)` only, so a run is
+//! reproducible bit for bit, independent of the thread count, and a state
+//! saved and restored (`set_state`, which carries `steps`) continues the
+//! same stream.
 //!
 //! A step whose solve fails, or whose new positions would overlap, returns the
 //! error and leaves the state exactly as it was: the caller may retry with a
@@ -19,8 +36,14 @@
 //!   `NonFinite` naming it: never returned by `dynamics` either);
 //! - the step count stays within [`STEP_COUNT_MAX`] (else
 //!   `InvalidParameter`, before anything is computed);
-//! - `dt` lies in [`TIME_STEPS`] and, after a first step, `dt / dt_prev` is at
-//!   most [`crate::timestep::MAX_STEP_RATIO`] (else `OutOfRange`);
+//! - `dt` lies in [`TIME_STEPS`] and, after a first step of AB2 (the
+//!   temperature off; Euler–Maruyama has no step ratio), `dt / dt_prev` is
+//!   at most [`crate::timestep::MAX_STEP_RATIO`] (else `OutOfRange`);
+//! - with the temperature on, the square root and the drift's solves
+//!   converge (else `NoConvergence`), `P M P` has no negative Ritz value
+//!   beyond its tolerance (else `InvalidParameter`), the drift's displaced
+//!   configurations do not overlap (else `Overlap`), and the noise and drift
+//!   are finite (else `NonFinite`);
 //! - every new position and angle is finite and within
 //!   [`crate::geometry::disks::COORDINATES`] (else `NonFinite`, `OutOfRange`);
 //! - no pair overlaps at the end of the step (else `Overlap`), nor at any
@@ -30,12 +53,21 @@
 //!   change the results of the steps it splits; a caller retries with a
 //!   smaller `dt`. These checks change nothing in an accepted step.
 
+use crate::brownian::lanczos::LanczosReport;
 use crate::check::{finite_result, positive, within};
 use crate::clock::Clock;
 use crate::geometry::sweep::swept_overlap;
 use crate::simulation::{Dynamics, Energy, Simulation};
 use crate::timestep::adams_bashforth2;
 use crate::Error;
+
+/// The three components `x`, `y`, `theta` of a generalised vector of `3 nb`
+/// values.
+fn thirds(v: &mut [f64], nb: usize) -> [&mut [f64]; 3] {
+    let (x, rest) = v.split_at_mut(nb);
+    let (y, theta) = rest.split_at_mut(nb);
+    [x, y, theta]
+}
 
 /// The valid range of a time step, ns: `[1e-6, 1e6]`. Below: `dt = 5e-324`
 /// was accepted, moved nothing and made the next step's ratio `dt / dt_prev`
@@ -113,6 +145,9 @@ pub struct StepReport {
     pub flow: bool,
     /// The many-body Stokes solve, if it ran (`None` with hydrodynamics off).
     pub mobility: Option<SolveReport>,
+    /// The thermal square root (its mobility products), if the temperature
+    /// is on; the drift takes two more products.
+    pub thermal: Option<LanczosReport>,
     pub counts: KernelCounts,
     /// Per-stage wall time, if a clock was available.
     pub seconds: Option<StageTimes>,
@@ -177,6 +212,7 @@ impl Simulation {
             false => self.compute(clock)?,
         };
         let mut watch = Stopwatch::new(clock);
+        report.thermal = self.thermal_stage(dt)?;
         self.advance(dt)?;
         if clock.is_some() {
             // Results computed earlier (by `dynamics`) may carry no timings.
@@ -188,18 +224,52 @@ impl Simulation {
         Ok(report)
     }
 
-    /// Proposes the AB2 update into the scratch state, checks it, and accepts it.
+    /// Stage 5 (module doc): the noise and drift velocities of this step into
+    /// the thermal buffers, when the temperature is on; `None` otherwise.
+    /// The state is unchanged on error.
+    fn thermal_stage(&mut self, dt: f64) -> Result<Option<LanczosReport>, Error> {
+        let Some(mut t) = self.thermal.take() else {
+            return Ok(None);
+        };
+        let (kbt, key) = (
+            self.params.kbt,
+            (self.options.thermal_seed, self.state.steps),
+        );
+        let nb = self.len();
+        let result = (|| {
+            let [u, v, w] = thirds(&mut t.noise, nb);
+            let report = self.thermal_velocities(kbt, dt, key, &mut t.workspace, u, v, w)?;
+            let [u, v, w] = thirds(&mut t.drift, nb);
+            self.thermal_drift(kbt, key, &mut t.workspace, u, v, w)?;
+            finite_result("thermal velocity", &t.noise)?;
+            finite_result("thermal drift", &t.drift)?;
+            Ok(report)
+        })();
+        self.thermal = Some(t);
+        result.map(Some)
+    }
+
+    /// Proposes the AB2 update (Euler–Maruyama with the temperature on) into
+    /// the scratch state, checks it, and accepts it.
     fn advance(&mut self, dt: f64) -> Result<(), Error> {
         let (cur, next, d) = (&self.state, &mut self.scratch.next, &self.dynamics);
         next.x.copy_from_slice(&cur.x);
         next.y.copy_from_slice(&cur.y);
         next.theta.copy_from_slice(&cur.theta);
-        let step = |y: &mut [f64], f: &[f64], prev: &[f64]| {
-            adams_bashforth2(y, f, cur.previous_dt.map(|p| (prev, p)), dt)
-        };
-        step(&mut next.x, &d.vx, &cur.vx)?;
-        step(&mut next.y, &d.vy, &cur.vy)?;
-        step(&mut next.theta, &d.omega, &cur.omega)?;
+        let targets = [&mut next.x, &mut next.y, &mut next.theta];
+        let velocities = [(&d.vx, &cur.vx), (&d.vy, &cur.vy), (&d.omega, &cur.omega)];
+        for (k, (y, (f, prev))) in targets.into_iter().zip(velocities).enumerate() {
+            match &self.thermal {
+                None => adams_bashforth2(y, f, cur.previous_dt.map(|p| (&prev[..], p)), dt)?,
+                Some(t) => {
+                    let part = k * y.len()..(k + 1) * y.len();
+                    let (u, drift) = (&t.noise[part.clone()], &t.drift[part]);
+                    for i in 0..y.len() {
+                        y[i] += dt * (f[i] + drift[i] + u[i]);
+                    }
+                }
+            }
+        }
         let disks = crate::geometry::Disks {
             x: &next.x,
             y: &next.y,

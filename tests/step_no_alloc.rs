@@ -35,6 +35,27 @@ fn steps_do_not_allocate() {
     }
 }
 
+/// With the temperature on, the Euler–Maruyama step (the square root, the
+/// drift's displaced solves) allocates nothing either.
+#[test]
+fn thermal_steps_do_not_allocate() {
+    let c = random_box(8, 14.0, 14.0, 1.25, 0.5, 11).unwrap();
+    let b = vec![1.0; 8];
+    let params = Params {
+        kbt: 4.11,
+        ..Params::default()
+    };
+    let mut sim = Simulation::new(params, Options::default(), Flow::None, c.particles(&b)).unwrap();
+    sim.step(0.05).unwrap();
+    let (allocations, ()) = allocations_in(|| {
+        for _ in 0..3 {
+            let report = sim.step(0.05).unwrap();
+            assert!(report.thermal.is_some_and(|t| t.products > 1));
+        }
+    });
+    assert_eq!(allocations, 0, "allocations during thermal steps");
+}
+
 /// The step's parts, the external forces and the fields allocate nothing
 /// either, with buffers the caller made beforehand.
 #[test]

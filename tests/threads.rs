@@ -85,3 +85,39 @@ fn thermal(threads: usize) -> Vec<u64> {
 fn thermal_parts_agree_bit_for_bit_on_one_and_two_threads() {
     assert_eq!(thermal(1), thermal(2));
 }
+
+/// Thermal steps (`Params::kbt > 0`, Euler–Maruyama) on `threads` threads:
+/// the states after four steps, as bits.
+fn thermal_steps(threads: usize) -> Vec<u64> {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap();
+    pool.install(|| {
+        let c = random_box(12, 16.0, 16.0, 1.25, 0.5, 21).unwrap();
+        let b = vec![1.0; 12];
+        let params = Params {
+            kbt: 4.11,
+            ..Params::default()
+        };
+        let options = Options {
+            thermal_seed: 9,
+            ..Options::default()
+        };
+        let mut sim = Simulation::new(params, options, Flow::None, c.particles(&b)).unwrap();
+        for _ in 0..4 {
+            sim.step(0.05).unwrap();
+        }
+        let s = sim.state();
+        s.x.iter()
+            .chain(&s.y)
+            .chain(&s.theta)
+            .map(|v| v.to_bits())
+            .collect()
+    })
+}
+
+#[test]
+fn thermal_steps_agree_bit_for_bit_on_one_and_two_threads() {
+    assert_eq!(thermal_steps(1), thermal_steps(2));
+}

@@ -88,6 +88,7 @@ fn kernel_options(o: &janus_options) -> Result<Options, janus_status> {
                 },
             }),
         },
+        ..Options::default()
     })
 }
 

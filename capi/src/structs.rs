@@ -179,6 +179,7 @@ impl janus_params {
             repulsion_modulus: self.repulsion_modulus,
             repulsion_distance: self.repulsion_distance,
             mu: self.mu,
+            ..kernel::Params::default()
         }
     }
 }

@@ -15,7 +15,7 @@
 use alloc::vec::Vec;
 
 use crate::brownian::eigen::symmetric_eigen;
-use crate::buffer::zeros;
+use crate::buffer::{zeros, Footprint};
 use crate::solve::vector::{dot, norm};
 use crate::Error;
 
@@ -73,6 +73,26 @@ impl LanczosWorkspace {
             alpha: zeros(Some(max))?,
             beta: zeros(Some(max))?,
         })
+    }
+
+    /// The memory [`LanczosWorkspace::new`] allocates for `n` and `max`:
+    /// the basis `n (max + 1)`, `T` and its eigenvectors `max^2` each, four
+    /// vectors of `max` and three of `n` values; `None` on overflow.
+    pub fn footprint(n: usize, max: usize) -> Option<Footprint> {
+        let square = || Footprint::of::<f64>(max.checked_mul(max)?);
+        let of_max = || Footprint::of::<f64>(max);
+        let of_n = || Footprint::of::<f64>(n);
+        Footprint::total([
+            Footprint::of::<f64>(n.checked_mul(max.checked_add(1)?)?),
+            square(),
+            square(),
+            of_max(),
+            of_n(),
+            of_n(),
+            of_n(),
+            of_max(),
+            of_max(),
+        ])
     }
 
     /// The vector length.

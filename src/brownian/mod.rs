@@ -98,10 +98,13 @@
 //! [`projection`] (`P`, and the noise velocities of a simulation,
 //! [`crate::Simulation::thermal_velocities`]), [`drift`] (one random finite
 //! difference, [`crate::Simulation::thermal_drift`]), [`workspace`] (their
-//! buffers). Not yet: the temperature in `Params`, the C ABI and the scenes,
-//! the step's switch to Euler–Maruyama; a host integrator can already
-//! advance `q += dt (M F + D) + dt U` with these parts.
-
+//! buffers, and the step's). The temperature is `Params::kbt` (range
+//! [`projection::KBT`]), the seed `Options::thermal_seed`; with `kbt > 0`
+//! `Simulation::new` allocates the step's buffers ([`workspace::ThermalStep`],
+//! counted in `Simulation::footprint`) and `Simulation::step` is the
+//! Euler–Maruyama step above ([`crate::step`]). Not yet: the Boltzmann
+//! equilibrium test, the cost benchmarks.
+//!
 pub mod drift;
 pub mod eigen;
 pub mod lanczos;

@@ -1,0 +1,196 @@
+//! The step with the temperature on (issue 16): `Params::kbt > 0` switches
+//! the step to Euler–Maruyama with the noise and drift of `janus::brownian`.
+//! The temperature's range, reproducibility (same seed, resumed from a
+//! state), the zero-net-force property of the noise (the centre does not
+//! diffuse), an isolated disk's rotational diffusion at its mobility, and a
+//! refused step leaving the state unchanged. `kbt = 0` giving today's results
+//! bit for bit is checked by every other test (they run at the default 0).
+
+mod common;
+
+use common::*;
+use janus::flow::Flow;
+use janus::simulation::{Effects, Options, Particles, Simulation, State};
+use janus::{Error, Params};
+use std::f64::consts::PI;
+
+const KBT: f64 = 4.11;
+
+fn particles(c: &Config) -> Particles<'_> {
+    Particles {
+        x: &c.x,
+        y: &c.y,
+        theta: &c.theta,
+        b: &c.b,
+        radius: &c.radius,
+    }
+}
+
+fn thermal(c: &Config, kbt: f64, seed: u64, effects: Effects) -> Simulation {
+    let params = Params {
+        kbt,
+        ..Params::default()
+    };
+    let options = Options {
+        thermal_seed: seed,
+        effects,
+        ..Options::default()
+    };
+    Simulation::new(params, options, Flow::None, particles(c)).unwrap()
+}
+
+fn bits(s: &State) -> Vec<u64> {
+    s.x.iter()
+        .chain(&s.y)
+        .chain(&s.theta)
+        .map(|v| v.to_bits())
+        .collect()
+}
+
+fn run(sim: &mut Simulation, steps: usize) -> Vec<u64> {
+    for _ in 0..steps {
+        let report = sim.step(0.05).unwrap();
+        let on = sim.params().kbt > 0.0;
+        assert_eq!(report.thermal.is_some_and(|t| t.products >= 1), on);
+    }
+    bits(&sim.state())
+}
+
+#[test]
+fn the_temperature_is_checked() {
+    let c = pair(0.6, 0.0, PI, 1.0);
+    for (kbt, what) in [
+        (f64::NAN, "NonFinite"),
+        (-0.1, "OutOfRange"),
+        (100.5, "OutOfRange"),
+    ] {
+        let params = Params {
+            kbt,
+            ..Params::default()
+        };
+        let e = Simulation::new(params, Options::default(), Flow::None, particles(&c))
+            .err()
+            .unwrap();
+        match (e, what) {
+            (Error::NonFinite { what: "kbt", .. }, "NonFinite")
+            | (Error::OutOfRange { what: "kbt", .. }, "OutOfRange") => {}
+            (e, _) => panic!("kbt = {kbt}: {e:?}"),
+        }
+        let f = Simulation::footprint(&params, &Options::default(), &Flow::None, 2);
+        assert!(f.is_err(), "footprint at kbt = {kbt}");
+    }
+    for kbt in [0.0, 100.0] {
+        thermal(&c, kbt, 1, Effects::default());
+    }
+}
+
+/// Same seed, same run bit for bit; another seed, another run; the seed
+/// and the step count are the whole stream, so a state taken mid-run and
+/// set into a fresh simulation continues bit for bit.
+#[test]
+fn thermal_runs_are_reproducible_and_resume_bit_for_bit() {
+    let c = six_cluster();
+    let e = Effects::default();
+    let reference = run(&mut thermal(&c, KBT, 7, e), 6);
+    assert_eq!(reference, run(&mut thermal(&c, KBT, 7, e), 6));
+    assert_ne!(reference, run(&mut thermal(&c, KBT, 8, e), 6));
+    let mut first = thermal(&c, KBT, 7, e);
+    run(&mut first, 3);
+    let mid = first.state();
+    let mut resumed = thermal(&c, KBT, 7, e);
+    resumed.set_state(&mid).unwrap();
+    assert_eq!(resumed.steps(), 3);
+    assert_eq!(reference, run(&mut resumed, 3));
+    // The noise moves the particles: the deterministic run differs.
+    assert_ne!(reference, run(&mut thermal(&c, 0.0, 7, e), 6));
+}
+
+/// Without forces the displacement is `dt (D + U)`, both on the
+/// zero-net-force subspace: the mean of the centres stays where it was, to
+/// round-off, while each particle moves by about `sqrt(2 kBT m dt)`.
+#[test]
+fn the_mean_centre_does_not_diffuse() {
+    let c = six_cluster();
+    let none = Effects {
+        hydrophobic: false,
+        repulsion: false,
+        hydrodynamics: true,
+    };
+    let mut sim = thermal(&c, KBT, 3, none);
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+    let (x0, y0) = (mean(&c.x), mean(&c.y));
+    run(&mut sim, 4);
+    let s = sim.state();
+    let moved =
+        s.x.iter()
+            .zip(&c.x)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+    // sqrt(2 kBT m dt) with m ~ 0.02 nm/(pN ns): 0.09 nm per step.
+    assert!(moved > 0.01, "moved {moved}");
+    // Round-off of sums of O(1) coordinates over O(10) operations.
+    assert!((mean(&s.x) - x0).abs() < 1e-13, "{}", mean(&s.x) - x0);
+    assert!((mean(&s.y) - y0).abs() < 1e-13, "{}", mean(&s.y) - y0);
+}
+
+/// An isolated disk does not translate (its translations are net-force
+/// modes) and rotates with variance `2 kBT dt / (4 pi mu c^2)` per step.
+#[test]
+fn an_isolated_disk_rotates_at_its_mobility() {
+    let c = Config {
+        x: vec![0.0],
+        y: vec![0.0],
+        theta: vec![0.0],
+        radius: vec![1.25],
+        b: vec![1.0],
+    };
+    let mut sim = thermal(&c, KBT, 5, Effects::default());
+    let (dt, n) = (0.2, 2000);
+    let mut sum2 = 0.0;
+    let mut theta = 0.0;
+    for _ in 0..n {
+        sim.step(dt).unwrap();
+        let s = sim.state_view();
+        // Round-off only: of the hydrophobic force on one disk (zero by
+        // symmetry) and of the projection.
+        assert!(
+            s.x[0].abs() < 1e-15 && s.y[0].abs() < 1e-15,
+            "{} {}",
+            s.x[0],
+            s.y[0]
+        );
+        sum2 += (s.theta[0] - theta).powi(2);
+        theta = s.theta[0];
+    }
+    let expected = 2.0 * KBT * dt / (4.0 * PI * 1.25 * 1.25);
+    let measured = sum2 / n as f64;
+    // The mean of n squared normals has relative standard deviation
+    // sqrt(2 / n) = 0.032: 4 of them.
+    let bound = 4.0 * (2.0 / n as f64).sqrt();
+    assert!(
+        (measured / expected - 1.0).abs() < bound,
+        "variance {measured} against {expected}"
+    );
+}
+
+/// A step refused (here: the noise of a huge step, relative displacements
+/// of `sqrt(2 kBT m dt)` ~ 40 nm, carries particles of a cluster through
+/// each other) leaves the state bit for bit as it was; a small step then
+/// succeeds.
+#[test]
+fn a_refused_thermal_step_changes_nothing() {
+    let c = six_cluster();
+    let mut refused = 0;
+    for seed in 0..4 {
+        let mut sim = thermal(&c, 100.0, seed, Effects::default());
+        let before = bits(&sim.state());
+        if sim.step(500.0).is_err() {
+            assert_eq!(bits(&sim.state()), before, "seed {seed}");
+            assert_eq!(sim.steps(), 0);
+            refused += 1;
+            sim.step(1e-4).unwrap();
+            assert_ne!(bits(&sim.state()), before);
+        }
+    }
+    assert!(refused >= 3, "refused {refused} of 4");
+}
