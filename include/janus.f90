@@ -77,6 +77,7 @@ module janus
     real(c_double) :: repulsion_modulus
     real(c_double) :: repulsion_distance
     real(c_double) :: mu
+    real(c_double) :: kbt
   end type
 
   type, bind(c) :: janus_options
@@ -98,6 +99,7 @@ module janus
     real(c_double) :: series_tol
     real(c_double) :: tolerance
     real(c_double) :: design_gap
+    integer(c_int64_t) :: thermal_seed
   end type
 
   type, bind(c) :: janus_step_report

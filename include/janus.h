@@ -358,6 +358,19 @@ typedef struct janus_params {
    * (water).
    */
   double mu;
+  /**
+   * Thermal energy `kBT`, pN nm, in [0, 100] (room temperature 4.11; 100
+   * is 24 times it). 0 switches thermal noise off: steps are then the
+   * deterministic Adams–Bashforth 2 steps, bit for bit as without this
+   * field. Above 0 every step is Euler–Maruyama (weak order 1) with
+   * Brownian noise of covariance `2 kBT P M P dt` on the zero-net-force
+   * subspace (the mean centre of the particles does not diffuse) and the
+   * drift `kBT div (P M P)` (README, Thermal noise); the random numbers
+   * are a function of `janus_options.thermal_seed` and the step count.
+   * Appended last (a caller's shorter struct, from a header without it,
+   * gets 0). Default 0.
+   */
+  double kbt;
 } janus_params;
 
 /**
@@ -472,6 +485,15 @@ typedef struct janus_options {
    * NON_POSITIVE). Default 0.
    */
   double design_gap;
+  /**
+   * The seed of the thermal noise (used when `janus_params.kbt > 0`), in
+   * [0, 2^63 - 1] (negative is INVALID_PARAMETER): step `n`'s random
+   * numbers are a function of `(thermal_seed, n)` alone, so results do
+   * not depend on `threads`, and a state saved and set back (its step
+   * count) continues bit for bit. Appended last (a caller's shorter
+   * struct gets the default). Default 16.
+   */
+  int64_t thermal_seed;
 } janus_options;
 
 /**

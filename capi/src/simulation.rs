@@ -88,7 +88,7 @@ fn kernel_options(o: &janus_options) -> Result<Options, janus_status> {
                 },
             }),
         },
-        ..Options::default()
+        thermal_seed: count(o.thermal_seed, "options.thermal_seed")? as u64,
     })
 }
 
@@ -1105,6 +1105,31 @@ mod sizes {
             }
         }
         assert_eq!(tried, 3 * 2 * 3 * 8 * 3 * 3);
+        // With the temperature on, the thermal step's buffers are counted too.
+        let hot = janus_params { kbt: 4.11, ..p };
+        for nb in [1, 3, 7, 40] {
+            let [x, y, theta, b, radius] = row(nb);
+            let arrays = Arrays {
+                x: &x,
+                y: &y,
+                theta: &theta,
+                b: &b,
+                radius: &radius,
+            };
+            for hydrodynamics in [0, 1] {
+                let mut o = janus_options::defaults();
+                o.hydrodynamics = hydrodynamics;
+                let recipe = unsafe { Recipe::read(&hot, &o) }.unwrap();
+                let options = recipe.options_for(&arrays).unwrap();
+                let closed = recipe.bytes_needed(nb, &options).unwrap();
+                let cold = unsafe { Recipe::read(&p, &o) }.unwrap();
+                assert!(closed > cold.bytes_needed(nb, &options).unwrap());
+                let exec = recipe.executor().unwrap();
+                let (made, measured) = arena::measured(|| recipe.handle(&arrays, exec));
+                assert!(made.is_ok());
+                assert_eq!(closed, measured, "kbt on, nb {nb}, hydrodynamics {hydrodynamics}");
+            }
+        }
     }
 
     type Case = (i64, i64, (i64, i64, i64), janus_flow, (f64, f64));

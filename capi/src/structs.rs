@@ -157,6 +157,17 @@ pub struct janus_params {
     /// proportional to `1/mu`: at 1e-310 they were infinite). Default 1
     /// (water).
     pub mu: f64,
+    /// Thermal energy `kBT`, pN nm, in [0, 100] (room temperature 4.11; 100
+    /// is 24 times it). 0 switches thermal noise off: steps are then the
+    /// deterministic Adams–Bashforth 2 steps, bit for bit as without this
+    /// field. Above 0 every step is Euler–Maruyama (weak order 1) with
+    /// Brownian noise of covariance `2 kBT P M P dt` on the zero-net-force
+    /// subspace (the mean centre of the particles does not diffuse) and the
+    /// drift `kBT div (P M P)` (README, Thermal noise); the random numbers
+    /// are a function of `janus_options.thermal_seed` and the step count.
+    /// Appended last (a caller's shorter struct, from a header without it,
+    /// gets 0). Default 0.
+    pub kbt: f64,
 }
 
 versioned!(janus_params, {
@@ -168,8 +179,9 @@ versioned!(janus_params, {
         repulsion_modulus: p.repulsion_modulus,
         repulsion_distance: p.repulsion_distance,
         mu: p.mu,
+        kbt: p.kbt,
     }
-}; rho, gamma, repulsion_modulus, repulsion_distance, mu);
+}; rho, gamma, repulsion_modulus, repulsion_distance, mu, kbt);
 
 impl janus_params {
     pub(crate) fn to_kernel(self) -> kernel::Params {
@@ -179,7 +191,7 @@ impl janus_params {
             repulsion_modulus: self.repulsion_modulus,
             repulsion_distance: self.repulsion_distance,
             mu: self.mu,
-            ..kernel::Params::default()
+            kbt: self.kbt,
         }
     }
 }
@@ -275,6 +287,13 @@ pub struct janus_options {
     /// INVALID_PARAMETER; NaN or infinite NON_FINITE; negative
     /// NON_POSITIVE). Default 0.
     pub design_gap: f64,
+    /// The seed of the thermal noise (used when `janus_params.kbt > 0`), in
+    /// [0, 2^63 - 1] (negative is INVALID_PARAMETER): step `n`'s random
+    /// numbers are a function of `(thermal_seed, n)` alone, so results do
+    /// not depend on `threads`, and a state saved and set back (its step
+    /// count) continues bit for bit. Appended last (a caller's shorter
+    /// struct gets the default). Default 16.
+    pub thermal_seed: i64,
 }
 
 versioned!(janus_options, {
@@ -298,10 +317,11 @@ versioned!(janus_options, {
         series_tol: o.series_tol,
         tolerance: 0.0,
         design_gap: 0.0,
+        thermal_seed: o.thermal_seed as i64,
     }
 }; points, gmres_tol, gmres_restart, gmres_max_iters, hydrophobic, repulsion,
    hydrodynamics, flow, shear_rate, taylor_green_amplitude, taylor_green_length,
-   flow_callback, flow_user, threads, series_tol, tolerance, design_gap);
+   flow_callback, flow_user, threads, series_tol, tolerance, design_gap, thermal_seed);
 
 /// Parameters of `janus_gmres`.
 #[repr(C)]

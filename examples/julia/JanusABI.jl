@@ -200,10 +200,21 @@ struct janus_params
     # proportional to `1/mu`: at 1e-310 they were infinite). Default 1
     # (water).
     mu::Cdouble
+    # Thermal energy `kBT`, pN nm, in [0, 100] (room temperature 4.11; 100
+    # is 24 times it). 0 switches thermal noise off: steps are then the
+    # deterministic Adams–Bashforth 2 steps, bit for bit as without this
+    # field. Above 0 every step is Euler–Maruyama (weak order 1) with
+    # Brownian noise of covariance `2 kBT P M P dt` on the zero-net-force
+    # subspace (the mean centre of the particles does not diffuse) and the
+    # drift `kBT div (P M P)` (README, Thermal noise); the random numbers
+    # are a function of `janus_options.thermal_seed` and the step count.
+    # Appended last (a caller's shorter struct, from a header without it,
+    # gets 0). Default 0.
+    kbt::Cdouble
 end
 
 """A zeroed `janus_params` whose `struct_size` is `sizeof(janus_params)`."""
-janus_params() = janus_params(sizeof(janus_params), 0, 0, 0, 0, 0)
+janus_params() = janus_params(sizeof(janus_params), 0, 0, 0, 0, 0, 0)
 
 """Numerical options, physics switches, background flow and threads."""
 struct janus_options
@@ -267,10 +278,17 @@ struct janus_options
     # INVALID_PARAMETER; NaN or infinite NON_FINITE; negative
     # NON_POSITIVE). Default 0.
     design_gap::Cdouble
+    # The seed of the thermal noise (used when `janus_params.kbt > 0`), in
+    # [0, 2^63 - 1] (negative is INVALID_PARAMETER): step `n`'s random
+    # numbers are a function of `(thermal_seed, n)` alone, so results do
+    # not depend on `threads`, and a state saved and set back (its step
+    # count) continues bit for bit. Appended last (a caller's shorter
+    # struct gets the default). Default 16.
+    thermal_seed::Int64
 end
 
 """A zeroed `janus_options` whose `struct_size` is `sizeof(janus_options)`."""
-janus_options() = janus_options(sizeof(janus_options), 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, C_NULL, C_NULL, 0, 0, 0, 0)
+janus_options() = janus_options(sizeof(janus_options), 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, C_NULL, C_NULL, 0, 0, 0, 0, 0)
 
 """What one `janus_simulation_step` did."""
 struct janus_step_report

@@ -256,6 +256,17 @@ infinite or non-positive values)."""
         # proportional to `1/mu`: at 1e-310 they were infinite). Default 1
         # (water).
         ("mu", C.c_double),
+        # Thermal energy `kBT`, pN nm, in [0, 100] (room temperature 4.11; 100
+        # is 24 times it). 0 switches thermal noise off: steps are then the
+        # deterministic Adams–Bashforth 2 steps, bit for bit as without this
+        # field. Above 0 every step is Euler–Maruyama (weak order 1) with
+        # Brownian noise of covariance `2 kBT P M P dt` on the zero-net-force
+        # subspace (the mean centre of the particles does not diffuse) and the
+        # drift `kBT div (P M P)` (README, Thermal noise); the random numbers
+        # are a function of `janus_options.thermal_seed` and the step count.
+        # Appended last (a caller's shorter struct, from a header without it,
+        # gets 0). Default 0.
+        ("kbt", C.c_double),
     ]
 
 
@@ -290,6 +301,17 @@ Default 0.5."""
     """Solvent viscosity `mu`, pN ns / nm^2, in [1e-6, 1e6] (velocities are
 proportional to `1/mu`: at 1e-310 they were infinite). Default 1
 (water)."""
+    kbt: float
+    """Thermal energy `kBT`, pN nm, in [0, 100] (room temperature 4.11; 100
+is 24 times it). 0 switches thermal noise off: steps are then the
+deterministic Adams–Bashforth 2 steps, bit for bit as without this
+field. Above 0 every step is Euler–Maruyama (weak order 1) with
+Brownian noise of covariance `2 kBT P M P dt` on the zero-net-force
+subspace (the mean centre of the particles does not diffuse) and the
+drift `kBT div (P M P)` (README, Thermal noise); the random numbers
+are a function of `janus_options.thermal_seed` and the step count.
+Appended last (a caller's shorter struct, from a header without it,
+gets 0). Default 0."""
 
     @classmethod
     def from_c(cls, s: janus_params) -> "Params":
@@ -367,6 +389,13 @@ class janus_options(C.Structure):
         # INVALID_PARAMETER; NaN or infinite NON_FINITE; negative
         # NON_POSITIVE). Default 0.
         ("design_gap", C.c_double),
+        # The seed of the thermal noise (used when `janus_params.kbt > 0`), in
+        # [0, 2^63 - 1] (negative is INVALID_PARAMETER): step `n`'s random
+        # numbers are a function of `(thermal_seed, n)` alone, so results do
+        # not depend on `threads`, and a state saved and set back (its step
+        # count) continues bit for bit. Appended last (a caller's shorter
+        # struct gets the default). Default 16.
+        ("thermal_seed", C.c_int64),
     ]
 
 
@@ -429,6 +458,13 @@ NON_FINITE, other values outside (0, 1) INVALID_PARAMETER. Default 0."""
 particles' own closest pair (nonzero without `tolerance` is
 INVALID_PARAMETER; NaN or infinite NON_FINITE; negative
 NON_POSITIVE). Default 0."""
+    thermal_seed: int
+    """The seed of the thermal noise (used when `janus_params.kbt > 0`), in
+[0, 2^63 - 1] (negative is INVALID_PARAMETER): step `n`'s random
+numbers are a function of `(thermal_seed, n)` alone, so results do
+not depend on `threads`, and a state saved and set back (its step
+count) continues bit for bit. Appended last (a caller's shorter
+struct gets the default). Default 16."""
 
     @classmethod
     def from_c(cls, s: janus_options) -> "Options":

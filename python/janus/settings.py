@@ -75,7 +75,7 @@ def _with(record: Any, base: Any, changes: Mapping[str, Any]) -> Any:
 def default_params(**changes: Any) -> _abi.Params:
     """The paper's parameters (``janus_params_default``), with ``changes``
     (field names of ``Params``: ``rho``, ``gamma``, ``repulsion_modulus``,
-    ``repulsion_distance``, ``mu``)."""
+    ``repulsion_distance``, ``mu``, ``kbt``)."""
     return _with(Params, _default(Params), changes)
 
 
