@@ -472,3 +472,30 @@ fn snapshot_sizes_are_bounded() {
     .unwrap();
     assert_eq!(s.output.width, 4096);
 }
+
+/// The temperature and the thermal seed: out of range or not finite, named.
+#[test]
+fn the_temperature_and_the_thermal_seed_are_checked() {
+    let physics = |v: &str| GOOD.replace("[run]", &format!("[physics]\nkbt = {v}\n[run]"));
+    for v in ["-0.5", "100.5", "nan", "inf"] {
+        let e = error(&physics(v));
+        assert!(e.starts_with("scene.toml: [physics] kbt: "), "{v}: {e}");
+    }
+    let s = parse_scene("scene.toml", &physics("4.11")).unwrap();
+    assert_eq!(s.params.kbt, 4.11);
+    assert_eq!(s.thermal_seed, janus::simulation::DEFAULT_THERMAL_SEED);
+    let seeded = |v: &str| format!("{GOOD}[numerics]\nthermal_seed = {v}\n");
+    for v in ["-1", "1.5", "\"one\""] {
+        let e = error(&seeded(v));
+        assert!(
+            e.starts_with("scene.toml: [numerics] thermal_seed: "),
+            "{v}: {e}"
+        );
+    }
+    assert_eq!(
+        parse_scene("scene.toml", &seeded("7"))
+            .unwrap()
+            .thermal_seed,
+        7
+    );
+}

@@ -1,7 +1,10 @@
 //! Resume: running 200 steps equals running 100, stopping, and resuming from
 //! the checkpoint for 100 more, bit for bit (state, AB2 history, series);
 //! likewise across the accuracy knob's refinements of the points, and with
-//! external forces (`[physics] external_*`, saved in the checkpoint).
+//! external forces (`[physics] external_*`, saved in the checkpoint), and
+//! with thermal noise (`[physics] kbt`, `[numerics] thermal_seed`: the
+//! stream is a function of the seed, in the checkpoint's scene text, and the
+//! step count, in its state).
 
 use std::path::Path;
 
@@ -255,6 +258,36 @@ fn a_resume_with_external_forces_continues_bit_for_bit() {
     assert_eq!(without.checkpoint.state.external, None);
     assert_ne!(
         bits(&without.checkpoint.state.x),
+        bits(&full.checkpoint.state.x)
+    );
+    let _ = std::fs::remove_dir_all(&tmp);
+}
+
+#[test]
+fn a_thermal_resume_continues_bit_for_bit() {
+    let tmp = std::env::temp_dir().join(format!("janus-scene-thermal-{}", std::process::id()));
+    let (straight, split, other) = (tmp.join("straight"), tmp.join("split"), tmp.join("other"));
+    let _ = std::fs::remove_dir_all(&tmp);
+    let hot = |seed: u64| {
+        SCENE
+            .replace("[flow]", "[physics]\nkbt = 4.11\n[flow]")
+            .replace("[run]\nsteps = 200", "[run]\ndt = 0.05\nsteps = 200")
+            + &format!("[numerics]\nthermal_seed = {seed}\n")
+    };
+    let text = hot(5);
+    let full = run(&job_of(&text, 50, &straight, None)).unwrap();
+    let half = run(&job_of(&text, 25, &split, None)).unwrap();
+    let checkpoint = Checkpoint::read(&split.join("checkpoint.toml")).unwrap();
+    assert!(checkpoint.scene_text.contains("thermal_seed = 5"));
+    assert_eq!(checkpoint.state.steps, 25);
+    assert_eq!(checkpoint, half.checkpoint);
+    let resumed = run(&job_of(&text, 50, &split, Some(checkpoint))).unwrap();
+    assert_same_states(&full.checkpoint.state, &resumed.checkpoint.state);
+    assert_eq!(strip(&full.rows), strip(&resumed.rows));
+    // Another seed, another run.
+    let reseeded = run(&job_of(&hot(6), 50, &other, None)).unwrap();
+    assert_ne!(
+        bits(&reseeded.checkpoint.state.x),
         bits(&full.checkpoint.state.x)
     );
     let _ = std::fs::remove_dir_all(&tmp);

@@ -1127,7 +1127,10 @@ mod sizes {
                 let exec = recipe.executor().unwrap();
                 let (made, measured) = arena::measured(|| recipe.handle(&arrays, exec));
                 assert!(made.is_ok());
-                assert_eq!(closed, measured, "kbt on, nb {nb}, hydrodynamics {hydrodynamics}");
+                assert_eq!(
+                    closed, measured,
+                    "kbt on, nb {nb}, hydrodynamics {hydrodynamics}"
+                );
             }
         }
     }

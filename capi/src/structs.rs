@@ -590,7 +590,7 @@ mod tests {
 
     #[test]
     fn boundaries_are_the_prefix_sizes() {
-        assert_eq!(janus_params::BOUNDARIES, &[16, 24, 32, 40, 48]);
+        assert_eq!(janus_params::BOUNDARIES, &[16, 24, 32, 40, 48, 56]);
         assert_eq!(janus_gmres_info::BOUNDARIES, &[16, 24]);
         assert_eq!(
             *janus_options::BOUNDARIES.last().unwrap(),
@@ -660,7 +660,7 @@ mod tests {
     #[test]
     fn bad_sizes_are_refused_and_output_prefixes_respected() {
         let mut p = janus_params::defaults();
-        for size in [0, 8, 20, 56, usize::MAX] {
+        for size in [0, 8, 20, 64, usize::MAX] {
             p.struct_size = size;
             assert_eq!(
                 unsafe { read(&p, "params") }.unwrap_err(),

@@ -64,7 +64,7 @@ pub fn parse_scene(file: &str, text: &str) -> Result<Scene, SceneError> {
     }
     let effects = effects(Section::new(file, "effects", section("effects")?))?;
     let flow = flow(Section::new(file, "flow", section("flow")?))?;
-    let (points, gmres, accuracy, refine) =
+    let (points, gmres, accuracy, refine, thermal_seed) =
         numerics(Section::new(file, "numerics", section("numerics")?))?;
     let run = run(Section::new(file, "run", section("run")?))?;
     let output = output(Section::new(file, "output", section("output")?))?;
@@ -102,6 +102,7 @@ pub fn parse_scene(file: &str, text: &str) -> Result<Scene, SceneError> {
         gmres,
         accuracy,
         refine,
+        thermal_seed,
         run,
         output,
     })
@@ -297,7 +298,7 @@ fn flow(s: Section) -> Result<FlowSpec, SceneError> {
 /// `tolerance`, `points` and `gmres_tol` are chosen by the kernel and may
 /// not be given) and whether the knob's points follow closing pairs
 /// (`refine`, needs `tolerance`).
-fn numerics(s: Section) -> Result<(usize, GmresParams, Option<Accuracy>, bool), SceneError> {
+fn numerics(s: Section) -> Result<(usize, GmresParams, Option<Accuracy>, bool, u64), SceneError> {
     let d = GmresParams::default();
     let accuracy = match s.number("tolerance")? {
         None => {
@@ -349,8 +350,10 @@ fn numerics(s: Section) -> Result<(usize, GmresParams, Option<Accuracy>, bool), 
         max_iters: s.integer("max_iters", Some(d.max_iters as u64), 1, 10_000_000)? as usize,
     };
     let refine = s.boolean("refine", false)?;
+    let seed = janus::simulation::DEFAULT_THERMAL_SEED;
+    let thermal_seed = s.integer("thermal_seed", Some(seed), 0, i64::MAX as u64)?;
     s.finish()?;
-    Ok((points as usize, gmres, accuracy, refine))
+    Ok((points as usize, gmres, accuracy, refine, thermal_seed))
 }
 
 fn run(s: Section) -> Result<RunSpec, SceneError> {

@@ -115,6 +115,9 @@ pub struct Scene {
     /// With the knob: more points whenever a pair closes beyond what the
     /// current ones resolve (`janus::Simulation::refine`, `[numerics] refine`).
     pub refine: bool,
+    /// The seed of the thermal noise's stream, used when `[physics] kbt > 0`
+    /// (`[numerics] thermal_seed`, `janus::Options::thermal_seed`).
+    pub thermal_seed: u64,
     pub run: RunSpec,
     pub output: OutputSpec,
 }

@@ -155,6 +155,7 @@ fn simulation_with(
         gmres: scene.gmres,
         effects: scene.effects,
         accuracy,
+        thermal_seed: scene.thermal_seed,
         ..Options::default()
     };
     let mut sim = Simulation::new(
