@@ -537,3 +537,66 @@ fn refinement_matches_the_rust_api() {
     assert_eq!((s, n as usize), (janus_status::Ok, refined));
     unsafe { janus_simulation_free(sim) };
 }
+
+/// With the temperature on (`janus_params.kbt`, `janus_options.thermal_seed`)
+/// C steps and Rust steps agree bit for bit, on one and on two threads, and
+/// differ from the deterministic ones.
+#[test]
+fn thermal_steps_match_the_rust_api_bit_for_bit() {
+    let hot = janus_params {
+        kbt: 4.11,
+        ..params()
+    };
+    let cold = {
+        let mut native = native(true);
+        for _ in 0..STEPS {
+            native.step(DT).unwrap();
+        }
+        observe_native(&mut native)
+    };
+    for threads in [1, 2] {
+        let o = janus_options {
+            thermal_seed: 3,
+            ..options(threads, true)
+        };
+        let mut sim = null_mut();
+        let s = unsafe {
+            janus_simulation_create(
+                &hot,
+                &o,
+                3,
+                X.as_ptr(),
+                Y.as_ptr(),
+                THETA.as_ptr(),
+                B.as_ptr(),
+                R.as_ptr(),
+                &mut sim,
+            )
+        };
+        assert_eq!(s, janus_status::Ok);
+        let particles = kernel::Particles {
+            x: &X,
+            y: &Y,
+            theta: &THETA,
+            b: &B,
+            radius: &R,
+        };
+        let options = kernel::Options {
+            thermal_seed: 3,
+            ..Default::default()
+        };
+        let params = kernel::Params {
+            kbt: 4.11,
+            ..Default::default()
+        };
+        let flow = kernel::flow::Flow::Shear { rate: SHEAR };
+        let mut native = kernel::Simulation::new(params, options, flow, particles).unwrap();
+        for _ in 0..STEPS {
+            step(sim);
+            native.step(DT).unwrap();
+            assert_bits(&observe(sim), &observe_native(&mut native));
+        }
+        assert_ne!(observe(sim), cold);
+        unsafe { janus_simulation_free(sim) };
+    }
+}

@@ -97,6 +97,28 @@ fn out_of_range_parameters_are_refused_at_creation() {
         janus_status::NonFinite,
         "design gap",
     );
+    for (kbt, status) in [
+        (-0.5, janus_status::InvalidParameter),
+        (100.5, janus_status::InvalidParameter),
+        (f64::NAN, janus_status::NonFinite),
+    ] {
+        let p = janus_params { kbt, ..params() };
+        refused(create_with(&p, &o, &B), status, "kbt");
+    }
+    let unseeded = janus_options {
+        thermal_seed: -1,
+        ..o
+    };
+    refused(
+        create_with(&params(), &unseeded, &B),
+        janus_status::InvalidParameter,
+        "options.thermal_seed",
+    );
+    let hot = janus_params {
+        kbt: 4.11,
+        ..params()
+    };
+    assert_eq!(create_with(&hot, &o, &B), janus_status::Ok);
     assert_eq!(create_with(&params(), &o, &B), janus_status::Ok);
 }
 
