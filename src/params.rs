@@ -7,6 +7,7 @@
 //! | `gamma` (pN/nm), `M` (pN) | `(0, 1e6]`, `[0, 1e6]` | [`STRENGTH_MAX`] |
 //! | `rho0` (nm) | `[1e-3, 1e3]` | [`REPULSION_DISTANCES`] |
 //! | `mu` (pN ns/nm^2) | `[1e-6, 1e6]` | [`VISCOSITIES`] |
+//! | `kbt` (pN nm) | `[0, 100]`, 0 = no thermal noise | [`KBT`] |
 //! | `b` | `[-1e3, 1e3]` | [`SHIFTS`] |
 //! | radii (nm), their ratio | `[1e-3, 1e3]`, largest/smallest `<= 10` | [`crate::geometry::disks::RADII`], [`RADIUS_RATIO_MAX`] |
 
