@@ -8,12 +8,17 @@ use janus::flow::Flow;
 use janus::simulation::{Options, Simulation};
 use janus::Params;
 
-fn run(threads: usize) -> Vec<u64> {
-    let pool = rayon::ThreadPoolBuilder::new()
+/// `f` run inside a pool of `threads` threads.
+fn on_threads<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
+    rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
-        .unwrap();
-    pool.install(|| {
+        .unwrap()
+        .install(f)
+}
+
+fn run(threads: usize) -> Vec<u64> {
+    on_threads(threads, || {
         let c = random_box(12, 16.0, 16.0, 1.25, 0.5, 21).unwrap();
         let b = vec![1.0; 12];
         let particles = c.particles(&b);
@@ -52,11 +57,7 @@ fn one_and_two_threads_agree_bit_for_bit() {
 /// The thermal parts (`janus::brownian`) on `threads` threads: noise and
 /// drift velocities of three draws, as bits.
 fn thermal(threads: usize) -> Vec<u64> {
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .unwrap();
-    pool.install(|| {
+    on_threads(threads, || {
         let c = random_box(12, 16.0, 16.0, 1.25, 0.5, 21).unwrap();
         let b = vec![1.0; 12];
         let mut sim = Simulation::new(
@@ -89,11 +90,7 @@ fn thermal_parts_agree_bit_for_bit_on_one_and_two_threads() {
 /// Thermal steps (`Params::kbt > 0`, Euler–Maruyama) on `threads` threads:
 /// the states after four steps, as bits.
 fn thermal_steps(threads: usize) -> Vec<u64> {
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .unwrap();
-    pool.install(|| {
+    on_threads(threads, || {
         let c = random_box(12, 16.0, 16.0, 1.25, 0.5, 21).unwrap();
         let b = vec![1.0; 12];
         let params = Params {
