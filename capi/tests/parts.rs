@@ -172,21 +172,7 @@ fn one_disk(points: i64, flow: impl Fn(&mut janus_options)) -> *mut janus_simula
     let mut o = options(1, true);
     (o.points, o.hydrophobic, o.repulsion) = (points, 0, 0);
     flow(&mut o);
-    let mut sim = null_mut();
-    let (x, y, theta, b, r) = ([0.9], [-0.4], [2.2], [0.0], [C]);
-    let s = unsafe {
-        janus_simulation_create(
-            &params(),
-            &o,
-            1,
-            x.as_ptr(),
-            y.as_ptr(),
-            theta.as_ptr(),
-            b.as_ptr(),
-            r.as_ptr(),
-            &mut sim,
-        )
-    };
+    let (s, sim) = try_create_of(&o, [&[0.9], &[-0.4], &[2.2], &[0.0], &[C]]);
     assert_eq!(s, janus_status::Ok);
     sim
 }
@@ -280,20 +266,7 @@ fn the_grand_mobility_of_six_disks_is_symmetric() {
     let (b, r) = ([0.0; 6], [C; 6]);
     let mut o = options(1, true);
     (o.points, o.hydrophobic, o.repulsion, o.flow) = (48, 0, 0, janus_flow::None as i64);
-    let mut sim = null_mut();
-    let s = unsafe {
-        janus_simulation_create(
-            &params(),
-            &o,
-            6,
-            x.as_ptr(),
-            y.as_ptr(),
-            theta.as_ptr(),
-            b.as_ptr(),
-            r.as_ptr(),
-            &mut sim,
-        )
-    };
+    let (s, sim) = try_create_of(&o, [&x, &y, &theta, &b, &r]);
     assert_eq!(s, janus_status::Ok);
     // column q: the velocities under unit load q (force x, force y, torque
     // of disk q / 3), flattened like the loads

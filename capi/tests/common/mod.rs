@@ -51,17 +51,26 @@ pub fn options(threads: i64, hydrodynamics: bool) -> janus_options {
 /// Creates the scene's simulation from options at `o` (which may point at an
 /// older, shorter struct), returning the status and the handle.
 pub fn try_create(o: *const janus_options) -> (janus_status, *mut janus_simulation) {
+    try_create_of(o, [&X, &Y, &THETA, &B, &R])
+}
+
+/// Creates a simulation of the particles `[x, y, theta, b, radius]` (equal
+/// lengths) with the default parameters and the options at `o`.
+pub fn try_create_of(
+    o: *const janus_options,
+    [x, y, theta, b, r]: [&[f64]; 5],
+) -> (janus_status, *mut janus_simulation) {
     let mut sim = null_mut();
     let s = unsafe {
         janus_simulation_create(
             &params(),
             o,
-            3,
-            X.as_ptr(),
-            Y.as_ptr(),
-            THETA.as_ptr(),
-            B.as_ptr(),
-            R.as_ptr(),
+            x.len() as i64,
+            x.as_ptr(),
+            y.as_ptr(),
+            theta.as_ptr(),
+            b.as_ptr(),
+            r.as_ptr(),
             &mut sim,
         )
     };
