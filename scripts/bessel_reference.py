@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
-"""Reference values and approximation coefficients for src/special/bessel_{i,k}.rs.
+"""Reference values and approximation coefficients for src/numerics/special/bessel_{i,k}.rs.
 
 Usage:
-    python3 scripts/bessel_reference.py table         # writes src/special/data/*.txt
+    python3 scripts/bessel_reference.py table         # writes src/numerics/special/data/*.txt
     python3 scripts/bessel_reference.py coefficients  # prints the Rust coefficient consts
 
 Everything is computed with mpmath at mp.dps = 40.

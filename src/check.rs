@@ -81,9 +81,9 @@ pub(crate) fn all_within(
 }
 
 /// Target points `(tx[k], ty[k])`: equal lengths, every coordinate finite and
-/// within [`crate::geometry::disks::COORDINATES`].
+/// within [`crate::numerics::geometry::disks::COORDINATES`].
 pub(crate) fn targets(tx: &[f64], ty: &[f64]) -> Result<(), Error> {
-    use crate::geometry::disks::{COORDINATES, COORDINATE_RANGE};
+    use crate::numerics::geometry::disks::{COORDINATES, COORDINATE_RANGE};
     length(tx.len(), ty.len())?;
     all_within("target x", tx, COORDINATES, COORDINATE_RANGE)?;
     all_within("target y", ty, COORDINATES, COORDINATE_RANGE)

@@ -41,30 +41,26 @@ extern crate alloc;
 #[cfg(feature = "std")]
 extern crate std;
 
-pub mod accuracy;
-pub mod brownian;
+// The layers, bottom up: numerics (special functions, geometry, solvers, time
+// integration), the physics built on them, the simulation that composes the
+// physics; infrastructure (errors, parameters, buffers, checks, clocks,
+// parallelism) beside them.
+pub mod numerics;
+pub mod physics;
+pub mod simulation;
+
 pub mod buffer;
 mod check;
 pub mod clock;
-pub mod config;
-pub mod diagnostics;
 pub mod error;
-pub mod external;
-pub mod flow;
-pub mod geometry;
-pub mod observe;
 pub mod parallel;
 pub mod params;
-pub mod parts;
-pub mod refine;
-pub mod repulsion;
-pub mod simulation;
-pub mod solve;
-pub mod special;
-pub mod step;
-pub mod stokes;
-pub mod timestep;
-pub mod yukawa;
+
+// The public paths of the first releases (`janus::yukawa`, `janus::step`, ...)
+// stay valid: the layered modules are re-exported at the root.
+pub use numerics::{geometry, solve, special, timestep};
+pub use physics::{brownian, external, flow, repulsion, stokes, yukawa};
+pub use simulation::{accuracy, config, diagnostics, observe, parts, refine, step};
 
 pub use accuracy::Accuracy;
 pub use error::Error;

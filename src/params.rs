@@ -9,10 +9,10 @@
 //! | `mu` (pN ns/nm^2) | `[1e-6, 1e6]` | [`VISCOSITIES`] |
 //! | `kbt` (pN nm) | `[0, 100]`, 0 = no thermal noise | [`KBT`] |
 //! | `b` | `[-1e3, 1e3]` | [`SHIFTS`] |
-//! | radii (nm), their ratio | `[1e-3, 1e3]`, largest/smallest `<= 10` | [`crate::geometry::disks::RADII`], [`RADIUS_RATIO_MAX`] |
+//! | radii (nm), their ratio | `[1e-3, 1e3]`, largest/smallest `<= 10` | [`crate::numerics::geometry::disks::RADII`], [`RADIUS_RATIO_MAX`] |
 
-use crate::brownian::projection::{KBT, KBT_RANGE};
 use crate::check::{all_within, positive, within};
+use crate::physics::brownian::projection::{KBT, KBT_RANGE};
 use crate::Error;
 
 /// The valid range of `rho / c` for every radius `c`: `[1e-4, 1e6]`. Below,
@@ -48,7 +48,7 @@ pub const REPULSION_DISTANCE_RANGE: &str = "[1e-3, 1e3] nm";
 /// is 1). Velocities are proportional to `1/mu`: at `mu = 1e-310` they were
 /// infinite; within the range and [`STRENGTH_MAX`] they stay below about
 /// `1e15` nm/ns, finite (and a step that would move particles through each
-/// other is refused, see [`crate::step`]).
+/// other is refused, see [`crate::simulation::step`]).
 pub const VISCOSITIES: (f64, f64) = (1e-6, 1e6);
 /// [`VISCOSITIES`] in words, for errors.
 pub const VISCOSITY_RANGE: &str = "[1e-6, 1e6] pN ns/nm^2";
@@ -85,10 +85,10 @@ pub struct Params {
     pub repulsion_distance: f64,
     /// Solvent viscosity `mu`, pN ns / nm^2.
     pub mu: f64,
-    /// Thermal energy `kBT`, pN nm, in [`crate::brownian::projection::KBT`]
+    /// Thermal energy `kBT`, pN nm, in [`crate::physics::brownian::projection::KBT`]
     /// (`[0, 100]`; room temperature 4.11). `0` (the default) switches thermal
     /// noise off: the step is then the deterministic AB2 step; above `0` it
-    /// is the Euler–Maruyama step of [`crate::brownian`] ([`crate::step`]).
+    /// is the Euler–Maruyama step of [`crate::physics::brownian`] ([`crate::simulation::step`]).
     pub kbt: f64,
 }
 

@@ -1,0 +1,7 @@
+//! The numerics the physics is built on: special functions, disk geometry and
+//! trigonometric interpolation, linear solvers, time integration.
+
+pub mod geometry;
+pub mod solve;
+pub mod special;
+pub mod timestep;

@@ -1,0 +1,108 @@
+//! The zero-net-force projector and the thermal velocities of a simulation
+//! (module doc of [`crate::physics::brownian`]):
+//!
+//! `P F = (fx - mean(fx), fy - mean(fy), torque)`, `A = P M P`,
+//! `U = sqrt(2 kBT / dt) A^{1/2} P W`, `W_k = normal(seed, step, Noise, k)`,
+//!
+//! so `E[U U^T] = 2 kBT A / dt` and `sum_i U_x,i = sum_i U_y,i = 0`.
+//! Generalised vectors are laid out `[x_0..x_{Nb-1}, y_0.., theta_0..]`.
+
+use crate::check::{length, positive, within};
+use crate::physics::brownian::lanczos::{lanczos_sqrt, LanczosReport};
+use crate::physics::brownian::stream::{fill_normal, Stream};
+use crate::physics::brownian::workspace::ThermalWorkspace;
+use crate::simulation::Simulation;
+use crate::Error;
+
+/// The valid range of `kBT`, pN nm: `[0, 100]`. Room temperature is 4.11;
+/// 100 is 24 times it (7300 K), beyond any liquid solvent. Within it,
+/// `2 kBT / dt` is finite for every valid `dt`.
+pub const KBT: (f64, f64) = (0.0, 100.0);
+/// [`KBT`] in words, for errors.
+pub const KBT_RANGE: &str = "[0, 100] pN nm";
+
+/// Removes the mean of the `x` and of the `y` components of the generalised
+/// vector `v` (length `3 nb`): `v <- P v`. The torques are untouched.
+pub fn project_net_force(v: &mut [f64]) {
+    let nb = v.len() / 3;
+    for part in v[..2 * nb].chunks_mut(nb) {
+        let mean = part.iter().sum::<f64>() / nb as f64;
+        for x in part {
+            *x -= mean;
+        }
+    }
+}
+
+impl Simulation {
+    /// The thermal velocities `(vx, vy, omega)` of one step of length `dt`
+    /// (ns) at temperature `kbt` (pN nm) from the stream `(seed, step)`:
+    /// `U = sqrt(2 kBT / dt) (P M P)^{1/2} P W` (module doc), `M` the grand
+    /// mobility at the current state without the background flow (the
+    /// isolated-disk mobility with hydrodynamics off). The square root is
+    /// converged to 10 times the mobility's GMRES tolerance. Errors:
+    /// `NonFinite`/`OutOfRange` naming `kBT` or `dt`, `NonPositive` `dt`,
+    /// `LengthMismatch`, `NoConvergence` (the square root or a solve),
+    /// `InvalidParameter` (a negative eigenvalue of `P M P`); nothing is
+    /// written on error and the state is unchanged. Allocates nothing.
+    #[allow(clippy::too_many_arguments)]
+    pub fn thermal_velocities(
+        &mut self,
+        kbt: f64,
+        dt: f64,
+        (seed, step): (u64, u64),
+        ws: &mut ThermalWorkspace,
+        vx: &mut [f64],
+        vy: &mut [f64],
+        omega: &mut [f64],
+    ) -> Result<LanczosReport, Error> {
+        within("kBT", 0, kbt, KBT, KBT_RANGE)?;
+        positive("dt", dt)?;
+        within(
+            "dt",
+            0,
+            dt,
+            crate::simulation::step::TIME_STEPS,
+            crate::simulation::step::TIME_STEP_RANGE,
+        )?;
+        let nb = self.len();
+        length(3 * nb, ws.noise.len())?;
+        for v in [&*vx, &*vy, &*omega] {
+            length(nb, v.len())?;
+        }
+        // The Stokes workspace will hold these solves, not the step's.
+        self.fresh = false;
+        fill_normal(seed, step, Stream::Noise, &mut ws.noise);
+        project_net_force(&mut ws.noise);
+        let tol = (10.0 * self.options.gmres.tol).min(0.5);
+        let input = &mut ws.input;
+        let mut apply = |v: &[f64], av: &mut [f64]| self.projected_mobility(input, v, av);
+        let report = lanczos_sqrt(&mut ws.lanczos, &ws.noise, &mut ws.root, tol, &mut apply)?;
+        let scale = libm::sqrt(2.0 * kbt / dt);
+        for (out, part) in [vx, vy, omega].into_iter().zip(ws.root.chunks(nb)) {
+            for (o, r) in out.iter_mut().zip(part) {
+                *o = scale * r;
+            }
+        }
+        Ok(report)
+    }
+
+    /// `av = P M P v` at the current state (no background flow), `input` a
+    /// scratch vector of the same length `3 nb`.
+    pub(crate) fn projected_mobility(
+        &mut self,
+        input: &mut [f64],
+        v: &[f64],
+        av: &mut [f64],
+    ) -> Result<(), Error> {
+        let nb = self.len();
+        input.copy_from_slice(v);
+        project_net_force(input);
+        let (f, rest) = input.split_at(nb);
+        let (g, t) = rest.split_at(nb);
+        let (ux, rest) = av.split_at_mut(nb);
+        let (uy, om) = rest.split_at_mut(nb);
+        self.grand_mobility_into([f, g, t], [ux, uy, om], false)?;
+        project_net_force(av);
+        Ok(())
+    }
+}

@@ -1,0 +1,453 @@
+//! The exterior Dirichlet problem `-rho^2 Lap u + u = 0` outside the disks,
+//! `u = g` on them, `u -> 0` at infinity (paper eqs. SL, SLbc).
+//!
+//! Representation: `u = sum_j D_j[sigma_j]`, the double layer of a density on
+//! each circle (eq. SL_BIE), with the boundary equation `g = (1/2 + D)[sigma]`
+//! (eq. SL_BIE2). Each density is a trigonometric polynomial of degree `N/2`
+//! (the interpolant of its values at the `N` nodes); its own double layer is the
+//! diagonal multiplier `lambda_n` of [`super::layer`] on the exterior basis of
+//! [`super::basis`], and its field on every other circle is the exact
+//! Fourier–Bessel series, however close the circles are (no quadrature).
+//!
+//! Preconditioning: the block-diagonal self-interaction is inverted exactly
+//! (right preconditioning, `w_j = lambda . sigma_j`). The unknown is then the
+//! trace `w_j` of each disk's own field at its nodes, and the collocated system
+//!
+//! ```text
+//! w_i(x_k) + sum_{j != i} u_j[w_j](x_k) = g_i(x_k),   x_k node k of disk i,
+//! ```
+//!
+//! is identity plus the interactions, solved by GMRES; its iteration count does
+//! not grow with `N` and stays bounded as `rho / c` grows (mode 0 of
+//! `1/2 + D` is no longer small after preconditioning).
+//!
+//! A second level makes the iteration count nearly independent of the number
+//! of disks too: the slowest error components are each disk's lowest Fourier
+//! modes (0 and 1: its charge and dipole, which every neighbour feels), so
+//! GMRES is also right-preconditioned with an exact solve in that coarse space,
+//! `B = (I - P R) + P A_c^{-1} R`, `R` taking each disk's modes 0, 1 and `P`
+//! putting them back, `A_c = R A P` (`3 Nb x 3 Nb`, LU-factored once per solve).
+//! GMRES solves `A B y = g` and `w = B y`.
+//!
+//! The interactions are assembled once per solve into a dense matrix `E`
+//! (`N Nb x N Nb`, zero diagonal blocks): row `(i, k)`, column `(j, m)` holds
+//! basis function `m` of disk `j` at node `k` of disk `i`. A GMRES iteration is
+//! then a Fourier analysis of each disk's trace and one matrix-vector product.
+//! Memory: `8 (N Nb)^2` bytes (7.4 MB for 60 disks at `N = 16`).
+
+use alloc::vec::Vec;
+
+use super::basis::{basis_values, bessel_k_ratios, field, FieldValue, SourceDisk};
+use super::boundary_data::hydrophobicity;
+use crate::buffer::{filled, zeros, Footprint};
+use crate::check::{finite_field, finite_of_length, length, targets};
+use crate::numerics::geometry::disks::strictly_inside;
+use crate::numerics::geometry::{Disks, Fourier};
+use crate::numerics::solve::vector::dot;
+use crate::numerics::solve::{
+    gmres, gmres_scratch, lu_factor, lu_solve, GmresInfo, GmresParams, LinOp,
+};
+use crate::parallel::for_each_chunk;
+use crate::Error;
+
+/// Workspace and result of one screened-Laplace solve for `Nb` disks with `N`
+/// nodes each. All memory is allocated by [`ScreenedLaplace::new`]; a solve
+/// allocates nothing.
+#[derive(Debug, Clone)]
+pub struct ScreenedLaplace {
+    fourier: Fourier,
+    nb: usize,
+    rho: f64,
+    gmres: GmresParams,
+    sources: Vec<SourceDisk>,
+    /// `q_n(z_j)` for `n = 1..=N/2 + 1`, disk after disk.
+    qz: Vec<f64>,
+    /// The unknown `w`: node values of each disk's own field, disk after disk.
+    trace: Vec<f64>,
+    /// Fourier coefficients of `trace` (real layout), disk after disk.
+    coeffs: Vec<f64>,
+    rhs: Vec<f64>,
+    /// The interaction matrix `E` (module doc), row-major.
+    matrix: Vec<f64>,
+    /// LU factors of the coarse matrix `A_c` and its pivots.
+    coarse: Vec<f64>,
+    pivots: Vec<usize>,
+    /// Coarse-space scratch (`3 Nb`).
+    coarse_work: Vec<f64>,
+    work: Vec<f64>,
+    /// Screened-Laplace kernel evaluations (one exterior-basis field at one
+    /// point) since the workspace was made.
+    evaluations: u64,
+    /// Whether the workspace holds a converged solution.
+    solved: bool,
+}
+
+impl ScreenedLaplace {
+    /// A workspace for `nb` disks with `n` nodes each (`n` even, `>= 8`).
+    pub fn new(n: usize, nb: usize, gmres: GmresParams) -> Result<Self, Error> {
+        gmres.validate()?;
+        let fourier = Fourier::new(n)?;
+        if nb == 0 {
+            return Err(Error::NoParticles);
+        }
+        let (dim, coarse) = (nb.checked_mul(n), nb.checked_mul(COARSE));
+        // The largest buffer first: an oversized problem fails here, cleanly.
+        let matrix = zeros(dim.and_then(|d| d.checked_mul(d)))?;
+        Ok(ScreenedLaplace {
+            fourier,
+            nb,
+            rho: 1.0,
+            gmres,
+            sources: filled(Some(nb), SourceDisk::default())?,
+            qz: zeros(nb.checked_mul(n / 2 + 1))?,
+            trace: zeros(dim)?,
+            coeffs: zeros(dim)?,
+            rhs: zeros(dim)?,
+            matrix,
+            coarse: zeros(coarse.and_then(|c| c.checked_mul(c)))?,
+            pivots: filled(coarse, 0)?,
+            coarse_work: zeros(coarse)?,
+            work: zeros(dim.map(|d| gmres_scratch(d, gmres.restart)))?,
+            evaluations: 0,
+            solved: false,
+        })
+    }
+
+    /// The memory of [`ScreenedLaplace::new`] (closed form; `8 (N Nb)^2`
+    /// bytes of it the interaction matrix).
+    pub fn footprint(n: usize, nb: usize, restart: usize) -> Option<Footprint> {
+        let (dim, coarse) = (nb.checked_mul(n)?, nb.checked_mul(COARSE)?);
+        Footprint::total([
+            Fourier::footprint(n),
+            Footprint::of::<SourceDisk>(nb),
+            Footprint::of::<f64>(nb.checked_mul(n / 2 + 1)?),
+            Footprint::of::<f64>(dim),
+            Footprint::of::<f64>(dim),
+            Footprint::of::<f64>(dim),
+            Footprint::of::<f64>(dim.checked_mul(dim)?),
+            Footprint::of::<f64>(coarse.checked_mul(coarse)?),
+            Footprint::of::<usize>(coarse),
+            Footprint::of::<f64>(coarse),
+            Footprint::of::<f64>(gmres_scratch(dim, restart)),
+        ])
+    }
+
+    /// Points per disk `N`.
+    pub fn points(&self) -> usize {
+        self.fourier.len()
+    }
+
+    /// Number of disks `Nb`.
+    pub fn disks(&self) -> usize {
+        self.nb
+    }
+
+    /// Screened-Laplace kernel evaluations by solves so far (forces count
+    /// theirs separately, see [`super::hydrophobic_forces`]).
+    pub fn evaluations(&self) -> u64 {
+        self.evaluations
+    }
+
+    /// Whether the workspace holds a converged solution.
+    pub fn is_solved(&self) -> bool {
+        self.solved
+    }
+
+    /// Screening length of the last solve.
+    pub fn rho(&self) -> f64 {
+        self.rho
+    }
+
+    /// Solves for the disks `disks` with shifts `b` (eq. bc-type) and screening
+    /// length `rho`. On error the previous solution is lost but nothing else
+    /// changes.
+    pub fn solve(&mut self, disks: &Disks, b: &[f64], rho: f64) -> Result<GmresInfo, Error> {
+        disks.validate()?;
+        length(self.nb, disks.len())?;
+        finite_of_length("b", b, self.nb)?;
+        crate::params::shifts(b)?;
+        crate::params::screening(rho, disks.radius)?;
+        self.solved = false;
+        let n = self.fourier.len();
+        let h1 = n / 2 + 1;
+        self.rho = rho;
+        let per_disk = self
+            .sources
+            .iter_mut()
+            .zip(self.qz.chunks_mut(h1))
+            .zip(self.rhs.chunks_mut(n))
+            .zip(b);
+        for (i, (((source, qz), rhs), &b)) in per_disk.enumerate() {
+            let s = SourceDisk::new(disks.x[i], disks.y[i], disks.theta[i], disks.radius[i], rho);
+            bessel_k_ratios(s.z, qz);
+            *source = s;
+            for (k, g) in rhs.iter_mut().enumerate() {
+                let (cos_k, _) = self.fourier.node(k);
+                *g = hydrophobicity(b, s.radius, cos_k);
+            }
+        }
+        self.trace.copy_from_slice(&self.rhs);
+        self.assemble();
+        self.assemble_coarse()?;
+        let mut op = Interactions {
+            fourier: &self.fourier,
+            matrix: &self.matrix,
+            coarse: &self.coarse,
+            pivots: &self.pivots,
+            delta: &mut self.coarse_work,
+            coeffs: &mut self.coeffs,
+        };
+        let result = gmres(
+            &mut op,
+            &self.rhs,
+            &mut self.trace,
+            &self.gmres,
+            &mut self.work,
+        );
+        // w = B y, and the coefficients of w.
+        op.correct(&self.trace);
+        let n = self.fourier.len();
+        for (i, w) in self.trace.chunks_mut(n).enumerate() {
+            for (k, v) in w.iter_mut().enumerate() {
+                *v = op.lifted(*v, i, k);
+            }
+        }
+        self.solved = result.is_ok();
+        result
+    }
+
+    /// Fills and factors the coarse matrix
+    /// `A_c[(i,m),(j,m')] = delta + sum_k F_i[m,k] E[(i,k),(j,m')]`, `F_i` the
+    /// analysis weights of modes 0, 1 (`1/N`, `2/N cos`, `2/N sin`).
+    fn assemble_coarse(&mut self) -> Result<(), Error> {
+        let n = self.fourier.len();
+        let nb = self.nb;
+        let dim = n * nb;
+        let nc = COARSE * nb;
+        for i in 0..nb {
+            for m in 0..COARSE {
+                let row = &mut self.coarse[(COARSE * i + m) * nc..(COARSE * i + m + 1) * nc];
+                row.fill(0.0);
+                row[COARSE * i + m] = 1.0;
+                for k in 0..n {
+                    let (c, s) = self.fourier.node(k);
+                    let weight = [1.0, 2.0 * c, 2.0 * s][m] / n as f64;
+                    let e = &self.matrix[(i * n + k) * dim..(i * n + k + 1) * dim];
+                    for j in (0..nb).filter(|&j| j != i) {
+                        for mp in 0..COARSE {
+                            row[COARSE * j + mp] += weight * e[j * n + mp];
+                        }
+                    }
+                }
+            }
+        }
+        lu_factor(&mut self.coarse, nc, &mut self.pivots)
+    }
+
+    /// Fills the interaction matrix `E` for the current sources.
+    fn assemble(&mut self) {
+        let n = self.fourier.len();
+        let nb = self.nb;
+        let dim = n * nb;
+        let h1 = n / 2 + 1;
+        let (fourier, sources, qz, rho) = (&self.fourier, &self.sources, &self.qz, self.rho);
+        for_each_chunk(&mut self.matrix, n * dim, |i, rows| {
+            let s = &sources[i];
+            for (k, row) in rows.chunks_mut(dim).enumerate() {
+                let (ck, sk) = fourier.node(k);
+                let px = s.x + s.radius * (s.cos_theta * ck - s.sin_theta * sk);
+                let py = s.y + s.radius * (s.sin_theta * ck + s.cos_theta * sk);
+                for (j, block) in row.chunks_mut(n).enumerate() {
+                    if j == i {
+                        block.fill(0.0);
+                    } else {
+                        basis_values(&sources[j], &qz[j * h1..(j + 1) * h1], rho, px, py, block);
+                    }
+                }
+            }
+        });
+        self.evaluations += (nb * (nb - 1) * n) as u64;
+    }
+
+    /// The field of disk `j` alone at `(px, py)` (outside disk `j`).
+    fn own_field<const GRAD: bool>(&self, j: usize, px: f64, py: f64) -> FieldValue {
+        source_field::<GRAD>(
+            &self.fourier,
+            &self.sources,
+            &self.qz,
+            self.rho,
+            &self.coeffs,
+            j,
+            px,
+            py,
+        )
+    }
+
+    /// `u` and its gradient at `(px, py)`, the sum of every disk's field.
+    /// The point must not lie inside a disk (on a boundary is fine).
+    pub fn field_at(&self, px: f64, py: f64) -> FieldValue {
+        (0..self.nb)
+            .map(|j| self.own_field::<true>(j, px, py))
+            .sum()
+    }
+
+    /// `u` and its gradient on the boundary of disk `i` at angle `psi` from its
+    /// director, with the outward normal there.
+    pub fn boundary_field(&self, i: usize, psi: f64) -> (FieldValue, [f64; 2], [f64; 2]) {
+        let s = &self.sources[i];
+        let (sp, cp) = libm::sincos(psi);
+        let nx = s.cos_theta * cp - s.sin_theta * sp;
+        let ny = s.sin_theta * cp + s.cos_theta * sp;
+        let p = [s.x + s.radius * nx, s.y + s.radius * ny];
+        (self.field_at(p[0], p[1]), p, [nx, ny])
+    }
+
+    /// Fourier coefficients (real layout) of disk `j`'s own field on its circle.
+    pub fn coefficients(&self, j: usize) -> &[f64] {
+        let n = self.fourier.len();
+        &self.coeffs[j * n..(j + 1) * n]
+    }
+
+    /// `K_n(z_j)/K_{n-1}(z_j)` for `n = 1..=N/2 + 1` (see [`bessel_k_ratios`]).
+    pub fn k_ratios(&self, j: usize) -> &[f64] {
+        let h1 = self.fourier.len() / 2 + 1;
+        &self.qz[j * h1..(j + 1) * h1]
+    }
+
+    /// Disk `i` as the solve saw it.
+    pub fn source(&self, i: usize) -> &SourceDisk {
+        &self.sources[i]
+    }
+
+    /// `u` at targets `(tx[k], ty[k])` outside the disks, and optionally its
+    /// gradient. A target inside a disk is an error (nothing is written).
+    pub fn evaluate(
+        &self,
+        tx: &[f64],
+        ty: &[f64],
+        u: &mut [f64],
+        mut grad: Option<(&mut [f64], &mut [f64])>,
+    ) -> Result<(), Error> {
+        if !self.solved {
+            return Err(Error::InvalidParameter {
+                what: "the screened-Laplace workspace holds no solution",
+            });
+        }
+        let m = tx.len();
+        targets(tx, ty)?;
+        length(m, u.len())?;
+        if let Some((gx, gy)) = &grad {
+            length(m, gx.len())?;
+            length(m, gy.len())?;
+        }
+        let inside = tx.iter().zip(ty).any(|(&x, &y)| {
+            self.sources
+                .iter()
+                .any(|s| strictly_inside(x, y, s.x, s.y, s.radius))
+        });
+        if inside {
+            return Err(Error::InvalidParameter {
+                what: "target point inside a particle",
+            });
+        }
+        for k in 0..m {
+            let f = self.field_at(tx[k], ty[k]);
+            u[k] = f.u;
+            if let Some((gx, gy)) = &mut grad {
+                gx[k] = f.gx;
+                gy[k] = f.gy;
+            }
+        }
+        finite_field("order parameter", u, &grad)?;
+        Ok(())
+    }
+}
+
+/// The field of disk `j` with coefficients `coeffs[j*N..]` at `(px, py)`.
+#[allow(clippy::too_many_arguments)]
+fn source_field<const GRAD: bool>(
+    fourier: &Fourier,
+    sources: &[SourceDisk],
+    qz: &[f64],
+    rho: f64,
+    coeffs: &[f64],
+    j: usize,
+    px: f64,
+    py: f64,
+) -> FieldValue {
+    let n = fourier.len();
+    let h1 = n / 2 + 1;
+    field::<GRAD>(
+        &coeffs[j * n..(j + 1) * n],
+        &sources[j],
+        &qz[j * h1..(j + 1) * h1],
+        rho,
+        px,
+        py,
+    )
+}
+
+/// Modes 0, 1 of each disk (real layout indices 0, 1, 2) span the coarse space.
+const COARSE: usize = 3;
+
+/// The operator `y -> A B y` (module doc), `A w = w + E F w` at the nodes, `F`
+/// the Fourier analysis of each disk's trace, `B` the coarse correction.
+struct Interactions<'a> {
+    fourier: &'a Fourier,
+    matrix: &'a [f64],
+    coarse: &'a [f64],
+    pivots: &'a [usize],
+    /// The coarse correction `A_c^{-1} R y - R y` of the last argument.
+    delta: &'a mut [f64],
+    /// Fourier coefficients of `B y`.
+    coeffs: &'a mut [f64],
+}
+
+impl Interactions<'_> {
+    /// Sets `coeffs = F B y` and `delta` (module doc) for the argument `y`.
+    fn correct(&mut self, y: &[f64]) {
+        let n = self.fourier.len();
+        let fourier = self.fourier;
+        for_each_chunk(self.coeffs, n, |j, c| {
+            fourier.analyze_real(&y[j * n..(j + 1) * n], c)
+        });
+        for (j, d) in self.delta.chunks_mut(COARSE).enumerate() {
+            d.copy_from_slice(&self.coeffs[j * n..j * n + COARSE]);
+        }
+        lu_solve(self.coarse, self.delta.len(), self.pivots, self.delta);
+        for (j, d) in self.delta.chunks_mut(COARSE).enumerate() {
+            for (m, dm) in d.iter_mut().enumerate() {
+                *dm -= self.coeffs[j * n + m];
+                self.coeffs[j * n + m] += *dm;
+            }
+        }
+    }
+
+    /// `(B y)` at node `k` of disk `i`, given `y` there (after [`Self::correct`]).
+    fn lifted(&self, y: f64, i: usize, k: usize) -> f64 {
+        let (c, s) = self.fourier.node(k);
+        let d = &self.delta[COARSE * i..COARSE * (i + 1)];
+        y + d[0] + d[1] * c + d[2] * s
+    }
+}
+
+impl LinOp for Interactions<'_> {
+    fn dim(&self) -> usize {
+        self.coeffs.len()
+    }
+
+    fn apply(&mut self, out: &mut [f64], y: &[f64]) {
+        self.correct(y);
+        let dim = self.coeffs.len();
+        let this = &*self;
+        for_each_chunk(out, this.fourier.len(), |i, out_i| {
+            let n = out_i.len();
+            for (k, o) in out_i.iter_mut().enumerate() {
+                let r = i * n + k;
+                let row = &this.matrix[r * dim..(r + 1) * dim];
+                let ey = dot(row, this.coeffs);
+                *o = this.lifted(y[r], i, k) + ey;
+            }
+        });
+    }
+}
