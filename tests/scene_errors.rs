@@ -157,6 +157,16 @@ fn out_of_range_values_are_named() {
         ),
         (
             "[run]",
+            "[physics]\nexternal_fx = 1e300\n[run]",
+            "scene.toml: [physics] external_fx: must lie in [-1e6, 1e6] pN, found 1e300",
+        ),
+        (
+            "[run]",
+            "[physics]\nexternal_torque = -2e6\n[run]",
+            "scene.toml: [physics] external_torque: must lie in [-1e6, 1e6] pN nm, found -2e6",
+        ),
+        (
+            "[run]",
             "[output]\nfield = true\n[effects]\nhydrophobic = false\n[run]",
             "scene.toml: [output] field: needs [effects] hydrophobic = true",
         ),

@@ -316,6 +316,7 @@ fn bad_input_at_every_new_entry_changes_nothing() {
     let ok = [1.0; 3];
     let nan = [0.0, f64::NAN, 0.0];
     let inf = [f64::INFINITY, 0.0, 0.0];
+    let huge = [0.0, 0.0, 1e300]; // finite, beyond [-1e6, 1e6]
     let mut out = [[7.0; 3]; 6];
     let [a, b, c, d, e, f] = &mut out;
     let (a, b, c) = (a.as_mut_ptr(), b.as_mut_ptr(), c.as_mut_ptr());
@@ -348,6 +349,16 @@ fn bad_input_at_every_new_entry_changes_nothing() {
                 "set inf",
                 janus_simulation_set_external_forces(sim, ok.as_ptr(), ok.as_ptr(), inf.as_ptr()),
                 NonFinite,
+            ),
+            (
+                "set a huge force",
+                janus_simulation_set_external_forces(sim, huge.as_ptr(), ok.as_ptr(), ok.as_ptr()),
+                InvalidParameter,
+            ),
+            (
+                "set a huge torque",
+                janus_simulation_set_external_forces(sim, ok.as_ptr(), ok.as_ptr(), huge.as_ptr()),
+                InvalidParameter,
             ),
             (
                 "set NULL",

@@ -725,7 +725,9 @@ changed (zero at creation), added to the computed ones by every
 leaves them as they are). Allocates nothing.
 
 Errors: NULL_POINTER, NON_FINITE (NaN or infinite, naming the array and
-the index); on error nothing changes.
+the index), INVALID_PARAMETER (a force outside [-1e6, 1e6] pN or a torque
+outside [-1e6, 1e6] pN nm, naming the array and the index); on error
+nothing changes.
 
 # Safety
 `simulation` must be NULL or a live handle; each array NULL or readable

@@ -239,6 +239,17 @@ fn physics(s: Section) -> Result<(Params, [f64; 3]), SceneError> {
         s.finite("external_fy", 0.0)?,
         s.finite("external_torque", 0.0)?,
     ];
+    let checks = [
+        janus::external::check_force("external_fx", external[0]),
+        janus::external::check_force("external_fy", external[1]),
+        janus::external::check_torque("external_torque", external[2]),
+    ];
+    for (key, check) in ["external_fx", "external_fy", "external_torque"]
+        .iter()
+        .zip(checks)
+    {
+        check.map_err(|e| range_error(&s, key, e))?;
+    }
     s.finish()?;
     Ok((p, external))
 }

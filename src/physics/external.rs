@@ -9,9 +9,36 @@ use alloc::vec::Vec;
 
 use crate::buffer::zeros;
 
-use crate::check::finite_of_length;
+use crate::check::{all_within, length, within};
 use crate::simulation::{Simulation, State};
 use crate::Error;
+
+/// The range of every external force component, pN: `[-1e6, 1e6]`. The
+/// model's own forces are far below it (hydrophobic forces of a few pN to
+/// tens of pN, repulsion at contact about `M` times a radius); a force of
+/// 1e6 pN drives an isolated disk at about 2e4 nm/ns, past the coordinate
+/// range (1e6 nm) within 50 ns, so larger values are input errors, refused
+/// rather than left to overflow a step's velocities.
+pub const FORCES: (f64, f64) = (-1e6, 1e6);
+/// [`FORCES`] as the error message quotes it.
+pub const FORCE_RANGE: &str = "[-1e6, 1e6] pN";
+/// The range of every external torque, pN nm: `[-1e6, 1e6]` ([`FORCES`]'s
+/// reason, for the rotation).
+pub const TORQUES: (f64, f64) = (-1e6, 1e6);
+/// [`TORQUES`] as the error message quotes it.
+pub const TORQUE_RANGE: &str = "[-1e6, 1e6] pN nm";
+
+/// One external force component `v`, named `what`, finite and in
+/// [`FORCES`] (for callers that check a value before they have an array,
+/// such as the scene runner).
+pub fn check_force(what: &'static str, v: f64) -> Result<(), Error> {
+    within(what, 0, v, FORCES, FORCE_RANGE)
+}
+
+/// One external torque `v`, named `what`, finite and in [`TORQUES`].
+pub fn check_torque(what: &'static str, v: f64) -> Result<(), Error> {
+    within(what, 0, v, TORQUES, TORQUE_RANGE)
+}
 
 /// External forces `(fx[i], fy[i])` (pN) and torques `torque[i]` (pN nm),
 /// one entry per particle.
@@ -66,11 +93,15 @@ impl External {
 }
 
 impl ExternalView<'_> {
-    /// Checks lengths `nb` and finite values, naming the array.
+    /// Checks lengths `nb`, then finite values in [`FORCES`] and
+    /// [`TORQUES`], naming the array.
     pub(crate) fn validate(&self, nb: usize) -> Result<(), Error> {
-        finite_of_length("external fx", self.fx, nb)?;
-        finite_of_length("external fy", self.fy, nb)?;
-        finite_of_length("external torque", self.torque, nb)
+        for s in [self.fx, self.fy, self.torque] {
+            length(nb, s.len())?;
+        }
+        all_within("external fx", self.fx, FORCES, FORCE_RANGE)?;
+        all_within("external fy", self.fy, FORCES, FORCE_RANGE)?;
+        all_within("external torque", self.torque, TORQUES, TORQUE_RANGE)
     }
 }
 
@@ -78,7 +109,8 @@ impl Simulation {
     /// Sets the external forces and torques the next steps add to the
     /// computed ones (module doc); held until changed. Errors: a length other
     /// than the particle count (`LengthMismatch`), a non-finite value
-    /// (`NonFinite`, naming the array); on error nothing changes. Allocates
+    /// (`NonFinite`, naming the array), a value outside [`FORCES`] or
+    /// [`TORQUES`] (`OutOfRange`); on error nothing changes. Allocates
     /// nothing.
     pub fn set_external_forces(&mut self, external: ExternalView) -> Result<(), Error> {
         external.validate(self.len())?;
@@ -216,6 +248,45 @@ mod tests {
         ] {
             assert!(sim.set_external_forces(bad).is_err());
         }
+        // finite but beyond the ranges (1e300 once overflowed a step's
+        // velocities); the bounds themselves are accepted
+        for (huge, what) in [
+            (
+                ExternalView {
+                    fx: &[0.0, 0.0, 1e300],
+                    ..view()
+                },
+                "external fx",
+            ),
+            (
+                ExternalView {
+                    fy: &[-1.000001e6, 0.0, 0.0],
+                    ..view()
+                },
+                "external fy",
+            ),
+            (
+                ExternalView {
+                    torque: &[0.0, 2e6, 0.0],
+                    ..view()
+                },
+                "external torque",
+            ),
+        ] {
+            assert!(matches!(
+                sim.set_external_forces(huge),
+                Err(Error::OutOfRange { what: w, .. }) if w == what
+            ));
+        }
+        assert_eq!(bits(&mut sim), before);
+        let bounds = ExternalView {
+            fx: &[1e6, -1e6, 0.0],
+            fy: &[0.0; 3],
+            torque: &[-1e6, 1e6, 0.0],
+        };
+        let mut edge = three(3.0);
+        edge.set_external_forces(bounds).unwrap();
+        assert_eq!(edge.external_forces(), bounds);
         let mut spoiled = sim.state();
         spoiled.external.as_mut().unwrap().fx[1] = f64::NAN;
         assert!(matches!(
