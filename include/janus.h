@@ -363,10 +363,15 @@ typedef struct janus_params {
    * is 24 times it). 0 switches thermal noise off: steps are then the
    * deterministic Adams–Bashforth 2 steps, bit for bit as without this
    * field. Above 0 every step is Euler–Maruyama (weak order 1) with
-   * Brownian noise of covariance `2 kBT P M P dt` on the zero-net-force
-   * subspace (the mean centre of the particles does not diffuse) and the
-   * drift `kBT div (P M P)` (README, Thermal noise); the random numbers
-   * are a function of `janus_options.thermal_seed` and the step count.
+   * Brownian noise of covariance `2 kBT A dt`, `A = P M P + m Q`: the
+   * grand mobility `M` on the zero-net-force subspace (projector `P`),
+   * the free-draining `m = mean (1/2 - ln c)/(4 pi mu)` on the net-force
+   * modes `Q = I - P` (an isolated disk diffuses at its isolated-disk
+   * mobility, the mean centre of the particles at `kBT m / Nb`; radii
+   * must then be below e^(1/2) nm, else INVALID_PARAMETER naming `kbt`),
+   * and the drift `kBT div (P M P)` (README, Thermal fluctuations); the
+   * random numbers are a function of `janus_options.thermal_seed` and the
+   * step count.
    * Appended last (a caller's shorter struct, from a header without it,
    * gets 0). Default 0.
    */

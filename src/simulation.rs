@@ -459,6 +459,9 @@ impl Simulation {
         if !effects.hydrodynamics {
             crate::stokes::isolated::check_radii(particles.radius)?;
         }
+        if params.kbt > 0.0 {
+            crate::brownian::centre::centre_mobility(particles.radius, params.mu)?;
+        }
         Ok(sim)
     }
 

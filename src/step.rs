@@ -8,9 +8,10 @@
 //! 4. mobility: rigid velocities from forces, torques and flow (eqs. stokes–force),
 //!    the many-body solve with hydrodynamics on, the isolated-disk mobility off;
 //! 5. thermal, only when `Params::kbt > 0`: the noise velocities
-//!    `U = sqrt(2 kBT / dt) A^{1/2} P W` and one random-finite-difference
-//!    sample `D` of the drift `kBT div A`, `A = P M P` the grand mobility on
-//!    the zero-net-force subspace, from the stream `(Options::thermal_seed,
+//!    `U = sqrt(2 kBT / dt) A^{1/2} W`, `A = P M P + m Q` (the grand
+//!    mobility on the zero-net-force subspace, the free-draining one on the
+//!    net-force modes), and one random-finite-difference sample `D` of the
+//!    drift `kBT div A = kBT div (P M P)`, from the stream `(Options::thermal_seed,
 //!    steps)` ([`crate::brownian`]; `3 + L` mobility solves, `L <=`
 //!    [`crate::brownian::workspace::THERMAL_PRODUCTS_MAX`] the Lanczos
 //!    products, reported in [`StepReport::thermal`]);

@@ -1,12 +1,14 @@
 //! Thermal fluctuations (issue 16, `janus::brownian`): the property the noise
 //! relies on (the grand mobility projected on zero net force is positive
-//! semi-definite where the full one is not), the Lanczos square root against
-//! a dense eigen-decomposition, fluctuation–dissipation for a single disk and
-//! a pair, reproducibility and bad input.
+//! semi-definite where the full one is not; with the free-draining `m Q` on
+//! the net-force modes, `A = P M P + m Q` is positive definite), the Lanczos
+//! square root against a dense eigen-decomposition, fluctuation–dissipation
+//! for a single disk, a pair and six disks, reproducibility and bad input.
 
 mod common;
 
 use common::*;
+use janus::brownian::centre::centre_mobility;
 use janus::brownian::eigen::symmetric_eigen;
 use janus::brownian::projection::project_net_force;
 use janus::brownian::stream::{fill_normal, Stream};
@@ -69,6 +71,22 @@ fn projected(m: &[f64], n: usize) -> Vec<f64> {
     symmetrised(&a, n)
 }
 
+/// `A = a + m Q` for `a = P M P` of the configuration `c`: `m / nb` added to
+/// every entry of the `x-x` and of the `y-y` block.
+fn with_centre(mut a: Vec<f64>, c: &Config) -> Vec<f64> {
+    let nb = c.len();
+    let n = 3 * nb;
+    let q = centre_mobility(&c.radius, Params::default().mu).unwrap() / nb as f64;
+    for block in 0..2 {
+        for i in block * nb..(block + 1) * nb {
+            for j in block * nb..(block + 1) * nb {
+                a[i * n + j] += q;
+            }
+        }
+    }
+    a
+}
+
 fn symmetrised(a: &[f64], n: usize) -> Vec<f64> {
     let mut s = vec![0.0; n * n];
     for i in 0..n {
@@ -96,7 +114,9 @@ fn max_abs(v: &[f64]) -> f64 {
 /// eigenvalues beside 16 positive ones (the issue quotes -0.55 and -0.44 for
 /// its cluster; this one, `six_cluster`, has -0.414 and -0.397); on the
 /// zero-net-force subspace it is positive semi-definite: its two null
-/// directions (the net-force modes) at round-off, the 16 others positive.
+/// directions (the net-force modes) at round-off, the 16 others positive;
+/// the noise's `A = P M P + m Q` has the eigenvalue `m` (the free-draining
+/// mobility, 0.022) on those two and is positive definite.
 #[test]
 fn projected_mobility_of_six_disks_is_positive_semidefinite() {
     let c = six_cluster();
@@ -114,6 +134,12 @@ fn projected_mobility_of_six_disks_is_positive_semidefinite() {
         "{proj:?}"
     );
     assert!(proj[2] > 1e3 * round_off, "{proj:?}");
+    let m0 = centre_mobility(&c.radius, 1.0).unwrap();
+    let a = eigenvalues(&with_centre(projected(&m, n), &c), n);
+    println!("P M P + m Q eigenvalues {a:.3?}, m = {m0:.4}");
+    assert!(a[0] > 0.0, "{a:?}");
+    let at_m = a.iter().filter(|l| (*l - m0).abs() <= round_off).count();
+    assert!(at_m >= 2, "{a:?}");
 }
 
 /// The Lanczos square root through the mobility solve against the dense
@@ -140,8 +166,10 @@ fn lanczos_square_root_matches_the_dense_one() {
     let (dt, seed, step) = (0.5, 42, 7);
     let mut w = vec![0.0; n];
     fill_normal(seed, step, Stream::Noise, &mut w);
-    project_net_force(&mut w);
+    let means = project_net_force(&mut w);
     let scale = (2.0 * KBT / dt).sqrt();
+    // `sqrt(m) Q W`: the centre's part, `sqrt(m)` times the means removed.
+    let centre = means.map(|q| scale * centre_mobility(&c.radius, 1.0).unwrap().sqrt() * q);
     let dense: Vec<f64> = (0..n)
         .map(|i| {
             scale
@@ -152,6 +180,7 @@ fn lanczos_square_root_matches_the_dense_one() {
                             * (0..n).map(|j| v[j * n + l] * w[j]).sum::<f64>()
                     })
                     .sum::<f64>()
+                + centre.get(i / nb).unwrap_or(&0.0)
         })
         .collect();
     let mut ws = ThermalWorkspace::new(nb, 60).unwrap();
@@ -177,11 +206,10 @@ fn lanczos_square_root_matches_the_dense_one() {
         "{} products in dimension {n}",
         report.products
     );
-    for part in [&u[..nb], &u[nb..2 * nb]] {
-        assert!(
-            part.iter().sum::<f64>().abs() <= 1e-13 * max_abs(&u),
-            "net velocity"
-        );
+    // The mean velocity is the centre's part alone, to round-off.
+    for (part, q) in [&u[..nb], &u[nb..2 * nb]].into_iter().zip(centre) {
+        let mean = part.iter().sum::<f64>() / nb as f64;
+        assert!((mean - q).abs() <= 1e-13 * max_abs(&u), "mean velocity");
     }
 }
 
@@ -208,14 +236,14 @@ fn sample_covariance(sim: &mut Simulation, dt: f64, samples: u64) -> Vec<f64> {
 }
 
 /// Fluctuation–dissipation: every entry of the sample covariance of the
-/// thermal velocities equals `2 kBT (P M P)_ij / dt` within 5 standard
-/// errors, `se_ij = sqrt((S_ii S_jj + S_ij^2) / samples)` (the variance of
+/// thermal velocities equals `2 kBT A_ij / dt`, `A = P M P + m Q`, within 5
+/// standard errors, `se_ij = sqrt((S_ii S_jj + S_ij^2) / samples)` (the variance of
 /// a product of two jointly normal variables).
 fn check_covariance(c: &Config, samples: u64) {
     let mut sim = simulation(c, 16);
     let n = 3 * c.len();
     let dt = 0.2;
-    let target: Vec<f64> = projected(&grand_mobility(&mut sim), n)
+    let target: Vec<f64> = with_centre(projected(&grand_mobility(&mut sim), n), c)
         .iter()
         .map(|a| 2.0 * KBT * a / dt)
         .collect();
@@ -247,11 +275,13 @@ fn covariance_of_six_disks_is_2_kbt_m_over_dt() {
     check_covariance(&six_cluster(), 600);
 }
 
-/// An isolated disk has only net-force translational modes: it does not
-/// translate (exactly zero), and rotates with variance `2 kBT / (4 pi mu c^2
-/// dt)`, within 5 standard errors (`var sqrt(2 / samples)`).
+/// An isolated disk has only net-force translational modes: it translates
+/// with variance `2 kBT m / dt` in `x` and in `y`, `m = (1/2 - ln c)/(4 pi
+/// mu)`, and rotates with `2 kBT / (4 pi mu c^2 dt)`, each within 5 standard
+/// errors (`var sqrt(2 / samples)`); the three are uncorrelated (5 standard
+/// errors `sqrt(var_i var_j / samples)` of a product of independent normals).
 #[test]
-fn isolated_disk_rotates_at_its_mobility_and_does_not_translate() {
+fn isolated_disk_diffuses_at_its_mobility() {
     let c = Config {
         x: vec![0.0],
         y: vec![0.0],
@@ -263,15 +293,24 @@ fn isolated_disk_rotates_at_its_mobility_and_does_not_translate() {
     let dt = 0.2;
     let samples = 4000;
     let cov = sample_covariance(&mut sim, dt, samples);
-    assert_eq!(&cov[..8], &[0.0; 8]);
     let mu = Params::default().mu;
-    let want = 2.0 * KBT / (4.0 * PI * mu * 1.25 * 1.25 * dt);
-    let se = want * (2.0 / samples as f64).sqrt();
-    assert!(
-        (cov[8] - want).abs() <= 5.0 * se,
-        "var {} want {want} se {se}",
-        cov[8]
-    );
+    let m = (0.5 - 1.25f64.ln()) / (4.0 * PI * mu);
+    let rotation = 1.0 / (4.0 * PI * mu * 1.25 * 1.25);
+    let want = [m, m, rotation].map(|a| 2.0 * KBT * a / dt);
+    let sf = samples as f64;
+    for i in 0..3 {
+        for j in 0..3 {
+            let (target, se) = match i == j {
+                true => (want[i], want[i] * (2.0 / sf).sqrt()),
+                false => (0.0, (want[i] * want[j] / sf).sqrt()),
+            };
+            let got = cov[i * 3 + j];
+            assert!(
+                (got - target).abs() <= 5.0 * se,
+                "C[{i}][{j}] = {got} want {target} se {se}"
+            );
+        }
+    }
 }
 
 /// Same `(seed, step)`, same velocities bit for bit; another step, others.

@@ -1,14 +1,16 @@
 //! The step with the temperature on (issue 16): `Params::kbt > 0` switches
 //! the step to Euler–Maruyama with the noise and drift of `janus::brownian`.
-//! The temperature's range, reproducibility (same seed, resumed from a
-//! state), the zero-net-force property of the noise (the centre does not
-//! diffuse), an isolated disk's rotational diffusion at its mobility, and a
-//! refused step leaving the state unchanged. `kbt = 0` giving today's results
+//! The temperature's range (and the radii it needs), reproducibility (same
+//! seed, resumed from a state), the centre moving by the net-force modes'
+//! noise alone, and a refused step leaving the state unchanged (free
+//! diffusion: `tests/brownian_diffusion.rs`). `kbt = 0` giving today's results
 //! bit for bit is checked by every other test (they run at the default 0).
 
 mod common;
 
 use common::*;
+use janus::brownian::centre::centre_mobility;
+use janus::brownian::stream::{fill_normal, Stream};
 use janus::flow::Flow;
 use janus::simulation::{Effects, Options, Particles, Simulation, State};
 use janus::{Error, Params};
@@ -82,6 +84,22 @@ fn the_temperature_is_checked() {
     for kbt in [0.0, 100.0] {
         thermal(&c, kbt, 1, Effects::default());
     }
+    // The net-force modes' mobility `(1/2 - ln c)/(4 pi mu)` needs radii
+    // below e^(1/2) = 1.6487 nm: refused with the temperature on only.
+    let mut large = c.clone();
+    large.radius[1] = 1.65;
+    let p = Params {
+        kbt: KBT,
+        ..Params::default()
+    };
+    let e = Simulation::new(p, Options::default(), Flow::None, particles(&large))
+        .err()
+        .unwrap();
+    assert!(
+        matches!(e, Error::InvalidParameter { what } if what.starts_with("kbt")),
+        "{e:?}"
+    );
+    thermal(&large, 0.0, 1, Effects::default());
 }
 
 /// Same seed, same run bit for bit; another seed, another run; the seed
@@ -105,21 +123,32 @@ fn thermal_runs_are_reproducible_and_resume_bit_for_bit() {
     assert_ne!(reference, run(&mut thermal(&c, 0.0, 7, e), 6));
 }
 
-/// Without forces the displacement is `dt (D + U)`, both on the
-/// zero-net-force subspace: the mean of the centres stays where it was, to
-/// round-off, while each particle moves by about `sqrt(2 kBT m dt)`.
+/// Without forces the displacement is `dt (D + U)`: `D` and the square
+/// root's part of `U` have zero mean over the particles (`P`'s range), so
+/// the mean centre moves by the net-force modes' noise alone, `sqrt(2 kBT m
+/// dt)` times the mean of the step's normals `W_x` (and `W_y`), to
+/// round-off; each particle moves by about `sqrt(2 kBT m_rel dt)`.
 #[test]
-fn the_mean_centre_does_not_diffuse() {
+fn the_mean_centre_moves_by_its_own_noise() {
     let c = six_cluster();
     let none = Effects {
         hydrophobic: false,
         repulsion: false,
         hydrodynamics: true,
     };
-    let mut sim = thermal(&c, KBT, 3, none);
+    let (seed, steps, dt) = (3, 4, 0.05);
+    let mut sim = thermal(&c, KBT, seed, none);
     let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
-    let (x0, y0) = (mean(&c.x), mean(&c.y));
-    run(&mut sim, 4);
+    let m = centre_mobility(&c.radius, 1.0).unwrap();
+    let mut centre = [mean(&c.x), mean(&c.y)];
+    let mut w = vec![0.0; 18];
+    for step in 0..steps {
+        fill_normal(seed, step, Stream::Noise, &mut w);
+        for (k, q) in centre.iter_mut().enumerate() {
+            *q += (2.0 * KBT * m * dt).sqrt() * mean(&w[6 * k..6 * (k + 1)]);
+        }
+    }
+    run(&mut sim, steps as usize);
     let s = sim.state();
     let moved =
         s.x.iter()
@@ -129,48 +158,9 @@ fn the_mean_centre_does_not_diffuse() {
     // sqrt(2 kBT m dt) with m ~ 0.02 nm/(pN ns): 0.09 nm per step.
     assert!(moved > 0.01, "moved {moved}");
     // Round-off of sums of O(1) coordinates over O(10) operations.
-    assert!((mean(&s.x) - x0).abs() < 1e-13, "{}", mean(&s.x) - x0);
-    assert!((mean(&s.y) - y0).abs() < 1e-13, "{}", mean(&s.y) - y0);
-}
-
-/// An isolated disk does not translate (its translations are net-force
-/// modes) and rotates with variance `2 kBT dt / (4 pi mu c^2)` per step.
-#[test]
-fn an_isolated_disk_rotates_at_its_mobility() {
-    let c = Config {
-        x: vec![0.0],
-        y: vec![0.0],
-        theta: vec![0.0],
-        radius: vec![1.25],
-        b: vec![1.0],
-    };
-    let mut sim = thermal(&c, KBT, 5, Effects::default());
-    let (dt, n) = (0.2, 2000);
-    let mut sum2 = 0.0;
-    let mut theta = 0.0;
-    for _ in 0..n {
-        sim.step(dt).unwrap();
-        let s = sim.state_view();
-        // Round-off only: of the hydrophobic force on one disk (zero by
-        // symmetry) and of the projection.
-        assert!(
-            s.x[0].abs() < 1e-15 && s.y[0].abs() < 1e-15,
-            "{} {}",
-            s.x[0],
-            s.y[0]
-        );
-        sum2 += (s.theta[0] - theta).powi(2);
-        theta = s.theta[0];
+    for (got, want) in [mean(&s.x), mean(&s.y)].into_iter().zip(centre) {
+        assert!((got - want).abs() < 1e-13, "centre {got}, want {want}");
     }
-    let expected = 2.0 * KBT * dt / (4.0 * PI * 1.25 * 1.25);
-    let measured = sum2 / n as f64;
-    // The mean of n squared normals has relative standard deviation
-    // sqrt(2 / n) = 0.032: 4 of them.
-    let bound = 4.0 * (2.0 / n as f64).sqrt();
-    assert!(
-        (measured / expected - 1.0).abs() < bound,
-        "variance {measured} against {expected}"
-    );
 }
 
 /// A step refused (here: the noise of a huge step, relative displacements

@@ -1,5 +1,5 @@
-//! The thermal drift `kBT div A`, `A = P M P`, by a random finite difference
-//! (Delong, Usabiaga, Donev, "Brownian dynamics without Green's functions",
+//! The thermal drift `kBT div A = kBT div (P M P)` (the constant `m Q` of
+//! `A` has no divergence), by a random finite difference (Delong, Usabiaga, Donev, "Brownian dynamics without Green's functions",
 //! J. Chem. Phys. 140, 134110, 2014):
 //!
 //! `D = (kBT / delta) [A(q + delta/2 W~) - A(q - delta/2 W~)] W~`,

@@ -14,31 +14,65 @@
 //! the Itô form whose invariant density is `exp(-F(q)/kBT)` when `M` is
 //! symmetric positive semi-definite.
 //!
-//! # The 2D Stokes paradox: the noise acts on the zero-net-force subspace
+//! # The 2D Stokes paradox: `P M P` on relative motion, free draining on the centre
 //!
 //! In unbounded 2D Stokes flow the Stokeslet grows like `-log r`, and the
 //! grand mobility is not positive definite on the net-force modes: a
 //! six-disk cluster's 18 x 18 `M` has two negative eigenvalues (issue 16:
-//! -0.55 and -0.44 beside 16 positive ones). `M^{1/2}` does not exist there.
-//! We therefore put the noise on the subspace of zero net force,
+//! -0.55 and -0.44 beside 16 positive ones). `M^{1/2}` does not exist there:
+//! how a cluster's centre moves under a net force depends on the length at
+//! which the Stokeslet vanishes (the kernel's unit, 1 nm), and no choice
+//! makes it positive for every cluster. We split the generalised vectors with
+//! the Euclidean orthogonal projector on zero net force and its complement,
 //!
-//! `P F = (fx - mean(fx), fy - mean(fy), torque)`, `A = P M P`,
+//! `P F = (fx - mean(fx), fy - mean(fy), torque)`, `Q = I - P`
 //!
-//! (`P` the Euclidean orthogonal projector; torques are untouched, the net
-//! torque is not projected out). `A` is symmetric positive semi-definite
-//! (tested in `tests/brownian.rs`, `M` built column by column through the
-//! mobility solve), and the noise velocity is `sqrt(2 kBT / dt) A^{1/2} W`
-//! with `W` standard normal. Because the Krylov vectors below start from
-//! `P W` and `A = P A = A P`, every random translational velocity has zero
-//! mean over the particles: **the mean centre of the particles does not
-//! diffuse**. An isolated disk therefore does not translate thermally
-//! (its only translational modes are net-force modes); it rotates, with
-//! the isolated-disk rotational mobility `1/(4 pi mu c^2)`. A pair's
-//! relative motion diffuses with the relative mobility. The interparticle
-//! forces of the kernel (hydrophobic, repulsion) have zero net force (Newton's
-//! third law), so `P F = F` for them and the deterministic drift and the
-//! noise satisfy fluctuation–dissipation on the same subspace; an external
-//! net force still moves the centre deterministically through the full `M`.
+//! (`Q F` = the mean force on every particle, zero torque; the net torque is
+//! not projected out), and take as the noise's mobility
+//!
+//! `A = P M P + m Q`, `m = mean_i (1/2 - ln c_i) / (4 pi mu)`
+//!
+//! ([`centre`]): the many-body mobility on the relative motions and the
+//! rotations, and on the net-force modes the free-draining one, `Q D Q = m Q`
+//! with `D` the isolated-disk mobilities of [`crate::stokes::isolated`] (for
+//! equal radii `m` is the isolated-disk mobility itself). `P M P` is
+//! symmetric positive semi-definite (tested in `tests/brownian.rs`, `M` built
+//! column by column through the mobility solve), its null space is `Q`'s
+//! range, so `A` is positive definite, and
+//! `A^{1/2} W = (P M P)^{1/2} P W + sqrt(m) Q W`: the noise velocity is
+//! `sqrt(2 kBT / dt) A^{1/2} W` with `W` standard normal, the Lanczos root
+//! below on `P W` and no square root for the constant `m Q` (the means of
+//! `W` that `P` removed). So:
+//!
+//! - **an isolated disk diffuses exactly at the isolated-disk mobility**:
+//!   `kBT (1/2 - ln c)/(4 pi mu)` in each direction, `kBT / (4 pi mu c^2)` in
+//!   rotation (for one disk the many-body `M` is `D`, so `A = M`);
+//! - **the particles' mean centre diffuses at `kBT m / Nb`** (`Nb` free
+//!   draining disks), whatever the assembly: this is a regularisation of the
+//!   2D Stokes paradox, not a hydrodynamic result (a real membrane or film
+//!   cuts the logarithm off at its Saffman–Delbrück length, which the
+//!   kernel's model does not have). It needs `m > 0`, every radius below
+//!   `e^{1/2}` = 1.6487 nm: larger radii are refused when the temperature is
+//!   on (`InvalidParameter` naming `kbt`);
+//! - a pair's relative motion diffuses with its relative mobility
+//!   `(e_j - e_i)^T M (e_j - e_i)` (a relative direction lies in `P`'s range).
+//!
+//! Fluctuation–dissipation, where the deterministic velocities stay `M F`
+//! with the full `M`: the kernel's interparticle forces (hydrophobic,
+//! repulsion) have zero net force (Newton's third law), so `F = P F`, and
+//! both they and `M` depend on the relative coordinates and the angles
+//! only (translation invariance). The relative coordinates and the angles,
+//! `r = P q`, then obey `dr = [P M P F + kBT div (P M P)] dt + sqrt(2 kBT)
+//! (P M P)^{1/2} dW`, a closed equation with the same mobility in drift,
+//! divergence and noise, whose invariant density is `exp(-F(r)/kBT)`; the
+//! centre, `Q q`, is carried by `Q M F` and its own noise and leaves `r`
+//! alone. So the marginal of the relative coordinates is Boltzmann, while the
+//! centre (not normalisable in an unbounded plane) diffuses. The constant
+//! `m Q` has no divergence: the drift is that of `P M P`. An external net
+//! force (the host's) still moves the centre through the full `M` (the
+//! kernel's unit-dependent paradoxical mobility for an assembly, `m` exactly
+//! for one disk), not through `m`: with a net external force on an
+//! assembly, the centre's fluctuation and dissipation do not match.
 //!
 //! `M` is symmetric only to the discretisation error (`max|M - M^T|/max|M|`
 //! is 5.7e-5 at `N = 16`, 3.3e-9 at `N = 32`, README). We do not
@@ -50,7 +84,8 @@
 //!
 //! # The square root: Lanczos through the mobility solve
 //!
-//! `A^{1/2} b` by the Lanczos method (Chow and Saad, "Preconditioned Krylov
+//! `(P M P)^{1/2} b`, `b = P W` (written `A^{1/2} b` in this section and in
+//! [`lanczos`], `A` the operator given by its products), by the Lanczos method (Chow and Saad, "Preconditioned Krylov
 //! subspace methods for sampling multivariate Gaussian distributions", SIAM J.
 //! Sci. Comput. 2014; Ando, Chow, Saad, Skolnick, J. Chem. Phys. 2012): with
 //! `V_k` the orthonormal Krylov basis of `A` from `b` and `T_k = V_k^T A V_k`
@@ -70,7 +105,8 @@
 //! # The drift `kBT div M`: random finite differences
 //!
 //! `kBT div A ~ (kBT / delta) [A(q + delta/2 W~) - A(q - delta/2 W~)] W~`,
-//! `W~` standard normal (projected, from its own stream), `delta` = 1e-4 of
+//! `W~` standard normal (from its own stream), `A` here `P M P` (the
+//! constant `m Q` has no divergence), `delta` = 1e-4 of
 //! the smallest radius (Delong, Usabiaga, Donev, J. Chem. Phys. 2014): its
 //! mean is `kBT div A + O(delta^2)`; two extra mobility solves per step.
 //!
@@ -96,7 +132,8 @@
 //! [`stream`] (the normals), [`eigen`] (the small symmetric
 //! eigen-decomposition), [`lanczos`] (the square root with its workspace),
 //! [`projection`] (`P`, and the noise velocities of a simulation,
-//! [`crate::Simulation::thermal_velocities`]), [`drift`] (one random finite
+//! [`crate::Simulation::thermal_velocities`]), [`centre`] (the net-force
+//! modes' mobility `m` and noise), [`drift`] (one random finite
 //! difference, [`crate::Simulation::thermal_drift`]), [`workspace`] (their
 //! buffers, and the step's). The temperature is `Params::kbt` (range
 //! [`projection::KBT`]), the seed `Options::thermal_seed`; with `kbt > 0`
@@ -105,6 +142,7 @@
 //! Euler–Maruyama step above ([`crate::step`]). Not yet: the Boltzmann
 //! equilibrium test, the cost benchmarks.
 //!
+pub mod centre;
 pub mod drift;
 pub mod eigen;
 pub mod lanczos;

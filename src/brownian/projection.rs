@@ -1,12 +1,17 @@
 //! The zero-net-force projector and the thermal velocities of a simulation
 //! (module doc of [`crate::brownian`]):
 //!
-//! `P F = (fx - mean(fx), fy - mean(fy), torque)`, `A = P M P`,
-//! `U = sqrt(2 kBT / dt) A^{1/2} P W`, `W_k = normal(seed, step, Noise, k)`,
+//! `P F = (fx - mean(fx), fy - mean(fy), torque)`, `Q = I - P` on the
+//! translations, `A = P M P + m Q` ([`crate::brownian::centre`]),
+//! `U = sqrt(2 kBT / dt) [(P M P)^{1/2} P W + sqrt(m) Q W]`,
+//! `W_k = normal(seed, step, Noise, k)`,
 //!
-//! so `E[U U^T] = 2 kBT A / dt` and `sum_i U_x,i = sum_i U_y,i = 0`.
+//! so `E[U U^T] = 2 kBT A / dt` (`P M P` and `Q` act on orthogonal
+//! subspaces, so the bracket is `A^{1/2} W`), and the mean of `U_x` and of
+//! `U_y` is `sqrt(2 kBT m / dt)` times that of `W_x`, `W_y`.
 //! Generalised vectors are laid out `[x_0..x_{Nb-1}, y_0.., theta_0..]`.
 
+use crate::brownian::centre::{add_net_force_part, centre_mobility};
 use crate::brownian::lanczos::{lanczos_sqrt, LanczosReport};
 use crate::brownian::stream::{fill_normal, Stream};
 use crate::brownian::workspace::ThermalWorkspace;
@@ -23,27 +28,33 @@ pub const KBT_RANGE: &str = "[0, 100] pN nm";
 
 /// Removes the mean of the `x` and of the `y` components of the generalised
 /// vector `v` (length `3 nb`): `v <- P v`. The torques are untouched.
-pub fn project_net_force(v: &mut [f64]) {
+/// Returns the means removed, `[mean_x, mean_y]` (`Q v`).
+pub fn project_net_force(v: &mut [f64]) -> [f64; 2] {
     let nb = v.len() / 3;
-    for part in v[..2 * nb].chunks_mut(nb) {
+    let mut means = [0.0; 2];
+    for (part, m) in v[..2 * nb].chunks_mut(nb).zip(&mut means) {
         let mean = part.iter().sum::<f64>() / nb as f64;
         for x in part {
             *x -= mean;
         }
+        *m = mean;
     }
+    means
 }
 
 impl Simulation {
     /// The thermal velocities `(vx, vy, omega)` of one step of length `dt`
     /// (ns) at temperature `kbt` (pN nm) from the stream `(seed, step)`:
-    /// `U = sqrt(2 kBT / dt) (P M P)^{1/2} P W` (module doc), `M` the grand
-    /// mobility at the current state without the background flow (the
-    /// isolated-disk mobility with hydrodynamics off). The square root is
+    /// `U = sqrt(2 kBT / dt) [(P M P)^{1/2} P W + sqrt(m) Q W]` (module doc),
+    /// `M` the grand mobility at the current state without the background
+    /// flow (the isolated-disk mobility with hydrodynamics off), `m` the
+    /// net-force modes' ([`centre_mobility`]). The square root is
     /// converged to 10 times the mobility's GMRES tolerance. Errors:
     /// `NonFinite`/`OutOfRange` naming `kBT` or `dt`, `NonPositive` `dt`,
     /// `LengthMismatch`, `NoConvergence` (the square root or a solve),
-    /// `InvalidParameter` (a negative eigenvalue of `P M P`); nothing is
-    /// written on error and the state is unchanged. Allocates nothing.
+    /// `InvalidParameter` (a negative eigenvalue of `P M P`, or a radius of
+    /// at least `e^{1/2}` nm, naming `kbt`); nothing is written on error and
+    /// the state is unchanged. Allocates nothing.
     #[allow(clippy::too_many_arguments)]
     pub fn thermal_velocities(
         &mut self,
@@ -69,14 +80,16 @@ impl Simulation {
         for v in [&*vx, &*vy, &*omega] {
             length(nb, v.len())?;
         }
+        let m = centre_mobility(&self.radius, self.params.mu)?;
         // The Stokes workspace will hold these solves, not the step's.
         self.fresh = false;
         fill_normal(seed, step, Stream::Noise, &mut ws.noise);
-        project_net_force(&mut ws.noise);
+        let means = project_net_force(&mut ws.noise);
         let tol = (10.0 * self.options.gmres.tol).min(0.5);
         let input = &mut ws.input;
         let mut apply = |v: &[f64], av: &mut [f64]| self.projected_mobility(input, v, av);
         let report = lanczos_sqrt(&mut ws.lanczos, &ws.noise, &mut ws.root, tol, &mut apply)?;
+        add_net_force_part(&mut ws.root, libm::sqrt(m), means);
         let scale = libm::sqrt(2.0 * kbt / dt);
         for (out, part) in [vx, vy, omega].into_iter().zip(ws.root.chunks(nb)) {
             for (o, r) in out.iter_mut().zip(part) {
