@@ -5,10 +5,11 @@
  * significant digits (exact for doubles). capi/tests/ffi.rs compares them
  * with the same scene run through the Rust API.
  *
- * usage: scene THREADS heap|callback|caller-memory
+ * usage: scene THREADS heap|callback|caller-memory [KBT SEED]
  *   heap           janus_simulation_create, JANUS_FLOW_SHEAR
  *   callback       the same shear as a C callback (JANUS_FLOW_CALLBACK)
  *   caller-memory  janus_simulation_create_in in a malloc'ed buffer
+ *   KBT SEED       thermal noise: janus_params.kbt, janus_options.thermal_seed
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -50,8 +51,8 @@ static void print(janus_simulation *sim) {
 }
 
 int main(int argc, char **argv) {
-    if (argc != 3) {
-        fprintf(stderr, "usage: %s THREADS heap|callback|caller-memory\n", argv[0]);
+    if (argc != 3 && argc != 5) {
+        fprintf(stderr, "usage: %s THREADS heap|callback|caller-memory [KBT SEED]\n", argv[0]);
         return 2;
     }
     const double x[NB] = {0.0, 3.0, 1.4}, y[NB] = {0.0, 0.2, 2.6};
@@ -65,6 +66,10 @@ int main(int argc, char **argv) {
     options.struct_size = sizeof options;
     check(janus_options_default(&options), "options_default");
     options.threads = atoi(argv[1]);
+    if (argc == 5) {
+        params.kbt = strtod(argv[3], NULL);
+        options.thermal_seed = strtoll(argv[4], NULL, 10);
+    }
     if (strcmp(argv[2], "callback") == 0) {
         options.flow = JANUS_FLOW_CALLBACK;
         options.flow_callback = shear;

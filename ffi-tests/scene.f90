@@ -1,7 +1,7 @@
 ! The reference scene of scene.c through the Fortran module janus: the same
 ! values in the same order, each as 17 significant digits.
 !
-! usage: scene_f90 THREADS
+! usage: scene_f90 THREADS [KBT SEED]   (KBT SEED: thermal noise, as scene.c)
 program scene
   use, intrinsic :: iso_c_binding
   use janus
@@ -26,6 +26,12 @@ program scene
   options%threads = threads
   options%flow = JANUS_FLOW_SHEAR
   options%shear_rate = 0.05d0
+  if (command_argument_count() == 3) then
+    call get_command_argument(2, arg)
+    read (arg, *) params%kbt
+    call get_command_argument(3, arg)
+    read (arg, *) options%thermal_seed
+  end if
   call check(janus_simulation_create(params, options, nb, x, y, theta, b, radius, sim), "create")
   report%struct_size = c_sizeof(report)
   call check(janus_step_report_default(report), "step_report_default")

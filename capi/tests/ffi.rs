@@ -79,6 +79,54 @@ fn fortran_scene_matches_the_rust_api_bit_for_bit() {
     }
 }
 
+/// The thermal noise's temperature and seed of the programs' `KBT SEED`
+/// arguments.
+const THERMAL: (&str, &str) = ("4.11", "5");
+
+/// What the scene programs print with `KBT SEED`, through the Rust API.
+fn expected_thermal() -> Vec<f64> {
+    let params = kernel::Params {
+        kbt: THERMAL.0.parse().unwrap(),
+        ..Default::default()
+    };
+    let options = kernel::Options {
+        thermal_seed: THERMAL.1.parse().unwrap(),
+        ..Default::default()
+    };
+    expected_with(native_at(params, options))
+}
+
+/// With the temperature on (`janus_params.kbt`, `janus_options.thermal_seed`)
+/// the C program steps bit for bit as the Rust API, on one and two threads,
+/// from the heap and from caller memory (the thermal buffers in it), and the
+/// noise moved the particles (the deterministic run differs).
+#[test]
+fn c_thermal_scene_matches_the_rust_api_bit_for_bit_under_valgrind() {
+    let dir = scratch("c_thermal");
+    let exe = build(&dir, "scene.c", "scene");
+    let want = expected_thermal();
+    assert_ne!(want, expected());
+    for (threads, variant) in [("1", "heap"), ("2", "caller-memory")] {
+        let got = values(&valgrind(&exe, &[threads, variant, THERMAL.0, THERMAL.1]));
+        assert_eq!(got.len(), 29 * (STEPS + 1), "{threads} {variant}");
+        assert_bits(&got, &want);
+    }
+}
+
+/// The same through the Fortran module.
+#[test]
+fn fortran_thermal_scene_matches_the_rust_api_bit_for_bit() {
+    let dir = scratch("fortran_thermal");
+    let exe = build(&dir, "scene.f90", "scene_f90");
+    let want = expected_thermal();
+    for threads in ["1", "2"] {
+        let got = values(&run(
+            Command::new(&exe).args([threads, THERMAL.0, THERMAL.1])
+        ));
+        assert_bits(&got, &want);
+    }
+}
+
 /// The external forces of `host_parts.c` and `host_parts.f90`.
 fn host_external() -> kernel::external::ExternalView<'static> {
     kernel::external::ExternalView {

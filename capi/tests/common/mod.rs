@@ -121,6 +121,11 @@ pub fn native(hydrodynamics: bool) -> kernel::Simulation {
 
 /// The scene through the Rust API with `options`.
 pub fn native_with(options: kernel::Options) -> kernel::Simulation {
+    native_at(kernel::Params::default(), options)
+}
+
+/// The scene through the Rust API with `params` and `options`.
+pub fn native_at(params: kernel::Params, options: kernel::Options) -> kernel::Simulation {
     let particles = kernel::Particles {
         x: &X,
         y: &Y,
@@ -128,13 +133,7 @@ pub fn native_with(options: kernel::Options) -> kernel::Simulation {
         b: &B,
         radius: &R,
     };
-    kernel::Simulation::new(
-        kernel::Params::default(),
-        options,
-        Flow::Shear { rate: SHEAR },
-        particles,
-    )
-    .unwrap()
+    kernel::Simulation::new(params, options, Flow::Shear { rate: SHEAR }, particles).unwrap()
 }
 
 /// Forces, torques, velocities, energies, and positions, as one vector.
