@@ -143,16 +143,16 @@ fn projected_mobility_of_six_disks_is_positive_semidefinite() {
 }
 
 /// The Lanczos square root through the mobility solve against the dense
-/// `(P M P)^{1/2} P W` of the matrix built column by column. Bound: the
-/// Lanczos stop (`10 * gmres tol`) plus the effect of `M`'s asymmetry `e`
-/// (relative, measured) on a square root, `|A^{1/2} - B^{1/2}| <= |A - B| /
-/// (2 sqrt(lambda_min))`, i.e. `(e / 2) sqrt(kappa)` relative, `kappa` the
-/// condition number on the subspace; times 10 for the stop's estimate.
-#[test]
-fn lanczos_square_root_matches_the_dense_one() {
-    let c = six_cluster();
-    let mut sim = simulation(&c, 32);
-    let (nb, n) = (6, 18);
+/// `(P M P)^{1/2} P W` of the matrix built column by column and symmetrised
+/// (Lanczos takes the root of the symmetric part: `src/brownian/lanczos.rs`).
+/// Bound: the Lanczos stop (`10 * gmres tol`), amplified by at most
+/// `sqrt(kappa)` (`|A^{1/2} - B^{1/2}| <= |A - B| / (2 sqrt(lambda_min))`),
+/// `kappa` the condition number on the subspace; times 10 for the stop's
+/// estimate. `M`'s asymmetry `e` (measured) is printed: it no longer enters.
+fn lanczos_square_root_matches_the_dense_one(c: &Config, points: usize) {
+    let mut sim = simulation(c, points);
+    let nb = c.len();
+    let n = 3 * nb;
     let m = grand_mobility(&mut sim);
     let a = projected(&m, n);
     let asym =
@@ -195,10 +195,10 @@ fn lanczos_square_root_matches_the_dense_one() {
         .zip(&dense)
         .fold(0.0f64, |e, (a, b)| e.max((a - b).abs()))
         / max_abs(&dense);
-    let bound = 10.0 * (10.0 * sim.options().gmres.tol + 0.5 * asym * kappa.sqrt());
+    let bound = 10.0 * 10.0 * sim.options().gmres.tol * kappa.sqrt();
     println!("Lanczos: {report:?}, error {err:.2e}, bound {bound:.2e} (asymmetry {asym:.1e}, kappa {kappa:.1})");
     assert!(err <= bound, "error {err:e} > {bound:e}");
-    // Rank 16; the products are exact only to the GMRES tolerance, so the
+    // Rank 3 nb - 2; the products are exact only to the GMRES tolerance, so the
     // last basis vector may be noise: with full re-orthogonalisation the
     // space is exhausted at the dimension at the latest.
     assert!(
@@ -211,6 +211,23 @@ fn lanczos_square_root_matches_the_dense_one() {
         let mean = part.iter().sum::<f64>() / nb as f64;
         assert!((mean - q).abs() <= 1e-13 * max_abs(&u), "mean velocity");
     }
+}
+
+/// The six-disk cluster at `N = 32` (asymmetry 3e-9).
+#[test]
+fn lanczos_root_of_six_disks_matches_the_dense_one() {
+    lanczos_square_root_matches_the_dense_one(&six_cluster(), 32);
+}
+
+/// A pair at a 0.05 nm gap with `N = 16`: the asymmetry (3e-3 of `max|M|`)
+/// is of the order of the squeeze mode's eigenvalue (8e-3 of the largest).
+/// The tridiagonal of `alpha, beta` alone missed this bound (its root is off
+/// by `O(e sqrt(kappa))`) and could turn a Ritz value negative (steps
+/// refused, "a negative eigenvalue"); the root of the symmetric part is
+/// found to the Lanczos tolerance.
+#[test]
+fn lanczos_root_of_a_close_pair_at_few_points_matches_the_dense_one() {
+    lanczos_square_root_matches_the_dense_one(&pair(0.05, 0.3, 2.0, 1.0), 16);
 }
 
 /// Sample covariance of `samples` draws of one step's thermal velocities.

@@ -1,13 +1,24 @@
 //! `A^{1/2} b` for a symmetric positive semi-definite operator `A` given only
 //! through products `A v`, by the Lanczos method (module doc of
-//! [`crate::brownian`]): with `v_1 = b/|b|`, the three-term recurrence
-//! `beta_j v_{j+1} = A v_j - alpha_j v_j - beta_{j-1} v_{j-1}` (re-orthogonalised
-//! against every earlier `v_i`, so the basis stays orthonormal to round-off),
-//! `T_k = tridiag(beta, alpha, beta)` and
+//! [`crate::brownian`]): with `v_1 = b/|b|`, the recurrence
+//! `beta_j v_{j+1} = A v_j - sum_{i <= j} h_ij v_i`, `h_ij = v_i^T A v_j`
+//! (full re-orthogonalisation against every earlier `v_i`, so the basis stays
+//! orthonormal to round-off; for a symmetric `A` only `h_jj = alpha_j` and
+//! `h_{j-1,j} = beta_{j-1}` are nonzero, the three-term recurrence),
+//! `T_k` the symmetric part of the projection `H_k = V_k^T A V_k`
+//! (`H_k` has `h_ij` above its diagonal and `beta` below), and
 //!
 //! `y_k = |b| V_k T_k^{1/2} e_1`,
 //!
-//! `T_k^{1/2} = Q diag(sqrt(lambda)) Q^T` from [`symmetric_eigen`]. Exact once
+//! `T_k^{1/2} = Q diag(sqrt(lambda)) Q^T` from [`symmetric_eigen`]. For a
+//! symmetric `A`, `T_k = tridiag(beta, alpha, beta)`. For an `A` symmetric
+//! only to a discretisation error (the grand mobility), `T_k = V_k^T ((A +
+//! A^T)/2) V_k`: a Galerkin projection of the symmetric part, positive
+//! semi-definite whenever that is, so `y_k` converges to `((A + A^T)/2)^{1/2}
+//! b` and the asymmetry can no longer make a Ritz value negative (the
+//! tridiagonal of `alpha, beta` alone could: at a 0.05 nm gap with `N = 16`
+//! the asymmetry, 5e-3 of `max|M|`, exceeds the squeeze mode's eigenvalue,
+//! and the square root refused every step). Exact once
 //! the Krylov space is invariant (`beta_k = 0`, at most `rank A` products;
 //! taken as `beta_k <= tol max|alpha|`); otherwise stopped when
 //! `|y_k - y_{k-1}| <= tol |y_k|`.
@@ -35,6 +46,8 @@ pub struct LanczosWorkspace {
     max: usize,
     /// `v_1 .. v_{max+1}`, `n` values each.
     basis: Vec<f64>,
+    /// `h_ij = v_i^T A v_j`, `i <= j`, at `i max + j` (`max^2`).
+    h: Vec<f64>,
     /// `T_k`, then its eigenvalues on the diagonal (`max^2`).
     t: Vec<f64>,
     /// The eigenvectors of `T_k` (`max^2`).
@@ -64,6 +77,7 @@ impl LanczosWorkspace {
             n,
             max,
             basis: zeros(basis)?,
+            h: zeros(square)?,
             t: zeros(square)?,
             q: zeros(square)?,
             coef: zeros(Some(max))?,
@@ -76,7 +90,7 @@ impl LanczosWorkspace {
     }
 
     /// The memory [`LanczosWorkspace::new`] allocates for `n` and `max`:
-    /// the basis `n (max + 1)`, `T` and its eigenvectors `max^2` each, four
+    /// the basis `n (max + 1)`, `H`, `T` and its eigenvectors `max^2` each, four
     /// vectors of `max` and three of `n` values; `None` on overflow.
     pub fn footprint(n: usize, max: usize) -> Option<Footprint> {
         let square = || Footprint::of::<f64>(max.checked_mul(max)?);
@@ -84,6 +98,7 @@ impl LanczosWorkspace {
         let of_n = || Footprint::of::<f64>(n);
         Footprint::total([
             Footprint::of::<f64>(n.checked_mul(max.checked_add(1)?)?),
+            square(),
             square(),
             square(),
             of_max(),
@@ -143,7 +158,11 @@ pub fn lanczos_sqrt(
         let vj = &done[j * n..];
         apply(vj, &mut ws.w)?;
         ws.alpha[j] = dot(vj, &ws.w);
-        // Full re-orthogonalisation (twice is enough: Giraud et al. 2005).
+        for i in 0..=j {
+            ws.h[i * ws.max + j] = 0.0;
+        }
+        // Full re-orthogonalisation (twice is enough: Giraud et al. 2005);
+        // the coefficients of both passes sum to `h_ij`.
         for _ in 0..2 {
             for i in 0..=j {
                 let vi = &done[i * n..(i + 1) * n];
@@ -151,6 +170,7 @@ pub fn lanczos_sqrt(
                 for (w, v) in ws.w.iter_mut().zip(vi) {
                     *w -= c * v;
                 }
+                ws.h[i * ws.max + j] += c;
             }
         }
         ws.beta[j] = norm(&ws.w);
@@ -196,15 +216,17 @@ pub fn lanczos_sqrt(
     })
 }
 
-/// `coef = T_k^{1/2} e_1` for the tridiagonal `T_k` of `alpha`, `beta`.
+/// `coef = T_k^{1/2} e_1` for `T_k = (H_k + H_k^T) / 2`, `H_k` the projection
+/// of `h` (above and on the diagonal) and `beta` (below it).
 fn ritz_sqrt(ws: &mut LanczosWorkspace, k: usize, tol: f64) -> Result<(), Error> {
     let t = &mut ws.t[..k * k];
-    t.fill(0.0);
     for i in 0..k {
-        t[i * k + i] = ws.alpha[i];
-        if i + 1 < k {
-            t[i * k + i + 1] = ws.beta[i];
-            t[(i + 1) * k + i] = ws.beta[i];
+        t[i * k + i] = ws.h[i * ws.max + i];
+        for j in i + 1..k {
+            let below = if j == i + 1 { ws.beta[i] } else { 0.0 };
+            let v = 0.5 * (ws.h[i * ws.max + j] + below);
+            t[i * k + j] = v;
+            t[j * k + i] = v;
         }
     }
     symmetric_eigen(k, t, &mut ws.q);
@@ -291,6 +313,46 @@ mod tests {
             );
             assert!(report.products <= k);
         }
+    }
+
+    /// A nonsymmetric `A = S + E`, `S` positive definite with eigenvalues
+    /// from 1e-3 to 2 and `E` antisymmetric with entries up to 5e-3 (beyond
+    /// `S`'s smallest eigenvalue, as the grand mobility's asymmetry at a
+    /// close gap with few points): the root is that of the symmetric part
+    /// `S`, within 1e-9 (the Krylov space is exhausted at `k` products, where
+    /// `T_k` is `S` in the basis `V_k`), and no Ritz value is negative.
+    #[test]
+    fn a_nonsymmetric_operator_gives_the_root_of_its_symmetric_part() {
+        let mut rng = Rng::new(5);
+        let k = 8;
+        let mut s = vec![0.0; k * k];
+        for i in 0..k {
+            s[i * k + i] = [1e-3, 0.05, 0.2, 0.4, 0.7, 1.0, 1.5, 2.0][i];
+        }
+        let mut a = s.clone();
+        for i in 0..k {
+            for j in i + 1..k {
+                let e = 1e-2 * (rng.uniform() - 0.5);
+                a[i * k + j] += e;
+                a[j * k + i] -= e;
+            }
+        }
+        let b: Vec<f64> = (0..k).map(|_| rng.uniform() - 0.5).collect();
+        let want = dense_sqrt(k, &s, &b);
+        let mut ws = LanczosWorkspace::new(k, k).unwrap();
+        let mut out = vec![0.0; k];
+        let mut apply = |v: &[f64], av: &mut [f64]| {
+            for i in 0..k {
+                av[i] = (0..k).map(|j| a[i * k + j] * v[j]).sum();
+            }
+            Ok(())
+        };
+        lanczos_sqrt(&mut ws, &b, &mut out, 1e-12, &mut apply).unwrap();
+        let err = out
+            .iter()
+            .zip(&want)
+            .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
+        assert!(err <= 1e-9 * norm(&want), "{err:e}");
     }
 
     /// An indefinite operator is refused, a budget too small is

@@ -75,12 +75,16 @@
 //! assembly, the centre's fluctuation and dissipation do not match.
 //!
 //! `M` is symmetric only to the discretisation error (`max|M - M^T|/max|M|`
-//! is 5.7e-5 at `N = 16`, 3.3e-9 at `N = 32`, README). We do not
-//! symmetrise: Lanczos applied to a nonsymmetric `A` of asymmetry `e`
-//! returns the square root of a matrix within `O(e)` of `(A + A^T)/2`, so
-//! the covariance is wrong by `O(e)` relative, the same order as the error
-//! of the deterministic mobility itself: the noise is as accurate as the
-//! drift it must balance.
+//! is 5.7e-5 at `N = 16`, 3.3e-9 at `N = 32` for gaps of 0.6 nm, README; 3e-3
+//! at `N = 16` for a 0.05 nm gap). The square root takes that of the
+//! symmetric part `(A + A^T)/2` without forming it ([`lanczos`]: the Krylov
+//! projection's symmetric part is the symmetric part's projection, positive
+//! semi-definite whenever that is), so the covariance is that of the
+//! symmetric part, wrong by `O(e)` relative like the deterministic mobility
+//! itself: the noise is as accurate as the drift it must balance. (Found
+//! while testing: with the tridiagonal of `alpha, beta` alone, a close pair
+//! at `N = 16`, whose asymmetry is of the order of its squeeze mode's
+//! eigenvalue, got negative Ritz values and every step was refused.)
 //!
 //! # The square root: Lanczos through the mobility solve
 //!
