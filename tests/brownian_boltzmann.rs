@@ -1,0 +1,306 @@
+//! Equilibrium of a pair with the temperature on (issue 16, must show): a
+//! long Euler–Maruyama run of two b = 1 disks with the hydrophobic and
+//! repulsion forces and hydrodynamics samples the Boltzmann density of their
+//! gap and their directors' angles to the line of centres, against the
+//! free energy computed on a grid. This checks the drift `kBT div (P M P)`:
+//! without it the chain drifts towards where the relative mobility is small
+//! (close gaps, lubrication). Measured, with the drift removed by hand from
+//! the step: the closest gap bin came out 4 standard errors high (0.064
+//! against 0.050) and the gap bins' sum of squared z-scores 32, against 3
+//! with the drift; the bound below on that sum (24) fails the first and
+//! passes the second. At this run's length the angle bins do not tell the
+//! two apart (sums 47 and 21 over all 22 bins).
+//!
+//! The setting. Energies: the kernel's (hydrophobic and repulsion,
+//! `Simulation::dynamics`), plus a host-side spring that confines the gap
+//! (the relative coordinate of an unconfined 2D pair is not normalisable):
+//! `U_s = (k/2) (g - g_s)^2` for gaps `g > g_s`, set every step as external
+//! forces (equal and opposite along the line of centres: zero net force, so
+//! the module doc's argument holds). The repulsion is made stronger and
+//! wider than the paper's (`M` = 20 pN, `rho0` = 1 nm: 4.9 `kBT` at contact,
+//! against 0.5 `kBT` at the paper's 2 pN) so that the pair stays away from
+//! contact, where `N = 16` resolves neither the forces nor the positivity of
+//! `P M P` (README) and a finite step may carry the disks into each other.
+//! The relative coordinates `(d, alpha, phi_0, phi_1)` (`d` the centres'
+//! distance, `alpha` the line of centres' angle, `phi_i = theta_i - alpha`):
+//! the energy does not depend on `alpha` nor on the centre, so the marginal
+//! density is `p(d, phi_0, phi_1) ~ d exp(-(E + U_s) / kBT)`.
+//!
+//! The statistics: batch means. The run (after a burn-in) is cut into `B`
+//! batches, each many correlation times long (asserted: at least 5 times the
+//! gap's integrated autocorrelation time, measured); the fraction of samples
+//! in each histogram bin is averaged over the batches, its standard error
+//! is the batches' standard deviation over `sqrt(B)`, and every bin must lie
+//! within 5 standard errors (Student's t with `B - 1` degrees of freedom:
+//! two-sided probability below 1e-3 per bin for `B = 10`) plus the
+//! quadrature error of the grid (the difference of two resolutions) plus
+//! the time step's bias (Euler–Maruyama's invariant density is wrong by
+//! `O(lambda dt)`, `lambda` the fastest relaxation rate, `m k` ~ 3/ns for the
+//! spring: 1.5 % at `dt = 0.01` ns, allowed as 3 % of each probability).
+//! And the gap bins' `sum z^2` (`z` the deviation over its standard error):
+//! each `z` is about Student's t with 9 degrees of freedom, mean square
+//! 9/7 and variance of the square 5.3, so over 6 bins the sum has mean 7.7
+//! and standard deviation 5.6 (bins taken as independent): at most 24,
+//! three standard deviations above its mean.
+
+use janus::external::ExternalView;
+use janus::flow::Flow;
+use janus::simulation::{Options, Particles, Simulation};
+use janus::Params;
+use std::f64::consts::{PI, TAU};
+
+const KBT: f64 = 4.11;
+const RADIUS: f64 = 1.25;
+/// The spring's start `g_s` (nm) and stiffness `k` (pN/nm).
+const SPRING_GAP: f64 = 1.0;
+const SPRING: f64 = 30.0;
+/// The gap bins' edges, nm; beyond 3 nm the spring's energy exceeds 15 `kBT`.
+const GAP_EDGES: [f64; 7] = [0.0, 0.7, 0.9, 1.1, 1.3, 1.6, 3.0];
+/// Bins of each director angle `phi_i` (the joint histogram has the square).
+const ANGLE_BINS: usize = 4;
+const DT: f64 = 0.01;
+/// Samples every `THIN` steps.
+const THIN: usize = 10;
+
+fn params(kbt: f64) -> Params {
+    Params {
+        kbt,
+        repulsion_modulus: 40.0,
+        repulsion_distance: 1.0,
+        ..Params::default()
+    }
+}
+
+fn options(seed: u64) -> Options {
+    let mut o = Options {
+        points: 16,
+        thermal_seed: seed,
+        ..Options::default()
+    };
+    // The noise's bias is O(tolerance), far below the sampling error.
+    o.gmres.tol = 1e-8;
+    o
+}
+
+fn pair(d: f64, phi0: f64, phi1: f64, kbt: f64, options: Options) -> Simulation {
+    let (x, y, theta) = ([0.0, d], [0.0, 0.0], [phi0, phi1]);
+    let particles = Particles {
+        x: &x,
+        y: &y,
+        theta: &theta,
+        b: &[1.0, 1.0],
+        radius: &[RADIUS, RADIUS],
+    };
+    Simulation::new(params(kbt), options, Flow::None, particles).unwrap()
+}
+
+/// `U_s(g)`, pN (per nm of thickness, like the kernel's free energy).
+fn spring_energy(gap: f64) -> f64 {
+    0.5 * SPRING * (gap - SPRING_GAP).max(0.0).powi(2)
+}
+
+/// `(d, alpha, phi_0, phi_1)` of the current state, the angles in `[0, 2 pi)`.
+fn relative(sim: &Simulation) -> [f64; 4] {
+    let s = sim.state_view();
+    let (dx, dy) = (s.x[1] - s.x[0], s.y[1] - s.y[0]);
+    let alpha = dy.atan2(dx);
+    let wrap = |a: f64| a.rem_euclid(TAU);
+    [
+        dx.hypot(dy),
+        alpha,
+        wrap(s.theta[0] - alpha),
+        wrap(s.theta[1] - alpha),
+    ]
+}
+
+/// Sets the spring's forces for the current state.
+fn set_spring(sim: &mut Simulation) {
+    let [d, alpha, ..] = relative(sim);
+    let f = SPRING * (d - 2.0 * RADIUS - SPRING_GAP).max(0.0);
+    let (ux, uy) = (alpha.cos(), alpha.sin());
+    let (fx, fy) = ([f * ux, -f * ux], [f * uy, -f * uy]);
+    let external = ExternalView {
+        fx: &fx,
+        fy: &fy,
+        torque: &[0.0, 0.0],
+    };
+    sim.set_external_forces(external).unwrap();
+}
+
+/// The bin of a gap (`None` beyond the last edge) and of an angle.
+fn gap_bin(gap: f64) -> Option<usize> {
+    GAP_EDGES.windows(2).position(|w| gap >= w[0] && gap < w[1])
+}
+
+fn angle_bin(phi: f64) -> usize {
+    ((phi / TAU * ANGLE_BINS as f64) as usize).min(ANGLE_BINS - 1)
+}
+
+const BINS: usize = GAP_EDGES.len() - 1 + ANGLE_BINS * ANGLE_BINS;
+
+/// The histogram's bin indices of a sample: its gap bin and its joint angle
+/// bin (after the gap bins).
+fn bins(d: f64, phi0: f64, phi1: f64) -> [Option<usize>; 2] {
+    let joint = GAP_EDGES.len() - 1 + angle_bin(phi0) * ANGLE_BINS + angle_bin(phi1);
+    [gap_bin(d - 2.0 * RADIUS), Some(joint)]
+}
+
+/// The Boltzmann probability of every bin, by the midpoint rule: `per_gap`
+/// nodes per 0.1 nm of gap, `per_angle` per angle bin in each angle.
+fn boltzmann(per_gap: usize, per_angle: usize) -> Vec<f64> {
+    let mut p = vec![0.0; BINS];
+    let na = per_angle * ANGLE_BINS;
+    let (g_max, hg) = (GAP_EDGES[GAP_EDGES.len() - 1], 0.1 / per_gap as f64);
+    let ng = (g_max / hg).round() as usize;
+    // The energy with hydrodynamics off: the same forces' energy, no solve.
+    let mut o = options(0);
+    o.effects.hydrodynamics = false;
+    for ig in 0..ng {
+        let gap = (ig as f64 + 0.5) * hg;
+        let d = 2.0 * RADIUS + gap;
+        for i0 in 0..na {
+            for i1 in 0..na {
+                let (phi0, phi1) = (
+                    (i0 as f64 + 0.5) * TAU / na as f64,
+                    (i1 as f64 + 0.5) * TAU / na as f64,
+                );
+                let e = pair(d, phi0, phi1, 0.0, o)
+                    .dynamics()
+                    .unwrap()
+                    .energy
+                    .total();
+                let w = d * (-(e + spring_energy(gap)) / KBT).exp();
+                for b in bins(d, phi0, phi1).into_iter().flatten() {
+                    p[b] += w;
+                }
+            }
+        }
+    }
+    // Each sample falls in one gap bin and one angle bin: normalise each
+    // family to one.
+    let split = GAP_EDGES.len() - 1;
+    let (gaps, angles) = p.split_at_mut(split);
+    for part in [gaps, angles] {
+        let total: f64 = part.iter().sum();
+        part.iter_mut().for_each(|v| *v /= total);
+    }
+    p
+}
+
+/// Runs the chain for `batches` batches of `batch_ns` after `burn_ns`;
+/// returns each batch's bin fractions and the series (one value per sample)
+/// of the gap, `cos phi_0` and `cos phi_1`.
+fn sample(
+    burn_ns: f64,
+    batch_ns: f64,
+    batches: usize,
+    seed: u64,
+) -> (Vec<Vec<f64>>, [Vec<f64>; 3]) {
+    let mut sim = pair(2.0 * RADIUS + 0.6, PI / 2.0, PI / 2.0, KBT, options(seed));
+    let advance = |sim: &mut Simulation, steps: usize| {
+        for _ in 0..steps {
+            set_spring(sim);
+            sim.step(DT).unwrap();
+        }
+    };
+    advance(&mut sim, (burn_ns / DT).round() as usize);
+    let per_batch = (batch_ns / DT).round() as usize / THIN;
+    let mut series: [Vec<f64>; 3] = Default::default();
+    let fractions = (0..batches)
+        .map(|_| {
+            let mut h = vec![0.0; BINS];
+            for _ in 0..per_batch {
+                advance(&mut sim, THIN);
+                let [d, _, phi0, phi1] = relative(&sim);
+                for b in bins(d, phi0, phi1).into_iter().flatten() {
+                    h[b] += 1.0 / per_batch as f64;
+                }
+                for (s, v) in series
+                    .iter_mut()
+                    .zip([d - 2.0 * RADIUS, phi0.cos(), phi1.cos()])
+                {
+                    s.push(v);
+                }
+            }
+            h
+        })
+        .collect();
+    (fractions, series)
+}
+
+/// The integrated autocorrelation time of `x`, in samples:
+/// `1 + 2 sum_{t >= 1} rho(t)`, summed while `rho(t) > 0` (the first
+/// negative estimate ends the window).
+fn autocorrelation_time(x: &[f64]) -> f64 {
+    let n = x.len();
+    let mean = x.iter().sum::<f64>() / n as f64;
+    let c = |t: usize| {
+        (0..n - t)
+            .map(|i| (x[i] - mean) * (x[i + t] - mean))
+            .sum::<f64>()
+            / n as f64
+    };
+    let c0 = c(0);
+    let mut tau = 1.0;
+    for t in 1..n / 2 {
+        let rho = c(t) / c0;
+        if rho <= 0.0 {
+            break;
+        }
+        tau += 2.0 * rho;
+    }
+    tau
+}
+
+fn check(batch_ns: f64, batches: usize) {
+    let (fractions, series) = sample(20.0, batch_ns, batches, 1);
+    let tau = series.map(|s| autocorrelation_time(&s) * THIN as f64 * DT);
+    println!(
+        "autocorrelation times (gap, cos phi_0, cos phi_1) {tau:.2?} ns, batches of {batch_ns} ns"
+    );
+    for t in tau {
+        assert!(batch_ns >= 5.0 * t, "batches of {batch_ns} ns, tau {t} ns");
+    }
+    let fine = boltzmann(2, 6);
+    let coarse = boltzmann(1, 4);
+    let k = batches as f64;
+    let (mut chi2, mut chi2_gap) = (0.0, 0.0);
+    let mut failed = vec![];
+    for b in 0..BINS {
+        let mean = fractions.iter().map(|f| f[b]).sum::<f64>() / k;
+        let var = fractions.iter().map(|f| (f[b] - mean).powi(2)).sum::<f64>() / (k - 1.0);
+        let se = (var / k).sqrt();
+        let quadrature = (fine[b] - coarse[b]).abs();
+        let bound = 5.0 * se + quadrature + 0.03 * fine[b];
+        let z2 = ((mean - fine[b]) / se).powi(2);
+        chi2 += z2;
+        if b < GAP_EDGES.len() - 1 {
+            chi2_gap += z2;
+        }
+        println!(
+            "bin {b:2}: sampled {mean:.4} (se {se:.4}), Boltzmann {:.4} (quadrature {quadrature:.1e})",
+            fine[b]
+        );
+        if fine[b] < 0.02 || (mean - fine[b]).abs() > bound {
+            failed.push(b);
+        }
+    }
+    println!("sum of z^2 over {BINS} bins: {chi2:.1}, over the gap bins: {chi2_gap:.1}");
+    assert!(failed.is_empty(), "bins too rare or off: {failed:?}");
+    assert!(chi2_gap <= 24.0, "gap bins: sum of z^2 {chi2_gap}");
+}
+
+/// CI-sized: 10 batches of 100 ns (100 000 steps, about 35 s; the
+/// correlation times are about 0.6 ns for the gap, 9 ns for the angles).
+#[test]
+fn a_pair_samples_the_boltzmann_distribution() {
+    check(100.0, 10);
+}
+
+/// The long run: 10 batches of 1000 ns (a million steps; about 6 minutes
+/// on one core). `cargo test --release --test brownian_boltzmann -- --ignored`.
+#[test]
+#[ignore]
+fn a_long_run_samples_the_boltzmann_distribution() {
+    check(1000.0, 10);
+}
