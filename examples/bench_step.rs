@@ -11,7 +11,13 @@
 //! asks for the accuracy knob instead. Built with `--features rayon` the
 //! stages run on rayon's pool (`RAYON_NUM_THREADS` sets its size).
 //!
-//! `cargo run --release --example bench_step [-- --steps K] [--tolerance T] [--only boxes|points] [--nb NB]`
+//! With `--kbt KBT` (thermal noise, issue 16) the boxes are `Nb = 60, 1000`
+//! (or `--nb NB`), each stepped without and with the temperature: the time
+//! per step of both, their ratio, and the mobility solves a thermal step
+//! takes (the deterministic one, the Lanczos square root's products, mean
+//! over the steps, and the drift's two).
+//!
+//! `cargo run --release --example bench_step [-- --steps K] [--tolerance T] [--only boxes|points] [--nb NB] [--kbt KBT]`
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::path::Path;
@@ -52,6 +58,7 @@ struct Args {
     tolerance: Option<f64>,
     only: Option<String>,
     nb: Option<usize>,
+    kbt: Option<f64>,
 }
 
 fn args() -> Args {
@@ -60,6 +67,7 @@ fn args() -> Args {
         tolerance: None,
         only: None,
         nb: None,
+        kbt: None,
     };
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
@@ -69,6 +77,7 @@ fn args() -> Args {
             "--tolerance" => a.tolerance = Some(value.parse().expect("--tolerance T")),
             "--only" => a.only = Some(value),
             "--nb" => a.nb = Some(value.parse().expect("--nb NB")),
+            "--kbt" => a.kbt = Some(value.parse().expect("--kbt KBT")),
             _ => panic!("unknown flag {flag}"),
         }
     }
@@ -77,34 +86,47 @@ fn args() -> Args {
 
 /// Median seconds per step and per stage over `steps` steps after one
 /// warm-up step, GMRES iterations of the last step, MB allocated by the
-/// simulation, and the points used.
+/// simulation, the points used, and the thermal square root's mean
+/// mobility products per step (0 with the temperature off).
 struct Measured {
     total: f64,
     stages: StageTimes,
     iterations: (usize, usize),
     megabytes: f64,
     points: usize,
+    products: f64,
 }
 
 fn measure(particles: Particles, options: Options, steps: usize) -> Measured {
+    measure_at(Params::default(), particles, options, steps).expect("step")
+}
+
+/// [`measure`] under `params`; a refused step is the error.
+fn measure_at(
+    params: Params,
+    particles: Particles,
+    options: Options,
+    steps: usize,
+) -> Result<Measured, janus::Error> {
     let before = LIVE.load(Ordering::Relaxed);
     PEAK.store(before, Ordering::Relaxed);
-    let mut sim =
-        Simulation::new(Params::default(), options, Flow::None, particles).expect("simulation");
-    sim.step(0.01).expect("warm-up step");
+    let mut sim = Simulation::new(params, options, Flow::None, particles)?;
+    sim.step(0.01)?;
     let megabytes = (PEAK.load(Ordering::Relaxed) - before) as f64 / 1e6;
     let mut rows = Vec::new();
     let mut last = None;
+    let mut products = 0;
     for _ in 0..steps {
         let t = Instant::now();
-        let r = sim.step(0.01).expect("step");
+        let r = sim.step(0.01)?;
         rows.push((t.elapsed().as_secs_f64(), r.seconds.unwrap_or_default()));
+        products += r.thermal.map_or(0, |t| t.products);
         last = Some(r);
     }
     rows.sort_by(|a, b| a.0.total_cmp(&b.0));
     let (total, stages) = rows[rows.len() / 2];
     let r = last.expect("at least one step");
-    Measured {
+    Ok(Measured {
         total,
         stages,
         iterations: (
@@ -113,7 +135,47 @@ fn measure(particles: Particles, options: Options, steps: usize) -> Measured {
         ),
         megabytes,
         points: sim.options().points,
+        products: products as f64 / steps as f64,
+    })
+}
+
+/// The thermal table: each box without and with the temperature `kbt`.
+fn thermal(a: &Args, kbt: f64) {
+    println!("| Nb | N | deterministic ms | thermal ms | ratio | mobility solves (1 + Lanczos + drift 2) | MB thermal |");
+    println!("| ---: | ---: | ---: | ---: | ---: | ---: | ---: |");
+    for nb in a.nb.map_or(vec![60, 1000], |nb| vec![nb]) {
+        let conf = random_box_of(nb);
+        let b = vec![1.0; nb];
+        let o = options(16, a.tolerance);
+        let cold = measure(conf.particles(&b), o, a.steps);
+        let params = Params {
+            kbt,
+            ..Params::default()
+        };
+        let hot = match measure_at(params, conf.particles(&b), o, a.steps) {
+            Ok(hot) => hot,
+            Err(e) => {
+                println!("| {nb} | | {:.1} | refused: {e} | | | |", cold.total * 1e3);
+                continue;
+            }
+        };
+        println!(
+            "| {nb} | {} | {:.1} | {:.1} | {:.2} | {:.1} | {:.0} |",
+            hot.points,
+            cold.total * 1e3,
+            hot.total * 1e3,
+            hot.total / cold.total,
+            3.0 + hot.products,
+            hot.megabytes
+        );
     }
+}
+
+/// The seeded random box of `nb` particles at area fraction 0.33 (gaps at
+/// least 0.5 nm).
+fn random_box_of(nb: usize) -> janus::config::Configuration {
+    let side = (nb as f64 * 15.0).sqrt();
+    random_box(nb, side, side, 1.25, 0.5, 1).expect("random box")
 }
 
 fn header(first: &str) {
@@ -166,12 +228,15 @@ fn main() {
             .map_or("default (N = 16, GMRES 1e-13)".into(), |t| format!("{t:e}")),
         a.steps
     );
+    if let Some(kbt) = a.kbt {
+        thermal(&a, kbt);
+        return;
+    }
     if a.only.as_deref() != Some("points") {
         header("Nb");
         let sizes = a.nb.map_or(vec![10, 30, 60, 120, 198, 400], |nb| vec![nb]);
         for nb in sizes {
-            let side = (nb as f64 * 15.0).sqrt();
-            let conf = random_box(nb, side, side, 1.25, 0.5, 1).expect("random box");
+            let conf = random_box_of(nb);
             let b = vec![1.0; nb];
             row(
                 nb,

@@ -10,7 +10,7 @@ mod common;
 use common::*;
 use janus::brownian::centre::centre_mobility;
 use janus::brownian::eigen::symmetric_eigen;
-use janus::brownian::projection::project_net_force;
+use janus::brownian::projection::{project_net_force, square_root_tolerance};
 use janus::brownian::stream::{fill_normal, Stream};
 use janus::brownian::workspace::ThermalWorkspace;
 use janus::flow::Flow;
@@ -145,7 +145,7 @@ fn projected_mobility_of_six_disks_is_positive_semidefinite() {
 /// The Lanczos square root through the mobility solve against the dense
 /// `(P M P)^{1/2} P W` of the matrix built column by column and symmetrised
 /// (Lanczos takes the root of the symmetric part: `src/brownian/lanczos.rs`).
-/// Bound: the Lanczos stop (`10 * gmres tol`), amplified by at most
+/// Bound: the Lanczos stop (`square_root_tolerance`), amplified by at most
 /// `sqrt(kappa)` (`|A^{1/2} - B^{1/2}| <= |A - B| / (2 sqrt(lambda_min))`),
 /// `kappa` the condition number on the subspace; times 10 for the stop's
 /// estimate. `M`'s asymmetry `e` (measured) is printed: it no longer enters.
@@ -195,7 +195,7 @@ fn lanczos_square_root_matches_the_dense_one(c: &Config, points: usize) {
         .zip(&dense)
         .fold(0.0f64, |e, (a, b)| e.max((a - b).abs()))
         / max_abs(&dense);
-    let bound = 10.0 * 10.0 * sim.options().gmres.tol * kappa.sqrt();
+    let bound = 10.0 * square_root_tolerance(sim.options().gmres.tol) * kappa.sqrt();
     println!("Lanczos: {report:?}, error {err:.2e}, bound {bound:.2e} (asymmetry {asym:.1e}, kappa {kappa:.1})");
     assert!(err <= bound, "error {err:e} > {bound:e}");
     // Rank 3 nb - 2; the products are exact only to the GMRES tolerance, so the

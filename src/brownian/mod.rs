@@ -97,11 +97,18 @@
 //! eigen-decomposition of the small `T_k` ([`eigen`]). `M` is never formed:
 //! each iteration is one mobility solve. Stop when two consecutive iterates
 //! differ by at most `tol` relative; `tol` follows the accuracy of each
-//! application of `M`, the mobility's GMRES tolerance `t`: `tol = 10 t`
-//! (a square root resolved beyond the error of the products it is built
-//! from buys nothing; with it the covariance's relative bias is `O(t)`,
-//! below the discretisation error when the accuracy knob picks `t` at
-//! 1e-4 of the requested accuracy). A square root not converged in
+//! application of `M`, the mobility's GMRES tolerance `t`: `tol = max(10 t,
+//! 1e-6)` ([`projection::square_root_tolerance`]; a square root resolved
+//! beyond the error of the products it is built from buys nothing; with it
+//! the covariance's relative bias is `O(tol)`, below the discretisation
+//! error when the accuracy knob picks `t` at 1e-4 of the requested
+//! accuracy). The floor 1e-6: `10 t` at the default `t = 1e-13` was not
+//! reached in 100 products for 60 particles (the last change 1e-7: every
+//! thermal step refused; `examples/bench_step.rs --kbt`). A relative bias
+//! of 1e-6 in the covariance is below the discretisation error at `N <= 24`
+//! (README, accuracy study: 2e-3 to 5e-5 in a relaxed cluster) and would
+//! take about 1e12 samples to see; at larger `N` with a tight GMRES
+//! tolerance the noise is then the less accurate part, by at most that. A square root not converged in
 //! `max_iterations` is `NoConvergence`, and nothing is written. Ritz values
 //! below `-tol * max` mean `A` is not semi-definite: refused; those within
 //! round-off of zero (the null directions of `P`) are set to zero.

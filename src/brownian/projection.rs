@@ -26,6 +26,16 @@ pub const KBT: (f64, f64) = (0.0, 100.0);
 /// [`KBT`] in words, for errors.
 pub const KBT_RANGE: &str = "[0, 100] pN nm";
 
+/// The floor of the square root's tolerance ([`square_root_tolerance`]).
+pub const SQUARE_ROOT_TOL_MIN: f64 = 1e-6;
+
+/// The Lanczos square root's relative tolerance for the mobility's GMRES
+/// tolerance `t`: `max(10 t, 1e-6)`, at most 0.5 (module doc of
+/// [`crate::brownian`]).
+pub fn square_root_tolerance(t: f64) -> f64 {
+    (10.0 * t).clamp(SQUARE_ROOT_TOL_MIN, 0.5)
+}
+
 /// Removes the mean of the `x` and of the `y` components of the generalised
 /// vector `v` (length `3 nb`): `v <- P v`. The torques are untouched.
 /// Returns the means removed, `[mean_x, mean_y]` (`Q v`).
@@ -49,7 +59,8 @@ impl Simulation {
     /// `M` the grand mobility at the current state without the background
     /// flow (the isolated-disk mobility with hydrodynamics off), `m` the
     /// net-force modes' ([`centre_mobility`]). The square root is
-    /// converged to 10 times the mobility's GMRES tolerance. Errors:
+    /// converged to [`square_root_tolerance`] of the mobility's GMRES
+    /// tolerance (10 times it, at least 1e-6). Errors:
     /// `NonFinite`/`OutOfRange` naming `kBT` or `dt`, `NonPositive` `dt`,
     /// `LengthMismatch`, `NoConvergence` (the square root or a solve),
     /// `InvalidParameter` (a negative eigenvalue of `P M P`, or a radius of
@@ -85,7 +96,7 @@ impl Simulation {
         self.fresh = false;
         fill_normal(seed, step, Stream::Noise, &mut ws.noise);
         let means = project_net_force(&mut ws.noise);
-        let tol = (10.0 * self.options.gmres.tol).min(0.5);
+        let tol = square_root_tolerance(self.options.gmres.tol);
         let input = &mut ws.input;
         let mut apply = |v: &[f64], av: &mut [f64]| self.projected_mobility(input, v, av);
         let report = lanczos_sqrt(&mut ws.lanczos, &ws.noise, &mut ws.root, tol, &mut apply)?;
