@@ -23,17 +23,27 @@ fn last_error() -> String {
 
 /// Creation of the common scene with `params`, `options` and shifts `b`.
 fn create_with(p: &janus_params, o: &janus_options, b: &[f64; 3]) -> janus_status {
+    create_at(p, o, b, [&X, &Y, &R])
+}
+
+/// [`create_with`] at the centres and radii `[x, y, radius]`.
+fn create_at(
+    p: &janus_params,
+    o: &janus_options,
+    b: &[f64; 3],
+    [x, y, r]: [&[f64; 3]; 3],
+) -> janus_status {
     let mut sim = null_mut();
     let s = unsafe {
         janus_simulation_create(
             p,
             o,
             3,
-            X.as_ptr(),
-            Y.as_ptr(),
+            x.as_ptr(),
+            y.as_ptr(),
             THETA.as_ptr(),
             b.as_ptr(),
-            R.as_ptr(),
+            r.as_ptr(),
             &mut sim,
         )
     };
@@ -120,6 +130,15 @@ fn out_of_range_parameters_are_refused_at_creation() {
     };
     assert_eq!(create_with(&hot, &o, &B), janus_status::Ok);
     assert_eq!(create_with(&params(), &o, &B), janus_status::Ok);
+    // Radii from e^(1/2) nm on: the net-force modes' free-draining mobility
+    // would not be positive; refused with the temperature on only.
+    let large = [&[0.0, 4.0, 8.0], &[0.0; 3], &[1.7; 3]];
+    refused(
+        create_at(&hot, &o, &B, large),
+        janus_status::InvalidParameter,
+        "kbt",
+    );
+    assert_eq!(create_at(&params(), &o, &B, large), janus_status::Ok);
 }
 
 /// The state as one vector: time, steps, positions, angles.
