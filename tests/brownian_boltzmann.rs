@@ -35,8 +35,11 @@
 //! two-sided probability below 1e-3 per bin for `B = 10`) plus the
 //! quadrature error of the grid (the difference of two resolutions) plus
 //! the time step's bias (Euler–Maruyama's invariant density is wrong by
-//! `O(lambda dt)`, `lambda` the fastest relaxation rate, `m k` ~ 3/ns for the
-//! spring: 1.5 % at `dt = 0.01` ns, allowed as 3 % of each probability).
+//! `O(lambda dt)`, `lambda` the fastest relaxation rate, `m k` ~ 3/ns: the
+//! spring's 30 pN/nm and the repulsion's curvature, at most `M (pi/2)^2 /
+//! rho0^2` = 99 pN/nm, times the relative mobility along the line of
+//! centres at those gaps, about 0.03: 1.5 % at `dt = 0.01` ns, allowed as
+//! 3 % of each probability).
 //! And the gap bins' `sum z^2` (`z` the deviation over its standard error):
 //! each `z` is about Student's t with 9 degrees of freedom, mean square
 //! 9/7 and variance of the square 5.3, so over 6 bins the sum has mean 7.7
@@ -71,9 +74,9 @@ fn params(kbt: f64) -> Params {
     }
 }
 
-fn options(seed: u64) -> Options {
+fn options(seed: u64, points: usize) -> Options {
     let mut o = Options {
-        points: 16,
+        points,
         thermal_seed: seed,
         ..Options::default()
     };
@@ -147,13 +150,13 @@ fn bins(d: f64, phi0: f64, phi1: f64) -> [Option<usize>; 2] {
 
 /// The Boltzmann probability of every bin, by the midpoint rule: `per_gap`
 /// nodes per 0.1 nm of gap, `per_angle` per angle bin in each angle.
-fn boltzmann(per_gap: usize, per_angle: usize) -> Vec<f64> {
+fn boltzmann(per_gap: usize, per_angle: usize, points: usize) -> Vec<f64> {
     let mut p = vec![0.0; BINS];
     let na = per_angle * ANGLE_BINS;
     let (g_max, hg) = (GAP_EDGES[GAP_EDGES.len() - 1], 0.1 / per_gap as f64);
     let ng = (g_max / hg).round() as usize;
     // The energy with hydrodynamics off: the same forces' energy, no solve.
-    let mut o = options(0);
+    let mut o = options(0, points);
     o.effects.hydrodynamics = false;
     for ig in 0..ng {
         let gap = (ig as f64 + 0.5) * hg;
@@ -194,9 +197,9 @@ fn sample(
     burn_ns: f64,
     batch_ns: f64,
     batches: usize,
-    seed: u64,
+    options: Options,
 ) -> (Vec<Vec<f64>>, [Vec<f64>; 3]) {
-    let mut sim = pair(2.0 * RADIUS + 0.6, PI / 2.0, PI / 2.0, KBT, options(seed));
+    let mut sim = pair(2.0 * RADIUS + 0.6, PI / 2.0, PI / 2.0, KBT, options);
     let advance = |sim: &mut Simulation, steps: usize| {
         for _ in 0..steps {
             set_spring(sim);
@@ -252,8 +255,9 @@ fn autocorrelation_time(x: &[f64]) -> f64 {
     tau
 }
 
-fn check(batch_ns: f64, batches: usize) {
-    let (fractions, series) = sample(20.0, batch_ns, batches, 1);
+/// The test at `points` per particle.
+fn check(batch_ns: f64, batches: usize, points: usize) {
+    let (fractions, series) = sample(20.0, batch_ns, batches, options(1, points));
     let tau = series.map(|s| autocorrelation_time(&s) * THIN as f64 * DT);
     println!(
         "autocorrelation times (gap, cos phi_0, cos phi_1) {tau:.2?} ns, batches of {batch_ns} ns"
@@ -261,8 +265,8 @@ fn check(batch_ns: f64, batches: usize) {
     for t in tau {
         assert!(batch_ns >= 5.0 * t, "batches of {batch_ns} ns, tau {t} ns");
     }
-    let fine = boltzmann(2, 6);
-    let coarse = boltzmann(1, 4);
+    let fine = boltzmann(2, 6, points);
+    let coarse = boltzmann(1, 4, points);
     let k = batches as f64;
     let (mut chi2, mut chi2_gap) = (0.0, 0.0);
     let mut failed = vec![];
@@ -294,13 +298,17 @@ fn check(batch_ns: f64, batches: usize) {
 /// correlation times are about 0.6 ns for the gap, 9 ns for the angles).
 #[test]
 fn a_pair_samples_the_boltzmann_distribution() {
-    check(100.0, 10);
+    check(100.0, 10, 16);
 }
 
-/// The long run: 10 batches of 1000 ns (a million steps; about 6 minutes
-/// on one core). `cargo test --release --test brownian_boltzmann -- --ignored`.
+/// The long run: 10 batches of 1000 ns (a million steps; about 15 minutes
+/// on one core), at `N = 24`: in a million steps the pair reaches gaps below
+/// 0.1 nm, where at `N = 16` the discretised symmetric `P M P` has a
+/// negative eigenvalue for some orientations (at `N = 24`, below about 0.04
+/// nm) and the step is refused.
+/// `cargo test --release -p janus --test brownian_boltzmann -- --ignored`.
 #[test]
 #[ignore]
 fn a_long_run_samples_the_boltzmann_distribution() {
-    check(1000.0, 10);
+    check(1000.0, 10, 24);
 }
