@@ -150,8 +150,12 @@
 //! [`projection::KBT`]), the seed `Options::thermal_seed`; with `kbt > 0`
 //! `Simulation::new` allocates the step's buffers ([`workspace::ThermalStep`],
 //! counted in `Simulation::footprint`) and `Simulation::step` is the
-//! Euler–Maruyama step above ([`crate::step`]). Not yet: the Boltzmann
-//! equilibrium test, the cost benchmarks.
+//! Euler–Maruyama step above ([`crate::step`]). Tested: free diffusion
+//! (`tests/brownian_diffusion.rs`), a pair's Boltzmann equilibrium
+//! (`tests/brownian_boltzmann.rs`, CI-sized); measured: the cost
+//! (`examples/bench_step.rs --kbt`, at 60 particles). Not yet: a long
+//! equilibrium run (near contact the discretised `P M P` turns indefinite at
+//! `N = 16` and `24`: README), the cost at 1000 particles.
 //!
 pub mod centre;
 pub mod drift;
