@@ -428,6 +428,9 @@ impl Simulation {
         if !effects.hydrodynamics {
             crate::physics::stokes::isolated::check_radii(particles.radius)?;
         }
+        if params.kbt > 0.0 {
+            crate::physics::brownian::centre::centre_mobility(particles.radius, params.mu)?;
+        }
         Ok(sim)
     }
 
