@@ -183,6 +183,35 @@ fn short_scene_writes_every_output() {
 }
 
 #[test]
+fn a_jittered_vesicle_is_seeded_bounded_and_the_ring_without_jitter() {
+    let start = |extra: &str| {
+        let text = format!(
+            "[particles]\nkind = \"vesicle\"\ncount = 60\nb = 1.0\n{extra}\n[run]\nsteps = 1\n"
+        );
+        janus_scene::setup::initial_particles(&parse_scene("v.toml", &text).unwrap()).unwrap()
+    };
+    let ring = start("");
+    assert_eq!(start("jitter = 0.0\nseed = 5"), ring);
+    let (a, b) = (
+        start("jitter = 0.2\nseed = 1"),
+        start("jitter = 0.2\nseed = 2"),
+    );
+    assert_eq!(
+        start("jitter = 0.2\nseed = 1"),
+        a,
+        "the same seed, the same start"
+    );
+    assert_ne!(a.x, b.x, "another seed, another start");
+    for p in [&a, &b] {
+        for i in 0..60 {
+            let moved = (p.x[i] - ring.x[i]).hypot(p.y[i] - ring.y[i]);
+            assert!(moved <= 0.2 && moved > 0.0, "particle {i} moved {moved}");
+            assert!((p.theta[i] - ring.theta[i]).abs() <= 0.2 / 1.25);
+        }
+    }
+}
+
+#[test]
 fn vesicle_scene_measures_area_and_length() {
     let text = r#"
 name = "vesicle"

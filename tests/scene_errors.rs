@@ -499,3 +499,25 @@ fn the_temperature_and_the_thermal_seed_are_checked() {
         7
     );
 }
+
+#[test]
+fn a_vesicle_jitter_out_of_range_is_named() {
+    let vesicle = "[particles]\nkind = \"vesicle\"\ncount = 12\nb = 1.0\n[run]\nsteps = 2\n";
+    for (jitter, found) in [("0.25", "0.25"), ("-0.01", "-0.01"), ("nan", "NaN")] {
+        let text = vesicle.replace("b = 1.0", &format!("b = 1.0\njitter = {jitter}"));
+        assert_eq!(
+            error(&text),
+            format!("scene.toml: [particles] jitter: must be in [0, gap / 2) = [0, 0.25), found {found}")
+        );
+    }
+    let text = vesicle.replace("b = 1.0", "b = 1.0\ngap = 0.3\njitter = 0.15");
+    assert_eq!(
+        error(&text),
+        "scene.toml: [particles] jitter: must be in [0, gap / 2) = [0, 0.15), found 0.15"
+    );
+    let text = vesicle.replace("b = 1.0", "b = 1.0\nseed = -1");
+    assert_eq!(
+        error(&text),
+        "scene.toml: [particles] seed: must be in 0..=9223372036854775807, found -1"
+    );
+}

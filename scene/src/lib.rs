@@ -8,6 +8,7 @@ pub mod checkpoint;
 pub mod cli;
 pub mod colormap;
 pub mod input_file;
+pub mod jitter;
 pub mod kernel_error;
 pub mod output;
 pub mod parse;

@@ -143,10 +143,21 @@ fn particles(s: Section) -> Result<ParticleSpec, SceneError> {
             let center: [f64; 2] = center
                 .try_into()
                 .map_err(|_| s.error("center", "expected two numbers [x, y]"))?;
+            let gap = s.positive("gap", Some(0.5))?;
+            let jitter = s.number("jitter")?.unwrap_or(0.0);
+            if !(0.0..0.5 * gap).contains(&jitter) {
+                let what = format!(
+                    "must be in [0, gap / 2) = [0, {}), found {jitter}",
+                    0.5 * gap
+                );
+                return Err(s.error("jitter", what));
+            }
             Initial::Vesicle {
                 count: s.integer("count", None, 6, MAX_PARTICLES)? as usize,
-                gap: s.positive("gap", Some(0.5))?,
+                gap,
                 center,
+                jitter,
+                seed: s.integer("seed", Some(1), 0, i64::MAX as u64)?,
             }
         }
         "lattice" => Initial::Lattice {

@@ -18,11 +18,14 @@ pub enum Initial {
         min_gap: f64,
         seed: u64,
     },
-    /// A circular bilayer vesicle.
+    /// A circular bilayer vesicle, perturbed by `jitter` (nm) with `seed`
+    /// ([`crate::jitter`]).
     Vesicle {
         count: usize,
         gap: f64,
         center: [f64; 2],
+        jitter: f64,
+        seed: u64,
     },
     /// A square lattice with directors `theta`, alternating by row when
     /// `alternate` (the striated pattern).

@@ -86,8 +86,16 @@ pub fn initial_particles(scene: &Scene) -> Result<Start, String> {
             random_box(*count, *width, *height, p.radius, *min_gap, *seed).map_err(kernel)?,
             b,
         ),
-        Initial::Vesicle { count, gap, center } => {
-            Start::uniform(vesicle(*count, p.radius, *gap, *center).map_err(kernel)?, b)
+        Initial::Vesicle {
+            count,
+            gap,
+            center,
+            jitter,
+            seed,
+        } => {
+            let mut c = vesicle(*count, p.radius, *gap, *center).map_err(kernel)?;
+            crate::jitter::jitter(&mut c.x, &mut c.y, &mut c.theta, &c.radius, *jitter, *seed);
+            Start::uniform(c, b)
         }
         Initial::Lattice {
             nx,
