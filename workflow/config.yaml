@@ -43,3 +43,138 @@ ensembles:
     paper: {F_per_particle_kBT_per_nm: 0.26}
     single_seed: 1
     runtime: 30
+  vesicle_relax_20:
+    description: >-
+      The vesicle of scenes/vesicle_relax.toml (60 particles, gap 0.5 nm),
+      its particles perturbed by a seeded jitter of 0.1 nm (seeds 1-8),
+      relaxed for 100 steps (20 ns, as the single shear runs' start), with the
+      accuracy knob at 1e-2 (N = 16, a looser GMRES tolerance).
+    template: workflow/templates/vesicle_relax.toml
+    fixed: {count: 60, gap: 0.5, center: "[0.0, 0.0]", jitter: 0.1, steps: 100, numerics: "tolerance = 0.01"}
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+    quantities: [F_kBT_per_nm, S2_local, closest_gap_min, predicted_error_max]
+    series: [F, S2_local]
+    times: [0, 20]
+    free_energy: total
+    paper: {F_kBT_per_nm: 30.0}
+    runtime: 10
+  vesicle_relax_100:
+    description: >-
+      As vesicle_relax_20, relaxed for 500 steps (100 ns, as the single
+      Taylor-Green runs' start and scenes/vesicle_relax.toml).
+    template: workflow/templates/vesicle_relax.toml
+    fixed: {count: 60, gap: 0.5, center: "[0.0, 0.0]", jitter: 0.1, steps: 500, numerics: "tolerance = 0.01"}
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+    quantities: [F_kBT_per_nm, S2_local, closest_gap_min, predicted_error_max]
+    series: [F, S2_local]
+    times: [0, 20, 100]
+    free_energy: total
+    paper: {F_kBT_per_nm: 30.0}
+    runtime: 20
+  vesicle_shear:
+    description: >-
+      Each member of vesicle_relax_20 (the same seed) in shear at 0.05, 0.058,
+      0.066 and 0.075 1/ns for 160 ns (scenes/vesicle_shear_*.toml), the
+      accuracy knob at 1e-2.
+    template: workflow/templates/vesicle_shear.toml
+    start: vesicle_relax_20
+    fixed: {t_end: 160.0, numerics: "tolerance = 0.01"}
+    vary: {rate: [0.05, 0.058, 0.066, 0.075]}
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+    quantities: [F_kBT_per_nm, S2_local, E, closest_gap_min, predicted_error_max]
+    series: [F, S2_local]
+    times: [20, 100]
+    free_energy: total
+    rupture: true
+    paper: {ruptured: {rate0.05: 0, rate0.066: 1, rate0.075: 1}}
+    runtime: 30
+  vesicle_tg:
+    description: >-
+      Each member of vesicle_relax_100 (the same seed) in Taylor-Green flow
+      (l = 2 nm) at V0 = 0.2 nm/ns, centred on a vortex as
+      scenes/vesicle_tg_0.2.toml, for 200 ns (the paper's pictures are at
+      0.2 us; the single runs ran 600 ns), the accuracy knob at 1e-2.
+    template: workflow/templates/vesicle_tg.toml
+    start: vesicle_relax_100
+    fixed: {t_end: 200.0, length: 2.0, recenter: "true", numerics: "tolerance = 0.01"}
+    vary: {amplitude: [0.2]}
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+    quantities: [F_kBT_per_nm, S2_local, E, closest_gap_min, predicted_error_max]
+    series: [F, S2_local]
+    times: [100, 200]
+    free_energy: total
+    rupture: true
+    paper: {ruptured: {amplitude0.2: 1}}
+    runtime: 40
+  vesicle_relax_20_ring:
+    description: >-
+      The exact ring (jitter 0) relaxed for 20 ns with the accuracy knob at
+      1e-2: the numerics of vesicle_relax_20 without its perturbation.
+    template: workflow/templates/vesicle_relax.toml
+    fixed: {count: 60, gap: 0.5, center: "[0.0, 0.0]", jitter: 0.0, steps: 100, numerics: "tolerance = 0.01"}
+    seeds: [1]
+    quantities: [F_kBT_per_nm, S2_local, closest_gap_min, predicted_error_max]
+    free_energy: total
+    runtime: 10
+  vesicle_relax_20_ring_n16:
+    description: >-
+      The exact ring relaxed for 20 ns at the paper's N = 16 and GMRES 1e-13:
+      the start of the single shear runs (scenes/vesicle_relax.toml --steps 100).
+    template: workflow/templates/vesicle_relax.toml
+    fixed: {count: 60, gap: 0.5, center: "[0.0, 0.0]", jitter: 0.0, steps: 100, numerics: "points = 16"}
+    seeds: [1]
+    quantities: [F_kBT_per_nm, S2_local, closest_gap_min, predicted_error_max]
+    free_energy: total
+    runtime: 10
+  vesicle_shear_ring:
+    description: >-
+      The exact ring of vesicle_relax_20_ring in shear at 0.066 1/ns for 160 ns,
+      the accuracy knob at 1e-2: vesicle_shear without the perturbation.
+    template: workflow/templates/vesicle_shear.toml
+    start: vesicle_relax_20_ring
+    fixed: {t_end: 160.0, numerics: "tolerance = 0.01"}
+    vary: {rate: [0.066]}
+    seeds: [1]
+    quantities: [F_kBT_per_nm, S2_local, E, closest_gap_min, predicted_error_max]
+    free_energy: total
+    rupture: true
+    runtime: 30
+  vesicle_shear_ring_n16:
+    description: >-
+      The exact ring of vesicle_relax_20_ring_n16 in shear at 0.066 1/ns for
+      160 ns at N = 16 and GMRES 1e-13: scenes/vesicle_shear_0.066.toml.
+    template: workflow/templates/vesicle_shear.toml
+    start: vesicle_relax_20_ring_n16
+    fixed: {t_end: 160.0, numerics: "points = 16"}
+    vary: {rate: [0.066]}
+    seeds: [1]
+    quantities: [F_kBT_per_nm, S2_local, E, closest_gap_min, predicted_error_max]
+    free_energy: total
+    rupture: true
+    runtime: 30
+  relax_60_b2_400:
+    description: >-
+      scenes/relax_60_b2.toml at full length (2000 steps, 400 ns), seed 1:
+      the start of the multilamellar shear runs (section 4).
+    template: workflow/templates/relax_box.toml
+    fixed: {count: 60, width: 30.0, steps: 2000}
+    vary: {b: [2.0]}
+    seeds: [1]
+    quantities: [F_per_particle_kBT_per_nm, S2_local, closest_gap_min]
+    paper: {F_per_particle_kBT_per_nm: 0.26}
+    runtime: 60
+  multilamellar_shear:
+    description: >-
+      The relaxed multilamellar structure of relax_60_b2_400 in shear at the
+      rates of Table I for 600 ns, as scenes/multilamellar_shear_*.toml (seed
+      1: those very runs); mu_asm with the strain's slope fitted over windows
+      of the run.
+    template: workflow/templates/shear_checkpoint.toml
+    start: relax_60_b2_400
+    fixed: {t_end: 600.0}
+    vary: {rate: [0.05, 0.1, 0.15]}
+    seeds: [1]
+    quantities: [mu_asm, F_per_particle_kBT_per_nm, S2_local, E, area_fraction]
+    windows: [[0, 600], [0, 100], [100, 600], [300, 600], [0, 300], [100, 200], [200, 300], [300, 400], [400, 500], [500, 600]]
+    paper: {mu_asm: {rate0.05: 401, rate0.1: 66, rate0.15: 42}}
+    runtime: 120

@@ -14,12 +14,26 @@ members are counted apart, `n_null`):
 With `single_seed`, the tables also give that seed's own value: the
 single run the ensemble extends.
 
-Quantities: the `summary.json` keys of the ensemble's `quantities`, and for
+Quantities: the `summary.json` keys of the ensemble's `quantities` (and
+`F_kBT_per_nm`, the whole assembly's free energy: `F_per_particle_kBT_per_nm`
+times `particles`), and for
 each time `T` of `times` the `series.csv` columns of `series` in the row
 with `|t - T| <= 1e-6` ns (named `COLUMN@T`). The free-energy columns
 (`F`, `F_hydrophobic`, `F_repulsion`, pN) are given per particle in
 kBT/nm, the unit of `summary.json`'s `F_per_particle_kBT_per_nm`: scaled by
-that value over `F` of the same summary (one factor, the runner's own).
+that value over `F` of the same summary (one factor, the runner's own);
+with `free_energy: total`, for the whole assembly (times `particles`; the
+vesicle's, about 30 kBT/nm in the paper). With `rupture: true` (a vesicle),
+also `pore_max`, `ruptured` (0 or 1: its mean over the members is the
+fraction that ruptures) and `t_rupture` (ns, `null` for an intact member)
+of `rupture.py`, and below the table the rupture per point and, for an
+ensemble varying one parameter, each seed's bracket of the threshold.
+
+With `windows: [[t0, t1], ...]` (a shear), also `mu_asm[t0-t1]`: `mu_asm`
+with the strain's slope fitted over that window only (`fit_window.py`).
+
+The paper's value of a quantity is a number, or by point a mapping
+`{POINT: value}` (a rupture at one rate and not at another).
 
 Writes, in the report folder: `ENSEMBLE.csv` (one row per point and
 quantity), `ENSEMBLE_members.csv` (one row per member), `ENSEMBLE_table.md`
@@ -41,6 +55,8 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from fit_window import mu_asm, shear_of, window_name  # noqa: E402
+from rupture import brackets, rupture  # noqa: E402
 
 FREE_ENERGY_COLUMNS = ("F", "F_hydrophobic", "F_repulsion")
 TIME_TOLERANCE = 1e-6
@@ -88,8 +104,13 @@ def member_values(run_dir, spec):
     summary = json.loads((run_dir / "summary.json").read_text())
     series = read_series(run_dir / "series.csv")
     scale = summary["F_per_particle_kBT_per_nm"] / summary["F"]
+    if spec.get("free_energy", "per_particle") == "total":
+        scale *= summary["particles"]
     values = {}
     for key in spec.get("quantities", []):
+        if key == "F_kBT_per_nm":
+            values[key] = summary["F_per_particle_kBT_per_nm"] * summary["particles"]
+            continue
         if key not in summary:
             raise ValueError(f"{run_dir}/summary.json: no key {key!r}")
         values[key] = summary[key]
@@ -99,6 +120,12 @@ def member_values(run_dir, spec):
             if column in FREE_ENERGY_COLUMNS and v is not None:
                 v *= scale
             values[f"{column}@{time:g}"] = v
+    if spec.get("rupture"):
+        values.update(rupture(run_dir))
+    if spec.get("windows"):
+        rate, mu = shear_of(run_dir)
+        for w in spec["windows"]:
+            values[window_name(w)] = mu_asm(series, rate, mu, *w)
     for column in FREE_ENERGY_COLUMNS:
         if column in series:
             series[column] = [v * scale if v is not None else None for v in series[column]]
@@ -124,8 +151,40 @@ def aggregate(spec, members):
             row = {"point": point, **params, "quantity": key}
             if single is not None:
                 row["single"] = values[seeds.index(single)][key] if single in seeds else None
-            rows.append({**row, **stats([v[key] for v in values], paper.get(key.split("@")[0]))})
+            rows.append({**row, **stats([v[key] for v in values], paper_value(paper, key, point))})
     return rows, member_rows, series
+
+
+def paper_value(paper, key, point):
+    """The paper's value of quantity `key` (`COLUMN@T`: of `COLUMN`) at `point`."""
+    v = paper.get(key.split("@")[0].split("[")[0])
+    return v.get(point) if isinstance(v, dict) else v
+
+
+def rupture_table(spec, rows, member_rows):
+    """Below the table of a `rupture` ensemble: per point the members that
+    ruptured and when; varying one parameter, each seed's bracket."""
+    out = []
+    for r in rows:
+        if r["quantity"] != "ruptured":
+            continue
+        t = next(q for q in rows if q["point"] == r["point"] and q["quantity"] == "t_rupture")
+        out.append({
+            "point": r["point"],
+            "ruptured": f"{round(r['mean'] * r['n'])} of {r['n']}",
+            "fraction": r["mean"],
+            "t_rupture (ns), mean ± s.e.": f"{fmt(t['mean'])} ± {fmt(t['sem'])}",
+            "t_rupture spread": f"{fmt(t['min'])} – {fmt(t['max'])}",
+            "paper": fmt(r["paper"]),
+        })
+    text = "\nRupture (pore wider than one particle diameter, `workflow/scripts/rupture.py`):\n\n"
+    text += markdown_table(list(out[0]), out)
+    vary = list(spec.get("vary") or {})
+    if len(vary) == 1:
+        rows = brackets(member_rows, vary[0])
+        text += f"\nEach seed's bracket of the critical `{vary[0]}`:\n\n"
+        text += markdown_table(list(rows[0]), rows)
+    return text
 
 
 def fmt(v):
@@ -234,11 +293,13 @@ def plot_series(path, name, spec, series):
             ax.plot(t, mean, color=f"C{colour}", lw=1.6, label=f"{point} (n = {len(runs)})")
             ax.fill_between(t, [m - e for m, e in zip(mean, sem)], [m + e for m, e in zip(mean, sem)],
                             color=f"C{colour}", alpha=0.3)
-        key = "F_per_particle_kBT_per_nm" if column == "F" else column
-        if key in paper:
+        total = spec.get("free_energy") == "total"
+        key = ("F_kBT_per_nm" if total else "F_per_particle_kBT_per_nm") if column == "F" else column
+        if isinstance(paper.get(key), (int, float)):
             ax.axhline(paper[key], color="C3", ls="--", lw=1, label="paper")
         ax.set_xlabel("t (ns)")
-        ax.set_ylabel(f"{column} per particle (kBT/nm)" if column in FREE_ENERGY_COLUMNS else column)
+        unit = "(kBT/nm)" if total else "per particle (kBT/nm)"
+        ax.set_ylabel(f"{column} {unit}" if column in FREE_ENERGY_COLUMNS else column)
         ax.legend(fontsize=7)
     fig.suptitle(name, fontsize=10)
     fig.tight_layout()
@@ -254,6 +315,8 @@ def write_report(name, spec, members, report):
     write_csv(report / f"{name}.csv", rows)
     write_csv(report / f"{name}_members.csv", member_rows)
     table = table_md(spec, rows)
+    if spec.get("rupture"):
+        table += rupture_table(spec, rows, member_rows)
     (report / f"{name}_table.md").write_text(table)
     seeds = sorted({m["seed"] for m in members})
     head = list(member_rows[0])

@@ -22,7 +22,9 @@ sys.path.insert(0, str(HERE.parent / "scripts"))
 import aggregate  # noqa: E402
 import ensemble  # noqa: E402
 import expand_scene  # noqa: E402
+import fit_window  # noqa: E402
 import include_tables  # noqa: E402
+import rupture  # noqa: E402
 import run_member  # noqa: E402
 
 SPEC = {
@@ -183,3 +185,94 @@ def test_docs_reproduction_holds_the_generated_tables():
     doc = (root / "docs" / "reproduction.md").read_text()
     assert "<!-- ensemble relax_60_b1 -->" in doc
     assert include_tables.splice(doc, root / "docs" / "ensembles") == doc
+
+
+def test_a_start_is_the_same_seed_of_another_ensembles_one_point():
+    ensembles = {
+        "relax": {"seeds": [1, 2]},
+        "flow": {"start": "relax", "vary": {"rate": [0.05, 0.1]}, "seeds": [2]},
+        "grid": {"vary": {"b": [1, 2]}, "seeds": [2]},
+    }
+    m = ensemble.members(ensembles["flow"])[1]
+    assert ensemble.start_member(ensembles, "flow", m) == ("relax", ensemble.Member("base", {}, 2))
+    assert ensemble.start_member(ensembles, "relax", m) is None
+    values = ensemble.scene_values("flow", ensembles["flow"], m, start="runs/relax/base/seed2/checkpoint.toml")
+    assert values["start"] == "runs/relax/base/seed2/checkpoint.toml" and values["rate"] == 0.1
+    for start, message in (("nothing", "not another ensemble"), ("flow", "not another ensemble"),
+                           ("grid", "must have one point and seed 2, found 2 members")):
+        with pytest.raises(ValueError, match=message):
+            ensemble.start_member({**ensembles, "flow": {**ensembles["flow"], "start": start}}, "flow", m)
+    with pytest.raises(ValueError, match="seed 3, found 0"):
+        ensemble.start_member(ensembles, "flow", ensemble.Member("rate0.1", {"rate": 0.1}, 3))
+    chained = {**ensembles, "relax": {"seeds": [2], "start": "grid"}}
+    with pytest.raises(ValueError, match="has a start itself"):
+        ensemble.start_member(chained, "flow", m)
+    with pytest.raises(ValueError, match="start is the workflow's"):
+        ensemble.scene_values("flow", {"fixed": {"start": "x"}}, m)
+
+
+def ring(n, r, gap_at=None, width=0.0):
+    """A bilayer ring of `n` particles a leaflet (radius 1.25, inner at
+    `r`, outer at `r + 3`), directors tail to tail; with `gap_at`, the
+    particles at polar angles within `width / r` of it removed from both
+    leaflets."""
+    x, y, theta = [], [], []
+    for radius, turn in ((r, 0.0), (r + 3.0, math.pi)):
+        for k in range(n):
+            phi = 2 * math.pi * k / n
+            if gap_at is not None and abs(phi - gap_at) < width / r:
+                continue
+            x.append(radius * math.cos(phi))
+            y.append(radius * math.sin(phi))
+            theta.append(phi + turn)
+    return x, y, theta, [1.25] * len(x)
+
+
+def test_the_pore_of_a_ring_is_its_neighbour_gap_and_a_cut_opens_it():
+    n, r = 30, 12.0
+    inner_gap = 2 * r * math.sin(math.pi / n) - 2.5  # chords of the inner leaflet
+    assert rupture.pore(*ring(n, r)) == pytest.approx(inner_gap, abs=1e-12)
+    # a cut through both leaflets: the pore is the inner leaflet's hole
+    x, y, theta, c = ring(n, r, gap_at=math.pi, width=4.0)
+    assert rupture.pore(x, y, theta, c) > rupture.WIDTH
+    # one leaflet cut, the other whole: no pore through the bilayer
+    xo, yo, to, co = ring(n, r, gap_at=math.pi, width=4.0)
+    whole = ring(n, r)
+    keep = [i for i in range(len(xo)) if math.hypot(xo[i], yo[i]) > r + 1]  # cut outer leaflet
+    inner = [i for i in range(len(whole[0])) if math.hypot(whole[0][i], whole[1][i]) < r + 1]
+    mixed = [[v[i] for i in inner] + [w[i] for i in keep] for v, w in zip(whole, (xo, yo, to, co))]
+    assert rupture.pore(*mixed) == pytest.approx(inner_gap, abs=1e-9)
+
+
+def test_rupture_of_a_run_and_each_seeds_bracket(tmp_path):
+    run = tmp_path / "run"
+    (run / "particles").mkdir(parents=True)
+    (run / "series.csv").write_text("step,t\n0,0.0\n10,2.0\n20,4.0\n")
+    for step, state in ((0, ring(30, 12.0)), (10, ring(30, 12.0, math.pi, 4.0)), (20, ring(30, 12.0))):
+        rows = ["i,x,y,theta,radius"] + [f"{i},{a},{b},{t},{c}" for i, (a, b, t, c) in enumerate(zip(*state))]
+        (run / "particles" / f"step_{step:07d}.csv").write_text("\n".join(rows) + "\n")
+    got = rupture.rupture(run)
+    assert got["ruptured"] == 1 and got["t_rupture"] == 2.0 and got["pore_max"] > rupture.WIDTH
+    assert rupture.rupture(run, width=1e3) == {"pore_max": got["pore_max"], "ruptured": 0, "t_rupture": None}
+    rows = [{"seed": 1, "rate": 0.05, "ruptured": 0}, {"seed": 1, "rate": 0.066, "ruptured": 1},
+            {"seed": 1, "rate": 0.075, "ruptured": 1}, {"seed": 2, "rate": 0.05, "ruptured": 0},
+            {"seed": 2, "rate": 0.066, "ruptured": 0}, {"seed": 3, "rate": 0.05, "ruptured": 1},
+            {"seed": 3, "rate": 0.066, "ruptured": 0}]
+    assert rupture.brackets(rows, "rate") == [
+        {"seed": 1, "intact_up_to": 0.05, "ruptures_from": 0.066, "consistent": True},
+        {"seed": 2, "intact_up_to": 0.066, "ruptures_from": None, "consistent": True},
+        {"seed": 3, "intact_up_to": 0.066, "ruptures_from": 0.05, "consistent": False},
+    ]
+
+
+def test_mu_asm_over_a_window_is_the_slope_of_that_window_only():
+    # E = 0.002 t up to 100 ns, then flat: whole-run and windowed slopes differ
+    t = [float(k) for k in range(0, 201, 10)]
+    e = [0.002 * min(v, 100.0) for v in t]
+    series = {"t": t, "E": e}
+    assert fit_window.mu_asm(series, 0.1, 1.0, 0, 100) == pytest.approx(0.1 / 0.002, rel=1e-12)
+    assert fit_window.mu_asm(series, 0.1, 1.0, 100, 200) is None  # E flat: effectively infinite
+    whole = fit_window.slope(t, e)
+    assert fit_window.mu_asm(series, -0.1, 2.0, 0, 200) == pytest.approx(0.2 / whole, rel=1e-12)
+    assert fit_window.mu_asm(series, 0.1, 1.0, 300, 400) is None  # no rows
+    assert fit_window.window_name([100, 600]) == "mu_asm[100-600]"
