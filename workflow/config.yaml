@@ -178,3 +178,41 @@ ensembles:
     windows: [[0, 600], [0, 100], [100, 600], [300, 600], [0, 300], [100, 200], [200, 300], [300, 400], [400, 500], [500, 600]]
     paper: {mu_asm: {rate0.05: 401, rate0.1: 66, rate0.15: 42}}
     runtime: 120
+  vesicle_relax_20_j001:
+    description: >-
+      As vesicle_relax_20 with a jitter ten times smaller (0.01 nm).
+    template: workflow/templates/vesicle_relax.toml
+    fixed: {count: 60, gap: 0.5, center: "[0.0, 0.0]", jitter: 0.01, steps: 100, numerics: "tolerance = 0.01"}
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+    quantities: [F_kBT_per_nm, S2_local, closest_gap_min, predicted_error_max]
+    free_energy: total
+    runtime: 10
+  vesicle_shear_j001:
+    description: >-
+      The vesicles of vesicle_relax_20_j001 (jitter 0.01 nm) in shear at 0.066
+      1/ns for 160 ns: does the rupture need the 0.1 nm perturbation?
+    template: workflow/templates/vesicle_shear.toml
+    start: vesicle_relax_20_j001
+    fixed: {t_end: 160.0, numerics: "tolerance = 0.01"}
+    vary: {rate: [0.066]}
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+    quantities: [F_kBT_per_nm, S2_local, E, closest_gap_min, predicted_error_max]
+    free_energy: total
+    rupture: true
+    paper: {ruptured: {rate0.066: 1}}
+    runtime: 30
+  vesicle_shear_relax100:
+    description: >-
+      The vesicles of vesicle_relax_100 (relaxed 100 ns instead of 20) in
+      shear at 0.066 1/ns for 160 ns: the relaxation length's effect, paired
+      by seed with vesicle_shear.
+    template: workflow/templates/vesicle_shear.toml
+    start: vesicle_relax_100
+    fixed: {t_end: 160.0, numerics: "tolerance = 0.01"}
+    vary: {rate: [0.066]}
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+    quantities: [F_kBT_per_nm, S2_local, E, closest_gap_min, predicted_error_max]
+    free_energy: total
+    rupture: true
+    paper: {ruptured: {rate0.066: 1}}
+    runtime: 30

@@ -25,6 +25,7 @@ import expand_scene  # noqa: E402
 import fit_window  # noqa: E402
 import include_tables  # noqa: E402
 import rupture  # noqa: E402
+import summary_table  # noqa: E402
 import run_member  # noqa: E402
 
 SPEC = {
@@ -276,3 +277,19 @@ def test_mu_asm_over_a_window_is_the_slope_of_that_window_only():
     assert fit_window.mu_asm(series, -0.1, 2.0, 0, 200) == pytest.approx(0.2 / whole, rel=1e-12)
     assert fit_window.mu_asm(series, 0.1, 1.0, 300, 400) is None  # no rows
     assert fit_window.window_name([100, 600]) == "mu_asm[100-600]"
+
+
+def test_the_summary_table_has_one_line_per_entry_from_the_ensembles_tables(tmp_path):
+    aggregate.write_report("fix", SPEC, fixture_members(), tmp_path)
+    lines = [{"line": "F per particle", "ensemble": "fix", "point": "rate0.05",
+              "quantity": "F_per_particle_kBT_per_nm", "paper": "about 1.7"},
+             {"line": "mu_asm", "ensemble": "fix", "point": "rate0.05", "quantity": "mu_asm"}]
+    text = summary_table.table(lines, tmp_path)
+    mean, _, sem, low, high = EXPECTED["F_per_particle_kBT_per_nm"]
+    assert f"| F per particle | about 1.7 | {mean:.4g} ± {sem:.4g} (3) | {low:.4g} – {high:.4g} | yes | `fix` |" in text
+    mean, _, sem, low, high = EXPECTED["mu_asm"]
+    assert f"| mu_asm | 2 | {mean:.4g} ± {sem:.4g} (3) | {low:.4g} – {high:.4g} | no | `fix` |" in text
+    with pytest.raises(ValueError, match="no point 'rate0.1'"):
+        summary_table.table([{**lines[0], "point": "rate0.1"}], tmp_path)
+    with pytest.raises(ValueError, match="no table"):
+        summary_table.table([{**lines[0], "ensemble": "other"}], tmp_path)

@@ -1,0 +1,57 @@
+"""The summary table of docs/reproduction.md from the ensembles' tables.
+
+`config.yaml`'s `summary` is a list of lines, each `{line, ensemble, point,
+quantity, paper}`: `line` names the result, `paper` gives the paper's
+value in words (its number, when it has one, is the ensemble's own `paper`
+for that quantity). For each line the table gives the paper's value, ours
+from `REPORT/ENSEMBLE.csv` (written by `aggregate.py`) as mean ± standard
+error with `n` and the spread, and whether the paper's number lies in the
+spread. A line whose ensemble, point or quantity is not in the report is
+an error naming it.
+
+The workflow's rule `summary` writes it to `REPORT/summary_table.md`,
+spliced into the document between `<!-- ensemble summary -->` markers.
+"""
+
+import csv
+from pathlib import Path
+
+
+def number(text):
+    return float(text) if text not in ("", None) else None
+
+
+def fmt(v):
+    return "—" if v is None else f"{v:.4g}"
+
+
+def cell_row(line, report):
+    """One line of the table from `REPORT/ENSEMBLE.csv`."""
+    path = Path(report) / f"{line['ensemble']}.csv"
+    if not path.exists():
+        raise ValueError(f"summary line {line['line']!r}: no table {path} (run the workflow first)")
+    with open(path, newline="") as f:
+        rows = [r for r in csv.DictReader(f) if r["point"] == str(line["point"])
+                and r["quantity"] == line["quantity"]]
+    if len(rows) != 1:
+        raise ValueError(f"summary line {line['line']!r}: {path} has no point {line['point']!r} "
+                         f"with quantity {line['quantity']!r}")
+    r = rows[0]
+    mean, sem = number(r["mean"]), number(r["sem"])
+    inside = {"True": "yes", "False": "no"}.get(r["paper_inside"], "—")
+    return {
+        "result": line["line"],
+        "paper": line.get("paper", fmt(number(r["paper"]))),
+        "ours: mean ± s.e. (n)": f"{fmt(mean)} ± {fmt(sem)} ({r['n']})",
+        "spread (min – max)": f"{fmt(number(r['min']))} – {fmt(number(r['max']))}",
+        "paper inside spread": inside,
+        "ensemble": f"`{line['ensemble']}`",
+    }
+
+
+def table(lines, report):
+    cells = [cell_row(line, report) for line in lines]
+    header = list(cells[0])
+    out = ["| " + " | ".join(header) + " |", "|" + " --- |" * len(header)]
+    out += ["| " + " | ".join(c[h] for h in header) + " |" for c in cells]
+    return "\n".join(out) + "\n"
