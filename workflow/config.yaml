@@ -12,6 +12,31 @@ runner: target/release/examples/scene
 runs: out/ensembles
 report: docs/ensembles
 document: docs/reproduction.md
+# The summary table of docs/reproduction.md (rule summary): one line per
+# result, from the ensembles' tables (scripts/summary_table.py).
+summary:
+  - {line: "equilibrium `F` per particle, b = 1, at 100 ns (kBT/nm)", ensemble: relax_60_b1, point: b1.0,
+     quantity: F_per_particle_kBT_per_nm, paper: "about 0.55 (equilibrium)"}
+  - {line: "equilibrium `F` per particle, b = 2, at 100 ns (kBT/nm)", ensemble: relax_60_b2, point: b2.0,
+     quantity: F_per_particle_kBT_per_nm, paper: "about 0.26 (equilibrium)"}
+  - {line: "vesicle baseline `F` after 20 ns of relaxation (kBT/nm)", ensemble: vesicle_relax_20, point: base,
+     quantity: F_kBT_per_nm, paper: "about 30"}
+  - {line: "vesicle in shear 0.05 1/ns: fraction ruptured by 160 ns", ensemble: vesicle_shear, point: rate0.05,
+     quantity: ruptured, paper: "0 (intact)"}
+  - {line: "vesicle in shear 0.058 1/ns: fraction ruptured", ensemble: vesicle_shear, point: rate0.058,
+     quantity: ruptured, paper: "— (not run; critical rate in 0.05–0.066)"}
+  - {line: "vesicle in shear 0.066 1/ns: fraction ruptured", ensemble: vesicle_shear, point: rate0.066,
+     quantity: ruptured, paper: "1 (ruptures)"}
+  - {line: "vesicle in shear 0.075 1/ns: fraction ruptured", ensemble: vesicle_shear, point: rate0.075,
+     quantity: ruptured, paper: "1 (ruptures)"}
+  - {line: "vesicle in shear 0.066 1/ns: `F` at 160 ns (kBT/nm)", ensemble: vesicle_shear, point: rate0.066,
+     quantity: F_kBT_per_nm, paper: "about 32 after the rupture"}
+  - {line: "vesicle in shear 0.066 1/ns: `S2~` at 160 ns", ensemble: vesicle_shear, point: rate0.066,
+     quantity: S2_local, paper: "about 0.7 after the rupture (0.9 at peaks)"}
+  - {line: "exact ring (no jitter) in shear 0.066 1/ns: ruptured", ensemble: vesicle_shear_ring, point: rate0.066,
+     quantity: ruptured, paper: "1 (ruptures)"}
+  - {line: "vesicle in Taylor–Green 0.2 nm/ns: fraction ruptured by 200 ns", ensemble: vesicle_tg,
+     point: amplitude0.2, quantity: ruptured, paper: "1 (disintegrates)"}
 ensembles:
   relax_60_b1:
     description: >-
@@ -58,19 +83,6 @@ ensembles:
     free_energy: total
     paper: {F_kBT_per_nm: 30.0}
     runtime: 10
-  vesicle_relax_100:
-    description: >-
-      As vesicle_relax_20, relaxed for 500 steps (100 ns, as the single
-      Taylor-Green runs' start and scenes/vesicle_relax.toml).
-    template: workflow/templates/vesicle_relax.toml
-    fixed: {count: 60, gap: 0.5, center: "[0.0, 0.0]", jitter: 0.1, steps: 500, numerics: "tolerance = 0.01"}
-    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
-    quantities: [F_kBT_per_nm, S2_local, closest_gap_min, predicted_error_max]
-    series: [F, S2_local]
-    times: [0, 20, 100]
-    free_energy: total
-    paper: {F_kBT_per_nm: 30.0}
-    runtime: 20
   vesicle_shear:
     description: >-
       Each member of vesicle_relax_20 (the same seed) in shear at 0.05, 0.058,
@@ -86,16 +98,22 @@ ensembles:
     times: [20, 100]
     free_energy: total
     rupture: true
-    paper: {ruptured: {rate0.05: 0, rate0.066: 1, rate0.075: 1}}
+    # the paper (Figure Ves_shear): intact at 0.05 (S2~ about 1), ruptured at
+    # 0.066 and 0.075, F from 30 to about 32 kBT/nm, S2~ about 0.7 after
+    paper:
+      ruptured: {rate0.05: 0, rate0.066: 1, rate0.075: 1}
+      F_kBT_per_nm: {rate0.05: 30.0, rate0.066: 32.0, rate0.075: 32.0}
+      S2_local: {rate0.05: 1.0, rate0.066: 0.7, rate0.075: 0.7}
     runtime: 30
   vesicle_tg:
     description: >-
-      Each member of vesicle_relax_100 (the same seed) in Taylor-Green flow
+      Each member of vesicle_relax_20 (the same seed) in Taylor-Green flow
       (l = 2 nm) at V0 = 0.2 nm/ns, centred on a vortex as
       scenes/vesicle_tg_0.2.toml, for 200 ns (the paper's pictures are at
-      0.2 us; the single runs ran 600 ns), the accuracy knob at 1e-2.
+      0.2 us), the accuracy knob at 1e-2. The single runs started from a
+      100 ns relaxation and ran 600 ns; this machine's time allowed neither.
     template: workflow/templates/vesicle_tg.toml
-    start: vesicle_relax_100
+    start: vesicle_relax_20
     fixed: {t_end: 200.0, length: 2.0, recenter: "true", numerics: "tolerance = 0.01"}
     vary: {amplitude: [0.2]}
     seeds: [1, 2, 3, 4, 5, 6, 7, 8]
@@ -152,67 +170,17 @@ ensembles:
     free_energy: total
     rupture: true
     runtime: 30
-  relax_60_b2_400:
+  vesicle_shear_tol1e3:
     description: >-
-      scenes/relax_60_b2.toml at full length (2000 steps, 400 ns), seed 1:
-      the start of the multilamellar shear runs (section 4).
-    template: workflow/templates/relax_box.toml
-    fixed: {count: 60, width: 30.0, steps: 2000}
-    vary: {b: [2.0]}
+      Member 1 of vesicle_shear at 0.058 1/ns again with the accuracy knob at
+      1e-3 (design gap 0.3 nm, below the closest gap the shear reaches): is
+      its rupture resolved?
+    template: workflow/templates/vesicle_shear.toml
+    start: vesicle_relax_20
+    fixed: {t_end: 160.0, numerics: "tolerance = 0.001\ndesign_gap = 0.3"}
+    vary: {rate: [0.058]}
     seeds: [1]
-    quantities: [F_per_particle_kBT_per_nm, S2_local, closest_gap_min]
-    paper: {F_per_particle_kBT_per_nm: 0.26}
+    quantities: [F_kBT_per_nm, S2_local, E, closest_gap_min, predicted_error_max]
+    free_energy: total
+    rupture: true
     runtime: 60
-  multilamellar_shear:
-    description: >-
-      The relaxed multilamellar structure of relax_60_b2_400 in shear at the
-      rates of Table I for 600 ns, as scenes/multilamellar_shear_*.toml (seed
-      1: those very runs); mu_asm with the strain's slope fitted over windows
-      of the run.
-    template: workflow/templates/shear_checkpoint.toml
-    start: relax_60_b2_400
-    fixed: {t_end: 600.0}
-    vary: {rate: [0.05, 0.1, 0.15]}
-    seeds: [1]
-    quantities: [mu_asm, F_per_particle_kBT_per_nm, S2_local, E, area_fraction]
-    windows: [[0, 600], [0, 100], [100, 600], [300, 600], [0, 300], [100, 200], [200, 300], [300, 400], [400, 500], [500, 600]]
-    paper: {mu_asm: {rate0.05: 401, rate0.1: 66, rate0.15: 42}}
-    runtime: 120
-  vesicle_relax_20_j001:
-    description: >-
-      As vesicle_relax_20 with a jitter ten times smaller (0.01 nm).
-    template: workflow/templates/vesicle_relax.toml
-    fixed: {count: 60, gap: 0.5, center: "[0.0, 0.0]", jitter: 0.01, steps: 100, numerics: "tolerance = 0.01"}
-    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
-    quantities: [F_kBT_per_nm, S2_local, closest_gap_min, predicted_error_max]
-    free_energy: total
-    runtime: 10
-  vesicle_shear_j001:
-    description: >-
-      The vesicles of vesicle_relax_20_j001 (jitter 0.01 nm) in shear at 0.066
-      1/ns for 160 ns: does the rupture need the 0.1 nm perturbation?
-    template: workflow/templates/vesicle_shear.toml
-    start: vesicle_relax_20_j001
-    fixed: {t_end: 160.0, numerics: "tolerance = 0.01"}
-    vary: {rate: [0.066]}
-    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
-    quantities: [F_kBT_per_nm, S2_local, E, closest_gap_min, predicted_error_max]
-    free_energy: total
-    rupture: true
-    paper: {ruptured: {rate0.066: 1}}
-    runtime: 30
-  vesicle_shear_relax100:
-    description: >-
-      The vesicles of vesicle_relax_100 (relaxed 100 ns instead of 20) in
-      shear at 0.066 1/ns for 160 ns: the relaxation length's effect, paired
-      by seed with vesicle_shear.
-    template: workflow/templates/vesicle_shear.toml
-    start: vesicle_relax_100
-    fixed: {t_end: 160.0, numerics: "tolerance = 0.01"}
-    vary: {rate: [0.066]}
-    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
-    quantities: [F_kBT_per_nm, S2_local, E, closest_gap_min, predicted_error_max]
-    free_energy: total
-    rupture: true
-    paper: {ruptured: {rate0.066: 1}}
-    runtime: 30

@@ -1,0 +1,88 @@
+# Ensembles defined and NOT run here (this machine's CPU time, shared by
+# five engineers, did not reach them; docs/reproduction.md says what each
+# would test). Run them with
+#
+#   nice -n 19 snakemake --cores 2 --configfile workflow/more.yaml
+#
+# (their tables and plots go to docs/ensembles/ like the others'; this file's
+# ensembles replace config.yaml's, so nothing is spliced into
+# docs/reproduction.md until they are moved to config.yaml). Keys as in
+# config.yaml.
+ensembles:
+  vesicle_relax_100:
+    description: >-
+      As vesicle_relax_20, relaxed for 500 steps (100 ns, as the single
+      Taylor-Green runs' start and scenes/vesicle_relax.toml).
+    template: workflow/templates/vesicle_relax.toml
+    fixed: {count: 60, gap: 0.5, center: "[0.0, 0.0]", jitter: 0.1, steps: 500, numerics: "tolerance = 0.01"}
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+    quantities: [F_kBT_per_nm, S2_local, closest_gap_min, predicted_error_max]
+    series: [F, S2_local]
+    times: [0, 20, 100]
+    free_energy: total
+    paper: {F_kBT_per_nm: 30.0}
+    runtime: 20
+  relax_60_b2_400:
+    description: >-
+      scenes/relax_60_b2.toml at full length (2000 steps, 400 ns), seed 1:
+      the start of the multilamellar shear runs (section 4).
+    template: workflow/templates/relax_box.toml
+    fixed: {count: 60, width: 30.0, steps: 2000}
+    vary: {b: [2.0]}
+    seeds: [1]
+    quantities: [F_per_particle_kBT_per_nm, S2_local, closest_gap_min]
+    paper: {F_per_particle_kBT_per_nm: 0.26}
+    runtime: 60
+  multilamellar_shear:
+    description: >-
+      The relaxed multilamellar structure of relax_60_b2_400 in shear at the
+      rates of Table I for 600 ns, as scenes/multilamellar_shear_*.toml (seed
+      1: those very runs); mu_asm with the strain's slope fitted over windows
+      of the run.
+    template: workflow/templates/shear_checkpoint.toml
+    start: relax_60_b2_400
+    fixed: {t_end: 600.0}
+    vary: {rate: [0.05, 0.1, 0.15]}
+    seeds: [1]
+    quantities: [mu_asm, F_per_particle_kBT_per_nm, S2_local, E, area_fraction]
+    windows: [[0, 600], [0, 100], [100, 600], [300, 600], [0, 300], [100, 200], [200, 300], [300, 400], [400, 500], [500, 600]]
+    paper: {mu_asm: {rate0.05: 401, rate0.1: 66, rate0.15: 42}}
+    runtime: 120
+  vesicle_relax_20_j001:
+    description: >-
+      As vesicle_relax_20 with a jitter ten times smaller (0.01 nm).
+    template: workflow/templates/vesicle_relax.toml
+    fixed: {count: 60, gap: 0.5, center: "[0.0, 0.0]", jitter: 0.01, steps: 100, numerics: "tolerance = 0.01"}
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+    quantities: [F_kBT_per_nm, S2_local, closest_gap_min, predicted_error_max]
+    free_energy: total
+    runtime: 10
+  vesicle_shear_j001:
+    description: >-
+      The vesicles of vesicle_relax_20_j001 (jitter 0.01 nm) in shear at 0.066
+      1/ns for 160 ns: does the rupture need the 0.1 nm perturbation?
+    template: workflow/templates/vesicle_shear.toml
+    start: vesicle_relax_20_j001
+    fixed: {t_end: 160.0, numerics: "tolerance = 0.01"}
+    vary: {rate: [0.066]}
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+    quantities: [F_kBT_per_nm, S2_local, E, closest_gap_min, predicted_error_max]
+    free_energy: total
+    rupture: true
+    paper: {ruptured: {rate0.066: 1}}
+    runtime: 30
+  vesicle_shear_relax100:
+    description: >-
+      The vesicles of vesicle_relax_100 (relaxed 100 ns instead of 20) in
+      shear at 0.066 1/ns for 160 ns: the relaxation length's effect, paired
+      by seed with vesicle_shear.
+    template: workflow/templates/vesicle_shear.toml
+    start: vesicle_relax_100
+    fixed: {t_end: 160.0, numerics: "tolerance = 0.01"}
+    vary: {rate: [0.066]}
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+    quantities: [F_kBT_per_nm, S2_local, E, closest_gap_min, predicted_error_max]
+    free_energy: total
+    rupture: true
+    paper: {ruptured: {rate0.066: 1}}
+    runtime: 30
