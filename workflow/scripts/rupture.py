@@ -11,10 +11,10 @@ largest surface gap between angular neighbours (cyclically),
 leaflets' largest holes: both leaflets open, as a cut through the bilayer
 opens them. A vesicle ruptures at the first output step whose pore exceeds
 `WIDTH` = 2.5 nm, one particle diameter (`2c`, c = 1.25 nm): a hole a
-particle fits through, water reaching the tails. An intact vesicle
-stretched in shear keeps its neighbours within about 1 nm
-(docs/reproduction.md, section 3); the ring broken into pieces opens holes
-of several nanometres.
+particle fits through, water reaching the tails. The vesicles that stay
+intact in the ensembles keep their pore at about 2 nm or less while the
+flow stretches them; a ring broken into pieces opens it to tens of
+nanometres (`pore_max`, docs/ensembles/vesicle_shear.md).
 """
 
 import csv
@@ -54,23 +54,24 @@ def read_state(path):
 
 
 def rupture(run_dir, width=WIDTH):
-    """`{pore_max, ruptured, t_rupture}` of a run: the largest pore over its
-    output steps, 1 when it exceeded `width` (0 otherwise), and the time of
-    the first step at which it did (None when intact). The time of a step
-    is read off `series.csv`."""
+    """`{pore_max, pore_end, ruptured, t_rupture}` of a run: the largest pore
+    over its output steps and the pore at the last one (a pore may close
+    again), 1 when it exceeded `width` (0 otherwise), and the time of the
+    first step at which it did (None when intact). The time of a step is
+    read off `series.csv`."""
     run_dir = Path(run_dir)
     with open(run_dir / "series.csv", newline="") as f:
         times = {int(r["step"]): float(r["t"]) for r in csv.DictReader(f)}
     files = sorted((run_dir / "particles").glob("step_*.csv"))
     if not files:
         raise ValueError(f"{run_dir}: no particle states (particles/step_*.csv)")
-    largest, first = 0.0, None
+    largest, first, p = 0.0, None, None
     for path in files:
         p = pore(*read_state(path))
         largest = max(largest, p)
         if first is None and p > width:
             first = times[int(path.stem.split("_")[1])]
-    return {"pore_max": largest, "ruptured": int(first is not None), "t_rupture": first}
+    return {"pore_max": largest, "pore_end": p, "ruptured": int(first is not None), "t_rupture": first}
 
 
 def brackets(member_rows, key):

@@ -254,7 +254,8 @@ def test_rupture_of_a_run_and_each_seeds_bracket(tmp_path):
         (run / "particles" / f"step_{step:07d}.csv").write_text("\n".join(rows) + "\n")
     got = rupture.rupture(run)
     assert got["ruptured"] == 1 and got["t_rupture"] == 2.0 and got["pore_max"] > rupture.WIDTH
-    assert rupture.rupture(run, width=1e3) == {"pore_max": got["pore_max"], "ruptured": 0, "t_rupture": None}
+    assert got["pore_end"] == rupture.pore(*ring(30, 12.0))  # closed again at the last step
+    assert rupture.rupture(run, width=1e3) == {**got, "ruptured": 0, "t_rupture": None}
     rows = [{"seed": 1, "rate": 0.05, "ruptured": 0}, {"seed": 1, "rate": 0.066, "ruptured": 1},
             {"seed": 1, "rate": 0.075, "ruptured": 1}, {"seed": 2, "rate": 0.05, "ruptured": 0},
             {"seed": 2, "rate": 0.066, "ruptured": 0}, {"seed": 3, "rate": 0.05, "ruptured": 1},
