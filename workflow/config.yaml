@@ -132,6 +132,7 @@ ensembles:
     fixed: {count: 60, gap: 0.5, center: "[0.0, 0.0]", jitter: 0.0, steps: 100, numerics: "tolerance = 0.01"}
     seeds: [1]
     quantities: [F_kBT_per_nm, S2_local, closest_gap_min, predicted_error_max]
+    series: [F, S2_local]
     free_energy: total
     runtime: 10
   vesicle_relax_20_ring_n16:
@@ -142,6 +143,7 @@ ensembles:
     fixed: {count: 60, gap: 0.5, center: "[0.0, 0.0]", jitter: 0.0, steps: 100, numerics: "points = 16"}
     seeds: [1]
     quantities: [F_kBT_per_nm, S2_local, closest_gap_min, predicted_error_max]
+    series: [F, S2_local]
     free_energy: total
     runtime: 10
   vesicle_shear_ring:
@@ -154,6 +156,7 @@ ensembles:
     vary: {rate: [0.066]}
     seeds: [1]
     quantities: [F_kBT_per_nm, S2_local, E, closest_gap_min, predicted_error_max]
+    series: [F, S2_local]
     free_energy: total
     rupture: true
     runtime: 30
@@ -167,6 +170,7 @@ ensembles:
     vary: {rate: [0.066]}
     seeds: [1]
     quantities: [F_kBT_per_nm, S2_local, E, closest_gap_min, predicted_error_max]
+    series: [F, S2_local]
     free_energy: total
     rupture: true
     runtime: 30
@@ -181,6 +185,7 @@ ensembles:
     vary: {rate: [0.058]}
     seeds: [1]
     quantities: [F_kBT_per_nm, S2_local, E, closest_gap_min, predicted_error_max]
+    series: [F, S2_local]
     free_energy: total
     rupture: true
     runtime: 60

@@ -31,6 +31,7 @@ ensembles:
     vary: {b: [2.0]}
     seeds: [1]
     quantities: [F_per_particle_kBT_per_nm, S2_local, closest_gap_min]
+    series: [F, S2_local]
     paper: {F_per_particle_kBT_per_nm: 0.26}
     runtime: 60
   multilamellar_shear:
@@ -45,6 +46,7 @@ ensembles:
     vary: {rate: [0.05, 0.1, 0.15]}
     seeds: [1]
     quantities: [mu_asm, F_per_particle_kBT_per_nm, S2_local, E, area_fraction]
+    series: [F, S2_local, E]
     windows: [[0, 600], [0, 100], [100, 600], [300, 600], [0, 300], [100, 200], [200, 300], [300, 400], [400, 500], [500, 600]]
     paper: {mu_asm: {rate0.05: 401, rate0.1: 66, rate0.15: 42}}
     runtime: 120
@@ -55,6 +57,7 @@ ensembles:
     fixed: {count: 60, gap: 0.5, center: "[0.0, 0.0]", jitter: 0.01, steps: 100, numerics: "tolerance = 0.01"}
     seeds: [1, 2, 3, 4, 5, 6, 7, 8]
     quantities: [F_kBT_per_nm, S2_local, closest_gap_min, predicted_error_max]
+    series: [F, S2_local]
     free_energy: total
     runtime: 10
   vesicle_shear_j001:
@@ -67,6 +70,7 @@ ensembles:
     vary: {rate: [0.066]}
     seeds: [1, 2, 3, 4, 5, 6, 7, 8]
     quantities: [F_kBT_per_nm, S2_local, E, closest_gap_min, predicted_error_max]
+    series: [F, S2_local]
     free_energy: total
     rupture: true
     paper: {ruptured: {rate0.066: 1}}
@@ -82,6 +86,7 @@ ensembles:
     vary: {rate: [0.066]}
     seeds: [1, 2, 3, 4, 5, 6, 7, 8]
     quantities: [F_kBT_per_nm, S2_local, E, closest_gap_min, predicted_error_max]
+    series: [F, S2_local]
     free_energy: total
     rupture: true
     paper: {ruptured: {rate0.066: 1}}

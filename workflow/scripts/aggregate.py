@@ -277,6 +277,8 @@ def plot_series(path, name, spec, series):
     """Each series column against `t` per point: members (thin), the mean
     and its standard error (band), the paper's value (dashed)."""
     columns = spec.get("series", [])
+    if not columns:
+        raise ValueError(f"{name}: series: name at least one series.csv column to plot")
     paper = spec.get("paper") or {}
     fig, axes = plt.subplots(1, len(columns), figsize=(4.6 * len(columns), 3.4), squeeze=False)
     for ax, column in zip(axes[0], columns):
