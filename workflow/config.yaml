@@ -159,6 +159,7 @@ ensembles:
     series: [F, S2_local]
     free_energy: total
     rupture: true
+    paper: {ruptured: {rate0.066: 1}}
     runtime: 30
   vesicle_shear_ring_n16:
     description: >-
