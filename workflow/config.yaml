@@ -116,7 +116,7 @@ ensembles:
     start: vesicle_relax_20
     fixed: {t_end: 200.0, length: 2.0, recenter: "true", numerics: "tolerance = 0.01"}
     vary: {amplitude: [0.2]}
-    seeds: [1, 2, 3, 4]  # 4 members: this machine's time allowed no more
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
     quantities: [F_kBT_per_nm, S2_local, E, closest_gap_min, predicted_error_max]
     series: [F, S2_local]
     times: [100, 200]
