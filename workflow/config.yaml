@@ -12,6 +12,31 @@ runner: target/release/examples/scene
 runs: out/ensembles
 report: docs/ensembles
 document: docs/reproduction.md
+# The summary table of docs/reproduction.md (rule summary): one line per
+# result, from the ensembles' tables (scripts/summary_table.py).
+summary:
+  - {line: "equilibrium `F` per particle, b = 1, at 100 ns (kBT/nm)", ensemble: relax_60_b1, point: b1.0,
+     quantity: F_per_particle_kBT_per_nm, paper: "about 0.55 (equilibrium)"}
+  - {line: "equilibrium `F` per particle, b = 2, at 100 ns (kBT/nm)", ensemble: relax_60_b2, point: b2.0,
+     quantity: F_per_particle_kBT_per_nm, paper: "about 0.26 (equilibrium)"}
+  - {line: "vesicle baseline `F` after 20 ns of relaxation (kBT/nm)", ensemble: vesicle_relax_20, point: base,
+     quantity: F_kBT_per_nm, paper: "about 30"}
+  - {line: "vesicle in shear 0.05 1/ns: fraction ruptured by 160 ns", ensemble: vesicle_shear, point: rate0.05,
+     quantity: ruptured, paper: "0 (intact)"}
+  - {line: "vesicle in shear 0.058 1/ns: fraction ruptured", ensemble: vesicle_shear, point: rate0.058,
+     quantity: ruptured, paper: "— (not run; critical rate in 0.05–0.066)"}
+  - {line: "vesicle in shear 0.066 1/ns: fraction ruptured", ensemble: vesicle_shear, point: rate0.066,
+     quantity: ruptured, paper: "1 (ruptures)"}
+  - {line: "vesicle in shear 0.075 1/ns: fraction ruptured", ensemble: vesicle_shear, point: rate0.075,
+     quantity: ruptured, paper: "1 (ruptures)"}
+  - {line: "vesicle in shear 0.066 1/ns: `F` at 160 ns (kBT/nm)", ensemble: vesicle_shear, point: rate0.066,
+     quantity: F_kBT_per_nm, paper: "about 32 after the rupture"}
+  - {line: "vesicle in shear 0.066 1/ns: `S2~` at 160 ns", ensemble: vesicle_shear, point: rate0.066,
+     quantity: S2_local, paper: "about 0.7 after the rupture (0.9 at peaks)"}
+  - {line: "exact ring (no jitter) in shear 0.066 1/ns: ruptured", ensemble: vesicle_shear_ring, point: rate0.066,
+     quantity: ruptured, paper: "1 (ruptures)"}
+  - {line: "vesicle in Taylor–Green 0.2 nm/ns: fraction ruptured by 200 ns", ensemble: vesicle_tg,
+     point: amplitude0.2, quantity: ruptured, paper: "1 (disintegrates)"}
 ensembles:
   relax_60_b1:
     description: >-
@@ -43,3 +68,125 @@ ensembles:
     paper: {F_per_particle_kBT_per_nm: 0.26}
     single_seed: 1
     runtime: 30
+  vesicle_relax_20:
+    description: >-
+      The vesicle of scenes/vesicle_relax.toml (60 particles, gap 0.5 nm),
+      its particles perturbed by a seeded jitter of 0.1 nm (seeds 1-8),
+      relaxed for 100 steps (20 ns, as the single shear runs' start), with the
+      accuracy knob at 1e-2 (N = 16, a looser GMRES tolerance).
+    template: workflow/templates/vesicle_relax.toml
+    fixed: {count: 60, gap: 0.5, center: "[0.0, 0.0]", jitter: 0.1, steps: 100, numerics: "tolerance = 0.01"}
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+    quantities: [F_kBT_per_nm, S2_local, closest_gap_min, predicted_error_max]
+    series: [F, S2_local]
+    times: [0, 20]
+    free_energy: total
+    paper: {F_kBT_per_nm: 30.0}
+    runtime: 10
+  vesicle_shear:
+    description: >-
+      Each member of vesicle_relax_20 (the same seed) in shear at 0.05, 0.058,
+      0.066 and 0.075 1/ns for 160 ns (scenes/vesicle_shear_*.toml), the
+      accuracy knob at 1e-2.
+    template: workflow/templates/vesicle_shear.toml
+    start: vesicle_relax_20
+    fixed: {t_end: 160.0, numerics: "tolerance = 0.01"}
+    vary: {rate: [0.05, 0.058, 0.066, 0.075]}
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+    quantities: [F_kBT_per_nm, S2_local, E, closest_gap_min, predicted_error_max]
+    series: [F, S2_local]
+    times: [20, 100]
+    free_energy: total
+    rupture: true
+    # the paper (Figure Ves_shear): intact at 0.05 (S2~ about 1), ruptured at
+    # 0.066 and 0.075, F from 30 to about 32 kBT/nm, S2~ about 0.7 after
+    paper:
+      ruptured: {rate0.05: 0, rate0.066: 1, rate0.075: 1}
+      F_kBT_per_nm: {rate0.05: 30.0, rate0.066: 32.0, rate0.075: 32.0}
+      S2_local: {rate0.05: 1.0, rate0.066: 0.7, rate0.075: 0.7}
+    runtime: 30
+  vesicle_tg:
+    description: >-
+      Each member of vesicle_relax_20 (the same seed) in Taylor-Green flow
+      (l = 2 nm) at V0 = 0.2 nm/ns, centred on a vortex as
+      scenes/vesicle_tg_0.2.toml, for 200 ns (the paper's pictures are at
+      0.2 us), the accuracy knob at 1e-2. The single runs started from a
+      100 ns relaxation and ran 600 ns; this machine's time allowed neither.
+    template: workflow/templates/vesicle_tg.toml
+    start: vesicle_relax_20
+    fixed: {t_end: 200.0, length: 2.0, recenter: "true", numerics: "tolerance = 0.01"}
+    vary: {amplitude: [0.2]}
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+    quantities: [F_kBT_per_nm, S2_local, E, closest_gap_min, predicted_error_max]
+    series: [F, S2_local]
+    times: [100, 200]
+    free_energy: total
+    rupture: true
+    paper: {ruptured: {amplitude0.2: 1}}
+    runtime: 40
+  vesicle_relax_20_ring:
+    description: >-
+      The exact ring (jitter 0) relaxed for 20 ns with the accuracy knob at
+      1e-2: the numerics of vesicle_relax_20 without its perturbation.
+    template: workflow/templates/vesicle_relax.toml
+    fixed: {count: 60, gap: 0.5, center: "[0.0, 0.0]", jitter: 0.0, steps: 100, numerics: "tolerance = 0.01"}
+    seeds: [1]
+    quantities: [F_kBT_per_nm, S2_local, closest_gap_min, predicted_error_max]
+    series: [F, S2_local]
+    free_energy: total
+    runtime: 10
+  vesicle_relax_20_ring_n16:
+    description: >-
+      The exact ring relaxed for 20 ns at the paper's N = 16 and GMRES 1e-13:
+      the start of the single shear runs (scenes/vesicle_relax.toml --steps 100).
+    template: workflow/templates/vesicle_relax.toml
+    fixed: {count: 60, gap: 0.5, center: "[0.0, 0.0]", jitter: 0.0, steps: 100, numerics: "points = 16"}
+    seeds: [1]
+    quantities: [F_kBT_per_nm, S2_local, closest_gap_min, predicted_error_max]
+    series: [F, S2_local]
+    free_energy: total
+    runtime: 10
+  vesicle_shear_ring:
+    description: >-
+      The exact ring of vesicle_relax_20_ring in shear at 0.066 1/ns for 160 ns,
+      the accuracy knob at 1e-2: vesicle_shear without the perturbation.
+    template: workflow/templates/vesicle_shear.toml
+    start: vesicle_relax_20_ring
+    fixed: {t_end: 160.0, numerics: "tolerance = 0.01"}
+    vary: {rate: [0.066]}
+    seeds: [1]
+    quantities: [F_kBT_per_nm, S2_local, E, closest_gap_min, predicted_error_max]
+    series: [F, S2_local]
+    free_energy: total
+    rupture: true
+    paper: {ruptured: {rate0.066: 1}}
+    runtime: 30
+  vesicle_shear_ring_n16:
+    description: >-
+      The exact ring of vesicle_relax_20_ring_n16 in shear at 0.066 1/ns for
+      160 ns at N = 16 and GMRES 1e-13: scenes/vesicle_shear_0.066.toml.
+    template: workflow/templates/vesicle_shear.toml
+    start: vesicle_relax_20_ring_n16
+    fixed: {t_end: 160.0, numerics: "points = 16"}
+    vary: {rate: [0.066]}
+    seeds: [1]
+    quantities: [F_kBT_per_nm, S2_local, E, closest_gap_min, predicted_error_max]
+    series: [F, S2_local]
+    free_energy: total
+    rupture: true
+    runtime: 30
+  vesicle_shear_tol1e3:
+    description: >-
+      Member 1 of vesicle_shear at 0.058 1/ns again with the accuracy knob at
+      1e-3 (design gap 0.3 nm, below the closest gap the shear reaches): is
+      its rupture resolved?
+    template: workflow/templates/vesicle_shear.toml
+    start: vesicle_relax_20
+    fixed: {t_end: 160.0, numerics: "tolerance = 0.001\ndesign_gap = 0.3"}
+    vary: {rate: [0.058]}
+    seeds: [1]
+    quantities: [F_kBT_per_nm, S2_local, E, closest_gap_min, predicted_error_max]
+    series: [F, S2_local]
+    free_energy: total
+    rupture: true
+    runtime: 60
