@@ -43,6 +43,15 @@ pub enum Error {
     /// Memory for a buffer could not be reserved: `bytes` of it (`None`: its
     /// size overflows the address space). Nothing was made.
     OutOfMemory { bytes: Option<usize> },
+    /// A tree's `what` (its disks, or the pairs of its far or near lists)
+    /// needs `needed` entries where `reserved` were reserved at its creation:
+    /// the configuration is too large or too crowded for it. The tree is left
+    /// empty.
+    TreeStorage {
+        what: &'static str,
+        needed: usize,
+        reserved: usize,
+    },
 }
 
 impl fmt::Display for Error {
@@ -87,6 +96,14 @@ impl fmt::Display for Error {
             Error::OutOfMemory { bytes: None } => write!(
                 f,
                 "out of memory: the problem's size overflows the address space"
+            ),
+            Error::TreeStorage {
+                what,
+                needed,
+                reserved,
+            } => write!(
+                f,
+                "the tree's {what} need {needed} entries but {reserved} were reserved at its creation"
             ),
         }
     }

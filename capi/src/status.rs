@@ -124,7 +124,7 @@ pub(crate) fn status_of(e: &Error) -> janus_status {
         Error::Overlap { .. } | Error::StepTooLarge { .. } => janus_status::Overlap,
         Error::NoConvergence { .. } => janus_status::NoConvergence,
         Error::WorkspaceTooSmall { .. } => janus_status::BufferTooSmall,
-        Error::OutOfMemory { .. } => janus_status::OutOfMemory,
+        Error::OutOfMemory { .. } | Error::TreeStorage { .. } => janus_status::OutOfMemory,
     }
 }
 
