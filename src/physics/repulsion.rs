@@ -10,9 +10,12 @@
 //! torque. `P` is continuous with `P(1) = 0` and `P'(1) = 0`, so the force is
 //! continuous at the cut-off.
 
+use core::cmp::Ordering;
 use core::f64::consts::FRAC_PI_2;
+use core::ops::ControlFlow;
 
 use crate::check::{length, positive};
+use crate::numerics::geometry::cells::Cells;
 use crate::numerics::geometry::Disks;
 use crate::Error;
 
@@ -38,6 +41,7 @@ pub fn profile_derivative(s: f64) -> f64 {
 /// repulsion energy. `modulus` is `M` (`>= 0`), `distance` is `rho0` (`> 0`).
 /// The disks must not overlap (see [`Disks::validate`]). Errors (nothing
 /// written): output lengths other than the number of disks, bad parameters.
+/// `O(Nb^2)`: [`repulsion_in`] is the same in `O(Nb)`.
 pub fn repulsion(
     disks: &Disks,
     modulus: f64,
@@ -45,26 +49,16 @@ pub fn repulsion(
     fx: &mut [f64],
     fy: &mut [f64],
 ) -> Result<f64, Error> {
-    positive("repulsion distance", distance)?;
-    if !(modulus.is_finite() && modulus >= 0.0) {
-        return Err(Error::InvalidParameter {
-            what: "repulsion modulus must be finite and >= 0",
-        });
-    }
-    length(disks.len(), fx.len())?;
-    length(disks.len(), fy.len())?;
+    check(disks, modulus, distance, fx, fy)?;
     fx.fill(0.0);
     fy.fill(0.0);
     let mut energy = 0.0;
     for i in 0..disks.len() {
         for j in i + 1..disks.len() {
-            let s = disks.gap(i, j) / distance;
-            if s >= 1.0 {
+            let Some((e, scale)) = pair(disks, modulus, distance, i, j) else {
                 continue;
-            }
-            energy += modulus * profile(s);
-            let d = disks.distance(i, j);
-            let scale = -modulus / distance * profile_derivative(s) / d;
+            };
+            energy += e;
             let (dx, dy) = (disks.x[i] - disks.x[j], disks.y[i] - disks.y[j]);
             fx[i] += scale * dx;
             fy[i] += scale * dy;
@@ -73,6 +67,74 @@ pub fn repulsion(
         }
     }
     Ok(energy)
+}
+
+/// [`repulsion`] through `cells` (room for the disks): only the pairs closer
+/// than `2 max c + rho0` can repel, and those are visited per particle in
+/// increasing partner index, each pair's terms computed as in
+/// [`repulsion`] (`i < j`), so every force and the energy are the same bit
+/// for bit (particle `k` gets its partners' terms in that order there too).
+/// `O(Nb)`. Errors: those of [`repulsion`] and of [`Cells::build`].
+pub fn repulsion_in(
+    disks: &Disks,
+    modulus: f64,
+    distance: f64,
+    (fx, fy): (&mut [f64], &mut [f64]),
+    cells: &mut Cells,
+) -> Result<f64, Error> {
+    check(disks, modulus, distance, fx, fy)?;
+    cells.build(disks.x, disks.y, 2.0 * disks.largest_radius() + distance)?;
+    fx.fill(0.0);
+    fy.fill(0.0);
+    let mut energy = 0.0;
+    for k in 0..disks.len() {
+        let _ = cells.around([disks.x[k], disks.y[k]], |j| -> ControlFlow<()> {
+            let (i, j, sign) = match j.cmp(&k) {
+                Ordering::Equal => return ControlFlow::Continue(()),
+                Ordering::Less => (j, k, -1.0),
+                Ordering::Greater => (k, j, 1.0),
+            };
+            if let Some((e, scale)) = pair(disks, modulus, distance, i, j) {
+                let (dx, dy) = (disks.x[i] - disks.x[j], disks.y[i] - disks.y[j]);
+                if sign > 0.0 {
+                    energy += e;
+                    fx[k] += scale * dx;
+                    fy[k] += scale * dy;
+                } else {
+                    fx[k] -= scale * dx;
+                    fy[k] -= scale * dy;
+                }
+            }
+            ControlFlow::Continue(())
+        });
+    }
+    Ok(energy)
+}
+
+/// The parameters and lengths checked.
+fn check(disks: &Disks, modulus: f64, distance: f64, fx: &[f64], fy: &[f64]) -> Result<(), Error> {
+    positive("repulsion distance", distance)?;
+    if !(modulus.is_finite() && modulus >= 0.0) {
+        return Err(Error::InvalidParameter {
+            what: "repulsion modulus must be finite and >= 0",
+        });
+    }
+    length(disks.len(), fx.len())?;
+    length(disks.len(), fy.len())
+}
+
+/// The energy `M P(s_ij)` and force scale `-(M / rho0) P'(s_ij) / |a_i - a_j|`
+/// of the pair `i < j`; `None` beyond the cut-off (`s_ij >= 1`).
+fn pair(disks: &Disks, modulus: f64, distance: f64, i: usize, j: usize) -> Option<(f64, f64)> {
+    let s = disks.gap(i, j) / distance;
+    if s >= 1.0 {
+        return None;
+    }
+    let d = disks.distance(i, j);
+    Some((
+        modulus * profile(s),
+        -modulus / distance * profile_derivative(s) / d,
+    ))
 }
 
 #[cfg(test)]

@@ -25,7 +25,10 @@
 //! cluster): the rule asks GMRES for `1e-4` of the requested accuracy. The
 //! force stage's series are cut at `1e-2` of it (they cost little either way).
 
+use core::ops::ControlFlow;
+
 use crate::check::positive;
+use crate::numerics::geometry::cells::Cells;
 use crate::numerics::geometry::fourier::MAX_POINTS;
 use crate::numerics::geometry::Disks;
 use crate::simulation::dynamics::Dynamics;
@@ -68,23 +71,84 @@ pub fn limit_point_ratio(c1: f64, c2: f64, d: f64) -> f64 {
 }
 
 /// The largest ratio `r` over all pairs, each pair's gap taken no larger than
-/// `design_gap` when one is given; 0 for one disk.
+/// `design_gap` when one is given; 0 for one disk. `O(Nb^2)`:
+/// [`convergence_ratio_in`] is the same in `O(Nb)`.
 pub fn convergence_ratio(disks: &Disks, design_gap: Option<f64>) -> f64 {
     let mut worst: f64 = 0.0;
     for i in 0..disks.len() {
         for j in 0..i {
-            let (ci, cj) = (disks.radius[i], disks.radius[j]);
-            let mut gap = libm::hypot(disks.x[i] - disks.x[j], disks.y[i] - disks.y[j]) - ci - cj;
-            if let Some(g) = design_gap {
-                gap = gap.min(g);
-            }
-            let d = ci + cj + gap;
-            worst = worst
-                .max(limit_point_ratio(ci, cj, d))
-                .max(limit_point_ratio(cj, ci, d));
+            worst = worst.max(pair_ratio(disks, design_gap, i, j));
         }
     }
     worst
+}
+
+/// The larger of the two limit-point ratios of disks `i > j`, the gap
+/// capped at `design_gap`.
+fn pair_ratio(disks: &Disks, design_gap: Option<f64>, i: usize, j: usize) -> f64 {
+    let (ci, cj) = (disks.radius[i], disks.radius[j]);
+    let mut gap = libm::hypot(disks.x[i] - disks.x[j], disks.y[i] - disks.y[j]) - ci - cj;
+    if let Some(g) = design_gap {
+        gap = gap.min(g);
+    }
+    let d = ci + cj + gap;
+    limit_point_ratio(ci, cj, d).max(limit_point_ratio(cj, ci, d))
+}
+
+/// [`convergence_ratio`] through `cells` (room for the disks, which must be
+/// valid): the same value. The ratio grows with either radius and falls with
+/// the distance (`d r_1 / d c_1 > 0`, `d r_1 / d c_2 > 0`, `d r_1 / d d < 0`
+/// for `d > c_1 + c_2`), so a pair at least `h` apart has at most
+/// `r(C, C, h)`, `C` the largest radius. The pairs closer than `h` (from
+/// `4 C`, times 4 until decided) are tried: their largest ratio is the
+/// answer when it exceeds that bound (with `1e-9` of room for rounding), or
+/// when `h` spans the centres. With a design gap `g` below every untried
+/// pair's gap and equal radii, each untried pair has exactly the ratio of
+/// `(c, c, c + c + g)`, which joins the maximum when some pair was not
+/// tried; with a design gap and unequal radii, the `O(Nb^2)` scan.
+pub fn convergence_ratio_in(
+    disks: &Disks,
+    design_gap: Option<f64>,
+    cells: &mut Cells,
+) -> Result<f64, Error> {
+    let n = disks.len();
+    let largest = disks.largest_radius();
+    let equal = disks.radius.iter().all(|&r| r == disks.radius[0]);
+    if design_gap.is_some() && !equal {
+        return Ok(convergence_ratio(disks, design_gap));
+    }
+    let extent = disks.extent();
+    let pairs = n * n.saturating_sub(1) / 2;
+    let mut range = 4.0 * largest;
+    loop {
+        cells.build(disks.x, disks.y, range)?;
+        let (mut worst, mut tried) = (0.0f64, 0usize);
+        let _ = cells.pairs(disks.x, disks.y, |i, j| -> ControlFlow<()> {
+            worst = worst.max(pair_ratio(disks, design_gap, j, i));
+            tried += 1;
+            ControlFlow::Continue(())
+        });
+        if tried == pairs || range > extent {
+            return Ok(worst);
+        }
+        let untried_gap = range * (1.0 - 1e-9) - 2.0 * largest;
+        match design_gap {
+            None => {
+                let bound =
+                    limit_point_ratio(largest, largest, range * (1.0 - 1e-9)) * (1.0 + 1e-9);
+                if worst > bound {
+                    return Ok(worst);
+                }
+            }
+            Some(g) if g < untried_gap => {
+                let c = disks.radius[0];
+                let d = c + c + g;
+                return Ok(worst.max(limit_point_ratio(c, c, d)));
+            }
+            Some(_) => {}
+        }
+        range *= 4.0;
+    }
 }
 
 /// The parameters for `accuracy` on `disks` (module doc). Errors: a
@@ -107,8 +171,10 @@ pub fn resolve(accuracy: &Accuracy, disks: &Disks) -> Result<Resolution, Error> 
     if let Some(g) = accuracy.design_gap {
         positive("design gap", g)?;
     }
-    disks.validate()?;
-    let r = convergence_ratio(disks, accuracy.design_gap);
+    // O(Nb): a cell list of its own (creation allocates anyway).
+    let mut cells = Cells::new(disks.len())?;
+    disks.validate_in(&mut cells)?;
+    let r = convergence_ratio_in(disks, accuracy.design_gap, &mut cells)?;
     if r.is_nan() || r >= 1.0 {
         return Err(Error::InvalidParameter {
             what: "tolerance unreachable: two particles touch to round-off",
@@ -141,7 +207,20 @@ pub fn resolve(accuracy: &Accuracy, disks: &Disks) -> Result<Resolution, Error> 
 /// the spread of the fitted constant (a factor 60). Large (above 1: nothing
 /// resolved) as a pair closes; 0 for one disk.
 pub fn predicted_error(disks: &Disks, points: usize) -> f64 {
-    let r = convergence_ratio(disks, None);
+    error_model(convergence_ratio(disks, None), points)
+}
+
+/// [`predicted_error`] through `cells` ([`convergence_ratio_in`]): the same
+/// value in `O(Nb)`.
+pub fn predicted_error_in(disks: &Disks, points: usize, cells: &mut Cells) -> Result<f64, Error> {
+    Ok(error_model(
+        convergence_ratio_in(disks, None, cells)?,
+        points,
+    ))
+}
+
+/// `SCALE r^(RATE N)`.
+fn error_model(r: f64, points: usize) -> f64 {
     SCALE * libm::pow(r, RATE * points as f64)
 }
 

@@ -18,6 +18,7 @@ use alloc::vec::Vec;
 
 use crate::buffer::{copied, zeros, Footprint};
 use crate::check::{finite_of_length, length, positive, within};
+use crate::numerics::geometry::cells::Cells;
 use crate::numerics::geometry::fourier::check_points;
 use crate::numerics::geometry::{Disks, Fourier};
 use crate::numerics::solve::GmresParams;
@@ -331,6 +332,8 @@ pub struct Simulation {
     /// The Euler–Maruyama step's buffers, when `params.kbt > 0`.
     pub(crate) thermal: Option<ThermalStep>,
     pub(crate) scratch: Scratch,
+    /// The cell list of the pair checks and the repulsion (`O(Nb)` each).
+    pub(crate) cells: Cells,
 }
 
 impl Simulation {
@@ -394,7 +397,7 @@ impl Simulation {
             false => None,
         };
         let flow_len = flow_len(flow, n, nb);
-        let sim = Simulation {
+        let mut sim = Simulation {
             params,
             options,
             flow: Flow::None,
@@ -421,8 +424,9 @@ impl Simulation {
                 density: zeros(Some(crate::physics::yukawa::density::density_scratch(n)))?,
                 next: StateBuffers::new(&particles)?,
             },
+            cells: Cells::new(nb)?,
         };
-        disks.validate()?;
+        disks.validate_in(&mut sim.cells)?;
         finite_of_length("b", particles.b, nb)?;
         params.validate_for(particles.b, particles.radius)?;
         if !effects.hydrodynamics {
@@ -487,6 +491,7 @@ impl Simulation {
             Footprint::total([of_nb(), of_nb(), flow_buffer(), flow_buffer()]),
             Footprint::of::<f64>(crate::physics::yukawa::density::density_scratch(n)),
             state(),
+            Cells::footprint(nb),
         ]);
         total.ok_or(Error::OutOfMemory { bytes: None })
     }

@@ -5,7 +5,7 @@ use crate::check::{finite_result, length, targets};
 use crate::numerics::geometry::Disks;
 use crate::physics::stokes::{fluid_velocity, fluid_velocity_gradient};
 use crate::physics::yukawa::density::density;
-use crate::simulation::accuracy::predicted_error;
+use crate::simulation::accuracy::predicted_error_in;
 use crate::simulation::diagnostics::order::particle_local_s2;
 use crate::simulation::diagnostics::{area, order, strain};
 use crate::simulation::{Energy, Simulation};
@@ -65,7 +65,12 @@ impl Simulation {
         let energy = self.dynamics()?.energy;
         let c = self.diagnostic_radius();
         let s = &self.state;
-        let disks = self.disks();
+        let disks = Disks {
+            x: &s.x,
+            y: &s.y,
+            theta: &s.theta,
+            radius: &self.radius,
+        };
         Ok(Diagnostics {
             energy,
             s2: order::s2(&s.theta)?,
@@ -73,8 +78,8 @@ impl Simulation {
             strain: strain::strain(&self.reference_x, &self.reference_y, &s.x, &s.y, 4.0 * c).ok(),
             area_fraction: area::solid_area_fraction(&s.x, &s.y, &self.radius)?,
             center_of_mass: area::center_of_mass(&s.x, &s.y)?,
-            closest_gap: disks.min_gap(),
-            predicted_error: predicted_error(&disks, self.options.points),
+            closest_gap: disks.min_gap_in(&mut self.cells)?,
+            predicted_error: predicted_error_in(&disks, self.options.points, &mut self.cells)?,
         })
     }
 

@@ -14,7 +14,7 @@
 
 use crate::check::{finite_of_length, length};
 use crate::numerics::geometry::Disks;
-use crate::physics::repulsion::repulsion;
+use crate::physics::repulsion::repulsion_in;
 use crate::physics::stokes::{isolated_mobility, solve_mobility, MobilityInput};
 use crate::physics::yukawa::{hydrophobic_forces, VALUES_PER_DISK};
 use crate::simulation::step::SolveReport;
@@ -110,19 +110,25 @@ impl Simulation {
     }
 
     /// The repulsion forces into `fx, fy` (zeros when off), its energy.
-    pub(crate) fn repulsion_into(&self, fx: &mut [f64], fy: &mut [f64]) -> Result<f64, Error> {
+    pub(crate) fn repulsion_into(&mut self, fx: &mut [f64], fy: &mut [f64]) -> Result<f64, Error> {
         if !self.options.effects.repulsion {
             fx.fill(0.0);
             fy.fill(0.0);
             return Ok(0.0);
         }
         let p = &self.params;
-        repulsion(
-            &self.disks(),
+        let disks = Disks {
+            x: &self.state.x,
+            y: &self.state.y,
+            theta: &self.state.theta,
+            radius: &self.radius,
+        };
+        repulsion_in(
+            &disks,
             p.repulsion_modulus,
             p.repulsion_distance,
-            fx,
-            fy,
+            (fx, fy),
+            &mut self.cells,
         )
     }
 

@@ -5,8 +5,9 @@
 //! rebuilds the simulation with more points when the accuracy model says the
 //! current closest pair needs them.
 
+use crate::numerics::geometry::Disks;
 use crate::physics::flow::Flow;
-use crate::simulation::accuracy::predicted_error;
+use crate::simulation::accuracy::predicted_error_in;
 use crate::simulation::{Options, Particles, Simulation};
 use crate::{Accuracy, Error};
 
@@ -30,13 +31,18 @@ impl Simulation {
         let Some(accuracy) = self.options.accuracy else {
             return Ok(None);
         };
-        let disks = self.disks();
-        if predicted_error(&disks, self.options.points) <= accuracy.tolerance {
+        let disks = Disks {
+            x: &self.state.x,
+            y: &self.state.y,
+            theta: &self.state.theta,
+            radius: &self.radius,
+        };
+        if predicted_error_in(&disks, self.options.points, &mut self.cells)? <= accuracy.tolerance {
             return Ok(None);
         }
         let options = Options {
             accuracy: Some(Accuracy {
-                design_gap: Some(REFINE_GAP_FRACTION * disks.min_gap()),
+                design_gap: Some(REFINE_GAP_FRACTION * disks.min_gap_in(&mut self.cells)?),
                 ..accuracy
             }),
             ..self.options
@@ -63,6 +69,7 @@ impl Simulation {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::simulation::accuracy::predicted_error;
     use crate::simulation::{Previous, State};
     use crate::Params;
     use alloc::vec;

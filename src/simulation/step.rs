@@ -55,7 +55,7 @@
 
 use crate::check::{finite_result, positive, within};
 use crate::clock::Clock;
-use crate::numerics::geometry::sweep::swept_overlap;
+use crate::numerics::geometry::sweep::swept_overlap_in;
 use crate::numerics::timestep::adams_bashforth2;
 use crate::physics::brownian::lanczos::LanczosReport;
 use crate::simulation::dynamics::{Dynamics, Energy};
@@ -277,14 +277,14 @@ impl Simulation {
             theta: &next.theta,
             radius: &self.radius,
         };
-        disks.validate()?;
+        disks.validate_in(&mut self.cells)?;
         let before = crate::numerics::geometry::Disks {
             x: &cur.x,
             y: &cur.y,
             theta: &cur.theta,
             radius: &self.radius,
         };
-        if let Some((i, j)) = swept_overlap(&before, &next.x, &next.y) {
+        if let Some((i, j)) = swept_overlap_in(&before, &next.x, &next.y, &mut self.cells)? {
             return Err(Error::StepTooLarge { i, j });
         }
         next.vx.copy_from_slice(&d.vx);

@@ -1,6 +1,9 @@
 //! A borrowed view of `Nb` disks as separate coordinate arrays (the layout the
 //! C ABI uses too), and the checks every solver runs before touching them.
 
+use core::ops::ControlFlow;
+
+use super::cells::Cells;
 use crate::check::{all_within, finite_result};
 use crate::Error;
 
@@ -92,8 +95,59 @@ impl Disks<'_> {
 
     /// Checks lengths, finiteness, coordinates and angles within
     /// [`COORDINATES`], radii positive and within [`RADII`], and that no two
-    /// disks overlap or touch.
+    /// disks overlap or touch (the first such pair `(i, j)`, `i < j`, in
+    /// lexicographic order). `O(Nb^2)`: [`Disks::validate_in`] is the same
+    /// check in `O(Nb)`.
     pub fn validate(&self) -> Result<(), Error> {
+        self.validate_values()?;
+        let n = self.len();
+        for i in 0..n {
+            for j in i + 1..n {
+                if self.gap(i, j) <= 0.0 {
+                    return Err(Error::Overlap { i, j });
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// [`Disks::validate`] with the overlap scan through `cells` (room for
+    /// the disks; rebuilt here for pairs closer than `2 max c`, which every
+    /// overlapping pair is): the same result, in `O(Nb)`.
+    pub fn validate_in(&self, cells: &mut Cells) -> Result<(), Error> {
+        self.validate_values()?;
+        cells.build(self.x, self.y, 2.0 * self.largest_radius())?;
+        let first = cells.pairs(self.x, self.y, |i, j| match self.gap(i, j) <= 0.0 {
+            true => ControlFlow::Break(Error::Overlap { i, j }),
+            false => ControlFlow::Continue(()),
+        });
+        match first {
+            ControlFlow::Break(e) => Err(e),
+            ControlFlow::Continue(()) => Ok(()),
+        }
+    }
+
+    /// The larger side of the bounding box of the centres (`-inf` for no
+    /// disks).
+    pub fn extent(&self) -> f64 {
+        let span = |v: &[f64]| {
+            let (lo, hi) = v
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &a| {
+                    (lo.min(a), hi.max(a))
+                });
+            hi - lo
+        };
+        span(self.x).max(span(self.y))
+    }
+
+    /// The largest radius (0 for no disks).
+    pub fn largest_radius(&self) -> f64 {
+        self.radius.iter().fold(0.0, |m: f64, &r| m.max(r))
+    }
+
+    /// Every check of [`Disks::validate`] but the overlaps.
+    fn validate_values(&self) -> Result<(), Error> {
         let n = self.x.len();
         if n == 0 {
             return Err(Error::NoParticles);
@@ -116,15 +170,7 @@ impl Disks<'_> {
                 index,
             });
         }
-        all_within("radius", self.radius, RADII, RADIUS_RANGE)?;
-        for i in 0..n {
-            for j in i + 1..n {
-                if self.gap(i, j) <= 0.0 {
-                    return Err(Error::Overlap { i, j });
-                }
-            }
-        }
-        Ok(())
+        all_within("radius", self.radius, RADII, RADIUS_RANGE)
     }
 
     /// The first disk that strictly contains `(px, py)`, if any.
@@ -133,12 +179,41 @@ impl Disks<'_> {
     }
 
     /// The smallest surface-to-surface gap over all pairs (infinite for one
-    /// disk).
+    /// disk). `O(Nb^2)`: [`Disks::min_gap_in`] is the same in `O(Nb)`.
     pub fn min_gap(&self) -> f64 {
         (0..self.len())
             .flat_map(|i| (i + 1..self.len()).map(move |j| (i, j)))
             .map(|(i, j)| self.gap(i, j))
             .fold(f64::INFINITY, f64::min)
+    }
+
+    /// [`Disks::min_gap`] through `cells` (room for the disks, finite
+    /// centres), the same value: the least gap of the pairs closer than a
+    /// range `h` (from `4 max c`, times 4 until found) is the least of all
+    /// when it is below `h - 2 max c` (every other pair's gap is at least
+    /// that, less `1e-9 h` for rounding), or when `h` spans the centres (all
+    /// pairs are then tried). `O(Nb)` per range. Errors: those of
+    /// [`Cells::build`].
+    pub fn min_gap_in(&self, cells: &mut Cells) -> Result<f64, Error> {
+        let largest = self.largest_radius();
+        let extent = self.extent();
+        if !extent.is_finite() {
+            // Not a configuration; the direct scan, which ends.
+            return Ok(self.min_gap());
+        }
+        let mut range = 4.0 * largest;
+        loop {
+            cells.build(self.x, self.y, range)?;
+            let mut least = f64::INFINITY;
+            let _ = cells.pairs(self.x, self.y, |i, j| -> ControlFlow<()> {
+                least = least.min(self.gap(i, j));
+                ControlFlow::Continue(())
+            });
+            if least < range - 2.0 * largest - 1e-9 * range || range > extent {
+                return Ok(least);
+            }
+            range *= 4.0;
+        }
     }
 
     /// Distance between the centres of disks `i` and `j`.

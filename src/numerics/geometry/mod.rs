@@ -6,6 +6,7 @@
 //! so the discretisation turns with the particle: rotating a configuration
 //! rotates every node, and results are rotation-equivariant to round-off.
 
+pub mod cells;
 pub mod disks;
 pub mod fourier;
 pub mod sweep;

@@ -13,6 +13,7 @@
 //! at the default `t = 1e-13`). Two mobility solves.
 
 use crate::check::{length, within};
+use crate::numerics::geometry::Disks;
 use crate::physics::brownian::projection::{KBT, KBT_RANGE};
 use crate::physics::brownian::stream::{fill_normal, Stream};
 use crate::physics::brownian::workspace::ThermalWorkspace;
@@ -95,7 +96,13 @@ impl Simulation {
                 s[i] = saved[i] + h * w[i];
             }
         }
-        self.disks().validate()?;
+        let disks = Disks {
+            x: &self.state.x,
+            y: &self.state.y,
+            theta: &self.state.theta,
+            radius: &self.radius,
+        };
+        disks.validate_in(&mut self.cells)?;
         let out = if minus { &mut ws.root } else { &mut ws.plus };
         self.projected_mobility(&mut ws.input, &ws.direction, out)
     }
