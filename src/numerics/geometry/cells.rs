@@ -96,7 +96,7 @@ impl Cells {
                 fold(x, f64::min, f64::INFINITY),
                 fold(y, f64::min, f64::INFINITY),
             ],
-            mask: b as u64 - 1,
+            shift: 64 - b.trailing_zeros(),
         };
         self.grid = grid;
         self.cell.clear();
@@ -187,12 +187,13 @@ impl Cells {
     }
 }
 
-/// The cells' side, origin and bucket mask.
+/// The cells' side, origin and bucket count.
 #[derive(Clone, Copy, Debug, Default)]
 struct Grid {
     side: f64,
     origin: [f64; 2],
-    mask: u64,
+    /// `64 - log2(buckets)`: the bucket is the hash's top bits.
+    shift: u32,
 }
 
 impl Grid {
@@ -202,11 +203,14 @@ impl Grid {
         [along(p[0], self.origin[0]), along(p[1], self.origin[1])]
     }
 
-    /// The bucket of cell `c`: a multiplicative hash of its two indices.
+    /// The bucket of cell `c`: the high bits of a multiplicative
+    /// (Fibonacci) hash of its two indices.
     fn bucket(&self, c: [i64; 2]) -> usize {
-        let h = (c[0] as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15)
-            ^ (c[1] as u64).wrapping_mul(0xC2B2_AE3D_27D4_EB4F);
-        ((h ^ (h >> 29)) & self.mask) as usize
+        let h = (c[0] as u64)
+            .wrapping_mul(0x9E37_79B9_7F4A_7C15)
+            .wrapping_add(c[1] as u64)
+            .wrapping_mul(0xC2B2_AE3D_27D4_EB4F);
+        h.checked_shr(self.shift).unwrap_or(0) as usize
     }
 }
 
