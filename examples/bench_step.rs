@@ -1,17 +1,32 @@
 //! Time per full step (hydrophobic solve and forces, repulsion, mobility,
 //! advance) with the stage breakdown, GMRES iterations and the memory a
-//! simulation allocates:
+//! simulation allocates (measured, and the closed form
+//! `Simulation::footprint`):
 //!
-//! - random boxes of `Nb = 10, 30, 60, 120, 198, 400` particles (b = 1, gaps
-//!   at least 0.5 nm, the default scene's area fraction 0.33) at `N = 16`;
-//! - the relaxed 60-particle cluster (`benches/data/relaxed_60.toml`) at
-//!   `N = 8 .. 64`.
+//! - random boxes (b = 1, radius 1.25 nm, gaps at least 0.5 nm, 15 nm^2 a
+//!   particle: the default scene's area fraction 0.33) and clustered
+//!   configurations (copies of the relaxed 60-particle cluster of
+//!   `benches/data/relaxed_60.toml` on a square lattice at the same mean area
+//!   per particle; `Nb` rounded up to a multiple of 60) of `Nb = 60, 200,
+//!   1 000, 3 000, 10 000, 30 000, 100 000` particles, with the accuracy
+//!   knob at `1e-2` and `1e-6` (and `none`: `N = 16`, GMRES 1e-13), on 1
+//!   and 2 threads (2 needs `--features rayon`);
+//! - the relaxed 60-particle cluster at `N = 8 .. 64` (`--only points`).
 //!
-//! Options are the defaults (GMRES tolerance 1e-13) unless `--tolerance T`
-//! asks for the accuracy knob instead. Built with `--features rayon` the
-//! stages run on rayon's pool (`RAYON_NUM_THREADS` sets its size).
+//! A size whose simulation would take more than `--memory-limit` GB
+//! (default 4; the closed form, before anything is allocated) is skipped
+//! with the reason printed.
 //!
-//! `cargo run --release --example bench_step [-- --steps K] [--tolerance T] [--only boxes|points] [--nb NB]`
+//! ```text
+//! cargo run --release [--features rayon] --example bench_step -- [--steps K]
+//!     [--only sizes|points] [--sizes 60,200,..] [--modes box,cluster]
+//!     [--knobs 1e-2,1e-6,none] [--threads 1,2] [--memory-limit GB]
+//!     [--interactions direct]
+//! ```
+//!
+//! `--interactions` selects how the particles interact: `direct` (every
+//! pair, the only path so far) is accepted; `tree` and `auto` are parsed
+//! and refused until the hierarchical path exists.
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::path::Path;
@@ -19,6 +34,8 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 use janus::config::random_box::random_box;
+use janus::config::tiled::{extent, tiled};
+use janus::config::Configuration;
 use janus::flow::Flow;
 use janus::simulation::{Options, Particles, Simulation};
 use janus::step::StageTimes;
@@ -47,34 +64,75 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static ALLOCATOR: Counting = Counting;
 
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Mode {
+    Box,
+    Cluster,
+}
+
 struct Args {
     steps: usize,
-    tolerance: Option<f64>,
     only: Option<String>,
-    nb: Option<usize>,
+    sizes: Vec<usize>,
+    modes: Vec<Mode>,
+    knobs: Vec<Option<f64>>,
+    threads: Vec<usize>,
+    memory_limit: f64,
+}
+
+/// The values of a comma-separated list.
+fn list<T>(value: &str, parse: impl Fn(&str) -> Result<T, String>) -> Vec<T> {
+    value
+        .split(',')
+        .map(|v| parse(v.trim()).unwrap_or_else(|e| panic!("{e}")))
+        .collect()
 }
 
 fn args() -> Args {
     let mut a = Args {
         steps: 5,
-        tolerance: None,
         only: None,
-        nb: None,
+        sizes: vec![60, 200, 1_000, 3_000, 10_000, 30_000, 100_000],
+        modes: vec![Mode::Box, Mode::Cluster],
+        knobs: vec![Some(1e-2), Some(1e-6)],
+        threads: vec![1, 2],
+        memory_limit: 4.0,
     };
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
         let value = it.next().expect("a value after each flag");
+        let number = |v: &str| v.parse::<usize>().map_err(|e| format!("{flag} {v}: {e}"));
         match flag.as_str() {
             "--steps" => a.steps = value.parse().expect("--steps K"),
-            "--tolerance" => a.tolerance = Some(value.parse().expect("--tolerance T")),
             "--only" => a.only = Some(value),
-            "--nb" => a.nb = Some(value.parse().expect("--nb NB")),
+            "--sizes" => a.sizes = list(&value, number),
+            "--modes" => {
+                a.modes = list(&value, |v| match v {
+                    "box" => Ok(Mode::Box),
+                    "cluster" => Ok(Mode::Cluster),
+                    _ => Err(format!("--modes: box or cluster, not {v}")),
+                })
+            }
+            "--knobs" => {
+                a.knobs = list(&value, |v| match v {
+                    "none" => Ok(None),
+                    _ => v.parse().map(Some).map_err(|e| format!("--knobs {v}: {e}")),
+                })
+            }
+            "--threads" => a.threads = list(&value, number),
+            "--memory-limit" => a.memory_limit = value.parse().expect("--memory-limit GB"),
+            "--interactions" => match value.as_str() {
+                "direct" => {}
+                "tree" | "auto" => {
+                    panic!("--interactions {value}: the hierarchical path is not built yet")
+                }
+                _ => panic!("--interactions: direct, tree or auto, not {value}"),
+            },
             _ => panic!("unknown flag {flag}"),
         }
     }
     a
 }
-
 /// Median seconds per step and per stage over `steps` steps after one
 /// warm-up step, GMRES iterations of the last step, MB allocated by the
 /// simulation, and the points used.
@@ -117,14 +175,14 @@ fn measure(particles: Particles, options: Options, steps: usize) -> Measured {
 }
 
 fn header(first: &str) {
-    println!("| {first} | N | step ms | hydrophobic | repulsion | mobility | advance | GMRES its (hyd, mob) | MB |");
-    println!("| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |");
+    println!("| {first} | threads | N | step ms | hydrophobic | repulsion | mobility | advance | GMRES its (hyd, mob) | MB | MB closed form |");
+    println!("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |");
 }
 
-fn row(first: usize, m: &Measured) {
+fn row(first: &str, threads: usize, m: &Measured, closed: f64) {
     let ms = |s: f64| s * 1e3;
     println!(
-        "| {first} | {} | {:.1} | {:.1} | {:.2} | {:.1} | {:.2} | {}, {} | {:.0} |",
+        "| {first} | {threads} | {} | {:.1} | {:.1} | {:.2} | {:.1} | {:.2} | {}, {} | {:.0} | {:.0} |",
         m.points,
         ms(m.total),
         ms(m.stages.hydrophobic),
@@ -133,8 +191,55 @@ fn row(first: usize, m: &Measured) {
         ms(m.stages.advance),
         m.iterations.0,
         m.iterations.1,
-        m.megabytes
+        m.megabytes,
+        closed
     );
+}
+
+/// The particles of `mode` at about `nb` (the cluster's copies round up).
+fn configuration(mode: Mode, nb: usize, relaxed: &Checkpoint) -> (Configuration, Vec<f64>) {
+    match mode {
+        Mode::Box => {
+            let side = (nb as f64 * AREA_PER_PARTICLE).sqrt();
+            let c = random_box(nb, side, side, 1.25, 0.5, 1).expect("random box");
+            (c, vec![1.0; nb])
+        }
+        Mode::Cluster => {
+            let s = &relaxed.state;
+            let cluster = Configuration {
+                x: s.x.clone(),
+                y: s.y.clone(),
+                theta: s.theta.clone(),
+                radius: relaxed.radius.clone(),
+            };
+            let n = cluster.len();
+            let copies = nb.div_ceil(n);
+            let spacing = (n as f64 * AREA_PER_PARTICLE)
+                .sqrt()
+                .max(extent(&cluster) + 1.0);
+            let c = tiled(&cluster, copies, spacing).expect("tiled clusters");
+            let b = (0..copies)
+                .flat_map(|_| relaxed.b.iter().copied())
+                .collect();
+            (c, b)
+        }
+    }
+}
+
+/// Runs `f` on a pool of `threads` threads (with rayon), or here (one).
+fn on_threads<R: Send>(threads: usize, f: impl FnOnce() -> R + Send) -> Option<R> {
+    #[cfg(feature = "rayon")]
+    {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("pool");
+        Some(pool.install(f))
+    }
+    #[cfg(not(feature = "rayon"))]
+    {
+        (threads == 1).then(f)
+    }
 }
 
 fn options(points: usize, tolerance: Option<f64>) -> Options {
@@ -148,51 +253,71 @@ fn options(points: usize, tolerance: Option<f64>) -> Options {
     }
 }
 
+/// Area per particle, nm^2: the default scene's area fraction
+/// `pi 1.25^2 / 15 = 0.33`.
+const AREA_PER_PARTICLE: f64 = 15.0;
+
 fn main() {
     let a = args();
-    let threads = if cfg!(feature = "rayon") {
-        std::thread::available_parallelism().map_or(1, |n| n.get())
-    } else {
-        1
-    };
-    let threads = std::env::var("RAYON_NUM_THREADS")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(threads);
     println!(
-        "{} thread(s), tolerance {}, median of {} steps",
-        threads,
-        a.tolerance
-            .map_or("default (N = 16, GMRES 1e-13)".into(), |t| format!("{t:e}")),
-        a.steps
+        "median of {} steps; memory limit {} GB",
+        a.steps, a.memory_limit
     );
+    let relaxed = Checkpoint::read(Path::new("benches/data/relaxed_60.toml")).expect("checkpoint");
     if a.only.as_deref() != Some("points") {
-        header("Nb");
-        let sizes = a.nb.map_or(vec![10, 30, 60, 120, 198, 400], |nb| vec![nb]);
-        for nb in sizes {
-            let side = (nb as f64 * 15.0).sqrt();
-            let conf = random_box(nb, side, side, 1.25, 0.5, 1).expect("random box");
-            let b = vec![1.0; nb];
-            row(
-                nb,
-                &measure(conf.particles(&b), options(16, a.tolerance), a.steps),
-            );
+        header("configuration");
+        for &nb in &a.sizes {
+            for &mode in &a.modes {
+                let (conf, b) = configuration(mode, nb, &relaxed);
+                let particles = conf.particles(&b);
+                for &knob in &a.knobs {
+                    let name = format!(
+                        "{mode:?} {} {}",
+                        conf.len(),
+                        knob.map_or("N = 16".into(), |t| format!("knob {t:e}"))
+                    );
+                    let resolved = options(16, knob).resolved(&conf.disks()).expect("options");
+                    let closed = Simulation::footprint(
+                        &Params::default(),
+                        &resolved,
+                        &Flow::None,
+                        conf.len(),
+                    )
+                    .expect("footprint")
+                    .bytes as f64
+                        / 1e6;
+                    if closed > a.memory_limit * 1e3 {
+                        println!("| {name} | skipped: the simulation would take {:.1} GB (limit {} GB) |", closed / 1e3, a.memory_limit);
+                        continue;
+                    }
+                    for &threads in &a.threads {
+                        match on_threads(threads, || measure(particles, options(16, knob), a.steps)) {
+                            Some(m) => row(&name, threads, &m, closed),
+                            None => println!("| {name} | {threads} | skipped: more than one thread needs --features rayon |"),
+                        }
+                    }
+                }
+            }
         }
     }
-    if a.only.as_deref() != Some("boxes") {
-        let cp = Checkpoint::read(Path::new("benches/data/relaxed_60.toml")).expect("checkpoint");
-        let s = &cp.state;
+    if a.only.as_deref() != Some("sizes") {
+        let s = &relaxed.state;
         let particles = Particles {
             x: &s.x,
             y: &s.y,
             theta: &s.theta,
-            b: &cp.b,
-            radius: &cp.radius,
+            b: &relaxed.b,
+            radius: &relaxed.radius,
         };
         println!();
-        header("relaxed Nb");
+        header("relaxed 60");
         for n in [8, 12, 16, 24, 32, 48, 64] {
-            row(60, &measure(particles, options(n, None), a.steps));
+            let opts = options(n, None);
+            let closed = Simulation::footprint(&Params::default(), &opts, &Flow::None, 60)
+                .expect("footprint")
+                .bytes as f64
+                / 1e6;
+            row("relaxed 60", 1, &measure(particles, opts, a.steps), closed);
         }
     }
 }

@@ -1,5 +1,6 @@
 //! Initial configurations: random boxes ([`random_box`]), bilayer vesicles
-//! ([`vesicle`]) and square lattices ([`lattice`]), built from a small seeded
+//! ([`vesicle`]), square lattices ([`lattice`]) and tiled copies of a
+//! cluster ([`tiled`]), built from a small seeded
 //! generator ([`rng`]). Each builder returns an owned [`Configuration`] that
 //! passes [`Disks::validate`].
 
@@ -12,6 +13,7 @@ use alloc::vec::Vec;
 pub mod lattice;
 pub mod random_box;
 pub mod rng;
+pub mod tiled;
 pub mod vesicle;
 
 /// `Nb` particles as separate arrays: centres `(x[i], y[i])`, director angles
