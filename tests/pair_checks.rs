@@ -2,7 +2,7 @@
 //! against the direct `O(Nb^2)` loops they replace: the same results, bit
 //! for bit, on random boxes, clusters with far outliers, radii 10 times
 //! apart, disks exactly on cell boundaries, coordinates near 1e6 and
-//! configurations built to collide in the hash.
+//! configurations built to collide in the hash; and the local order `S2~`.
 
 use janus::accuracy::{
     convergence_ratio, convergence_ratio_in, predicted_error, predicted_error_in,
@@ -10,6 +10,7 @@ use janus::accuracy::{
 use janus::config::random_box::random_box;
 use janus::config::rng::Rng;
 use janus::config::Configuration;
+use janus::diagnostics::order::{local_s2, local_s2_in};
 use janus::geometry::cells::Cells;
 use janus::geometry::sweep::{swept_overlap, swept_overlap_in};
 use janus::geometry::Disks;
@@ -204,6 +205,24 @@ fn repulsion_agrees_bit_for_bit() {
             assert_eq!(e.to_bits(), f.to_bits());
             let bits = |v: &[f64]| v.iter().map(|a| a.to_bits()).collect::<Vec<_>>();
             assert_eq!((bits(&fx), bits(&fy)), (bits(&gx), bits(&gy)));
+        }
+    }
+}
+
+#[test]
+fn local_order_agrees_bit_for_bit() {
+    let mut cells = Cells::new(1_000).unwrap();
+    for mut c in cases() {
+        let mut rng = Rng::new(11);
+        c.theta.iter_mut().for_each(|t| *t = 6.0 * rng.uniform());
+        for cutoff in [2.6, 5.0, 12.0, 1e3] {
+            let direct = local_s2(&c.x, &c.y, &c.theta, cutoff).unwrap();
+            let fast = local_s2_in(&c.x, &c.y, &c.theta, cutoff, &mut cells).unwrap();
+            assert_eq!(
+                fast.map(f64::to_bits),
+                direct.map(f64::to_bits),
+                "cutoff {cutoff}"
+            );
         }
     }
 }

@@ -74,7 +74,7 @@ impl Simulation {
         Ok(Diagnostics {
             energy,
             s2: order::s2(&s.theta)?,
-            local_s2: order::local_s2(&s.x, &s.y, &s.theta, 4.0 * c)?,
+            local_s2: order::local_s2_in(&s.x, &s.y, &s.theta, 4.0 * c, &mut self.cells)?,
             strain: strain::strain(&self.reference_x, &self.reference_y, &s.x, &s.y, 4.0 * c).ok(),
             area_fraction: area::solid_area_fraction(&s.x, &s.y, &self.radius)?,
             center_of_mass: area::center_of_mass(&s.x, &s.y)?,

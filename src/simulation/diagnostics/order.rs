@@ -17,15 +17,21 @@
 //! [`local_s2`] evaluate the equations as printed; [`nematic_order`] is the
 //! quantity that is `0` for complete disorder.
 
+use core::ops::ControlFlow;
+
 use crate::check::{finite_slice, finite_slices, positive};
+use crate::numerics::geometry::cells::Cells;
 use crate::Error;
 
 /// `(C, S) = (sum cos 2 theta_i, sum sin 2 theta_i)` over `theta`.
 fn double_angle_sums(theta: impl Iterator<Item = f64>) -> (f64, f64) {
-    theta.fold((0.0, 0.0), |(c, s), t| {
-        let (sin, cos) = libm::sincos(2.0 * t);
-        (c + cos, s + sin)
-    })
+    theta.fold((0.0, 0.0), add_double_angle)
+}
+
+/// `(C + cos 2t, S + sin 2t)`: one term of [`double_angle_sums`].
+fn add_double_angle((c, s): (f64, f64), t: f64) -> (f64, f64) {
+    let (sin, cos) = libm::sincos(2.0 * t);
+    (c + cos, s + sin)
 }
 
 /// Nematic axis `theta_bar = atan2(sum sin 2 theta_i, sum cos 2 theta_i) / 2`
@@ -94,14 +100,53 @@ pub fn particle_local_s2(
     i: usize,
 ) -> (Option<f64>, usize) {
     let near = (0..x.len()).filter(|&j| libm::hypot(x[i] - x[j], y[i] - y[j]) < cutoff);
-    let (count, (c, s)) = (
+    let sums = (
         near.clone().count(),
         double_angle_sums(near.map(|j| theta[j])),
     );
+    local_term(theta[i], sums)
+}
+
+/// [`local_s2`] through `cells` (room for the particles; rebuilt here for
+/// the cutoff): the same value in `O(Nb)`, the neighbours within the cutoff
+/// summed in increasing index as there. Errors: those of [`local_s2`] and of
+/// [`Cells::build`].
+pub fn local_s2_in(
+    x: &[f64],
+    y: &[f64],
+    theta: &[f64],
+    cutoff: f64,
+    cells: &mut Cells,
+) -> Result<Option<f64>, Error> {
+    let n = finite_slices(("x", x), &[("y", y), ("theta", theta)])?;
+    positive("cutoff", cutoff)?;
+    cells.build(x, y, cutoff)?;
+    let mut sum = 0.0;
+    let mut kept = 0usize;
+    for i in 0..n {
+        let mut sums = (0usize, (0.0, 0.0));
+        let _ = cells.around([x[i], y[i]], |j| -> ControlFlow<()> {
+            if libm::hypot(x[i] - x[j], y[i] - y[j]) < cutoff {
+                sums = (sums.0 + 1, add_double_angle(sums.1, theta[j]));
+            }
+            ControlFlow::Continue(())
+        });
+        if let Some(s) = local_term(theta[i], sums).0 {
+            sum += s;
+            kept += 1;
+        }
+    }
+    Ok((kept > 0).then(|| sum / kept as f64))
+}
+
+/// Particle `i`'s term from the `count` particles within the cutoff (itself
+/// included) and their double-angle sums `(C, S)` (see
+/// [`particle_local_s2`]).
+fn local_term(theta_i: f64, (count, (c, s)): (usize, (f64, f64))) -> (Option<f64>, usize) {
     if count < 2 {
         return (None, count.saturating_sub(1));
     }
-    let cos = libm::cos(theta[i] - 0.5 * libm::atan2(s, c));
+    let cos = libm::cos(theta_i - 0.5 * libm::atan2(s, c));
     (Some(0.5 * (3.0 * cos * cos - 1.0)), count - 1)
 }
 
