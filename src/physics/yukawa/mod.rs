@@ -6,7 +6,10 @@
 pub mod basis;
 pub mod boundary_data;
 pub mod density;
+pub mod dropout;
+pub mod ladder;
 pub mod layer;
+pub mod multipole;
 pub mod potential;
 pub mod solve;
 pub mod stress;

@@ -1,0 +1,518 @@
+//! Multipole and local expansions of the screened kernel and their
+//! translations (Graf's addition theorem), for the hierarchical operator.
+//!
+//! An expansion of order `p` about a centre `b` with normalisation radius `R`
+//! (`X = R/rho`) is a real field given by complex coefficients `C_k`,
+//! `k = 0..=p` (`C_{-k} = conj C_k`), lab angle `phi` about `b`:
+//!
+//! ```text
+//! multipole (exterior):  u(x) = sum_{k=-p}^{p} C_k K_k(r/rho)/K_k(X) e^{i k phi},   r >= R,
+//! local (regular):       u(x) = sum_{k=-p}^{p} C_k I_k(r/rho)/I_k(X) e^{i k phi},   r <= R.
+//! ```
+//!
+//! Normalised so, the coefficients are the Fourier coefficients of the field
+//! on the circle `r = R`: they are of the size of the field whatever `rho/c`
+//! and the box size (no `K_k` or `I_k` is ever formed, [`super::ladder`]). A
+//! disk's own field (exterior basis of [`super::basis`], real layout `w`,
+//! director `theta`) is the multipole about its centre with `R = c` and
+//! `C_n = W_n e^{-i n theta}` ([`disk_coefficients`]).
+//!
+//! Graf's addition theorem (DLMF 10.44.E? / Watson 11.3; `I_{-m} = I_m`,
+//! `K_{-m} = K_m`), for centres `a` (source) and `b` (target):
+//!
+//! ```text
+//! K->K (M2M), |x-b| > |a-b|:  K_n(|x-a|) e^{in phi_a} = sum_k I_{n-k}(|a-b|) e^{i(n-k) arg(a-b)} K_k(|x-b|) e^{ik phi_b}
+//! K->I (M2L), |x-b| < |b-a|:  K_n(|x-a|) e^{in phi_a} = sum_k (-1)^k K_{n-k}(|b-a|) e^{i(n-k) arg(b-a)} I_k(|x-b|) e^{ik phi_b}
+//! I->I (L2L), any x:          I_n(|x-a|) e^{in phi_a} = sum_k I_{n-k}(|b-a|) e^{i(n-k) arg(b-a)} I_k(|x-b|) e^{ik phi_b}
+//! ```
+//!
+//! (arguments in units of `rho`; the `K->I` form is the one of
+//! [`super::translation`]). With the normalisations above each is
+//!
+//! ```text
+//! D_k = s^k S_k e^{-ik gamma} sum_{n=-p_in}^{p_in} C_n F_{|n-k|} e^{in gamma} / B_{|n|},
+//! ```
+//!
+//! `B_n` the source's normaliser (`K_n(X_a)` or `I_n(X_a)`), `S_k` the
+//! target's (`K_k(X_b)` or `I_k(X_b)`), `F` the shift function (`I` or `K`
+//! at `|a-b|/rho`), `gamma` the angle of the shift and `s = -1` for `K->I`.
+//! Each term is a product of ladder entries; it is walked outward from the
+//! diagonal `n = k` (where `F_0` sits) by ratios as a
+//! [`super::ladder::Product`], one exponential per row.
+//!
+//! Truncation (the analysis that picks `p`): for source and target circles
+//! with `R_s + R_t <= theta d`, `d` the distance of the centres, the term
+//! `(n, k)` of the `K->I` series is bounded by `binom(n+k, k) (R_s/d)^n
+//! (R_t/d)^k` times the largest source coefficient (since `x^n K_n(x)`
+//! decreases and `I_k(y)/I_k(Y) <= (y/Y)^k` for `y <= Y`: screening only
+//! makes the terms smaller than Laplace's), so the terms dropped by a
+//! truncation at order `p` in either index sum to at most
+//! `sum_{L > p} theta^L = theta^{p+1}/(1 - theta)`. [`order`] takes the
+//! smallest `p` with this below the tolerance; the same bound holds for the
+//! `K->K` and `I->I` shifts into a circle that contains the evaluation
+//! points. The tests check the bound against direct evaluation.
+
+use super::ladder::{fill, Kind, Product};
+use crate::numerics::geometry::fourier::complex_mode;
+
+/// The expansion order `p` for tolerance `tol` and separation ratio `theta`
+/// (module doc): the smallest `p` with `theta^{p+1}/(1 - theta) <= tol`.
+pub fn order(tol: f64, theta: f64) -> usize {
+    let p = libm::ceil(libm::log(tol * (1.0 - theta)) / libm::log(theta)) - 1.0;
+    p.max(1.0) as usize
+}
+
+/// The translation kinds (module doc).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Translation {
+    /// Multipole to multipole (`K -> K`), also a disk's field to a box's multipole.
+    MultipoleToMultipole,
+    /// Multipole to local (`K -> I`).
+    MultipoleToLocal,
+    /// Local to local (`I -> I`), also a box's local expansion to a disk's circle.
+    LocalToLocal,
+}
+
+impl Translation {
+    /// The kind of the source's and of the shift's radial functions.
+    fn kinds(self) -> (Kind, Kind) {
+        match self {
+            Translation::MultipoleToMultipole => (Kind::Exterior, Kind::Regular),
+            Translation::MultipoleToLocal => (Kind::Exterior, Kind::Exterior),
+            Translation::LocalToLocal => (Kind::Regular, Kind::Regular),
+        }
+    }
+}
+
+/// The source of a translation: its centre, and its normaliser's ladder
+/// `ln B_n(X)`, `B_{n+1}/B_n` for `n = 0..=p_in` ([`super::ladder::fill`]).
+#[derive(Debug, Clone, Copy)]
+pub struct Source<'a> {
+    pub center: [f64; 2],
+    pub ln: &'a [f64],
+    pub ratio: &'a [f64],
+}
+
+/// Scratch values of [`translate`] from order `p_in` to order `p_out`.
+pub fn translate_scratch(p_in: usize, p_out: usize) -> usize {
+    2 * (p_in + 1) + (p_out + 1) + (p_in + p_out + 1)
+}
+
+/// Adds to `out` (`D_k`, `k = 0..=p_out`, complex interleaved) the
+/// translation `kind` of the expansion `src` (`C_n`, `n = 0..=p_in`) about
+/// `source` into an expansion about `center` with normaliser
+/// `ln S_k = target_ln[k]` (module doc). `scratch` has at least
+/// [`translate_scratch`] values.
+#[allow(clippy::too_many_arguments)]
+pub fn translate(
+    kind: Translation,
+    src: &[f64],
+    source: &Source,
+    center: [f64; 2],
+    target_ln: &[f64],
+    rho: f64,
+    scratch: &mut [f64],
+    out: &mut [f64],
+) {
+    let p_in = src.len() / 2 - 1;
+    let p_out = out.len() / 2 - 1;
+    let (_, shift_kind) = kind.kinds();
+    // The shift vector: a - b for K -> K, b - a otherwise.
+    let (mut dx, mut dy) = (center[0] - source.center[0], center[1] - source.center[1]);
+    if kind == Translation::MultipoleToMultipole {
+        (dx, dy) = (-dx, -dy);
+    }
+    let d = libm::hypot(dx, dy);
+    let gamma = if d > 0.0 {
+        [dx / d, dy / d]
+    } else {
+        [1.0, 0.0]
+    };
+    let (g, rest) = scratch.split_at_mut(2 * (p_in + 1));
+    let (f_ln, rest) = rest.split_at_mut(p_out + 1);
+    let f_ratio = &mut rest[..p_in + p_out + 1];
+    fill(shift_kind, d / rho, f_ln, f_ratio);
+    // G_n = C_n e^{i n gamma}
+    let mut e = [1.0, 0.0];
+    for n in 0..=p_in {
+        let (cr, ci) = (src[2 * n], src[2 * n + 1]);
+        g[2 * n] = cr * e[0] - ci * e[1];
+        g[2 * n + 1] = cr * e[1] + ci * e[0];
+        e = [
+            e[0] * gamma[0] - e[1] * gamma[1],
+            e[0] * gamma[1] + e[1] * gamma[0],
+        ];
+    }
+    let alternate = kind == Translation::MultipoleToLocal;
+    // e^{-i k gamma}, with (-1)^k folded in for K -> I.
+    let step = match alternate {
+        true => [-gamma[0], gamma[1]],
+        false => [gamma[0], -gamma[1]],
+    };
+    let b_ratio = source.ratio;
+    let mut phase = [1.0, 0.0];
+    for k in 0..=p_out {
+        let n0 = k.min(p_in);
+        let start = Product::from_ln(target_ln[k] - source.ln[n0] + f_ln[k - n0]);
+        // sum_n G_n E(k, n) + sum_{n >= 1} conj(G_n) E(k, -n), E = S_k F_{|n-k|} / B_{|n|}.
+        let (mut sr, mut si) = (0.0, 0.0);
+        let mut add = |n: isize, e: f64| {
+            let m = n.unsigned_abs();
+            let (gr, gi) = (g[2 * m], g[2 * m + 1]);
+            sr += gr * e;
+            si += if n >= 0 { gi * e } else { -gi * e };
+        };
+        add(n0 as isize, start.get());
+        // Right: n = n0 + 1 ..= p_in (only when n0 = k): F_{n-k} up, B_n up.
+        let mut right = start;
+        for n in n0 + 1..=p_in {
+            right.times(f_ratio[n - k - 1] / b_ratio[n - 1]);
+            add(n as isize, right.get());
+        }
+        // Left: n = n0 - 1 down to -p_in: F_{k-n} up; |n| down, then up past 0.
+        let mut left = start;
+        let mut n = n0 as isize - 1;
+        while n >= -(p_in as isize) {
+            let j = (k as isize - n) as usize;
+            let b = match n >= 0 {
+                true => b_ratio[n as usize],
+                false => 1.0 / b_ratio[(-n - 1) as usize],
+            };
+            left.times(f_ratio[j - 1] * b);
+            add(n, left.get());
+            n -= 1;
+        }
+        out[2 * k] += phase[0] * sr - phase[1] * si;
+        out[2 * k + 1] += phase[0] * si + phase[1] * sr;
+        phase = [
+            phase[0] * step[0] - phase[1] * step[1],
+            phase[0] * step[1] + phase[1] * step[0],
+        ];
+    }
+}
+
+/// The lab-frame coefficients `C_n = W_n e^{-i n theta}`, `n = 0..=N/2`, of a
+/// disk's field with real-layout coefficients `w` and director
+/// `(cos theta, sin theta)`; `out` has `2 (N/2 + 1)` values.
+pub fn disk_coefficients(w: &[f64], cos_theta: f64, sin_theta: f64, out: &mut [f64]) {
+    let mut e = [1.0, 0.0];
+    for (n, c) in out.chunks_mut(2).enumerate() {
+        let wn = complex_mode(w, n);
+        c[0] = wn[0] * e[0] - wn[1] * e[1];
+        c[1] = wn[0] * e[1] + wn[1] * e[0];
+        e = [
+            e[0] * cos_theta + e[1] * sin_theta,
+            e[1] * cos_theta - e[0] * sin_theta,
+        ];
+    }
+}
+
+/// Rotates lab-frame coefficients `D_m` into the frame of a director
+/// `(cos theta, sin theta)`: `U_m = D_m e^{i m theta}`, in place.
+pub fn to_director_frame(d: &mut [f64], cos_theta: f64, sin_theta: f64) {
+    let mut e = [1.0, 0.0];
+    for c in d.chunks_mut(2) {
+        let (re, im) = (c[0], c[1]);
+        c[0] = re * e[0] - im * e[1];
+        c[1] = re * e[1] + im * e[0];
+        e = [
+            e[0] * cos_theta - e[1] * sin_theta,
+            e[1] * cos_theta + e[0] * sin_theta,
+        ];
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::basis::{bessel_k_ratios, field, SourceDisk};
+    use super::super::dropout::{drop_gap, drops};
+    use super::*;
+    use alloc::vec;
+    use alloc::vec::Vec;
+
+    /// A ladder of `p + 1` entries (and `p + 1` ratios) at `x`.
+    fn ladder(kind: Kind, x: f64, p: usize) -> (Vec<f64>, Vec<f64>) {
+        let (mut ln, mut ratio) = (vec![0.0; p + 1], vec![0.0; p + 1]);
+        fill(kind, x, &mut ln, &mut ratio);
+        (ln, ratio)
+    }
+
+    /// The field of an expansion (module doc) at `(px, py)`.
+    fn evaluate(
+        kind: Kind,
+        c: &[f64],
+        center: [f64; 2],
+        radius: f64,
+        rho: f64,
+        px: f64,
+        py: f64,
+    ) -> f64 {
+        let p = c.len() / 2 - 1;
+        let (norm, _) = ladder(kind, radius / rho, p);
+        let (dx, dy) = (px - center[0], py - center[1]);
+        let r = libm::hypot(dx, dy);
+        let (at, _) = ladder(kind, r / rho, p);
+        let (c1, s1) = (dx / r, dy / r);
+        let (mut e, mut u) = ([1.0, 0.0], 0.0);
+        for k in 0..=p {
+            let f = if k == 0 { 1.0 } else { 2.0 };
+            let mag = Product::from_ln(at[k] - norm[k]).get();
+            u += f * mag * (c[2 * k] * e[0] - c[2 * k + 1] * e[1]);
+            e = [e[0] * c1 - e[1] * s1, e[0] * s1 + e[1] * c1];
+        }
+        u
+    }
+
+    /// `Nb` disks of radius `c` scattered in a square of side `side` about
+    /// `center`, with coefficients of size 1.
+    struct Cluster {
+        disks: Vec<SourceDisk>,
+        qz: Vec<Vec<f64>>,
+        w: Vec<Vec<f64>>,
+    }
+
+    fn cluster(
+        center: [f64; 2],
+        side: f64,
+        count: usize,
+        c: f64,
+        rho: f64,
+        n: usize,
+        seed: u64,
+    ) -> Cluster {
+        let mut s = seed;
+        let mut next = move || {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut disks = Vec::new();
+        let mut qz = Vec::new();
+        let mut w = Vec::new();
+        for _ in 0..count {
+            let x = center[0] + (next() - 0.5) * side;
+            let y = center[1] + (next() - 0.5) * side;
+            let d = SourceDisk::new(x, y, 6.0 * next(), c, rho);
+            let mut q = vec![0.0; n / 2 + 1];
+            bessel_k_ratios(d.z, &mut q);
+            disks.push(d);
+            qz.push(q);
+            w.push((0..n).map(|_| 2.0 * next() - 1.0).collect());
+        }
+        Cluster { disks, qz, w }
+    }
+
+    impl Cluster {
+        fn field(&self, rho: f64, px: f64, py: f64) -> f64 {
+            (0..self.disks.len())
+                .map(|j| field::<false>(&self.w[j], &self.disks[j], &self.qz[j], rho, px, py).u)
+                .sum()
+        }
+
+        /// The multipole of order `p` about `center`, radius `radius`.
+        fn multipole(&self, center: [f64; 2], radius: f64, p: usize, rho: f64) -> Vec<f64> {
+            let n = self.w[0].len();
+            let h = n / 2;
+            let (target_ln, _) = ladder(Kind::Exterior, radius / rho, p);
+            let mut out = vec![0.0; 2 * (p + 1)];
+            let mut scratch = vec![0.0; translate_scratch(h, p)];
+            let mut c = vec![0.0; 2 * (h + 1)];
+            for (j, d) in self.disks.iter().enumerate() {
+                disk_coefficients(&self.w[j], d.cos_theta, d.sin_theta, &mut c);
+                let (ln, ratio) = ladder(Kind::Exterior, d.z, h);
+                let source = Source {
+                    center: [d.x, d.y],
+                    ln: &ln,
+                    ratio: &ratio,
+                };
+                let kind = Translation::MultipoleToMultipole;
+                translate(
+                    kind,
+                    &c,
+                    &source,
+                    center,
+                    &target_ln,
+                    rho,
+                    &mut scratch,
+                    &mut out,
+                );
+            }
+            out
+        }
+    }
+
+    /// The radius about `center` of a circle containing the disks.
+    fn radius(cl: &Cluster, center: [f64; 2]) -> f64 {
+        cl.disks
+            .iter()
+            .map(|d| libm::hypot(d.x - center[0], d.y - center[1]) + d.radius)
+            .fold(0.0, f64::max)
+    }
+
+    fn shift(
+        kind: Translation,
+        c: &[f64],
+        from: ([f64; 2], f64),
+        to: ([f64; 2], f64),
+        p: usize,
+        rho: f64,
+    ) -> Vec<f64> {
+        let (sk, tk) = match kind {
+            Translation::MultipoleToMultipole => (Kind::Exterior, Kind::Exterior),
+            Translation::MultipoleToLocal => (Kind::Exterior, Kind::Regular),
+            Translation::LocalToLocal => (Kind::Regular, Kind::Regular),
+        };
+        let p_in = c.len() / 2 - 1;
+        let (ln, ratio) = ladder(sk, from.1 / rho, p_in);
+        let (target_ln, _) = ladder(tk, to.1 / rho, p);
+        let source = Source {
+            center: from.0,
+            ln: &ln,
+            ratio: &ratio,
+        };
+        let mut out = vec![0.0; 2 * (p + 1)];
+        let mut scratch = vec![0.0; translate_scratch(p_in, p)];
+        translate(
+            kind,
+            c,
+            &source,
+            to.0,
+            &target_ln,
+            rho,
+            &mut scratch,
+            &mut out,
+        );
+        out
+    }
+
+    /// Every translation against the directly summed field of the disks,
+    /// for screening lengths from `0.3 c` to `1e6 c` and boxes from 4 to
+    /// 10^4 disks across: the error is within the bound of [`order`] (with
+    /// the largest coefficient as the scale) for each tolerance, wherever
+    /// the pair is not dropped out.
+    #[test]
+    fn translations_reproduce_the_direct_field_within_the_bound() {
+        let (c, n) = (1.25, 16);
+        let theta = 0.5;
+        for rho_over_c in [0.3, 1.0, 4.0, 100.0, 1e6] {
+            for across in [4.0, 40.0, 1e4] {
+                let rho = rho_over_c * c;
+                let side = across * 2.0 * c;
+                // Source box about the origin; target box of the same size
+                // at distance d with 2 R <= theta d.
+                let src = cluster([0.0, 0.0], side, 6, c, rho, n, 7);
+                let rs = radius(&src, [0.0, 0.0]);
+                let d = 2.0 * rs / theta;
+                let tc = [d * libm::cos(0.4), d * libm::sin(0.4)];
+                let targets = cluster(tc, side, 6, c, rho, n, 11);
+                let rt = radius(&targets, tc).max(rs);
+                let scale = src.field(rho, tc[0], tc[1]).abs().max(1e-300);
+                for tol in [1e-2, 1e-6, 1e-10, 1e-13] {
+                    let p = order(tol, theta);
+                    // Pairs beyond the drop-out gap are never translated
+                    // (super::dropout); their field is below the bound there.
+                    if drops(([0.0, 0.0], rs), (tc, rt), drop_gap(tol, rho, n, 12)) {
+                        assert!(
+                            src.field(rho, targets.disks[0].x + c, targets.disks[0].y)
+                                .abs()
+                                <= tol
+                        );
+                        continue;
+                    }
+                    // P2M into a child box about a shifted centre, M2M to the
+                    // source box centre.
+                    let child = [0.1 * side, -0.05 * side];
+                    let rc = radius(&src, child);
+                    let mc = src.multipole(child, rc, p, rho);
+                    let m = shift(
+                        Translation::MultipoleToMultipole,
+                        &mc,
+                        (child, rc),
+                        ([0.0, 0.0], rs),
+                        p,
+                        rho,
+                    );
+                    let direct_m = src.multipole([0.0, 0.0], rs, p, rho);
+                    let l = shift(
+                        Translation::MultipoleToLocal,
+                        &m,
+                        ([0.0, 0.0], rs),
+                        (tc, rt),
+                        p,
+                        rho,
+                    );
+                    // L2L into a box about one target disk, then to its circle.
+                    let t0 = &targets.disks[0];
+                    let sub = [t0.x + 0.3 * c, t0.y - 0.2 * c];
+                    let rsub = 1.5 * c;
+                    let l2 = shift(Translation::LocalToLocal, &l, (tc, rt), (sub, rsub), p, rho);
+                    let u = shift(
+                        Translation::LocalToLocal,
+                        &l2,
+                        (sub, rsub),
+                        ([t0.x, t0.y], c),
+                        p,
+                        rho,
+                    );
+                    let mut err: f64 = 0.0;
+                    let mut peak: f64 = 0.0;
+                    for psi in [0.0, 1.1, 2.3, 4.0, 5.2] {
+                        let (s, co) = libm::sincos(psi);
+                        let (px, py) = (t0.x + c * co, t0.y + c * s);
+                        let exact = src.field(rho, px, py);
+                        peak = peak.max(exact.abs());
+                        let via_u = evaluate(Kind::Regular, &u, [t0.x, t0.y], c, rho, px, py);
+                        let via_l = evaluate(Kind::Regular, &l, tc, rt, rho, px, py);
+                        let via_m = evaluate(Kind::Exterior, &m, [0.0, 0.0], rs, rho, px, py);
+                        let via_dm =
+                            evaluate(Kind::Exterior, &direct_m, [0.0, 0.0], rs, rho, px, py);
+                        for v in [via_u, via_l, via_m, via_dm] {
+                            assert!(v.is_finite(), "rho/c {rho_over_c} across {across} tol {tol}: {via_u} {via_l} {via_m} {via_dm}");
+                            err = err.max((v - exact).abs());
+                        }
+                    }
+                    // Scale: the source coefficients are of size 1 (the
+                    // field on its circle is at most 6 N); bound of `order`
+                    // for each of the chained truncations, plus round-off.
+                    let bound = 4.0 * tol * 6.0 * n as f64 + 1e-14 * peak.max(scale);
+                    assert!(
+                        err <= bound,
+                        "rho/c {rho_over_c} across {across} tol {tol} p {p}: {err:e} > {bound:e} (field {peak:e})"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn orders_follow_the_bound() {
+        assert_eq!(order(0.25, 0.5), 2);
+        assert_eq!(order(1e-13, 0.5), 44);
+        for tol in [1e-2, 1e-6, 1e-10, 1e-16] {
+            let p = order(tol, 0.5);
+            let bound = |p: usize| libm::pow(0.5, (p + 1) as f64) / 0.5;
+            assert!(bound(p) <= tol && bound(p - 1) > tol, "{tol}");
+        }
+    }
+
+    #[test]
+    fn a_disk_field_is_its_own_multipole() {
+        let (rho, n) = (5.0, 16);
+        let cl = cluster([1.0, 2.0], 0.0, 1, 1.25, rho, n, 3);
+        let d = cl.disks[0];
+        let mut c = vec![0.0; 2 * (n / 2 + 1)];
+        disk_coefficients(&cl.w[0], d.cos_theta, d.sin_theta, &mut c);
+        for (px, py) in [(4.0, 2.0), (1.0, -3.0), (-7.0, 9.0)] {
+            let a = evaluate(Kind::Exterior, &c, [d.x, d.y], d.radius, rho, px, py);
+            let b = cl.field(rho, px, py);
+            assert!((a - b).abs() < 1e-14 * (1.0 + b.abs()), "{a} {b}");
+        }
+        // And back to the director frame on its own circle: the real layout.
+        to_director_frame(&mut c, d.cos_theta, d.sin_theta);
+        for m in 0..=n / 2 {
+            let w = complex_mode(&cl.w[0], m);
+            assert!((c[2 * m] - w[0]).abs() < 1e-15 && (c[2 * m + 1] - w[1]).abs() < 1e-15);
+        }
+    }
+}
