@@ -7,6 +7,7 @@ pub mod basis;
 pub mod boundary_data;
 pub mod density;
 pub mod dropout;
+pub mod hierarchy;
 pub mod ladder;
 pub mod layer;
 pub mod multipole;

@@ -39,6 +39,7 @@ use alloc::vec::Vec;
 
 use super::basis::{basis_values, bessel_k_ratios, field, FieldValue, SourceDisk};
 use super::boundary_data::hydrophobicity;
+use super::hierarchy::Hierarchy;
 use crate::buffer::{filled, zeros, Footprint};
 use crate::check::{finite_field, finite_of_length, length, targets};
 use crate::numerics::geometry::disks::strictly_inside;
@@ -51,9 +52,9 @@ use crate::parallel::for_each_chunk;
 use crate::Error;
 
 /// Workspace and result of one screened-Laplace solve for `Nb` disks with `N`
-/// nodes each. All memory is allocated by [`ScreenedLaplace::new`]; a solve
-/// allocates nothing.
-#[derive(Debug, Clone)]
+/// nodes each. All memory is allocated by [`ScreenedLaplace::new`] (or
+/// [`ScreenedLaplace::new_tree`]); a solve allocates nothing.
+#[derive(Debug)]
 pub struct ScreenedLaplace {
     fourier: Fourier,
     nb: usize,
@@ -67,8 +68,10 @@ pub struct ScreenedLaplace {
     /// Fourier coefficients of `trace` (real layout), disk after disk.
     coeffs: Vec<f64>,
     rhs: Vec<f64>,
-    /// The interaction matrix `E` (module doc), row-major.
+    /// The interaction matrix `E` (module doc), row-major; empty with the tree.
     matrix: Vec<f64>,
+    /// The hierarchical interactions (instead of `E` and the coarse space).
+    hierarchy: Option<Hierarchy>,
     /// LU factors of the coarse matrix `A_c` and its pivots.
     coarse: Vec<f64>,
     pivots: Vec<usize>,
@@ -104,6 +107,7 @@ impl ScreenedLaplace {
             coeffs: zeros(dim)?,
             rhs: zeros(dim)?,
             matrix,
+            hierarchy: None,
             coarse: zeros(coarse.and_then(|c| c.checked_mul(c)))?,
             pivots: filled(coarse, 0)?,
             coarse_work: zeros(coarse)?,
@@ -111,6 +115,61 @@ impl ScreenedLaplace {
             evaluations: 0,
             solved: false,
         })
+    }
+
+    /// A workspace for `nb` disks with `n` nodes each whose interactions go
+    /// through the tree ([`super::hierarchy`]), far field to tolerance `tol`
+    /// in `(0, 1)`: memory `O(Nb)` ([`ScreenedLaplace::footprint_tree`]).
+    /// There is no coarse space on this path yet (GMRES on the block
+    /// preconditioned system alone).
+    pub fn new_tree(n: usize, nb: usize, gmres: GmresParams, tol: f64) -> Result<Self, Error> {
+        gmres.validate()?;
+        let fourier = Fourier::new(n)?;
+        if nb == 0 {
+            return Err(Error::NoParticles);
+        }
+        let dim = nb.checked_mul(n);
+        let hierarchy = Hierarchy::new(n, nb, tol)?;
+        Ok(ScreenedLaplace {
+            fourier,
+            nb,
+            rho: 1.0,
+            gmres,
+            sources: filled(Some(nb), SourceDisk::default())?,
+            qz: zeros(nb.checked_mul(n / 2 + 1))?,
+            trace: zeros(dim)?,
+            coeffs: zeros(dim)?,
+            rhs: zeros(dim)?,
+            matrix: Vec::new(),
+            hierarchy: Some(hierarchy),
+            coarse: Vec::new(),
+            pivots: Vec::new(),
+            coarse_work: zeros(nb.checked_mul(COARSE))?,
+            work: zeros(dim.map(|d| gmres_scratch(d, gmres.restart)))?,
+            evaluations: 0,
+            solved: false,
+        })
+    }
+
+    /// The memory of [`ScreenedLaplace::new_tree`] (closed form).
+    pub fn footprint_tree(n: usize, nb: usize, restart: usize, tol: f64) -> Option<Footprint> {
+        let dim = nb.checked_mul(n)?;
+        Footprint::total([
+            Fourier::footprint(n),
+            Footprint::of::<SourceDisk>(nb),
+            Footprint::of::<f64>(nb.checked_mul(n / 2 + 1)?),
+            Footprint::of::<f64>(dim),
+            Footprint::of::<f64>(dim),
+            Footprint::of::<f64>(dim),
+            Hierarchy::footprint(n, nb, tol),
+            Footprint::of::<f64>(nb.checked_mul(COARSE)?),
+            Footprint::of::<f64>(gmres_scratch(dim, restart)),
+        ])
+    }
+
+    /// The hierarchical interactions, on the tree path.
+    pub fn hierarchy(&self) -> Option<&Hierarchy> {
+        self.hierarchy.as_ref()
     }
 
     /// The memory of [`ScreenedLaplace::new`] (closed form; `8 (N Nb)^2`
@@ -187,13 +246,30 @@ impl ScreenedLaplace {
             }
         }
         self.trace.copy_from_slice(&self.rhs);
-        self.assemble();
-        self.assemble_coarse()?;
+        let product = match &mut self.hierarchy {
+            None => {
+                self.assemble();
+                self.assemble_coarse()?;
+                Product::Dense {
+                    matrix: &self.matrix,
+                    coarse: &self.coarse,
+                    pivots: &self.pivots,
+                }
+            }
+            Some(h) => {
+                h.prepare(disks, &self.sources, rho)?;
+                Product::Tree {
+                    hierarchy: h,
+                    sources: &self.sources,
+                    qz: &self.qz,
+                    rho,
+                    evaluations: 0,
+                }
+            }
+        };
         let mut op = Interactions {
             fourier: &self.fourier,
-            matrix: &self.matrix,
-            coarse: &self.coarse,
-            pivots: &self.pivots,
+            product,
             delta: &mut self.coarse_work,
             coeffs: &mut self.coeffs,
         };
@@ -206,6 +282,9 @@ impl ScreenedLaplace {
         );
         // w = B y, and the coefficients of w.
         op.correct(&self.trace);
+        if let Product::Tree { evaluations, .. } = op.product {
+            self.evaluations += evaluations;
+        }
         let n = self.fourier.len();
         for (i, w) in self.trace.chunks_mut(n).enumerate() {
             for (k, v) in w.iter_mut().enumerate() {
@@ -390,13 +469,30 @@ fn source_field<const GRAD: bool>(
 /// Modes 0, 1 of each disk (real layout indices 0, 1, 2) span the coarse space.
 const COARSE: usize = 3;
 
+/// How the interactions `E c` are evaluated: the dense matrix with the
+/// coarse space's LU factors, or the tree.
+enum Product<'a> {
+    Dense {
+        matrix: &'a [f64],
+        coarse: &'a [f64],
+        pivots: &'a [usize],
+    },
+    Tree {
+        hierarchy: &'a mut Hierarchy,
+        sources: &'a [SourceDisk],
+        qz: &'a [f64],
+        rho: f64,
+        /// Kernel evaluations of the products so far.
+        evaluations: u64,
+    },
+}
+
 /// The operator `y -> A B y` (module doc), `A w = w + E F w` at the nodes, `F`
-/// the Fourier analysis of each disk's trace, `B` the coarse correction.
+/// the Fourier analysis of each disk's trace, `B` the coarse correction
+/// (the identity on the tree path).
 struct Interactions<'a> {
     fourier: &'a Fourier,
-    matrix: &'a [f64],
-    coarse: &'a [f64],
-    pivots: &'a [usize],
+    product: Product<'a>,
     /// The coarse correction `A_c^{-1} R y - R y` of the last argument.
     delta: &'a mut [f64],
     /// Fourier coefficients of `B y`.
@@ -411,10 +507,13 @@ impl Interactions<'_> {
         for_each_chunk(self.coeffs, n, |j, c| {
             fourier.analyze_real(&y[j * n..(j + 1) * n], c)
         });
+        let Product::Dense { coarse, pivots, .. } = self.product else {
+            return;
+        };
         for (j, d) in self.delta.chunks_mut(COARSE).enumerate() {
             d.copy_from_slice(&self.coeffs[j * n..j * n + COARSE]);
         }
-        lu_solve(self.coarse, self.delta.len(), self.pivots, self.delta);
+        lu_solve(coarse, self.delta.len(), pivots, self.delta);
         for (j, d) in self.delta.chunks_mut(COARSE).enumerate() {
             for (m, dm) in d.iter_mut().enumerate() {
                 *dm -= self.coeffs[j * n + m];
@@ -439,15 +538,33 @@ impl LinOp for Interactions<'_> {
     fn apply(&mut self, out: &mut [f64], y: &[f64]) {
         self.correct(y);
         let dim = self.coeffs.len();
-        let this = &*self;
-        for_each_chunk(out, this.fourier.len(), |i, out_i| {
-            let n = out_i.len();
-            for (k, o) in out_i.iter_mut().enumerate() {
-                let r = i * n + k;
-                let row = &this.matrix[r * dim..(r + 1) * dim];
-                let ey = dot(row, this.coeffs);
-                *o = this.lifted(y[r], i, k) + ey;
+        if let Product::Dense { matrix, .. } = &self.product {
+            let (matrix, this) = (*matrix, &*self);
+            for_each_chunk(out, this.fourier.len(), |i, out_i| {
+                let n = out_i.len();
+                for (k, o) in out_i.iter_mut().enumerate() {
+                    let r = i * n + k;
+                    let row = &matrix[r * dim..(r + 1) * dim];
+                    let ey = dot(row, this.coeffs);
+                    *o = this.lifted(y[r], i, k) + ey;
+                }
+            });
+            return;
+        }
+        match &mut self.product {
+            Product::Dense { .. } => {}
+            Product::Tree {
+                hierarchy,
+                sources,
+                qz,
+                rho,
+                evaluations,
+            } => {
+                *evaluations += hierarchy.apply(self.fourier, sources, qz, *rho, self.coeffs, out);
+                for (o, v) in out.iter_mut().zip(y) {
+                    *o += v;
+                }
             }
-        });
+        }
     }
 }

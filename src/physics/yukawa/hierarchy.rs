@@ -1,0 +1,458 @@
+//! The interactions of the screened-Laplace solve through the tree: the
+//! fields of all other disks at every node, in `O(Nb)` memory.
+//!
+//! For the coefficients `w_j` of every disk's own field (exterior basis of
+//! [`super::basis`]) this evaluates, at node `k` of disk `i`,
+//!
+//! ```text
+//! v_i(x_k) = sum_{j != i} u_j[w_j](x_k),
+//! ```
+//!
+//! the product `E w` of the dense interaction matrix of [`super::solve`],
+//! without forming `E`:
+//!
+//! 1. *multipoles*: each box `s` that is a source of some far pair gets the
+//!    multipole of its disks about its centre, normalised on its circle
+//!    `R_s` (each disk's field translated `K -> K`, [`super::multipole`]);
+//! 2. *multipole to local*: each box `t` sums the multipoles of its far list
+//!    as a local expansion about its centre, normalised on `R_t` (`K -> I`);
+//!    pairs at least the drop-out gap apart are skipped ([`super::dropout`]);
+//! 3. *local to local*: top-down, each box adds its parent's local
+//!    expansion (`I -> I`);
+//! 4. *to the disks*: each disk gets its leaf's local expansion on its own
+//!    circle (`I -> I`, rotated to its director frame) and sums it at its
+//!    nodes, and adds the fields of the disks of its near leaves exactly, by
+//!    the Fourier–Bessel series (as the dense path does), however close.
+//!
+//! Every (source, target) disk pair is covered once (near leaf pair or one
+//! far box pair, [`crate::numerics::tree`]). Expansion order `p` from the
+//! tolerance and the opening criterion `theta` ([`super::multipole::order`]),
+//! drop-out gap from the tolerance: the result agrees with `E w` to
+//! `tol max|w|` per source box pair (module docs there).
+//!
+//! Steps 1, 2 and 4 run over boxes or disks in parallel
+//! ([`crate::parallel`]), each output summed in a fixed order; step 3 is
+//! sequential: results do not depend on the thread count. Nothing is
+//! allocated after [`Hierarchy::new`].
+//!
+//! Memory (closed form [`Hierarchy::footprint`]): the tree, and for at most
+//! `2 Nb - 1` boxes `12 (p + 1) + S` values, for `Nb` disks
+//! `(N/2 + 1) + 7 (p + 1) + S` values, with `S` the translation scratch
+//! (`4 p + 4 + N/2 + 2`): at `N = 16`, `p = 7` (tolerance `1e-2`) about
+//! 3.7 KB a disk with the tree's 2 KB; at `p = 45` (`1e-13`) about 14 KB.
+
+use alloc::vec::Vec;
+
+use super::basis::{field, SourceDisk};
+use super::dropout::{drop_gap, drops};
+use super::ladder::{fill, Kind};
+use super::multipole::{
+    disk_coefficients, order, to_director_frame, translate, translate_scratch, Source, Translation,
+};
+use crate::buffer::{filled, zeros, Footprint};
+use crate::numerics::geometry::{Disks, Fourier};
+use crate::numerics::tree::{Tree, TreeBox, NONE};
+use crate::parallel::for_each_chunk_pair;
+use crate::Error;
+
+/// The opening criterion of the screened-Laplace tree: boxes are far when
+/// `R_s + R_t <= theta d`.
+pub const THETA: f64 = 0.5;
+/// Disks per leaf of the screened-Laplace tree.
+pub const LEAF: usize = 8;
+
+/// Workspace of the hierarchical interactions for `Nb` disks of `N` nodes
+/// (module doc).
+pub struct Hierarchy {
+    tree: Tree,
+    n: usize,
+    p: usize,
+    tol: f64,
+    /// Drop-out gap of the current screening length.
+    gap: f64,
+    /// Per box: `ln K_k(R/rho)`, `K_{k+1}/K_k`, `ln I_k(R/rho)`, `I_{k+1}/I_k`, `k = 0..=p`.
+    ladders: Vec<f64>,
+    multipoles: Vec<f64>,
+    locals: Vec<f64>,
+    box_scratch: Vec<f64>,
+    /// Per box: source of some far pair kept; holder of a local expansion.
+    source_active: Vec<bool>,
+    local_active: Vec<bool>,
+    /// Per disk: `ln K_n(z)`, `n = 0..=N/2`, and `ln I_m(z)`, `m = 0..=p`.
+    disk_ln_k: Vec<f64>,
+    disk_ln_i: Vec<f64>,
+    disk_scratch: Vec<f64>,
+    /// Kernel evaluations of the near pairs in one product.
+    near_evaluations: u64,
+}
+
+impl core::fmt::Debug for Hierarchy {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("Hierarchy")
+            .field("order", &self.p)
+            .field("tol", &self.tol)
+            .field("gap", &self.gap)
+            .finish_non_exhaustive()
+    }
+}
+
+/// Per-box and per-disk lengths: ladders, expansion, scratch.
+struct Lengths {
+    ladder: usize,
+    expansion: usize,
+    box_scratch: usize,
+    disk_scratch: usize,
+}
+
+impl Lengths {
+    fn of(n: usize, p: usize) -> Lengths {
+        let h = n / 2;
+        let expansion = 2 * (p + 1);
+        Lengths {
+            ladder: 4 * (p + 1),
+            expansion,
+            box_scratch: translate_scratch(h.max(p), p) + 2 * (h + 1),
+            disk_scratch: expansion + translate_scratch(p, p),
+        }
+    }
+}
+
+impl Hierarchy {
+    /// A workspace for `nb` disks of `n` nodes, far field to tolerance `tol`
+    /// in `(0, 1)` (module doc).
+    pub fn new(n: usize, nb: usize, tol: f64) -> Result<Self, Error> {
+        check_tolerance(tol)?;
+        let p = order(tol, THETA);
+        let l = Lengths::of(n, p);
+        let tree = Tree::new(nb, LEAF)?;
+        let boxes = 2 * nb - 1;
+        let per_box = |len: usize| boxes.checked_mul(len);
+        Ok(Hierarchy {
+            tree,
+            n,
+            p,
+            tol,
+            gap: 0.0,
+            ladders: zeros(per_box(l.ladder))?,
+            multipoles: zeros(per_box(l.expansion))?,
+            locals: zeros(per_box(l.expansion))?,
+            box_scratch: zeros(per_box(l.box_scratch))?,
+            source_active: filled(Some(boxes), false)?,
+            local_active: filled(Some(boxes), false)?,
+            disk_ln_k: zeros(nb.checked_mul(n / 2 + 1))?,
+            disk_ln_i: zeros(nb.checked_mul(p + 1))?,
+            disk_scratch: zeros(nb.checked_mul(l.disk_scratch))?,
+            near_evaluations: 0,
+        })
+    }
+
+    /// The memory of [`Hierarchy::new`] (closed form, module doc).
+    pub fn footprint(n: usize, nb: usize, tol: f64) -> Option<Footprint> {
+        check_tolerance(tol).ok()?;
+        let p = order(tol, THETA);
+        let l = Lengths::of(n, p);
+        let boxes = nb.checked_mul(2)?.checked_sub(1)?;
+        let of = |count: usize, len: usize| Footprint::of::<f64>(count.checked_mul(len)?);
+        Footprint::total([
+            Tree::footprint(nb, LEAF),
+            of(boxes, l.ladder),
+            of(boxes, l.expansion),
+            of(boxes, l.expansion),
+            of(boxes, l.box_scratch),
+            Footprint::of::<bool>(boxes),
+            Footprint::of::<bool>(boxes),
+            of(nb, n / 2 + 1),
+            of(nb, p + 1),
+            of(nb, l.disk_scratch),
+        ])
+    }
+
+    /// The expansion order `p`.
+    pub fn order(&self) -> usize {
+        self.p
+    }
+
+    /// The tree of the last [`Hierarchy::prepare`].
+    pub fn tree(&self) -> &Tree {
+        &self.tree
+    }
+
+    /// Builds the tree for `disks` and the ladders of boxes and disks for
+    /// screening length `rho` (`sources`, `qz` as in [`super::solve`]).
+    pub fn prepare(
+        &mut self,
+        disks: &Disks,
+        sources: &[SourceDisk],
+        rho: f64,
+    ) -> Result<(), Error> {
+        self.tree.build(disks.x, disks.y, disks.radius, THETA)?;
+        let (n, p) = (self.n, self.p);
+        let h1 = n / 2 + 1;
+        self.gap = drop_gap(self.tol, rho, n, sources.len());
+        self.source_active.fill(false);
+        let boxes = self.tree.boxes();
+        // Activity: a far pair kept makes a source and a local; a local
+        // passes down.
+        for (t, bx) in boxes.iter().enumerate() {
+            let mut local = bx.parent != NONE && self.local_active[bx.parent as usize];
+            for &s in self.tree.far(t) {
+                if !drops(circle(&boxes[s as usize]), circle(bx), self.gap) {
+                    self.source_active[s as usize] = true;
+                    local = true;
+                }
+            }
+            self.local_active[t] = local;
+        }
+        let lad = 4 * (p + 1);
+        for (b, bx) in boxes.iter().enumerate() {
+            let x = bx.radius / rho;
+            let ladder = &mut self.ladders[b * lad..(b + 1) * lad];
+            let (ext, reg) = ladder.split_at_mut(2 * (p + 1));
+            if self.source_active[b] {
+                let (ln, ratio) = ext.split_at_mut(p + 1);
+                fill(Kind::Exterior, x, ln, ratio);
+            }
+            if self.local_active[b] {
+                let (ln, ratio) = reg.split_at_mut(p + 1);
+                fill(Kind::Regular, x, ln, ratio);
+            }
+        }
+        let l = Lengths::of(n, p);
+        for (i, s) in sources.iter().enumerate() {
+            let scratch = &mut self.disk_scratch[i * l.disk_scratch..(i + 1) * l.disk_scratch];
+            let ln_k = &mut self.disk_ln_k[i * h1..(i + 1) * h1];
+            fill(Kind::Exterior, s.z, ln_k, &mut scratch[..h1]);
+            if self.local_active[self.tree.leaf_of(i) as usize] {
+                let ln_i = &mut self.disk_ln_i[i * (p + 1)..(i + 1) * (p + 1)];
+                fill(Kind::Regular, s.z, ln_i, &mut scratch[..p + 1]);
+            }
+        }
+        // Kernel evaluations of the near pairs kept, per product.
+        let boxes = self.tree.boxes();
+        self.near_evaluations = 0;
+        for &t in self.tree.leaves() {
+            let bt = &boxes[t as usize];
+            for &s in self.tree.near(t as usize) {
+                let bs = &boxes[s as usize];
+                if !drops(circle(bs), circle(bt), self.gap) {
+                    let pairs = bt.count as u64 * bs.count as u64
+                        - if s == t { bt.count as u64 } else { 0 };
+                    self.near_evaluations += pairs * n as u64;
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Sets `out` (`N` values per disk) to `E w` at every node (module doc),
+    /// for `coeffs` the real-layout coefficients of every disk (`N` each),
+    /// after [`Hierarchy::prepare`] for the same `sources`, `qz` and `rho`.
+    /// Returns the number of kernel evaluations of the near pairs.
+    pub fn apply(
+        &mut self,
+        fourier: &Fourier,
+        sources: &[SourceDisk],
+        qz: &[f64],
+        rho: f64,
+        coeffs: &[f64],
+        out: &mut [f64],
+    ) -> u64 {
+        let (n, p) = (self.n, self.p);
+        let h1 = n / 2 + 1;
+        let l = Lengths::of(n, p);
+        let (e, lad) = (l.expansion, l.ladder);
+        let tree = &self.tree;
+        let boxes = tree.boxes();
+        let nbox = boxes.len();
+        let ladders = &self.ladders;
+        let ext_of = |b: usize| {
+            let lb = &ladders[b * lad..b * lad + 2 * (p + 1)];
+            (&lb[..p + 1], &lb[p + 1..])
+        };
+        let reg_of = |b: usize| {
+            let lb = &ladders[b * lad + 2 * (p + 1)..(b + 1) * lad];
+            (&lb[..p + 1], &lb[p + 1..])
+        };
+        let (source_active, local_active) = (&self.source_active, &self.local_active);
+        let disk_ln_k = &self.disk_ln_k;
+        // 1. Multipoles.
+        let multipoles = &mut self.multipoles[..nbox * e];
+        for_each_chunk_pair(
+            multipoles,
+            e,
+            &mut self.box_scratch,
+            l.box_scratch,
+            |b, m, scratch| {
+                m.fill(0.0);
+                if !source_active[b] {
+                    return;
+                }
+                let bx = &boxes[b];
+                let (c, scratch) = scratch.split_at_mut(2 * h1);
+                let (target_ln, _) = ext_of(b);
+                for &j in &tree.order()[bx.first as usize..(bx.first + bx.count) as usize] {
+                    let (j, s) = (j as usize, &sources[j as usize]);
+                    disk_coefficients(&coeffs[j * n..(j + 1) * n], s.cos_theta, s.sin_theta, c);
+                    let src = Source {
+                        center: [s.x, s.y],
+                        ln: &disk_ln_k[j * h1..(j + 1) * h1],
+                        ratio: &qz[j * h1..(j + 1) * h1],
+                    };
+                    let kind = Translation::MultipoleToMultipole;
+                    translate(kind, c, &src, bx.center, target_ln, rho, scratch, m);
+                }
+            },
+        );
+        // 2. Multipole to local.
+        let (multipoles, gap) = (&self.multipoles, self.gap);
+        let locals = &mut self.locals[..nbox * e];
+        for_each_chunk_pair(
+            locals,
+            e,
+            &mut self.box_scratch,
+            l.box_scratch,
+            |t, loc, scratch| {
+                loc.fill(0.0);
+                let bt = &boxes[t];
+                for &s in tree.far(t) {
+                    let bs = &boxes[s as usize];
+                    if drops(circle(bs), circle(bt), gap) {
+                        continue;
+                    }
+                    let s = s as usize;
+                    let (ln, ratio) = ext_of(s);
+                    let src = Source {
+                        center: bs.center,
+                        ln,
+                        ratio,
+                    };
+                    let (target_ln, _) = reg_of(t);
+                    let kind = Translation::MultipoleToLocal;
+                    translate(
+                        kind,
+                        &multipoles[s * e..(s + 1) * e],
+                        &src,
+                        bt.center,
+                        target_ln,
+                        rho,
+                        scratch,
+                        loc,
+                    );
+                }
+            },
+        );
+        // 3. Local to local, top-down (parents come first).
+        let scratch = &mut self.box_scratch[..l.box_scratch];
+        for (t, bt) in boxes.iter().enumerate().skip(1) {
+            let parent = bt.parent as usize;
+            if !local_active[parent] {
+                continue;
+            }
+            let (done, rest) = self.locals.split_at_mut(t * e);
+            let (ln, ratio) = reg_of(parent);
+            let src = Source {
+                center: boxes[parent].center,
+                ln,
+                ratio,
+            };
+            let (target_ln, _) = reg_of(t);
+            let kind = Translation::LocalToLocal;
+            translate(
+                kind,
+                &done[parent * e..(parent + 1) * e],
+                &src,
+                bt.center,
+                target_ln,
+                rho,
+                scratch,
+                &mut rest[..e],
+            );
+        }
+        // 4. To the disks: the leaf's local expansion and the near disks.
+        let (locals, disk_ln_i) = (&self.locals, &self.disk_ln_i);
+        for_each_chunk_pair(
+            out,
+            n,
+            &mut self.disk_scratch,
+            l.disk_scratch,
+            |i, o, scratch| {
+                let si = &sources[i];
+                let leaf = tree.leaf_of(i) as usize;
+                let (u, scratch) = scratch.split_at_mut(e);
+                u.fill(0.0);
+                if local_active[leaf] {
+                    let bl = &boxes[leaf];
+                    let (ln, ratio) = reg_of(leaf);
+                    let src = Source {
+                        center: bl.center,
+                        ln,
+                        ratio,
+                    };
+                    let target_ln = &disk_ln_i[i * (p + 1)..(i + 1) * (p + 1)];
+                    let kind = Translation::LocalToLocal;
+                    translate(
+                        kind,
+                        &locals[leaf * e..(leaf + 1) * e],
+                        &src,
+                        [si.x, si.y],
+                        target_ln,
+                        rho,
+                        scratch,
+                        u,
+                    );
+                    to_director_frame(u, si.cos_theta, si.sin_theta);
+                }
+                for (k, ok) in o.iter_mut().enumerate() {
+                    let (ck, sk) = fourier.node(k);
+                    // sum_m U_m e^{i m psi_k}, real: U_0 + 2 Re sum_{m >= 1}.
+                    let (mut c, mut s) = (1.0, 0.0);
+                    let mut v = u[0];
+                    for m in 1..=p {
+                        (c, s) = (c * ck - s * sk, s * ck + c * sk);
+                        v += 2.0 * (u[2 * m] * c - u[2 * m + 1] * s);
+                    }
+                    let px = si.x + si.radius * (si.cos_theta * ck - si.sin_theta * sk);
+                    let py = si.y + si.radius * (si.sin_theta * ck + si.cos_theta * sk);
+                    for &t in tree.near(leaf) {
+                        let bt = &boxes[t as usize];
+                        if drops(circle(bt), circle(&boxes[leaf]), gap) {
+                            continue;
+                        }
+                        for &j in &tree.order()[bt.first as usize..(bt.first + bt.count) as usize] {
+                            let j = j as usize;
+                            if j != i {
+                                let w = &coeffs[j * n..(j + 1) * n];
+                                v += field::<false>(
+                                    w,
+                                    &sources[j],
+                                    &qz[j * h1..(j + 1) * h1],
+                                    rho,
+                                    px,
+                                    py,
+                                )
+                                .u;
+                            }
+                        }
+                    }
+                    *ok = v;
+                }
+            },
+        );
+        self.near_evaluations
+    }
+}
+
+/// The circle of a box: centre and radius.
+fn circle(b: &TreeBox) -> ([f64; 2], f64) {
+    (b.center, b.radius)
+}
+
+/// The far-field tolerance must lie in `(0, 1)`.
+pub fn check_tolerance(tol: f64) -> Result<(), Error> {
+    match tol > 0.0 && tol < 1.0 {
+        true => Ok(()),
+        false => Err(Error::InvalidParameter {
+            what: "tree tolerance must lie in (0, 1)",
+        }),
+    }
+}

@@ -1,0 +1,176 @@
+//! The screened-Laplace solve through the tree (`ScreenedLaplace::new_tree`)
+//! against the dense direct path, on the hard cases of the accuracy study
+//! (relaxed and striated 60-particle clusters, a 0.05 nm pair, `rho/c =
+//! 100`), and the hierarchical product against the direct sum on a random
+//! 2 000-disk box, for tolerances 1e-2 ... 1e-10 (and the product at 1e-13,
+//! the default GMRES tolerance).
+
+mod common;
+
+use common::*;
+use janus::config::random_box::random_box;
+use janus::geometry::{Disks, Fourier};
+use janus::simulation::DEFAULT_SERIES_TOL;
+use janus::solve::GmresParams;
+use janus::yukawa::basis::{bessel_k_ratios, field, SourceDisk};
+use janus::yukawa::hierarchy::Hierarchy;
+use janus::yukawa::{hydrophobic_forces, ForceWorkspace, ScreenedLaplace, VALUES_PER_DISK as V};
+use janus::Params;
+use janus_scene::checkpoint::Checkpoint;
+
+fn from_checkpoint(file: &str) -> Config {
+    let cp = Checkpoint::read(std::path::Path::new(file)).unwrap();
+    Config {
+        x: cp.state.x,
+        y: cp.state.y,
+        theta: cp.state.theta,
+        radius: cp.radius,
+        b: cp.b,
+    }
+}
+
+/// Forces, torques and energy from a given solver.
+fn forces_of(s: &mut ScreenedLaplace, c: &Config, params: &Params) -> Hydrophobic {
+    let info = s.solve(&c.disks(), &c.b, params.rho).unwrap();
+    let n = s.points();
+    let mut out = vec![0.0; V * c.len()];
+    let mut work = ForceWorkspace::new(n, c.len(), DEFAULT_SERIES_TOL).unwrap();
+    hydrophobic_forces(s, params.gamma, &mut work, &mut out).unwrap();
+    Hydrophobic {
+        fx: out.iter().step_by(V).copied().collect(),
+        fy: out.iter().skip(1).step_by(V).copied().collect(),
+        torque: out.iter().skip(2).step_by(V).copied().collect(),
+        energy: out.iter().skip(3).step_by(V).sum(),
+        iterations: info.iterations,
+    }
+}
+
+fn cases() -> Vec<(&'static str, Config, Params)> {
+    let screening = Params {
+        rho: 125.0,
+        ..Params::default()
+    };
+    vec![
+        (
+            "relaxed",
+            from_checkpoint("benches/data/relaxed_60.toml"),
+            Params::default(),
+        ),
+        (
+            "striated",
+            from_checkpoint("benches/data/striated_60.toml"),
+            Params::default(),
+        ),
+        ("pair 0.05 nm", pair(0.05, 0.3, 2.0, 1.0), Params::default()),
+        (
+            "rho/c = 100",
+            from_checkpoint("benches/data/relaxed_60.toml"),
+            screening,
+        ),
+    ]
+}
+
+/// Forces, torques and the free energy through the tree agree with the
+/// dense path (GMRES at 1e-13) within the requested tolerance `t` of the
+/// accuracy knob: GMRES at `1e-4 t` (the knob's rule, `janus::accuracy`)
+/// and the far field at the GMRES tolerance (a product error acts as a
+/// residual).
+#[test]
+fn tree_solves_match_the_direct_path_on_the_hard_cases() {
+    let n = 16;
+    let at = |tol: f64| GmresParams {
+        tol,
+        ..GmresParams::default()
+    };
+    for (name, c, params) in cases() {
+        let mut dense = ScreenedLaplace::new(n, c.len(), at(1e-13)).unwrap();
+        let reference = forces_of(&mut dense, &c, &params);
+        for t in [1e-2_f64, 1e-4, 1e-6, 1e-8, 1e-10] {
+            let gmres = (1e-4 * t).max(1e-14);
+            let mut tree = ScreenedLaplace::new_tree(n, c.len(), at(gmres), gmres).unwrap();
+            let h = forces_of(&mut tree, &c, &params);
+            let e = max_rel_diff(&h, &reference);
+            let de = (h.energy - reference.energy).abs() / reference.energy.abs();
+            eprintln!(
+                "{name}: tolerance {t:e}: forces {e:.2e}, energy {de:.2e}, iterations {} (dense {})",
+                h.iterations, reference.iterations
+            );
+            assert!(
+                e <= t && de <= t,
+                "{name} tolerance {t}: forces {e:e} energy {de:e}"
+            );
+        }
+    }
+}
+
+/// A random box of 2 000 disks at area fraction 0.38: the hierarchical
+/// product against the direct sum over every other disk, at the nodes of 40
+/// target disks, relative to the largest coefficient (the bound of
+/// `yukawa::hierarchy`).
+#[test]
+fn the_tree_product_matches_the_direct_sum_on_2000_disks() {
+    let (n, nb, c, rho) = (16, 2000, 1.25, 5.0);
+    let w = (nb as f64 * std::f64::consts::PI * c * c / 0.38).sqrt();
+    let cfg = random_box(nb, w, w, c, 0.05, 5).unwrap();
+    let disks = Disks {
+        x: &cfg.x,
+        y: &cfg.y,
+        theta: &cfg.theta,
+        radius: &cfg.radius,
+    };
+    let h1 = n / 2 + 1;
+    let sources: Vec<SourceDisk> = (0..nb)
+        .map(|i| SourceDisk::new(cfg.x[i], cfg.y[i], cfg.theta[i], c, rho))
+        .collect();
+    let mut qz = vec![0.0; nb * h1];
+    for (s, q) in sources.iter().zip(qz.chunks_mut(h1)) {
+        bessel_k_ratios(s.z, q);
+    }
+    let coeffs: Vec<f64> = (0..nb * n).map(|k| (0.37 * k as f64).sin()).collect();
+    let fourier = Fourier::new(n).unwrap();
+    let targets: Vec<usize> = (0..40).map(|k| (k * 997) % nb).collect();
+    let mut direct = vec![0.0; targets.len() * n];
+    for (t, &i) in targets.iter().enumerate() {
+        let s = &sources[i];
+        for k in 0..n {
+            let (ck, sk) = fourier.node(k);
+            let px = s.x + c * (s.cos_theta * ck - s.sin_theta * sk);
+            let py = s.y + c * (s.sin_theta * ck + s.cos_theta * sk);
+            direct[t * n + k] = (0..nb)
+                .filter(|&j| j != i)
+                .map(|j| {
+                    field::<false>(
+                        &coeffs[j * n..(j + 1) * n],
+                        &sources[j],
+                        &qz[j * h1..(j + 1) * h1],
+                        rho,
+                        px,
+                        py,
+                    )
+                    .u
+                })
+                .sum();
+        }
+    }
+    let scale = coeffs.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    let mut out = vec![0.0; nb * n];
+    for tol in [1e-2, 1e-4, 1e-6, 1e-8, 1e-10, 1e-13] {
+        let mut h = Hierarchy::new(n, nb, tol).unwrap();
+        h.prepare(&disks, &sources, rho).unwrap();
+        let start = std::time::Instant::now();
+        h.apply(&fourier, &sources, &qz, rho, &coeffs, &mut out);
+        let time = start.elapsed();
+        let err = targets
+            .iter()
+            .enumerate()
+            .flat_map(|(t, &i)| (0..n).map(move |k| (t, i, k)))
+            .map(|(t, i, k)| (out[i * n + k] - direct[t * n + k]).abs())
+            .fold(0.0, f64::max);
+        eprintln!(
+            "2000 disks tol {tol:e}: p {} error {:.2e} product {time:?}",
+            h.order(),
+            err / scale
+        );
+        assert!(err <= tol * scale, "tol {tol}: {err:e}");
+    }
+}
