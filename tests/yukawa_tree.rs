@@ -71,7 +71,7 @@ fn cases() -> Vec<(&'static str, Config, Params)> {
 }
 
 /// Forces, torques and the free energy through the tree agree with the
-/// dense path (GMRES at 1e-13) within the requested tolerance `t` of the
+/// dense path (GMRES at 1e-14, the floor) within the requested tolerance `t` of the
 /// accuracy knob: GMRES at `1e-4 t` (the knob's rule, `janus::accuracy`)
 /// and the far field at the GMRES tolerance (a product error acts as a
 /// residual).
@@ -83,7 +83,7 @@ fn tree_solves_match_the_direct_path_on_the_hard_cases() {
         ..GmresParams::default()
     };
     for (name, c, params) in cases() {
-        let mut dense = ScreenedLaplace::new(n, c.len(), at(1e-13)).unwrap();
+        let mut dense = ScreenedLaplace::new(n, c.len(), at(1e-14)).unwrap();
         let reference = forces_of(&mut dense, &c, &params);
         for t in [1e-2_f64, 1e-4, 1e-6, 1e-8, 1e-10] {
             let gmres = (1e-4 * t).max(1e-14);
@@ -158,7 +158,8 @@ fn the_tree_product_matches_the_direct_sum_on_2000_disks() {
         let mut h = Hierarchy::new(n, nb, tol).unwrap();
         h.prepare(&disks, &sources, rho).unwrap();
         let start = std::time::Instant::now();
-        h.apply(&fourier, &sources, &qz, rho, &coeffs, &mut out);
+        let near = h.apply(&fourier, &sources, &qz, rho, &coeffs, &mut out);
+        eprintln!("near sources per disk {}", near as f64 / (nb * n) as f64);
         let time = start.elapsed();
         let err = targets
             .iter()

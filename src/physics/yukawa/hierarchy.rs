@@ -57,9 +57,9 @@ use crate::Error;
 
 /// The opening criterion of the screened-Laplace tree: boxes are far when
 /// `R_s + R_t <= theta d`.
-pub const THETA: f64 = 0.5;
+pub const THETA: f64 = 0.6;
 /// Disks per leaf of the screened-Laplace tree.
-pub const LEAF: usize = 8;
+pub const LEAF: usize = 4;
 
 /// Workspace of the hierarchical interactions for `Nb` disks of `N` nodes
 /// (module doc).

@@ -5,6 +5,7 @@
 
 pub mod basis;
 pub mod boundary_data;
+pub mod coarse;
 pub mod density;
 pub mod dropout;
 pub mod hierarchy;

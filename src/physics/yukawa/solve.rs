@@ -39,6 +39,7 @@ use alloc::vec::Vec;
 
 use super::basis::{basis_values, bessel_k_ratios, field, FieldValue, SourceDisk};
 use super::boundary_data::hydrophobicity;
+use super::coarse::BlockCoarse;
 use super::hierarchy::Hierarchy;
 use crate::buffer::{filled, zeros, Footprint};
 use crate::check::{finite_field, finite_of_length, length, targets};
@@ -70,8 +71,10 @@ pub struct ScreenedLaplace {
     rhs: Vec<f64>,
     /// The interaction matrix `E` (module doc), row-major; empty with the tree.
     matrix: Vec<f64>,
-    /// The hierarchical interactions (instead of `E` and the coarse space).
+    /// The hierarchical interactions and the block coarse space (instead of
+    /// `E` and the dense coarse space).
     hierarchy: Option<Hierarchy>,
+    blocks: Option<BlockCoarse>,
     /// LU factors of the coarse matrix `A_c` and its pivots.
     coarse: Vec<f64>,
     pivots: Vec<usize>,
@@ -108,6 +111,7 @@ impl ScreenedLaplace {
             rhs: zeros(dim)?,
             matrix,
             hierarchy: None,
+            blocks: None,
             coarse: zeros(coarse.and_then(|c| c.checked_mul(c)))?,
             pivots: filled(coarse, 0)?,
             coarse_work: zeros(coarse)?,
@@ -119,9 +123,8 @@ impl ScreenedLaplace {
 
     /// A workspace for `nb` disks with `n` nodes each whose interactions go
     /// through the tree ([`super::hierarchy`]), far field to tolerance `tol`
-    /// in `(0, 1)`: memory `O(Nb)` ([`ScreenedLaplace::footprint_tree`]).
-    /// There is no coarse space on this path yet (GMRES on the block
-    /// preconditioned system alone).
+    /// in `(0, 1)`, with the block coarse space of [`super::coarse`]: memory
+    /// `O(Nb)` ([`ScreenedLaplace::footprint_tree`]).
     pub fn new_tree(n: usize, nb: usize, gmres: GmresParams, tol: f64) -> Result<Self, Error> {
         gmres.validate()?;
         let fourier = Fourier::new(n)?;
@@ -142,6 +145,7 @@ impl ScreenedLaplace {
             rhs: zeros(dim)?,
             matrix: Vec::new(),
             hierarchy: Some(hierarchy),
+            blocks: Some(BlockCoarse::new(n, nb)?),
             coarse: Vec::new(),
             pivots: Vec::new(),
             coarse_work: zeros(nb.checked_mul(COARSE))?,
@@ -162,6 +166,7 @@ impl ScreenedLaplace {
             Footprint::of::<f64>(dim),
             Footprint::of::<f64>(dim),
             Hierarchy::footprint(n, nb, tol),
+            BlockCoarse::footprint(n, nb),
             Footprint::of::<f64>(nb.checked_mul(COARSE)?),
             Footprint::of::<f64>(gmres_scratch(dim, restart)),
         ])
@@ -246,24 +251,26 @@ impl ScreenedLaplace {
             }
         }
         self.trace.copy_from_slice(&self.rhs);
-        let product = match &mut self.hierarchy {
-            None => {
+        let product = match (&mut self.hierarchy, &mut self.blocks) {
+            (Some(h), Some(blocks)) => {
+                h.prepare(disks, &self.sources, rho)?;
+                blocks.assemble(h.tree(), &self.fourier, &self.sources, &self.qz, rho)?;
+                Product::Tree {
+                    hierarchy: h,
+                    blocks,
+                    sources: &self.sources,
+                    qz: &self.qz,
+                    rho,
+                    evaluations: 0,
+                }
+            }
+            _ => {
                 self.assemble();
                 self.assemble_coarse()?;
                 Product::Dense {
                     matrix: &self.matrix,
                     coarse: &self.coarse,
                     pivots: &self.pivots,
-                }
-            }
-            Some(h) => {
-                h.prepare(disks, &self.sources, rho)?;
-                Product::Tree {
-                    hierarchy: h,
-                    sources: &self.sources,
-                    qz: &self.qz,
-                    rho,
-                    evaluations: 0,
                 }
             }
         };
@@ -479,6 +486,7 @@ enum Product<'a> {
     },
     Tree {
         hierarchy: &'a mut Hierarchy,
+        blocks: &'a mut BlockCoarse,
         sources: &'a [SourceDisk],
         qz: &'a [f64],
         rho: f64,
@@ -489,7 +497,7 @@ enum Product<'a> {
 
 /// The operator `y -> A B y` (module doc), `A w = w + E F w` at the nodes, `F`
 /// the Fourier analysis of each disk's trace, `B` the coarse correction
-/// (the identity on the tree path).
+/// (by blocks on the tree path, [`super::coarse`]).
 struct Interactions<'a> {
     fourier: &'a Fourier,
     product: Product<'a>,
@@ -507,8 +515,11 @@ impl Interactions<'_> {
         for_each_chunk(self.coeffs, n, |j, c| {
             fourier.analyze_real(&y[j * n..(j + 1) * n], c)
         });
-        let Product::Dense { coarse, pivots, .. } = self.product else {
-            return;
+        let (coarse, pivots) = match &mut self.product {
+            Product::Dense { coarse, pivots, .. } => (*coarse, *pivots),
+            Product::Tree {
+                hierarchy, blocks, ..
+            } => return blocks.correct(hierarchy.tree(), n, self.coeffs, self.delta),
         };
         for (j, d) in self.delta.chunks_mut(COARSE).enumerate() {
             d.copy_from_slice(&self.coeffs[j * n..j * n + COARSE]);
@@ -559,10 +570,12 @@ impl LinOp for Interactions<'_> {
                 qz,
                 rho,
                 evaluations,
+                ..
             } => {
                 *evaluations += hierarchy.apply(self.fourier, sources, qz, *rho, self.coeffs, out);
-                for (o, v) in out.iter_mut().zip(y) {
-                    *o += v;
+                let n = self.fourier.len();
+                for (r, (o, v)) in out.iter_mut().zip(y).enumerate() {
+                    *o += self.lifted(*v, r / n, r % n);
                 }
             }
         }
