@@ -25,3 +25,27 @@ fn solve_and_forces_do_not_allocate() {
     assert_eq!(allocations, 0, "allocations during solve");
     assert!(out.iter().all(|v| v.is_finite()));
 }
+
+/// The same through the tree (`ScreenedLaplace::new_tree`): 200 disks, so
+/// that the product has far pairs and the coarse space several blocks.
+#[test]
+fn tree_solves_do_not_allocate() {
+    let c = janus::config::random_box::random_box(200, 60.0, 60.0, 1.25, 0.1, 9).unwrap();
+    let disks = janus::geometry::Disks {
+        x: &c.x,
+        y: &c.y,
+        theta: &c.theta,
+        radius: &c.radius,
+    };
+    let b = vec![1.0; 200];
+    let mut solver = ScreenedLaplace::new_tree(16, 200, tight(), 1e-10).unwrap();
+    let (allocations, ()) = allocations_in(|| {
+        for _ in 0..2 {
+            solver.solve(&disks, &b, 5.0).unwrap();
+        }
+    });
+    assert_eq!(allocations, 0, "allocations during tree solves");
+    let tree = solver.hierarchy().unwrap().tree();
+    assert!((0..tree.boxes().len()).any(|t| !tree.far(t).is_empty()));
+    assert!(solver.is_solved());
+}

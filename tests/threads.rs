@@ -118,3 +118,39 @@ fn thermal_steps(threads: usize) -> Vec<u64> {
 fn thermal_steps_agree_bit_for_bit_on_one_and_two_threads() {
     assert_eq!(thermal_steps(1), thermal_steps(2));
 }
+
+/// The screened-Laplace solve through the tree (`ScreenedLaplace::new_tree`)
+/// and its forces on `threads` threads, as bits: 300 disks, so that the
+/// tree has far pairs, several coarse blocks and boxes to spread.
+fn tree_solve(threads: usize) -> Vec<u64> {
+    use janus::solve::GmresParams;
+    use janus::yukawa::{hydrophobic_forces, ForceWorkspace, ScreenedLaplace, VALUES_PER_DISK};
+    on_threads(threads, || {
+        let c = random_box(300, 70.0, 70.0, 1.25, 0.1, 4).unwrap();
+        let disks = janus::geometry::Disks {
+            x: &c.x,
+            y: &c.y,
+            theta: &c.theta,
+            radius: &c.radius,
+        };
+        let gmres = GmresParams {
+            tol: 1e-8,
+            ..GmresParams::default()
+        };
+        let mut s = ScreenedLaplace::new_tree(16, 300, gmres, 1e-8).unwrap();
+        s.solve(&disks, &vec![1.0; 300], 5.0).unwrap();
+        let mut out = vec![0.0; VALUES_PER_DISK * 300];
+        let mut work = ForceWorkspace::new(16, 300, 1e-15).unwrap();
+        hydrophobic_forces(&s, 4.1, &mut work, &mut out).unwrap();
+        (0..300)
+            .flat_map(|j| s.coefficients(j).to_vec())
+            .chain(out)
+            .map(|v| v.to_bits())
+            .collect()
+    })
+}
+
+#[test]
+fn tree_solves_agree_bit_for_bit_on_one_and_two_threads() {
+    assert_eq!(tree_solve(1), tree_solve(2));
+}

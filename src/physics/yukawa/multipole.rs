@@ -36,9 +36,12 @@
 //! `B_n` the source's normaliser (`K_n(X_a)` or `I_n(X_a)`), `S_k` the
 //! target's (`K_k(X_b)` or `I_k(X_b)`), `F` the shift function (`I` or `K`
 //! at `|a-b|/rho`), `gamma` the angle of the shift and `s = -1` for `K->I`.
-//! Each term is a product of ladder entries; it is walked outward from the
-//! diagonal `n = k` (where `F_0` sits) by ratios as a
-//! [`super::ladder::Product`], one exponential per row.
+//! When every factor is a normal double within `e^{+-230}` (arguments and
+//! orders of the boxes that are not dropped out) the sum is a plain
+//! Toeplitz-like product, `S_k sum_n (C_n / B_n) F_{|n-k|}`; otherwise each
+//! term is walked outward from the diagonal `n = k` (where `F_0` sits) by
+//! ratios as a [`super::ladder::Product`], one exponential per row, so no
+//! factor can overflow.
 //!
 //! Truncation (the analysis that picks `p`): for source and target circles
 //! with `R_s + R_t <= theta d`, `d` the distance of the centres, the term
@@ -95,7 +98,42 @@ pub struct Source<'a> {
 
 /// Scratch values of [`translate`] from order `p_in` to order `p_out`.
 pub fn translate_scratch(p_in: usize, p_out: usize) -> usize {
-    2 * (p_in + 1) + (p_out + 1) + (p_in + p_out + 1)
+    2 * (p_in + 1) + (p_out + 1) + 2 * (p_in + p_out + 1)
+}
+
+/// Bound on `|ln|` of each factor of a term computed as plain doubles: a
+/// product of three such factors stays within `e^{+-690}`.
+const PLAIN: f64 = 230.0;
+
+/// Whether every factor of the terms — source normaliser `exp(ln B_n)`,
+/// target normaliser `exp(ln S_k)`, shift function `F_j` (monotone in `j`,
+/// from `ln F_0` and its ratios; exact zeros for a shift `d = 0`) — is a
+/// normal double within `e^{+-PLAIN}`; then fills `f_val[j] = F_j`.
+fn plain(
+    source_ln: &[f64],
+    target_ln: &[f64],
+    f0_ln: f64,
+    f_ratio: &[f64],
+    d: f64,
+    f_val: &mut [f64],
+) -> bool {
+    let within = |l: f64| l.abs() <= PLAIN;
+    if !(source_ln.iter().all(|&l| within(l))
+        && target_ln.iter().all(|&l| within(l))
+        && within(f0_ln))
+    {
+        return false;
+    }
+    let mut f = libm::exp(f0_ln);
+    for (v, r) in f_val
+        .iter_mut()
+        .zip(core::iter::once(&1.0).chain(f_ratio.iter()))
+    {
+        f *= r;
+        *v = f;
+    }
+    let last = f_val[f_val.len() - 1];
+    (d == 0.0 && last == 0.0) || within(libm::log(last))
 }
 
 /// Adds to `out` (`D_k`, `k = 0..=p_out`, complex interleaved) the
@@ -130,7 +168,7 @@ pub fn translate(
     };
     let (g, rest) = scratch.split_at_mut(2 * (p_in + 1));
     let (f_ln, rest) = rest.split_at_mut(p_out + 1);
-    let f_ratio = &mut rest[..p_in + p_out + 1];
+    let (f_ratio, rest) = rest.split_at_mut(p_in + p_out + 1);
     fill(shift_kind, d / rho, f_ln, f_ratio);
     // G_n = C_n e^{i n gamma}
     let mut e = [1.0, 0.0];
@@ -149,6 +187,32 @@ pub fn translate(
         true => [-gamma[0], gamma[1]],
         false => [gamma[0], -gamma[1]],
     };
+    let f_val = &mut rest[..p_in + p_out + 1];
+    if plain(source.ln, target_ln, f_ln[0], f_ratio, d, f_val) {
+        // Every factor is a normal double: D_k = S_k e^{-ik gamma} sum_n G_n T_n F_{|n-k|}.
+        for (n, gn) in g.chunks_mut(2).enumerate() {
+            let t = libm::exp(-source.ln[n]);
+            gn[0] *= t;
+            gn[1] *= t;
+        }
+        let mut phase = [1.0, 0.0];
+        for k in 0..=p_out {
+            let (mut sr, mut si) = (g[0] * f_val[k], g[1] * f_val[k]);
+            for n in 1..=p_in {
+                let (fd, fs) = (f_val[n.abs_diff(k)], f_val[n + k]);
+                sr += g[2 * n] * (fd + fs);
+                si += g[2 * n + 1] * (fd - fs);
+            }
+            let sk = libm::exp(target_ln[k]);
+            out[2 * k] += sk * (phase[0] * sr - phase[1] * si);
+            out[2 * k + 1] += sk * (phase[0] * si + phase[1] * sr);
+            phase = [
+                phase[0] * step[0] - phase[1] * step[1],
+                phase[0] * step[1] + phase[1] * step[0],
+            ];
+        }
+        return;
+    }
     let b_ratio = source.ratio;
     let mut phase = [1.0, 0.0];
     for k in 0..=p_out {
