@@ -60,6 +60,7 @@ pub mod interaction;
 pub mod isolated;
 pub mod layer;
 pub mod mobility;
+pub mod multipole;
 pub mod singularity;
 
 pub use field::fluid_velocity;

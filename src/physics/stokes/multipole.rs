@@ -1,0 +1,640 @@
+//! Goursat expansions about box centres and their translations: the pieces of
+//! a 2D Stokes fast multipole method (Greengard–Rokhlin's complex-variable
+//! Laplace FMM applied to the two Goursat functions).
+//!
+//! # The representation about a centre
+//!
+//! In the global frame, with `X = x + i y`, every Stokes velocity of
+//! [`super::exterior`] and [`super::singularity`] is, about a centre `c`,
+//!
+//! `U(X) = phi(X) - (X - c) conj(phi'(X)) - conj(chi_c(X))`.
+//!
+//! The centre enters only through the middle term, so moving it from `c1` to
+//! `c2` changes `chi` alone (`X - c1 = (X - c2) + (c2 - c1)`):
+//!
+//! `chi_c2 = chi_c1 + conj(c2 - c1) phi'`.        (shift)
+//!
+//! Disk `j` (centre `a`, director phase `e^{i theta}`, radius `c_j`) writes its
+//! field in its own frame, `zeta = e^{-i theta} (X - a)`, `U = e^{i theta}
+//! U_loc`; in the global frame about `a` its functions are
+//! `phi(X) = e^{i theta} phi_loc(zeta)` and `chi_a(X) = e^{-i theta} chi_loc(zeta)`.
+//!
+//! # Expansions
+//!
+//! An expansion of order `p` about a centre `c` with scale `r` holds `p + 1`
+//! coefficients of each function, `[phi_0 ..= phi_p, chi_0 ..= chi_p]`:
+//!
+//! - multipole (outgoing, valid outside the sources):
+//!   `f(X) = f_0 l(X - c) + sum_{k=1}^p f_k (r / (X - c))^k`,
+//!   `l(Z) = log Z - 1/2`;
+//! - local (incoming, valid inside the nearest source):
+//!   `f(X) = sum_{k=0}^p f_k ((X - c) / r)^k`.
+//!
+//! Scaling by `r` keeps every power of modulus at most 1 where the expansion
+//! is used, so nothing overflows for coordinates up to 1e6 and boxes of any
+//! size; the logarithm of `l` is the only unscaled term. A disk's free field
+//! ([`disk_free_field`]) is a multipole of order `N/2 + 1` about its centre,
+//! exact; its Stokeslet and rotlet ([`disk_loads`]) one of order 1: the
+//! Stokeslet is `phi = -s F l`, `chi = s conj(F) l` (`s = 1/(4 pi mu)`; the
+//! `-1/2` of `l` is its constant velocity `s F / 2`), the rotlet
+//! `chi = i s T / (X - a)`. The two `log` terms combine into the single-valued
+//! `-2 s F log|X - a|` because `chi_0 = -conj(phi_0)`, which every
+//! translation keeps.
+//!
+//! # Translations (each applied to `phi` and `chi` alike, then (shift))
+//!
+//! With `C(n, k)` the binomial coefficients and `T[a][b] = C(a + b - 1, b)`
+//! ([`Binomials`]):
+//!
+//! - multipole to multipole, `(c1, r1) -> (c2, r2)`, `s = r1 / r2`,
+//!   `t = (c1 - c2) / r2` (Laurent shift):
+//!   `g_l = sum_{k=1}^l T[k][l-k] f_k s^k t^(l-k) - f_0 t^l / l`, `g_0 = f_0`;
+//! - multipole to local, `(c_s, r_s) -> (c_t, r_t)`, `D = c_t - c_s`,
+//!   `u = r_s / D`, `v = -r_t / D` (Laurent to Taylor):
+//!   `g_0 = f_0 l(D) + sum_k f_k u^k`,
+//!   `g_l = v^l (sum_{k=1}^p T[k][l] f_k u^k - f_0 / l)`;
+//! - local to local, `(c1, r1) -> (c2, r2)`, `t = (c2 - c1) / r1`,
+//!   `s = r2 / r1` (Taylor shift): `g_m = s^m sum_{k=m}^p T[m+1][k-m] f_k t^(k-m)`;
+//! - local to velocity at `X`, `y = (X - c) / r`:
+//!   `U = phi(y) - y conj(sum_k k phi_k y^(k-1)) - conj(chi(y))`.
+//!
+//! (shift) uses the derivative of the translated `phi` in the new
+//! expansion: multipole `r phi'_l = [l = 1] phi_0 - (l - 1) phi_{l-1}`, local
+//! `r phi'_m = (m + 1) phi_{m+1}`; the `p + 1`-st terms it produces are those
+//! of the truncation.
+//!
+//! # Error and order
+//!
+//! Let the sources lie inside a circle of radius `r_s` about `c_s`, the
+//! targets inside `r_t` about `c_t`, with `r_s + r_t <= theta |c_t - c_s|`
+//! (the tree's opening criterion). Each analytic function's multipole and
+//! local series then converge geometrically with ratio at most `theta`, and
+//! the classic bound of the 2D Laplace FMM (Greengard–Rokhlin 1987, Lemma
+//! 2.3 and Theorem 2.2) bounds the truncation error of `phi` and `chi` by
+//! `A theta^(p+1) / (1 - theta)`, `A` the sum of the sources' coefficient
+//! moduli at their own scales. The middle term and (shift) differentiate
+//! `phi` once, which multiplies the terms of order `k` by at most `k`: the
+//! velocity error is at most
+//!
+//! `A (p + 2) theta^(p+1) / (1 - theta)^2` (per function; twice that in all),
+//!
+//! and [`order_for`] takes the least `p` that brings
+//! `4 (p + 2) theta^(p+1) / (1 - theta)^2` to the tolerance. The tests check
+//! this bound against direct evaluation at the criterion's edge.
+
+use alloc::vec::Vec;
+
+use super::complex::Complex;
+use crate::buffer::{zeros, Footprint};
+use crate::Error;
+
+/// The opening criterion of the Stokes tree: boxes `s`, `t` are well
+/// separated when `r_s + r_t <= THETA |c_s - c_t|`.
+pub const THETA: f64 = 0.5;
+
+/// The largest expansion order (`order_for(1e-16)` is 63).
+pub const MAX_ORDER: usize = 64;
+
+/// The bound of the module doc on the velocity error of order `p` at
+/// `THETA`, per unit of source strength.
+pub fn error_bound(p: usize) -> f64 {
+    4.0 * (p + 2) as f64 * libm::pow(THETA, (p + 1) as f64) / ((1.0 - THETA) * (1.0 - THETA))
+}
+
+/// The least order whose [`error_bound`] is at most `tol`. Errors:
+/// `InvalidParameter` when `tol` is not in `(0, 1)` or needs an order above
+/// [`MAX_ORDER`].
+pub fn order_for(tol: f64) -> Result<usize, Error> {
+    if !(tol > 0.0 && tol < 1.0) {
+        return Err(Error::InvalidParameter {
+            what: "tree tolerance must lie in (0, 1)",
+        });
+    }
+    (1..=MAX_ORDER)
+        .find(|&p| error_bound(p) <= tol)
+        .ok_or(Error::InvalidParameter {
+            what: "tree tolerance below what expansions of order 64 reach (at least 1e-16)",
+        })
+}
+
+/// A centre and the scale of an expansion about it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Centre {
+    pub at: Complex,
+    pub scale: f64,
+}
+
+/// The table `T[a][b] = C(a + b - 1, b)`, `a, b <= m` (`T[0][0] = 1`,
+/// `T[0][b] = 0`), built by Pascal's rule `T[a][b] = T[a-1][b] + T[a][b-1]`.
+#[derive(Debug, Clone)]
+pub struct Binomials {
+    m: usize,
+    t: Vec<f64>,
+}
+
+impl Binomials {
+    /// The table for translations between orders up to `m`.
+    pub fn new(m: usize) -> Result<Self, Error> {
+        let w = m + 2;
+        let mut t = zeros(w.checked_mul(w))?;
+        t[0] = 1.0;
+        for a in 1..w {
+            t[a * w] = 1.0;
+            for b in 1..w {
+                t[a * w + b] = t[(a - 1) * w + b] + t[a * w + b - 1];
+            }
+        }
+        Ok(Binomials { m, t })
+    }
+
+    /// The memory of [`Binomials::new`].
+    pub fn footprint(m: usize) -> Option<Footprint> {
+        let w = m.checked_add(2)?;
+        Footprint::of::<f64>(w.checked_mul(w)?)
+    }
+
+    fn get(&self, a: usize, b: usize) -> f64 {
+        self.t[a * (self.m + 2) + b]
+    }
+}
+
+/// Coefficients of an expansion of order `p`: `2 (p + 1)`.
+pub const fn expansion_len(p: usize) -> usize {
+    2 * (p + 1)
+}
+
+/// The order of a disk's free-field multipole for `n` nodes: `n/2 + 1`.
+pub const fn disk_order(n: usize) -> usize {
+    n / 2 + 1
+}
+
+/// `log z` (principal branch).
+fn log(z: Complex) -> Complex {
+    Complex::new(libm::log(z.abs()), libm::atan2(z.im, z.re))
+}
+
+/// `z^0 ..= z^m` into `out[..=m]`.
+fn powers(z: Complex, out: &mut [Complex]) {
+    let mut w = Complex::new(1.0, 0.0);
+    for o in out.iter_mut() {
+        *o = w;
+        w = w * z;
+    }
+}
+
+/// The free field of a disk with trace modes `re + i im` (FFT order, `n`
+/// values) and director phase `phase`, as its multipole of order
+/// [`disk_order`] about its centre at the scale of its radius (module doc;
+/// [`super::exterior`]): with `Y_k` the modes and `w = c / zeta`,
+/// `phi_loc = sum_{k=1}^{h-1} Y_{-k} w^k`,
+/// `chi_loc = sum_{k=1}^{h-1} k Y_{-k} w^(k+2) - Re(Y_1) w - sum_{k=2}^h conj(Y_k) w^k`,
+/// so `phi_k = e^{i (k+1) theta} [phi_loc]_k`, `chi_k = e^{i (k-1) theta} [chi_loc]_k`.
+/// `out` has length `expansion_len(disk_order(n))`.
+pub fn disk_free_field(re: &[f64], im: &[f64], phase: Complex, out: &mut [Complex]) {
+    let n = re.len();
+    let h = n / 2;
+    let q = disk_order(n);
+    let mode = |m: usize| Complex::new(re[m], im[m]);
+    out.fill(Complex::ZERO);
+    let (phi, chi) = out.split_at_mut(q + 1);
+    for k in 1..h {
+        phi[k] = mode(n - k);
+        chi[k + 2] = mode(n - k).scale(k as f64);
+    }
+    chi[1] = Complex::new(-re[1], 0.0);
+    for k in 2..=h {
+        chi[k] = chi[k] - mode(k).conj();
+    }
+    let (mut rot_phi, mut rot_chi) = (phase, Complex::new(1.0, 0.0));
+    for k in 1..=q {
+        rot_phi = rot_phi * phase;
+        phi[k] = rot_phi * phi[k];
+        chi[k] = rot_chi * chi[k];
+        rot_chi = rot_chi * phase;
+    }
+}
+
+/// The Stokeslet of force `force` and the rotlet of torque `torque` of a disk
+/// of radius `radius` in a fluid of viscosity `mu`, as a multipole of order 1
+/// about its centre (module doc): `phi = -(s/2) F l`,
+/// `chi = (s/2) conj(F) l + (i s T / c) (c / (X - a))`,
+/// `s = 1/(4 pi mu)`. `out` has length `expansion_len(1)`.
+pub fn disk_loads(force: Complex, torque: f64, mu: f64, radius: f64, out: &mut [Complex]) {
+    let s = 1.0 / (4.0 * core::f64::consts::PI * mu);
+    out[0] = force.scale(-0.5 * s);
+    out[1] = Complex::ZERO;
+    out[2] = force.conj().scale(0.5 * s);
+    out[3] = Complex::new(0.0, s * torque / radius);
+}
+
+/// Room for one translated expansion on the stack.
+type Scratch = [Complex; expansion_len(MAX_ORDER)];
+
+/// Adds `g` (the translated expansion, order `p`) to `dst`, with (shift)
+/// `chi += conj(c2 - c1) phi'` where `shift = conj(c2 - c1) / r2` and
+/// `derivative(phi, l)` is `r2 phi'_l` in the new expansion.
+fn accumulate(
+    g: &mut Scratch,
+    p: usize,
+    shift: Complex,
+    derivative: impl Fn(&[Complex], usize) -> Complex,
+    dst: &mut [Complex],
+) {
+    for l in 0..=p {
+        let d = derivative(&g[..=p], l);
+        g[p + 1 + l] += shift * d;
+    }
+    for (d, g) in dst.iter_mut().zip(g.iter()) {
+        *d += *g;
+    }
+}
+
+/// `r phi'_l` of a multipole: `[l = 1] phi_0 - (l - 1) phi_{l-1}`.
+fn multipole_derivative(phi: &[Complex], l: usize) -> Complex {
+    match l {
+        0 => Complex::ZERO,
+        1 => phi[0],
+        _ => -phi[l - 1].scale((l - 1) as f64),
+    }
+}
+
+/// `r phi'_m` of a local expansion: `(m + 1) phi_{m+1}` (zero at `m = p`).
+fn local_derivative(phi: &[Complex], m: usize) -> Complex {
+    phi.get(m + 1)
+        .map_or(Complex::ZERO, |f| f.scale((m + 1) as f64))
+}
+
+/// Adds to the multipole `dst` (order `p`, about `to`) the multipole `src`
+/// (any order `q`, about `from`), translated (module doc); `b` must reach
+/// `p`. The
+/// sources of `src` must lie inside `to.scale` of `to.at`, and
+/// `|from.at - to.at| + from.scale <= to.scale`, so every power has modulus
+/// at most 1.
+pub fn multipole_to_multipole(
+    b: &Binomials,
+    src: &[Complex],
+    from: Centre,
+    dst: &mut [Complex],
+    to: Centre,
+) {
+    let (q, p) = (src.len() / 2 - 1, dst.len() / 2 - 1);
+    let s = from.scale / to.scale;
+    let t = (from.at - to.at).scale(1.0 / to.scale);
+    let mut tp: Scratch = [Complex::ZERO; expansion_len(MAX_ORDER)];
+    powers(t, &mut tp[..=p]);
+    let mut g: Scratch = [Complex::ZERO; expansion_len(MAX_ORDER)];
+    for (f, out) in [(&src[..=q], 0), (&src[q + 1..], p + 1)] {
+        g[out] = f[0];
+        let mut sk = 1.0;
+        let mut scaled: Scratch = [Complex::ZERO; expansion_len(MAX_ORDER)];
+        for k in 1..=q.min(p) {
+            sk *= s;
+            scaled[k] = f[k].scale(sk);
+        }
+        for l in 1..=p {
+            let mut sum = -(f[0] * tp[l]).scale(1.0 / l as f64);
+            for k in 1..=l.min(q) {
+                sum += (scaled[k] * tp[l - k]).scale(b.get(k, l - k));
+            }
+            g[out + l] = sum;
+        }
+    }
+    let shift = (to.at - from.at).conj().scale(1.0 / to.scale);
+    accumulate(&mut g, p, shift, multipole_derivative, dst);
+}
+
+/// Adds to the local expansion `dst` (order `p`, about `to`) the multipole
+/// `src` (order `p`, about `from`), translated (module doc). The sources of
+/// `src` must lie outside `to.scale` of `to.at`, well separated (module doc).
+pub fn multipole_to_local(
+    b: &Binomials,
+    src: &[Complex],
+    from: Centre,
+    dst: &mut [Complex],
+    to: Centre,
+) {
+    let p = dst.len() / 2 - 1;
+    let d = to.at - from.at;
+    let inv = d.recip();
+    let (u, v) = (inv.scale(from.scale), -inv.scale(to.scale));
+    let (mut up, mut vp): (Scratch, Scratch) = (
+        [Complex::ZERO; expansion_len(MAX_ORDER)],
+        [Complex::ZERO; expansion_len(MAX_ORDER)],
+    );
+    powers(u, &mut up[..=p]);
+    powers(v, &mut vp[..=p]);
+    let ld = log(d) - Complex::new(0.5, 0.0);
+    let mut g: Scratch = [Complex::ZERO; expansion_len(MAX_ORDER)];
+    for (f, out) in [(&src[..=p], 0), (&src[p + 1..], p + 1)] {
+        let mut scaled: Scratch = [Complex::ZERO; expansion_len(MAX_ORDER)];
+        for k in 1..=p {
+            scaled[k] = f[k] * up[k];
+        }
+        let mut g0 = f[0] * ld;
+        for a in &scaled[1..=p] {
+            g0 += *a;
+        }
+        g[out] = g0;
+        for l in 1..=p {
+            let mut sum = -f[0].scale(1.0 / l as f64);
+            for k in 1..=p {
+                sum += scaled[k].scale(b.get(k, l));
+            }
+            g[out + l] = vp[l] * sum;
+        }
+    }
+    let shift = d.conj().scale(1.0 / to.scale);
+    accumulate(&mut g, p, shift, local_derivative, dst);
+}
+
+/// Adds to the local expansion `dst` (about `to`) the local expansion `src`
+/// (same order, about `from`), re-expanded (module doc); exact for the
+/// polynomial `src` is.
+pub fn local_to_local(
+    b: &Binomials,
+    src: &[Complex],
+    from: Centre,
+    dst: &mut [Complex],
+    to: Centre,
+) {
+    let p = dst.len() / 2 - 1;
+    let t = (to.at - from.at).scale(1.0 / from.scale);
+    let s = to.scale / from.scale;
+    let mut tp: Scratch = [Complex::ZERO; expansion_len(MAX_ORDER)];
+    powers(t, &mut tp[..=p]);
+    let mut g: Scratch = [Complex::ZERO; expansion_len(MAX_ORDER)];
+    for (f, out) in [(&src[..=p], 0), (&src[p + 1..], p + 1)] {
+        let mut sm = 1.0;
+        for m in 0..=p {
+            let mut sum = Complex::ZERO;
+            for k in m..=p {
+                sum += (f[k] * tp[k - m]).scale(b.get(m + 1, k - m));
+            }
+            g[out + m] = sum.scale(sm);
+            sm *= s;
+        }
+    }
+    let shift = (to.at - from.at).conj().scale(1.0 / to.scale);
+    accumulate(&mut g, p, shift, local_derivative, dst);
+}
+
+/// The velocity at `x` of the local expansion `local` about `centre`
+/// (module doc), by Horner's rule.
+pub fn local_velocity(local: &[Complex], centre: Centre, x: Complex) -> Complex {
+    let p = local.len() / 2 - 1;
+    let y = (x - centre.at).scale(1.0 / centre.scale);
+    let (phi, chi) = local.split_at(p + 1);
+    let (mut f, mut df, mut g) = (phi[p], Complex::ZERO, chi[p]);
+    for k in (0..p).rev() {
+        df = df * y + f;
+        f = f * y + phi[k];
+        g = g * y + chi[k];
+    }
+    f - y * df.conj() - g.conj()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::exterior::{exterior_velocity, horner_len, horner_table};
+    use super::super::singularity::{rotlet, stokeslet};
+    use super::*;
+    use alloc::vec;
+
+    /// The velocity at `x` of the multipole `m` about `centre` (module doc).
+    fn multipole_velocity(m: &[Complex], centre: Centre, x: Complex) -> Complex {
+        let p = m.len() / 2 - 1;
+        let z = x - centre.at;
+        let u = z.recip().scale(centre.scale);
+        let (phi, chi) = m.split_at(p + 1);
+        let l = log(z) - Complex::new(0.5, 0.0);
+        let (mut f, mut zdf, mut g) = (phi[0] * l, phi[0], chi[0] * l);
+        let mut uk = Complex::new(1.0, 0.0);
+        for k in 1..=p {
+            uk = uk * u;
+            f += phi[k] * uk;
+            zdf = zdf - (phi[k] * uk).scale(k as f64);
+            g += chi[k] * uk;
+        }
+        // (X - c) conj(phi') = (z / conj(z)) conj(z phi')
+        f - z * z.conj().recip() * zdf.conj() - g.conj()
+    }
+
+    /// A trace of `n` modes with decaying, irregular coefficients.
+    fn modes(n: usize, seed: f64) -> (Vec<f64>, Vec<f64>) {
+        let decay = |m: usize| libm::pow(0.7, m.min(n - m) as f64);
+        let re = (0..n)
+            .map(|m| libm::sin(seed + 1.3 * m as f64) * decay(m))
+            .collect();
+        let im = (0..n)
+            .map(|m| libm::cos(seed * 2.0 + m as f64) * decay(m))
+            .collect();
+        (re, im)
+    }
+
+    /// A disk: centre, phase, radius, trace modes, force, torque.
+    struct Source {
+        a: Complex,
+        phase: Complex,
+        c: f64,
+        re: Vec<f64>,
+        im: Vec<f64>,
+        force: Complex,
+        torque: f64,
+    }
+
+    const MU: f64 = 0.7;
+
+    impl Source {
+        fn direct(&self, x: Complex) -> Complex {
+            let mut table = vec![Complex::ZERO; horner_len(self.re.len())];
+            horner_table(&self.re, &self.im, &mut table);
+            let z = (self.phase.conj() * (x - self.a)).scale(1.0 / self.c);
+            let zeta = x - self.a;
+            self.phase * exterior_velocity(&table, z)
+                + stokeslet(self.force, MU, zeta)
+                + rotlet(self.torque, MU, zeta)
+        }
+
+        /// Free field and loads as one multipole of order `q` about the centre.
+        fn own(&self, q: usize) -> (Vec<Complex>, Centre) {
+            let n = self.re.len();
+            let at = Centre {
+                at: self.a,
+                scale: self.c,
+            };
+            let mut free = vec![Complex::ZERO; expansion_len(disk_order(n))];
+            disk_free_field(&self.re, &self.im, self.phase, &mut free);
+            let mut loads = vec![Complex::ZERO; expansion_len(1)];
+            disk_loads(self.force, self.torque, MU, self.c, &mut loads);
+            let mut out = vec![Complex::ZERO; expansion_len(q)];
+            let b = Binomials::new(q).unwrap();
+            // a translation onto its own centre is the identity
+            multipole_to_multipole(&b, &free, at, &mut out, at);
+            multipole_to_multipole(&b, &loads, at, &mut out, at);
+            (out, at)
+        }
+    }
+
+    /// Disks of radius 1.25 scattered in a circle of radius `spread` about
+    /// `centre`, at least 2.6 apart.
+    fn cluster(centre: Complex, spread: f64, count: usize, n: usize) -> Vec<Source> {
+        let mut out: Vec<Source> = Vec::new();
+        let mut k = 0;
+        while out.len() < count {
+            k += 1;
+            let t = 2.399963 * k as f64;
+            let r = (spread - 1.25) * libm::sqrt((k % 97) as f64 / 97.0);
+            let a = centre + Complex::expi(t).scale(r);
+            if out.iter().any(|s| (s.a - a).abs() < 2.6) {
+                continue;
+            }
+            let (re, im) = modes(n, 0.1 * k as f64);
+            out.push(Source {
+                a,
+                phase: Complex::expi(0.7 * k as f64),
+                c: 1.25,
+                re,
+                im,
+                force: Complex::new(libm::sin(k as f64), libm::cos(3.0 * k as f64)),
+                torque: libm::sin(5.0 * k as f64),
+            });
+        }
+        out
+    }
+
+    #[test]
+    fn a_disks_own_multipole_is_its_field_exactly() {
+        for n in [8, 16, 32] {
+            let (re, im) = modes(n, 0.4);
+            let s = Source {
+                a: Complex::new(3.0e5, -7.0e5),
+                phase: Complex::expi(2.1),
+                c: 1.25,
+                re,
+                im,
+                force: Complex::new(0.3, -1.1),
+                torque: 0.8,
+            };
+            let (m, at) = s.own(disk_order(n));
+            for x in [
+                Complex::new(1.26, 0.0),
+                Complex::new(-0.9, 2.0),
+                Complex::new(40.0, 3.0),
+            ] {
+                let x = x + s.a;
+                let (got, want) = (multipole_velocity(&m, at, x), s.direct(x));
+                assert!(
+                    (got - want).abs() < 1e-13 * (1.0 + want.abs()),
+                    "n {n} at {x:?}: {got:?} vs {want:?}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn multipole_to_multipole_converges_as_the_bound_says() {
+        let n = 16;
+        let box_centre = Complex::new(-2.0e3, 5.0e2);
+        let disks = cluster(box_centre, 12.0, 12, n);
+        let q = disk_order(n);
+        for p in [4, 10, 20, 40] {
+            let b = Binomials::new(p).unwrap();
+            let to = Centre {
+                at: box_centre,
+                scale: 12.0,
+            };
+            let mut m = vec![Complex::ZERO; expansion_len(p)];
+            let mut strength = 0.0;
+            for s in &disks {
+                let (own, at) = s.own(q);
+                strength += own.iter().map(|c| c.abs()).sum::<f64>();
+                multipole_to_multipole(&b, &own, at, &mut m, to);
+            }
+            // targets at distance 12 / THETA: the criterion's edge for a point
+            for k in 0..16 {
+                let x = box_centre + Complex::expi(0.4 * k as f64).scale(12.0 / THETA);
+                let want: Complex = disks.iter().fold(Complex::ZERO, |u, s| u + s.direct(x));
+                let err = (multipole_velocity(&m, to, x) - want).abs();
+                assert!(
+                    err <= strength * error_bound(p) + 1e-13 * want.abs(),
+                    "p {p}: {err:e} vs {:e}",
+                    strength * error_bound(p)
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn far_field_through_local_expansions_meets_the_bound() {
+        // Two source boxes M2M'd into a parent; their parent's multipole to a
+        // target box's local expansion at the criterion's edge; then L2L to
+        // two children and evaluation at points inside them.
+        let n = 16;
+        let q = disk_order(n);
+        let rs = 10.0;
+        let rt = 8.0;
+        let cs = Complex::new(7.0e5, -3.0e5);
+        let ct = cs + Complex::expi(0.8).scale((rs + rt) / THETA);
+        let disks = cluster(cs, rs, 10, n);
+        for p in [3, 8, 16, 30, 45] {
+            let b = Binomials::new(p).unwrap();
+            let from = Centre { at: cs, scale: rs };
+            let mut m = vec![Complex::ZERO; expansion_len(p)];
+            let mut strength = 0.0;
+            for s in &disks {
+                let (own, at) = s.own(q);
+                strength += own.iter().map(|c| c.abs()).sum::<f64>();
+                multipole_to_multipole(&b, &own, at, &mut m, from);
+            }
+            let to = Centre { at: ct, scale: rt };
+            let mut local = vec![Complex::ZERO; expansion_len(p)];
+            multipole_to_local(&b, &m, from, &mut local, to);
+            for (k, off) in [Complex::new(4.0, 3.0), Complex::new(-3.5, -4.0)]
+                .into_iter()
+                .enumerate()
+            {
+                let child = Centre {
+                    at: ct + off,
+                    scale: rt - off.abs(),
+                };
+                let mut lc = vec![Complex::ZERO; expansion_len(p)];
+                local_to_local(&b, &local, to, &mut lc, child);
+                for j in 0..8 {
+                    let x = child.at + Complex::expi(j as f64 + k as f64).scale(child.scale);
+                    let want: Complex = disks.iter().fold(Complex::ZERO, |u, s| u + s.direct(x));
+                    let err = (local_velocity(&lc, child, x) - want).abs();
+                    let bound = strength * error_bound(p) + 1e-13 * want.abs();
+                    assert!(err <= bound, "p {p}: {err:e} vs {bound:e}");
+                    if p == 45 {
+                        assert!(err <= 1e-13 * want.abs(), "p 45: {err:e} of {want:?}");
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn order_follows_the_tolerance() {
+        assert_eq!(order_for(1e-16), Ok(63));
+        for tol in [1e-2, 1e-6, 1e-10, 1e-13] {
+            let p = order_for(tol).unwrap();
+            assert!(error_bound(p) <= tol && error_bound(p - 1) > tol);
+        }
+        for bad in [0.0, 1.0, f64::NAN, 1e-17] {
+            assert!(matches!(
+                order_for(bad),
+                Err(Error::InvalidParameter { .. })
+            ));
+        }
+    }
+
+    #[test]
+    fn binomials_by_pascal() {
+        let b = Binomials::new(10).unwrap();
+        assert_eq!(b.get(3, 2), 6.0); // C(4, 2)
+        assert_eq!(b.get(1, 7), 1.0);
+        assert_eq!(b.get(0, 3), 0.0);
+        assert_eq!(b.get(5, 5), 126.0); // C(9, 5)
+        assert_eq!(Binomials::footprint(10).unwrap().bytes, 144 * 8);
+    }
+}
