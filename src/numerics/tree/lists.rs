@@ -49,6 +49,7 @@ pub(crate) fn traverse(
 
 /// One list in compressed rows: the entries of box `t` are
 /// `entries[start[t] .. start[t + 1]]`.
+#[derive(Debug, Clone)]
 pub(crate) struct Rows {
     pub(crate) start: Vec<u32>,
     pub(crate) entries: Vec<u32>,

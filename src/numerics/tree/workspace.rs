@@ -27,6 +27,7 @@ pub const NEAR_PER_DISK: usize = 64;
 
 /// An adaptive quadtree over up to `nb` disks, with its far and near lists
 /// (module [`super`]).
+#[derive(Debug, Clone)]
 pub struct Tree {
     capacity: usize,
     leaf: usize,

@@ -90,6 +90,40 @@ fn add_group<const L: usize>(
     }
 }
 
+/// Adds to `u` (per node `[Re.., Im..]`) the free field of disk `j` with
+/// Horner table `table` at every node of `nodes`, in the global frame, over
+/// groups of [`GROUP`] nodes (then pairs).
+pub fn add_free_field(
+    frames: &Frames,
+    j: usize,
+    table: &[Complex],
+    nodes: &[Complex],
+    u: &mut [f64],
+) {
+    let n = nodes.len();
+    let mut k = 0;
+    while k + GROUP <= n {
+        add_group::<GROUP>(frames, j, table, nodes, k, u);
+        k += GROUP;
+    }
+    while k < n {
+        add_group::<2>(frames, j, table, nodes, k, u);
+        k += 2;
+    }
+}
+
+/// Turns `o`, the other disks' fields at the nodes of disk `i` (global
+/// frame), into row `i` of `(I + C) x`: `o = x_i + e^{-i theta_i} o`.
+pub fn add_identity(frames: &Frames, i: usize, xi: &[f64], o: &mut [f64]) {
+    let n = xi.len() / 2;
+    let to_local = frames.phase[i].conj();
+    for k in 0..n {
+        let u = to_local * Complex::new(o[k], o[n + k]);
+        o[k] = xi[k] + u.re;
+        o[n + k] = xi[n + k] + u.im;
+    }
+}
+
 impl LinOp for Interaction<'_> {
     fn dim(&self) -> usize {
         2 * self.fourier.len() * self.frames.len()
@@ -107,26 +141,11 @@ impl LinOp for Interaction<'_> {
             let nodes = &frames.nodes[i * n..(i + 1) * n];
             o.fill(0.0);
             for (j, table) in tables.chunks_exact(len).enumerate() {
-                if j == i {
-                    continue;
-                }
-                let mut k = 0;
-                while k + GROUP <= n {
-                    add_group::<GROUP>(frames, j, table, nodes, k, o);
-                    k += GROUP;
-                }
-                while k < n {
-                    add_group::<2>(frames, j, table, nodes, k, o);
-                    k += 2;
+                if j != i {
+                    add_free_field(frames, j, table, nodes, o);
                 }
             }
-            let xi = &x[2 * n * i..2 * n * (i + 1)];
-            let to_local = frames.phase[i].conj();
-            for k in 0..n {
-                let u = to_local * Complex::new(o[k], o[n + k]);
-                o[k] = xi[k] + u.re;
-                o[n + k] = xi[n + k] + u.im;
-            }
+            add_identity(frames, i, &x[2 * n * i..2 * n * (i + 1)], o);
         });
     }
 }

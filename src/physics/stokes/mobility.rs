@@ -6,12 +6,20 @@
 //!
 //! solved by GMRES from the initial guess `Y = right-hand side` (exact for one
 //! disk). Then `v_i = -e^{i theta_i} Y_{i,0}`, `omega_i = -Im Y_{i,1} / c_i`.
+//!
+//! A workspace made by [`MobilityWorkspace::new`] sums over every pair of
+//! disks directly (`O(Nb^2)`, the reference); one made by
+//! [`MobilityWorkspace::new_tree`] sums the operator's free fields and the
+//! right-hand side's Stokeslets and rotlets through an adaptive quadtree
+//! ([`super::hierarchy`]: near pairs exactly as the direct path, far boxes
+//! through Goursat expansions accurate to the tree tolerance), `O(Nb)`.
 
 use alloc::vec::Vec;
 
 use super::complex::Complex;
 use super::exterior::{horner_len, rigid_motion};
 use super::frames::Frames;
+use super::hierarchy::{Hierarchy, TreeInteraction};
 use super::interaction::{analyze_traces, Interaction};
 use super::singularity::Loads;
 use crate::buffer::{filled, zeros, Footprint};
@@ -35,6 +43,8 @@ pub struct MobilityWorkspace {
     pub(super) tables: Vec<Complex>,
     pub(super) loads: Loads,
     pub(super) solved: bool,
+    /// The tree and its expansions, for a workspace of [`MobilityWorkspace::new_tree`].
+    hierarchy: Option<Hierarchy>,
     rhs: Vec<f64>,
     traces: Vec<f64>,
     gmres_work: Vec<f64>,
@@ -60,6 +70,7 @@ impl MobilityWorkspace {
             tables: filled(n_disks.checked_mul(horner_len(n_points)), Complex::ZERO)?,
             loads: Loads::new(n_disks)?,
             solved: false,
+            hierarchy: None,
             rhs: zeros(dim)?,
             traces: zeros(dim)?,
             gmres_work,
@@ -79,6 +90,43 @@ impl MobilityWorkspace {
             Footprint::of::<f64>(dim),
             Footprint::of::<f64>(gmres_scratch(dim, restart)),
         ])
+    }
+
+    /// Workspace as [`MobilityWorkspace::new`] whose solves sum the disks'
+    /// interactions through a quadtree ([`super::hierarchy`]), far boxes
+    /// through expansions of the order that meets `tol`
+    /// ([`super::multipole::order_for`]: the far field within `tol` relative
+    /// to its sources; `tol = gmres.tol` makes the operator as accurate as
+    /// the solve). Errors: those of `new`, `InvalidParameter` for a `tol`
+    /// outside `(0, 1)` or below 1e-16, `OutOfMemory`.
+    pub fn new_tree(
+        n_points: usize,
+        n_disks: usize,
+        gmres: GmresParams,
+        tol: f64,
+    ) -> Result<Self, Error> {
+        let hierarchy = Hierarchy::new(n_points, n_disks.max(1), tol)?;
+        let mut ws = Self::new(n_points, n_disks, gmres)?;
+        ws.hierarchy = Some(hierarchy);
+        Ok(ws)
+    }
+
+    /// The memory of [`MobilityWorkspace::new_tree`] (closed form).
+    pub fn footprint_tree(
+        n_points: usize,
+        n_disks: usize,
+        restart: usize,
+        tol: f64,
+    ) -> Option<Footprint> {
+        Footprint::total([
+            Self::footprint(n_points, n_disks, restart),
+            Hierarchy::footprint(n_points, n_disks, tol),
+        ])
+    }
+
+    /// The expansion order of a tree workspace (`None`: direct).
+    pub fn tree_order(&self) -> Option<usize> {
+        self.hierarchy.as_ref().map(Hierarchy::order)
     }
 
     /// Points per disk `N`.
@@ -163,14 +211,21 @@ fn validate(ws: &MobilityWorkspace, input: &MobilityInput) -> Result<(), Error> 
     input.validate(ws.n_points())
 }
 
-/// Right-hand side `-e^{-i theta_i} [u_inf + sum_j (S F_j + R T_j)](x_k)`.
-fn fill_rhs(ws: &mut MobilityWorkspace, background: Option<(&[f64], &[f64])>) {
-    let n = ws.n_points();
-    let (frames, loads) = (&ws.frames, &ws.loads);
-    for_each_chunk(&mut ws.rhs, 2 * n, |i, b| {
+/// Right-hand side `-e^{-i theta_i} [u_inf + sum_j (S F_j + R T_j)](x_k)`,
+/// with `loads_at(i, nodes, b)` writing the loads' velocity at the nodes of
+/// disk `i` into `b` (`[Re.., Im..]`, global frame).
+fn fill_rhs(
+    frames: &Frames,
+    rhs: &mut [f64],
+    background: Option<(&[f64], &[f64])>,
+    loads_at: impl Fn(usize, &[Complex], &mut [f64]) + Sync + Send,
+) {
+    let n = rhs.len() / frames.len() / 2;
+    for_each_chunk(rhs, 2 * n, |i, b| {
+        loads_at(i, &frames.nodes[i * n..(i + 1) * n], b);
         let to_local = frames.phase[i].conj();
         for k in 0..n {
-            let mut u = loads.velocity(frames, frames.nodes[i * n + k]);
+            let mut u = Complex::new(b[k], b[n + k]);
             if let Some((bx, by)) = background {
                 u += Complex::new(bx[i * n + k], by[i * n + k]);
             }
@@ -179,6 +234,15 @@ fn fill_rhs(ws: &mut MobilityWorkspace, background: Option<(&[f64], &[f64])>) {
             b[n + k] = u.im;
         }
     });
+}
+
+/// Writes `u` at `nodes` into `b` (`[Re.., Im..]`).
+fn put(nodes: &[Complex], b: &mut [f64], u: impl Fn(Complex) -> Complex) {
+    let n = nodes.len();
+    for (k, &x) in nodes.iter().enumerate() {
+        let v = u(x);
+        (b[k], b[n + k]) = (v.re, v.im);
+    }
 }
 
 /// Solves the mobility problem `input` and writes the rigid velocities
@@ -209,23 +273,61 @@ pub fn solve_mobility(
     }
     ws.frames.set(&input.disks, &ws.fourier);
     ws.loads.set(input.fx, input.fy, input.torque, input.mu);
-    fill_rhs(ws, input.background);
-    ws.traces.copy_from_slice(&ws.rhs);
-    let mut op = Interaction {
-        fourier: &ws.fourier,
-        frames: &ws.frames,
-        modes: &mut ws.modes,
-        tables: &mut ws.tables,
-        evaluations: 0,
+    let (frames, loads) = (&ws.frames, &ws.loads);
+    let (result, evaluations) = match ws.hierarchy.as_mut() {
+        None => {
+            fill_rhs(frames, &mut ws.rhs, input.background, |_, nodes, b| {
+                put(nodes, b, |x| loads.velocity(frames, x))
+            });
+            ws.traces.copy_from_slice(&ws.rhs);
+            let mut op = Interaction {
+                fourier: &ws.fourier,
+                frames,
+                modes: &mut ws.modes,
+                tables: &mut ws.tables,
+                evaluations: 0,
+            };
+            let result = gmres(
+                &mut op,
+                &ws.rhs,
+                &mut ws.traces,
+                &ws.params,
+                &mut ws.gmres_work,
+            );
+            (result, op.evaluations + (nb * nb * ws.n_points()) as u64)
+        }
+        Some(h) => {
+            h.build(&input.disks)?;
+            h.pass_loads(frames, loads);
+            let tree = &*h;
+            fill_rhs(frames, &mut ws.rhs, input.background, |i, nodes, b| {
+                let leaf = tree.leaf_of(i);
+                put(nodes, b, |x| {
+                    tree.near(leaf)
+                        .fold(Complex::ZERO, |u, j| u + loads.of_disk(frames, j, x))
+                });
+                tree.add_far(leaf, nodes, b);
+            });
+            ws.traces.copy_from_slice(&ws.rhs);
+            let near = h.near_pairs * ws.fourier.len() as u64;
+            let mut op = TreeInteraction {
+                fourier: &ws.fourier,
+                frames,
+                modes: &mut ws.modes,
+                tables: &mut ws.tables,
+                hierarchy: h,
+                evaluations: 0,
+            };
+            let result = gmres(
+                &mut op,
+                &ws.rhs,
+                &mut ws.traces,
+                &ws.params,
+                &mut ws.gmres_work,
+            );
+            (result, op.evaluations + near)
+        }
     };
-    let result = gmres(
-        &mut op,
-        &ws.rhs,
-        &mut ws.traces,
-        &ws.params,
-        &mut ws.gmres_work,
-    );
-    let evaluations = op.evaluations + (nb * nb * ws.n_points()) as u64;
     let info = result?;
     analyze_traces(&ws.fourier, &ws.traces, &mut ws.modes, &mut ws.tables);
     let n = ws.n_points();

@@ -56,6 +56,7 @@ pub mod exterior;
 pub mod field;
 pub mod frames;
 pub mod gradient;
+pub mod hierarchy;
 pub mod interaction;
 pub mod isolated;
 pub mod layer;

@@ -202,8 +202,8 @@ pub fn disk_free_field(re: &[f64], im: &[f64], phase: Complex, out: &mut [Comple
         chi[k + 2] = mode(n - k).scale(k as f64);
     }
     chi[1] = Complex::new(-re[1], 0.0);
-    for k in 2..=h {
-        chi[k] = chi[k] - mode(k).conj();
+    for (k, c) in chi.iter_mut().enumerate().take(h + 1).skip(2) {
+        *c = *c - mode(k).conj();
     }
     let (mut rot_phi, mut rot_chi) = (phase, Complex::new(1.0, 0.0));
     for k in 1..=q {
@@ -337,8 +337,8 @@ pub fn multipole_to_local(
         g[out] = g0;
         for l in 1..=p {
             let mut sum = -f[0].scale(1.0 / l as f64);
-            for k in 1..=p {
-                sum += scaled[k].scale(b.get(k, l));
+            for (k, a) in scaled.iter().enumerate().take(p + 1).skip(1) {
+                sum += a.scale(b.get(k, l));
             }
             g[out + l] = vp[l] * sum;
         }

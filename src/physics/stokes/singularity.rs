@@ -76,10 +76,15 @@ impl Loads {
     pub fn velocity(&self, frames: &Frames, x: Complex) -> Complex {
         let mut u = Complex::ZERO;
         for j in 0..self.force.len() {
-            let zeta = frames.offset(j, x);
-            u += stokeslet(self.force[j], self.mu, zeta) + rotlet(self.torque[j], self.mu, zeta);
+            u += self.of_disk(frames, j, x);
         }
         u
+    }
+
+    /// Velocity at `x` of the Stokeslet and rotlet of disk `j` alone.
+    pub fn of_disk(&self, frames: &Frames, j: usize, x: Complex) -> Complex {
+        let zeta = frames.offset(j, x);
+        stokeslet(self.force[j], self.mu, zeta) + rotlet(self.torque[j], self.mu, zeta)
     }
 }
 

@@ -1,0 +1,357 @@
+//! The disk–disk sums of the mobility solve through an adaptive quadtree: the
+//! free fields of the operator `I + C` ([`super::interaction`]) and the
+//! Stokeslets and rotlets of the right-hand side ([`super::singularity`]), in
+//! `O(Nb)` per application.
+//!
+//! Each solve builds the tree ([`crate::numerics::tree`], at most [`LEAF`]
+//! disks a leaf, opening criterion [`THETA`]) from the disks. A sum over the
+//! sources `j` at the nodes of disk `i` splits, pair by pair and exactly once,
+//! into
+//!
+//! - near: the disks of the leaves of `near(leaf_of(i))`, evaluated exactly as
+//!   the direct path does (the Laurent series by Horner's rule, the
+//!   Stokeslet and rotlet in closed form), however close;
+//! - far: every source's own multipole ([`super::multipole`]) moved into its
+//!   leaf's (M2M), up the tree (M2M), across to the boxes of each box's far
+//!   list (M2L), down to the leaves (L2L), and evaluated at the leaf's nodes.
+//!
+//! The expansion order follows the tolerance ([`super::multipole::order_for`]),
+//! so the far part of every sum is within `tol` of the direct one relative to
+//! its sources' strength. Every box's multipole and local expansion is
+//! summed in a fixed order (children, far list, then the node loop of each
+//! target disk), so the result does not depend on the thread count; the
+//! stages over boxes and disks run on [`crate::parallel`], the two tree walks
+//! (M2M up, L2L down) serially, `O(boxes p^2)`.
+//!
+//! Memory: the tree's, plus per disk its multipole (`N + 4` complex values),
+//! plus per box two expansions and a scale, `(4 (p + 1) + 1) 8` bytes.
+
+use alloc::vec::Vec;
+
+use super::complex::Complex;
+use super::exterior::horner_len;
+use super::frames::Frames;
+use super::interaction::{add_free_field, add_identity, analyze_traces};
+use super::multipole::{
+    disk_free_field, disk_loads, disk_order, expansion_len, local_to_local, local_velocity,
+    multipole_to_local, multipole_to_multipole, order_for, Binomials, Centre, MAX_ORDER, THETA,
+};
+use super::singularity::Loads;
+use crate::buffer::{filled, zeros, Footprint};
+use crate::numerics::geometry::{Disks, Fourier};
+use crate::numerics::solve::LinOp;
+use crate::numerics::tree::{Tree, TreeBox, NONE};
+use crate::parallel::for_each_chunk;
+use crate::Error;
+
+/// Largest number of disks in a leaf of the Stokes tree.
+pub const LEAF: usize = 8;
+
+/// One expansion on the stack.
+type Scratch = [Complex; expansion_len(MAX_ORDER)];
+
+const EMPTY: Scratch = [Complex::ZERO; expansion_len(MAX_ORDER)];
+
+/// The tree, the expansions of its boxes and the disks' own multipoles.
+#[derive(Debug, Clone)]
+pub struct Hierarchy {
+    tree: Tree,
+    order: usize,
+    binomials: Binomials,
+    /// Per box the scale `R` of its expansions: its radius, raised to
+    /// `|c_child - c| + R_child` for each child, so that every M2M and L2L
+    /// power has modulus at most 1.
+    scale: Vec<f64>,
+    /// Per box its multipole, then its local expansion: `expansion_len(p)`
+    /// complex values each, as `[re, im]` pairs.
+    multipole: Vec<f64>,
+    local: Vec<f64>,
+    /// Per disk its own multipole, `expansion_len(disk_order(N))` values
+    /// (the loads use the first `expansion_len(1)`).
+    sources: Vec<Complex>,
+    stride: usize,
+    /// Ordered (source, target) disk pairs evaluated directly, self pairs
+    /// included.
+    pub near_pairs: u64,
+}
+
+/// At most `2 Nb - 1` boxes (the tree's bound: every box that is not a leaf
+/// has two children or more).
+fn max_boxes(n_disks: usize) -> usize {
+    n_disks.saturating_mul(2).saturating_sub(1)
+}
+
+fn load(src: &[f64], out: &mut [Complex]) {
+    for (o, c) in out.iter_mut().zip(src.chunks_exact(2)) {
+        *o = Complex::new(c[0], c[1]);
+    }
+}
+
+fn store(src: &[Complex], out: &mut [f64]) {
+    for (c, o) in src.iter().zip(out.chunks_exact_mut(2)) {
+        (o[0], o[1]) = (c.re, c.im);
+    }
+}
+
+impl Hierarchy {
+    /// Room for `n_disks` disks of `n_points` nodes, expansions of the order
+    /// that meets `tol`. Errors: `InvalidParameter` (tolerance), `OutOfMemory`.
+    pub fn new(n_points: usize, n_disks: usize, tol: f64) -> Result<Self, Error> {
+        let order = order_for(tol)?;
+        let tree = Tree::new(n_disks, LEAF)?;
+        let boxes = max_boxes(n_disks);
+        let per_box = boxes.checked_mul(2 * expansion_len(order));
+        let stride = expansion_len(disk_order(n_points));
+        Ok(Hierarchy {
+            tree,
+            order,
+            binomials: Binomials::new(order)?,
+            scale: zeros(Some(boxes))?,
+            multipole: zeros(per_box)?,
+            local: zeros(per_box)?,
+            sources: filled(n_disks.checked_mul(stride), Complex::ZERO)?,
+            stride,
+            near_pairs: 0,
+        })
+    }
+
+    /// The memory of [`Hierarchy::new`] (closed form); `None` for a
+    /// tolerance out of reach or sizes that overflow.
+    pub fn footprint(n_points: usize, n_disks: usize, tol: f64) -> Option<Footprint> {
+        let order = order_for(tol).ok()?;
+        let boxes = max_boxes(n_disks);
+        let per_box = boxes.checked_mul(2 * expansion_len(order))?;
+        let stride = expansion_len(disk_order(n_points));
+        Footprint::total([
+            Tree::footprint(n_disks, LEAF),
+            Binomials::footprint(order),
+            Footprint::of::<f64>(boxes),
+            Footprint::of::<f64>(per_box),
+            Footprint::of::<f64>(per_box),
+            Footprint::of::<Complex>(n_disks.checked_mul(stride)?),
+        ])
+    }
+
+    /// The expansion order.
+    pub fn order(&self) -> usize {
+        self.order
+    }
+
+    /// Rebuilds the tree for `disks` and the boxes' scales. Errors: the
+    /// tree's (a configuration that needs more boxes than reserved).
+    pub fn build(&mut self, disks: &Disks) -> Result<(), Error> {
+        self.tree.build(disks.x, disks.y, disks.radius, THETA)?;
+        let boxes = self.tree.boxes();
+        for (s, b) in self.scale.iter_mut().zip(boxes) {
+            *s = b.radius;
+        }
+        for b in (1..boxes.len()).rev() {
+            let p = boxes[b].parent as usize;
+            let reach = (centre_of(&boxes[b]) - centre_of(&boxes[p])).abs() + self.scale[b];
+            self.scale[p] = self.scale[p].max(reach);
+        }
+        self.near_pairs = 0;
+        for &t in self.tree.leaves() {
+            let sources: u32 = self
+                .tree
+                .near(t as usize)
+                .iter()
+                .map(|&s| boxes[s as usize].count)
+                .sum();
+            self.near_pairs += u64::from(boxes[t as usize].count) * u64::from(sources);
+        }
+        Ok(())
+    }
+
+    fn centre(&self, b: usize) -> Centre {
+        Centre {
+            at: centre_of(&self.tree.boxes()[b]),
+            scale: self.scale[b],
+        }
+    }
+
+    /// The disks of box `b`.
+    fn disks_of(&self, b: &TreeBox) -> impl Iterator<Item = usize> + '_ {
+        self.tree.order()[b.first as usize..(b.first + b.count) as usize]
+            .iter()
+            .map(|&j| j as usize)
+    }
+
+    /// The disks whose fields act on the disks of leaf `leaf` directly, in a
+    /// fixed order.
+    pub fn near(&self, leaf: usize) -> impl Iterator<Item = usize> + '_ {
+        let boxes = self.tree.boxes();
+        self.tree
+            .near(leaf)
+            .iter()
+            .flat_map(move |&s| self.disks_of(&boxes[s as usize]))
+    }
+
+    /// The leaf of disk `i`.
+    pub fn leaf_of(&self, i: usize) -> usize {
+        self.tree.leaf_of(i) as usize
+    }
+
+    /// Fills the disks' own multipoles (`fill(j, out)`, `out` of length
+    /// `expansion_len(q)`, about the centre of disk `j` of `frames` at the
+    /// scale of its radius), then every box's local expansion of its far
+    /// sources (module doc).
+    pub fn pass(&mut self, frames: &Frames, q: usize, fill: impl Fn(usize, &mut [Complex])) {
+        let len = expansion_len(q);
+        for (j, s) in self.sources.chunks_exact_mut(self.stride).enumerate() {
+            fill(j, &mut s[..len]);
+        }
+        self.upward(frames, len);
+        self.across();
+        self.downward();
+    }
+
+    /// Values of one box's expansion in `multipole` and `local`.
+    fn box_len(&self) -> usize {
+        2 * expansion_len(self.order)
+    }
+
+    /// Sources into their leaves' multipoles (P2M as M2M), then up the tree.
+    fn upward(&mut self, frames: &Frames, len: usize) {
+        let (e, c) = (self.box_len(), expansion_len(self.order));
+        let nbox = self.tree.boxes().len();
+        let mut multipole = core::mem::take(&mut self.multipole);
+        let this = &*self;
+        let leaf_multipole = |b: usize, out: &mut [f64]| {
+            let t = &this.tree.boxes()[b];
+            let mut m = EMPTY;
+            if t.children == [NONE; 4] {
+                let to = this.centre(b);
+                for j in this.disks_of(t) {
+                    let from = Centre {
+                        at: frames.center[j],
+                        scale: frames.radius[j],
+                    };
+                    let src = &this.sources[j * this.stride..j * this.stride + len];
+                    multipole_to_multipole(&this.binomials, src, from, &mut m[..c], to);
+                }
+            }
+            store(&m[..c], out);
+        };
+        for_each_chunk(&mut multipole[..nbox * e], e, leaf_multipole);
+        for b in (1..nbox).rev() {
+            let p = self.tree.boxes()[b].parent as usize;
+            let (mut child, mut parent) = (EMPTY, EMPTY);
+            load(&multipole[b * e..(b + 1) * e], &mut child[..c]);
+            load(&multipole[p * e..(p + 1) * e], &mut parent[..c]);
+            let (from, to) = (self.centre(b), self.centre(p));
+            multipole_to_multipole(&self.binomials, &child[..c], from, &mut parent[..c], to);
+            store(&parent[..c], &mut multipole[p * e..(p + 1) * e]);
+        }
+        self.multipole = multipole;
+    }
+
+    /// Every box's far list into its local expansion (M2L), in list order.
+    fn across(&mut self) {
+        let (e, c) = (self.box_len(), expansion_len(self.order));
+        let nbox = self.tree.boxes().len();
+        let mut local = core::mem::take(&mut self.local);
+        let this = &*self;
+        for_each_chunk(&mut local[..nbox * e], e, |t, out| {
+            let mut l = EMPTY;
+            let to = this.centre(t);
+            for &s in this.tree.far(t) {
+                let s = s as usize;
+                let mut m = EMPTY;
+                load(&this.multipole[s * e..(s + 1) * e], &mut m[..c]);
+                multipole_to_local(&this.binomials, &m[..c], this.centre(s), &mut l[..c], to);
+            }
+            store(&l[..c], out);
+        });
+        self.local = local;
+    }
+
+    /// Every box's local expansion down to its children (L2L), top-down.
+    fn downward(&mut self) {
+        let (e, c) = (self.box_len(), expansion_len(self.order));
+        for b in 1..self.tree.boxes().len() {
+            let p = self.tree.boxes()[b].parent as usize;
+            let (mut parent, mut child) = (EMPTY, EMPTY);
+            load(&self.local[p * e..(p + 1) * e], &mut parent[..c]);
+            load(&self.local[b * e..(b + 1) * e], &mut child[..c]);
+            let (from, to) = (self.centre(p), self.centre(b));
+            local_to_local(&self.binomials, &parent[..c], from, &mut child[..c], to);
+            store(&child[..c], &mut self.local[b * e..(b + 1) * e]);
+        }
+    }
+
+    /// Adds to `u` (per node `[Re.., Im..]`, global frame) the far field at
+    /// `nodes`, all inside leaf `leaf`, from its local expansion.
+    pub fn add_far(&self, leaf: usize, nodes: &[Complex], u: &mut [f64]) {
+        let (e, c) = (self.box_len(), expansion_len(self.order));
+        let mut l = EMPTY;
+        load(&self.local[leaf * e..(leaf + 1) * e], &mut l[..c]);
+        let centre = self.centre(leaf);
+        let n = nodes.len();
+        for (k, &x) in nodes.iter().enumerate() {
+            let v = local_velocity(&l[..c], centre, x);
+            u[k] += v.re;
+            u[n + k] += v.im;
+        }
+    }
+
+    /// The Stokeslets and rotlets of `loads` through the tree: after this,
+    /// [`Hierarchy::add_far`] adds their far field.
+    pub fn pass_loads(&mut self, frames: &Frames, loads: &Loads) {
+        self.pass(frames, 1, |j, out| {
+            disk_loads(
+                loads.force[j],
+                loads.torque[j],
+                loads.mu,
+                frames.radius[j],
+                out,
+            )
+        });
+    }
+}
+
+/// `I + C` ([`super::interaction`]) with the other disks' free fields
+/// through the tree; `modes` and `tables` as there.
+pub struct TreeInteraction<'a> {
+    pub fourier: &'a Fourier,
+    pub frames: &'a Frames,
+    pub modes: &'a mut [f64],
+    pub tables: &'a mut [Complex],
+    pub hierarchy: &'a mut Hierarchy,
+    /// Free fields evaluated at a point so far, near pairs only.
+    pub evaluations: u64,
+}
+
+impl LinOp for TreeInteraction<'_> {
+    fn dim(&self) -> usize {
+        2 * self.fourier.len() * self.frames.len()
+    }
+
+    fn apply(&mut self, out: &mut [f64], x: &[f64]) {
+        let (fourier, frames) = (self.fourier, self.frames);
+        let n = fourier.len();
+        analyze_traces(fourier, x, self.modes, self.tables);
+        let modes = &*self.modes;
+        self.hierarchy.pass(frames, disk_order(n), |j, out| {
+            let m = &modes[2 * n * j..2 * n * (j + 1)];
+            disk_free_field(&m[..n], &m[n..], frames.phase[j], out);
+        });
+        let (h, tables) = (&*self.hierarchy, &*self.tables);
+        let len = horner_len(n);
+        self.evaluations += (h.near_pairs - frames.len() as u64) * n as u64;
+        for_each_chunk(out, 2 * n, |i, o| {
+            let nodes = &frames.nodes[i * n..(i + 1) * n];
+            o.fill(0.0);
+            let leaf = h.leaf_of(i);
+            for j in h.near(leaf).filter(|&j| j != i) {
+                add_free_field(frames, j, &tables[j * len..(j + 1) * len], nodes, o);
+            }
+            h.add_far(leaf, nodes, o);
+            add_identity(frames, i, &x[2 * n * i..2 * n * (i + 1)], o);
+        });
+    }
+}
+
+fn centre_of(b: &TreeBox) -> Complex {
+    Complex::new(b.center[0], b.center[1])
+}

@@ -1,0 +1,134 @@
+//! The mobility solve through the quadtree (`MobilityWorkspace::new_tree`)
+//! against the direct path: the hard cases of the accuracy study (the relaxed
+//! and striated 60-particle clusters, a pair at a 0.05 nm gap), a 2 000-disk
+//! random box, tree tolerances 1e-2 ... 1e-10, and the closed forms of one
+//! disk. (`rho/c = 100` is a screened-Laplace case: the Stokes solve has no
+//! screening length.)
+
+mod stokes_common;
+
+use janus::config::random_box::random_box;
+use janus::solve::GmresParams;
+use janus::stokes::MobilityWorkspace;
+use janus_scene::checkpoint::Checkpoint;
+use stokes_common::*;
+
+/// A scene with loads of no symmetry on the disks of a configuration.
+fn loaded(x: Vec<f64>, y: Vec<f64>, theta: Vec<f64>, radius: Vec<f64>) -> Scene {
+    let nb = x.len();
+    let wave = |a: f64, b: f64| (0..nb).map(|i| (a * i as f64 + b).sin()).collect();
+    Scene {
+        x,
+        y,
+        theta,
+        radius,
+        fx: wave(1.3, 0.2),
+        fy: wave(0.7, 1.1),
+        torque: wave(2.1, -0.4),
+    }
+}
+
+fn from_checkpoint(file: &str) -> Scene {
+    let cp = Checkpoint::read(std::path::Path::new(file)).unwrap();
+    loaded(cp.state.x, cp.state.y, cp.state.theta, cp.radius)
+}
+
+fn random(count: usize, seed: u64) -> Scene {
+    // the default scene's area fraction, about 0.22 (60 disks of radius
+    // 1.25 in a 30 x 30 box)
+    let side = (count as f64 * std::f64::consts::PI * C * C / 0.218).sqrt();
+    let c = random_box(count, side, side, C, 0.5, seed).unwrap();
+    loaded(c.x, c.y, c.theta, c.radius)
+}
+
+/// The tree solve at tree tolerance `tol` (GMRES at its default 1e-13, so
+/// that the difference from the direct solve is the tree's).
+fn tree(scene: &Scene, n: usize, tol: f64) -> Motion {
+    let mut ws = MobilityWorkspace::new_tree(n, scene.len(), GmresParams::default(), tol).unwrap();
+    solve_in(&mut ws, scene, Some(&taylor_green))
+}
+
+/// Tree against direct (GMRES 1e-13) for every tolerance of the sweep: the
+/// velocities within the tolerance, relative to the largest.
+fn sweep(scene: &Scene, n: usize) {
+    let direct = solve_in(
+        &mut MobilityWorkspace::new(n, scene.len(), GmresParams::default()).unwrap(),
+        scene,
+        Some(&taylor_green),
+    );
+    for tol in [1e-2, 1e-4, 1e-6, 1e-8, 1e-10] {
+        let t = tree(scene, n, tol);
+        let err = rel_err(&t.v, &direct.v);
+        println!(
+            "tol {tol:e}: error {err:.2e}, {} iterations (direct {})",
+            t.info.iterations, direct.info.iterations
+        );
+        assert!(err <= tol, "tol {tol:e}: velocities off by {err:e}");
+    }
+    // default tolerance: the direct result to round-off
+    let t = tree(scene, n, 1e-13);
+    let err = rel_err(&t.v, &direct.v);
+    println!("tol 1e-13: error {err:.2e}");
+    assert!(err <= 1e-11, "default tolerance: {err:e}");
+}
+
+#[test]
+fn relaxed_cluster() {
+    sweep(&from_checkpoint("benches/data/relaxed_60.toml"), 16);
+}
+
+#[test]
+fn striated_cluster() {
+    sweep(&from_checkpoint("benches/data/striated_60.toml"), 16);
+}
+
+#[test]
+fn pair_at_a_twentieth_of_a_nanometre() {
+    // two disks are one leaf: the tree path is the direct one, bit for bit
+    let scene = pair(0.05, [0.3, -1.0]);
+    let d = solve_in(
+        &mut MobilityWorkspace::new(32, 2, GmresParams::default()).unwrap(),
+        &scene,
+        None,
+    );
+    let mut ws = MobilityWorkspace::new_tree(32, 2, GmresParams::default(), 1e-13).unwrap();
+    let t = solve_in(&mut ws, &scene, None);
+    assert_eq!(t.v, d.v);
+}
+
+#[test]
+fn random_box_of_600() {
+    sweep(&random(600, 3), 16);
+}
+
+#[test]
+fn one_disk_closed_forms() {
+    let scene = loaded(vec![3.0], vec![-2.0], vec![0.4], vec![C]);
+    let mut ws = MobilityWorkspace::new_tree(16, 1, GmresParams::default(), 1e-13).unwrap();
+    let m = solve_in(&mut ws, &scene, None);
+    assert_eq!(m.info.iterations, 0);
+    let k = 1.0 / (4.0 * std::f64::consts::PI);
+    let s = (0.5 - C.ln()) * k;
+    let want = [
+        scene.fx[0] * s,
+        scene.fy[0] * s,
+        scene.torque[0] * k / (C * C),
+    ];
+    for (g, w) in m.v[0].iter().zip(want) {
+        assert!(
+            (g - w).abs() <= 1e-14 * (1.0 + w.abs()),
+            "{:?} vs {want:?}",
+            m.v[0]
+        );
+    }
+}
+
+#[test]
+fn one_disk_far_from_the_origin_is_the_direct_path() {
+    // the tree's only box is the disk's leaf: nothing goes through expansions
+    let scene = loaded(vec![3.0e5], vec![-2.0e5], vec![0.4], vec![C]);
+    let mut ws = MobilityWorkspace::new_tree(16, 1, GmresParams::default(), 1e-13).unwrap();
+    let t = solve_in(&mut ws, &scene, Some(&taylor_green));
+    let d = solve(&scene, 16, Some(&taylor_green));
+    assert_eq!(t.v, d.v);
+}
