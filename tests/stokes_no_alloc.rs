@@ -34,3 +34,38 @@ fn solve_allocates_nothing() {
     });
     assert_eq!(allocations, 0, "allocations during solve_mobility");
 }
+
+#[test]
+fn tree_solve_allocates_nothing() {
+    // 120 disks: many leaves, far boxes on every level
+    let c = janus::config::random_box::random_box(120, 45.0, 45.0, C, 0.5, 7).unwrap();
+    let nb = c.x.len();
+    let scene = Scene {
+        fx: (0..nb).map(|i| (i as f64).sin()).collect(),
+        fy: (0..nb).map(|i| (2.0 * i as f64).cos()).collect(),
+        torque: (0..nb).map(|i| (0.5 * i as f64).sin()).collect(),
+        x: c.x,
+        y: c.y,
+        theta: c.theta,
+        radius: c.radius,
+    };
+    let n = 16;
+    let (bx, by) = sample_at_nodes(&scene, n, Some(&taylor_green));
+    let mut ws = MobilityWorkspace::new_tree(n, nb, GmresParams::default(), 1e-13).unwrap();
+    let input = MobilityInput {
+        disks: scene.disks(),
+        mu: 1.0,
+        fx: &scene.fx,
+        fy: &scene.fy,
+        torque: &scene.torque,
+        background: Some((&bx, &by)),
+    };
+    let (mut vx, mut vy, mut om) = (vec![0.0; nb], vec![0.0; nb], vec![0.0; nb]);
+    let (allocations, ()) = allocations_in(|| {
+        for _ in 0..2 {
+            let info = solve_mobility(&mut ws, &input, &mut vx, &mut vy, &mut om).unwrap();
+            assert!(info.iterations > 0);
+        }
+    });
+    assert_eq!(allocations, 0, "allocations during a tree solve_mobility");
+}

@@ -132,3 +132,69 @@ fn one_disk_far_from_the_origin_is_the_direct_path() {
     let d = solve(&scene, 16, Some(&taylor_green));
     assert_eq!(t.v, d.v);
 }
+
+/// One application of `I + C`, direct and through the tree at each
+/// tolerance, on a 2 000-disk random box: within the tolerance relative to
+/// the largest trace value.
+#[test]
+fn operator_on_a_random_box_of_2000() {
+    use janus::geometry::Fourier;
+    use janus::solve::LinOp;
+    use janus::stokes::complex::Complex;
+    use janus::stokes::exterior::horner_len;
+    use janus::stokes::frames::Frames;
+    use janus::stokes::hierarchy::{Hierarchy, TreeInteraction};
+    use janus::stokes::interaction::Interaction;
+    use std::time::Instant;
+
+    let scene = random(2000, 5);
+    let (n, nb) = (16, scene.len());
+    let fourier = Fourier::new(n).unwrap();
+    let mut frames = Frames::new(n, nb).unwrap();
+    frames.set(&scene.disks(), &fourier);
+    let x: Vec<f64> = (0..2 * n * nb)
+        .map(|k| (0.37 * k as f64).sin() * (1.0 + (k % 7) as f64) / 8.0)
+        .collect();
+    let (mut modes, mut tables) = (
+        vec![0.0; 2 * n * nb],
+        vec![Complex::ZERO; nb * horner_len(n)],
+    );
+    let mut direct = vec![0.0; x.len()];
+    let clock = Instant::now();
+    Interaction {
+        fourier: &fourier,
+        frames: &frames,
+        modes: &mut modes,
+        tables: &mut tables,
+        evaluations: 0,
+    }
+    .apply(&mut direct, &x);
+    let direct_time = clock.elapsed().as_secs_f64();
+    let scale = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    for tol in [1e-2, 1e-6, 1e-10, 1e-13] {
+        let mut h = Hierarchy::new(n, nb, tol).unwrap();
+        h.build(&scene.disks()).unwrap();
+        let mut tree = vec![0.0; x.len()];
+        let clock = Instant::now();
+        TreeInteraction {
+            fourier: &fourier,
+            frames: &frames,
+            modes: &mut modes,
+            tables: &mut tables,
+            hierarchy: &mut h,
+            evaluations: 0,
+        }
+        .apply(&mut tree, &x);
+        let tree_time = clock.elapsed().as_secs_f64();
+        let err = tree
+            .iter()
+            .zip(&direct)
+            .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
+            / scale;
+        println!(
+            "tol {tol:e}: order {}, error {err:.2e}, tree {tree_time:.3} s, direct {direct_time:.3} s",
+            h.order()
+        );
+        assert!(err <= tol.max(1e-14), "tol {tol:e}: {err:e}");
+    }
+}

@@ -118,3 +118,49 @@ fn thermal_steps(threads: usize) -> Vec<u64> {
 fn thermal_steps_agree_bit_for_bit_on_one_and_two_threads() {
     assert_eq!(thermal_steps(1), thermal_steps(2));
 }
+
+/// A mobility solve through the quadtree on `threads` threads: velocities
+/// and the solved densities, as bits.
+fn tree_mobility(threads: usize) -> Vec<u64> {
+    use janus::solve::GmresParams;
+    use janus::stokes::{solve_mobility, MobilityInput, MobilityWorkspace};
+    on_threads(threads, || {
+        let c = random_box(150, 50.0, 50.0, 1.25, 0.5, 4).unwrap();
+        let nb = c.x.len();
+        let wave = |a: f64| (0..nb).map(|i| (a * i as f64).sin()).collect::<Vec<_>>();
+        let (fx, fy, torque) = (wave(1.1), wave(0.6), wave(2.3));
+        let input = MobilityInput {
+            disks: janus::geometry::Disks {
+                x: &c.x,
+                y: &c.y,
+                theta: &c.theta,
+                radius: &c.radius,
+            },
+            mu: 1.0,
+            fx: &fx,
+            fy: &fy,
+            torque: &torque,
+            background: None,
+        };
+        let mut ws = MobilityWorkspace::new_tree(16, nb, GmresParams::default(), 1e-8).unwrap();
+        let (mut vx, mut vy, mut om) = (vec![0.0; nb], vec![0.0; nb], vec![0.0; nb]);
+        solve_mobility(&mut ws, &input, &mut vx, &mut vy, &mut om).unwrap();
+        let (mut yx, mut yy) = (vec![0.0; 16], vec![0.0; 16]);
+        let mut bits: Vec<u64> = vx
+            .iter()
+            .chain(&vy)
+            .chain(&om)
+            .map(|v| v.to_bits())
+            .collect();
+        for i in 0..nb {
+            ws.density(i, &mut yx, &mut yy).unwrap();
+            bits.extend(yx.iter().chain(&yy).map(|v| v.to_bits()));
+        }
+        bits
+    })
+}
+
+#[test]
+fn tree_mobility_agrees_bit_for_bit_on_one_and_two_threads() {
+    assert_eq!(tree_mobility(1), tree_mobility(2));
+}
