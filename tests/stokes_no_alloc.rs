@@ -5,7 +5,7 @@ mod stokes_common;
 
 mod counting;
 
-use counting::allocations_in;
+use counting::{allocations_in, bytes_in};
 use janus::solve::GmresParams;
 use janus::stokes::{solve_mobility, MobilityInput, MobilityWorkspace};
 use stokes_common::*;
@@ -68,4 +68,29 @@ fn tree_solve_allocates_nothing() {
         }
     });
     assert_eq!(allocations, 0, "allocations during a tree solve_mobility");
+}
+
+#[test]
+fn tree_footprint_is_what_new_tree_reserves() {
+    let g = GmresParams::default();
+    for (n, nb, tol) in [
+        (8, 1, 1e-2),
+        (16, 60, 1e-6),
+        (16, 2000, 1e-13),
+        (32, 500, 1e-10),
+    ] {
+        let (bytes, ws) = bytes_in(|| MobilityWorkspace::new_tree(n, nb, g, tol).unwrap());
+        let want = MobilityWorkspace::footprint_tree(n, nb, g.restart, tol).unwrap();
+        assert_eq!(bytes, want.bytes, "n {n}, nb {nb}, tol {tol:e}");
+        assert!(ws.tree_order().is_some());
+    }
+    // linear in Nb: at N = 16 and tolerance 1e-2, about 16 KB a disk
+    let per_disk = |nb: usize| {
+        MobilityWorkspace::footprint_tree(16, nb, g.restart, 1e-2)
+            .unwrap()
+            .bytes
+            / nb
+    };
+    assert!(per_disk(100_000) <= per_disk(1_000) && per_disk(100_000) < 17_000);
+    assert_eq!(MobilityWorkspace::footprint_tree(16, 10, 40, 1e-17), None);
 }

@@ -192,8 +192,10 @@ fn operator_on_a_random_box_of_2000() {
             .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
             / scale;
         println!(
-            "tol {tol:e}: order {}, error {err:.2e}, tree {tree_time:.3} s, direct {direct_time:.3} s",
-            h.order()
+            "tol {tol:e}: order {}, error {err:.2e}, tree {tree_time:.3} s, direct {direct_time:.3} s, \
+             {} near disks a disk",
+            h.order(),
+            h.near_pairs / nb as u64
         );
         assert!(err <= tol.max(1e-14), "tol {tol:e}: {err:e}");
     }

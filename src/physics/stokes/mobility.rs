@@ -105,9 +105,8 @@ impl MobilityWorkspace {
         gmres: GmresParams,
         tol: f64,
     ) -> Result<Self, Error> {
-        let hierarchy = Hierarchy::new(n_points, n_disks.max(1), tol)?;
         let mut ws = Self::new(n_points, n_disks, gmres)?;
-        ws.hierarchy = Some(hierarchy);
+        ws.hierarchy = Some(Hierarchy::new(n_points, n_disks, tol)?);
         Ok(ws)
     }
 
@@ -586,5 +585,23 @@ mod tests {
             MobilityWorkspace::new(7, 1, GmresParams::default()).unwrap_err(),
             Error::BadPointCount { n: 7 }
         );
+        for tol in [0.0, 1.0, f64::NAN, 1e-17] {
+            assert!(matches!(
+                MobilityWorkspace::new_tree(8, 2, GmresParams::default(), tol),
+                Err(Error::InvalidParameter { .. })
+            ));
+        }
+        assert_eq!(
+            MobilityWorkspace::new_tree(8, 0, GmresParams::default(), 1e-6).unwrap_err(),
+            Error::NoParticles
+        );
+        // the tree workspace refuses what the direct one refuses
+        let mut ws = MobilityWorkspace::new_tree(n, 2, GmresParams::default(), 1e-6).unwrap();
+        let mut run =
+            |input: &MobilityInput| solve_mobility(&mut ws, input, &mut vx, &mut vy, &mut om);
+        assert!(run(&good).is_ok());
+        for (input, err) in cases {
+            assert_eq!(run(&input), Err(err));
+        }
     }
 }
