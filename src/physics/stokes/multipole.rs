@@ -156,6 +156,11 @@ impl Binomials {
     fn get(&self, a: usize, b: usize) -> f64 {
         self.t[a * (self.m + 2) + b]
     }
+
+    /// `T[a][0 ..= m + 1]`.
+    fn row(&self, a: usize) -> &[f64] {
+        &self.t[a * (self.m + 2)..(a + 1) * (self.m + 2)]
+    }
 }
 
 /// Coefficients of an expansion of order `p`: `2 (p + 1)`.
@@ -335,12 +340,22 @@ pub fn multipole_to_local(
             g0 += *a;
         }
         g[out] = g0;
+        // g_l / v^l summed k by k over rows of T, on separate real and
+        // imaginary parts so the l loop vectorises
+        let (mut re, mut im) = ([0.0; MAX_ORDER + 1], [0.0; MAX_ORDER + 1]);
         for l in 1..=p {
-            let mut sum = -f[0].scale(1.0 / l as f64);
-            for (k, a) in scaled.iter().enumerate().take(p + 1).skip(1) {
-                sum += a.scale(b.get(k, l));
+            let s = -f[0].scale(1.0 / l as f64);
+            (re[l], im[l]) = (s.re, s.im);
+        }
+        for (k, a) in scaled.iter().enumerate().take(p + 1).skip(1) {
+            let row = &b.row(k)[1..=p];
+            for ((r, i), t) in re[1..=p].iter_mut().zip(&mut im[1..=p]).zip(row) {
+                *r += t * a.re;
+                *i += t * a.im;
             }
-            g[out + l] = vp[l] * sum;
+        }
+        for l in 1..=p {
+            g[out + l] = vp[l] * Complex::new(re[l], im[l]);
         }
     }
     let shift = d.conj().scale(1.0 / to.scale);
