@@ -200,3 +200,51 @@ fn operator_on_a_random_box_of_2000() {
         assert!(err <= tol.max(1e-14), "tol {tol:e}: {err:e}");
     }
 }
+
+/// The fluid velocity after a tree solve against the direct one's, at
+/// points between, beside and far from the disks of a 600-disk box (and
+/// inside some: the rigid motion).
+#[test]
+fn fluid_velocity_through_the_tree() {
+    use janus::stokes::fluid_velocity;
+    let scene = random(600, 8);
+    let side = scene.x.iter().fold(0.0f64, |m, v| m.max(*v));
+    let (tx, ty): (Vec<f64>, Vec<f64>) = (0..400)
+        .map(|k| {
+            let s = 1.6 * side * ((k as f64 * 0.618).fract() - 0.2);
+            let t = 1.6 * side * ((k as f64 * 0.377).fract() - 0.2);
+            (s, t)
+        })
+        .chain(
+            scene
+                .x
+                .iter()
+                .zip(&scene.y)
+                .take(20)
+                .map(|(x, y)| (x + 0.3, *y)),
+        )
+        .unzip();
+    let field = |ws: &MobilityWorkspace| {
+        let (mut ux, mut uy) = (vec![0.0; tx.len()], vec![0.0; tx.len()]);
+        fluid_velocity(ws, &tx, &ty, None, &mut ux, &mut uy).unwrap();
+        (ux, uy)
+    };
+    let mut direct = MobilityWorkspace::new(16, scene.len(), GmresParams::default()).unwrap();
+    solve_in(&mut direct, &scene, None);
+    let (dx, dy) = field(&direct);
+    let scale = dx.iter().chain(&dy).fold(0.0f64, |m, v| m.max(v.abs()));
+    for tol in [1e-2, 1e-6, 1e-10] {
+        let mut ws =
+            MobilityWorkspace::new_tree(16, scene.len(), GmresParams::default(), tol).unwrap();
+        solve_in(&mut ws, &scene, None);
+        let (ux, uy) = field(&ws);
+        let err = ux
+            .iter()
+            .chain(&uy)
+            .zip(dx.iter().chain(&dy))
+            .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
+            / scale;
+        println!("tol {tol:e}: fluid velocity off by {err:.2e}");
+        assert!(err <= tol, "tol {tol:e}: {err:e}");
+    }
+}

@@ -1,10 +1,14 @@
 //! The fluid velocity anywhere after a mobility solve (paper eq. velocity):
 //! `u(x) = u_inf(x) + sum_j [S F_j + R T_j + M_j](x)` outside the disks, the
-//! rigid motion `v_i + omega_i (x - a_i)^perp` inside disk `i`.
+//! rigid motion `v_i + omega_i (x - a_i)^perp` inside disk `i`. After a
+//! solve in a tree workspace the sum over the disks goes through the tree
+//! ([`super::hierarchy::Hierarchy::velocity_at`]): the disks of nearby leaves
+//! exactly, far boxes through their multipoles, within the tree tolerance.
 
 use super::complex::Complex;
-use super::exterior::rigid_motion;
-use super::interaction::free_field;
+use super::exterior::{horner_len, rigid_motion};
+use super::hierarchy::Site;
+use super::interaction::{disk_free_field_at, free_field};
 use super::mobility::MobilityWorkspace;
 use crate::check::{finite_of_length, finite_result, targets};
 use crate::numerics::geometry::disks::strictly_inside;
@@ -47,25 +51,34 @@ pub fn fluid_velocity(
     }
     let n = ws.n_points();
     let frames = &ws.frames;
+    let len_table = horner_len(n);
     for m in 0..len {
         let x = Complex::new(tx[m], ty[m]);
-        let inside = (0..frames.len()).find(|&i| {
-            let c = frames.center[i];
-            strictly_inside(x.re, x.im, c.re, c.im, frames.radius[i])
-        });
-        let u = match inside {
-            Some(i) => {
+        let site = match &ws.hierarchy {
+            None => match (0..frames.len()).find(|&i| {
+                let c = frames.center[i];
+                strictly_inside(x.re, x.im, c.re, c.im, frames.radius[i])
+            }) {
+                Some(i) => Site::Inside(i),
+                None => Site::Outside(
+                    ws.loads.velocity(frames, x) + free_field(frames, &ws.tables, n, x),
+                ),
+            },
+            Some(h) => h.velocity_at(frames, x, |j| {
+                let table = &ws.tables[j * len_table..(j + 1) * len_table];
+                disk_free_field_at(frames, j, table, x) + ws.loads.of_disk(frames, j, x)
+            }),
+        };
+        let u = match site {
+            Site::Inside(i) => {
                 let modes = &ws.modes[2 * n * i..2 * n * (i + 1)];
                 let (v, omega) = rigid_motion(&modes[..n], &modes[n..], frames.radius[i]);
                 frames.phase[i] * v + Complex::I * frames.offset(i, x).scale(omega)
             }
-            None => {
-                let u = ws.loads.velocity(frames, x) + free_field(frames, &ws.tables, n, x);
-                match background {
-                    Some((bx, by)) => u + Complex::new(bx[m], by[m]),
-                    None => u,
-                }
-            }
+            Site::Outside(u) => match background {
+                Some((bx, by)) => u + Complex::new(bx[m], by[m]),
+                None => u,
+            },
         };
         ux[m] = u.re;
         uy[m] = u.im;

@@ -34,10 +34,12 @@ use super::frames::Frames;
 use super::interaction::{add_free_field, add_identity, analyze_traces};
 use super::multipole::{
     disk_free_field, disk_loads, disk_order, expansion_len, local_to_local, local_velocity,
-    multipole_to_local, multipole_to_multipole, order_for, Binomials, Centre, MAX_ORDER, THETA,
+    multipole_to_local, multipole_to_multipole, multipole_velocity, order_for, Binomials, Centre,
+    MAX_ORDER, THETA,
 };
 use super::singularity::Loads;
 use crate::buffer::{filled, zeros, Footprint};
+use crate::numerics::geometry::disks::strictly_inside;
 use crate::numerics::geometry::{Disks, Fourier};
 use crate::numerics::solve::LinOp;
 use crate::numerics::tree::{Tree, TreeBox, NONE};
@@ -197,13 +199,91 @@ impl Hierarchy {
     /// scale of its radius), then every box's local expansion of its far
     /// sources (module doc).
     pub fn pass(&mut self, frames: &Frames, q: usize, fill: impl Fn(usize, &mut [Complex])) {
+        self.gather(frames, q, fill);
+        self.across();
+        self.downward();
+    }
+
+    /// The disks' own multipoles as in [`Hierarchy::pass`], and every box's
+    /// multipole.
+    fn gather(&mut self, frames: &Frames, q: usize, fill: impl Fn(usize, &mut [Complex])) {
         let len = expansion_len(q);
         for (j, s) in self.sources.chunks_exact_mut(self.stride).enumerate() {
             fill(j, &mut s[..len]);
         }
         self.upward(frames, len);
-        self.across();
-        self.downward();
+    }
+
+    /// After a solve: every box's multipole of the solved free fields (modes
+    /// per disk `[Re, Im]` of `N` values) and of the loads, for
+    /// [`Hierarchy::velocity_at`].
+    pub fn gather_solution(&mut self, frames: &Frames, modes: &[f64], loads: &Loads) {
+        let n = modes.len() / frames.len() / 2;
+        let q = disk_order(n);
+        self.gather(frames, q, |j, out| {
+            let m = &modes[2 * n * j..2 * n * (j + 1)];
+            disk_free_field(&m[..n], &m[n..], frames.phase[j], out);
+            let mut l = [Complex::ZERO; expansion_len(1)];
+            disk_loads(
+                loads.force[j],
+                loads.torque[j],
+                loads.mu,
+                frames.radius[j],
+                &mut l,
+            );
+            for (k, v) in [0, 1, q + 1, q + 2].into_iter().zip(l) {
+                out[k] += v;
+            }
+        });
+    }
+
+    /// Where `x` lies after [`Hierarchy::gather_solution`]: inside a disk,
+    /// or outside all with the velocity of every source there, `direct(j)`
+    /// the exact velocity of disk `j` at `x` for the disks of the leaves that
+    /// are not well separated from `x`, the boxes' multipoles for the others
+    /// (a box `b` is well separated from the point when
+    /// `r_b <= THETA |x - c_b|`). A stackless walk of the tree (children,
+    /// then the next sibling up the parents), in a fixed order.
+    pub fn velocity_at(
+        &self,
+        frames: &Frames,
+        x: Complex,
+        direct: impl Fn(usize) -> Complex,
+    ) -> Site {
+        let (boxes, e, c) = (self.tree.boxes(), self.box_len(), expansion_len(self.order));
+        let mut u = Complex::ZERO;
+        let mut b = 0;
+        loop {
+            let t = &boxes[b];
+            if t.radius <= THETA * (x - centre_of(t)).abs() {
+                let mut m = EMPTY;
+                load(&self.multipole[b * e..(b + 1) * e], &mut m[..c]);
+                u += multipole_velocity(&m[..c], self.centre(b), x);
+            } else if t.is_leaf() {
+                for j in self.disks_of(t) {
+                    let a = frames.center[j];
+                    if strictly_inside(x.re, x.im, a.re, a.im, frames.radius[j]) {
+                        return Site::Inside(j);
+                    }
+                    u += direct(j);
+                }
+            } else if let Some(first) = t.kids().next() {
+                b = first as usize;
+                continue;
+            }
+            // the next box: a later sibling of `b` or of an ancestor
+            loop {
+                if b == 0 {
+                    return Site::Outside(u);
+                }
+                let p = boxes[b].parent as usize;
+                if let Some(s) = boxes[p].kids().skip_while(|&s| s as usize != b).nth(1) {
+                    b = s as usize;
+                    break;
+                }
+                b = p;
+            }
+        }
     }
 
     /// Values of one box's expansion in `multipole` and `local`.
@@ -308,6 +388,15 @@ impl Hierarchy {
             )
         });
     }
+}
+
+/// Where a point lies ([`Hierarchy::velocity_at`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Site {
+    /// Strictly inside disk `i`.
+    Inside(usize),
+    /// Outside every disk, with the velocity of all sources there.
+    Outside(Complex),
 }
 
 /// `I + C` ([`super::interaction`]) with the other disks' free fields

@@ -65,9 +65,15 @@ pub fn free_field(frames: &Frames, tables: &[Complex], n: usize, x: Complex) -> 
     let len = horner_len(n);
     let mut u = Complex::ZERO;
     for (j, t) in tables.chunks_exact(len).enumerate() {
-        u += frames.phase[j] * exterior_velocity(t, frames.local(j, x));
+        u += disk_free_field_at(frames, j, t, x);
     }
     u
+}
+
+/// Velocity at `x` (global frame) of the free field of disk `j` with Horner
+/// table `table`.
+pub fn disk_free_field_at(frames: &Frames, j: usize, table: &[Complex], x: Complex) -> Complex {
+    frames.phase[j] * exterior_velocity(table, frames.local(j, x))
 }
 
 /// Adds to `u` (per node `[Re.., Im..]`, `2 * nodes.len()` values) the free

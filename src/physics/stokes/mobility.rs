@@ -44,7 +44,7 @@ pub struct MobilityWorkspace {
     pub(super) loads: Loads,
     pub(super) solved: bool,
     /// The tree and its expansions, for a workspace of [`MobilityWorkspace::new_tree`].
-    hierarchy: Option<Hierarchy>,
+    pub(super) hierarchy: Option<Hierarchy>,
     rhs: Vec<f64>,
     traces: Vec<f64>,
     gmres_work: Vec<f64>,
@@ -329,6 +329,9 @@ pub fn solve_mobility(
     };
     let info = result?;
     analyze_traces(&ws.fourier, &ws.traces, &mut ws.modes, &mut ws.tables);
+    if let Some(h) = ws.hierarchy.as_mut() {
+        h.gather_solution(&ws.frames, &ws.modes, &ws.loads);
+    }
     let n = ws.n_points();
     for i in 0..nb {
         let m = &ws.modes[2 * n * i..2 * n * (i + 1)];

@@ -55,6 +55,7 @@
 //!   `g_l = v^l (sum_{k=1}^p T[k][l] f_k u^k - f_0 / l)`;
 //! - local to local, `(c1, r1) -> (c2, r2)`, `t = (c2 - c1) / r1`,
 //!   `s = r2 / r1` (Taylor shift): `g_m = s^m sum_{k=m}^p T[m+1][k-m] f_k t^(k-m)`;
+//! - multipole to velocity at `X` outside the sources ([`multipole_velocity`]);
 //! - local to velocity at `X`, `y = (X - c) / r`:
 //!   `U = phi(y) - y conj(sum_k k phi_k y^(k-1)) - conj(chi(y))`.
 //!
@@ -408,31 +409,33 @@ pub fn local_velocity(local: &[Complex], centre: Centre, x: Complex) -> Complex 
     f - y * df.conj() - g.conj()
 }
 
+/// The velocity at `x` (outside the sources) of the multipole `m` about
+/// `centre`: with `z = X - c`, `u = r / z`,
+/// `U = phi - (z / conj(z)) conj(z phi') - conj(chi)`,
+/// `z phi' = phi_0 - sum_k k phi_k u^k`.
+pub fn multipole_velocity(m: &[Complex], centre: Centre, x: Complex) -> Complex {
+    let p = m.len() / 2 - 1;
+    let z = x - centre.at;
+    let u = z.recip().scale(centre.scale);
+    let (phi, chi) = m.split_at(p + 1);
+    let l = log(z) - Complex::new(0.5, 0.0);
+    let (mut f, mut zdf, mut g) = (phi[0] * l, phi[0], chi[0] * l);
+    let mut uk = Complex::new(1.0, 0.0);
+    for k in 1..=p {
+        uk = uk * u;
+        f += phi[k] * uk;
+        zdf = zdf - (phi[k] * uk).scale(k as f64);
+        g += chi[k] * uk;
+    }
+    f - z * z.conj().recip() * zdf.conj() - g.conj()
+}
+
 #[cfg(test)]
 mod tests {
     use super::super::exterior::{exterior_velocity, horner_len, horner_table};
     use super::super::singularity::{rotlet, stokeslet};
     use super::*;
     use alloc::vec;
-
-    /// The velocity at `x` of the multipole `m` about `centre` (module doc).
-    fn multipole_velocity(m: &[Complex], centre: Centre, x: Complex) -> Complex {
-        let p = m.len() / 2 - 1;
-        let z = x - centre.at;
-        let u = z.recip().scale(centre.scale);
-        let (phi, chi) = m.split_at(p + 1);
-        let l = log(z) - Complex::new(0.5, 0.0);
-        let (mut f, mut zdf, mut g) = (phi[0] * l, phi[0], chi[0] * l);
-        let mut uk = Complex::new(1.0, 0.0);
-        for k in 1..=p {
-            uk = uk * u;
-            f += phi[k] * uk;
-            zdf = zdf - (phi[k] * uk).scale(k as f64);
-            g += chi[k] * uk;
-        }
-        // (X - c) conj(phi') = (z / conj(z)) conj(z phi')
-        f - z * z.conj().recip() * zdf.conj() - g.conj()
-    }
 
     /// A trace of `n` modes with decaying, irregular coefficients.
     fn modes(n: usize, seed: f64) -> (Vec<f64>, Vec<f64>) {
