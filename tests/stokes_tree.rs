@@ -248,3 +248,26 @@ fn fluid_velocity_through_the_tree() {
         assert!(err <= tol, "tol {tol:e}: {err:e}");
     }
 }
+
+/// GMRES iterations of the tree solve do not grow with the number of
+/// disks (random boxes at the default area fraction, GMRES and tree at
+/// 1e-6; measured 12, 13, 12 at 60, 600, 2 000 disks, and 27, 32, 34, 33
+/// at 60, 600, 2 000, 5 000 disks at 1e-13): no coarse space is needed.
+#[test]
+fn iterations_do_not_grow_with_the_box() {
+    let gmres = GmresParams {
+        tol: 1e-6,
+        ..GmresParams::default()
+    };
+    let counts: Vec<usize> = [60, 600, 2000]
+        .into_iter()
+        .map(|nb| {
+            let scene = random(nb, 3);
+            let mut ws = MobilityWorkspace::new_tree(16, nb, gmres, 1e-6).unwrap();
+            solve_in(&mut ws, &scene, Some(&taylor_green)).info.iterations
+        })
+        .collect();
+    println!("iterations at 60, 600, 2000 disks: {counts:?}");
+    let (lo, hi) = (counts.iter().min().unwrap(), counts.iter().max().unwrap());
+    assert!(hi - lo <= 2 && *hi <= 20, "{counts:?}");
+}
