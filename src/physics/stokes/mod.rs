@@ -49,7 +49,17 @@
 //! the solve does not need them).
 //!
 //! Cost of one operator application: `O(Nb^2 N^2)` (every pair, every node,
-//! every mode).
+//! every mode) on the direct path ([`interaction`], the reference). A
+//! workspace made by [`MobilityWorkspace::new_tree`] sums the same fields
+//! through an adaptive quadtree ([`hierarchy`]): the disks of nearby leaves
+//! exactly as the direct path, however close, and far boxes through Goursat
+//! multipole and local expansions ([`multipole`]: the Laurent and Taylor
+//! shifts of `phi` and `chi`, with the `chi` shift `conj(c2 - c1) phi'`),
+//! of the order that meets the tree tolerance; `O(Nb)` in time and memory.
+//! Measured on a random box of 2 000 disks at `N = 16` (this 2-core
+//! machine, one core, loaded): one application 0.15 s at tolerance 1e-2,
+//! 0.3–0.5 s at 1e-13, against 1.5–3.5 s direct; GMRES iterations flat in
+//! `Nb` (27, 32, 34, 33 at 60, 600, 2 000, 5 000 disks at 1e-13).
 
 pub mod complex;
 pub mod exterior;
