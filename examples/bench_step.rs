@@ -21,12 +21,13 @@
 //! cargo run --release [--features rayon] --example bench_step -- [--steps K]
 //!     [--only sizes|points] [--sizes 60,200,..] [--modes box,cluster]
 //!     [--knobs 1e-2,1e-6,none] [--threads 1,2] [--memory-limit GB]
-//!     [--interactions direct]
+//!     [--interactions direct|tree|auto]
 //! ```
 //!
-//! `--interactions` selects how the particles interact: `direct` (every
-//! pair, the only path so far) is accepted; `tree` and `auto` are parsed
-//! and refused until the hierarchical path exists.
+//! `--interactions` selects how both solves sum the particles'
+//! interactions (`Options::interactions`, default `auto`: the tree from
+//! `TREE_CROSSOVER` particles on); the memory limit applies to the path
+//! chosen, so `direct` skips the large sizes.
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::path::Path;
@@ -37,6 +38,7 @@ use janus::config::random_box::random_box;
 use janus::config::tiled::{extent, tiled};
 use janus::config::Configuration;
 use janus::flow::Flow;
+use janus::simulation::interactions::Interactions;
 use janus::simulation::{Options, Particles, Simulation};
 use janus::step::StageTimes;
 use janus::{Accuracy, Params};
@@ -78,6 +80,7 @@ struct Args {
     knobs: Vec<Option<f64>>,
     threads: Vec<usize>,
     memory_limit: f64,
+    interactions: Interactions,
 }
 
 /// The values of a comma-separated list.
@@ -97,6 +100,7 @@ fn args() -> Args {
         knobs: vec![Some(1e-2), Some(1e-6)],
         threads: vec![1, 2],
         memory_limit: 4.0,
+        interactions: Interactions::Auto,
     };
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
@@ -121,13 +125,13 @@ fn args() -> Args {
             }
             "--threads" => a.threads = list(&value, number),
             "--memory-limit" => a.memory_limit = value.parse().expect("--memory-limit GB"),
-            "--interactions" => match value.as_str() {
-                "direct" => {}
-                "tree" | "auto" => {
-                    panic!("--interactions {value}: the hierarchical path is not built yet")
-                }
-                _ => panic!("--interactions: direct, tree or auto, not {value}"),
-            },
+            "--interactions" => {
+                let paths = [Interactions::Direct, Interactions::Tree, Interactions::Auto];
+                a.interactions = paths
+                    .into_iter()
+                    .find(|p| p.name() == value)
+                    .unwrap_or_else(|| panic!("--interactions: direct, tree or auto, not {value}"))
+            }
             _ => panic!("unknown flag {flag}"),
         }
     }
@@ -242,13 +246,14 @@ fn on_threads<R: Send>(threads: usize, f: impl FnOnce() -> R + Send) -> Option<R
     }
 }
 
-fn options(points: usize, tolerance: Option<f64>) -> Options {
+fn options(points: usize, tolerance: Option<f64>, interactions: Interactions) -> Options {
     Options {
         points,
         accuracy: tolerance.map(|tolerance| Accuracy {
             tolerance,
             design_gap: None,
         }),
+        interactions,
         ..Options::default()
     }
 }
@@ -276,7 +281,9 @@ fn main() {
                         conf.len(),
                         knob.map_or("N = 16".into(), |t| format!("knob {t:e}"))
                     );
-                    let resolved = options(16, knob).resolved(&conf.disks()).expect("options");
+                    let resolved = options(16, knob, a.interactions)
+                        .resolved(&conf.disks())
+                        .expect("options");
                     let closed = Simulation::footprint(
                         &Params::default(),
                         &resolved,
@@ -291,7 +298,7 @@ fn main() {
                         continue;
                     }
                     for &threads in &a.threads {
-                        match on_threads(threads, || measure(particles, options(16, knob), a.steps)) {
+                        match on_threads(threads, || measure(particles, options(16, knob, a.interactions), a.steps)) {
                             Some(m) => row(&name, threads, &m, closed),
                             None => println!("| {name} | {threads} | skipped: more than one thread needs --features rayon |"),
                         }
@@ -312,7 +319,7 @@ fn main() {
         println!();
         header("relaxed 60");
         for n in [8, 12, 16, 24, 32, 48, 64] {
-            let opts = options(n, None);
+            let opts = options(n, None, Interactions::Direct);
             let closed = Simulation::footprint(&Params::default(), &opts, &Flow::None, 60)
                 .expect("footprint")
                 .bytes as f64

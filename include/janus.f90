@@ -57,6 +57,13 @@ module janus
   integer(c_int64_t), parameter :: JANUS_LAYER_SINGLE = 0
   integer(c_int64_t), parameter :: JANUS_LAYER_DOUBLE = 1
 
+  ! janus_options%interactions: how both solves sum the interactions.
+  integer(c_int32_t), parameter :: JANUS_INTERACTIONS_AUTO = 0
+  integer(c_int32_t), parameter :: JANUS_INTERACTIONS_DIRECT = 1
+  integer(c_int32_t), parameter :: JANUS_INTERACTIONS_TREE = 2
+  ! The particle count from which JANUS_INTERACTIONS_AUTO takes the tree.
+  integer(c_int64_t), parameter :: JANUS_TREE_CROSSOVER = 400
+
   type, bind(c) :: janus_gmres_params
     integer(c_size_t) :: struct_size
     real(c_double) :: tol
@@ -100,6 +107,7 @@ module janus
     real(c_double) :: tolerance
     real(c_double) :: design_gap
     integer(c_int64_t) :: thermal_seed
+    integer(c_int32_t) :: interactions
   end type
 
   type, bind(c) :: janus_step_report

@@ -47,7 +47,8 @@
  *   of carved blocks are ignored until janus_simulation_free returns the
  *   buffer. The size query measures a dry creation (size + alignment slack
  *   of every allocation); the size depends on nb, points, gmres_restart, the
- *   effects and whether a flow is set, not on the positions. A creation that
+ *   effects, whether a flow is set and the interaction path (interactions,
+ *   and gmres_tol on the tree path), not on the positions. A creation that
  *   would not fit fails with JANUS_STATUS_BUFFER_TOO_SMALL and no allocation
  *   remains. Only the handle's thread pool lives on the system heap.
  */
@@ -82,6 +83,13 @@
  * rebuilding is all such a program needs.
  */
 #define JANUS_ABI_VERSION 2
+
+/**
+ * The particle count from which `JANUS_INTERACTIONS_AUTO` takes the tree
+ * (provisional: not yet measured against the direct path).
+ * (Equal to the kernel's `TREE_CROSSOVER`, a test checks.)
+ */
+#define JANUS_TREE_CROSSOVER 400
 
 /**
  * The most threads a handle's pool may have (`janus_options.threads`).
@@ -244,6 +252,41 @@ enum janus_layer
 typedef enum janus_layer janus_layer;
 #else
 typedef int64_t janus_layer;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
+ * How both solves sum the particles' interactions, for
+ * `janus_options.interactions`.
+ */
+enum janus_interactions
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : int32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /**
+   * The tree from `JANUS_TREE_CROSSOVER` particles on, every pair directly
+   * below (the default).
+   */
+  JANUS_INTERACTIONS_AUTO = 0,
+  /**
+   * Every pair directly: the dense interaction matrix (`8 (N nb)^2`
+   * bytes) and every disk's Stokes field at every other disk's nodes; the
+   * reference, `O(nb^2)` in time and memory.
+   */
+  JANUS_INTERACTIONS_DIRECT = 1,
+  /**
+   * Through an adaptive quadtree: nearby disks exactly, far boxes through
+   * multipole and local expansions to `gmres_tol`; `O(nb)` in time and
+   * memory.
+   */
+  JANUS_INTERACTIONS_TREE = 2,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum janus_interactions janus_interactions;
+#else
+typedef int32_t janus_interactions;
 #endif // __STDC_VERSION__ >= 202311L
 #endif // __cplusplus
 
@@ -490,10 +533,17 @@ typedef struct janus_options {
    * [0, 2^63 - 1] (negative is INVALID_PARAMETER): step `n`'s random
    * numbers are a function of `(thermal_seed, n)` alone, so results do
    * not depend on `threads`, and a state saved and set back (its step
-   * count) continues bit for bit. Appended last (a caller's shorter
-   * struct gets the default). Default 16.
+   * count) continues bit for bit. Appended (a caller's shorter struct
+   * gets the default). Default 16.
    */
   int64_t thermal_seed;
+  /**
+   * A `janus_interactions` value: how both solves sum the particles'
+   * interactions (any other value is INVALID_PARAMETER). Appended last (a
+   * caller's shorter struct gets the default). Default
+   * `JANUS_INTERACTIONS_AUTO`.
+   */
+  int32_t interactions;
 } janus_options;
 
 /**

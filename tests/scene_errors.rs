@@ -499,3 +499,32 @@ fn the_temperature_and_the_thermal_seed_are_checked() {
         7
     );
 }
+
+/// `[numerics] interactions`: the three paths, "auto" by default; anything
+/// else refused naming the key.
+#[test]
+fn the_interaction_path_is_checked() {
+    use janus::simulation::interactions::Interactions;
+    let path = |v: &str| format!("{GOOD}[numerics]\ninteractions = {v}\n");
+    assert_eq!(
+        parse_scene("scene.toml", GOOD).unwrap().interactions,
+        Interactions::Auto
+    );
+    for (v, want) in [
+        ("\"direct\"", Interactions::Direct),
+        ("\"tree\"", Interactions::Tree),
+        ("\"auto\"", Interactions::Auto),
+    ] {
+        assert_eq!(
+            parse_scene("scene.toml", &path(v)).unwrap().interactions,
+            want
+        );
+    }
+    for v in ["\"fast\"", "\"Tree\"", "1", "true"] {
+        let e = error(&path(v));
+        assert!(
+            e.starts_with("scene.toml: [numerics] interactions: "),
+            "{v}: {e}"
+        );
+    }
+}

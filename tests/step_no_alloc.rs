@@ -126,3 +126,24 @@ fn thermal_parts_do_not_allocate() {
     });
     assert_eq!(allocations, 0, "allocations in the thermal parts");
 }
+
+/// Through the tree (`Interactions::Tree`), a step allocates nothing
+/// either: the trees, expansions and lists were reserved at creation.
+#[test]
+fn tree_steps_do_not_allocate() {
+    let c = random_box(60, 32.0, 32.0, 1.25, 0.3, 5).unwrap();
+    let b = vec![1.0; 60];
+    let options = Options {
+        interactions: janus::simulation::interactions::Interactions::Tree,
+        ..Options::default()
+    };
+    let flow = Flow::Shear { rate: 0.05 };
+    let mut sim = Simulation::new(Params::default(), options, flow, c.particles(&b)).unwrap();
+    sim.step(0.2).unwrap();
+    let (allocations, ()) = allocations_in(|| {
+        for _ in 0..2 {
+            sim.step(0.2).unwrap();
+        }
+    });
+    assert_eq!(allocations, 0, "allocations during tree steps");
+}

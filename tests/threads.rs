@@ -3,6 +3,9 @@
 //! operations, so one and two threads agree bit for bit.
 #![cfg(feature = "rayon")]
 
+mod common;
+
+use common::state_bits;
 use janus::config::random_box::random_box;
 use janus::flow::Flow;
 use janus::simulation::{Options, Simulation};
@@ -105,12 +108,7 @@ fn thermal_steps(threads: usize) -> Vec<u64> {
         for _ in 0..4 {
             sim.step(0.05).unwrap();
         }
-        let s = sim.state();
-        s.x.iter()
-            .chain(&s.y)
-            .chain(&s.theta)
-            .map(|v| v.to_bits())
-            .collect()
+        state_bits(&sim)
     })
 }
 
@@ -199,4 +197,28 @@ fn tree_mobility(threads: usize) -> Vec<u64> {
 #[test]
 fn tree_mobility_agrees_bit_for_bit_on_one_and_two_threads() {
     assert_eq!(tree_mobility(1), tree_mobility(2));
+}
+
+/// Steps of a simulation through the tree (`Interactions::Tree`) on
+/// `threads` threads, as bits of the state.
+fn tree_steps(threads: usize) -> Vec<u64> {
+    on_threads(threads, || {
+        let c = random_box(80, 36.0, 36.0, 1.25, 0.3, 6).unwrap();
+        let b = vec![1.0; 80];
+        let options = Options {
+            interactions: janus::simulation::interactions::Interactions::Tree,
+            ..Options::default()
+        };
+        let flow = Flow::Shear { rate: 0.05 };
+        let mut sim = Simulation::new(Params::default(), options, flow, c.particles(&b)).unwrap();
+        for _ in 0..2 {
+            sim.step(0.2).unwrap();
+        }
+        state_bits(&sim)
+    })
+}
+
+#[test]
+fn tree_steps_agree_bit_for_bit_on_one_and_two_threads() {
+    assert_eq!(tree_steps(1), tree_steps(2));
 }

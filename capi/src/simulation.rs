@@ -5,6 +5,7 @@ use core::cell::UnsafeCell;
 use core::sync::atomic::{AtomicU8, Ordering};
 
 use kernel::buffer::Footprint;
+use kernel::simulation::interactions::Interactions;
 use kernel::simulation::PreviousView;
 use kernel::solve::GmresParams;
 use kernel::{Accuracy, Effects, Error, Options, Particles, Simulation, StateView};
@@ -14,7 +15,9 @@ use crate::boundary::{count, guard, input, non_null, output, positive_count, sto
 use crate::executor::{thread_count, Executor};
 use crate::flow::{flow_footprint, flow_of};
 use crate::status::{fail, fail_with, janus_status};
-use crate::structs::{self, janus_diagnostics, janus_options, janus_params, janus_step_report};
+use crate::structs::{
+    self, janus_diagnostics, janus_interactions, janus_options, janus_params, janus_step_report,
+};
 
 /// An opaque simulation: the particles, the physics, the time-stepping state,
 /// every buffer a step needs, and its own thread pool. Made by
@@ -89,6 +92,25 @@ fn kernel_options(o: &janus_options) -> Result<Options, janus_status> {
             }),
         },
         thermal_seed: count(o.thermal_seed, "options.thermal_seed")? as u64,
+        interactions: interactions_of(o.interactions)?,
+    })
+}
+
+/// The kernel's interaction path for `janus_options.interactions`.
+fn interactions_of(value: i32) -> Result<Interactions, janus_status> {
+    [
+        (janus_interactions::Auto, Interactions::Auto),
+        (janus_interactions::Direct, Interactions::Direct),
+        (janus_interactions::Tree, Interactions::Tree),
+    ]
+    .into_iter()
+    .find(|(c, _)| *c as i32 == value)
+    .map(|(_, k)| k)
+    .ok_or_else(|| {
+        fail(
+            janus_status::InvalidParameter,
+            format_args!("options.interactions = {value} is not a janus_interactions value"),
+        )
     })
 }
 
@@ -1042,7 +1064,7 @@ mod tests {
 #[cfg(test)]
 mod sizes {
     use super::*;
-    use crate::structs::{janus_flow, Versioned, JANUS_MAX_THREADS};
+    use crate::structs::{janus_flow, janus_interactions, Versioned, JANUS_MAX_THREADS};
     use core::ffi::c_void;
     use core::ptr::null_mut;
 
@@ -1071,14 +1093,6 @@ mod sizes {
         let p = janus_params::defaults();
         let mut tried = 0;
         for nb in [1, 3, 7] {
-            let [x, y, theta, b, radius] = row(nb);
-            let arrays = Arrays {
-                x: &x,
-                y: &y,
-                theta: &theta,
-                b: &b,
-                radius: &radius,
-            };
             for (points, restart, effects, flow, knob) in cases() {
                 let mut o = janus_options::defaults();
                 (o.points, o.gmres_restart) = (points, restart);
@@ -1087,13 +1101,8 @@ mod sizes {
                 o.shear_rate = 0.1;
                 o.flow_callback = Some(still);
                 (o.tolerance, o.design_gap) = knob;
-                let recipe = unsafe { Recipe::read(&p, &o) }.unwrap();
-                let options = recipe.options_for(&arrays).unwrap();
-                let closed = recipe.bytes_needed(nb, &options).unwrap();
-                let exec = recipe.executor().unwrap();
-                let (made, measured) = arena::measured(|| recipe.handle(&arrays, exec));
-                assert!(made.is_ok());
-                let case = (nb, points, restart, effects, flow, knob, options.points);
+                let (closed, measured) = closed_and_measured(&p, &o, nb);
+                let case = (nb, points, restart, effects, flow, knob);
                 assert_eq!(closed, measured, "{case:?}");
                 if knob.0 == 0.0 {
                     let mut query = 0;
@@ -1108,31 +1117,105 @@ mod sizes {
         // With the temperature on, the thermal step's buffers are counted too.
         let hot = janus_params { kbt: 4.11, ..p };
         for nb in [1, 3, 7, 40] {
-            let [x, y, theta, b, radius] = row(nb);
-            let arrays = Arrays {
-                x: &x,
-                y: &y,
-                theta: &theta,
-                b: &b,
-                radius: &radius,
-            };
             for hydrodynamics in [0, 1] {
                 let mut o = janus_options::defaults();
                 o.hydrodynamics = hydrodynamics;
-                let recipe = unsafe { Recipe::read(&hot, &o) }.unwrap();
-                let options = recipe.options_for(&arrays).unwrap();
-                let closed = recipe.bytes_needed(nb, &options).unwrap();
-                let cold = unsafe { Recipe::read(&p, &o) }.unwrap();
-                assert!(closed > cold.bytes_needed(nb, &options).unwrap());
-                let exec = recipe.executor().unwrap();
-                let (made, measured) = arena::measured(|| recipe.handle(&arrays, exec));
-                assert!(made.is_ok());
+                let (closed, measured) = closed_and_measured(&hot, &o, nb);
+                assert!(closed > closed_and_measured(&p, &o, nb).0);
                 assert_eq!(
                     closed, measured,
                     "kbt on, nb {nb}, hydrodynamics {hydrodynamics}"
                 );
             }
         }
+    }
+
+    /// The tree path's buffers are counted in closed form too (every
+    /// interaction value, with and without the knob, which sets the tree's
+    /// tolerance through `gmres_tol`), and the size query agrees.
+    #[test]
+    fn the_closed_form_is_what_creation_takes_on_the_tree_path() {
+        let p = janus_params::defaults();
+        let paths = [
+            janus_interactions::Tree,
+            janus_interactions::Direct,
+            janus_interactions::Auto,
+        ];
+        for nb in [1, 3, 7, 40] {
+            for path in paths {
+                for tolerance in [0.0, 1e-2, 1e-6] {
+                    let mut o = janus_options::defaults();
+                    (o.interactions, o.tolerance) = (path as i32, tolerance);
+                    let (closed, measured) = closed_and_measured(&p, &o, nb);
+                    assert_eq!(closed, measured, "nb {nb}, {path:?}, tolerance {tolerance}");
+                    if tolerance == 0.0 {
+                        let mut query = 0;
+                        let s = unsafe {
+                            janus_simulation_workspace_size(&p, &o, nb as i64, &mut query)
+                        };
+                        assert_eq!((s, query), (janus_status::Ok, closed));
+                    }
+                }
+            }
+        }
+    }
+
+    /// The closed-form size of a creation of `row(nb)` under `p`, `o`, and
+    /// what the creation took.
+    fn closed_and_measured(p: &janus_params, o: &janus_options, nb: usize) -> (usize, usize) {
+        let [x, y, theta, b, radius] = row(nb);
+        let arrays = Arrays {
+            x: &x,
+            y: &y,
+            theta: &theta,
+            b: &b,
+            radius: &radius,
+        };
+        let recipe = unsafe { Recipe::read(p, o) }.unwrap();
+        let options = recipe.options_for(&arrays).unwrap();
+        let closed = recipe.bytes_needed(nb, &options).unwrap();
+        let exec = recipe.executor().unwrap();
+        let (made, measured) = arena::measured(|| recipe.handle(&arrays, exec));
+        assert!(made.is_ok());
+        (closed, measured)
+    }
+
+    /// `options.interactions`: each value is its kernel path, any other is
+    /// INVALID_PARAMETER naming the field, and an older caller's struct
+    /// (without the field) gets the default, auto.
+    #[test]
+    fn interaction_values_map_to_the_kernel_paths() {
+        let mut o = janus_options::defaults();
+        assert_eq!(kernel_options(&o).unwrap().interactions, Interactions::Auto);
+        for (c, k) in [
+            (janus_interactions::Direct, Interactions::Direct),
+            (janus_interactions::Tree, Interactions::Tree),
+            (janus_interactions::Auto, Interactions::Auto),
+        ] {
+            o.interactions = c as i32;
+            assert_eq!(kernel_options(&o).unwrap().interactions, k);
+        }
+        for bad in [3, -1, i32::MAX] {
+            o.interactions = bad;
+            assert_eq!(
+                kernel_options(&o).unwrap_err(),
+                janus_status::InvalidParameter
+            );
+            let mut text = [0u8; 256];
+            let len =
+                unsafe { crate::status::janus_last_error_message(text.as_mut_ptr().cast(), 256) };
+            let text = core::str::from_utf8(&text[..len.min(255)]).unwrap();
+            assert!(text.contains("options.interactions"), "{text}");
+        }
+        let mut old = janus_options::defaults();
+        old.interactions = 77;
+        old.struct_size = core::mem::offset_of!(janus_options, interactions);
+        let read = unsafe { structs::read(&old, "options") }.unwrap();
+        assert_eq!(read.interactions, janus_interactions::Auto as i32);
+        assert_eq!(
+            structs::JANUS_TREE_CROSSOVER,
+            kernel::simulation::interactions::TREE_CROSSOVER as i64
+        );
     }
 
     type Case = (i64, i64, (i64, i64, i64), janus_flow, (f64, f64));

@@ -218,6 +218,29 @@ pub enum janus_flow {
     Callback = 3,
 }
 
+/// How both solves sum the particles' interactions, for
+/// `janus_options.interactions`.
+#[repr(i32)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum janus_interactions {
+    /// The tree from `JANUS_TREE_CROSSOVER` particles on, every pair directly
+    /// below (the default).
+    Auto = 0,
+    /// Every pair directly: the dense interaction matrix (`8 (N nb)^2`
+    /// bytes) and every disk's Stokes field at every other disk's nodes; the
+    /// reference, `O(nb^2)` in time and memory.
+    Direct = 1,
+    /// Through an adaptive quadtree: nearby disks exactly, far boxes through
+    /// multipole and local expansions to `gmres_tol`; `O(nb)` in time and
+    /// memory.
+    Tree = 2,
+}
+
+/// The particle count from which `JANUS_INTERACTIONS_AUTO` takes the tree
+/// (provisional: not yet measured against the direct path).
+/// (Equal to the kernel's `TREE_CROSSOVER`, a test checks.)
+pub const JANUS_TREE_CROSSOVER: i64 = 400;
+
 /// The most threads a handle's pool may have (`janus_options.threads`).
 /// More threads than cores never helps (results are the same for every
 /// count); the cap bounds the time and memory a pool's creation takes.
@@ -291,9 +314,14 @@ pub struct janus_options {
     /// [0, 2^63 - 1] (negative is INVALID_PARAMETER): step `n`'s random
     /// numbers are a function of `(thermal_seed, n)` alone, so results do
     /// not depend on `threads`, and a state saved and set back (its step
-    /// count) continues bit for bit. Appended last (a caller's shorter
-    /// struct gets the default). Default 16.
+    /// count) continues bit for bit. Appended (a caller's shorter struct
+    /// gets the default). Default 16.
     pub thermal_seed: i64,
+    /// A `janus_interactions` value: how both solves sum the particles'
+    /// interactions (any other value is INVALID_PARAMETER). Appended last (a
+    /// caller's shorter struct gets the default). Default
+    /// `JANUS_INTERACTIONS_AUTO`.
+    pub interactions: i32,
 }
 
 versioned!(janus_options, {
@@ -318,10 +346,12 @@ versioned!(janus_options, {
         tolerance: 0.0,
         design_gap: 0.0,
         thermal_seed: o.thermal_seed as i64,
+        interactions: janus_interactions::Auto as i32,
     }
 }; points, gmres_tol, gmres_restart, gmres_max_iters, hydrophobic, repulsion,
    hydrodynamics, flow, shear_rate, taylor_green_amplitude, taylor_green_length,
-   flow_callback, flow_user, threads, series_tol, tolerance, design_gap, thermal_seed);
+   flow_callback, flow_user, threads, series_tol, tolerance, design_gap, thermal_seed,
+   interactions);
 
 /// Parameters of `janus_gmres`.
 #[repr(C)]

@@ -41,6 +41,11 @@ Setting `struct_size = sizeof(...)` before each `janus_*_default` and
 rebuilding is all such a program needs."""
 const JANUS_ABI_VERSION = 2
 
+"""The particle count from which `JANUS_INTERACTIONS_AUTO` takes the tree
+(provisional: not yet measured against the direct path).
+(Equal to the kernel's `TREE_CROSSOVER`, a test checks.)"""
+const JANUS_TREE_CROSSOVER = 400
+
 """The most threads a handle's pool may have (`janus_options.threads`).
 More threads than cores never helps (results are the same for every
 count); the cap bounds the time and memory a pool's creation takes."""
@@ -114,6 +119,21 @@ const janus_layer = Int64
 const JANUS_LAYER_SINGLE = janus_layer(0)
 """The double layer `D`."""
 const JANUS_LAYER_DOUBLE = janus_layer(1)
+
+"""How both solves sum the particles' interactions, for
+`janus_options.interactions`."""
+const janus_interactions = Int32
+"""The tree from `JANUS_TREE_CROSSOVER` particles on, every pair directly
+below (the default)."""
+const JANUS_INTERACTIONS_AUTO = janus_interactions(0)
+"""Every pair directly: the dense interaction matrix (`8 (N nb)^2`
+bytes) and every disk's Stokes field at every other disk's nodes; the
+reference, `O(nb^2)` in time and memory."""
+const JANUS_INTERACTIONS_DIRECT = janus_interactions(1)
+"""Through an adaptive quadtree: nearby disks exactly, far boxes through
+multipole and local expansions to `gmres_tol`; `O(nb)` in time and
+memory."""
+const JANUS_INTERACTIONS_TREE = janus_interactions(2)
 
 """An opaque simulation: the particles, the physics, the time-stepping state,
 every buffer a step needs, and its own thread pool. Made by
@@ -282,13 +302,18 @@ struct janus_options
     # [0, 2^63 - 1] (negative is INVALID_PARAMETER): step `n`'s random
     # numbers are a function of `(thermal_seed, n)` alone, so results do
     # not depend on `threads`, and a state saved and set back (its step
-    # count) continues bit for bit. Appended last (a caller's shorter
-    # struct gets the default). Default 16.
+    # count) continues bit for bit. Appended (a caller's shorter struct
+    # gets the default). Default 16.
     thermal_seed::Int64
+    # A `janus_interactions` value: how both solves sum the particles'
+    # interactions (any other value is INVALID_PARAMETER). Appended last (a
+    # caller's shorter struct gets the default). Default
+    # `JANUS_INTERACTIONS_AUTO`.
+    interactions::Int32
 end
 
 """A zeroed `janus_options` whose `struct_size` is `sizeof(janus_options)`."""
-janus_options() = janus_options(sizeof(janus_options), 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, C_NULL, C_NULL, 0, 0, 0, 0, 0)
+janus_options() = janus_options(sizeof(janus_options), 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, C_NULL, C_NULL, 0, 0, 0, 0, 0, 0)
 
 """What one `janus_simulation_step` did."""
 struct janus_step_report

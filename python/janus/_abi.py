@@ -42,6 +42,11 @@ from typing import Any, ClassVar, Dict, Tuple
 # rebuilding is all such a program needs.
 JANUS_ABI_VERSION = 2
 
+# The particle count from which `JANUS_INTERACTIONS_AUTO` takes the tree
+# (provisional: not yet measured against the direct path).
+# (Equal to the kernel's `TREE_CROSSOVER`, a test checks.)
+JANUS_TREE_CROSSOVER = 400
+
 # The most threads a handle's pool may have (`janus_options.threads`).
 # More threads than cores never helps (results are the same for every
 # count); the cap bounds the time and memory a pool's creation takes.
@@ -115,6 +120,21 @@ janus_layer = C.c_int64
 JANUS_LAYER_SINGLE = 0
 # The double layer `D`.
 JANUS_LAYER_DOUBLE = 1
+
+# How both solves sum the particles' interactions, for
+# `janus_options.interactions`.
+janus_interactions = C.c_int32
+# The tree from `JANUS_TREE_CROSSOVER` particles on, every pair directly
+# below (the default).
+JANUS_INTERACTIONS_AUTO = 0
+# Every pair directly: the dense interaction matrix (`8 (N nb)^2`
+# bytes) and every disk's Stokes field at every other disk's nodes; the
+# reference, `O(nb^2)` in time and memory.
+JANUS_INTERACTIONS_DIRECT = 1
+# Through an adaptive quadtree: nearby disks exactly, far boxes through
+# multipole and local expansions to `gmres_tol`; `O(nb)` in time and
+# memory.
+JANUS_INTERACTIONS_TREE = 2
 
 
 class janus_simulation(C.Structure):
@@ -393,9 +413,14 @@ class janus_options(C.Structure):
         # [0, 2^63 - 1] (negative is INVALID_PARAMETER): step `n`'s random
         # numbers are a function of `(thermal_seed, n)` alone, so results do
         # not depend on `threads`, and a state saved and set back (its step
-        # count) continues bit for bit. Appended last (a caller's shorter
-        # struct gets the default). Default 16.
+        # count) continues bit for bit. Appended (a caller's shorter struct
+        # gets the default). Default 16.
         ("thermal_seed", C.c_int64),
+        # A `janus_interactions` value: how both solves sum the particles'
+        # interactions (any other value is INVALID_PARAMETER). Appended last (a
+        # caller's shorter struct gets the default). Default
+        # `JANUS_INTERACTIONS_AUTO`.
+        ("interactions", C.c_int32),
     ]
 
 
@@ -463,8 +488,13 @@ NON_POSITIVE). Default 0."""
 [0, 2^63 - 1] (negative is INVALID_PARAMETER): step `n`'s random
 numbers are a function of `(thermal_seed, n)` alone, so results do
 not depend on `threads`, and a state saved and set back (its step
-count) continues bit for bit. Appended last (a caller's shorter
-struct gets the default). Default 16."""
+count) continues bit for bit. Appended (a caller's shorter struct
+gets the default). Default 16."""
+    interactions: int
+    """A `janus_interactions` value: how both solves sum the particles'
+interactions (any other value is INVALID_PARAMETER). Appended last (a
+caller's shorter struct gets the default). Default
+`JANUS_INTERACTIONS_AUTO`."""
 
     @classmethod
     def from_c(cls, s: janus_options) -> "Options":

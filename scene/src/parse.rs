@@ -4,6 +4,7 @@
 
 use std::path::PathBuf;
 
+use janus::simulation::interactions::Interactions;
 use janus::simulation::Effects;
 use janus::solve::GmresParams;
 use janus::{Accuracy, Params};
@@ -64,8 +65,7 @@ pub fn parse_scene(file: &str, text: &str) -> Result<Scene, SceneError> {
     }
     let effects = effects(Section::new(file, "effects", section("effects")?))?;
     let flow = flow(Section::new(file, "flow", section("flow")?))?;
-    let (points, gmres, accuracy, refine, thermal_seed) =
-        numerics(Section::new(file, "numerics", section("numerics")?))?;
+    let numerics = numerics(Section::new(file, "numerics", section("numerics")?))?;
     let run = run(Section::new(file, "run", section("run")?))?;
     let output = output(Section::new(file, "output", section("output")?))?;
     for key in [
@@ -98,11 +98,12 @@ pub fn parse_scene(file: &str, text: &str) -> Result<Scene, SceneError> {
         external,
         effects,
         flow,
-        points,
-        gmres,
-        accuracy,
-        refine,
-        thermal_seed,
+        points: numerics.points,
+        gmres: numerics.gmres,
+        accuracy: numerics.accuracy,
+        refine: numerics.refine,
+        thermal_seed: numerics.thermal_seed,
+        interactions: numerics.interactions,
         run,
         output,
     })
@@ -294,11 +295,22 @@ fn flow(s: Section) -> Result<FlowSpec, SceneError> {
     Ok(f)
 }
 
+/// The keys of `[numerics]`, read.
+struct Numerics {
+    points: usize,
+    gmres: GmresParams,
+    accuracy: Option<Accuracy>,
+    refine: bool,
+    thermal_seed: u64,
+    interactions: Interactions,
+}
+
 /// `[numerics]`: the points, GMRES parameters, the accuracy knob (with
 /// `tolerance`, `points` and `gmres_tol` are chosen by the kernel and may
-/// not be given) and whether the knob's points follow closing pairs
-/// (`refine`, needs `tolerance`).
-fn numerics(s: Section) -> Result<(usize, GmresParams, Option<Accuracy>, bool, u64), SceneError> {
+/// not be given), whether the knob's points follow closing pairs
+/// (`refine`, needs `tolerance`), the thermal seed and the interaction path
+/// (`interactions`: "direct", "tree" or "auto").
+fn numerics(s: Section) -> Result<Numerics, SceneError> {
     let d = GmresParams::default();
     let accuracy = match s.number("tolerance")? {
         None => {
@@ -352,8 +364,23 @@ fn numerics(s: Section) -> Result<(usize, GmresParams, Option<Accuracy>, bool, u
     let refine = s.boolean("refine", false)?;
     let seed = janus::simulation::DEFAULT_THERMAL_SEED;
     let thermal_seed = s.integer("thermal_seed", Some(seed), 0, i64::MAX as u64)?;
+    let paths = [Interactions::Direct, Interactions::Tree, Interactions::Auto];
+    let names = paths.map(Interactions::name);
+    let chosen = s.choice("interactions", &names, Some(Interactions::Auto.name()))?;
+    // `choice` returned one of the names.
+    let interactions = paths
+        .into_iter()
+        .find(|p| p.name() == chosen)
+        .unwrap_or_default();
     s.finish()?;
-    Ok((points as usize, gmres, accuracy, refine, thermal_seed))
+    Ok(Numerics {
+        points: points as usize,
+        gmres,
+        accuracy,
+        refine,
+        thermal_seed,
+        interactions,
+    })
 }
 
 fn run(s: Section) -> Result<RunSpec, SceneError> {

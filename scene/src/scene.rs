@@ -3,6 +3,7 @@
 
 use std::path::PathBuf;
 
+use janus::simulation::interactions::Interactions;
 use janus::simulation::Effects;
 use janus::solve::GmresParams;
 use janus::{Accuracy, Params};
@@ -118,6 +119,9 @@ pub struct Scene {
     /// The seed of the thermal noise's stream, used when `[physics] kbt > 0`
     /// (`[numerics] thermal_seed`, `janus::Options::thermal_seed`).
     pub thermal_seed: u64,
+    /// How both solves sum the interactions (`[numerics] interactions`,
+    /// `janus::Options::interactions`).
+    pub interactions: Interactions,
     pub run: RunSpec,
     pub output: OutputSpec,
 }

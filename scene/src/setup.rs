@@ -156,6 +156,7 @@ fn simulation_with(
         effects: scene.effects,
         accuracy,
         thermal_seed: scene.thermal_seed,
+        interactions: scene.interactions,
         ..Options::default()
     };
     let mut sim = Simulation::new(

@@ -7,6 +7,7 @@ pub mod accuracy;
 pub mod config;
 pub mod diagnostics;
 mod dynamics;
+pub mod interactions;
 pub mod observe;
 pub mod parts;
 pub mod refine;
@@ -28,6 +29,7 @@ use crate::physics::flow::Flow;
 use crate::physics::stokes::MobilityWorkspace;
 use crate::physics::yukawa::{ForceWorkspace, ScreenedLaplace, VALUES_PER_DISK};
 use crate::simulation::accuracy::{resolve, Accuracy};
+use crate::simulation::interactions::Interactions;
 use crate::{Error, Params};
 
 /// Which physics a step simulates. An effect that is off costs nothing: its
@@ -82,6 +84,11 @@ pub struct Options {
     /// `(thermal_seed, n)` alone. Used only when `Params::kbt > 0`; default
     /// [`DEFAULT_THERMAL_SEED`].
     pub thermal_seed: u64,
+    /// How both solves sum the particles' interactions: directly, through
+    /// the quadtree (far field to `gmres.tol`), or by size (default
+    /// [`Interactions::Auto`]: the tree from
+    /// [`interactions::TREE_CROSSOVER`] particles on).
+    pub interactions: Interactions,
 }
 
 /// The default [`Options::thermal_seed`].
@@ -91,7 +98,7 @@ impl Options {
     /// These options with the accuracy knob's choice for `disks`
     /// ([`crate::simulation::accuracy::resolve`]: `points`, `gmres.tol` and `series_tol`
     /// replaced); unchanged without the knob. Checks the disks first (with
-    /// the knob: O(Nb^2), every pair).
+    /// the knob; `O(Nb)`, through a cell list).
     pub fn resolved(&self, disks: &Disks) -> Result<Options, Error> {
         let Some(accuracy) = &self.accuracy else {
             return Ok(*self);
@@ -114,6 +121,7 @@ impl Default for Options {
             series_tol: DEFAULT_SERIES_TOL,
             accuracy: None,
             thermal_seed: DEFAULT_THERMAL_SEED,
+            interactions: Interactions::Auto,
         }
     }
 }
@@ -381,15 +389,22 @@ impl Simulation {
         let effects = options.effects;
         // Every buffer before the pairwise checks, the largest first: a
         // problem too large for memory fails at once, before O(Nb^2) work.
+        let (tree, tol) = (options.interactions.uses_tree(nb), options.gmres.tol);
         let (yukawa, forces) = match effects.hydrophobic {
             true => (
-                Some(ScreenedLaplace::new(n, nb, options.gmres)?),
+                Some(match tree {
+                    true => ScreenedLaplace::new_tree(n, nb, options.gmres, tol)?,
+                    false => ScreenedLaplace::new(n, nb, options.gmres)?,
+                }),
                 Some(ForceWorkspace::new(n, nb, options.series_tol)?),
             ),
             false => (None, None),
         };
         let mobility = match effects.hydrodynamics {
-            true => Some(MobilityWorkspace::new(n, nb, options.gmres)?),
+            true => Some(match tree {
+                true => MobilityWorkspace::new_tree(n, nb, options.gmres, tol)?,
+                false => MobilityWorkspace::new(n, nb, options.gmres)?,
+            }),
             false => None,
         };
         let thermal = match params.kbt > 0.0 {
@@ -458,19 +473,26 @@ impl Simulation {
             return Err(Error::NoParticles);
         }
         let (n, effects, restart) = (options.points, options.effects, options.gmres.restart);
+        let (tree, tol) = (options.interactions.uses_tree(nb), options.gmres.tol);
         let of_nb = || Footprint::of::<f64>(nb);
         let state = || Footprint::total([of_nb(), of_nb(), of_nb(), of_nb(), of_nb(), of_nb()]);
         let flow_buffer = || Footprint::of::<f64>(flow_len(flow, n, nb)?);
         let total = Footprint::total([
             match effects.hydrophobic {
                 true => Footprint::total([
-                    ScreenedLaplace::footprint(n, nb, restart),
+                    match tree {
+                        true => ScreenedLaplace::footprint_tree(n, nb, restart, tol),
+                        false => ScreenedLaplace::footprint(n, nb, restart),
+                    },
                     ForceWorkspace::footprint(n, nb),
                 ]),
                 false => Some(Footprint::default()),
             },
             match effects.hydrodynamics {
-                true => MobilityWorkspace::footprint(n, nb, restart),
+                true => match tree {
+                    true => MobilityWorkspace::footprint_tree(n, nb, restart, tol),
+                    false => MobilityWorkspace::footprint(n, nb, restart),
+                },
                 false => Some(Footprint::default()),
             },
             match params.kbt > 0.0 {

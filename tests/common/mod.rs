@@ -119,3 +119,14 @@ pub fn max_rel_diff(a: &Hydrophobic, reference: &Hydrophobic) -> f64 {
     }
     e
 }
+
+/// The positions and angles of a simulation's state, as bits: what the
+/// bit-for-bit comparisons compare.
+pub fn state_bits(sim: &janus::Simulation) -> Vec<u64> {
+    let s = sim.state_view();
+    s.x.iter()
+        .chain(s.y)
+        .chain(s.theta)
+        .map(|v| v.to_bits())
+        .collect()
+}
