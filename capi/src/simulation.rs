@@ -1318,14 +1318,29 @@ mod sizes {
             let s = unsafe { janus_simulation_workspace_size(&p, &o, nb, &mut bytes) };
             assert_eq!((s, bytes), (janus_status::OutOfMemory, 0), "nb = {nb}");
         }
-        // 2^20 particles at N = 16: the quadratic terms are 8 (N nb)^2 (the
-        // interaction matrix), 8 (3 nb)^2 (the coarse matrix) and 8 nb^2 (the
-        // force stage's mode counts); the linear ones about 40 kB per particle.
-        let mut bytes = 0;
-        let s = unsafe { janus_simulation_workspace_size(&p, &o, 1 << 20, &mut bytes) };
-        assert_eq!(s, janus_status::Ok);
-        let quadratic = (8 * (16 * 16 + 9 + 1)) << 40;
-        assert!(bytes > quadratic && bytes - quadratic < 1 << 36, "{bytes}");
+        // 2^20 particles at N = 16 on the direct path: the quadratic terms
+        // are 8 (N nb)^2 (the interaction matrix), 8 (3 nb)^2 (the coarse
+        // matrix) and 8 nb^2 (the force stage's mode counts); the linear ones
+        // about 40 kB per particle. Through the tree (the default, `auto`, at
+        // this size) only the force stage's stays, and the linear ones are
+        // below 128 kB per particle (74 kB: the expansions at GMRES 1e-13).
+        for (path, factor, linear) in [
+            (janus_interactions::Direct, 16 * 16 + 9 + 1, 1 << 36),
+            (janus_interactions::Auto, 1, 1 << 37),
+        ] {
+            let o = janus_options {
+                interactions: path as i32,
+                ..o
+            };
+            let mut bytes = 0;
+            let s = unsafe { janus_simulation_workspace_size(&p, &o, 1 << 20, &mut bytes) };
+            assert_eq!(s, janus_status::Ok);
+            let quadratic = (8 * factor) << 40;
+            assert!(
+                bytes > quadratic && bytes - quadratic < linear,
+                "{path:?}: {bytes}"
+            );
+        }
     }
 
     /// Issue 11, item 3: thread counts beyond JANUS_MAX_THREADS, or

@@ -154,8 +154,19 @@ pub fn convergence_ratio_in(
 /// The parameters for `accuracy` on `disks` (module doc). Errors: a
 /// tolerance that is not finite (`NonFinite`) or outside `(0, 1)`, a design gap that is not finite
 /// (`NonFinite`) or not positive (`NonPositive`), and an
-/// accuracy that would need more than [`MAX_POINTS`] points.
+/// accuracy that would need more than [`MAX_POINTS`] points. Allocates a
+/// cell list for the pair scan ([`resolve_in`] takes the caller's).
 pub fn resolve(accuracy: &Accuracy, disks: &Disks) -> Result<Resolution, Error> {
+    resolve_in(accuracy, disks, &mut Cells::new(disks.len())?)
+}
+
+/// [`resolve`] with the pair scans through `cells` (room for the disks):
+/// `O(Nb)`, nothing allocated.
+pub fn resolve_in(
+    accuracy: &Accuracy,
+    disks: &Disks,
+    cells: &mut Cells,
+) -> Result<Resolution, Error> {
     let tol = accuracy.tolerance;
     if !tol.is_finite() {
         return Err(Error::NonFinite {
@@ -171,10 +182,8 @@ pub fn resolve(accuracy: &Accuracy, disks: &Disks) -> Result<Resolution, Error> 
     if let Some(g) = accuracy.design_gap {
         positive("design gap", g)?;
     }
-    // O(Nb): a cell list of its own (creation allocates anyway).
-    let mut cells = Cells::new(disks.len())?;
-    disks.validate_in(&mut cells)?;
-    let r = convergence_ratio_in(disks, accuracy.design_gap, &mut cells)?;
+    disks.validate_in(cells)?;
+    let r = convergence_ratio_in(disks, accuracy.design_gap, cells)?;
     if r.is_nan() || r >= 1.0 {
         return Err(Error::InvalidParameter {
             what: "tolerance unreachable: two particles touch to round-off",

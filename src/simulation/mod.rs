@@ -28,7 +28,7 @@ use crate::physics::external::External;
 use crate::physics::flow::Flow;
 use crate::physics::stokes::MobilityWorkspace;
 use crate::physics::yukawa::{ForceWorkspace, ScreenedLaplace, VALUES_PER_DISK};
-use crate::simulation::accuracy::{resolve, Accuracy};
+use crate::simulation::accuracy::{resolve_in, Accuracy};
 use crate::simulation::interactions::Interactions;
 use crate::{Error, Params};
 
@@ -100,10 +100,19 @@ impl Options {
     /// replaced); unchanged without the knob. Checks the disks first (with
     /// the knob; `O(Nb)`, through a cell list).
     pub fn resolved(&self, disks: &Disks) -> Result<Options, Error> {
+        match self.accuracy {
+            Some(_) => self.resolved_in(disks, &mut Cells::new(disks.len())?),
+            None => Ok(*self),
+        }
+    }
+
+    /// [`Options::resolved`] with the pair scans through `cells` (room for
+    /// the disks): nothing allocated.
+    pub fn resolved_in(&self, disks: &Disks, cells: &mut Cells) -> Result<Options, Error> {
         let Some(accuracy) = &self.accuracy else {
             return Ok(*self);
         };
-        let chosen = resolve(accuracy, disks)?;
+        let chosen = resolve_in(accuracy, disks, cells)?;
         let mut options = *self;
         options.points = chosen.points;
         options.gmres.tol = chosen.gmres_tol;
@@ -375,9 +384,12 @@ impl Simulation {
         particles: Particles,
     ) -> Result<Self, Error> {
         let disks = particles.disks();
+        // The pair checks' cell list, first: the knob's scan uses it too
+        // (no particles are refused below, after the setup's checks).
+        let mut cells = Cells::new(disks.len().max(1))?;
         let options = match options.accuracy {
             // The knob needs valid disks to choose from.
-            Some(_) => options.resolved(&disks)?,
+            Some(_) => options.resolved_in(&disks, &mut cells)?,
             None => options,
         };
         check_setup(&params, &options, flow)?;
@@ -439,7 +451,7 @@ impl Simulation {
                 density: zeros(Some(crate::physics::yukawa::density::density_scratch(n)))?,
                 next: StateBuffers::new(&particles)?,
             },
-            cells: Cells::new(nb)?,
+            cells,
         };
         disks.validate_in(&mut sim.cells)?;
         finite_of_length("b", particles.b, nb)?;
