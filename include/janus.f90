@@ -58,9 +58,9 @@ module janus
   integer(c_int64_t), parameter :: JANUS_LAYER_DOUBLE = 1
 
   ! janus_options%interactions: how both solves sum the interactions.
-  integer(c_int32_t), parameter :: JANUS_INTERACTIONS_AUTO = 0
-  integer(c_int32_t), parameter :: JANUS_INTERACTIONS_DIRECT = 1
-  integer(c_int32_t), parameter :: JANUS_INTERACTIONS_TREE = 2
+  integer(c_int64_t), parameter :: JANUS_INTERACTIONS_AUTO = 0
+  integer(c_int64_t), parameter :: JANUS_INTERACTIONS_DIRECT = 1
+  integer(c_int64_t), parameter :: JANUS_INTERACTIONS_TREE = 2
   ! The particle count from which JANUS_INTERACTIONS_AUTO takes the tree.
   integer(c_int64_t), parameter :: JANUS_TREE_CROSSOVER = 400
 
@@ -107,7 +107,7 @@ module janus
     real(c_double) :: tolerance
     real(c_double) :: design_gap
     integer(c_int64_t) :: thermal_seed
-    integer(c_int32_t) :: interactions
+    integer(c_int64_t) :: interactions
   end type
 
   type, bind(c) :: janus_step_report

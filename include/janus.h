@@ -261,7 +261,7 @@ typedef int64_t janus_layer;
  */
 enum janus_interactions
 #if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
-  : int32_t
+  : int64_t
 #endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
  {
   /**
@@ -286,7 +286,7 @@ enum janus_interactions
 #if __STDC_VERSION__ >= 202311L
 typedef enum janus_interactions janus_interactions;
 #else
-typedef int32_t janus_interactions;
+typedef int64_t janus_interactions;
 #endif // __STDC_VERSION__ >= 202311L
 #endif // __cplusplus
 
@@ -541,9 +541,10 @@ typedef struct janus_options {
    * A `janus_interactions` value: how both solves sum the particles'
    * interactions (any other value is INVALID_PARAMETER). Appended last (a
    * caller's shorter struct gets the default). Default
-   * `JANUS_INTERACTIONS_AUTO`.
+   * `JANUS_INTERACTIONS_AUTO`. (An `int64_t` like every other field:
+   * a narrower one would leave padding bytes in the struct.)
    */
-  int32_t interactions;
+  int64_t interactions;
 } janus_options;
 
 /**

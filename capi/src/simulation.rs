@@ -97,14 +97,14 @@ fn kernel_options(o: &janus_options) -> Result<Options, janus_status> {
 }
 
 /// The kernel's interaction path for `janus_options.interactions`.
-fn interactions_of(value: i32) -> Result<Interactions, janus_status> {
+fn interactions_of(value: i64) -> Result<Interactions, janus_status> {
     [
         (janus_interactions::Auto, Interactions::Auto),
         (janus_interactions::Direct, Interactions::Direct),
         (janus_interactions::Tree, Interactions::Tree),
     ]
     .into_iter()
-    .find(|(c, _)| *c as i32 == value)
+    .find(|(c, _)| *c as i64 == value)
     .map(|(_, k)| k)
     .ok_or_else(|| {
         fail(
@@ -1145,7 +1145,7 @@ mod sizes {
             for path in paths {
                 for tolerance in [0.0, 1e-2, 1e-6] {
                     let mut o = janus_options::defaults();
-                    (o.interactions, o.tolerance) = (path as i32, tolerance);
+                    (o.interactions, o.tolerance) = (path as i64, tolerance);
                     let (closed, measured) = closed_and_measured(&p, &o, nb);
                     assert_eq!(closed, measured, "nb {nb}, {path:?}, tolerance {tolerance}");
                     if tolerance == 0.0 {
@@ -1192,10 +1192,10 @@ mod sizes {
             (janus_interactions::Tree, Interactions::Tree),
             (janus_interactions::Auto, Interactions::Auto),
         ] {
-            o.interactions = c as i32;
+            o.interactions = c as i64;
             assert_eq!(kernel_options(&o).unwrap().interactions, k);
         }
-        for bad in [3, -1, i32::MAX] {
+        for bad in [3, -1, i64::MAX] {
             o.interactions = bad;
             assert_eq!(
                 kernel_options(&o).unwrap_err(),
@@ -1211,7 +1211,7 @@ mod sizes {
         old.interactions = 77;
         old.struct_size = core::mem::offset_of!(janus_options, interactions);
         let read = unsafe { structs::read(&old, "options") }.unwrap();
-        assert_eq!(read.interactions, janus_interactions::Auto as i32);
+        assert_eq!(read.interactions, janus_interactions::Auto as i64);
         assert_eq!(
             structs::JANUS_TREE_CROSSOVER,
             kernel::simulation::interactions::TREE_CROSSOVER as i64
@@ -1329,7 +1329,7 @@ mod sizes {
             (janus_interactions::Auto, 1, 1 << 37),
         ] {
             let o = janus_options {
-                interactions: path as i32,
+                interactions: path as i64,
                 ..o
             };
             let mut bytes = 0;

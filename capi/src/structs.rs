@@ -220,7 +220,7 @@ pub enum janus_flow {
 
 /// How both solves sum the particles' interactions, for
 /// `janus_options.interactions`.
-#[repr(i32)]
+#[repr(i64)]
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum janus_interactions {
     /// The tree from `JANUS_TREE_CROSSOVER` particles on, every pair directly
@@ -320,8 +320,9 @@ pub struct janus_options {
     /// A `janus_interactions` value: how both solves sum the particles'
     /// interactions (any other value is INVALID_PARAMETER). Appended last (a
     /// caller's shorter struct gets the default). Default
-    /// `JANUS_INTERACTIONS_AUTO`.
-    pub interactions: i32,
+    /// `JANUS_INTERACTIONS_AUTO`. (An `int64_t` like every other field:
+    /// a narrower one would leave padding bytes in the struct.)
+    pub interactions: i64,
 }
 
 versioned!(janus_options, {
@@ -346,7 +347,7 @@ versioned!(janus_options, {
         tolerance: 0.0,
         design_gap: 0.0,
         thermal_seed: o.thermal_seed as i64,
-        interactions: janus_interactions::Auto as i32,
+        interactions: janus_interactions::Auto as i64,
     }
 }; points, gmres_tol, gmres_restart, gmres_max_iters, hydrophobic, repulsion,
    hydrodynamics, flow, shear_rate, taylor_green_amplitude, taylor_green_length,

@@ -122,7 +122,7 @@ const JANUS_LAYER_DOUBLE = janus_layer(1)
 
 """How both solves sum the particles' interactions, for
 `janus_options.interactions`."""
-const janus_interactions = Int32
+const janus_interactions = Int64
 """The tree from `JANUS_TREE_CROSSOVER` particles on, every pair directly
 below (the default)."""
 const JANUS_INTERACTIONS_AUTO = janus_interactions(0)
@@ -308,8 +308,9 @@ struct janus_options
     # A `janus_interactions` value: how both solves sum the particles'
     # interactions (any other value is INVALID_PARAMETER). Appended last (a
     # caller's shorter struct gets the default). Default
-    # `JANUS_INTERACTIONS_AUTO`.
-    interactions::Int32
+    # `JANUS_INTERACTIONS_AUTO`. (An `int64_t` like every other field:
+    # a narrower one would leave padding bytes in the struct.)
+    interactions::Int64
 end
 
 """A zeroed `janus_options` whose `struct_size` is `sizeof(janus_options)`."""

@@ -123,7 +123,7 @@ JANUS_LAYER_DOUBLE = 1
 
 # How both solves sum the particles' interactions, for
 # `janus_options.interactions`.
-janus_interactions = C.c_int32
+janus_interactions = C.c_int64
 # The tree from `JANUS_TREE_CROSSOVER` particles on, every pair directly
 # below (the default).
 JANUS_INTERACTIONS_AUTO = 0
@@ -419,8 +419,9 @@ class janus_options(C.Structure):
         # A `janus_interactions` value: how both solves sum the particles'
         # interactions (any other value is INVALID_PARAMETER). Appended last (a
         # caller's shorter struct gets the default). Default
-        # `JANUS_INTERACTIONS_AUTO`.
-        ("interactions", C.c_int32),
+        # `JANUS_INTERACTIONS_AUTO`. (An `int64_t` like every other field:
+        # a narrower one would leave padding bytes in the struct.)
+        ("interactions", C.c_int64),
     ]
 
 
@@ -494,7 +495,8 @@ gets the default). Default 16."""
     """A `janus_interactions` value: how both solves sum the particles'
 interactions (any other value is INVALID_PARAMETER). Appended last (a
 caller's shorter struct gets the default). Default
-`JANUS_INTERACTIONS_AUTO`."""
+`JANUS_INTERACTIONS_AUTO`. (An `int64_t` like every other field:
+a narrower one would leave padding bytes in the struct.)"""
 
     @classmethod
     def from_c(cls, s: janus_options) -> "Options":
