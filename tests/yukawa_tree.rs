@@ -91,6 +91,9 @@ fn tree_solves_match_the_direct_path_on_the_hard_cases() {
             let gmres = (1e-4 * t).max(1e-14);
             let mut tree = ScreenedLaplace::new_tree(n, c.len(), at(gmres), gmres).unwrap();
             let h = forces_of(&mut tree, &c, &params);
+            let built = tree.hierarchy().unwrap().tree();
+            let far = (0..built.boxes().len()).any(|b| !built.far(b).is_empty());
+            assert_eq!(far, c.len() > 2, "{name}: far pairs in the tree");
             let e = max_rel_diff(&h, &reference);
             let de = (h.energy - reference.energy).abs() / reference.energy.abs();
             eprintln!(

@@ -177,6 +177,22 @@ impl Hierarchy {
         &self.tree
     }
 
+    /// The far field on disk `i`'s circle for the coefficients of the last
+    /// [`Hierarchy::apply`]: its local expansion there, `U_m`, `m = 0..=p`
+    /// (complex interleaved, director frame of the disk: the field is
+    /// `sum_{m=-p}^{p} U_m e^{i m psi}` with `U_{-m} = conj U_m`); zero when
+    /// no far box acts on the disk.
+    pub fn incoming(&self, i: usize) -> &[f64] {
+        let l = Lengths::of(self.n, self.p);
+        &self.disk_scratch[i * l.disk_scratch..i * l.disk_scratch + l.expansion]
+    }
+
+    /// The disks whose fields reach disk `i` directly (its near leaves'
+    /// disks that are not dropped out), `i` itself included.
+    pub fn near_disks(&self, i: usize) -> impl Iterator<Item = usize> + '_ {
+        near_sources(&self.tree, self.gap, self.tree.leaf_of(i) as usize)
+    }
+
     /// Builds the tree for `disks` and the ladders of boxes and disks for
     /// screening length `rho` (`sources`, `qz` as in [`super::solve`]).
     pub fn prepare(
@@ -413,26 +429,10 @@ impl Hierarchy {
                     }
                     let px = si.x + si.radius * (si.cos_theta * ck - si.sin_theta * sk);
                     let py = si.y + si.radius * (si.sin_theta * ck + si.cos_theta * sk);
-                    for &t in tree.near(leaf) {
-                        let bt = &boxes[t as usize];
-                        if drops(circle(bt), circle(&boxes[leaf]), gap) {
-                            continue;
-                        }
-                        for &j in &tree.order()[bt.first as usize..(bt.first + bt.count) as usize] {
-                            let j = j as usize;
-                            if j != i {
-                                let w = &coeffs[j * n..(j + 1) * n];
-                                v += field::<false>(
-                                    w,
-                                    &sources[j],
-                                    &qz[j * h1..(j + 1) * h1],
-                                    rho,
-                                    px,
-                                    py,
-                                )
-                                .u;
-                            }
-                        }
+                    for j in near_sources(tree, gap, leaf).filter(|&j| j != i) {
+                        let w = &coeffs[j * n..(j + 1) * n];
+                        v += field::<false>(w, &sources[j], &qz[j * h1..(j + 1) * h1], rho, px, py)
+                            .u;
                     }
                     *ok = v;
                 }
@@ -440,6 +440,19 @@ impl Hierarchy {
         );
         self.near_evaluations
     }
+}
+
+/// The disks acting directly on the disks of leaf `leaf`: those of its near
+/// leaves less than `gap` away, in list order (the leaf's own included).
+fn near_sources(tree: &Tree, gap: f64, leaf: usize) -> impl Iterator<Item = usize> + '_ {
+    let boxes = tree.boxes();
+    let bl = &boxes[leaf];
+    tree.near(leaf)
+        .iter()
+        .map(move |&t| &boxes[t as usize])
+        .filter(move |bt| !drops(circle(bt), circle(bl), gap))
+        .flat_map(move |bt| tree.order()[bt.first as usize..(bt.first + bt.count) as usize].iter())
+        .map(|&j| j as usize)
 }
 
 /// The circle of a box: centre and radius.

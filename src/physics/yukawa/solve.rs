@@ -298,6 +298,20 @@ impl ScreenedLaplace {
                 *v = op.lifted(*v, i, k);
             }
         }
+        if let Some(h) = &mut self.hierarchy {
+            // The far field of the solution at each disk, for the forces
+            // (Hierarchy::incoming); the node values land in GMRES scratch.
+            let dim = self.coeffs.len();
+            let (fourier, sources, qz) = (&self.fourier, &self.sources, &self.qz);
+            self.evaluations += h.apply(
+                fourier,
+                sources,
+                qz,
+                rho,
+                &self.coeffs,
+                &mut self.work[..dim],
+            );
+        }
         self.solved = result.is_ok();
         result
     }

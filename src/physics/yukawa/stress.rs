@@ -98,11 +98,11 @@ pub struct ForceWorkspace {
 }
 
 /// Length of one disk's share of the scratch: incoming coefficients (real
-/// and imaginary parts, `L + 2` each), `I_m/I_{m-1}` (`L + 2`), each
-/// neighbour's mode count (`Nb`) and the translation's scratch.
-fn per_disk(n: usize, nb: usize) -> Option<usize> {
+/// and imaginary parts, `L + 2` each), `I_m/I_{m-1}` (`L + 2`) and the
+/// translation's scratch.
+fn per_disk(n: usize) -> usize {
     let modes = MAX_FORCE_MODES + 2;
-    (3 * modes + translation_scratch(modes, n)).checked_add(nb)
+    3 * modes + translation_scratch(modes, n)
 }
 
 impl ForceWorkspace {
@@ -112,13 +112,13 @@ impl ForceWorkspace {
     pub fn new(n: usize, nb: usize, tol: f64) -> Result<Self, Error> {
         check_points(n)?;
         check_series_tol(tol)?;
-        let work = zeros(per_disk(n, nb).and_then(|p| p.checked_mul(nb)))?;
+        let work = zeros(per_disk(n).checked_mul(nb))?;
         Ok(ForceWorkspace { nb, n, tol, work })
     }
 
     /// The memory of [`ForceWorkspace::new`]: `Nb` shares of the scratch.
     pub fn footprint(n: usize, nb: usize) -> Option<Footprint> {
-        Footprint::of::<f64>(per_disk(n, nb)?.checked_mul(nb)?)
+        Footprint::of::<f64>(per_disk(n).checked_mul(nb)?)
     }
 }
 
@@ -235,16 +235,25 @@ pub fn hydrophobic_forces(
         const LEN: usize = MAX_FORCE_MODES + 2;
         let (u_re, rest) = w.split_at_mut(LEN);
         let (u_im, rest) = rest.split_at_mut(LEN);
-        let (ir, rest) = rest.split_at_mut(LEN);
-        let (modes_of, scratch) = rest.split_at_mut(nb);
+        let (ir, scratch) = rest.split_at_mut(LEN);
         let target = solver.source(i);
         o.fill(0.0);
-        let neighbours = (0..nb).filter(|&j| j != i);
-        let mut top = n / 2;
-        for j in neighbours.clone() {
-            let m = pair_modes(solver, i, j, t, MAX_FORCE_MODES);
-            modes_of[j] = m as f64;
-            top = top.max(m);
+        // The neighbours translated here: every other disk, or on the tree
+        // path the near ones, the far field coming as the local expansion
+        // of super::hierarchy (modes 0..=p).
+        let hierarchy = solver.hierarchy();
+        let neighbours = || {
+            let (near, all) = match hierarchy {
+                Some(h) => (Some(h.near_disks(i)), None),
+                None => (None, Some(0..nb)),
+            };
+            let every = near.into_iter().flatten().chain(all.into_iter().flatten());
+            every.filter(move |&j| j != i)
+        };
+        let far = hierarchy.map(|h| h.incoming(i));
+        let mut top = far.map_or(n / 2, |u| (u.len() / 2 - 1).max(n / 2));
+        for j in neighbours() {
+            top = top.max(pair_modes(solver, i, j, t, MAX_FORCE_MODES));
         }
         if top > MAX_FORCE_MODES {
             o[4] = f64::NAN;
@@ -252,9 +261,15 @@ pub fn hydrophobic_forces(
         }
         u_re.fill(0.0);
         u_im.fill(0.0);
+        if let Some(u) = far {
+            for (m, c) in u.chunks(2).enumerate() {
+                u_re[m] = c[0];
+                u_im[m] = c[1];
+            }
+        }
         bessel_i_ratios(target.z, &mut ir[..top + 2]);
-        for j in neighbours {
-            let modes = modes_of[j] as usize + 1;
+        for j in neighbours() {
+            let modes = pair_modes(solver, i, j, t, MAX_FORCE_MODES) + 1;
             add_translated(
                 target,
                 ir,
