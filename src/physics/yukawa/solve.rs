@@ -34,6 +34,15 @@
 //! basis function `m` of disk `j` at node `k` of disk `i`. A GMRES iteration is
 //! then a Fourier analysis of each disk's trace and one matrix-vector product.
 //! Memory: `8 (N Nb)^2` bytes (7.4 MB for 60 disks at `N = 16`).
+//!
+//! The tree path ([`ScreenedLaplace::new_tree`]) forms neither `E` nor the
+//! dense coarse matrix: the product `E c` goes through the tree
+//! ([`super::hierarchy`]: near leaves exact, far boxes by multipole and
+//! local expansions to a tolerance, boxes beyond the drop-out gap skipped),
+//! and the coarse space is solved exactly only within blocks of nearby disks
+//! ([`super::coarse`]). Memory `O(Nb)`: about 22 KB a disk at `N = 16` with
+//! the far field at `1e-6` (the knob's `1e-2`), 32 KB at `1e-13`
+//! ([`ScreenedLaplace::footprint_tree`]). The direct path is unchanged.
 
 use alloc::vec::Vec;
 
