@@ -217,7 +217,7 @@ fn iterations_stay_bounded_as_the_box_grows() {
         );
         // The Krylov space of one cycle suffices (no restart); the issue's
         // bound (25 at 10^5 disks) is not met by the block coarse space
-        // (15, 31, 36 iterations at 60, 600, 2000 disks).
+        // (15, 22, 26 iterations at 60, 600, 2000 disks).
         assert!(info.iterations < gmres.restart, "{nb}: {}", info.iterations);
     }
 }

@@ -1,34 +1,41 @@
-//! The coarse space of the tree path: exact coarse solves in blocks of
-//! nearby disks (block Jacobi on the coarse operator), in `O(Nb)` memory.
+//! The coarse space of the tree path: exact coarse solves in overlapping
+//! blocks of nearby disks (restricted additive Schwarz on the coarse
+//! operator), in `O(Nb)` memory.
 //!
 //! The dense path's second level ([`super::solve`]) solves
 //! `A_c = R A P` (each disk's modes 0 and 1, `3 Nb` unknowns) exactly; its LU
 //! costs `8 (3 Nb)^2` bytes and `O(Nb^3)` flops. Here the disks are grouped
 //! into *blocks*: the largest boxes of the tree holding at most [`BLOCK`]
-//! disks (every disk in exactly one), and the correction is
+//! disks (every disk owned by exactly one), each extended by a *halo* of at
+//! most as many disks again, the near disks of its own ones
+//! ([`super::hierarchy::Hierarchy::near_disks`], in the order met). With
+//! `A_e = R_e A P_e` the coarse operator on a block and its halo,
 //!
 //! ```text
-//! B = (I - P R) + P A_b^{-1} R,    A_b = blockdiag_b (R_b A P_b),
+//! B = (I - P R) + sum_b P_b O_b A_e^{-1} R_e,
 //! ```
 //!
-//! `A_b[(i,m),(j,m')] = delta + sum_k F_i[m,k] K_{m'}-basis of disk j at node k
-//! of disk i` for `i, j` in one block (`F_i` the analysis weights of modes 0,
-//! 1: `1/N`, `2/N cos`, `2/N sin`), each block LU-factored once per solve.
-//! The coupling of the lowest modes of disks in different blocks is left to
-//! GMRES: it decays like `exp(-d/rho)`, so for `rho` below the block size the
-//! iteration count stays nearly flat as `Nb` grows (measured in
-//! `tests/yukawa_tree.rs`); for `rho` much larger than a block it grows.
+//! `O_b` keeping the block's own disks: each block solves its extended
+//! problem exactly and keeps its own part.
+//! `A_e[(i,m),(j,m')] = delta + sum_k F_i[m,k] (K-basis m' of disk j at node k
+//! of disk i)` (`F_i` the analysis weights of modes 0, 1: `1/N`, `2/N cos`,
+//! `2/N sin`), each LU-factored once per solve. The coupling beyond the
+//! halos is left to GMRES; it decays like `exp(-d/rho)`. Measured
+//! (`tests/yukawa_tree.rs`, `rho/c = 4`, knob `1e-2`): 15, 22, 26 iterations
+//! at 60, 600, 2 000 disks (without halos 15, 31, 36): growing slowly.
 //!
-//! Memory: at most `9 BLOCK Nb` values of factors (`4.6 KB` a disk at
-//! `BLOCK = 64`), `3 Nb` pivots, a block list of at most `Nb` entries.
+//! Memory: at most `36 BLOCK Nb` values of factors (`18 KB` a disk at
+//! `BLOCK = 64`), `6 Nb` pivots, block lists of at most `Nb` blocks and
+//! `2 Nb` disks, a stamp per disk.
 
 use alloc::vec::Vec;
 
 use super::basis::{basis_values, SourceDisk};
+use super::hierarchy::Hierarchy;
 use crate::buffer::{filled, with_room, zeros, Footprint};
 use crate::numerics::geometry::Fourier;
 use crate::numerics::solve::{lu_factor, lu_solve};
-use crate::numerics::tree::{Tree, NONE};
+use crate::numerics::tree::NONE;
 use crate::Error;
 
 /// The most disks of a coarse block.
@@ -39,9 +46,13 @@ const MODES: usize = 3;
 /// The block coarse space (module doc).
 #[derive(Debug)]
 pub struct BlockCoarse {
-    /// Per block: first index into the tree's order, disk count, offset of
-    /// its factors.
-    blocks: Vec<[usize; 3]>,
+    /// Per block: first index into `disks`, disk count with the halo, own
+    /// disk count, offset of its factors.
+    blocks: Vec<[usize; 4]>,
+    /// The disks of each block, own ones first, then its halo.
+    disks: Vec<u32>,
+    /// The block a disk was last listed in, plus one.
+    stamp: Vec<u32>,
     factors: Vec<f64>,
     pivots: Vec<usize>,
     /// One block's right-hand side, and one disk's basis values.
@@ -53,26 +64,32 @@ impl BlockCoarse {
     pub fn new(n: usize, nb: usize) -> Result<Self, Error> {
         Ok(BlockCoarse {
             blocks: with_room(Some(nb))?,
-            factors: zeros(nb.checked_mul(MODES * MODES * BLOCK))?,
-            pivots: filled(nb.checked_mul(MODES), 0)?,
-            work: zeros(Some(MODES * BLOCK + n))?,
+            disks: with_room(nb.checked_mul(2))?,
+            stamp: filled(Some(nb), 0)?,
+            factors: zeros(nb.checked_mul(4 * MODES * MODES * BLOCK))?,
+            pivots: filled(nb.checked_mul(2 * MODES), 0)?,
+            work: zeros(Some(2 * MODES * BLOCK + n))?,
         })
     }
 
     /// The memory of [`BlockCoarse::new`] (module doc).
     pub fn footprint(n: usize, nb: usize) -> Option<Footprint> {
         Footprint::total([
-            Footprint::of::<[usize; 3]>(nb),
-            Footprint::of::<f64>(nb.checked_mul(MODES * MODES * BLOCK)?),
-            Footprint::of::<usize>(nb.checked_mul(MODES)?),
-            Footprint::of::<f64>(MODES * BLOCK + n),
+            Footprint::of::<[usize; 4]>(nb),
+            Footprint::of::<u32>(nb.checked_mul(2)?),
+            Footprint::of::<u32>(nb),
+            Footprint::of::<f64>(nb.checked_mul(4 * MODES * MODES * BLOCK)?),
+            Footprint::of::<usize>(nb.checked_mul(2 * MODES)?),
+            Footprint::of::<f64>(2 * MODES * BLOCK + n),
         ])
     }
 
-    /// Chooses the blocks of `tree` and fills and factors each `A_b`.
+    /// Chooses the blocks of the tree of `hierarchy` (after its
+    /// [`Hierarchy::prepare`]) with their halos, and fills and factors each
+    /// `A_b`.
     pub fn assemble(
         &mut self,
-        tree: &Tree,
+        hierarchy: &Hierarchy,
         fourier: &Fourier,
         sources: &[SourceDisk],
         qz: &[f64],
@@ -80,27 +97,48 @@ impl BlockCoarse {
     ) -> Result<(), Error> {
         let n = fourier.len();
         let h1 = n / 2 + 1;
+        let tree = hierarchy.tree();
         let boxes = tree.boxes();
         self.blocks.clear();
+        self.disks.clear();
+        self.stamp.fill(0);
         let mut offset = 0;
         for bx in boxes {
             let parent_large =
                 bx.parent == NONE || boxes[bx.parent as usize].count as usize > BLOCK;
-            if parent_large && (bx.count as usize <= BLOCK || bx.is_leaf()) {
-                let m = bx.count as usize;
-                if m > BLOCK {
-                    return Err(Error::InvalidParameter {
-                        what: "coarse space: more coincident disks in one leaf than a block holds",
-                    });
-                }
-                self.blocks.push([bx.first as usize, m, offset]);
-                offset += (MODES * m) * (MODES * m);
+            if !(parent_large && (bx.count as usize <= BLOCK || bx.is_leaf())) {
+                continue;
             }
+            let m = bx.count as usize;
+            if m > BLOCK {
+                return Err(Error::InvalidParameter {
+                    what: "coarse space: more coincident disks in one leaf than a block holds",
+                });
+            }
+            let (first, stamp) = (self.disks.len(), self.blocks.len() as u32 + 1);
+            let own = &tree.order()[bx.first as usize..(bx.first + bx.count) as usize];
+            for &i in own {
+                self.stamp[i as usize] = stamp;
+                self.disks.push(i);
+            }
+            // The halo: near disks of the block's disks, at most as many as
+            // its own, in the order met.
+            for &i in own {
+                for j in hierarchy.near_disks(i as usize) {
+                    if self.disks.len() - first < 2 * m && self.stamp[j] != stamp {
+                        self.stamp[j] = stamp;
+                        self.disks.push(j as u32);
+                    }
+                }
+            }
+            let me = self.disks.len() - first;
+            self.blocks.push([first, me, m, offset]);
+            offset += (MODES * me) * (MODES * me);
         }
         let (values, _) = self.work.split_at_mut(n);
         let mut pivot_at = 0;
-        for &[first, m, offset] in &self.blocks {
-            let disks = &tree.order()[first..first + m];
+        for &[first, m, _, offset] in &self.blocks {
+            let disks = &self.disks[first..first + m];
             let dim = MODES * m;
             let a = &mut self.factors[offset..offset + dim * dim];
             a.fill(0.0);
@@ -134,11 +172,12 @@ impl BlockCoarse {
 
     /// The correction of the module doc for the coefficients `coeffs` (`N`
     /// per disk, real layout) of the argument: `delta = A_b^{-1} R y - R y`
-    /// (`3` per disk), and `coeffs` of `B y`.
-    pub fn correct(&mut self, tree: &Tree, n: usize, coeffs: &mut [f64], delta: &mut [f64]) {
+    /// on each block's own disks (`3` per disk), from `R y` on the block
+    /// and its halo, and then `coeffs` of `B y`.
+    pub fn correct(&mut self, n: usize, coeffs: &mut [f64], delta: &mut [f64]) {
         let mut pivot_at = 0;
-        for &[first, m, offset] in &self.blocks {
-            let disks = &tree.order()[first..first + m];
+        for &[first, m, own, offset] in &self.blocks {
+            let disks = &self.disks[first..first + m];
             let dim = MODES * m;
             let r = &mut self.work[..dim];
             for (b, &i) in disks.iter().enumerate() {
@@ -152,13 +191,16 @@ impl BlockCoarse {
                 r,
             );
             pivot_at += dim;
-            for (b, &i) in disks.iter().enumerate() {
+            for (b, &i) in disks[..own].iter().enumerate() {
                 let i = i as usize;
                 for mi in 0..MODES {
-                    let d = r[MODES * b + mi] - coeffs[i * n + mi];
-                    delta[MODES * i + mi] = d;
-                    coeffs[i * n + mi] += d;
+                    delta[MODES * i + mi] = r[MODES * b + mi] - coeffs[i * n + mi];
                 }
+            }
+        }
+        for (c, d) in coeffs.chunks_mut(n).zip(delta.chunks(MODES)) {
+            for (cm, dm) in c.iter_mut().zip(d) {
+                *cm += dm;
             }
         }
     }

@@ -40,8 +40,8 @@
 //! ([`super::hierarchy`]: near leaves exact, far boxes by multipole and
 //! local expansions to a tolerance, boxes beyond the drop-out gap skipped),
 //! and the coarse space is solved exactly only within blocks of nearby disks
-//! ([`super::coarse`]). Memory `O(Nb)`: about 22 KB a disk at `N = 16` with
-//! the far field at `1e-6` (the knob's `1e-2`), 32 KB at `1e-13`
+//! ([`super::coarse`]). Memory `O(Nb)`: about 36 KB a disk at `N = 16` with
+//! the far field at `1e-6` (the knob's `1e-2`), 46 KB at `1e-13`
 //! ([`ScreenedLaplace::footprint_tree`]). The direct path is unchanged.
 
 use alloc::vec::Vec;
@@ -263,7 +263,7 @@ impl ScreenedLaplace {
         let product = match (&mut self.hierarchy, &mut self.blocks) {
             (Some(h), Some(blocks)) => {
                 h.prepare(disks, &self.sources, rho)?;
-                blocks.assemble(h.tree(), &self.fourier, &self.sources, &self.qz, rho)?;
+                blocks.assemble(h, &self.fourier, &self.sources, &self.qz, rho)?;
                 Product::Tree {
                     hierarchy: h,
                     blocks,
@@ -540,9 +540,7 @@ impl Interactions<'_> {
         });
         let (coarse, pivots) = match &mut self.product {
             Product::Dense { coarse, pivots, .. } => (*coarse, *pivots),
-            Product::Tree {
-                hierarchy, blocks, ..
-            } => return blocks.correct(hierarchy.tree(), n, self.coeffs, self.delta),
+            Product::Tree { blocks, .. } => return blocks.correct(n, self.coeffs, self.delta),
         };
         for (j, d) in self.delta.chunks_mut(COARSE).enumerate() {
             d.copy_from_slice(&self.coeffs[j * n..j * n + COARSE]);
