@@ -135,6 +135,7 @@ fn the_tree_product_matches_the_direct_sum_on_2000_disks() {
     let fourier = Fourier::new(n).unwrap();
     let targets: Vec<usize> = (0..40).map(|k| (k * 997) % nb).collect();
     let mut direct = vec![0.0; targets.len() * n];
+    let start = std::time::Instant::now();
     for (t, &i) in targets.iter().enumerate() {
         let s = &sources[i];
         for k in 0..n {
@@ -157,6 +158,9 @@ fn the_tree_product_matches_the_direct_sum_on_2000_disks() {
                 .sum();
         }
     }
+    // The direct product at every node, extrapolated from the 40 targets.
+    let direct_time = start.elapsed() * (nb / targets.len()) as u32;
+    eprintln!("direct product (extrapolated): {direct_time:?}");
     let scale = coeffs.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
     let mut out = vec![0.0; nb * n];
     for tol in [1e-2, 1e-4, 1e-6, 1e-8, 1e-10, 1e-13] {
