@@ -31,7 +31,7 @@ pub enum Kind {
 }
 
 /// Fills `ln[n] = ln B_n(x)` for `n = 0..ln.len()` and `ratio[n] = B_{n+1}(x)/B_n(x)`
-/// for `n = 0..ratio.len()` (`ratio.len() + 1 >= ln.len()`), `B = K` or `I`, `x >= 0`
+/// for `n = 0..ratio.len()` (`ratio.len() + 1 >= ln.len() >= 1`), `B = K` or `I`, `x >= 0`
 /// (`x > 0` for `K`).
 pub fn fill(kind: Kind, x: f64, ln: &mut [f64], ratio: &mut [f64]) {
     let ln0 = match kind {
@@ -41,11 +41,15 @@ pub fn fill(kind: Kind, x: f64, ln: &mut [f64], ratio: &mut [f64]) {
             libm::log(i0e(x)) + x
         }
     };
-    let mut acc = ln0;
-    for (k, l) in ln.iter_mut().enumerate() {
-        if k > 0 {
-            acc += libm::log(ratio[k - 1]);
-        }
+    ln[0] = ln0;
+    extend(ln, ratio);
+}
+
+/// Fills `ln[n] = ln[n-1] + ln ratio[n-1]` for `n = 1..ln.len()` from `ln[0]`.
+pub fn extend(ln: &mut [f64], ratio: &[f64]) {
+    let mut acc = ln[0];
+    for (l, r) in ln[1..].iter_mut().zip(ratio) {
+        acc += libm::log(*r);
         *l = acc;
     }
 }

@@ -55,7 +55,7 @@
 //! `K->K` and `I->I` shifts into a circle that contains the evaluation
 //! points. The tests check the bound against direct evaluation.
 
-use super::ladder::{fill, Kind, Product};
+use super::ladder::{extend, fill, Kind, Product};
 use crate::numerics::geometry::fourier::complex_mode;
 
 /// The expansion order `p` for tolerance `tol` and separation ratio `theta`
@@ -169,7 +169,8 @@ pub fn translate(
     let (g, rest) = scratch.split_at_mut(2 * (p_in + 1));
     let (f_ln, rest) = rest.split_at_mut(p_out + 1);
     let (f_ratio, rest) = rest.split_at_mut(p_in + p_out + 1);
-    fill(shift_kind, d / rho, f_ln, f_ratio);
+    // ln F_0 and the ratios; the other logarithms only if walked.
+    fill(shift_kind, d / rho, &mut f_ln[..1], f_ratio);
     // G_n = C_n e^{i n gamma}
     let mut e = [1.0, 0.0];
     for n in 0..=p_in {
@@ -213,6 +214,7 @@ pub fn translate(
         }
         return;
     }
+    extend(f_ln, f_ratio);
     let b_ratio = source.ratio;
     let mut phase = [1.0, 0.0];
     for k in 0..=p_out {
