@@ -26,8 +26,9 @@ fn solve_and_forces_do_not_allocate() {
     assert!(out.iter().all(|v| v.is_finite()));
 }
 
-/// The same through the tree (`ScreenedLaplace::new_tree`): 200 disks, so
-/// that the product has far pairs and the coarse space several blocks.
+/// The same through the tree (`ScreenedLaplace::new_tree`, forces from its
+/// local expansions): 200 disks, so that the product has far pairs and the
+/// coarse space several blocks.
 #[test]
 fn tree_solves_do_not_allocate() {
     let c = janus::config::random_box::random_box(200, 60.0, 60.0, 1.25, 0.1, 9).unwrap();
@@ -39,13 +40,16 @@ fn tree_solves_do_not_allocate() {
     };
     let b = vec![1.0; 200];
     let mut solver = ScreenedLaplace::new_tree(16, 200, tight(), 1e-10).unwrap();
+    let mut out = vec![0.0; VALUES_PER_DISK * 200];
+    let mut work = ForceWorkspace::new(16, 200, DEFAULT_SERIES_TOL).unwrap();
     let (allocations, ()) = allocations_in(|| {
         for _ in 0..2 {
             solver.solve(&disks, &b, 5.0).unwrap();
+            hydrophobic_forces(&solver, 4.1, &mut work, &mut out).unwrap();
         }
     });
     assert_eq!(allocations, 0, "allocations during tree solves");
     let tree = solver.hierarchy().unwrap().tree();
     assert!((0..tree.boxes().len()).any(|t| !tree.far(t).is_empty()));
-    assert!(solver.is_solved());
+    assert!(solver.is_solved() && out.iter().all(|v| v.is_finite()));
 }

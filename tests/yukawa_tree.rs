@@ -260,3 +260,31 @@ fn the_footprint_is_what_is_reserved() {
         drop(s);
     }
 }
+
+/// Drop-out: at `rho/c = 0.01` every far pair of a 600-disk box is dropped
+/// (the operator is local: near leaves only; the smallest far pair has a gap
+/// of `2/3 (R_s + R_t) >= 1.7 nm`, the drop-out gap is `0.29 nm`), at
+/// `rho/c = 0.1` all but a few, at `rho/c = 4` none; and the solve converges.
+#[test]
+fn small_screening_lengths_drop_every_far_box() {
+    let c = box_of(600, 8);
+    let gmres = GmresParams {
+        tol: 1e-6,
+        ..GmresParams::default()
+    };
+    for (rho, most) in [(0.0125, 0), (0.125, 100), (5.0, usize::MAX)] {
+        let mut s = ScreenedLaplace::new_tree(16, 600, gmres, 1e-6).unwrap();
+        let info = s.solve(&c.disks(), &c.b, rho).unwrap();
+        let [far, kept] = s.hierarchy().unwrap().far_pairs();
+        eprintln!(
+            "rho {rho}: {kept} of {far} far pairs kept, {} iterations",
+            info.iterations
+        );
+        assert!(far > 0);
+        match most {
+            0 => assert_eq!(kept, 0, "rho {rho}"),
+            usize::MAX => assert_eq!(kept, far, "rho {rho}"),
+            m => assert!(kept * m < far, "rho {rho}: {kept} of {far}"),
+        }
+    }
+}

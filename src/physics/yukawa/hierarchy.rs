@@ -84,6 +84,8 @@ pub struct Hierarchy {
     disk_scratch: Vec<f64>,
     /// Kernel evaluations of the near pairs in one product.
     near_evaluations: u64,
+    /// Far pairs of the tree, and those kept (not dropped out).
+    far_pairs: [usize; 2],
 }
 
 impl core::fmt::Debug for Hierarchy {
@@ -143,6 +145,7 @@ impl Hierarchy {
             disk_ln_i: zeros(nb.checked_mul(p + 1))?,
             disk_scratch: zeros(nb.checked_mul(l.disk_scratch))?,
             near_evaluations: 0,
+            far_pairs: [0, 0],
         })
     }
 
@@ -177,6 +180,12 @@ impl Hierarchy {
         &self.tree
     }
 
+    /// The far pairs of the tree of the last [`Hierarchy::prepare`], and how
+    /// many of them are kept (the others are dropped out, [`super::dropout`]).
+    pub fn far_pairs(&self) -> [usize; 2] {
+        self.far_pairs
+    }
+
     /// The far field on disk `i`'s circle for the coefficients of the last
     /// [`Hierarchy::apply`]: its local expansion there, `U_m`, `m = 0..=p`
     /// (complex interleaved, director frame of the disk: the field is
@@ -209,11 +218,14 @@ impl Hierarchy {
         let boxes = self.tree.boxes();
         // Activity: a far pair kept makes a source and a local; a local
         // passes down.
+        self.far_pairs = [0, 0];
         for (t, bx) in boxes.iter().enumerate() {
             let mut local = bx.parent != NONE && self.local_active[bx.parent as usize];
             for &s in self.tree.far(t) {
+                self.far_pairs[0] += 1;
                 if !drops(circle(&boxes[s as usize]), circle(bx), self.gap) {
                     self.source_active[s as usize] = true;
+                    self.far_pairs[1] += 1;
                     local = true;
                 }
             }
