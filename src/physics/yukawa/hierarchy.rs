@@ -35,11 +35,14 @@
 //! sequential: results do not depend on the thread count. Nothing is
 //! allocated after [`Hierarchy::new`].
 //!
-//! Memory (closed form [`Hierarchy::footprint`]): the tree, and for at most
-//! `2 Nb - 1` boxes `12 (p + 1) + S` values, for `Nb` disks
-//! `(N/2 + 1) + 7 (p + 1) + S` values, with `S` the translation scratch
-//! (`4 p + 4 + N/2 + 2`): at `N = 16`, `p = 7` (tolerance `1e-2`) about
-//! 3.7 KB a disk with the tree's 2 KB; at `p = 45` (`1e-13`) about 14 KB.
+//! Memory (closed form [`Hierarchy::footprint`]): the tree (about 2 KB a
+//! disk), and for at most `2 Nb - 1` boxes `15 p + N + 15` values each
+//! (ladders, multipole, local, translation scratch), for `Nb` disks
+//! `10 p + N/2 + 9` values each: about `40 p + 2.5 N + 39` values a disk, so
+//! at `N = 16` 11.6 KB a disk at `p = 28` (tolerance `1e-6`, the knob's
+//! `1e-2`), 22 KB at `p = 60` (`1e-13`). The near pairs are evaluated at
+//! every product, not stored (stored they would take `8 N^2` bytes per pair,
+//! about 60 KB a disk at 30 near disks).
 
 use alloc::vec::Vec;
 

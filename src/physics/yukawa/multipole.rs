@@ -17,7 +17,7 @@
 //! director `theta`) is the multipole about its centre with `R = c` and
 //! `C_n = W_n e^{-i n theta}` ([`disk_coefficients`]).
 //!
-//! Graf's addition theorem (DLMF 10.44.E? / Watson 11.3; `I_{-m} = I_m`,
+//! Graf's addition theorem (DLMF §10.44(ii); `I_{-m} = I_m`,
 //! `K_{-m} = K_m`), for centres `a` (source) and `b` (target):
 //!
 //! ```text
@@ -453,7 +453,7 @@ mod tests {
     }
 
     /// Every translation against the directly summed field of the disks,
-    /// for screening lengths from `0.3 c` to `1e6 c` and boxes from 4 to
+    /// for screening lengths from `1e-4 c` to `1e6 c` and boxes from 4 to
     /// 10^4 disks across: the error is within the bound of [`order`] (with
     /// the largest coefficient as the scale) for each tolerance, wherever
     /// the pair is not dropped out.
@@ -461,7 +461,7 @@ mod tests {
     fn translations_reproduce_the_direct_field_within_the_bound() {
         let (c, n) = (1.25, 16);
         let theta = 0.5;
-        for rho_over_c in [0.3, 1.0, 4.0, 100.0, 1e6] {
+        for rho_over_c in [1e-4, 0.3, 1.0, 4.0, 100.0, 1e6] {
             for across in [4.0, 40.0, 1e4] {
                 let rho = rho_over_c * c;
                 let side = across * 2.0 * c;

@@ -48,6 +48,12 @@
 //! `rho`, is bounded like mode 1: its content on circle `i` decays like
 //! `(c_i/d_ij)^m / m`). The force balance of the tests (1e-12) checks this
 //! rule.
+//!
+//! On the tree path ([`super::ScreenedLaplace::new_tree`]) only the near
+//! disks ([`super::hierarchy::Hierarchy::near_disks`]) are translated so;
+//! the far field arrives as the local expansion the hierarchy leaves on each
+//! circle ([`super::hierarchy::Hierarchy::incoming`], modes `0..=p`, accurate
+//! to the far-field tolerance), added to the `U_m` before the Parseval sums.
 
 use alloc::vec::Vec;
 
