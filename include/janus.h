@@ -1136,8 +1136,8 @@ janus_status janus_simulation_create(const struct janus_params *params,
  * buffer, a few hundred in all). It depends on `nb`, `options.points`,
  * `options.gmres_restart`, the effects switched on and the kind of
  * background flow. With hydrophobic attraction on, it grows as
- * `8 (points^2 + 10) nb^2` bytes: the screened-Laplace interaction matrix,
- * its coarse matrix and the force stage's mode counts. With the accuracy
+ * `8 (points^2 + 9) nb^2` bytes: the screened-Laplace interaction matrix
+ * and its coarse matrix. With the accuracy
  * knob (`options.tolerance > 0`) the points depend on the particles' closest
  * pair and radii: ask `janus_simulation_workspace_size_for`, which reads
  * them.

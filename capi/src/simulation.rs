@@ -352,8 +352,8 @@ pub unsafe extern "C" fn janus_simulation_create(
 /// buffer, a few hundred in all). It depends on `nb`, `options.points`,
 /// `options.gmres_restart`, the effects switched on and the kind of
 /// background flow. With hydrophobic attraction on, it grows as
-/// `8 (points^2 + 10) nb^2` bytes: the screened-Laplace interaction matrix,
-/// its coarse matrix and the force stage's mode counts. With the accuracy
+/// `8 (points^2 + 9) nb^2` bytes: the screened-Laplace interaction matrix
+/// and its coarse matrix. With the accuracy
 /// knob (`options.tolerance > 0`) the points depend on the particles' closest
 /// pair and radii: ask `janus_simulation_workspace_size_for`, which reads
 /// them.
@@ -1236,12 +1236,12 @@ mod sizes {
             assert_eq!((s, bytes), (janus_status::OutOfMemory, 0), "nb = {nb}");
         }
         // 2^20 particles at N = 16: the quadratic terms are 8 (N nb)^2 (the
-        // interaction matrix), 8 (3 nb)^2 (the coarse matrix) and 8 nb^2 (the
-        // force stage's mode counts); the linear ones about 40 kB per particle.
+        // interaction matrix) and 8 (3 nb)^2 (the coarse matrix); the linear
+        // ones about 40 kB per particle.
         let mut bytes = 0;
         let s = unsafe { janus_simulation_workspace_size(&p, &o, 1 << 20, &mut bytes) };
         assert_eq!(s, janus_status::Ok);
-        let quadratic = (8 * (16 * 16 + 9 + 1)) << 40;
+        let quadratic = (8 * (16 * 16 + 9)) << 40;
         assert!(bytes > quadratic && bytes - quadratic < 1 << 36, "{bytes}");
     }
 
