@@ -95,9 +95,9 @@ static void sizes_threads_reentry(const janus_params *p, const janus_options *o)
     EXPECT(janus_simulation_workspace_size(p, o, (int64_t)1 << 61, &bytes), JANUS_STATUS_OUT_OF_MEMORY);
     EXPECT(janus_simulation_workspace_size(p, o, INT64_MAX, &bytes), JANUS_STATUS_OUT_OF_MEMORY);
     /* A count that fits size_t is answered in constant time, however large:
-     * 8 (N^2 + 10) nb^2 bytes (N = 8) and some 30 kB per particle. */
+     * 8 (N^2 + 9) nb^2 bytes (N = 8) and some 30 kB per particle. */
     EXPECT(janus_simulation_workspace_size(p, o, 1000000, &bytes), JANUS_STATUS_OK);
-    if (bytes < 8.0 * 74.0 * 1e12 || bytes > 8.0 * 74.0 * 1e12 + 1e11) {
+    if (bytes < 8.0 * 73.0 * 1e12 || bytes > 8.0 * 73.0 * 1e12 + 1e11) {
         fprintf(stderr, "1e6 particles: %zu bytes\n", bytes);
         failures++;
     }
