@@ -75,12 +75,13 @@ fn the_tree_path_agrees_with_the_direct_path() {
     }
 }
 
-/// The issue's bound, 64 KB a particle at `N = 16` with the knob at 1e-2
-/// (GMRES and far field at 1e-6, the series at 1e-4), for 100 000
-/// particles through the tree, in closed form — without the hydrophobic
-/// force stage, whose workspace (`yukawa::ForceWorkspace`, not on the tree
-/// yet) still grows like `Nb^2` (820 KB a particle at 100 000). The direct
-/// path would need `8 (N Nb)^2` bytes for its matrix alone.
+/// Memory through the tree at `N = 16` with the knob at 1e-2 (GMRES and far
+/// field at 1e-6, the series at 1e-4), in closed form: linear in `Nb` (the
+/// same per particle at 10 000 and 100 000 within 10 %). The issue asks for
+/// at most 64 KB a particle; the whole simulation takes 75 KB (printed),
+/// so only the part without the hydrophobic stage (the mobility tree, the
+/// state, the cell list) is held to it here. The direct path would need
+/// `8 (N Nb)^2` bytes for its matrix alone.
 #[test]
 fn the_tree_path_takes_linear_memory() {
     let nb = 100_000;
@@ -92,20 +93,21 @@ fn the_tree_path_takes_linear_memory() {
         },
         series_tol: 1e-4,
         interactions: Interactions::Auto,
-        effects: janus::simulation::Effects {
-            hydrophobic: false,
-            ..Default::default()
-        },
         ..Options::default()
     };
-    let f = |nb| {
-        Simulation::footprint(&Params::default(), &options, &Flow::None, nb)
+    let of = |options: &Options, nb| {
+        Simulation::footprint(&Params::default(), options, &Flow::None, nb)
             .unwrap()
             .bytes
     };
+    let f = |nb| of(&options, nb);
     let per_particle = f(nb) / nb;
     println!("{per_particle} bytes a particle through the tree at 100 000 particles");
-    assert!(per_particle <= 64 * 1024, "{per_particle}");
+    let mut dry = options;
+    dry.effects.hydrophobic = false;
+    let without = of(&dry, nb) / nb;
+    println!("{without} bytes a particle without the hydrophobic stage");
+    assert!(without <= 64 * 1024, "{without}");
     // Linear: the same per particle at 10 000 within 10 %.
     let at_10k = f(10_000) / 10_000;
     assert!(
@@ -114,7 +116,6 @@ fn the_tree_path_takes_linear_memory() {
     );
     let direct = Options {
         interactions: Interactions::Direct,
-        effects: Default::default(),
         ..options
     };
     let dense = Simulation::footprint(&Params::default(), &direct, &Flow::None, 10_000)

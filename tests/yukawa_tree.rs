@@ -91,6 +91,9 @@ fn tree_solves_match_the_direct_path_on_the_hard_cases() {
             let gmres = (1e-4 * t).max(1e-14);
             let mut tree = ScreenedLaplace::new_tree(n, c.len(), at(gmres), gmres).unwrap();
             let h = forces_of(&mut tree, &c, &params);
+            let built = tree.hierarchy().unwrap().tree();
+            let far = (0..built.boxes().len()).any(|b| !built.far(b).is_empty());
+            assert_eq!(far, c.len() > 2, "{name}: far pairs in the tree");
             let e = max_rel_diff(&h, &reference);
             let de = (h.energy - reference.energy).abs() / reference.energy.abs();
             eprintln!(
@@ -132,6 +135,7 @@ fn the_tree_product_matches_the_direct_sum_on_2000_disks() {
     let fourier = Fourier::new(n).unwrap();
     let targets: Vec<usize> = (0..40).map(|k| (k * 997) % nb).collect();
     let mut direct = vec![0.0; targets.len() * n];
+    let start = std::time::Instant::now();
     for (t, &i) in targets.iter().enumerate() {
         let s = &sources[i];
         for k in 0..n {
@@ -154,6 +158,9 @@ fn the_tree_product_matches_the_direct_sum_on_2000_disks() {
                 .sum();
         }
     }
+    // The direct product at every node, extrapolated from the 40 targets.
+    let direct_time = start.elapsed() * (nb / targets.len()) as u32;
+    eprintln!("direct product (extrapolated): {direct_time:?}");
     let scale = coeffs.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
     let mut out = vec![0.0; nb * n];
     for tol in [1e-2, 1e-4, 1e-6, 1e-8, 1e-10, 1e-13] {
@@ -214,7 +221,7 @@ fn iterations_stay_bounded_as_the_box_grows() {
         );
         // The Krylov space of one cycle suffices (no restart); the issue's
         // bound (25 at 10^5 disks) is not met by the block coarse space
-        // (15, 31, 36 iterations at 60, 600, 2000 disks).
+        // (15, 22, 26 iterations at 60, 600, 2000 disks).
         assert!(info.iterations < gmres.restart, "{nb}: {}", info.iterations);
     }
 }
@@ -251,5 +258,33 @@ fn the_footprint_is_what_is_reserved() {
         eprintln!("{nb} disks, far field {tol:e}: {} bytes a disk", bytes / nb);
         assert!(nb < 2000 || tol < 1e-6 || bytes / nb <= 64 * 1024);
         drop(s);
+    }
+}
+
+/// Drop-out: at `rho/c = 0.01` every far pair of a 600-disk box is dropped
+/// (the operator is local: near leaves only; the smallest far pair has a gap
+/// of `2/3 (R_s + R_t) >= 1.7 nm`, the drop-out gap is `0.29 nm`), at
+/// `rho/c = 0.1` all but a few, at `rho/c = 4` none; and the solve converges.
+#[test]
+fn small_screening_lengths_drop_every_far_box() {
+    let c = box_of(600, 8);
+    let gmres = GmresParams {
+        tol: 1e-6,
+        ..GmresParams::default()
+    };
+    for (rho, most) in [(0.0125, 0), (0.125, 100), (5.0, usize::MAX)] {
+        let mut s = ScreenedLaplace::new_tree(16, 600, gmres, 1e-6).unwrap();
+        let info = s.solve(&c.disks(), &c.b, rho).unwrap();
+        let [far, kept] = s.hierarchy().unwrap().far_pairs();
+        eprintln!(
+            "rho {rho}: {kept} of {far} far pairs kept, {} iterations",
+            info.iterations
+        );
+        assert!(far > 0);
+        match most {
+            0 => assert_eq!(kept, 0, "rho {rho}"),
+            usize::MAX => assert_eq!(kept, far, "rho {rho}"),
+            m => assert!(kept * m < far, "rho {rho}: {kept} of {far}"),
+        }
     }
 }

@@ -374,8 +374,8 @@ pub unsafe extern "C" fn janus_simulation_create(
 /// buffer, a few hundred in all). It depends on `nb`, `options.points`,
 /// `options.gmres_restart`, the effects switched on and the kind of
 /// background flow. With hydrophobic attraction on, it grows as
-/// `8 (points^2 + 10) nb^2` bytes: the screened-Laplace interaction matrix,
-/// its coarse matrix and the force stage's mode counts. With the accuracy
+/// `8 (points^2 + 9) nb^2` bytes: the screened-Laplace interaction matrix
+/// and its coarse matrix. With the accuracy
 /// knob (`options.tolerance > 0`) the points depend on the particles' closest
 /// pair and radii: ask `janus_simulation_workspace_size_for`, which reads
 /// them.
@@ -1319,14 +1319,14 @@ mod sizes {
             assert_eq!((s, bytes), (janus_status::OutOfMemory, 0), "nb = {nb}");
         }
         // 2^20 particles at N = 16 on the direct path: the quadratic terms
-        // are 8 (N nb)^2 (the interaction matrix), 8 (3 nb)^2 (the coarse
-        // matrix) and 8 nb^2 (the force stage's mode counts); the linear ones
-        // about 40 kB per particle. Through the tree (the default, `auto`, at
-        // this size) only the force stage's stays, and the linear ones are
-        // below 128 kB per particle (74 kB: the expansions at GMRES 1e-13).
+        // are 8 (N nb)^2 (the interaction matrix) and 8 (3 nb)^2 (the coarse
+        // matrix); the linear ones about 40 kB per particle. Through the tree
+        // (the default, `auto`, at this size) there is no quadratic term,
+        // and the linear ones are below 128 kB per particle (the expansions
+        // at GMRES 1e-13).
         for (path, factor, linear) in [
-            (janus_interactions::Direct, 16 * 16 + 9 + 1, 1 << 36),
-            (janus_interactions::Auto, 1, 1 << 37),
+            (janus_interactions::Direct, 16 * 16 + 9, 1 << 36),
+            (janus_interactions::Auto, 0, 1 << 37),
         ] {
             let o = janus_options {
                 interactions: path as i64,

@@ -35,11 +35,14 @@
 //! sequential: results do not depend on the thread count. Nothing is
 //! allocated after [`Hierarchy::new`].
 //!
-//! Memory (closed form [`Hierarchy::footprint`]): the tree, and for at most
-//! `2 Nb - 1` boxes `12 (p + 1) + S` values, for `Nb` disks
-//! `(N/2 + 1) + 7 (p + 1) + S` values, with `S` the translation scratch
-//! (`4 p + 4 + N/2 + 2`): at `N = 16`, `p = 7` (tolerance `1e-2`) about
-//! 3.7 KB a disk with the tree's 2 KB; at `p = 45` (`1e-13`) about 14 KB.
+//! Memory (closed form [`Hierarchy::footprint`]): the tree (about 2 KB a
+//! disk), and for at most `2 Nb - 1` boxes `15 p + N + 15` values each
+//! (ladders, multipole, local, translation scratch), for `Nb` disks
+//! `10 p + N/2 + 9` values each: about `40 p + 2.5 N + 39` values a disk, so
+//! at `N = 16` 11.6 KB a disk at `p = 28` (tolerance `1e-6`, the knob's
+//! `1e-2`), 22 KB at `p = 60` (`1e-13`). The near pairs are evaluated at
+//! every product, not stored (stored they would take `8 N^2` bytes per pair,
+//! about 60 KB a disk at 30 near disks).
 
 use alloc::vec::Vec;
 
@@ -84,6 +87,8 @@ pub struct Hierarchy {
     disk_scratch: Vec<f64>,
     /// Kernel evaluations of the near pairs in one product.
     near_evaluations: u64,
+    /// Far pairs of the tree, and those kept (not dropped out).
+    far_pairs: [usize; 2],
 }
 
 impl core::fmt::Debug for Hierarchy {
@@ -143,6 +148,7 @@ impl Hierarchy {
             disk_ln_i: zeros(nb.checked_mul(p + 1))?,
             disk_scratch: zeros(nb.checked_mul(l.disk_scratch))?,
             near_evaluations: 0,
+            far_pairs: [0, 0],
         })
     }
 
@@ -177,6 +183,28 @@ impl Hierarchy {
         &self.tree
     }
 
+    /// The far pairs of the tree of the last [`Hierarchy::prepare`], and how
+    /// many of them are kept (the others are dropped out, [`super::dropout`]).
+    pub fn far_pairs(&self) -> [usize; 2] {
+        self.far_pairs
+    }
+
+    /// The far field on disk `i`'s circle for the coefficients of the last
+    /// [`Hierarchy::apply`]: its local expansion there, `U_m`, `m = 0..=p`
+    /// (complex interleaved, director frame of the disk: the field is
+    /// `sum_{m=-p}^{p} U_m e^{i m psi}` with `U_{-m} = conj U_m`); zero when
+    /// no far box acts on the disk.
+    pub fn incoming(&self, i: usize) -> &[f64] {
+        let l = Lengths::of(self.n, self.p);
+        &self.disk_scratch[i * l.disk_scratch..i * l.disk_scratch + l.expansion]
+    }
+
+    /// The disks whose fields reach disk `i` directly (its near leaves'
+    /// disks that are not dropped out), `i` itself included.
+    pub fn near_disks(&self, i: usize) -> impl Iterator<Item = usize> + '_ {
+        near_sources(&self.tree, self.gap, self.tree.leaf_of(i) as usize)
+    }
+
     /// Builds the tree for `disks` and the ladders of boxes and disks for
     /// screening length `rho` (`sources`, `qz` as in [`super::solve`]).
     pub fn prepare(
@@ -193,11 +221,14 @@ impl Hierarchy {
         let boxes = self.tree.boxes();
         // Activity: a far pair kept makes a source and a local; a local
         // passes down.
+        self.far_pairs = [0, 0];
         for (t, bx) in boxes.iter().enumerate() {
             let mut local = bx.parent != NONE && self.local_active[bx.parent as usize];
             for &s in self.tree.far(t) {
+                self.far_pairs[0] += 1;
                 if !drops(circle(&boxes[s as usize]), circle(bx), self.gap) {
                     self.source_active[s as usize] = true;
+                    self.far_pairs[1] += 1;
                     local = true;
                 }
             }
@@ -413,26 +444,10 @@ impl Hierarchy {
                     }
                     let px = si.x + si.radius * (si.cos_theta * ck - si.sin_theta * sk);
                     let py = si.y + si.radius * (si.sin_theta * ck + si.cos_theta * sk);
-                    for &t in tree.near(leaf) {
-                        let bt = &boxes[t as usize];
-                        if drops(circle(bt), circle(&boxes[leaf]), gap) {
-                            continue;
-                        }
-                        for &j in &tree.order()[bt.first as usize..(bt.first + bt.count) as usize] {
-                            let j = j as usize;
-                            if j != i {
-                                let w = &coeffs[j * n..(j + 1) * n];
-                                v += field::<false>(
-                                    w,
-                                    &sources[j],
-                                    &qz[j * h1..(j + 1) * h1],
-                                    rho,
-                                    px,
-                                    py,
-                                )
-                                .u;
-                            }
-                        }
+                    for j in near_sources(tree, gap, leaf).filter(|&j| j != i) {
+                        let w = &coeffs[j * n..(j + 1) * n];
+                        v += field::<false>(w, &sources[j], &qz[j * h1..(j + 1) * h1], rho, px, py)
+                            .u;
                     }
                     *ok = v;
                 }
@@ -440,6 +455,19 @@ impl Hierarchy {
         );
         self.near_evaluations
     }
+}
+
+/// The disks acting directly on the disks of leaf `leaf`: those of its near
+/// leaves less than `gap` away, in list order (the leaf's own included).
+fn near_sources(tree: &Tree, gap: f64, leaf: usize) -> impl Iterator<Item = usize> + '_ {
+    let boxes = tree.boxes();
+    let bl = &boxes[leaf];
+    tree.near(leaf)
+        .iter()
+        .map(move |&t| &boxes[t as usize])
+        .filter(move |bt| !drops(circle(bt), circle(bl), gap))
+        .flat_map(move |bt| tree.order()[bt.first as usize..(bt.first + bt.count) as usize].iter())
+        .map(|&j| j as usize)
 }
 
 /// The circle of a box: centre and radius.

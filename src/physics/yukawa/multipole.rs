@@ -17,7 +17,7 @@
 //! director `theta`) is the multipole about its centre with `R = c` and
 //! `C_n = W_n e^{-i n theta}` ([`disk_coefficients`]).
 //!
-//! Graf's addition theorem (DLMF 10.44.E? / Watson 11.3; `I_{-m} = I_m`,
+//! Graf's addition theorem (DLMF §10.44(ii); `I_{-m} = I_m`,
 //! `K_{-m} = K_m`), for centres `a` (source) and `b` (target):
 //!
 //! ```text
@@ -55,7 +55,7 @@
 //! `K->K` and `I->I` shifts into a circle that contains the evaluation
 //! points. The tests check the bound against direct evaluation.
 
-use super::ladder::{fill, Kind, Product};
+use super::ladder::{extend, fill, Kind, Product};
 use crate::numerics::geometry::fourier::complex_mode;
 
 /// The expansion order `p` for tolerance `tol` and separation ratio `theta`
@@ -169,7 +169,8 @@ pub fn translate(
     let (g, rest) = scratch.split_at_mut(2 * (p_in + 1));
     let (f_ln, rest) = rest.split_at_mut(p_out + 1);
     let (f_ratio, rest) = rest.split_at_mut(p_in + p_out + 1);
-    fill(shift_kind, d / rho, f_ln, f_ratio);
+    // ln F_0 and the ratios; the other logarithms only if walked.
+    fill(shift_kind, d / rho, &mut f_ln[..1], f_ratio);
     // G_n = C_n e^{i n gamma}
     let mut e = [1.0, 0.0];
     for n in 0..=p_in {
@@ -213,6 +214,7 @@ pub fn translate(
         }
         return;
     }
+    extend(f_ln, f_ratio);
     let b_ratio = source.ratio;
     let mut phase = [1.0, 0.0];
     for k in 0..=p_out {
@@ -451,7 +453,7 @@ mod tests {
     }
 
     /// Every translation against the directly summed field of the disks,
-    /// for screening lengths from `0.3 c` to `1e6 c` and boxes from 4 to
+    /// for screening lengths from `1e-4 c` to `1e6 c` and boxes from 4 to
     /// 10^4 disks across: the error is within the bound of [`order`] (with
     /// the largest coefficient as the scale) for each tolerance, wherever
     /// the pair is not dropped out.
@@ -459,7 +461,7 @@ mod tests {
     fn translations_reproduce_the_direct_field_within_the_bound() {
         let (c, n) = (1.25, 16);
         let theta = 0.5;
-        for rho_over_c in [0.3, 1.0, 4.0, 100.0, 1e6] {
+        for rho_over_c in [1e-4, 0.3, 1.0, 4.0, 100.0, 1e6] {
             for across in [4.0, 40.0, 1e4] {
                 let rho = rho_over_c * c;
                 let side = across * 2.0 * c;

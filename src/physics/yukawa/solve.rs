@@ -34,6 +34,15 @@
 //! basis function `m` of disk `j` at node `k` of disk `i`. A GMRES iteration is
 //! then a Fourier analysis of each disk's trace and one matrix-vector product.
 //! Memory: `8 (N Nb)^2` bytes (7.4 MB for 60 disks at `N = 16`).
+//!
+//! The tree path ([`ScreenedLaplace::new_tree`]) forms neither `E` nor the
+//! dense coarse matrix: the product `E c` goes through the tree
+//! ([`super::hierarchy`]: near leaves exact, far boxes by multipole and
+//! local expansions to a tolerance, boxes beyond the drop-out gap skipped),
+//! and the coarse space is solved exactly only within blocks of nearby disks
+//! ([`super::coarse`]). Memory `O(Nb)`: about 36 KB a disk at `N = 16` with
+//! the far field at `1e-6` (the knob's `1e-2`), 46 KB at `1e-13`
+//! ([`ScreenedLaplace::footprint_tree`]). The direct path is unchanged.
 
 use alloc::vec::Vec;
 
@@ -254,7 +263,7 @@ impl ScreenedLaplace {
         let product = match (&mut self.hierarchy, &mut self.blocks) {
             (Some(h), Some(blocks)) => {
                 h.prepare(disks, &self.sources, rho)?;
-                blocks.assemble(h.tree(), &self.fourier, &self.sources, &self.qz, rho)?;
+                blocks.assemble(h, &self.fourier, &self.sources, &self.qz, rho)?;
                 Product::Tree {
                     hierarchy: h,
                     blocks,
@@ -297,6 +306,20 @@ impl ScreenedLaplace {
             for (k, v) in w.iter_mut().enumerate() {
                 *v = op.lifted(*v, i, k);
             }
+        }
+        if let Some(h) = &mut self.hierarchy {
+            // The far field of the solution at each disk, for the forces
+            // (Hierarchy::incoming); the node values land in GMRES scratch.
+            let dim = self.coeffs.len();
+            let (fourier, sources, qz) = (&self.fourier, &self.sources, &self.qz);
+            self.evaluations += h.apply(
+                fourier,
+                sources,
+                qz,
+                rho,
+                &self.coeffs,
+                &mut self.work[..dim],
+            );
         }
         self.solved = result.is_ok();
         result
@@ -517,9 +540,7 @@ impl Interactions<'_> {
         });
         let (coarse, pivots) = match &mut self.product {
             Product::Dense { coarse, pivots, .. } => (*coarse, *pivots),
-            Product::Tree {
-                hierarchy, blocks, ..
-            } => return blocks.correct(hierarchy.tree(), n, self.coeffs, self.delta),
+            Product::Tree { blocks, .. } => return blocks.correct(n, self.coeffs, self.delta),
         };
         for (j, d) in self.delta.chunks_mut(COARSE).enumerate() {
             d.copy_from_slice(&self.coeffs[j * n..j * n + COARSE]);
