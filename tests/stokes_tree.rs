@@ -264,7 +264,9 @@ fn iterations_do_not_grow_with_the_box() {
         .map(|nb| {
             let scene = random(nb, 3);
             let mut ws = MobilityWorkspace::new_tree(16, nb, gmres, 1e-6).unwrap();
-            solve_in(&mut ws, &scene, Some(&taylor_green)).info.iterations
+            solve_in(&mut ws, &scene, Some(&taylor_green))
+                .info
+                .iterations
         })
         .collect();
     println!("iterations at 60, 600, 2000 disks: {counts:?}");
