@@ -273,3 +273,47 @@ fn iterations_do_not_grow_with_the_box() {
     let (lo, hi) = (counts.iter().min().unwrap(), counts.iter().max().unwrap());
     assert!(hi - lo <= 2 && *hi <= 20, "{counts:?}");
 }
+
+/// Copies of the relaxed 60-particle cluster on a square lattice
+/// (`tiles x tiles`, 8 nm apart at the closest).
+fn tiled(tiles: usize) -> Scene {
+    let one = from_checkpoint("benches/data/relaxed_60.toml");
+    let span = |v: &[f64]| {
+        v.iter().fold(f64::MIN, |m, a| m.max(*a)) - v.iter().fold(f64::MAX, |m, a| m.min(*a))
+    };
+    let pitch = span(&one.x).max(span(&one.y)) + 2.0 * C + 8.0;
+    let (mut x, mut y, mut theta, mut radius) = (vec![], vec![], vec![], vec![]);
+    for a in 0..tiles {
+        for b in 0..tiles {
+            x.extend(one.x.iter().map(|v| v + a as f64 * pitch));
+            y.extend(one.y.iter().map(|v| v + b as f64 * pitch));
+            theta.extend(&one.theta);
+            radius.extend(&one.radius);
+        }
+    }
+    loaded(x, y, theta, radius)
+}
+
+/// GMRES iterations of the tree solve on tiled relaxed clusters do not grow
+/// with the number of tiles (measured at 1, 4, 16, 36 tiles: 21 at 1e-6,
+/// 52 at 1e-13 every time): the count is the cluster's, not `Nb`'s.
+#[test]
+fn iterations_on_tiled_clusters_do_not_grow() {
+    let gmres = GmresParams {
+        tol: 1e-6,
+        ..GmresParams::default()
+    };
+    let counts: Vec<usize> = [1, 2, 4]
+        .into_iter()
+        .map(|tiles| {
+            let scene = tiled(tiles);
+            let mut ws = MobilityWorkspace::new_tree(16, scene.len(), gmres, 1e-6).unwrap();
+            solve_in(&mut ws, &scene, Some(&taylor_green))
+                .info
+                .iterations
+        })
+        .collect();
+    println!("iterations at 60, 240, 960 disks: {counts:?}");
+    let (lo, hi) = (counts.iter().min().unwrap(), counts.iter().max().unwrap());
+    assert!(hi - lo <= 2 && *hi <= 25, "{counts:?}");
+}
