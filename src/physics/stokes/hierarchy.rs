@@ -23,8 +23,14 @@
 //! stages over boxes and disks run on [`crate::parallel`], the two tree walks
 //! (M2M up, L2L down) serially, `O(boxes p^2)`.
 //!
-//! Memory: the tree's, plus per disk its multipole (`N + 4` complex values),
-//! plus per box two expansions and a scale, `(4 (p + 1) + 1) 8` bytes.
+//! Memory ([`Hierarchy::footprint`], all reserved by [`Hierarchy::new`]):
+//! the tree's (about 2 000 bytes a disk), per disk its own multipole
+//! (`N + 4` complex values, 320 bytes at `N = 16`), and per box (room for
+//! `2 Nb - 1`) a multipole, a local expansion and a scale,
+//! `(8 (p + 1) + 1) 8` bytes: in all about `2 000 + 16 (N + 4) + 16 (8 p + 9)`
+//! bytes a disk, 4.3 KB at `N = 16` and tolerance 1e-2 (`p = 14`), 9.1 KB
+//! at 1e-13 (`p = 52`), beside the GMRES basis of the workspace
+//! (`8 (restart + 1) 2 N` bytes a disk, 10.5 KB at `N = 16`).
 
 use alloc::vec::Vec;
 

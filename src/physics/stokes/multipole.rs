@@ -632,6 +632,63 @@ mod tests {
     }
 
     #[test]
+    fn scales_from_a_cluster_to_ten_thousand_disks_across() {
+        // a small cluster M2M'd up through boxes doubling to 3e4 nm (some
+        // 10^4 disks across) near coordinates 1e6, across to a box of that
+        // size (M2L), and down to a small box (L2L): every power stays at
+        // most 1 and the field is the direct one to the order's accuracy
+        let n = 16;
+        let q = disk_order(n);
+        let p = order_for(1e-13).unwrap();
+        let b = Binomials::new(p).unwrap();
+        let base = Complex::new(-1.0e6, 9.0e5);
+        let disks = cluster(base, 10.0, 6, n);
+        let mut at = Centre {
+            at: base,
+            scale: 10.0,
+        };
+        let mut m = vec![Complex::ZERO; expansion_len(p)];
+        for s in &disks {
+            let (own, c) = s.own(q);
+            multipole_to_multipole(&b, &own, c, &mut m, at);
+        }
+        while at.scale < 3.0e4 {
+            let up = Centre {
+                at: at.at + Complex::new(0.5, -0.5).scale(at.scale),
+                scale: 2.0 * at.scale,
+            };
+            let mut next = vec![Complex::ZERO; expansion_len(p)];
+            multipole_to_multipole(&b, &m, at, &mut next, up);
+            (m, at) = (next, up);
+        }
+        let mut to = Centre {
+            at: at.at + Complex::expi(2.0).scale(4.0 * at.scale / THETA),
+            scale: at.scale,
+        };
+        let mut local = vec![Complex::ZERO; expansion_len(p)];
+        multipole_to_local(&b, &m, at, &mut local, to);
+        while to.scale > 10.0 {
+            let down = Centre {
+                at: to.at + Complex::new(-0.3, 0.4).scale(to.scale),
+                scale: 0.5 * to.scale,
+            };
+            let mut next = vec![Complex::ZERO; expansion_len(p)];
+            local_to_local(&b, &local, to, &mut next, down);
+            (local, to) = (next, down);
+        }
+        for k in 0..8 {
+            let x = to.at + Complex::expi(0.8 * k as f64).scale(to.scale);
+            let want: Complex = disks.iter().fold(Complex::ZERO, |u, s| u + s.direct(x));
+            let got = local_velocity(&local, to, x);
+            assert!(got.re.is_finite() && got.im.is_finite());
+            assert!(
+                (got - want).abs() <= 1e-12 * want.abs(),
+                "{got:?} vs {want:?}"
+            );
+        }
+    }
+
+    #[test]
     fn order_follows_the_tolerance() {
         assert_eq!(order_for(1e-16), Ok(63));
         for tol in [1e-2, 1e-6, 1e-10, 1e-13] {
