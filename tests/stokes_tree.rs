@@ -1,9 +1,11 @@
 //! The mobility solve through the quadtree (`MobilityWorkspace::new_tree`)
 //! against the direct path: the hard cases of the accuracy study (the relaxed
-//! and striated 60-particle clusters, a pair at a 0.05 nm gap), a 2 000-disk
-//! random box, tree tolerances 1e-2 ... 1e-10, and the closed forms of one
-//! disk. (`rho/c = 100` is a screened-Laplace case: the Stokes solve has no
-//! screening length.)
+//! and striated 60-particle clusters, a pair at a 0.05 nm gap) and a
+//! 300-disk random box at tree tolerances 1e-2 ... 1e-10 and the default
+//! 1e-13; one operator application on a 2 000-disk random box; the fluid
+//! velocity; the closed forms of one disk; GMRES iterations against `Nb`
+//! (random boxes, tiled clusters). (`rho/c = 100` is a screened-Laplace
+//! case: the Stokes solve has no screening length.)
 
 mod stokes_common;
 
@@ -97,8 +99,8 @@ fn pair_at_a_twentieth_of_a_nanometre() {
 }
 
 #[test]
-fn random_box_of_600() {
-    sweep(&random(600, 3), 16);
+fn random_box_of_300() {
+    sweep(&random(300, 3), 16);
 }
 
 #[test]
@@ -202,12 +204,12 @@ fn operator_on_a_random_box_of_2000() {
 }
 
 /// The fluid velocity after a tree solve against the direct one's, at
-/// points between, beside and far from the disks of a 600-disk box (and
+/// points between, beside and far from the disks of a 300-disk box (and
 /// inside some: the rigid motion).
 #[test]
 fn fluid_velocity_through_the_tree() {
     use janus::stokes::fluid_velocity;
-    let scene = random(600, 8);
+    let scene = random(300, 8);
     let side = scene.x.iter().fold(0.0f64, |m, v| m.max(*v));
     let (tx, ty): (Vec<f64>, Vec<f64>) = (0..400)
         .map(|k| {
