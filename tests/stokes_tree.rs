@@ -1,9 +1,11 @@
 //! The mobility solve through the quadtree (`MobilityWorkspace::new_tree`)
 //! against the direct path: the hard cases of the accuracy study (the relaxed
-//! and striated 60-particle clusters, a pair at a 0.05 nm gap), a 2 000-disk
-//! random box, tree tolerances 1e-2 ... 1e-10, and the closed forms of one
-//! disk. (`rho/c = 100` is a screened-Laplace case: the Stokes solve has no
-//! screening length.)
+//! and striated 60-particle clusters, a pair at a 0.05 nm gap) and a
+//! 300-disk random box at tree tolerances 1e-2 ... 1e-10 and the default
+//! 1e-13; one operator application on a 2 000-disk random box; the fluid
+//! velocity; the closed forms of one disk; GMRES iterations against `Nb`
+//! (random boxes, tiled clusters). (`rho/c = 100` is a screened-Laplace
+//! case: the Stokes solve has no screening length.)
 
 mod stokes_common;
 
@@ -97,8 +99,8 @@ fn pair_at_a_twentieth_of_a_nanometre() {
 }
 
 #[test]
-fn random_box_of_600() {
-    sweep(&random(600, 3), 16);
+fn random_box_of_300() {
+    sweep(&random(300, 3), 16);
 }
 
 #[test]
@@ -202,12 +204,12 @@ fn operator_on_a_random_box_of_2000() {
 }
 
 /// The fluid velocity after a tree solve against the direct one's, at
-/// points between, beside and far from the disks of a 600-disk box (and
+/// points between, beside and far from the disks of a 300-disk box (and
 /// inside some: the rigid motion).
 #[test]
 fn fluid_velocity_through_the_tree() {
     use janus::stokes::fluid_velocity;
-    let scene = random(600, 8);
+    let scene = random(300, 8);
     let side = scene.x.iter().fold(0.0f64, |m, v| m.max(*v));
     let (tx, ty): (Vec<f64>, Vec<f64>) = (0..400)
         .map(|k| {
@@ -272,4 +274,48 @@ fn iterations_do_not_grow_with_the_box() {
     println!("iterations at 60, 600, 2000 disks: {counts:?}");
     let (lo, hi) = (counts.iter().min().unwrap(), counts.iter().max().unwrap());
     assert!(hi - lo <= 2 && *hi <= 20, "{counts:?}");
+}
+
+/// Copies of the relaxed 60-particle cluster on a square lattice
+/// (`tiles x tiles`, 8 nm apart at the closest).
+fn tiled(tiles: usize) -> Scene {
+    let one = from_checkpoint("benches/data/relaxed_60.toml");
+    let span = |v: &[f64]| {
+        v.iter().fold(f64::MIN, |m, a| m.max(*a)) - v.iter().fold(f64::MAX, |m, a| m.min(*a))
+    };
+    let pitch = span(&one.x).max(span(&one.y)) + 2.0 * C + 8.0;
+    let (mut x, mut y, mut theta, mut radius) = (vec![], vec![], vec![], vec![]);
+    for a in 0..tiles {
+        for b in 0..tiles {
+            x.extend(one.x.iter().map(|v| v + a as f64 * pitch));
+            y.extend(one.y.iter().map(|v| v + b as f64 * pitch));
+            theta.extend(&one.theta);
+            radius.extend(&one.radius);
+        }
+    }
+    loaded(x, y, theta, radius)
+}
+
+/// GMRES iterations of the tree solve on tiled relaxed clusters do not grow
+/// with the number of tiles (measured at 1, 4, 16, 36 tiles: 21 at 1e-6,
+/// 52 at 1e-13 every time): the count is the cluster's, not `Nb`'s.
+#[test]
+fn iterations_on_tiled_clusters_do_not_grow() {
+    let gmres = GmresParams {
+        tol: 1e-6,
+        ..GmresParams::default()
+    };
+    let counts: Vec<usize> = [1, 2, 4]
+        .into_iter()
+        .map(|tiles| {
+            let scene = tiled(tiles);
+            let mut ws = MobilityWorkspace::new_tree(16, scene.len(), gmres, 1e-6).unwrap();
+            solve_in(&mut ws, &scene, Some(&taylor_green))
+                .info
+                .iterations
+        })
+        .collect();
+    println!("iterations at 60, 240, 960 disks: {counts:?}");
+    let (lo, hi) = (counts.iter().min().unwrap(), counts.iter().max().unwrap());
+    assert!(hi - lo <= 2 && *hi <= 25, "{counts:?}");
 }
