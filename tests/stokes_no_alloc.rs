@@ -5,7 +5,7 @@ mod stokes_common;
 
 mod counting;
 
-use counting::allocations_in;
+use counting::{allocations_in, bytes_in};
 use janus::solve::GmresParams;
 use janus::stokes::{solve_mobility, MobilityInput, MobilityWorkspace};
 use stokes_common::*;
@@ -33,4 +33,64 @@ fn solve_allocates_nothing() {
         }
     });
     assert_eq!(allocations, 0, "allocations during solve_mobility");
+}
+
+#[test]
+fn tree_solve_allocates_nothing() {
+    // 120 disks: many leaves, far boxes on every level
+    let c = janus::config::random_box::random_box(120, 45.0, 45.0, C, 0.5, 7).unwrap();
+    let nb = c.x.len();
+    let scene = Scene {
+        fx: (0..nb).map(|i| (i as f64).sin()).collect(),
+        fy: (0..nb).map(|i| (2.0 * i as f64).cos()).collect(),
+        torque: (0..nb).map(|i| (0.5 * i as f64).sin()).collect(),
+        x: c.x,
+        y: c.y,
+        theta: c.theta,
+        radius: c.radius,
+    };
+    let n = 16;
+    let (bx, by) = sample_at_nodes(&scene, n, Some(&taylor_green));
+    let mut ws = MobilityWorkspace::new_tree(n, nb, GmresParams::default(), 1e-13).unwrap();
+    let input = MobilityInput {
+        disks: scene.disks(),
+        mu: 1.0,
+        fx: &scene.fx,
+        fy: &scene.fy,
+        torque: &scene.torque,
+        background: Some((&bx, &by)),
+    };
+    let (mut vx, mut vy, mut om) = (vec![0.0; nb], vec![0.0; nb], vec![0.0; nb]);
+    let (allocations, ()) = allocations_in(|| {
+        for _ in 0..2 {
+            let info = solve_mobility(&mut ws, &input, &mut vx, &mut vy, &mut om).unwrap();
+            assert!(info.iterations > 0);
+        }
+    });
+    assert_eq!(allocations, 0, "allocations during a tree solve_mobility");
+}
+
+#[test]
+fn tree_footprint_is_what_new_tree_reserves() {
+    let g = GmresParams::default();
+    for (n, nb, tol) in [
+        (8, 1, 1e-2),
+        (16, 60, 1e-6),
+        (16, 2000, 1e-13),
+        (32, 500, 1e-10),
+    ] {
+        let (bytes, ws) = bytes_in(|| MobilityWorkspace::new_tree(n, nb, g, tol).unwrap());
+        let want = MobilityWorkspace::footprint_tree(n, nb, g.restart, tol).unwrap();
+        assert_eq!(bytes, want.bytes, "n {n}, nb {nb}, tol {tol:e}");
+        assert!(ws.tree_order().is_some());
+    }
+    // linear in Nb: at N = 16 and tolerance 1e-2, about 16 KB a disk
+    let per_disk = |nb: usize| {
+        MobilityWorkspace::footprint_tree(16, nb, g.restart, 1e-2)
+            .unwrap()
+            .bytes
+            / nb
+    };
+    assert!(per_disk(100_000) <= per_disk(1_000) && per_disk(100_000) < 17_000);
+    assert_eq!(MobilityWorkspace::footprint_tree(16, 10, 40, 1e-17), None);
 }

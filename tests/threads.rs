@@ -3,6 +3,9 @@
 //! operations, so one and two threads agree bit for bit.
 #![cfg(feature = "rayon")]
 
+mod common;
+
+use common::state_bits;
 use janus::config::random_box::random_box;
 use janus::flow::Flow;
 use janus::simulation::{Options, Simulation};
@@ -105,16 +108,117 @@ fn thermal_steps(threads: usize) -> Vec<u64> {
         for _ in 0..4 {
             sim.step(0.05).unwrap();
         }
-        let s = sim.state();
-        s.x.iter()
-            .chain(&s.y)
-            .chain(&s.theta)
-            .map(|v| v.to_bits())
-            .collect()
+        state_bits(&sim)
     })
 }
 
 #[test]
 fn thermal_steps_agree_bit_for_bit_on_one_and_two_threads() {
     assert_eq!(thermal_steps(1), thermal_steps(2));
+}
+
+/// The screened-Laplace solve through the tree (`ScreenedLaplace::new_tree`)
+/// and its forces on `threads` threads, as bits: 300 disks, so that the
+/// tree has far pairs, several coarse blocks and boxes to spread.
+fn tree_solve(threads: usize) -> Vec<u64> {
+    use janus::solve::GmresParams;
+    use janus::yukawa::{hydrophobic_forces, ForceWorkspace, ScreenedLaplace, VALUES_PER_DISK};
+    on_threads(threads, || {
+        let c = random_box(300, 70.0, 70.0, 1.25, 0.1, 4).unwrap();
+        let disks = janus::geometry::Disks {
+            x: &c.x,
+            y: &c.y,
+            theta: &c.theta,
+            radius: &c.radius,
+        };
+        let gmres = GmresParams {
+            tol: 1e-8,
+            ..GmresParams::default()
+        };
+        let mut s = ScreenedLaplace::new_tree(16, 300, gmres, 1e-8).unwrap();
+        s.solve(&disks, &vec![1.0; 300], 5.0).unwrap();
+        let mut out = vec![0.0; VALUES_PER_DISK * 300];
+        let mut work = ForceWorkspace::new(16, 300, 1e-15).unwrap();
+        hydrophobic_forces(&s, 4.1, &mut work, &mut out).unwrap();
+        (0..300)
+            .flat_map(|j| s.coefficients(j).to_vec())
+            .chain(out)
+            .map(|v| v.to_bits())
+            .collect()
+    })
+}
+
+#[test]
+fn tree_solves_agree_bit_for_bit_on_one_and_two_threads() {
+    assert_eq!(tree_solve(1), tree_solve(2));
+}
+
+/// A mobility solve through the quadtree on `threads` threads: velocities
+/// and the solved densities, as bits.
+fn tree_mobility(threads: usize) -> Vec<u64> {
+    use janus::solve::GmresParams;
+    use janus::stokes::{solve_mobility, MobilityInput, MobilityWorkspace};
+    on_threads(threads, || {
+        let c = random_box(150, 50.0, 50.0, 1.25, 0.5, 4).unwrap();
+        let nb = c.x.len();
+        let wave = |a: f64| (0..nb).map(|i| (a * i as f64).sin()).collect::<Vec<_>>();
+        let (fx, fy, torque) = (wave(1.1), wave(0.6), wave(2.3));
+        let input = MobilityInput {
+            disks: janus::geometry::Disks {
+                x: &c.x,
+                y: &c.y,
+                theta: &c.theta,
+                radius: &c.radius,
+            },
+            mu: 1.0,
+            fx: &fx,
+            fy: &fy,
+            torque: &torque,
+            background: None,
+        };
+        let mut ws = MobilityWorkspace::new_tree(16, nb, GmresParams::default(), 1e-8).unwrap();
+        let (mut vx, mut vy, mut om) = (vec![0.0; nb], vec![0.0; nb], vec![0.0; nb]);
+        solve_mobility(&mut ws, &input, &mut vx, &mut vy, &mut om).unwrap();
+        let (mut yx, mut yy) = (vec![0.0; 16], vec![0.0; 16]);
+        let mut bits: Vec<u64> = vx
+            .iter()
+            .chain(&vy)
+            .chain(&om)
+            .map(|v| v.to_bits())
+            .collect();
+        for i in 0..nb {
+            ws.density(i, &mut yx, &mut yy).unwrap();
+            bits.extend(yx.iter().chain(&yy).map(|v| v.to_bits()));
+        }
+        bits
+    })
+}
+
+#[test]
+fn tree_mobility_agrees_bit_for_bit_on_one_and_two_threads() {
+    assert_eq!(tree_mobility(1), tree_mobility(2));
+}
+
+/// Steps of a simulation through the tree (`Interactions::Tree`) on
+/// `threads` threads, as bits of the state.
+fn tree_steps(threads: usize) -> Vec<u64> {
+    on_threads(threads, || {
+        let c = random_box(80, 36.0, 36.0, 1.25, 0.3, 6).unwrap();
+        let b = vec![1.0; 80];
+        let options = Options {
+            interactions: janus::simulation::interactions::Interactions::Tree,
+            ..Options::default()
+        };
+        let flow = Flow::Shear { rate: 0.05 };
+        let mut sim = Simulation::new(Params::default(), options, flow, c.particles(&b)).unwrap();
+        for _ in 0..2 {
+            sim.step(0.2).unwrap();
+        }
+        state_bits(&sim)
+    })
+}
+
+#[test]
+fn tree_steps_agree_bit_for_bit_on_one_and_two_threads() {
+    assert_eq!(tree_steps(1), tree_steps(2));
 }

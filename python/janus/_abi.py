@@ -42,6 +42,11 @@ from typing import Any, ClassVar, Dict, Tuple
 # rebuilding is all such a program needs.
 JANUS_ABI_VERSION = 2
 
+# The particle count from which `JANUS_INTERACTIONS_AUTO` takes the tree
+# (provisional: not yet measured against the direct path).
+# (Equal to the kernel's `TREE_CROSSOVER`, a test checks.)
+JANUS_TREE_CROSSOVER = 400
+
 # The most threads a handle's pool may have (`janus_options.threads`).
 # More threads than cores never helps (results are the same for every
 # count); the cap bounds the time and memory a pool's creation takes.
@@ -115,6 +120,21 @@ janus_layer = C.c_int64
 JANUS_LAYER_SINGLE = 0
 # The double layer `D`.
 JANUS_LAYER_DOUBLE = 1
+
+# How both solves sum the particles' interactions, for
+# `janus_options.interactions`.
+janus_interactions = C.c_int64
+# The tree from `JANUS_TREE_CROSSOVER` particles on, every pair directly
+# below (the default).
+JANUS_INTERACTIONS_AUTO = 0
+# Every pair directly: the dense interaction matrix (`8 (N nb)^2`
+# bytes) and every disk's Stokes field at every other disk's nodes; the
+# reference, `O(nb^2)` in time and memory.
+JANUS_INTERACTIONS_DIRECT = 1
+# Through an adaptive quadtree: nearby disks exactly, far boxes through
+# multipole and local expansions to `gmres_tol`; `O(nb)` in time and
+# memory.
+JANUS_INTERACTIONS_TREE = 2
 
 
 class janus_simulation(C.Structure):
@@ -403,9 +423,15 @@ class janus_options(C.Structure):
         # [0, 2^63 - 1] (negative is INVALID_PARAMETER): step `n`'s random
         # numbers are a function of `(thermal_seed, n)` alone, so results do
         # not depend on `threads`, and a state saved and set back (its step
-        # count) continues bit for bit. Appended last (a caller's shorter
-        # struct gets the default). Default 16.
+        # count) continues bit for bit. Appended (a caller's shorter struct
+        # gets the default). Default 16.
         ("thermal_seed", C.c_int64),
+        # A `janus_interactions` value: how both solves sum the particles'
+        # interactions (any other value is INVALID_PARAMETER). Appended last (a
+        # caller's shorter struct gets the default). Default
+        # `JANUS_INTERACTIONS_AUTO`. (An `int64_t` like every other field:
+        # a narrower one would leave padding bytes in the struct.)
+        ("interactions", C.c_int64),
     ]
 
 
@@ -473,8 +499,14 @@ NON_POSITIVE). Default 0."""
 [0, 2^63 - 1] (negative is INVALID_PARAMETER): step `n`'s random
 numbers are a function of `(thermal_seed, n)` alone, so results do
 not depend on `threads`, and a state saved and set back (its step
-count) continues bit for bit. Appended last (a caller's shorter
-struct gets the default). Default 16."""
+count) continues bit for bit. Appended (a caller's shorter struct
+gets the default). Default 16."""
+    interactions: int
+    """A `janus_interactions` value: how both solves sum the particles'
+interactions (any other value is INVALID_PARAMETER). Appended last (a
+caller's shorter struct gets the default). Default
+`JANUS_INTERACTIONS_AUTO`. (An `int64_t` like every other field:
+a narrower one would leave padding bytes in the struct.)"""
 
     @classmethod
     def from_c(cls, s: janus_options) -> "Options":
@@ -1017,8 +1049,8 @@ PROTOTYPES: Dict[str, Tuple[Any, Tuple[Any, ...]]] = {
     # buffer, a few hundred in all). It depends on `nb`, `options.points`,
     # `options.gmres_restart`, the effects switched on and the kind of
     # background flow. With hydrophobic attraction on, it grows as
-    # `8 (points^2 + 10) nb^2` bytes: the screened-Laplace interaction matrix,
-    # its coarse matrix and the force stage's mode counts. With the accuracy
+    # `8 (points^2 + 9) nb^2` bytes: the screened-Laplace interaction matrix
+    # and its coarse matrix. With the accuracy
     # knob (`options.tolerance > 0`) the points depend on the particles' closest
     # pair and radii: ask `janus_simulation_workspace_size_for`, which reads
     # them.

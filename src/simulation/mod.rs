@@ -7,6 +7,7 @@ pub mod accuracy;
 pub mod config;
 pub mod diagnostics;
 mod dynamics;
+pub mod interactions;
 pub mod observe;
 pub mod parts;
 pub mod refine;
@@ -18,6 +19,7 @@ use alloc::vec::Vec;
 
 use crate::buffer::{copied, zeros, Footprint};
 use crate::check::{finite_of_length, length, positive, within};
+use crate::numerics::geometry::cells::Cells;
 use crate::numerics::geometry::fourier::check_points;
 use crate::numerics::geometry::{Disks, Fourier};
 use crate::numerics::solve::GmresParams;
@@ -26,7 +28,8 @@ use crate::physics::external::External;
 use crate::physics::flow::Flow;
 use crate::physics::stokes::MobilityWorkspace;
 use crate::physics::yukawa::{ForceWorkspace, ScreenedLaplace, VALUES_PER_DISK};
-use crate::simulation::accuracy::{resolve, Accuracy};
+use crate::simulation::accuracy::{resolve_in, Accuracy};
+use crate::simulation::interactions::Interactions;
 use crate::{Error, Params};
 
 /// Which physics a step simulates. An effect that is off costs nothing: its
@@ -81,6 +84,11 @@ pub struct Options {
     /// `(thermal_seed, n)` alone. Used only when `Params::kbt > 0`; default
     /// [`DEFAULT_THERMAL_SEED`].
     pub thermal_seed: u64,
+    /// How both solves sum the particles' interactions: directly, through
+    /// the quadtree (far field to `gmres.tol`), or by size (default
+    /// [`Interactions::Auto`]: the tree from
+    /// [`interactions::TREE_CROSSOVER`] particles on).
+    pub interactions: Interactions,
 }
 
 /// The default [`Options::thermal_seed`].
@@ -90,12 +98,21 @@ impl Options {
     /// These options with the accuracy knob's choice for `disks`
     /// ([`crate::simulation::accuracy::resolve`]: `points`, `gmres.tol` and `series_tol`
     /// replaced); unchanged without the knob. Checks the disks first (with
-    /// the knob: O(Nb^2), every pair).
+    /// the knob; `O(Nb)`, through a cell list).
     pub fn resolved(&self, disks: &Disks) -> Result<Options, Error> {
+        match self.accuracy {
+            Some(_) => self.resolved_in(disks, &mut Cells::new(disks.len())?),
+            None => Ok(*self),
+        }
+    }
+
+    /// [`Options::resolved`] with the pair scans through `cells` (room for
+    /// the disks): nothing allocated.
+    pub fn resolved_in(&self, disks: &Disks, cells: &mut Cells) -> Result<Options, Error> {
         let Some(accuracy) = &self.accuracy else {
             return Ok(*self);
         };
-        let chosen = resolve(accuracy, disks)?;
+        let chosen = resolve_in(accuracy, disks, cells)?;
         let mut options = *self;
         options.points = chosen.points;
         options.gmres.tol = chosen.gmres_tol;
@@ -113,6 +130,7 @@ impl Default for Options {
             series_tol: DEFAULT_SERIES_TOL,
             accuracy: None,
             thermal_seed: DEFAULT_THERMAL_SEED,
+            interactions: Interactions::Auto,
         }
     }
 }
@@ -331,6 +349,8 @@ pub struct Simulation {
     /// The Euler–Maruyama step's buffers, when `params.kbt > 0`.
     pub(crate) thermal: Option<ThermalStep>,
     pub(crate) scratch: Scratch,
+    /// The cell list of the pair checks and the repulsion (`O(Nb)` each).
+    pub(crate) cells: Cells,
 }
 
 impl Simulation {
@@ -364,9 +384,12 @@ impl Simulation {
         particles: Particles,
     ) -> Result<Self, Error> {
         let disks = particles.disks();
+        // The pair checks' cell list, first: the knob's scan uses it too
+        // (no particles are refused below, after the setup's checks).
+        let mut cells = Cells::new(disks.len().max(1))?;
         let options = match options.accuracy {
             // The knob needs valid disks to choose from.
-            Some(_) => options.resolved(&disks)?,
+            Some(_) => options.resolved_in(&disks, &mut cells)?,
             None => options,
         };
         check_setup(&params, &options, flow)?;
@@ -378,15 +401,22 @@ impl Simulation {
         let effects = options.effects;
         // Every buffer before the pairwise checks, the largest first: a
         // problem too large for memory fails at once, before O(Nb^2) work.
+        let (tree, tol) = (options.interactions.uses_tree(nb), options.gmres.tol);
         let (yukawa, forces) = match effects.hydrophobic {
             true => (
-                Some(ScreenedLaplace::new(n, nb, options.gmres)?),
+                Some(match tree {
+                    true => ScreenedLaplace::new_tree(n, nb, options.gmres, tol)?,
+                    false => ScreenedLaplace::new(n, nb, options.gmres)?,
+                }),
                 Some(ForceWorkspace::new(n, nb, options.series_tol)?),
             ),
             false => (None, None),
         };
         let mobility = match effects.hydrodynamics {
-            true => Some(MobilityWorkspace::new(n, nb, options.gmres)?),
+            true => Some(match tree {
+                true => MobilityWorkspace::new_tree(n, nb, options.gmres, tol)?,
+                false => MobilityWorkspace::new(n, nb, options.gmres)?,
+            }),
             false => None,
         };
         let thermal = match params.kbt > 0.0 {
@@ -394,7 +424,7 @@ impl Simulation {
             false => None,
         };
         let flow_len = flow_len(flow, n, nb);
-        let sim = Simulation {
+        let mut sim = Simulation {
             params,
             options,
             flow: Flow::None,
@@ -421,8 +451,9 @@ impl Simulation {
                 density: zeros(Some(crate::physics::yukawa::density::density_scratch(n)))?,
                 next: StateBuffers::new(&particles)?,
             },
+            cells,
         };
-        disks.validate()?;
+        disks.validate_in(&mut sim.cells)?;
         finite_of_length("b", particles.b, nb)?;
         params.validate_for(particles.b, particles.radius)?;
         if !effects.hydrodynamics {
@@ -457,19 +488,26 @@ impl Simulation {
             return Err(Error::NoParticles);
         }
         let (n, effects, restart) = (options.points, options.effects, options.gmres.restart);
+        let (tree, tol) = (options.interactions.uses_tree(nb), options.gmres.tol);
         let of_nb = || Footprint::of::<f64>(nb);
         let state = || Footprint::total([of_nb(), of_nb(), of_nb(), of_nb(), of_nb(), of_nb()]);
         let flow_buffer = || Footprint::of::<f64>(flow_len(flow, n, nb)?);
         let total = Footprint::total([
             match effects.hydrophobic {
                 true => Footprint::total([
-                    ScreenedLaplace::footprint(n, nb, restart),
+                    match tree {
+                        true => ScreenedLaplace::footprint_tree(n, nb, restart, tol),
+                        false => ScreenedLaplace::footprint(n, nb, restart),
+                    },
                     ForceWorkspace::footprint(n, nb),
                 ]),
                 false => Some(Footprint::default()),
             },
             match effects.hydrodynamics {
-                true => MobilityWorkspace::footprint(n, nb, restart),
+                true => match tree {
+                    true => MobilityWorkspace::footprint_tree(n, nb, restart, tol),
+                    false => MobilityWorkspace::footprint(n, nb, restart),
+                },
                 false => Some(Footprint::default()),
             },
             match params.kbt > 0.0 {
@@ -490,6 +528,7 @@ impl Simulation {
             Footprint::total([of_nb(), of_nb(), flow_buffer(), flow_buffer()]),
             Footprint::of::<f64>(crate::physics::yukawa::density::density_scratch(n)),
             state(),
+            Cells::footprint(nb),
         ]);
         total.ok_or(Error::OutOfMemory { bytes: None })
     }

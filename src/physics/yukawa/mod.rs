@@ -5,8 +5,13 @@
 
 pub mod basis;
 pub mod boundary_data;
+pub mod coarse;
 pub mod density;
+pub mod dropout;
+pub mod hierarchy;
+pub mod ladder;
 pub mod layer;
+pub mod multipole;
 pub mod potential;
 pub mod solve;
 pub mod stress;
