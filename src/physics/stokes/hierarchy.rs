@@ -3,8 +3,8 @@
 //! Stokeslets and rotlets of the right-hand side ([`super::singularity`]), in
 //! `O(Nb)` per application.
 //!
-//! Each solve builds the tree ([`crate::numerics::tree`], at most [`LEAF`]
-//! disks a leaf, opening criterion [`THETA`]) from the disks. A sum over the
+//! Each solve builds the tree ([`crate::numerics::tree`], leaves and
+//! opening criterion `theta` of [`Opening::for_tolerance`]) from the disks. A sum over the
 //! sources `j` at the nodes of disk `i` splits, pair by pair and exactly once,
 //! into
 //!
@@ -17,7 +17,10 @@
 //!
 //! The expansion order follows the tolerance ([`super::multipole::order_for`]),
 //! so the far part of every sum is within `tol` of the direct one relative to
-//! its sources' strength. Every box's multipole and local expansion is
+//! its sources' strength; each M2L pair is translated at the least order
+//! that meets `tol` at its own separation ratio `(r_s + r_t) / d <= theta`
+//! ([`super::multipole::reach`]), so far pairs cost less than the criterion's
+//! edge. Every box's multipole and local expansion is
 //! summed in a fixed order (children, far list, then the node loop of each
 //! target disk), so the result does not depend on the thread count; the
 //! stages over boxes and disks run on [`crate::parallel`], the two tree walks
@@ -28,9 +31,33 @@
 //! (`N + 4` complex values, 320 bytes at `N = 16`), and per box (room for
 //! `2 Nb - 1`) a multipole, a local expansion and a scale,
 //! `(8 (p + 1) + 1) 8` bytes: in all about `2 000 + 16 (N + 4) + 16 (8 p + 9)`
-//! bytes a disk, 4.3 KB at `N = 16` and tolerance 1e-2 (`p = 14`), 9.1 KB
-//! at 1e-13 (`p = 52`), beside the GMRES basis of the workspace
-//! (`8 (restart + 1) 2 N` bytes a disk, 10.5 KB at `N = 16`).
+//! bytes a disk, 5.2 KB at `N = 16` and tolerance 1e-2 (`p = 21` at
+//! `theta = 0.6`), 9.1 KB at 1e-13 (`p = 52` at 0.5), beside the GMRES
+//! basis of the workspace (`8 (restart + 1) 2 N` bytes a disk, 10.5 KB at
+//! `N = 16`).
+//!
+//! # Cost
+//!
+//! Instructions of one operator application (callgrind, `examples/stokes_matvec.rs`:
+//! a random box at the default area fraction, `N = 16`, serial), at
+//! tolerances 1e-2 / 1e-6, 2 000 disks:
+//!
+//! | change | 1e-2 | 1e-6 |
+//! |---|---|---|
+//! | leaves of 8, `theta = 0.5` (start) | 987 M | 1 136 M |
+//! | M2L scratch once per target box, not zeroed per pair | 813 M | 1 085 M |
+//! | M2L order per pair from its ratio | 640 M | 835 M |
+//! | opening of [`Opening::for_tolerance`] (4 and 0.6; 8 and 0.6) | 482 M | 801 M |
+//!
+//! and at 8 000 disks 4 309 M -> 2 016 M at 1e-2. The opening sweep (2 000
+//! disks, per-pair orders), in M instructions: at 1e-2 leaves of 2, 3, 4,
+//! 6, 8 at `theta = 0.5` 524, 488, 484, 508, 640, leaves of 4 at 0.6, 0.7
+//! 482, 563; at 1e-6 leaves of 4, 6, 8, 12 at 0.5 872, 838, 835, 917,
+//! leaves of 6, 8, 12 at 0.6 886, 801, 832, 8 at 0.4, 0.7 1 057, 881.
+//! At the final opening, 1e-2: M2L 205 M (43 %), near pairs 119 M (25 %,
+//! 27 near disks a disk, was 100), upward pass 82 M, and 70 M of `memset`
+//! (the fixed-size stack expansions zeroed per box and per disk's M2M);
+//! 1e-6: near 319 M (40 %, 72 near disks a disk), M2L 270 M, upward 111 M.
 
 use alloc::vec::Vec;
 
@@ -39,21 +66,47 @@ use super::exterior::horner_len;
 use super::frames::Frames;
 use super::interaction::{add_free_field, add_identity, analyze_traces};
 use super::multipole::{
-    disk_free_field, disk_loads, disk_order, expansion_len, local_to_local, local_velocity,
+    self, disk_free_field, disk_loads, disk_order, expansion_len, local_to_local, local_velocity,
     multipole_to_local, multipole_to_multipole, multipole_velocity, order_for, Binomials, Centre,
-    MAX_ORDER, THETA,
+    TranslationScratch, MAX_ORDER, THETA,
 };
 use super::singularity::Loads;
 use crate::buffer::{filled, zeros, Footprint};
 use crate::numerics::geometry::disks::strictly_inside;
 use crate::numerics::geometry::{Disks, Fourier};
 use crate::numerics::solve::LinOp;
+use crate::numerics::tree::workspace::THETA_RESERVED;
 use crate::numerics::tree::{Tree, TreeBox, NONE};
 use crate::parallel::for_each_chunk;
 use crate::Error;
 
-/// Largest number of disks in a leaf of the Stokes tree.
-pub const LEAF: usize = 8;
+/// The shape of the tree: at most `leaf` disks a leaf (at least 1), boxes
+/// well separated when `r_s + r_t <= theta |c_s - c_t|`, `theta` in
+/// `[THETA_RESERVED, 1)` (the tree's reserved lists are sized for it).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Opening {
+    pub leaf: usize,
+    pub theta: f64,
+}
+
+impl Opening {
+    /// The opening of [`Hierarchy::new`] at tolerance `tol`: the least
+    /// instruction count of one operator application (module doc) among
+    /// leaves of 2 to 16 disks and `theta` from 0.4 to 0.7, measured at 1e-2
+    /// (leaves of 4, `theta = 0.6`, used down to 1e-4) and 1e-6 (8 and 0.6,
+    /// down to 1e-8); below, 8 and [`THETA`] (0.6 would need orders above
+    /// [`MAX_ORDER`] from about 1e-11).
+    pub fn for_tolerance(tol: f64) -> Opening {
+        let (leaf, theta) = if tol >= 1e-4 {
+            (4, 0.6)
+        } else if tol >= 1e-8 {
+            (8, 0.6)
+        } else {
+            (8, THETA)
+        };
+        Opening { leaf, theta }
+    }
+}
 
 /// One expansion on the stack.
 type Scratch = [Complex; expansion_len(MAX_ORDER)];
@@ -64,7 +117,12 @@ const EMPTY: Scratch = [Complex::ZERO; expansion_len(MAX_ORDER)];
 #[derive(Debug, Clone)]
 pub struct Hierarchy {
     tree: Tree,
+    theta: f64,
     order: usize,
+    /// `reach[q]` ([`super::multipole::reach`]) for `q <= order`: each
+    /// M2L pair is translated at the least order that reaches its
+    /// separation ratio.
+    reach: [f64; MAX_ORDER + 1],
     binomials: Binomials,
     /// Per box the scale `R` of its expansions: its radius, raised to
     /// `|c_child - c| + R_child` for each child, so that every M2M and L2L
@@ -103,16 +161,39 @@ fn store(src: &[Complex], out: &mut [f64]) {
 
 impl Hierarchy {
     /// Room for `n_disks` disks of `n_points` nodes, expansions of the order
-    /// that meets `tol`. Errors: `InvalidParameter` (tolerance), `OutOfMemory`.
+    /// that meets `tol`, the tree of [`Opening::for_tolerance`]. Errors:
+    /// `InvalidParameter` (tolerance), `OutOfMemory`.
     pub fn new(n_points: usize, n_disks: usize, tol: f64) -> Result<Self, Error> {
-        let order = order_for(tol)?;
-        let tree = Tree::new(n_disks, LEAF)?;
+        Self::with_opening(n_points, n_disks, tol, Opening::for_tolerance(tol))
+    }
+
+    /// As [`Hierarchy::new`] with the tree of `opening`. Errors as there,
+    /// and `InvalidParameter` for an opening out of range.
+    pub fn with_opening(
+        n_points: usize,
+        n_disks: usize,
+        tol: f64,
+        opening: Opening,
+    ) -> Result<Self, Error> {
+        if !(opening.theta >= THETA_RESERVED && opening.theta < 1.0) {
+            return Err(Error::InvalidParameter {
+                what: "theta: the Stokes tree's opening criterion must lie in [0.25, 1)",
+            });
+        }
+        let order = order_for(tol, opening.theta)?;
+        let tree = Tree::new(n_disks, opening.leaf)?;
         let boxes = max_boxes(n_disks);
         let per_box = boxes.checked_mul(2 * expansion_len(order));
         let stride = expansion_len(disk_order(n_points));
+        let mut reach = [0.0; MAX_ORDER + 1];
+        for (q, r) in reach.iter_mut().enumerate().take(order + 1).skip(1) {
+            *r = multipole::reach(q, tol);
+        }
         Ok(Hierarchy {
             tree,
+            theta: opening.theta,
             order,
+            reach,
             binomials: Binomials::new(order)?,
             scale: zeros(Some(boxes))?,
             multipole: zeros(per_box)?,
@@ -126,12 +207,13 @@ impl Hierarchy {
     /// The memory of [`Hierarchy::new`] (closed form); `None` for a
     /// tolerance out of reach or sizes that overflow.
     pub fn footprint(n_points: usize, n_disks: usize, tol: f64) -> Option<Footprint> {
-        let order = order_for(tol).ok()?;
+        let opening = Opening::for_tolerance(tol);
+        let order = order_for(tol, opening.theta).ok()?;
         let boxes = max_boxes(n_disks);
         let per_box = boxes.checked_mul(2 * expansion_len(order))?;
         let stride = expansion_len(disk_order(n_points));
         Footprint::total([
-            Tree::footprint(n_disks, LEAF),
+            Tree::footprint(n_disks, opening.leaf),
             Binomials::footprint(order),
             Footprint::of::<f64>(boxes),
             Footprint::of::<f64>(per_box),
@@ -148,7 +230,8 @@ impl Hierarchy {
     /// Rebuilds the tree for `disks` and the boxes' scales. Errors: the
     /// tree's (a configuration that needs more boxes than reserved).
     pub fn build(&mut self, disks: &Disks) -> Result<(), Error> {
-        self.tree.build(disks.x, disks.y, disks.radius, THETA)?;
+        self.tree
+            .build(disks.x, disks.y, disks.radius, self.theta)?;
         let boxes = self.tree.boxes();
         for (s, b) in self.scale.iter_mut().zip(boxes) {
             *s = b.radius;
@@ -248,7 +331,7 @@ impl Hierarchy {
     /// the exact velocity of disk `j` at `x` for the disks of the leaves that
     /// are not well separated from `x`, the boxes' multipoles for the others
     /// (a box `b` is well separated from the point when
-    /// `r_b <= THETA |x - c_b|`). A stackless walk of the tree (children,
+    /// `r_b <= theta |x - c_b|`). A stackless walk of the tree (children,
     /// then the next sibling up the parents), in a fixed order.
     pub fn velocity_at(
         &self,
@@ -261,7 +344,7 @@ impl Hierarchy {
         let mut b = 0;
         loop {
             let t = &boxes[b];
-            if t.radius <= THETA * (x - centre_of(t)).abs() {
+            if t.radius <= self.theta * (x - centre_of(t)).abs() {
                 let mut m = EMPTY;
                 load(&self.multipole[b * e..(b + 1) * e], &mut m[..c]);
                 u += multipole_velocity(&m[..c], self.centre(b), x);
@@ -290,6 +373,15 @@ impl Hierarchy {
                 b = p;
             }
         }
+    }
+
+    /// The least order (at most the expansion order) within the tolerance
+    /// at separation ratio `rho`.
+    fn order_at(&self, rho: f64) -> usize {
+        self.reach[1..=self.order]
+            .iter()
+            .position(|&r| rho <= r)
+            .map_or(self.order, |q| q + 1)
     }
 
     /// Values of one box's expansion in `multipole` and `local`.
@@ -339,13 +431,19 @@ impl Hierarchy {
         let mut local = core::mem::take(&mut self.local);
         let this = &*self;
         for_each_chunk(&mut local[..nbox * e], e, |t, out| {
-            let mut l = EMPTY;
+            let (mut l, mut m) = (EMPTY, EMPTY);
+            let mut scratch = TranslationScratch::new();
             let to = this.centre(t);
+            let target = &this.tree.boxes()[t];
             for &s in this.tree.far(t) {
                 let s = s as usize;
-                let mut m = EMPTY;
+                let source = &this.tree.boxes()[s];
+                let rho = (source.radius + target.radius) / (to.at - centre_of(source)).abs();
+                let q = this.order_at(rho);
                 load(&this.multipole[s * e..(s + 1) * e], &mut m[..c]);
-                multipole_to_local(&this.binomials, &m[..c], this.centre(s), &mut l[..c], to);
+                let from = this.centre(s);
+                let (b, dst) = (&this.binomials, &mut l[..c]);
+                multipole_to_local(b, &m[..c], from, dst, to, q, &mut scratch);
             }
             store(&l[..c], out);
         });

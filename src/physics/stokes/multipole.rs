@@ -82,6 +82,15 @@
 //! and [`order_for`] takes the least `p` that brings
 //! `4 (p + 2) theta^(p+1) / (1 - theta)^2` to the tolerance. The tests check
 //! this bound against direct evaluation at the criterion's edge.
+//!
+//! The bound holds for every pair at its own ratio `rho = (r_s + r_t) / d
+//! <= theta`: multipole to multipole is exact in the first `p + 1`
+//! coefficients (`g_l` uses `f_k`, `k <= l`) and local to local exact for
+//! the polynomial, so the only truncations are those of each multipole to
+//! local translation, and a pair whose `rho` lies below `theta` is
+//! translated at the least order `q` with `4 (q + 2) rho^(q+1) / (1 - rho)^2
+//! <= tol` ([`reach`] tabulates the largest `rho` of each `q`), the first
+//! `q + 1` coefficients of each function in and out.
 
 use alloc::vec::Vec;
 
@@ -93,29 +102,47 @@ use crate::Error;
 /// separated when `r_s + r_t <= THETA |c_s - c_t|`.
 pub const THETA: f64 = 0.5;
 
-/// The largest expansion order (`order_for(1e-16)` is 63).
+/// The largest expansion order (`order_for(1e-16, THETA)` is 63).
 pub const MAX_ORDER: usize = 64;
 
 /// The bound of the module doc on the velocity error of order `p` at
-/// `THETA`, per unit of source strength.
-pub fn error_bound(p: usize) -> f64 {
-    4.0 * (p + 2) as f64 * libm::pow(THETA, (p + 1) as f64) / ((1.0 - THETA) * (1.0 - THETA))
+/// separation ratio `theta` in `(0, 1)`, per unit of source strength.
+pub fn error_bound(p: usize, theta: f64) -> f64 {
+    4.0 * (p + 2) as f64 * libm::pow(theta, (p + 1) as f64) / ((1.0 - theta) * (1.0 - theta))
 }
 
-/// The least order whose [`error_bound`] is at most `tol`. Errors:
-/// `InvalidParameter` when `tol` is not in `(0, 1)` or needs an order above
-/// [`MAX_ORDER`].
-pub fn order_for(tol: f64) -> Result<usize, Error> {
+/// The least order whose [`error_bound`] at `theta` is at most `tol`.
+/// Errors: `InvalidParameter` when `tol` is not in `(0, 1)` or needs an
+/// order above [`MAX_ORDER`].
+pub fn order_for(tol: f64, theta: f64) -> Result<usize, Error> {
     if !(tol > 0.0 && tol < 1.0) {
         return Err(Error::InvalidParameter {
             what: "tree tolerance must lie in (0, 1)",
         });
     }
     (1..=MAX_ORDER)
-        .find(|&p| error_bound(p) <= tol)
+        .find(|&p| error_bound(p, theta) <= tol)
         .ok_or(Error::InvalidParameter {
             what: "tree tolerance below what expansions of order 64 reach (at least 1e-16)",
         })
+}
+
+/// The largest separation ratio `rho` in `(0, 1)` at which order `q` meets
+/// `tol`: `error_bound(q, rho) <= tol` (the bound grows with `rho`; found
+/// by bisection to the last bit, deterministic). A translation between boxes
+/// of radii `r_s`, `r_t` at distance `d` with `(r_s + r_t) / d <= reach(q,
+/// tol)` is within `tol` at order `q`.
+pub fn reach(q: usize, tol: f64) -> f64 {
+    let (mut lo, mut hi) = (0.0, 1.0);
+    for _ in 0..64 {
+        let mid = 0.5 * (lo + hi);
+        if error_bound(q, mid) <= tol {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    lo
 }
 
 /// A centre and the scale of an expansion about it.
@@ -236,21 +263,26 @@ pub fn disk_loads(force: Complex, torque: f64, mu: f64, radius: f64, out: &mut [
 /// Room for one translated expansion on the stack.
 type Scratch = [Complex; expansion_len(MAX_ORDER)];
 
-/// Adds `g` (the translated expansion, order `p`) to `dst`, with (shift)
+/// Adds `g` (the translated expansion, order `q`) to the first `q + 1`
+/// coefficients of each function of `dst` (order `p >= q`), with (shift)
 /// `chi += conj(c2 - c1) phi'` where `shift = conj(c2 - c1) / r2` and
 /// `derivative(phi, l)` is `r2 phi'_l` in the new expansion.
 fn accumulate(
     g: &mut Scratch,
-    p: usize,
+    q: usize,
     shift: Complex,
     derivative: impl Fn(&[Complex], usize) -> Complex,
     dst: &mut [Complex],
 ) {
-    for l in 0..=p {
-        let d = derivative(&g[..=p], l);
-        g[p + 1 + l] += shift * d;
+    for l in 0..=q {
+        let d = derivative(&g[..=q], l);
+        g[q + 1 + l] += shift * d;
     }
-    for (d, g) in dst.iter_mut().zip(g.iter()) {
+    let (phi, chi) = dst.split_at_mut(dst.len() / 2);
+    for (d, g) in phi.iter_mut().zip(&g[..=q]) {
+        *d += *g;
+    }
+    for (d, g) in chi.iter_mut().zip(&g[q + 1..2 * q + 2]) {
         *d += *g;
     }
 }
@@ -309,58 +341,98 @@ pub fn multipole_to_multipole(
     accumulate(&mut g, p, shift, multipole_derivative, dst);
 }
 
+/// Stack room for [`multipole_to_local`], made once and reused for every
+/// pair of a target box (every entry it reads is written first, so the
+/// result does not depend on what a previous pair left).
+#[derive(Debug, Clone)]
+pub struct TranslationScratch {
+    up: Scratch,
+    vp: Scratch,
+    g: Scratch,
+    scaled: Scratch,
+    re: [f64; MAX_ORDER + 1],
+    im: [f64; MAX_ORDER + 1],
+}
+
+impl TranslationScratch {
+    /// Zeroed room for orders up to [`MAX_ORDER`].
+    pub const fn new() -> Self {
+        const Z: Scratch = [Complex::ZERO; expansion_len(MAX_ORDER)];
+        TranslationScratch {
+            up: Z,
+            vp: Z,
+            g: Z,
+            scaled: Z,
+            re: [0.0; MAX_ORDER + 1],
+            im: [0.0; MAX_ORDER + 1],
+        }
+    }
+}
+
+impl Default for TranslationScratch {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
 /// Adds to the local expansion `dst` (order `p`, about `to`) the multipole
-/// `src` (order `p`, about `from`), translated (module doc). The sources of
-/// `src` must lie outside `to.scale` of `to.at`, well separated (module doc).
+/// `src` (order `p`, about `from`), translated at order `q <= p` (module
+/// doc: the first `q + 1` coefficients of each function in and out; the
+/// error is [`error_bound`]`(q, rho)` at the pair's separation ratio `rho`).
+/// The sources of `src` must lie outside `to.scale` of `to.at`, well
+/// separated (module doc).
 pub fn multipole_to_local(
     b: &Binomials,
     src: &[Complex],
     from: Centre,
     dst: &mut [Complex],
     to: Centre,
+    q: usize,
+    scratch: &mut TranslationScratch,
 ) {
     let p = dst.len() / 2 - 1;
     let d = to.at - from.at;
     let inv = d.recip();
     let (u, v) = (inv.scale(from.scale), -inv.scale(to.scale));
-    let (mut up, mut vp): (Scratch, Scratch) = (
-        [Complex::ZERO; expansion_len(MAX_ORDER)],
-        [Complex::ZERO; expansion_len(MAX_ORDER)],
-    );
-    powers(u, &mut up[..=p]);
-    powers(v, &mut vp[..=p]);
+    let TranslationScratch {
+        up,
+        vp,
+        g,
+        scaled,
+        re,
+        im,
+    } = scratch;
+    powers(u, &mut up[..=q]);
+    powers(v, &mut vp[..=q]);
     let ld = log(d) - Complex::new(0.5, 0.0);
-    let mut g: Scratch = [Complex::ZERO; expansion_len(MAX_ORDER)];
-    for (f, out) in [(&src[..=p], 0), (&src[p + 1..], p + 1)] {
-        let mut scaled: Scratch = [Complex::ZERO; expansion_len(MAX_ORDER)];
-        for k in 1..=p {
+    for (f, out) in [(&src[..=q], 0), (&src[p + 1..p + 2 + q], q + 1)] {
+        for k in 1..=q {
             scaled[k] = f[k] * up[k];
         }
         let mut g0 = f[0] * ld;
-        for a in &scaled[1..=p] {
+        for a in &scaled[1..=q] {
             g0 += *a;
         }
         g[out] = g0;
         // g_l / v^l summed k by k over rows of T, on separate real and
         // imaginary parts so the l loop vectorises
-        let (mut re, mut im) = ([0.0; MAX_ORDER + 1], [0.0; MAX_ORDER + 1]);
-        for l in 1..=p {
+        for l in 1..=q {
             let s = -f[0].scale(1.0 / l as f64);
             (re[l], im[l]) = (s.re, s.im);
         }
-        for (k, a) in scaled.iter().enumerate().take(p + 1).skip(1) {
-            let row = &b.row(k)[1..=p];
-            for ((r, i), t) in re[1..=p].iter_mut().zip(&mut im[1..=p]).zip(row) {
+        for (k, a) in scaled.iter().enumerate().take(q + 1).skip(1) {
+            let row = &b.row(k)[1..=q];
+            for ((r, i), t) in re[1..=q].iter_mut().zip(&mut im[1..=q]).zip(row) {
                 *r += t * a.re;
                 *i += t * a.im;
             }
         }
-        for l in 1..=p {
+        for l in 1..=q {
             g[out + l] = vp[l] * Complex::new(re[l], im[l]);
         }
     }
     let shift = d.conj().scale(1.0 / to.scale);
-    accumulate(&mut g, p, shift, local_derivative, dst);
+    accumulate(g, q, shift, local_derivative, dst);
 }
 
 /// Adds to the local expansion `dst` (about `to`) the local expansion `src`
@@ -574,9 +646,9 @@ mod tests {
                 let want: Complex = disks.iter().fold(Complex::ZERO, |u, s| u + s.direct(x));
                 let err = (multipole_velocity(&m, to, x) - want).abs();
                 assert!(
-                    err <= strength * error_bound(p) + 1e-13 * want.abs(),
+                    err <= strength * error_bound(p, THETA) + 1e-13 * want.abs(),
                     "p {p}: {err:e} vs {:e}",
-                    strength * error_bound(p)
+                    strength * error_bound(p, THETA)
                 );
             }
         }
@@ -606,7 +678,15 @@ mod tests {
             }
             let to = Centre { at: ct, scale: rt };
             let mut local = vec![Complex::ZERO; expansion_len(p)];
-            multipole_to_local(&b, &m, from, &mut local, to);
+            multipole_to_local(
+                &b,
+                &m,
+                from,
+                &mut local,
+                to,
+                p,
+                &mut TranslationScratch::new(),
+            );
             for (k, off) in [Complex::new(4.0, 3.0), Complex::new(-3.5, -4.0)]
                 .into_iter()
                 .enumerate()
@@ -621,11 +701,54 @@ mod tests {
                     let x = child.at + Complex::expi(j as f64 + k as f64).scale(child.scale);
                     let want: Complex = disks.iter().fold(Complex::ZERO, |u, s| u + s.direct(x));
                     let err = (local_velocity(&lc, child, x) - want).abs();
-                    let bound = strength * error_bound(p) + 1e-13 * want.abs();
+                    let bound = strength * error_bound(p, THETA) + 1e-13 * want.abs();
                     assert!(err <= bound, "p {p}: {err:e} vs {bound:e}");
                     if p == 45 {
                         assert!(err <= 1e-13 * want.abs(), "p 45: {err:e} of {want:?}");
                     }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_far_pair_at_its_own_order_meets_the_bound() {
+        // an order-40 multipole translated at the least order `q` whose
+        // reach covers the pair's ratio `rho = (r_s + r_t) / d`, from well
+        // inside the criterion to its edge; one scratch for all pairs
+        let n = 16;
+        let (rs, rt, p) = (10.0, 8.0, 40);
+        let cs = Complex::new(-2.0e5, 4.0e5);
+        let disks = cluster(cs, rs, 10, n);
+        let b = Binomials::new(p).unwrap();
+        let from = Centre { at: cs, scale: rs };
+        let mut m = vec![Complex::ZERO; expansion_len(p)];
+        let mut strength = 0.0;
+        for s in &disks {
+            let (own, at) = s.own(disk_order(n));
+            strength += own.iter().map(|c| c.abs()).sum::<f64>();
+            multipole_to_multipole(&b, &own, at, &mut m, from);
+        }
+        let mut scratch = TranslationScratch::new();
+        for tol in [1e-2, 1e-6, 1e-10] {
+            for rho in [0.1, 0.25, 0.4, THETA] {
+                let q = (1..=p).find(|&q| rho <= reach(q, tol)).unwrap();
+                assert!(q < order_for(tol, THETA).unwrap() || rho == THETA);
+                let to = Centre {
+                    at: cs + Complex::expi(2.3).scale((rs + rt) / rho),
+                    scale: rt,
+                };
+                let mut local = vec![Complex::ZERO; expansion_len(p)];
+                multipole_to_local(&b, &m, from, &mut local, to, q, &mut scratch);
+                for j in 0..8 {
+                    let x = to.at + Complex::expi(0.7 * j as f64).scale(rt);
+                    let want: Complex = disks.iter().fold(Complex::ZERO, |u, s| u + s.direct(x));
+                    let err = (local_velocity(&local, to, x) - want).abs();
+                    let bound = strength * tol + 1e-13 * want.abs();
+                    assert!(
+                        err <= bound,
+                        "tol {tol:e}, rho {rho}, q {q}: {err:e} vs {bound:e}"
+                    );
                 }
             }
         }
@@ -639,7 +762,7 @@ mod tests {
         // most 1 and the field is the direct one to the order's accuracy
         let n = 16;
         let q = disk_order(n);
-        let p = order_for(1e-13).unwrap();
+        let p = order_for(1e-13, THETA).unwrap();
         let b = Binomials::new(p).unwrap();
         let base = Complex::new(-1.0e6, 9.0e5);
         let disks = cluster(base, 10.0, 6, n);
@@ -666,7 +789,15 @@ mod tests {
             scale: at.scale,
         };
         let mut local = vec![Complex::ZERO; expansion_len(p)];
-        multipole_to_local(&b, &m, at, &mut local, to);
+        multipole_to_local(
+            &b,
+            &m,
+            at,
+            &mut local,
+            to,
+            p,
+            &mut TranslationScratch::new(),
+        );
         while to.scale > 10.0 {
             let down = Centre {
                 at: to.at + Complex::new(-0.3, 0.4).scale(to.scale),
@@ -690,14 +821,20 @@ mod tests {
 
     #[test]
     fn order_follows_the_tolerance() {
-        assert_eq!(order_for(1e-16), Ok(63));
+        assert_eq!(order_for(1e-16, THETA), Ok(63));
         for tol in [1e-2, 1e-6, 1e-10, 1e-13] {
-            let p = order_for(tol).unwrap();
-            assert!(error_bound(p) <= tol && error_bound(p - 1) > tol);
+            let p = order_for(tol, THETA).unwrap();
+            assert!(error_bound(p, THETA) <= tol && error_bound(p - 1, THETA) > tol);
+        }
+        for (q, tol) in [(3, 1e-2), (14, 1e-2), (20, 1e-6), (50, 1e-13)] {
+            let r = reach(q, tol);
+            assert!(r > 0.0 && r < 1.0);
+            assert!(error_bound(q, r) <= tol && error_bound(q, r * (1.0 + 1e-12)) > tol);
+            assert!(reach(q + 1, tol) > r);
         }
         for bad in [0.0, 1.0, f64::NAN, 1e-17] {
             assert!(matches!(
-                order_for(bad),
+                order_for(bad, THETA),
                 Err(Error::InvalidParameter { .. })
             ));
         }

@@ -1,0 +1,70 @@
+//! One application of the Stokes tree operator (`TreeInteraction`) on a
+//! random box, for instruction counts of the tree path:
+//!
+//! ```sh
+//! cargo build --release --example stokes_matvec
+//! valgrind --tool=callgrind --toggle-collect='*TreeInteraction*apply*' \
+//!     target/release/examples/stokes_matvec NB TOL [LEAF THETA]
+//! ```
+//!
+//! `NB` disks of radius 1.25 at the default scene's area fraction (seed 5),
+//! `N = 16`, tree tolerance `TOL`; `LEAF` and `THETA` override the tree of
+//! `Opening::for_tolerance`. Prints the order and the near disks per disk.
+
+use janus::config::random_box::random_box;
+use janus::geometry::{Disks, Fourier};
+use janus::solve::LinOp;
+use janus::stokes::complex::Complex;
+use janus::stokes::exterior::horner_len;
+use janus::stokes::frames::Frames;
+use janus::stokes::hierarchy::{Hierarchy, Opening, TreeInteraction};
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let arg = |k: usize| args.get(k).map(|a| a.parse::<f64>().expect("a number"));
+    let (nb, tol) = (arg(0).unwrap_or(2000.0) as usize, arg(1).unwrap_or(1e-2));
+    let mut opening = Opening::for_tolerance(tol);
+    if let (Some(leaf), Some(theta)) = (arg(2), arg(3)) {
+        opening = Opening {
+            leaf: leaf as usize,
+            theta,
+        };
+    }
+    let (n, radius) = (16, 1.25);
+    let side = (nb as f64 * std::f64::consts::PI * radius * radius / 0.218).sqrt();
+    let c = random_box(nb, side, side, radius, 0.5, 5).unwrap();
+    let disks = Disks {
+        x: &c.x,
+        y: &c.y,
+        theta: &c.theta,
+        radius: &c.radius,
+    };
+    let fourier = Fourier::new(n).unwrap();
+    let mut frames = Frames::new(n, nb).unwrap();
+    frames.set(&disks, &fourier);
+    let x: Vec<f64> = (0..2 * n * nb)
+        .map(|k| (0.37 * k as f64).sin() * (1.0 + (k % 7) as f64) / 8.0)
+        .collect();
+    let mut modes = vec![0.0; 2 * n * nb];
+    let mut tables = vec![Complex::ZERO; nb * horner_len(n)];
+    let mut h = Hierarchy::with_opening(n, nb, tol, opening).unwrap();
+    h.build(&disks).unwrap();
+    let mut out = vec![0.0; x.len()];
+    TreeInteraction {
+        fourier: &fourier,
+        frames: &frames,
+        modes: &mut modes,
+        tables: &mut tables,
+        hierarchy: &mut h,
+        evaluations: 0,
+    }
+    .apply(&mut out, &x);
+    println!(
+        "nb {nb} tol {tol:e} leaf {} theta {}: order {}, {} near disks a disk, checksum {:e}",
+        opening.leaf,
+        opening.theta,
+        h.order(),
+        h.near_pairs as f64 / nb as f64,
+        out.iter().map(|v| v.abs()).sum::<f64>()
+    );
+}
