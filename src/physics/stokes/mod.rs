@@ -58,7 +58,9 @@
 //! of the order that meets the tree tolerance; `O(Nb)` in time and memory.
 //! Measured on a random box of 2 000 disks at `N = 16` (this 2-core
 //! machine, one core, loaded): one application 0.15 s at tolerance 1e-2,
-//! 0.3–0.5 s at 1e-13, against 1.5–3.5 s direct; GMRES iterations flat in
+//! 0.3–0.5 s at 1e-13, against 1.5–3.5 s direct (before the changes whose
+//! instruction counts [`hierarchy`] lists: about half the instructions at
+//! 1e-2, 0.7 times at 1e-6); GMRES iterations flat in
 //! `Nb` (27, 32, 34, 33 at 60, 600, 2 000, 5 000 disks at 1e-13).
 
 pub mod complex;
