@@ -713,11 +713,11 @@ mod tests {
 
     #[test]
     fn a_far_pair_at_its_own_order_meets_the_bound() {
-        // an order-40 multipole translated at the least order `q` whose
+        // an order-45 multipole translated at the least order `q` whose
         // reach covers the pair's ratio `rho = (r_s + r_t) / d`, from well
         // inside the criterion to its edge; one scratch for all pairs
         let n = 16;
-        let (rs, rt, p) = (10.0, 8.0, 40);
+        let (rs, rt, p) = (10.0, 8.0, 45);
         let cs = Complex::new(-2.0e5, 4.0e5);
         let disks = cluster(cs, rs, 10, n);
         let b = Binomials::new(p).unwrap();
