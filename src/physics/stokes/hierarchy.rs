@@ -49,7 +49,7 @@
 //! | M2L order per pair from its ratio | 640 M | 835 M |
 //! | opening of [`Opening::for_tolerance`] (4 and 0.6; 8 and 0.6) | 482 M | 801 M |
 //!
-//! and at 8 000 disks 4 309 M -> 2 016 M at 1e-2. The opening sweep (2 000
+//! and at 8 000 disks 4 309 M -> 2 016 M at 1e-2, 4 942 M -> 3 385 M at 1e-6. The opening sweep (2 000
 //! disks, per-pair orders), in M instructions: at 1e-2 leaves of 2, 3, 4,
 //! 6, 8 at `theta = 0.5` 524, 488, 484, 508, 640, leaves of 4 at 0.6, 0.7
 //! 482, 563; at 1e-6 leaves of 4, 6, 8, 12 at 0.5 872, 838, 835, 917,
