@@ -38,6 +38,15 @@ pub enum Error {
     StepTooLarge { i: usize, j: usize },
     /// An iterative solve stopped before reaching its tolerance.
     NoConvergence { iterations: usize, residual: f64 },
+    /// The Lanczos square root of the thermal noise's mobility `P M P`
+    /// (`janus::brownian`) stopped after `products` mobility products, its
+    /// most allowed, with the relative change of its last iterate `change`
+    /// above `tolerance`: the thermal step was refused.
+    SquareRootNoConvergence {
+        products: usize,
+        change: f64,
+        tolerance: f64,
+    },
     /// A caller-provided workspace is smaller than the size query asked for.
     WorkspaceTooSmall { needed: usize, given: usize },
     /// Memory for a buffer could not be reserved: `bytes` of it (`None`: its
@@ -76,6 +85,14 @@ impl fmt::Display for Error {
             } => write!(
                 f,
                 "GMRES did not converge: relative residual {residual:e} after {iterations} iterations"
+            ),
+            Error::SquareRootNoConvergence {
+                products,
+                change,
+                tolerance,
+            } => write!(
+                f,
+                "the thermal noise's Lanczos square root of the mobility P M P did not converge: relative change {change:e} after {products} mobility products, tolerance {tolerance:e}"
             ),
             Error::WorkspaceTooSmall { needed, given } => write!(
                 f,

@@ -370,7 +370,21 @@ fn bad_input_is_refused_and_changes_nothing() {
     }
     let mut short = ThermalWorkspace::new(6, 2).unwrap();
     let e = call(&mut sim, &mut short, KBT, 0.2).unwrap_err();
-    assert!(matches!(e, Error::NoConvergence { .. }), "{e}");
+    let tol = square_root_tolerance(sim.options().gmres.tol);
+    let Error::SquareRootNoConvergence {
+        products,
+        change,
+        tolerance,
+    } = e
+    else {
+        panic!("expected SquareRootNoConvergence: {e}");
+    };
+    assert_eq!((products, tolerance), (2, tol));
+    assert!(change > tol, "{e}");
+    let message = e.to_string();
+    for part in ["square root", "after 2 mobility products", "tolerance"] {
+        assert!(message.contains(part), "{message}");
+    }
     let mut wrong = ThermalWorkspace::new(5, 40).unwrap();
     let e = call(&mut sim, &mut wrong, KBT, 0.2).unwrap_err();
     assert!(matches!(e, Error::LengthMismatch { .. }), "{e}");

@@ -122,7 +122,9 @@ pub(crate) fn status_of(e: &Error) -> janus_status {
         Error::NonPositive { .. } => janus_status::NonPositive,
         Error::InvalidParameter { .. } | Error::OutOfRange { .. } => janus_status::InvalidParameter,
         Error::Overlap { .. } | Error::StepTooLarge { .. } => janus_status::Overlap,
-        Error::NoConvergence { .. } => janus_status::NoConvergence,
+        Error::NoConvergence { .. } | Error::SquareRootNoConvergence { .. } => {
+            janus_status::NoConvergence
+        }
         Error::WorkspaceTooSmall { .. } => janus_status::BufferTooSmall,
         Error::OutOfMemory { .. } => janus_status::OutOfMemory,
     }

@@ -40,8 +40,9 @@
 //! - `dt` lies in [`TIME_STEPS`] and, after a first step of AB2 (the
 //!   temperature off; Euler–Maruyama has no step ratio), `dt / dt_prev` is
 //!   at most [`crate::numerics::timestep::MAX_STEP_RATIO`] (else `OutOfRange`);
-//! - with the temperature on, the square root and the drift's solves
-//!   converge (else `NoConvergence`), `P M P` has no negative Ritz value
+//! - with the temperature on, the square root converges (else
+//!   `SquareRootNoConvergence`) and the drift's solves do (else
+//!   `NoConvergence`), `P M P` has no negative Ritz value
 //!   beyond its tolerance (else `InvalidParameter`), the drift's displaced
 //!   configurations do not overlap (else `Overlap`), and the noise and drift
 //!   are finite (else `NonFinite`);

@@ -125,8 +125,8 @@ impl LanczosWorkspace {
 pub type Operator<'a> = dyn FnMut(&[f64], &mut [f64]) -> Result<(), Error> + 'a;
 
 /// `out = A^{1/2} b` to relative change `tol` in `(0, 1)`, `A` applied by
-/// `apply(v, Av)`. Errors: `LengthMismatch`; `NoConvergence` after the
-/// workspace's `max` products; `InvalidParameter` when a Ritz value is below
+/// `apply(v, Av)`. Errors: `LengthMismatch`; `SquareRootNoConvergence` after
+/// the workspace's `max` products; `InvalidParameter` when a Ritz value is below
 /// `-tol` times the largest (`A` is not semi-definite); any error of `apply`.
 /// `out` is written only on success; allocates nothing.
 pub fn lanczos_sqrt(
@@ -210,9 +210,10 @@ pub fn lanczos_sqrt(
             *v = w / ws.beta[j];
         }
     }
-    Err(Error::NoConvergence {
-        iterations: ws.max,
-        residual: change,
+    Err(Error::SquareRootNoConvergence {
+        products: ws.max,
+        change,
+        tolerance: tol,
     })
 }
 
@@ -356,7 +357,7 @@ mod tests {
     }
 
     /// An indefinite operator is refused, a budget too small is
-    /// `NoConvergence`, a zero vector gives zero; `out` untouched on error.
+    /// `SquareRootNoConvergence` naming its products and tolerance, a zero vector gives zero; `out` untouched on error.
     #[test]
     fn refuses_indefinite_operators_and_short_budgets() {
         let diag = [1.0, -1.0, 0.5, 2.0];
@@ -378,7 +379,15 @@ mod tests {
         };
         let mut short = LanczosWorkspace::new(4, 2).unwrap();
         let e = lanczos_sqrt(&mut short, &[1.0; 4], &mut out, 1e-12, &mut positive).unwrap_err();
-        assert!(matches!(e, Error::NoConvergence { .. }), "{e}");
+        let Error::SquareRootNoConvergence {
+            products,
+            tolerance,
+            ..
+        } = e
+        else {
+            panic!("expected SquareRootNoConvergence: {e}");
+        };
+        assert_eq!((products, tolerance), (2, 1e-12));
         assert_eq!(out, [9.0; 4]);
         lanczos_sqrt(&mut ws, &[0.0; 4], &mut out, 1e-12, &mut positive).unwrap();
         assert_eq!(out, [0.0; 4]);

@@ -62,7 +62,8 @@ impl Simulation {
     /// converged to [`square_root_tolerance`] of the mobility's GMRES
     /// tolerance (10 times it, at least 1e-6). Errors:
     /// `NonFinite`/`OutOfRange` naming `kBT` or `dt`, `NonPositive` `dt`,
-    /// `LengthMismatch`, `NoConvergence` (the square root or a solve),
+    /// `LengthMismatch`, `SquareRootNoConvergence` (the square root, after
+    /// the workspace's most products), `NoConvergence` (a mobility solve),
     /// `InvalidParameter` (a negative eigenvalue of `P M P`, or a radius of
     /// at least `e^{1/2}` nm, naming `kbt`); nothing is written on error and
     /// the state is unchanged. Allocates nothing.

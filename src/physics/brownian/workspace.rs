@@ -16,7 +16,7 @@ pub const THERMAL_PRODUCTS_MAX: usize = 100;
 /// The products a step's square root may take for `nb` particles:
 /// `min(3 nb, THERMAL_PRODUCTS_MAX)`. Lanczos is exact after `rank A <= 3 nb`
 /// products; beyond 100 a square root that has not converged is
-/// `NoConvergence` (the step is refused).
+/// `SquareRootNoConvergence` (the step is refused).
 pub fn thermal_products(nb: usize) -> usize {
     nb.saturating_mul(3).clamp(1, THERMAL_PRODUCTS_MAX)
 }
