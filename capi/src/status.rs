@@ -246,6 +246,24 @@ mod tests {
         assert_eq!(got.to_str(), Ok(&full[..9]));
     }
 
+    /// The thermal square root's failure is `NO_CONVERGENCE`, and its
+    /// detail (the products, the last change, the tolerance) fits whole.
+    #[test]
+    fn a_square_root_that_does_not_converge_is_no_convergence_in_full() {
+        let e = Error::SquareRootNoConvergence {
+            products: 100,
+            change: -1.2345678901234567e-300,
+            tolerance: 1.0000000000000002e-6,
+        };
+        assert_eq!(fail_with(e), janus_status::NoConvergence);
+        let full = e.to_string();
+        let mut buf = [1 as c_char; DETAIL_CAPACITY];
+        let n = unsafe { janus_last_error_message(buf.as_mut_ptr(), buf.len()) };
+        let got = unsafe { CStr::from_ptr(buf.as_ptr()) };
+        assert_eq!((n, got.to_str()), (full.len(), Ok(full.as_str())));
+        assert!(full.contains("square root") && full.contains("100 mobility products"));
+    }
+
     #[test]
     fn long_details_are_cut_at_the_capacity() {
         let long = "é".repeat(300);
