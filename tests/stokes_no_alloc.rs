@@ -16,23 +16,36 @@ fn solve_allocates_nothing() {
     let n = 16;
     let nb = scene.len();
     let (bx, by) = sample_at_nodes(&scene, n, Some(&taylor_green));
-    let mut ws = MobilityWorkspace::new(n, nb, GmresParams::default()).unwrap();
+    let ws = MobilityWorkspace::new(n, nb, GmresParams::default()).unwrap();
+    assert_solves_allocate_nothing(&scene, ws, (&bx, &by), 3, "solve_mobility");
+}
+
+/// `repeats` solves of `scene` in the background flow `(bx, by)` with the
+/// workspace `ws` allocate nothing.
+fn assert_solves_allocate_nothing(
+    scene: &Scene,
+    mut ws: MobilityWorkspace,
+    (bx, by): (&[f64], &[f64]),
+    repeats: usize,
+    what: &str,
+) {
+    let nb = scene.len();
     let input = MobilityInput {
         disks: scene.disks(),
         mu: 1.0,
         fx: &scene.fx,
         fy: &scene.fy,
         torque: &scene.torque,
-        background: Some((&bx, &by)),
+        background: Some((bx, by)),
     };
     let (mut vx, mut vy, mut om) = (vec![0.0; nb], vec![0.0; nb], vec![0.0; nb]);
     let (allocations, ()) = allocations_in(|| {
-        for _ in 0..3 {
+        for _ in 0..repeats {
             let info = solve_mobility(&mut ws, &input, &mut vx, &mut vy, &mut om).unwrap();
             assert!(info.iterations > 0);
         }
     });
-    assert_eq!(allocations, 0, "allocations during solve_mobility");
+    assert_eq!(allocations, 0, "allocations during {what}");
 }
 
 #[test]
@@ -51,23 +64,8 @@ fn tree_solve_allocates_nothing() {
     };
     let n = 16;
     let (bx, by) = sample_at_nodes(&scene, n, Some(&taylor_green));
-    let mut ws = MobilityWorkspace::new_tree(n, nb, GmresParams::default(), 1e-13).unwrap();
-    let input = MobilityInput {
-        disks: scene.disks(),
-        mu: 1.0,
-        fx: &scene.fx,
-        fy: &scene.fy,
-        torque: &scene.torque,
-        background: Some((&bx, &by)),
-    };
-    let (mut vx, mut vy, mut om) = (vec![0.0; nb], vec![0.0; nb], vec![0.0; nb]);
-    let (allocations, ()) = allocations_in(|| {
-        for _ in 0..2 {
-            let info = solve_mobility(&mut ws, &input, &mut vx, &mut vy, &mut om).unwrap();
-            assert!(info.iterations > 0);
-        }
-    });
-    assert_eq!(allocations, 0, "allocations during a tree solve_mobility");
+    let ws = MobilityWorkspace::new_tree(n, nb, GmresParams::default(), 1e-13).unwrap();
+    assert_solves_allocate_nothing(&scene, ws, (&bx, &by), 2, "a tree solve_mobility");
 }
 
 #[test]
