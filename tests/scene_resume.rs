@@ -292,3 +292,35 @@ fn a_thermal_resume_continues_bit_for_bit() {
     );
     let _ = std::fs::remove_dir_all(&tmp);
 }
+
+/// Through the tree (`[numerics] interactions = "tree"`, a box of 40 with
+/// far pairs on both solves): a resume continues bit for bit, and the tree
+/// path was the one taken (its results are not the direct path's bits).
+#[test]
+fn a_resume_through_the_tree_continues_bit_for_bit() {
+    let tmp = std::env::temp_dir().join(format!("janus-scene-tree-{}", std::process::id()));
+    let (straight, split, direct) = (tmp.join("straight"), tmp.join("split"), tmp.join("direct"));
+    let _ = std::fs::remove_dir_all(&tmp);
+    let boxed = |interactions: &str| {
+        SCENE
+            .replace("count = 5", "count = 40")
+            .replace("width = 11.0\nheight = 11.0", "width = 24.5\nheight = 24.5")
+            .replace("every = 25", "every = 5")
+            + &format!("[numerics]\ntolerance = 1e-2\ninteractions = \"{interactions}\"\n")
+    };
+    let text = boxed("tree");
+    let full = run(&job_of(&text, 10, &straight, None)).unwrap();
+    let half = run(&job_of(&text, 5, &split, None)).unwrap();
+    let checkpoint = Checkpoint::read(&split.join("checkpoint.toml")).unwrap();
+    assert!(checkpoint.scene_text.contains("interactions = \"tree\""));
+    assert_eq!(checkpoint, half.checkpoint);
+    let resumed = run(&job_of(&text, 10, &split, Some(checkpoint))).unwrap();
+    assert_same_states(&full.checkpoint.state, &resumed.checkpoint.state);
+    assert_eq!(strip(&full.rows), strip(&resumed.rows));
+    let reference = run(&job_of(&boxed("direct"), 10, &direct, None)).unwrap();
+    assert_ne!(
+        bits(&reference.checkpoint.state.x),
+        bits(&full.checkpoint.state.x)
+    );
+    let _ = std::fs::remove_dir_all(&tmp);
+}
