@@ -93,8 +93,14 @@ pub const MAX_FORCE_MODES: usize = 512;
 /// energy` (the energies sum to `F_hyd`) and the number of translated modes.
 pub const VALUES_PER_DISK: usize = 5;
 
+/// Runs of disks the force stage works in, each with one share of the
+/// scratch ([`ForceWorkspace`]): the most threads that can work at once. 64
+/// shares take 1.3 MB at `N = 16`, 13 bytes a disk at 100 000 disks (a
+/// share a disk took 20.9 KB a disk).
+pub const FORCE_LANES: usize = 64;
+
 /// Scratch of [`hydrophobic_forces`] for `Nb` disks of `N` nodes, allocated
-/// once.
+/// once: `min(Nb, FORCE_LANES)` shares of [`per_disk`] values.
 #[derive(Debug, Clone)]
 pub struct ForceWorkspace {
     nb: usize,
@@ -103,7 +109,7 @@ pub struct ForceWorkspace {
     work: Vec<f64>,
 }
 
-/// Length of one disk's share of the scratch: incoming coefficients (real
+/// Length of one share of the scratch: incoming coefficients (real
 /// and imaginary parts, `L + 2` each), `I_m/I_{m-1}` (`L + 2`) and the
 /// translation's scratch.
 fn per_disk(n: usize) -> usize {
@@ -118,13 +124,17 @@ impl ForceWorkspace {
     pub fn new(n: usize, nb: usize, tol: f64) -> Result<Self, Error> {
         check_points(n)?;
         check_series_tol(tol)?;
-        let work = zeros(per_disk(n).checked_mul(nb))?;
+        if nb == 0 {
+            return Err(Error::NoParticles);
+        }
+        let work = zeros(per_disk(n).checked_mul(nb.min(FORCE_LANES)))?;
         Ok(ForceWorkspace { nb, n, tol, work })
     }
 
-    /// The memory of [`ForceWorkspace::new`]: `Nb` shares of the scratch.
+    /// The memory of [`ForceWorkspace::new`]: `min(Nb, FORCE_LANES)` shares
+    /// of the scratch.
     pub fn footprint(n: usize, nb: usize) -> Option<Footprint> {
-        Footprint::of::<f64>(per_disk(n).checked_mul(nb)?)
+        Footprint::of::<f64>(per_disk(n).checked_mul(nb.min(FORCE_LANES))?)
     }
 }
 
@@ -229,112 +239,138 @@ pub fn hydrophobic_forces(
             what: "the screened-Laplace workspace holds no solution",
         });
     }
-    let rho = solver.rho();
     let t = threshold(solver, work.tol);
     if t == 0.0 {
         // no field at all (every coefficient zero): no force, torque or energy
         out.fill(0.0);
         return Ok(0);
     }
-    let chunk = work.work.len() / nb;
-    for_each_chunk_pair(out, VALUES_PER_DISK, &mut work.work, chunk, |i, o, w| {
-        const LEN: usize = MAX_FORCE_MODES + 2;
-        let (u_re, rest) = w.split_at_mut(LEN);
-        let (u_im, rest) = rest.split_at_mut(LEN);
-        let (ir, scratch) = rest.split_at_mut(LEN);
-        let target = solver.source(i);
-        o.fill(0.0);
-        // The neighbours translated here: every other disk, or on the tree
-        // path the near ones, the far field coming as the local expansion
-        // of super::hierarchy (modes 0..=p).
-        let hierarchy = solver.hierarchy();
-        let neighbours = || {
-            let (near, all) = match hierarchy {
-                Some(h) => (Some(h.near_disks(i)), None),
-                None => (None, Some(0..nb)),
-            };
-            let every = near.into_iter().flatten().chain(all.into_iter().flatten());
-            every.filter(move |&j| j != i)
-        };
-        let far = hierarchy.map(|h| h.incoming(i));
-        let mut top = far.map_or(n / 2, |u| (u.len() / 2 - 1).max(n / 2));
-        for j in neighbours() {
-            top = top.max(pair_modes(solver, i, j, t, MAX_FORCE_MODES));
-        }
-        if top > MAX_FORCE_MODES {
-            o[4] = f64::NAN;
-            return;
-        }
-        u_re.fill(0.0);
-        u_im.fill(0.0);
-        if let Some(u) = far {
-            for (m, c) in u.chunks(2).enumerate() {
-                u_re[m] = c[0];
-                u_im[m] = c[1];
+    // Disks in `lanes` consecutive runs, one scratch share each: a disk's
+    // values do not depend on which share it used (each is written before
+    // it is read), so results do not depend on the lanes or the threads.
+    let share = per_disk(n);
+    let per_lane = nb.div_ceil(work.work.len() / share);
+    for_each_chunk_pair(
+        out,
+        VALUES_PER_DISK * per_lane,
+        &mut work.work,
+        share,
+        |lane, run, w| {
+            for (k, o) in run.chunks_mut(VALUES_PER_DISK).enumerate() {
+                disk_forces(solver, lane * per_lane + k, t, gamma, w, o);
             }
-        }
-        bessel_i_ratios(target.z, &mut ir[..top + 2]);
-        for j in neighbours() {
-            let modes = pair_modes(solver, i, j, t, MAX_FORCE_MODES) + 1;
-            add_translated(
-                target,
-                ir,
-                solver.source(j),
-                solver.k_ratios(j),
-                solver.coefficients(j),
-                rho,
-                scratch,
-                (&mut u_re[..modes], &mut u_im[..modes]),
-            );
-            o[4] += modes as f64;
-        }
-        // Modes 0..=top + 1 of the totals (U_{top+1} closes the force sum).
-        let totals = Totals {
-            own: solver.coefficients(i),
-            own_ratios: solver.k_ratios(i),
-            incoming: (&u_re[..top + 2], &u_im[..top + 2]),
-            ir,
-            z: target.z,
-            rho,
-        };
-        let c = target.radius;
-        let (mut f, mut torque, mut energy) = ([0.0; 2], 0.0, 0.0);
-        let mut prev = totals.at(0);
-        for m in 0..=top {
-            let next = totals.at(m + 1);
-            let ([ur, ui], [rr, ri]) = prev;
-            let mf = m as f64;
-            // U_m conj(U_{m+1}) / rho - rho V_m conj(V'_{m+1})
-            let (vr, vi) = (rr - mf / c * ur, ri - mf / c * ui);
-            let m1 = mf + 1.0;
-            let (wr, wi) = (
-                next.1[0] + m1 / c * next.0[0],
-                next.1[1] + m1 / c * next.0[1],
-            );
-            let (u1r, u1i) = (next.0[0], next.0[1]);
-            f[0] += (ur * u1r + ui * u1i) / rho - rho * (vr * wr + vi * wi);
-            f[1] += (ui * u1r - ur * u1i) / rho - rho * (vi * wr - vr * wi);
-            torque += mf * (ri * ur - rr * ui);
-            energy += if m == 0 {
-                ur * rr
-            } else {
-                2.0 * (ur * rr + ui * ri)
-            };
-            prev = next;
-        }
-        let pi = core::f64::consts::PI;
-        let fl = [4.0 * pi * gamma * c * f[0], 4.0 * pi * gamma * c * f[1]];
-        o[0] = target.cos_theta * fl[0] - target.sin_theta * fl[1];
-        o[1] = target.sin_theta * fl[0] + target.cos_theta * fl[1];
-        o[2] = -8.0 * pi * gamma * rho * c * torque;
-        o[3] = -2.0 * pi * gamma * rho * c * energy;
-    });
+        },
+    );
     if out.chunks(VALUES_PER_DISK).any(|o| o[4].is_nan()) {
         return Err(Error::InvalidParameter {
             what: "particles too close for their radius ratio: a neighbour's field needs more than MAX_FORCE_MODES modes",
         });
     }
     Ok(out.chunks(VALUES_PER_DISK).map(|o| o[4] as u64).sum())
+}
+
+/// Disk `i`'s values of [`hydrophobic_forces`] into `o`, with threshold `t`
+/// and one share `w` of the scratch; `o[4] = NaN` when a neighbour needs more
+/// than [`MAX_FORCE_MODES`].
+fn disk_forces(
+    solver: &ScreenedLaplace,
+    i: usize,
+    t: f64,
+    gamma: f64,
+    w: &mut [f64],
+    o: &mut [f64],
+) {
+    let (nb, n, rho) = (solver.disks(), solver.points(), solver.rho());
+    const LEN: usize = MAX_FORCE_MODES + 2;
+    let (u_re, rest) = w.split_at_mut(LEN);
+    let (u_im, rest) = rest.split_at_mut(LEN);
+    let (ir, scratch) = rest.split_at_mut(LEN);
+    let target = solver.source(i);
+    o.fill(0.0);
+    // The neighbours translated here: every other disk, or on the tree
+    // path the near ones, the far field coming as the local expansion
+    // of super::hierarchy (modes 0..=p).
+    let hierarchy = solver.hierarchy();
+    let neighbours = || {
+        let (near, all) = match hierarchy {
+            Some(h) => (Some(h.near_disks(i)), None),
+            None => (None, Some(0..nb)),
+        };
+        let every = near.into_iter().flatten().chain(all.into_iter().flatten());
+        every.filter(move |&j| j != i)
+    };
+    let far = hierarchy.map(|h| h.incoming(i));
+    let mut top = far.map_or(n / 2, |u| (u.len() / 2 - 1).max(n / 2));
+    for j in neighbours() {
+        top = top.max(pair_modes(solver, i, j, t, MAX_FORCE_MODES));
+    }
+    if top > MAX_FORCE_MODES {
+        o[4] = f64::NAN;
+        return;
+    }
+    u_re.fill(0.0);
+    u_im.fill(0.0);
+    if let Some(u) = far {
+        for (m, c) in u.chunks(2).enumerate() {
+            u_re[m] = c[0];
+            u_im[m] = c[1];
+        }
+    }
+    bessel_i_ratios(target.z, &mut ir[..top + 2]);
+    for j in neighbours() {
+        let modes = pair_modes(solver, i, j, t, MAX_FORCE_MODES) + 1;
+        add_translated(
+            target,
+            ir,
+            solver.source(j),
+            solver.k_ratios(j),
+            solver.coefficients(j),
+            rho,
+            scratch,
+            (&mut u_re[..modes], &mut u_im[..modes]),
+        );
+        o[4] += modes as f64;
+    }
+    // Modes 0..=top + 1 of the totals (U_{top+1} closes the force sum).
+    let totals = Totals {
+        own: solver.coefficients(i),
+        own_ratios: solver.k_ratios(i),
+        incoming: (&u_re[..top + 2], &u_im[..top + 2]),
+        ir,
+        z: target.z,
+        rho,
+    };
+    let c = target.radius;
+    let (mut f, mut torque, mut energy) = ([0.0; 2], 0.0, 0.0);
+    let mut prev = totals.at(0);
+    for m in 0..=top {
+        let next = totals.at(m + 1);
+        let ([ur, ui], [rr, ri]) = prev;
+        let mf = m as f64;
+        // U_m conj(U_{m+1}) / rho - rho V_m conj(V'_{m+1})
+        let (vr, vi) = (rr - mf / c * ur, ri - mf / c * ui);
+        let m1 = mf + 1.0;
+        let (wr, wi) = (
+            next.1[0] + m1 / c * next.0[0],
+            next.1[1] + m1 / c * next.0[1],
+        );
+        let (u1r, u1i) = (next.0[0], next.0[1]);
+        f[0] += (ur * u1r + ui * u1i) / rho - rho * (vr * wr + vi * wi);
+        f[1] += (ui * u1r - ur * u1i) / rho - rho * (vi * wr - vr * wi);
+        torque += mf * (ri * ur - rr * ui);
+        energy += if m == 0 {
+            ur * rr
+        } else {
+            2.0 * (ur * rr + ui * ri)
+        };
+        prev = next;
+    }
+    let pi = core::f64::consts::PI;
+    let fl = [4.0 * pi * gamma * c * f[0], 4.0 * pi * gamma * c * f[1]];
+    o[0] = target.cos_theta * fl[0] - target.sin_theta * fl[1];
+    o[1] = target.sin_theta * fl[0] + target.cos_theta * fl[1];
+    o[2] = -8.0 * pi * gamma * rho * c * torque;
+    o[3] = -2.0 * pi * gamma * rho * c * energy;
 }
 
 /// The total coefficients `U_m` and `R_m` on one circle (module doc).
