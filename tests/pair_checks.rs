@@ -10,7 +10,7 @@ use janus::accuracy::{
 use janus::config::random_box::random_box;
 use janus::config::rng::Rng;
 use janus::config::Configuration;
-use janus::diagnostics::order::{local_s2, local_s2_in};
+use janus::diagnostics::order::{local_s2, local_s2_in, particle_local_s2, particle_local_s2_in};
 use janus::geometry::cells::Cells;
 use janus::geometry::sweep::{swept_overlap, swept_overlap_in};
 use janus::geometry::Disks;
@@ -223,6 +223,107 @@ fn local_order_agrees_bit_for_bit() {
                 direct.map(f64::to_bits),
                 "cutoff {cutoff}"
             );
+        }
+    }
+}
+
+/// Each particle's term of `S2~` and its neighbour count through the cells
+/// are those of the direct scan, bit for bit.
+#[test]
+fn particle_local_order_agrees_bit_for_bit() {
+    let mut cells = Cells::new(1_000).unwrap();
+    for mut c in cases() {
+        let mut rng = Rng::new(12);
+        c.theta.iter_mut().for_each(|t| *t = 6.0 * rng.uniform());
+        for cutoff in [2.6, 5.0, 1e3] {
+            cells.build(&c.x, &c.y, cutoff).unwrap();
+            for i in 0..c.x.len() {
+                let direct = particle_local_s2(&c.x, &c.y, &c.theta, cutoff, i);
+                let fast = particle_local_s2_in(&c.x, &c.y, &c.theta, cutoff, &cells, i);
+                assert_eq!(fast.0.map(f64::to_bits), direct.0.map(f64::to_bits));
+                assert_eq!(fast.1, direct.1, "particle {i}, cutoff {cutoff}");
+            }
+        }
+    }
+}
+
+/// A simulation's `local_orders` (through its cell list) are its
+/// `local_order`s, bit for bit.
+#[test]
+fn a_simulations_local_orders_are_its_local_order_bit_for_bit() {
+    let mut c = mixed(300, 70.0, 4);
+    let mut rng = Rng::new(13);
+    c.theta.iter_mut().for_each(|t| *t = 6.0 * rng.uniform());
+    let b = vec![1.0; c.x.len()];
+    let mut sim = janus::Simulation::new(
+        janus::Params::default(),
+        janus::Options::default(),
+        janus::flow::Flow::None,
+        c.particles(&b),
+    )
+    .unwrap();
+    let mut fast = Vec::new();
+    sim.local_orders(|i, term, near| fast.push((i, term.map(f64::to_bits), near)))
+        .unwrap();
+    let direct: Vec<_> = (0..c.x.len())
+        .map(|i| {
+            let (term, near) = sim.local_order(i).unwrap();
+            (i, term.map(f64::to_bits), near)
+        })
+        .collect();
+    assert_eq!(fast, direct);
+}
+
+/// The solvers check overlaps through their own cell lists: on overlapping
+/// configurations both solves refuse with the error of the direct scan
+/// `Disks::validate` (the same first pair), on the direct and the tree
+/// workspaces (valid configurations are solved by every other test).
+#[test]
+fn the_solvers_refuse_overlaps_as_the_direct_scan_does() {
+    use janus::solve::GmresParams;
+    use janus::stokes::{solve_mobility, MobilityInput, MobilityWorkspace};
+    use janus::yukawa::ScreenedLaplace;
+    let g = GmresParams::default();
+    let mut rng = Rng::new(21);
+    for c in [
+        mixed(300, 70.0, 5),
+        random_box(200, 60.0, 60.0, 1.25, 0.05, 6).unwrap(),
+    ] {
+        let n = c.x.len();
+        for trial in 0..6 {
+            let mut o = c.clone();
+            let i = (rng.uniform() * n as f64) as usize;
+            let j = (i + 1 + (rng.uniform() * (n - 1) as f64) as usize) % n;
+            o.x[i] = o.x[j] + 0.5 * rng.uniform();
+            o.y[i] = o.y[j];
+            let d = disks(&o);
+            let want = d.validate();
+            assert!(matches!(want, Err(Error::Overlap { .. })));
+            let b = vec![1.0; n];
+            let zero = vec![0.0; n];
+            let (mut vx, mut vy, mut w) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+            for tree in [false, true] {
+                let mut s = match tree {
+                    true => ScreenedLaplace::new_tree(16, n, g, 1e-6).unwrap(),
+                    false => ScreenedLaplace::new(16, n, g).unwrap(),
+                };
+                let got = s.solve(&d, &b, 5.0).map(|_| ());
+                assert_eq!(got, want, "screened, tree {tree}, trial {trial}");
+                let mut ws = match tree {
+                    true => MobilityWorkspace::new_tree(16, n, g, 1e-6).unwrap(),
+                    false => MobilityWorkspace::new(16, n, g).unwrap(),
+                };
+                let input = MobilityInput {
+                    disks: disks(&o),
+                    mu: 1.0,
+                    fx: &b,
+                    fy: &zero,
+                    torque: &zero,
+                    background: None,
+                };
+                let got = solve_mobility(&mut ws, &input, &mut vx, &mut vy, &mut w).map(|_| ());
+                assert_eq!(got, want, "Stokes, tree {tree}, trial {trial}");
+            }
         }
     }
 }

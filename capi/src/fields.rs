@@ -214,12 +214,12 @@ pub unsafe extern "C" fn janus_simulation_local_order(
             crate::boundary::non_null(neighbours, "neighbours")?;
             // SAFETY: non-NULL, `nb` writable values by the caller's contract.
             let counts = core::slice::from_raw_parts_mut(neighbours, nb);
-            for i in 0..nb {
-                let (value, near) = h.sim.local_order(i).map_err(fail_with)?;
-                s2[i] = value.unwrap_or(0.0);
-                counts[i] = near as i64;
-            }
-            Ok(())
+            h.sim
+                .local_orders(|i, value, near| {
+                    s2[i] = value.unwrap_or(0.0);
+                    counts[i] = near as i64;
+                })
+                .map_err(fail_with)
         })
     }
 }

@@ -6,7 +6,7 @@ use crate::numerics::geometry::Disks;
 use crate::physics::stokes::{fluid_velocity, fluid_velocity_gradient};
 use crate::physics::yukawa::density::density;
 use crate::simulation::accuracy::predicted_error_in;
-use crate::simulation::diagnostics::order::particle_local_s2;
+use crate::simulation::diagnostics::order::{particle_local_s2, particle_local_s2_in};
 use crate::simulation::diagnostics::{area, order, strain};
 use crate::simulation::{Energy, Simulation};
 use crate::Error;
@@ -293,6 +293,24 @@ impl Simulation {
         let cutoff = 4.0 * self.diagnostic_radius();
         let s = &self.state;
         Ok(particle_local_s2(&s.x, &s.y, &s.theta, cutoff, i))
+    }
+
+    /// Every particle's [`Simulation::local_order`], `visit(i, term,
+    /// neighbours)` in increasing `i`, the same values bit for bit, through
+    /// the cell list: `O(Nb)` for all of them (instead of `O(Nb)` each).
+    /// Allocates nothing.
+    pub fn local_orders(
+        &mut self,
+        mut visit: impl FnMut(usize, Option<f64>, usize),
+    ) -> Result<(), Error> {
+        let cutoff = 4.0 * self.diagnostic_radius();
+        let s = &self.state;
+        self.cells.build(&s.x, &s.y, cutoff)?;
+        for i in 0..s.x.len() {
+            let (term, near) = particle_local_s2_in(&s.x, &s.y, &s.theta, cutoff, &self.cells, i);
+            visit(i, term, near);
+        }
+        Ok(())
     }
 }
 

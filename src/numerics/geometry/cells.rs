@@ -25,6 +25,7 @@ use crate::buffer::{self, Footprint};
 use crate::Error;
 
 /// The disks sorted into hashed square cells (module doc).
+#[derive(Clone, Debug)]
 pub struct Cells {
     capacity: usize,
     grid: Grid,

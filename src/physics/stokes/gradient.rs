@@ -104,6 +104,12 @@ fn wirtinger_at(ws: &MobilityWorkspace, x: Complex) -> Wirtinger {
 /// `grad[3][m] = dv/dy` (1/ns). A target inside a disk gets its rigid
 /// rotation's (`du/dy = -omega`, `dv/dx = omega`). Errors: no successful
 /// solve (`InvalidParameter`), lengths, non-finite targets. Allocates nothing.
+///
+/// On a tree workspace ([`MobilityWorkspace::new_tree`]) too this is the
+/// direct sum over every disk, exact and `O(Nb)` a target (the velocity
+/// itself, [`super::fluid_velocity`], goes through the tree): the gradient
+/// through the tree needs the derivative of the hierarchy's local
+/// expansions, which [`super::hierarchy`] does not offer yet.
 pub fn fluid_velocity_gradient(
     ws: &MobilityWorkspace,
     tx: &[f64],

@@ -24,6 +24,7 @@ use super::interaction::{analyze_traces, Interaction};
 use super::singularity::Loads;
 use crate::buffer::{filled, zeros, Footprint};
 use crate::check::{finite_of_length, length};
+use crate::numerics::geometry::cells::Cells;
 use crate::numerics::geometry::{Disks, Fourier};
 use crate::numerics::solve::{gmres, gmres_scratch, GmresParams};
 use crate::parallel::for_each_chunk;
@@ -48,6 +49,8 @@ pub struct MobilityWorkspace {
     rhs: Vec<f64>,
     traces: Vec<f64>,
     gmres_work: Vec<f64>,
+    /// The cell list of the overlap check ([`Disks::validate_in`]).
+    cells: Cells,
 }
 
 impl MobilityWorkspace {
@@ -74,6 +77,7 @@ impl MobilityWorkspace {
             rhs: zeros(dim)?,
             traces: zeros(dim)?,
             gmres_work,
+            cells: Cells::new(n_disks)?,
         })
     }
 
@@ -89,6 +93,7 @@ impl MobilityWorkspace {
             Footprint::of::<f64>(dim),
             Footprint::of::<f64>(dim),
             Footprint::of::<f64>(gmres_scratch(dim, restart)),
+            Cells::footprint(n_disks),
         ])
     }
 
@@ -192,6 +197,18 @@ impl MobilityInput<'_> {
     /// nodes per disk.
     pub fn validate(&self, n: usize) -> Result<(), Error> {
         self.disks.validate()?;
+        self.validate_loads(n)
+    }
+
+    /// [`MobilityInput::validate`] with the overlap check through `cells`
+    /// (room for the disks): the same result, in `O(Nb)`.
+    pub fn validate_in(&self, n: usize, cells: &mut Cells) -> Result<(), Error> {
+        self.disks.validate_in(cells)?;
+        self.validate_loads(n)
+    }
+
+    /// The checks of [`MobilityInput::validate`] after the disks'.
+    fn validate_loads(&self, n: usize) -> Result<(), Error> {
         let nb = self.disks.len();
         crate::params::viscosity(self.mu)?;
         finite_of_length("fx", self.fx, nb)?;
@@ -205,9 +222,9 @@ impl MobilityInput<'_> {
     }
 }
 
-fn validate(ws: &MobilityWorkspace, input: &MobilityInput) -> Result<(), Error> {
+fn validate(ws: &mut MobilityWorkspace, input: &MobilityInput) -> Result<(), Error> {
     length(ws.n_disks(), input.disks.len())?;
-    input.validate(ws.n_points())
+    input.validate_in(ws.n_points(), &mut ws.cells)
 }
 
 /// Right-hand side `-e^{-i theta_i} [u_inf + sum_j (S F_j + R T_j)](x_k)`,

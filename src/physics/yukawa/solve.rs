@@ -52,6 +52,7 @@ use super::coarse::BlockCoarse;
 use super::hierarchy::Hierarchy;
 use crate::buffer::{filled, zeros, Footprint};
 use crate::check::{finite_field, finite_of_length, length, targets};
+use crate::numerics::geometry::cells::Cells;
 use crate::numerics::geometry::disks::strictly_inside;
 use crate::numerics::geometry::{Disks, Fourier};
 use crate::numerics::solve::vector::dot;
@@ -95,6 +96,8 @@ pub struct ScreenedLaplace {
     evaluations: u64,
     /// Whether the workspace holds a converged solution.
     solved: bool,
+    /// The cell list of the overlap check ([`Disks::validate_in`]).
+    cells: Cells,
 }
 
 impl ScreenedLaplace {
@@ -127,6 +130,7 @@ impl ScreenedLaplace {
             work: zeros(dim.map(|d| gmres_scratch(d, gmres.restart)))?,
             evaluations: 0,
             solved: false,
+            cells: Cells::new(nb)?,
         })
     }
 
@@ -161,6 +165,7 @@ impl ScreenedLaplace {
             work: zeros(dim.map(|d| gmres_scratch(d, gmres.restart)))?,
             evaluations: 0,
             solved: false,
+            cells: Cells::new(nb)?,
         })
     }
 
@@ -178,6 +183,7 @@ impl ScreenedLaplace {
             BlockCoarse::footprint(n, nb),
             Footprint::of::<f64>(nb.checked_mul(COARSE)?),
             Footprint::of::<f64>(gmres_scratch(dim, restart)),
+            Cells::footprint(nb),
         ])
     }
 
@@ -202,6 +208,7 @@ impl ScreenedLaplace {
             Footprint::of::<usize>(coarse),
             Footprint::of::<f64>(coarse),
             Footprint::of::<f64>(gmres_scratch(dim, restart)),
+            Cells::footprint(nb),
         ])
     }
 
@@ -235,8 +242,8 @@ impl ScreenedLaplace {
     /// length `rho`. On error the previous solution is lost but nothing else
     /// changes.
     pub fn solve(&mut self, disks: &Disks, b: &[f64], rho: f64) -> Result<GmresInfo, Error> {
-        disks.validate()?;
         length(self.nb, disks.len())?;
+        disks.validate_in(&mut self.cells)?;
         finite_of_length("b", b, self.nb)?;
         crate::params::shifts(b)?;
         crate::params::screening(rho, disks.radius)?;

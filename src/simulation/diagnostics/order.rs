@@ -124,19 +124,34 @@ pub fn local_s2_in(
     let mut sum = 0.0;
     let mut kept = 0usize;
     for i in 0..n {
-        let mut sums = (0usize, (0.0, 0.0));
-        let _ = cells.around([x[i], y[i]], |j| -> ControlFlow<()> {
-            if libm::hypot(x[i] - x[j], y[i] - y[j]) < cutoff {
-                sums = (sums.0 + 1, add_double_angle(sums.1, theta[j]));
-            }
-            ControlFlow::Continue(())
-        });
-        if let Some(s) = local_term(theta[i], sums).0 {
+        if let Some(s) = particle_local_s2_in(x, y, theta, cutoff, cells, i).0 {
             sum += s;
             kept += 1;
         }
     }
     Ok((kept > 0).then(|| sum / kept as f64))
+}
+
+/// [`particle_local_s2`] through `cells` built from `x, y` for a range of at
+/// least `cutoff` ([`Cells::build`]): the same term and count, bit for bit
+/// (the neighbours summed in increasing index), in `O(1)` for a bounded
+/// density instead of `O(Nb)`.
+pub fn particle_local_s2_in(
+    x: &[f64],
+    y: &[f64],
+    theta: &[f64],
+    cutoff: f64,
+    cells: &Cells,
+    i: usize,
+) -> (Option<f64>, usize) {
+    let mut sums = (0usize, (0.0, 0.0));
+    let _ = cells.around([x[i], y[i]], |j| -> ControlFlow<()> {
+        if libm::hypot(x[i] - x[j], y[i] - y[j]) < cutoff {
+            sums = (sums.0 + 1, add_double_angle(sums.1, theta[j]));
+        }
+        ControlFlow::Continue(())
+    });
+    local_term(theta[i], sums)
 }
 
 /// Particle `i`'s term from the `count` particles within the cutoff (itself
