@@ -21,7 +21,7 @@ use janus::simulation::DEFAULT_SERIES_TOL;
 use janus::simulation::{Effects, Options, Particles, Simulation};
 use janus::yukawa::layer::multipliers;
 use janus::yukawa::potential::{layer_potential, Layer};
-use janus::yukawa::stress::bandwidth;
+use janus::yukawa::stress::bandwidths;
 use janus::yukawa::{hydrophobic_forces, ForceWorkspace, ScreenedLaplace, VALUES_PER_DISK};
 use janus::Params;
 
@@ -99,9 +99,11 @@ fn compare(cfg: &Config, n: usize) {
     let mut worst: f64 = 0.0;
     let mut scale: f64 = 0.0;
     let (mut e_direct, mut e_identity) = (0.0, 0.0);
-    for i in 0..nb {
+    let mut bands = vec![0; nb];
+    bandwidths(&solver, DEFAULT_SERIES_TOL, &mut bands).unwrap();
+    for (i, band) in bands.iter().enumerate() {
         // a multiple of N, so that the nodes are among the angles
-        let m = (2 * (bandwidth(&solver, i, DEFAULT_SERIES_TOL) + n / 2) + 2).div_ceil(n) * n;
+        let m = (2 * (band + n / 2) + 2).div_ceil(n) * n;
         let (mut tx, mut ty, mut direct, mut u) =
             (vec![0.0; m], vec![0.0; m], vec![0.0; m], vec![0.0; m]);
         let mut normals = vec![[0.0; 2]; m];

@@ -190,7 +190,7 @@ fn six_cluster_forces_are_minus_energy_gradient() {
 /// point): a fine rule, exact to round-off for these band-limited integrands.
 #[test]
 fn spectral_forces_equal_the_trapezoid_rule_of_the_direct_stress() {
-    use janus::yukawa::stress::{bandwidth, stress_tensor};
+    use janus::yukawa::stress::{bandwidths, stress_tensor};
     let p = Params::default();
     let unequal = Config {
         radius: vec![1.25, 0.7],
@@ -211,8 +211,10 @@ fn spectral_forces_equal_the_trapezoid_rule_of_the_direct_stress() {
                 .fold(0.0_f64, |m, v| m.max(v.abs()));
         let tscale = h.torque.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
         let mut energy = 0.0;
-        for i in 0..cfg.len() {
-            let m = 4 * (bandwidth(&solver, i, DEFAULT_SERIES_TOL) + n);
+        let mut bands = vec![0; cfg.len()];
+        bandwidths(&solver, DEFAULT_SERIES_TOL, &mut bands).unwrap();
+        for (i, band) in bands.iter().enumerate() {
+            let m = 4 * (band + n);
             let c = cfg.radius[i];
             let ds = 2.0 * std::f64::consts::PI * c / m as f64;
             let (mut fx, mut fy, mut t) = (0.0, 0.0, 0.0);

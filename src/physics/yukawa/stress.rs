@@ -203,16 +203,46 @@ fn pair_modes(solver: &ScreenedLaplace, i: usize, j: usize, threshold: f64, cap:
     modes
 }
 
-/// The highest neighbour mode kept on circle `i` (module doc) at relative
-/// tolerance `eps`, at least `N/2`: a trapezoid rule with
-/// `2 (bandwidth + N/2) + 2` points integrates the products of the traction
-/// exactly.
-pub fn bandwidth(solver: &ScreenedLaplace, i: usize, eps: f64) -> usize {
+/// The highest mode kept on every circle (module doc) at relative
+/// tolerance `eps`, at least `N/2`, into `out` (one a disk): a trapezoid
+/// rule with `2 (out[i] + N/2) + 2` points integrates the products of the
+/// traction on circle `i` exactly. The modes the force stage keeps
+/// ([`hydrophobic_forces`]): of every other disk on the direct path; on the
+/// tree path of the near disks and of the far field's local expansion
+/// (order `p`), `O(Nb)` in all. Errors: `out` not of length `Nb`.
+pub fn bandwidths(solver: &ScreenedLaplace, eps: f64, out: &mut [usize]) -> Result<(), Error> {
+    length(solver.disks(), out.len())?;
     let t = threshold(solver, eps);
-    (0..solver.disks())
-        .filter(|&j| j != i)
+    for (i, m) in out.iter_mut().enumerate() {
+        *m = top_mode(solver, i, t);
+    }
+    Ok(())
+}
+
+/// The disks whose fields are translated onto circle `i`: every other
+/// disk, or on the tree path the near ones (the far field comes as the
+/// local expansion of [`super::hierarchy`], modes `0..=p`).
+fn neighbours(solver: &ScreenedLaplace, i: usize) -> impl Iterator<Item = usize> + '_ {
+    let (near, all) = match solver.hierarchy() {
+        Some(h) => (Some(h.near_disks(i)), None),
+        None => (None, Some(0..solver.disks())),
+    };
+    let every = near.into_iter().flatten().chain(all.into_iter().flatten());
+    every.filter(move |&j| j != i)
+}
+
+/// The highest mode on circle `i` at threshold `t`: of its neighbours'
+/// fields ([`pair_modes`], capped at `MAX_FORCE_MODES + 1`) and of the far
+/// field, at least `N/2`.
+fn top_mode(solver: &ScreenedLaplace, i: usize, t: f64) -> usize {
+    let far = solver.hierarchy().map(|h| h.incoming(i));
+    let n = solver.points();
+    neighbours(solver, i)
         .map(|j| pair_modes(solver, i, j, t, MAX_FORCE_MODES))
-        .fold(solver.points() / 2, usize::max)
+        .fold(
+            far.map_or(n / 2, |u| (u.len() / 2 - 1).max(n / 2)),
+            usize::max,
+        )
 }
 
 /// Hydrophobic force `(fx, fy)`, torque and energy share of every disk, into
@@ -280,30 +310,15 @@ fn disk_forces(
     w: &mut [f64],
     o: &mut [f64],
 ) {
-    let (nb, n, rho) = (solver.disks(), solver.points(), solver.rho());
+    let rho = solver.rho();
     const LEN: usize = MAX_FORCE_MODES + 2;
     let (u_re, rest) = w.split_at_mut(LEN);
     let (u_im, rest) = rest.split_at_mut(LEN);
     let (ir, scratch) = rest.split_at_mut(LEN);
     let target = solver.source(i);
     o.fill(0.0);
-    // The neighbours translated here: every other disk, or on the tree
-    // path the near ones, the far field coming as the local expansion
-    // of super::hierarchy (modes 0..=p).
-    let hierarchy = solver.hierarchy();
-    let neighbours = || {
-        let (near, all) = match hierarchy {
-            Some(h) => (Some(h.near_disks(i)), None),
-            None => (None, Some(0..nb)),
-        };
-        let every = near.into_iter().flatten().chain(all.into_iter().flatten());
-        every.filter(move |&j| j != i)
-    };
-    let far = hierarchy.map(|h| h.incoming(i));
-    let mut top = far.map_or(n / 2, |u| (u.len() / 2 - 1).max(n / 2));
-    for j in neighbours() {
-        top = top.max(pair_modes(solver, i, j, t, MAX_FORCE_MODES));
-    }
+    let far = solver.hierarchy().map(|h| h.incoming(i));
+    let top = top_mode(solver, i, t);
     if top > MAX_FORCE_MODES {
         o[4] = f64::NAN;
         return;
@@ -317,7 +332,7 @@ fn disk_forces(
         }
     }
     bessel_i_ratios(target.z, &mut ir[..top + 2]);
-    for j in neighbours() {
+    for j in neighbours(solver, i) {
         let modes = pair_modes(solver, i, j, t, MAX_FORCE_MODES) + 1;
         add_translated(
             target,
