@@ -4,8 +4,10 @@
 //! at 100 000 particles.
 
 mod common;
+mod counting;
 
 use common::state_bits;
+use counting::bytes_in;
 use janus::accuracy::dynamics_errors;
 use janus::config::random_box::random_box;
 use janus::flow::Flow;
@@ -78,14 +80,11 @@ fn the_tree_path_agrees_with_the_direct_path() {
 /// Memory through the tree at `N = 16` with the knob at 1e-2 (GMRES and far
 /// field at 1e-6, the series at 1e-4), in closed form: linear in `Nb` (the
 /// same per particle at 10 000 and 100 000 within 10 %). The issue asks for
-/// at most 64 KB a particle; the whole simulation takes 75 KB (printed),
-/// so only the part without the hydrophobic stage (the mobility tree, the
-/// state, the cell list) is held to it here. The direct path would need
-/// `8 (N Nb)^2` bytes for its matrix alone.
-#[test]
-fn the_tree_path_takes_linear_memory() {
-    let nb = 100_000;
-    let options = Options {
+/// at most 64 KB a particle; the whole simulation takes 55.8 KB (printed;
+/// the breakdown: `cargo run --release --example footprint`). The direct
+/// path would need `8 (N Nb)^2` bytes for its matrix alone.
+fn memory_options() -> Options {
+    Options {
         points: 16,
         gmres: GmresParams {
             tol: 1e-6,
@@ -94,7 +93,13 @@ fn the_tree_path_takes_linear_memory() {
         series_tol: 1e-4,
         interactions: Interactions::Auto,
         ..Options::default()
-    };
+    }
+}
+
+#[test]
+fn the_tree_path_takes_linear_memory() {
+    let nb = 100_000;
+    let options = memory_options();
     let of = |options: &Options, nb| {
         Simulation::footprint(&Params::default(), options, &Flow::None, nb)
             .unwrap()
@@ -103,11 +108,7 @@ fn the_tree_path_takes_linear_memory() {
     let f = |nb| of(&options, nb);
     let per_particle = f(nb) / nb;
     println!("{per_particle} bytes a particle through the tree at 100 000 particles");
-    let mut dry = options;
-    dry.effects.hydrophobic = false;
-    let without = of(&dry, nb) / nb;
-    println!("{without} bytes a particle without the hydrophobic stage");
-    assert!(without <= 64 * 1024, "{without}");
+    assert!(per_particle <= 64 * 1024, "{per_particle}");
     // Linear: the same per particle at 10 000 within 10 %.
     let at_10k = f(10_000) / 10_000;
     assert!(
@@ -122,4 +123,27 @@ fn the_tree_path_takes_linear_memory() {
         .unwrap()
         .bytes;
     assert!(dense >= 8 * (16 * 10_000usize).pow(2));
+}
+
+/// What `Simulation::new` allocates through the tree is its closed-form
+/// footprint, to the byte, with and without the hydrophobic stage.
+#[test]
+fn creation_through_the_tree_allocates_the_footprint() {
+    for hydrophobic in [true, false] {
+        let mut options = Options {
+            interactions: Interactions::Tree,
+            ..memory_options()
+        };
+        options.effects.hydrophobic = hydrophobic;
+        let nb = 500;
+        let side = (nb as f64 * 15.0).sqrt();
+        let c = random_box(nb, side, side, 1.25, 0.3, 5).unwrap();
+        let b = vec![1.0; nb];
+        let (bytes, sim) = bytes_in(|| {
+            Simulation::new(Params::default(), options, Flow::None, c.particles(&b)).unwrap()
+        });
+        let want = Simulation::footprint(&Params::default(), &options, &Flow::None, nb).unwrap();
+        assert_eq!(bytes, want.bytes, "hydrophobic {hydrophobic}");
+        drop(sim);
+    }
 }
