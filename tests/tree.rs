@@ -147,7 +147,7 @@ fn disks_at(extra: &[([f64; 2], f64)]) -> Configuration {
     )
 }
 
-const THETAS: [f64; 3] = [0.25, 0.5, 0.75];
+const THETAS: [f64; 3] = [0.5, 0.6, 0.75];
 
 #[test]
 fn random_boxes_cover_every_pair_once() {
@@ -256,10 +256,10 @@ fn the_footprint_is_what_new_reserves() {
     }
     assert_eq!(Tree::footprint(0, 1), None);
     assert_eq!(Tree::footprint(3, 0), None);
-    // Linear: 2000 bytes a disk, less a box (64 bytes, 192 far entries of 4)
+    // Linear: 820 bytes a disk, less a box (64 bytes, 64 far entries of 4)
     // and 5 stack pairs of 8.
     let f = Tree::footprint(100_000, 8).unwrap();
-    assert_eq!(f.bytes, 2000 * 100_000 - 64 - 4 * 192 - 5 * 8);
+    assert_eq!(f.bytes, 820 * 100_000 - 64 - 4 * 64 - 5 * 8);
 }
 
 #[test]
@@ -316,7 +316,9 @@ fn bad_input_and_oversized_configurations_leave_the_tree_unbuilt() {
     else {
         panic!("{r:?}");
     };
-    assert!(needed > reserved && reserved == 64 * 2_000);
+    assert!(
+        needed > reserved && reserved == janus::numerics::tree::workspace::NEAR_PER_DISK * 2_000
+    );
     refused(
         &mut t,
         r,
@@ -382,4 +384,117 @@ fn bad_input_and_oversized_configurations_leave_the_tree_unbuilt() {
         Tree::new(5, 0),
         Err(Error::InvalidParameter { .. })
     ));
+}
+
+/// A hexagonal packing of `rows x cols` disks of radius `r`, centre spacing
+/// `2 r (1 + gap)`.
+fn hexagonal(rows: usize, cols: usize, r: f64, gap: f64) -> Configuration {
+    let d = 2.0 * r * (1.0 + gap);
+    let mut p = Vec::new();
+    for i in 0..rows {
+        for j in 0..cols {
+            let x = d * (j as f64 + 0.5 * (i % 2) as f64);
+            p.push(([x, d * 0.75f64.sqrt() * i as f64], r));
+        }
+    }
+    disks_at(&p)
+}
+
+/// The adversarial configurations of the list bounds (module doc of
+/// `janus::numerics::tree`).
+fn adversarial() -> Vec<(&'static str, Configuration)> {
+    let hex = hexagonal(50, 60, 1.25, 1e-12);
+    // The dense packing with outliers from 10 to 1e5 nm away, of radii 0.1
+    // to 10 times the cluster's.
+    let mut far = Vec::new();
+    for k in 0..60 {
+        let (angle, dist) = (k as f64 * 2.4, 10f64.powf(2.0 + 3.0 * k as f64 / 60.0));
+        let r = 1.25 * 10f64.powf(-1.0 + 2.0 * (k % 7) as f64 / 6.0);
+        far.push(([60.0 + dist * angle.cos(), 50.0 + dist * angle.sin()], r));
+    }
+    let outliers = with(&hex, &far);
+    let chain = disks_at(
+        &(0..3000)
+            .map(|k| ([2.5 * (1.0 + 1e-12) * k as f64, 0.0], 1.25))
+            .collect::<Vec<_>>(),
+    );
+    // Radii 100 times apart: large disks in a square lattice, the gaps
+    // filled with small ones packed at contact.
+    let mut mixed = Vec::new();
+    let (big, small) = (12.5, 0.125);
+    for i in 0..6 {
+        for j in 0..6 {
+            let c = [60.0 * i as f64, 60.0 * j as f64];
+            mixed.push((c, big));
+            for a in 0..24 {
+                for b in 0..24 {
+                    let p = [c[0] + 15.0 + 1.25 * a as f64, c[1] + 15.0 + 1.25 * b as f64];
+                    if p[0] - c[0] < 45.0 && p[1] - c[1] < 45.0 {
+                        mixed.push((p, small * (1.0 + (a * b % 5) as f64)));
+                    }
+                }
+            }
+        }
+    }
+    // A leaf whose two disks span its quadrant, beside a dense cluster in
+    // the next quadrant: the cluster's leaves are all near it.
+    let mut spread = vec![([1000.0, 1000.0], 1.25), ([1999.0, 1999.0], 1.25)];
+    spread.extend(
+        hexagonal(40, 40, 1.25, 1e-12)
+            .x
+            .iter()
+            .zip(hexagonal(40, 40, 1.25, 1e-12).y)
+            .map(|(&x, y)| ([900.0 - x, 1500.0 + y], 1.25)),
+    );
+    spread.push(([0.0, 0.0], 1.25));
+    spread.push(([0.0, 2000.0], 1.25));
+    spread.push(([2000.0, 0.0], 1.25));
+    vec![
+        ("hexagonal at contact", hex),
+        ("packing with far outliers", outliers),
+        ("chain at contact", chain),
+        ("radii 100 times apart", disks_at(&mixed)),
+        ("spread leaf beside a cluster", disks_at(&spread)),
+    ]
+}
+
+/// The adversarial configurations fit the reserved lists at the reserved
+/// criterion and above, with leaves of 1 to 32 disks (the margins are
+/// printed), and the near rows of leaves of one disk keep the proven
+/// packing bound.
+#[test]
+fn adversarial_configurations_stay_within_the_reserved_lists() {
+    use janus::numerics::tree::workspace::{FAR_PER_BOX, NEAR_PER_DISK, THETA_RESERVED};
+    for (name, c) in adversarial() {
+        let n = c.x.len();
+        for leaf in [1, 4, 8, 32] {
+            for theta in [THETA_RESERVED, 0.5, 0.6] {
+                let t = built(&c, leaf, theta);
+                let boxes = t.boxes().len();
+                let far: usize = (0..boxes).map(|b| t.far(b).len()).sum();
+                let near: usize = (0..boxes).map(|b| t.near(b).len()).sum();
+                let (most_far, most_near) = (
+                    (0..boxes).map(|b| t.far(b).len()).max().unwrap(),
+                    (0..boxes).map(|b| t.near(b).len()).max().unwrap(),
+                );
+                println!(
+                    "{name:<30} n {n:5} leaf {leaf:2} theta {theta}: far {:.1} a box (row max {most_far}), near {:.1} a disk (row max {most_near})",
+                    far as f64 / boxes as f64,
+                    near as f64 / n as f64
+                );
+                assert!(far <= FAR_PER_BOX * boxes && near <= NEAR_PER_DISK * n);
+                // The proven bound of leaves of one disk, row by row:
+                // ((r_i + r_max) / theta + r_max)^2 / r_min^2.
+                let (lo, hi) = c
+                    .radius
+                    .iter()
+                    .fold((f64::INFINITY, 0.0f64), |(l, h), &r| (l.min(r), h.max(r)));
+                for &l in t.leaves().iter().filter(|_| leaf == 1) {
+                    let r = c.radius[disks(&t, l)[0] as usize];
+                    let rho = (r + hi) / theta + hi;
+                    assert!(t.near(l as usize).len() as f64 <= (rho / lo).powi(2));
+                }
+            }
+        }
+    }
 }

@@ -38,6 +38,42 @@
 //!
 //! Everything is reserved by [`Tree::new`] (closed form [`Tree::footprint`]);
 //! [`Tree::build`] allocates nothing and is deterministic.
+//!
+//! # List lengths
+//!
+//! The far and near lists are stored in room reserved for `theta >=`
+//! [`workspace::THETA_RESERVED`] (`1/2`): [`workspace::FAR_PER_BOX`] far
+//! entries a box and [`workspace::NEAR_PER_DISK`] near entries a disk in
+//! all (not per row), or all pairs when fewer; a configuration that needs
+//! more is refused with [`crate::Error::TreeStorage`], the tree left unbuilt.
+//!
+//! *Proven, leaves of one disk.* Such a leaf shrinks onto its disk (centre
+//! `a_i` up to the rounding of the shrunk square, `R = r_i`). Two of them
+//! are near only when not well separated, `|a_i - a_j| < (r_i + r_j) /
+//! theta`; the disks do not overlap, so every near disk `j` lies whole in the
+//! circle of radius `rho = (r_i + r_max) / theta + r_max` about `a_i`, and,
+//! each of area at least `pi r_min^2`, there are at most `rho^2 / r_min^2`
+//! of them (`i` included, as a leaf is in its own near list). For equal
+//! radii `(2/theta + 1)^2`: 25 at `theta = 1/2`, 49 at `1/3`. Hence
+//! `NEAR_PER_DISK = 25`. With radii `kappa` times apart the bound grows like
+//! `kappa^2 (1 + 1/theta)^2`.
+//!
+//! *Not bounded per row, larger leaves.* A leaf of a few disks can be as
+//! wide as its square: two disks at opposite corners of one quadrant of a
+//! box, beside a dense cluster in the next quadrant, form a leaf of radius
+//! `~ 0.7 L` (`L` the quadrant's side) to which every leaf of the cluster
+//! within `0.7 L / theta` is near, however many. No constant bounds a row;
+//! such a leaf adds `O(cluster)` entries in all, so the totals stay linear in
+//! the measured cases, but no proof of a linear total with a useful
+//! constant (a packing argument over boxes of comparable size needs boxes
+//! whose radius is comparable to their square, which shrinking onto
+//! clusters breaks) is given here. The far room is a measured bound: 1.4
+//! times the most seen, and the near room at leaves of 4 and 8 is 1.9
+//! times the most seen (`tests/tree.rs`, adversarial configurations: the
+//! hexagonal packing at contact, the packing with far outliers of radii
+//! 0.1 to 10 times, a chain at contact, radii 100 times apart, the spread
+//! leaf above; at `theta = 1/2`, at most 44.9 far entries a box and 13.3
+//! near a disk).
 
 pub mod boxes;
 pub mod lists;

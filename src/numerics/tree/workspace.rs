@@ -8,22 +8,26 @@ use crate::buffer::{self, Footprint};
 use crate::check::{finite_result, length};
 use crate::Error;
 
-/// The smallest opening criterion the reserved lists are sized for. Their
-/// lengths grow like `theta^-2` (the far and near boxes of a box of radius
-/// `R` lie within `2 R / theta` of it); [`FAR_PER_BOX`] and [`NEAR_PER_DISK`]
-/// are sized at this `theta`, and a larger `theta` needs fewer.
-pub const THETA_RESERVED: f64 = 0.25;
+/// The smallest opening criterion the reserved lists are sized for: the
+/// smallest the hierarchies use (the Stokes side's below `1e-8`; the
+/// screened side and the Stokes side above take 0.6). The lists' lengths
+/// grow like `theta^-2` (the far and near boxes of a box of radius `R` lie
+/// within `2 R / theta` of it); [`FAR_PER_BOX`] and [`NEAR_PER_DISK`] are
+/// sized at this `theta`, and a larger `theta` needs fewer (module
+/// [`super`], list lengths).
+pub const THETA_RESERVED: f64 = 0.5;
 /// Far pairs reserved per box, beyond the all-pairs bound of small trees
-/// (see [`Tree::footprint`]): 1.5 times the most measured at
-/// [`THETA_RESERVED`] (random boxes of 2 000 and 10 000 disks at the default
-/// area fraction 0.38, leaves of 1 to 32 disks: at most 128 per box; about
-/// 33 at `theta = 1/2`, 16 at `3/4`).
-pub const FAR_PER_BOX: usize = 192;
+/// (see [`Tree::footprint`]): 1.4 times the most measured at
+/// [`THETA_RESERVED`], 44.9 a box, on the hexagonal packing at contact
+/// with leaves of one disk (`tests/tree.rs`, adversarial configurations:
+/// leaves of 1 to 32 disks; 23 to 31 with leaves of 4 and 8, 21 to 34 at
+/// `theta = 0.6`). Not proven (module [`super`]).
+pub const FAR_PER_BOX: usize = 64;
 /// Near pairs reserved per disk, beyond the all-pairs bound of small trees
-/// (see [`Tree::footprint`]): 1.8 times the most measured at
-/// [`THETA_RESERVED`] (as for [`FAR_PER_BOX`]: at most 35 per disk, with
-/// four disks a leaf; about 9 at `theta = 1/2`).
-pub const NEAR_PER_DISK: usize = 64;
+/// (see [`Tree::footprint`]): the proven bound for leaves of one disk and
+/// equal radii at [`THETA_RESERVED`] (module [`super`]: 25), 1.9 times the
+/// most measured on the adversarial configurations (13.3 a disk).
+pub const NEAR_PER_DISK: usize = 25;
 
 /// An adaptive quadtree over up to `nb` disks, with its far and near lists
 /// (module [`super`]).
@@ -113,9 +117,9 @@ impl Tree {
     /// overflows, or `nb`/`leaf` would be refused). With `B = 2 nb - 1`:
     /// `B` boxes of 64 bytes; four `u32` arrays of `nb` (order, partition
     /// room, leaves, leaf of each disk); two row starts of `B + 1` `u32`;
-    /// `min(B^2, 192 B)` far and `min(nb^2, 64 nb)` near `u32` entries; a
+    /// `min(B^2, 64 B)` far and `min(nb^2, 25 nb)` near `u32` entries; a
     /// traversal stack of `6 (nb - 1) + 1` pairs of `u32`. For large `nb`
-    /// `128 + 16 + 16 + 1536 + 256 + 48 = 2000` bytes per disk.
+    /// `128 + 16 + 16 + 512 + 100 + 48 = 820` bytes per disk.
     pub fn footprint(nb: usize, leaf: usize) -> Option<Footprint> {
         if nb == 0 || leaf == 0 || nb >= 1 << 31 {
             return None;

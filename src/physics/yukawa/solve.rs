@@ -40,9 +40,11 @@
 //! ([`super::hierarchy`]: near leaves exact, far boxes by multipole and
 //! local expansions to a tolerance, boxes beyond the drop-out gap skipped),
 //! and the coarse space is solved exactly only within blocks of nearby disks
-//! ([`super::coarse`]). Memory `O(Nb)`: about 36 KB a disk at `N = 16` with
-//! the far field at `1e-6` (the knob's `1e-2`), 46 KB at `1e-13`
-//! ([`ScreenedLaplace::footprint_tree`]). The direct path is unchanged.
+//! ([`super::coarse`]). Memory `O(Nb)`: about 35 KB a disk at `N = 16` with
+//! the far field at `1e-6` (the knob's `1e-2`: the block coarse space 18.5,
+//! the hierarchy 9.6 and its tree 0.8, the Krylov basis 5.2), 45 KB at
+//! `1e-13` ([`ScreenedLaplace::footprint_tree`], `examples/footprint.rs`).
+//! The direct path is unchanged.
 
 use alloc::vec::Vec;
 
