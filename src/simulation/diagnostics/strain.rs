@@ -10,6 +10,14 @@
 //! `F_i = (sum w_j b_j r_j^T) (sum w_j r_j r_j^T)^{-1}`. The weights are
 //! scaled by `exp(min_j |r_j| / l)`, which leaves `F_i` unchanged and keeps
 //! the nearest weight 1 however large the distances are.
+//!
+//! Cost `O(Nb^2)`: the weights decay but have no compact support. They
+//! underflow to exactly zero (so that a cut-off would change nothing, bit
+//! for bit: a sum that starts at `+0` never becomes `-0`) only beyond
+//! `min_j |r_j| + 745 l`, 3.7 um at `l = 4c`: more than any assembly
+//! simulated. A cut-off within reach (`min_j |r_j| + 40 l`, weights below
+//! `e^-40`) changes `F_i` by a relative amount that depends on the current
+//! offsets `b_j` of the dropped neighbours, unbounded in general: not done.
 
 use crate::check::{finite_slices, positive};
 use crate::Error;
