@@ -82,7 +82,7 @@ fn tree_footprint_is_what_new_tree_reserves() {
         assert_eq!(bytes, want.bytes, "n {n}, nb {nb}, tol {tol:e}");
         assert!(ws.tree_order().is_some());
     }
-    // linear in Nb: at N = 16 and tolerance 1e-2, about 17 KB a disk (order 21
+    // linear in Nb: at N = 16 and tolerance 1e-2, about 16 KB a disk (order 21
     // at theta = 0.6: hierarchy.rs, memory)
     let per_disk = |nb: usize| {
         MobilityWorkspace::footprint_tree(16, nb, g.restart, 1e-2)
