@@ -1,7 +1,8 @@
 //! The closed-form memory of a simulation through the tree, component by
 //! component, in bytes a particle at `N = 16` with the knob at 1e-2 (GMRES
 //! and far field at 1e-6), at 1 000 and 100 000 particles:
-//! `cargo run --release --example footprint`.
+//! `cargo run --release --example footprint`. With hydrodynamics the
+//! screened solve borrows the Stokes side's Krylov basis.
 
 use janus::buffer::Footprint;
 use janus::flow::Flow;
@@ -35,10 +36,8 @@ fn main() {
         "{:<44} {:>10} {:>10}",
         "bytes a particle", "1 000", "100 000"
     );
-    let rows: [(&str, &dyn Fn(usize) -> usize); 11] = [
-        ("screened GMRES Krylov basis", &|nb| {
-            f64s(gmres_scratch(n * nb, restart))
-        }),
+    let rows: [(&str, &dyn Fn(usize) -> usize); 10] = [
+        // the screened solve's Krylov basis is the Stokes side's, lent
         ("screened block coarse space", &|nb| {
             bytes(BlockCoarse::footprint(n, nb))
         }),
@@ -47,8 +46,7 @@ fn main() {
         }),
         ("screened tree", &|nb| bytes(Tree::footprint(nb, LEAF))),
         ("screened solve, the rest", &|nb| {
-            bytes(ScreenedLaplace::footprint_tree(n, nb, restart, tol))
-                - f64s(gmres_scratch(n * nb, restart))
+            bytes(ScreenedLaplace::footprint_tree_lent(n, nb, tol))
                 - bytes(BlockCoarse::footprint(n, nb))
                 - bytes(YukawaHierarchy::footprint(n, nb, tol))
         }),

@@ -288,3 +288,52 @@ fn small_screening_lengths_drop_every_far_box() {
         }
     }
 }
+
+/// A workspace without a Krylov basis of its own (`new_tree_lent`) solves
+/// with a lent one (`solve_in`, here longer than needed and not zeroed) to
+/// the same bits as `new_tree` with its own, takes exactly that basis less
+/// (closed form and allocation), and refuses a basis too short, or none,
+/// with `WorkspaceTooSmall`, holding no solution.
+#[test]
+fn a_lent_krylov_basis_solves_the_same_bit_for_bit() {
+    use janus::yukawa::solve::krylov_len;
+    let (nb, tol) = (300, 1e-6);
+    let c = box_of(nb, 4);
+    let g = GmresParams {
+        tol: 1e-8,
+        ..GmresParams::default()
+    };
+    let mut own = ScreenedLaplace::new_tree(16, nb, g, tol).unwrap();
+    let (bytes, mut lent) = bytes_in(|| ScreenedLaplace::new_tree_lent(16, nb, g, tol).unwrap());
+    assert_eq!(
+        Some(bytes),
+        ScreenedLaplace::footprint_tree_lent(16, nb, tol).map(|f| f.bytes)
+    );
+    let len = krylov_len(16, nb, g.restart).unwrap();
+    assert_eq!(
+        ScreenedLaplace::footprint_tree(16, nb, g.restart, tol)
+            .unwrap()
+            .bytes,
+        bytes + 8 * len
+    );
+    assert!(own.owns_krylov() && !lent.owns_krylov());
+    let short = lent.solve_in(&c.disks(), &c.b, 5.0, &mut vec![0.0; len - 1]);
+    assert_eq!(
+        short,
+        Err(janus::Error::WorkspaceTooSmall {
+            needed: len,
+            given: len - 1
+        })
+    );
+    assert!(lent.solve(&c.disks(), &c.b, 5.0).is_err() && !lent.is_solved());
+    let a = own.solve(&c.disks(), &c.b, 5.0).unwrap();
+    let mut krylov = vec![f64::NAN; 2 * len];
+    let b = lent.solve_in(&c.disks(), &c.b, 5.0, &mut krylov).unwrap();
+    assert_eq!(a, b);
+    let bits = |s: &ScreenedLaplace| {
+        (0..nb)
+            .flat_map(|j| s.coefficients(j).iter().map(|v| v.to_bits()))
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(bits(&own), bits(&lent));
+}

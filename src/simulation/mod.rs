@@ -404,9 +404,14 @@ impl Simulation {
         let (tree, tol) = (options.interactions.uses_tree(nb), options.gmres.tol);
         let (yukawa, forces) = match effects.hydrophobic {
             true => (
-                Some(match tree {
-                    true => ScreenedLaplace::new_tree(n, nb, options.gmres, tol)?,
-                    false => ScreenedLaplace::new(n, nb, options.gmres)?,
+                // Through the tree with hydrodynamics the screened solve
+                // borrows the mobility workspace's Krylov basis (the larger,
+                // `2 N Nb` unknowns against `N Nb`; the two never solve at
+                // once).
+                Some(match (tree, effects.hydrodynamics) {
+                    (true, true) => ScreenedLaplace::new_tree_lent(n, nb, options.gmres, tol)?,
+                    (true, false) => ScreenedLaplace::new_tree(n, nb, options.gmres, tol)?,
+                    (false, _) => ScreenedLaplace::new(n, nb, options.gmres)?,
                 }),
                 Some(ForceWorkspace::new(n, nb, options.series_tol)?),
             ),
@@ -495,9 +500,10 @@ impl Simulation {
         let total = Footprint::total([
             match effects.hydrophobic {
                 true => Footprint::total([
-                    match tree {
-                        true => ScreenedLaplace::footprint_tree(n, nb, restart, tol),
-                        false => ScreenedLaplace::footprint(n, nb, restart),
+                    match (tree, effects.hydrodynamics) {
+                        (true, true) => ScreenedLaplace::footprint_tree_lent(n, nb, tol),
+                        (true, false) => ScreenedLaplace::footprint_tree(n, nb, restart, tol),
+                        (false, _) => ScreenedLaplace::footprint(n, nb, restart),
                     },
                     ForceWorkspace::footprint(n, nb),
                 ]),

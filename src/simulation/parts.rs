@@ -74,7 +74,10 @@ impl Simulation {
             radius: &self.radius,
         };
         let before = solver.evaluations();
-        let info = solver.solve(&disks, &self.b, self.params.rho)?;
+        let info = match (&mut self.mobility, solver.owns_krylov()) {
+            (Some(ws), false) => solver.solve_in(&disks, &self.b, self.params.rho, ws.krylov())?,
+            _ => solver.solve(&disks, &self.b, self.params.rho)?,
+        };
         let out = &mut self.scratch.hydrophobic;
         let force_evaluations = hydrophobic_forces(solver, self.params.gamma, work, out)?;
         let mut energy = 0.0;

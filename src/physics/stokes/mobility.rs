@@ -128,6 +128,14 @@ impl MobilityWorkspace {
         ])
     }
 
+    /// The GMRES Krylov basis, lent to other solves between mobility solves
+    /// (its content is not kept from one solve to the next): the screened
+    /// Laplace solve of a simulation through the tree
+    /// ([`crate::physics::yukawa::ScreenedLaplace::solve_in`]).
+    pub fn krylov(&mut self) -> &mut [f64] {
+        &mut self.gmres_work
+    }
+
     /// The expansion order of a tree workspace (`None`: direct).
     pub fn tree_order(&self) -> Option<usize> {
         self.hierarchy.as_ref().map(Hierarchy::order)

@@ -43,7 +43,9 @@
 //! ([`super::coarse`]). Memory `O(Nb)`: about 35 KB a disk at `N = 16` with
 //! the far field at `1e-6` (the knob's `1e-2`: the block coarse space 18.5,
 //! the hierarchy 9.6 and its tree 0.8, the Krylov basis 5.2), 45 KB at
-//! `1e-13` ([`ScreenedLaplace::footprint_tree`], `examples/footprint.rs`).
+//! `1e-13` ([`ScreenedLaplace::footprint_tree`], `examples/footprint.rs`);
+//! without the Krylov basis, which a simulation with hydrodynamics lends
+//! from the mobility workspace ([`ScreenedLaplace::new_tree_lent`]), 29.5 KB.
 //! The direct path is unchanged.
 
 use alloc::vec::Vec;
@@ -102,6 +104,16 @@ pub struct ScreenedLaplace {
     cells: Cells,
 }
 
+/// The values of the Krylov basis of a screened-Laplace solve for `nb`
+/// disks of `n` nodes with GMRES restart `restart` (`gmres_scratch(N Nb,
+/// restart)`); `OutOfMemory` when the count overflows.
+pub fn krylov_len(n: usize, nb: usize, restart: usize) -> Result<usize, Error> {
+    let dim = nb
+        .checked_mul(n)
+        .ok_or(Error::OutOfMemory { bytes: None })?;
+    Ok(gmres_scratch(dim, restart))
+}
+
 impl ScreenedLaplace {
     /// A workspace for `nb` disks with `n` nodes each (`n` even, `>= 8`).
     pub fn new(n: usize, nb: usize, gmres: GmresParams) -> Result<Self, Error> {
@@ -141,6 +153,17 @@ impl ScreenedLaplace {
     /// in `(0, 1)`, with the block coarse space of [`super::coarse`]: memory
     /// `O(Nb)` ([`ScreenedLaplace::footprint_tree`]).
     pub fn new_tree(n: usize, nb: usize, gmres: GmresParams, tol: f64) -> Result<Self, Error> {
+        let mut s = Self::new_tree_lent(n, nb, gmres, tol)?;
+        s.work = zeros(Some(krylov_len(n, nb, gmres.restart)?))?;
+        Ok(s)
+    }
+
+    /// [`ScreenedLaplace::new_tree`] without a Krylov basis of its own: its
+    /// solves take one lent by the caller ([`ScreenedLaplace::solve_in`]),
+    /// as the simulation lends the mobility workspace's, unused while the
+    /// screened side solves; [`ScreenedLaplace::solve`] refuses
+    /// (`WorkspaceTooSmall`). Memory [`ScreenedLaplace::footprint_tree_lent`].
+    pub fn new_tree_lent(n: usize, nb: usize, gmres: GmresParams, tol: f64) -> Result<Self, Error> {
         gmres.validate()?;
         let fourier = Fourier::new(n)?;
         if nb == 0 {
@@ -164,7 +187,7 @@ impl ScreenedLaplace {
             coarse: Vec::new(),
             pivots: Vec::new(),
             coarse_work: zeros(nb.checked_mul(COARSE))?,
-            work: zeros(dim.map(|d| gmres_scratch(d, gmres.restart)))?,
+            work: Vec::new(),
             evaluations: 0,
             solved: false,
             cells: Cells::new(nb)?,
@@ -173,6 +196,14 @@ impl ScreenedLaplace {
 
     /// The memory of [`ScreenedLaplace::new_tree`] (closed form).
     pub fn footprint_tree(n: usize, nb: usize, restart: usize, tol: f64) -> Option<Footprint> {
+        Footprint::total([
+            Self::footprint_tree_lent(n, nb, tol),
+            Footprint::of::<f64>(krylov_len(n, nb, restart).ok()?),
+        ])
+    }
+
+    /// The memory of [`ScreenedLaplace::new_tree_lent`] (closed form).
+    pub fn footprint_tree_lent(n: usize, nb: usize, tol: f64) -> Option<Footprint> {
         let dim = nb.checked_mul(n)?;
         Footprint::total([
             Fourier::footprint(n),
@@ -184,9 +215,14 @@ impl ScreenedLaplace {
             Hierarchy::footprint(n, nb, tol),
             BlockCoarse::footprint(n, nb),
             Footprint::of::<f64>(nb.checked_mul(COARSE)?),
-            Footprint::of::<f64>(gmres_scratch(dim, restart)),
             Cells::footprint(nb),
         ])
+    }
+
+    /// False for a workspace of [`ScreenedLaplace::new_tree_lent`], whose
+    /// solves need a lent Krylov basis ([`ScreenedLaplace::solve_in`]).
+    pub fn owns_krylov(&self) -> bool {
+        !self.work.is_empty()
     }
 
     /// The hierarchical interactions, on the tree path.
@@ -244,6 +280,30 @@ impl ScreenedLaplace {
     /// length `rho`. On error the previous solution is lost but nothing else
     /// changes.
     pub fn solve(&mut self, disks: &Disks, b: &[f64], rho: f64) -> Result<GmresInfo, Error> {
+        let mut krylov = core::mem::take(&mut self.work);
+        let result = self.solve_in(disks, b, rho, &mut krylov);
+        self.work = krylov;
+        result
+    }
+
+    /// [`ScreenedLaplace::solve`] with the Krylov basis `krylov`, at least
+    /// [`krylov_len`] values (their content is not read): the same result,
+    /// bit for bit. Errors: those of `solve`, and `WorkspaceTooSmall` (before
+    /// anything changes) for a shorter `krylov`.
+    pub fn solve_in(
+        &mut self,
+        disks: &Disks,
+        b: &[f64],
+        rho: f64,
+        krylov: &mut [f64],
+    ) -> Result<GmresInfo, Error> {
+        let needed = gmres_scratch(self.coeffs.len(), self.gmres.restart);
+        if krylov.len() < needed {
+            return Err(Error::WorkspaceTooSmall {
+                needed,
+                given: krylov.len(),
+            });
+        }
         length(self.nb, disks.len())?;
         disks.validate_in(&mut self.cells)?;
         finite_of_length("b", b, self.nb)?;
@@ -298,13 +358,7 @@ impl ScreenedLaplace {
             delta: &mut self.coarse_work,
             coeffs: &mut self.coeffs,
         };
-        let result = gmres(
-            &mut op,
-            &self.rhs,
-            &mut self.trace,
-            &self.gmres,
-            &mut self.work,
-        );
+        let result = gmres(&mut op, &self.rhs, &mut self.trace, &self.gmres, krylov);
         // w = B y, and the coefficients of w.
         op.correct(&self.trace);
         if let Product::Tree { evaluations, .. } = op.product {
@@ -321,14 +375,8 @@ impl ScreenedLaplace {
             // (Hierarchy::incoming); the node values land in GMRES scratch.
             let dim = self.coeffs.len();
             let (fourier, sources, qz) = (&self.fourier, &self.sources, &self.qz);
-            self.evaluations += h.apply(
-                fourier,
-                sources,
-                qz,
-                rho,
-                &self.coeffs,
-                &mut self.work[..dim],
-            );
+            self.evaluations +=
+                h.apply(fourier, sources, qz, rho, &self.coeffs, &mut krylov[..dim]);
         }
         self.solved = result.is_ok();
         result
