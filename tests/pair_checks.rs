@@ -209,6 +209,8 @@ fn repulsion_agrees_bit_for_bit() {
     }
 }
 
+/// `S2~` through the cells is the direct scan's, bit for bit, and so is
+/// each particle's term and neighbour count.
 #[test]
 fn local_order_agrees_bit_for_bit() {
     let mut cells = Cells::new(1_000).unwrap();
@@ -223,20 +225,8 @@ fn local_order_agrees_bit_for_bit() {
                 direct.map(f64::to_bits),
                 "cutoff {cutoff}"
             );
-        }
-    }
-}
-
-/// Each particle's term of `S2~` and its neighbour count through the cells
-/// are those of the direct scan, bit for bit.
-#[test]
-fn particle_local_order_agrees_bit_for_bit() {
-    let mut cells = Cells::new(1_000).unwrap();
-    for mut c in cases() {
-        let mut rng = Rng::new(12);
-        c.theta.iter_mut().for_each(|t| *t = 6.0 * rng.uniform());
-        for cutoff in [2.6, 5.0, 1e3] {
-            cells.build(&c.x, &c.y, cutoff).unwrap();
+            // Each particle's term and neighbour count, through the cells
+            // local_s2_in built for the cutoff.
             for i in 0..c.x.len() {
                 let direct = particle_local_s2(&c.x, &c.y, &c.theta, cutoff, i);
                 let fast = particle_local_s2_in(&c.x, &c.y, &c.theta, cutoff, &cells, i);
