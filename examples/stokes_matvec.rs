@@ -4,12 +4,13 @@
 //! ```sh
 //! cargo build --release --example stokes_matvec
 //! valgrind --tool=callgrind --toggle-collect='*TreeInteraction*apply*' \
-//!     target/release/examples/stokes_matvec NB TOL [LEAF THETA]
+//!     target/release/examples/stokes_matvec NB TOL [LEAF THETA [NEAR]]
 //! ```
 //!
 //! `NB` disks of radius 1.25 at the default scene's area fraction (seed 5),
-//! `N = 16`, tree tolerance `TOL`; `LEAF` and `THETA` override the tree of
-//! `Opening::for_tolerance`. Prints the order and the near disks per disk.
+//! `N = 16`, tree tolerance `TOL`; `LEAF`, `THETA` and `NEAR` override the
+//! tree of `Opening::for_tolerance`. Prints the order, the near disks per
+//! disk and of those the disks translated disk to disk.
 
 use janus::config::random_box::random_box;
 use janus::geometry::{Disks, Fourier};
@@ -28,6 +29,7 @@ fn main() {
         opening = Opening {
             leaf: leaf as usize,
             theta,
+            near: arg(4).unwrap_or(theta),
         };
     }
     let (n, radius) = (16, 1.25);
@@ -60,11 +62,13 @@ fn main() {
     }
     .apply(&mut out, &x);
     println!(
-        "nb {nb} tol {tol:e} leaf {} theta {}: order {}, {} near disks a disk, checksum {:e}",
+        "nb {nb} tol {tol:e} leaf {} theta {} near {}: order {}, {} near disks a disk ({} translated), checksum {:e}",
         opening.leaf,
         opening.theta,
+        opening.near,
         h.order(),
         h.near_pairs as f64 / nb as f64,
+        h.translated_pairs as f64 / nb as f64,
         out.iter().map(|v| v.abs()).sum::<f64>()
     );
 }

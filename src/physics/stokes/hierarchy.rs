@@ -87,6 +87,10 @@ use crate::Error;
 pub struct Opening {
     pub leaf: usize,
     pub theta: f64,
+    /// Near disk pairs with `(c_i + c_j) / |a_i - a_j| <= near` (at most
+    /// `theta`) are translated disk to disk (M2L), the others evaluated
+    /// at every node.
+    pub near: f64,
 }
 
 impl Opening {
@@ -104,7 +108,11 @@ impl Opening {
         } else {
             (8, THETA)
         };
-        Opening { leaf, theta }
+        Opening {
+            leaf,
+            theta,
+            near: 0.4,
+        }
     }
 }
 
@@ -112,6 +120,21 @@ impl Opening {
 type Scratch = [Complex; expansion_len(MAX_ORDER)];
 
 const EMPTY: Scratch = [Complex::ZERO; expansion_len(MAX_ORDER)];
+
+/// Boxes or disks handled by one call of [`for_each_chunk`], which zeroes
+/// its stack room once for all of them.
+const RUN: usize = 16;
+
+/// Adds to `u` (per node `[Re.., Im..]`) the velocity of the local
+/// expansion `local` about `centre` at `nodes`.
+fn add_local(local: &[Complex], centre: Centre, nodes: &[Complex], u: &mut [f64]) {
+    let n = nodes.len();
+    for (k, &x) in nodes.iter().enumerate() {
+        let v = local_velocity(local, centre, x);
+        u[k] += v.re;
+        u[n + k] += v.im;
+    }
+}
 
 /// The tree, the expansions of its boxes and the disks' own multipoles.
 #[derive(Debug, Clone)]
@@ -136,9 +159,20 @@ pub struct Hierarchy {
     /// (the loads use the first `expansion_len(1)`).
     sources: Vec<Complex>,
     stride: usize,
-    /// Ordered (source, target) disk pairs evaluated directly, self pairs
+    /// Coefficients filled per disk by the last [`Hierarchy::pass`].
+    source_len: usize,
+    /// Near disk pairs `i != j` with `(c_i + c_j) / |a_i - a_j| <=
+    /// near_theta` go from disk `j`'s own multipole into a local expansion
+    /// about disk `i` (M2L at the pair's order, at most `near_order`)
+    /// instead of being evaluated at every node.
+    near_theta: f64,
+    near_order: usize,
+    /// Ordered (source, target) disk pairs of near leaves, self pairs
     /// included.
     pub near_pairs: u64,
+    /// Of those, the pairs translated (`near_theta`); the others, but the
+    /// self pairs, are evaluated directly.
+    pub translated_pairs: u64,
 }
 
 /// At most `2 Nb - 1` boxes (the tree's bound: every box that is not a leaf
@@ -189,6 +223,8 @@ impl Hierarchy {
         for (q, r) in reach.iter_mut().enumerate().take(order + 1).skip(1) {
             *r = multipole::reach(q, tol);
         }
+        let near_theta = opening.near.min(opening.theta);
+        let near_order = order_at(&reach[1..=order], near_theta);
         Ok(Hierarchy {
             tree,
             theta: opening.theta,
@@ -200,7 +236,11 @@ impl Hierarchy {
             local: zeros(per_box)?,
             sources: filled(n_disks.checked_mul(stride), Complex::ZERO)?,
             stride,
+            source_len: 0,
+            near_theta,
+            near_order,
             near_pairs: 0,
+            translated_pairs: 0,
         })
     }
 
@@ -241,7 +281,8 @@ impl Hierarchy {
             let reach = (centre_of(&boxes[b]) - centre_of(&boxes[p])).abs() + self.scale[b];
             self.scale[p] = self.scale[p].max(reach);
         }
-        self.near_pairs = 0;
+        let centre = |i: usize| (Complex::new(disks.x[i], disks.y[i]), disks.radius[i]);
+        let (mut near, mut translated) = (0, 0);
         for &t in self.tree.leaves() {
             let sources: u32 = self
                 .tree
@@ -249,8 +290,15 @@ impl Hierarchy {
                 .iter()
                 .map(|&s| boxes[s as usize].count)
                 .sum();
-            self.near_pairs += u64::from(boxes[t as usize].count) * u64::from(sources);
+            near += u64::from(boxes[t as usize].count) * u64::from(sources);
+            for i in self.disks_of(&boxes[t as usize]) {
+                let pairs = self
+                    .near(t as usize)
+                    .filter(|&j| j != i && self.near_order_of(centre(i), centre(j)).is_some());
+                translated += pairs.count() as u64;
+            }
         }
+        (self.near_pairs, self.translated_pairs) = (near, translated);
         Ok(())
     }
 
@@ -297,6 +345,7 @@ impl Hierarchy {
     /// multipole.
     fn gather(&mut self, frames: &Frames, q: usize, fill: impl Fn(usize, &mut [Complex])) {
         let len = expansion_len(q);
+        self.source_len = len;
         for (j, s) in self.sources.chunks_exact_mut(self.stride).enumerate() {
             fill(j, &mut s[..len]);
         }
@@ -340,12 +389,11 @@ impl Hierarchy {
         direct: impl Fn(usize) -> Complex,
     ) -> Site {
         let (boxes, e, c) = (self.tree.boxes(), self.box_len(), expansion_len(self.order));
-        let mut u = Complex::ZERO;
+        let (mut u, mut m) = (Complex::ZERO, EMPTY);
         let mut b = 0;
         loop {
             let t = &boxes[b];
             if t.radius <= self.theta * (x - centre_of(t)).abs() {
-                let mut m = EMPTY;
                 load(&self.multipole[b * e..(b + 1) * e], &mut m[..c]);
                 u += multipole_velocity(&m[..c], self.centre(b), x);
             } else if t.is_leaf() {
@@ -378,10 +426,15 @@ impl Hierarchy {
     /// The least order (at most the expansion order) within the tolerance
     /// at separation ratio `rho`.
     fn order_at(&self, rho: f64) -> usize {
-        self.reach[1..=self.order]
-            .iter()
-            .position(|&r| rho <= r)
-            .map_or(self.order, |q| q + 1)
+        order_at(&self.reach[1..=self.order], rho)
+    }
+
+    /// The order at which the near pair of target disk `(a_i, c_i)` and
+    /// source disk `(a_j, c_j)` is translated, or `None` when it is
+    /// evaluated directly.
+    fn near_order_of(&self, (ai, ci): (Complex, f64), (aj, cj): (Complex, f64)) -> Option<usize> {
+        let rho = (ci + cj) / (ai - aj).abs();
+        (rho <= self.near_theta).then(|| self.order_at(rho))
     }
 
     /// Values of one box's expansion in `multipole` and `local`.
@@ -395,30 +448,36 @@ impl Hierarchy {
         let nbox = self.tree.boxes().len();
         let mut multipole = core::mem::take(&mut self.multipole);
         let this = &*self;
-        let leaf_multipole = |b: usize, out: &mut [f64]| {
-            let t = &this.tree.boxes()[b];
-            let mut m = EMPTY;
-            if t.children == [NONE; 4] {
-                let to = this.centre(b);
-                for j in this.disks_of(t) {
-                    let from = Centre {
-                        at: frames.center[j],
-                        scale: frames.radius[j],
-                    };
-                    let src = &this.sources[j * this.stride..j * this.stride + len];
-                    multipole_to_multipole(&this.binomials, src, from, &mut m[..c], to);
+        let leaf_multipoles = |r: usize, out: &mut [f64]| {
+            let (mut m, mut scratch) = (EMPTY, TranslationScratch::new());
+            for (k, out) in out.chunks_exact_mut(e).enumerate() {
+                let b = r * RUN + k;
+                let t = &this.tree.boxes()[b];
+                m[..c].fill(Complex::ZERO);
+                if t.children == [NONE; 4] {
+                    let to = this.centre(b);
+                    for j in this.disks_of(t) {
+                        let from = Centre {
+                            at: frames.center[j],
+                            scale: frames.radius[j],
+                        };
+                        let src = &this.sources[j * this.stride..j * this.stride + len];
+                        let (b, dst) = (&this.binomials, &mut m[..c]);
+                        multipole_to_multipole(b, src, from, dst, to, &mut scratch);
+                    }
                 }
+                store(&m[..c], out);
             }
-            store(&m[..c], out);
         };
-        for_each_chunk(&mut multipole[..nbox * e], e, leaf_multipole);
+        for_each_chunk(&mut multipole[..nbox * e], RUN * e, leaf_multipoles);
+        let (mut child, mut parent, mut scratch) = (EMPTY, EMPTY, TranslationScratch::new());
         for b in (1..nbox).rev() {
             let p = self.tree.boxes()[b].parent as usize;
-            let (mut child, mut parent) = (EMPTY, EMPTY);
             load(&multipole[b * e..(b + 1) * e], &mut child[..c]);
             load(&multipole[p * e..(p + 1) * e], &mut parent[..c]);
             let (from, to) = (self.centre(b), self.centre(p));
-            multipole_to_multipole(&self.binomials, &child[..c], from, &mut parent[..c], to);
+            let (src, dst) = (&child[..c], &mut parent[..c]);
+            multipole_to_multipole(&self.binomials, src, from, dst, to, &mut scratch);
             store(&parent[..c], &mut multipole[p * e..(p + 1) * e]);
         }
         self.multipole = multipole;
@@ -430,22 +489,25 @@ impl Hierarchy {
         let nbox = self.tree.boxes().len();
         let mut local = core::mem::take(&mut self.local);
         let this = &*self;
-        for_each_chunk(&mut local[..nbox * e], e, |t, out| {
-            let (mut l, mut m) = (EMPTY, EMPTY);
-            let mut scratch = TranslationScratch::new();
-            let to = this.centre(t);
-            let target = &this.tree.boxes()[t];
-            for &s in this.tree.far(t) {
-                let s = s as usize;
-                let source = &this.tree.boxes()[s];
-                let rho = (source.radius + target.radius) / (to.at - centre_of(source)).abs();
-                let q = this.order_at(rho);
-                load(&this.multipole[s * e..(s + 1) * e], &mut m[..c]);
-                let from = this.centre(s);
-                let (b, dst) = (&this.binomials, &mut l[..c]);
-                multipole_to_local(b, &m[..c], from, dst, to, q, &mut scratch);
+        for_each_chunk(&mut local[..nbox * e], RUN * e, |r, run| {
+            let (mut l, mut m, mut scratch) = (EMPTY, EMPTY, TranslationScratch::new());
+            for (k, out) in run.chunks_exact_mut(e).enumerate() {
+                let t = r * RUN + k;
+                l[..c].fill(Complex::ZERO);
+                let to = this.centre(t);
+                let target = &this.tree.boxes()[t];
+                for &s in this.tree.far(t) {
+                    let s = s as usize;
+                    let source = &this.tree.boxes()[s];
+                    let rho = (source.radius + target.radius) / (to.at - centre_of(source)).abs();
+                    let q = this.order_at(rho);
+                    load(&this.multipole[s * e..(s + 1) * e], &mut m[..c]);
+                    let from = this.centre(s);
+                    let (b, dst) = (&this.binomials, &mut l[..c]);
+                    multipole_to_local(b, &m[..c], from, dst, to, q, &mut scratch);
+                }
+                store(&l[..c], out);
             }
-            store(&l[..c], out);
         });
         self.local = local;
     }
@@ -453,30 +515,49 @@ impl Hierarchy {
     /// Every box's local expansion down to its children (L2L), top-down.
     fn downward(&mut self) {
         let (e, c) = (self.box_len(), expansion_len(self.order));
+        let (mut parent, mut child, mut scratch) = (EMPTY, EMPTY, TranslationScratch::new());
         for b in 1..self.tree.boxes().len() {
             let p = self.tree.boxes()[b].parent as usize;
-            let (mut parent, mut child) = (EMPTY, EMPTY);
             load(&self.local[p * e..(p + 1) * e], &mut parent[..c]);
             load(&self.local[b * e..(b + 1) * e], &mut child[..c]);
             let (from, to) = (self.centre(p), self.centre(b));
-            local_to_local(&self.binomials, &parent[..c], from, &mut child[..c], to);
+            let (src, dst) = (&parent[..c], &mut child[..c]);
+            local_to_local(&self.binomials, src, from, dst, to, &mut scratch);
             store(&child[..c], &mut self.local[b * e..(b + 1) * e]);
         }
+    }
+
+    /// Adds to `local` (about `to`) disk `j`'s own multipole of the last
+    /// [`Hierarchy::pass`], translated at order `q` (M2L).
+    fn translate_disk(
+        &self,
+        frames: &Frames,
+        j: usize,
+        local: &mut [Complex],
+        to: Centre,
+        q: usize,
+        scratch: &mut TranslationScratch,
+    ) {
+        let from = Centre {
+            at: frames.center[j],
+            scale: frames.radius[j],
+        };
+        let src = &self.sources[j * self.stride..j * self.stride + self.source_len];
+        multipole_to_local(&self.binomials, src, from, local, to, q, scratch);
     }
 
     /// Adds to `u` (per node `[Re.., Im..]`, global frame) the far field at
     /// `nodes`, all inside leaf `leaf`, from its local expansion.
     pub fn add_far(&self, leaf: usize, nodes: &[Complex], u: &mut [f64]) {
-        let (e, c) = (self.box_len(), expansion_len(self.order));
         let mut l = EMPTY;
+        self.add_far_in(leaf, nodes, u, &mut l);
+    }
+
+    /// [`Hierarchy::add_far`] with room `l` for the leaf's expansion.
+    fn add_far_in(&self, leaf: usize, nodes: &[Complex], u: &mut [f64], l: &mut Scratch) {
+        let (e, c) = (self.box_len(), expansion_len(self.order));
         load(&self.local[leaf * e..(leaf + 1) * e], &mut l[..c]);
-        let centre = self.centre(leaf);
-        let n = nodes.len();
-        for (k, &x) in nodes.iter().enumerate() {
-            let v = local_velocity(&l[..c], centre, x);
-            u[k] += v.re;
-            u[n + k] += v.im;
-        }
+        add_local(&l[..c], self.centre(leaf), nodes, u);
     }
 
     /// The Stokeslets and rotlets of `loads` through the tree: after this,
@@ -531,18 +612,47 @@ impl LinOp for TreeInteraction<'_> {
         });
         let (h, tables) = (&*self.hierarchy, &*self.tables);
         let len = horner_len(n);
-        self.evaluations += (h.near_pairs - frames.len() as u64) * n as u64;
-        for_each_chunk(out, 2 * n, |i, o| {
-            let nodes = &frames.nodes[i * n..(i + 1) * n];
-            o.fill(0.0);
-            let leaf = h.leaf_of(i);
-            for j in h.near(leaf).filter(|&j| j != i) {
-                add_free_field(frames, j, &tables[j * len..(j + 1) * len], nodes, o);
+        let direct = h.near_pairs - h.translated_pairs - frames.len() as u64;
+        self.evaluations += direct * n as u64;
+        let cl = expansion_len(h.near_order);
+        for_each_chunk(out, RUN * 2 * n, |r, run| {
+            let (mut near, mut far, mut scratch) = (EMPTY, EMPTY, TranslationScratch::new());
+            for (k, o) in run.chunks_exact_mut(2 * n).enumerate() {
+                let i = r * RUN + k;
+                let nodes = &frames.nodes[i * n..(i + 1) * n];
+                let to = Centre {
+                    at: frames.center[i],
+                    scale: frames.radius[i],
+                };
+                o.fill(0.0);
+                near[..cl].fill(Complex::ZERO);
+                let leaf = h.leaf_of(i);
+                for j in h.near(leaf).filter(|&j| j != i) {
+                    let from = (frames.center[j], frames.radius[j]);
+                    match h.near_order_of((to.at, to.scale), from) {
+                        Some(q) => {
+                            h.translate_disk(frames, j, &mut near[..cl], to, q, &mut scratch)
+                        }
+                        None => {
+                            add_free_field(frames, j, &tables[j * len..(j + 1) * len], nodes, o)
+                        }
+                    }
+                }
+                add_local(&near[..cl], to, nodes, o);
+                h.add_far_in(leaf, nodes, o, &mut far);
+                add_identity(frames, i, &x[2 * n * i..2 * n * (i + 1)], o);
             }
-            h.add_far(leaf, nodes, o);
-            add_identity(frames, i, &x[2 * n * i..2 * n * (i + 1)], o);
         });
     }
+}
+
+/// The least order `q` with `rho <= reach[q - 1]` (`reach` from order 1),
+/// or the last.
+fn order_at(reach: &[f64], rho: f64) -> usize {
+    reach
+        .iter()
+        .position(|&r| rho <= r)
+        .map_or(reach.len(), |q| q + 1)
 }
 
 fn centre_of(b: &TreeBox) -> Complex {

@@ -152,21 +152,27 @@ pub struct Centre {
     pub scale: f64,
 }
 
-/// The table `T[a][b] = C(a + b - 1, b)`, `a, b <= m` (`T[0][0] = 1`,
-/// `T[0][b] = 0`), built by Pascal's rule `T[a][b] = T[a-1][b] + T[a][b-1]`.
+/// The table `T[a][b] = C(a + b - 1, b)`, `a <= m + 1`, `b <= m + LANES`
+/// (`T[0][0] = 1`, `T[0][b] = 0`), built by Pascal's rule
+/// `T[a][b] = T[a-1][b] + T[a][b-1]`; the `LANES - 1` columns past `m + 1`
+/// let [`multipole_to_local`] read whole blocks of [`LANES`].
 #[derive(Debug, Clone)]
 pub struct Binomials {
     m: usize,
     t: Vec<f64>,
 }
 
+/// Coefficients of a local expansion summed together in
+/// [`multipole_to_local`] (one AVX2 register).
+const LANES: usize = 4;
+
 impl Binomials {
     /// The table for translations between orders up to `m`.
     pub fn new(m: usize) -> Result<Self, Error> {
-        let w = m + 2;
-        let mut t = zeros(w.checked_mul(w))?;
+        let (rows, w) = (m + 2, m + 1 + LANES);
+        let mut t = zeros(rows.checked_mul(w))?;
         t[0] = 1.0;
-        for a in 1..w {
+        for a in 1..rows {
             t[a * w] = 1.0;
             for b in 1..w {
                 t[a * w + b] = t[(a - 1) * w + b] + t[a * w + b - 1];
@@ -175,19 +181,23 @@ impl Binomials {
         Ok(Binomials { m, t })
     }
 
-    /// The memory of [`Binomials::new`].
+    /// The memory of [`Binomials::new`]: `(m + 2) (m + 5)` values.
     pub fn footprint(m: usize) -> Option<Footprint> {
-        let w = m.checked_add(2)?;
-        Footprint::of::<f64>(w.checked_mul(w)?)
+        let w = m.checked_add(1 + LANES)?;
+        Footprint::of::<f64>(w.checked_mul(m.checked_add(2)?)?)
+    }
+
+    fn width(&self) -> usize {
+        self.m + 1 + LANES
     }
 
     fn get(&self, a: usize, b: usize) -> f64 {
-        self.t[a * (self.m + 2) + b]
+        self.t[a * self.width() + b]
     }
 
-    /// `T[a][0 ..= m + 1]`.
+    /// `T[a][0 ..= m + LANES]`.
     fn row(&self, a: usize) -> &[f64] {
-        &self.t[a * (self.m + 2)..(a + 1) * (self.m + 2)]
+        &self.t[a * self.width()..(a + 1) * self.width()]
     }
 }
 
@@ -314,17 +324,18 @@ pub fn multipole_to_multipole(
     from: Centre,
     dst: &mut [Complex],
     to: Centre,
+    scratch: &mut TranslationScratch,
 ) {
     let (q, p) = (src.len() / 2 - 1, dst.len() / 2 - 1);
     let s = from.scale / to.scale;
     let t = (from.at - to.at).scale(1.0 / to.scale);
-    let mut tp: Scratch = [Complex::ZERO; expansion_len(MAX_ORDER)];
+    let TranslationScratch {
+        up: tp, g, scaled, ..
+    } = scratch;
     powers(t, &mut tp[..=p]);
-    let mut g: Scratch = [Complex::ZERO; expansion_len(MAX_ORDER)];
     for (f, out) in [(&src[..=q], 0), (&src[q + 1..], p + 1)] {
         g[out] = f[0];
         let mut sk = 1.0;
-        let mut scaled: Scratch = [Complex::ZERO; expansion_len(MAX_ORDER)];
         for k in 1..=q.min(p) {
             sk *= s;
             scaled[k] = f[k].scale(sk);
@@ -338,20 +349,21 @@ pub fn multipole_to_multipole(
         }
     }
     let shift = (to.at - from.at).conj().scale(1.0 / to.scale);
-    accumulate(&mut g, p, shift, multipole_derivative, dst);
+    accumulate(g, p, shift, multipole_derivative, dst);
 }
 
-/// Stack room for [`multipole_to_local`], made once and reused for every
-/// pair of a target box (every entry it reads is written first, so the
-/// result does not depend on what a previous pair left).
+/// Stack room for the translations, made once and reused for every
+/// translation of a run of boxes or disks (every entry a translation reads it
+/// has written first, so the result does not depend on what a previous one
+/// left).
 #[derive(Debug, Clone)]
 pub struct TranslationScratch {
     up: Scratch,
     vp: Scratch,
     g: Scratch,
     scaled: Scratch,
-    re: [f64; MAX_ORDER + 1],
-    im: [f64; MAX_ORDER + 1],
+    /// Per `k`, `[Re, Im]` of `phi_k u^k` and of `chi_k u^k`.
+    both: [[f64; 4]; MAX_ORDER + 1],
 }
 
 impl TranslationScratch {
@@ -363,8 +375,7 @@ impl TranslationScratch {
             vp: Z,
             g: Z,
             scaled: Z,
-            re: [0.0; MAX_ORDER + 1],
-            im: [0.0; MAX_ORDER + 1],
+            both: [[0.0; 4]; MAX_ORDER + 1],
         }
     }
 }
@@ -376,11 +387,13 @@ impl Default for TranslationScratch {
 }
 
 /// Adds to the local expansion `dst` (order `p`, about `to`) the multipole
-/// `src` (order `p`, about `from`), translated at order `q <= p` (module
-/// doc: the first `q + 1` coefficients of each function in and out; the
-/// error is [`error_bound`]`(q, rho)` at the pair's separation ratio `rho`).
-/// The sources of `src` must lie outside `to.scale` of `to.at`, well
-/// separated (module doc).
+/// `src` (order `p_s`, about `from`), translated at order `q <= p` (module
+/// doc: the first `min(q, p_s) + 1` coefficients of each function in, the
+/// first `q + 1` out; the error is [`error_bound`]`(q, rho)` at the pair's
+/// separation ratio `rho`). The sources of `src` must lie outside
+/// `to.scale` of `to.at`, well separated (module doc). A source without
+/// logarithmic terms (`phi_0 = chi_0 = 0`, a free field) skips the
+/// logarithm.
 pub fn multipole_to_local(
     b: &Binomials,
     src: &[Complex],
@@ -390,45 +403,58 @@ pub fn multipole_to_local(
     q: usize,
     scratch: &mut TranslationScratch,
 ) {
-    let p = dst.len() / 2 - 1;
+    let ps = src.len() / 2 - 1;
+    let qs = q.min(ps);
     let d = to.at - from.at;
     let inv = d.recip();
     let (u, v) = (inv.scale(from.scale), -inv.scale(to.scale));
     let TranslationScratch {
-        up,
-        vp,
-        g,
-        scaled,
-        re,
-        im,
+        up, vp, g, both, ..
     } = scratch;
-    powers(u, &mut up[..=q]);
+    powers(u, &mut up[..=qs]);
     powers(v, &mut vp[..=q]);
-    let ld = log(d) - Complex::new(0.5, 0.0);
-    for (f, out) in [(&src[..=q], 0), (&src[p + 1..p + 2 + q], q + 1)] {
-        for k in 1..=q {
-            scaled[k] = f[k] * up[k];
-        }
-        let mut g0 = f[0] * ld;
-        for a in &scaled[1..=q] {
-            g0 += *a;
-        }
-        g[out] = g0;
-        // g_l / v^l summed k by k over rows of T, on separate real and
-        // imaginary parts so the l loop vectorises
-        for l in 1..=q {
-            let s = -f[0].scale(1.0 / l as f64);
-            (re[l], im[l]) = (s.re, s.im);
-        }
-        for (k, a) in scaled.iter().enumerate().take(q + 1).skip(1) {
-            let row = &b.row(k)[1..=q];
-            for ((r, i), t) in re[1..=q].iter_mut().zip(&mut im[1..=q]).zip(row) {
-                *r += t * a.re;
-                *i += t * a.im;
+    let (phi, chi) = (&src[..=qs], &src[ps + 1..ps + 2 + qs]);
+    let logarithmic = phi[0] != Complex::ZERO || chi[0] != Complex::ZERO;
+    let ld = if logarithmic {
+        log(d) - Complex::new(0.5, 0.0)
+    } else {
+        Complex::ZERO
+    };
+    let (mut g0, mut c0) = (phi[0] * ld, chi[0] * ld);
+    for k in 1..=qs {
+        let (a, c) = (phi[k] * up[k], chi[k] * up[k]);
+        both[k] = [a.re, a.im, c.re, c.im];
+        g0 += a;
+        c0 += c;
+    }
+    (g[0], g[q + 1]) = (g0, c0);
+    // g_l / v^l for LANES consecutive l at once, phi and chi together: one
+    // row block of T against the k-th coefficients of both, summed over k
+    // in increasing order
+    for l0 in (1..=q).step_by(LANES) {
+        let mut acc = [[0.0; LANES]; 4];
+        if logarithmic {
+            for (x, l) in (l0..l0 + LANES).enumerate() {
+                let w = -1.0 / l as f64;
+                for (a, f) in acc
+                    .iter_mut()
+                    .zip([phi[0].re, phi[0].im, chi[0].re, chi[0].im])
+                {
+                    a[x] = w * f;
+                }
             }
         }
-        for l in 1..=q {
-            g[out + l] = vp[l] * Complex::new(re[l], im[l]);
+        for (k, a) in both.iter().enumerate().take(qs + 1).skip(1) {
+            let t = &b.row(k)[l0..l0 + LANES];
+            for (acc, a) in acc.iter_mut().zip(a) {
+                for x in 0..LANES {
+                    acc[x] += t[x] * a;
+                }
+            }
+        }
+        for (x, l) in (l0..=q.min(l0 + LANES - 1)).enumerate() {
+            g[l] = vp[l] * Complex::new(acc[0][x], acc[1][x]);
+            g[q + 1 + l] = vp[l] * Complex::new(acc[2][x], acc[3][x]);
         }
     }
     let shift = d.conj().scale(1.0 / to.scale);
@@ -444,13 +470,13 @@ pub fn local_to_local(
     from: Centre,
     dst: &mut [Complex],
     to: Centre,
+    scratch: &mut TranslationScratch,
 ) {
     let p = dst.len() / 2 - 1;
     let t = (to.at - from.at).scale(1.0 / from.scale);
     let s = to.scale / from.scale;
-    let mut tp: Scratch = [Complex::ZERO; expansion_len(MAX_ORDER)];
+    let TranslationScratch { up: tp, g, .. } = scratch;
     powers(t, &mut tp[..=p]);
-    let mut g: Scratch = [Complex::ZERO; expansion_len(MAX_ORDER)];
     for (f, out) in [(&src[..=p], 0), (&src[p + 1..], p + 1)] {
         let mut sm = 1.0;
         for m in 0..=p {
@@ -463,7 +489,7 @@ pub fn local_to_local(
         }
     }
     let shift = (to.at - from.at).conj().scale(1.0 / to.scale);
-    accumulate(&mut g, p, shift, local_derivative, dst);
+    accumulate(g, p, shift, local_derivative, dst);
 }
 
 /// The velocity at `x` of the local expansion `local` about `centre`
@@ -559,8 +585,8 @@ mod tests {
             let mut out = vec![Complex::ZERO; expansion_len(q)];
             let b = Binomials::new(q).unwrap();
             // a translation onto its own centre is the identity
-            multipole_to_multipole(&b, &free, at, &mut out, at);
-            multipole_to_multipole(&b, &loads, at, &mut out, at);
+            multipole_to_multipole(&b, &free, at, &mut out, at, &mut TranslationScratch::new());
+            multipole_to_multipole(&b, &loads, at, &mut out, at, &mut TranslationScratch::new());
             (out, at)
         }
     }
@@ -638,7 +664,7 @@ mod tests {
             for s in &disks {
                 let (own, at) = s.own(q);
                 strength += own.iter().map(|c| c.abs()).sum::<f64>();
-                multipole_to_multipole(&b, &own, at, &mut m, to);
+                multipole_to_multipole(&b, &own, at, &mut m, to, &mut TranslationScratch::new());
             }
             // targets at distance 12 / THETA: the criterion's edge for a point
             for k in 0..16 {
@@ -674,7 +700,7 @@ mod tests {
             for s in &disks {
                 let (own, at) = s.own(q);
                 strength += own.iter().map(|c| c.abs()).sum::<f64>();
-                multipole_to_multipole(&b, &own, at, &mut m, from);
+                multipole_to_multipole(&b, &own, at, &mut m, from, &mut TranslationScratch::new());
             }
             let to = Centre { at: ct, scale: rt };
             let mut local = vec![Complex::ZERO; expansion_len(p)];
@@ -696,7 +722,14 @@ mod tests {
                     scale: rt - off.abs(),
                 };
                 let mut lc = vec![Complex::ZERO; expansion_len(p)];
-                local_to_local(&b, &local, to, &mut lc, child);
+                local_to_local(
+                    &b,
+                    &local,
+                    to,
+                    &mut lc,
+                    child,
+                    &mut TranslationScratch::new(),
+                );
                 for j in 0..8 {
                     let x = child.at + Complex::expi(j as f64 + k as f64).scale(child.scale);
                     let want: Complex = disks.iter().fold(Complex::ZERO, |u, s| u + s.direct(x));
@@ -727,7 +760,7 @@ mod tests {
         for s in &disks {
             let (own, at) = s.own(disk_order(n));
             strength += own.iter().map(|c| c.abs()).sum::<f64>();
-            multipole_to_multipole(&b, &own, at, &mut m, from);
+            multipole_to_multipole(&b, &own, at, &mut m, from, &mut TranslationScratch::new());
         }
         let mut scratch = TranslationScratch::new();
         for tol in [1e-2, 1e-6, 1e-10] {
@@ -773,7 +806,7 @@ mod tests {
         let mut m = vec![Complex::ZERO; expansion_len(p)];
         for s in &disks {
             let (own, c) = s.own(q);
-            multipole_to_multipole(&b, &own, c, &mut m, at);
+            multipole_to_multipole(&b, &own, c, &mut m, at, &mut TranslationScratch::new());
         }
         while at.scale < 3.0e4 {
             let up = Centre {
@@ -781,7 +814,7 @@ mod tests {
                 scale: 2.0 * at.scale,
             };
             let mut next = vec![Complex::ZERO; expansion_len(p)];
-            multipole_to_multipole(&b, &m, at, &mut next, up);
+            multipole_to_multipole(&b, &m, at, &mut next, up, &mut TranslationScratch::new());
             (m, at) = (next, up);
         }
         let mut to = Centre {
@@ -804,7 +837,14 @@ mod tests {
                 scale: 0.5 * to.scale,
             };
             let mut next = vec![Complex::ZERO; expansion_len(p)];
-            local_to_local(&b, &local, to, &mut next, down);
+            local_to_local(
+                &b,
+                &local,
+                to,
+                &mut next,
+                down,
+                &mut TranslationScratch::new(),
+            );
             (local, to) = (next, down);
         }
         for k in 0..8 {
@@ -847,6 +887,6 @@ mod tests {
         assert_eq!(b.get(1, 7), 1.0);
         assert_eq!(b.get(0, 3), 0.0);
         assert_eq!(b.get(5, 5), 126.0); // C(9, 5)
-        assert_eq!(Binomials::footprint(10).unwrap().bytes, 144 * 8);
+        assert_eq!(Binomials::footprint(10).unwrap().bytes, 12 * 15 * 8);
     }
 }
