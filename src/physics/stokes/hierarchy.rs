@@ -64,11 +64,11 @@ use alloc::vec::Vec;
 use super::complex::Complex;
 use super::exterior::horner_len;
 use super::frames::Frames;
-use super::interaction::{add_free_field, add_identity, analyze_traces};
+use super::interaction::{add_free_field, add_identity, analyze_traces, GROUP};
 use super::multipole::{
-    self, disk_free_field, disk_loads, disk_order, expansion_len, local_to_local, local_velocity,
-    multipole_to_local, multipole_to_multipole, multipole_velocity, order_for, Binomials, Centre,
-    TranslationScratch, MAX_ORDER, THETA,
+    self, disk_free_field, disk_loads, disk_order, expansion_len, local_to_local, local_velocities,
+    local_velocity, multipole_to_local, multipole_to_multipole, multipole_velocity, order_for,
+    Binomials, Centre, TranslationScratch, MAX_ORDER, THETA,
 };
 use super::singularity::Loads;
 use crate::buffer::{filled, zeros, Footprint};
@@ -126,13 +126,24 @@ const EMPTY: Scratch = [Complex::ZERO; expansion_len(MAX_ORDER)];
 const RUN: usize = 16;
 
 /// Adds to `u` (per node `[Re.., Im..]`) the velocity of the local
-/// expansion `local` about `centre` at `nodes`.
+/// expansion `local` about `centre` at `nodes`, [`GROUP`] nodes at a time
+/// (then one by one).
 fn add_local(local: &[Complex], centre: Centre, nodes: &[Complex], u: &mut [f64]) {
     let n = nodes.len();
-    for (k, &x) in nodes.iter().enumerate() {
-        let v = local_velocity(local, centre, x);
+    let mut add = |k: usize, v: Complex| {
         u[k] += v.re;
         u[n + k] += v.im;
+    };
+    let groups = nodes.chunks_exact(GROUP);
+    let rest = groups.remainder();
+    for (g, x) in groups.enumerate() {
+        let x: [Complex; GROUP] = core::array::from_fn(|l| x[l]);
+        for (l, v) in local_velocities(local, centre, x).into_iter().enumerate() {
+            add(g * GROUP + l, v);
+        }
+    }
+    for (k, &x) in rest.iter().enumerate() {
+        add(n - rest.len() + k, local_velocity(local, centre, x));
     }
 }
 

@@ -329,24 +329,52 @@ pub fn multipole_to_multipole(
     let (q, p) = (src.len() / 2 - 1, dst.len() / 2 - 1);
     let s = from.scale / to.scale;
     let t = (from.at - to.at).scale(1.0 / to.scale);
+    // rotated so the shift is real: with t = |t| e^{i a},
+    // g_l e^{-i l a} = sum_k T[k][l-k] |t|^(l-k) (f_k s^k e^{-i k a}) - f_0 |t|^l / l
+    let r = t.abs();
+    let turn = if r > 0.0 {
+        t.scale(1.0 / r)
+    } else {
+        Complex::new(1.0, 0.0)
+    };
     let TranslationScratch {
-        up: tp, g, scaled, ..
+        up: phase,
+        vp: rp,
+        g,
+        both,
+        acc,
     } = scratch;
-    powers(t, &mut tp[..=p]);
-    for (f, out) in [(&src[..=q], 0), (&src[q + 1..], p + 1)] {
-        g[out] = f[0];
-        let mut sk = 1.0;
-        for k in 1..=q.min(p) {
-            sk *= s;
-            scaled[k] = f[k].scale(sk);
+    powers(turn, &mut phase[..=p]);
+    powers(Complex::new(r, 0.0), &mut rp[..=p]);
+    let (phi, chi) = (&src[..=q], &src[q + 1..]);
+    let mut sk = 1.0;
+    for k in 1..=q.min(p) {
+        sk *= s;
+        let back = phase[k].conj();
+        let (a, c) = ((phi[k] * back).scale(sk), (chi[k] * back).scale(sk));
+        both[k] = [a.re, a.im, c.re, c.im];
+    }
+    let f0 = [phi[0].re, phi[0].im, chi[0].re, chi[0].im];
+    for l in 1..=p {
+        let w = -rp[l].re / l as f64;
+        for (a, f) in acc.iter_mut().zip(f0) {
+            a[l] = w * f;
         }
-        for l in 1..=p {
-            let mut sum = -(f[0] * tp[l]).scale(1.0 / l as f64);
-            for k in 1..=l.min(q) {
-                sum += (scaled[k] * tp[l - k]).scale(b.get(k, l - k));
+    }
+    // k by k over rows of T (times the powers of |t|), phi and chi
+    // together, so the l loop vectorises
+    for (k, a) in both.iter().enumerate().take(q.min(p) + 1).skip(1) {
+        let row = &b.row(k)[..=p - k];
+        for (acc, a) in acc.iter_mut().zip(a) {
+            for ((o, t), r) in acc[k..=p].iter_mut().zip(row).zip(&rp[..=p - k]) {
+                *o += t * r.re * a;
             }
-            g[out + l] = sum;
         }
+    }
+    (g[0], g[p + 1]) = (phi[0], chi[0]);
+    for l in 1..=p {
+        g[l] = phase[l] * Complex::new(acc[0][l], acc[1][l]);
+        g[p + 1 + l] = phase[l] * Complex::new(acc[2][l], acc[3][l]);
     }
     let shift = (to.at - from.at).conj().scale(1.0 / to.scale);
     accumulate(g, p, shift, multipole_derivative, dst);
@@ -361,7 +389,8 @@ pub struct TranslationScratch {
     up: Scratch,
     vp: Scratch,
     g: Scratch,
-    scaled: Scratch,
+    /// Per function `[Re phi, Im phi, Re chi, Im chi]`, per order: sums.
+    acc: [[f64; MAX_ORDER + 1]; 4],
     /// Per `k`, `[Re, Im]` of `phi_k u^k` and of `chi_k u^k`.
     both: [[f64; 4]; MAX_ORDER + 1],
 }
@@ -374,7 +403,7 @@ impl TranslationScratch {
             up: Z,
             vp: Z,
             g: Z,
-            scaled: Z,
+            acc: [[0.0; MAX_ORDER + 1]; 4],
             both: [[0.0; 4]; MAX_ORDER + 1],
         }
     }
@@ -492,19 +521,54 @@ pub fn local_to_local(
     accumulate(g, p, shift, local_derivative, dst);
 }
 
-/// The velocity at `x` of the local expansion `local` about `centre`
-/// (module doc), by Horner's rule.
-pub fn local_velocity(local: &[Complex], centre: Centre, x: Complex) -> Complex {
+/// The velocities at `L` points `x` of the local expansion `local` about
+/// `centre` (module doc), by Horner's rule: `f = phi(y)`, `df = phi'(y)`,
+/// `g = chi(y)`, `U = f - y conj(df) - conj(g)`. The `L` recurrences run on
+/// separate real and imaginary arrays so they vectorise, with the operations
+/// of `Complex` arithmetic: each point's value does not depend on `L`.
+pub fn local_velocities<const L: usize>(
+    local: &[Complex],
+    centre: Centre,
+    x: [Complex; L],
+) -> [Complex; L] {
     let p = local.len() / 2 - 1;
-    let y = (x - centre.at).scale(1.0 / centre.scale);
+    let inv = 1.0 / centre.scale;
+    let y = x.map(|x| (x - centre.at).scale(inv));
+    let (yr, yi) = (y.map(|y| y.re), y.map(|y| y.im));
     let (phi, chi) = local.split_at(p + 1);
-    let (mut f, mut df, mut g) = (phi[p], Complex::ZERO, chi[p]);
+    let (mut fr, mut fi) = ([phi[p].re; L], [phi[p].im; L]);
+    let (mut dr, mut di) = ([0.0; L], [0.0; L]);
+    let (mut gr, mut gi) = ([chi[p].re; L], [chi[p].im; L]);
     for k in (0..p).rev() {
-        df = df * y + f;
-        f = f * y + phi[k];
-        g = g * y + chi[k];
+        let (a, c) = (phi[k], chi[k]);
+        for l in 0..L {
+            (dr[l], di[l]) = (
+                (dr[l] * yr[l] - di[l] * yi[l]) + fr[l],
+                (dr[l] * yi[l] + di[l] * yr[l]) + fi[l],
+            );
+            (fr[l], fi[l]) = (
+                (fr[l] * yr[l] - fi[l] * yi[l]) + a.re,
+                (fr[l] * yi[l] + fi[l] * yr[l]) + a.im,
+            );
+            (gr[l], gi[l]) = (
+                (gr[l] * yr[l] - gi[l] * yi[l]) + c.re,
+                (gr[l] * yi[l] + gi[l] * yr[l]) + c.im,
+            );
+        }
     }
-    f - y * df.conj() - g.conj()
+    core::array::from_fn(|l| {
+        let (f, df, g) = (
+            Complex::new(fr[l], fi[l]),
+            Complex::new(dr[l], di[l]),
+            Complex::new(gr[l], gi[l]),
+        );
+        f - y[l] * df.conj() - g.conj()
+    })
+}
+
+/// [`local_velocities`] at one point.
+pub fn local_velocity(local: &[Complex], centre: Centre, x: Complex) -> Complex {
+    local_velocities(local, centre, [x])[0]
 }
 
 /// The velocity at `x` (outside the sources) of the multipole `m` about
