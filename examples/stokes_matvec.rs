@@ -7,6 +7,10 @@
 //!     target/release/examples/stokes_matvec NB TOL [LEAF THETA [NEAR]]
 //! ```
 //!
+//! With `SOLVE=1` in the environment it runs one whole tree mobility solve
+//! instead (right-hand side, GMRES at 1e-6, velocities; collect
+//! `'*solve_mobility*'`), with forces and torques on every disk.
+//!
 //! `NB` disks of radius 1.25 at the default scene's area fraction (seed 5),
 //! `N = 16`, tree tolerance `TOL`; `LEAF`, `THETA` and `NEAR` override the
 //! tree of `Opening::for_tolerance`. Prints the order, the near disks per
@@ -14,11 +18,12 @@
 
 use janus::config::random_box::random_box;
 use janus::geometry::{Disks, Fourier};
-use janus::solve::LinOp;
+use janus::solve::{GmresParams, LinOp};
 use janus::stokes::complex::Complex;
 use janus::stokes::exterior::horner_len;
 use janus::stokes::frames::Frames;
 use janus::stokes::hierarchy::{Hierarchy, Opening, TreeInteraction};
+use janus::stokes::{solve_mobility, MobilityInput, MobilityWorkspace};
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -41,6 +46,35 @@ fn main() {
         theta: &c.theta,
         radius: &c.radius,
     };
+    if std::env::var("SOLVE").is_ok_and(|v| v == "1") {
+        let load = |k: f64| -> Vec<f64> { (0..nb).map(|i| (k * i as f64).sin()).collect() };
+        let (fx, fy, torque) = (load(0.7), load(1.3), load(2.1));
+        let gmres = GmresParams {
+            tol: 1e-6,
+            ..GmresParams::default()
+        };
+        let mut ws = MobilityWorkspace::new_tree(n, nb, gmres, tol).unwrap();
+        let input = MobilityInput {
+            disks,
+            mu: 1.0,
+            fx: &fx,
+            fy: &fy,
+            torque: &torque,
+            background: None,
+        };
+        let (mut vx, mut vy, mut om) = (vec![0.0; nb], vec![0.0; nb], vec![0.0; nb]);
+        let info = solve_mobility(&mut ws, &input, &mut vx, &mut vy, &mut om).unwrap();
+        println!(
+            "nb {nb} tol {tol:e}: solve in {} iterations, checksum {:e}",
+            info.iterations,
+            vx.iter()
+                .chain(&vy)
+                .chain(&om)
+                .map(|v| v.abs())
+                .sum::<f64>()
+        );
+        return;
+    }
     let fourier = Fourier::new(n).unwrap();
     let mut frames = Frames::new(n, nb).unwrap();
     frames.set(&disks, &fourier);
@@ -61,8 +95,10 @@ fn main() {
         evaluations: 0,
     }
     .apply(&mut out, &x);
+    let bytes = Hierarchy::footprint(n, nb, tol).unwrap().bytes as f64 / nb as f64;
     println!(
-        "nb {nb} tol {tol:e} leaf {} theta {} near {}: order {}, {} near disks a disk ({} translated), checksum {:e}",
+        "nb {nb} tol {tol:e} leaf {} theta {} near {}: order {}, {} near disks a disk ({} translated), \
+         hierarchy {bytes:.0} bytes a disk, checksum {:e}",
         opening.leaf,
         opening.theta,
         opening.near,

@@ -191,10 +191,6 @@ impl Binomials {
         self.m + 1 + LANES
     }
 
-    fn get(&self, a: usize, b: usize) -> f64 {
-        self.t[a * self.width() + b]
-    }
-
     /// `T[a][0 ..= m + LANES]`.
     fn row(&self, a: usize) -> &[f64] {
         &self.t[a * self.width()..(a + 1) * self.width()]
@@ -504,18 +500,43 @@ pub fn local_to_local(
     let p = dst.len() / 2 - 1;
     let t = (to.at - from.at).scale(1.0 / from.scale);
     let s = to.scale / from.scale;
-    let TranslationScratch { up: tp, g, .. } = scratch;
-    powers(t, &mut tp[..=p]);
-    for (f, out) in [(&src[..=p], 0), (&src[p + 1..], p + 1)] {
-        let mut sm = 1.0;
-        for m in 0..=p {
-            let mut sum = Complex::ZERO;
-            for k in m..=p {
-                sum += (f[k] * tp[k - m]).scale(b.get(m + 1, k - m));
+    // rotated so the shift is real: with t = |t| e^{i a},
+    // g_m e^{i m a} / s^m = sum_k T[m+1][k-m] |t|^(k-m) (f_k e^{i k a})
+    let r = t.abs();
+    let turn = if r > 0.0 {
+        t.scale(1.0 / r)
+    } else {
+        Complex::new(1.0, 0.0)
+    };
+    let TranslationScratch {
+        up: phase,
+        vp: rp,
+        g,
+        both,
+        ..
+    } = scratch;
+    powers(turn, &mut phase[..=p]);
+    powers(Complex::new(r, 0.0), &mut rp[..=p]);
+    let (phi, chi) = src.split_at(p + 1);
+    for k in 0..=p {
+        let (a, c) = (phi[k] * phase[k], chi[k] * phase[k]);
+        both[k] = [a.re, a.im, c.re, c.im];
+    }
+    let mut sm = 1.0;
+    for m in 0..=p {
+        // phi and chi together, k in increasing order
+        let mut acc = [0.0; 4];
+        let row = &b.row(m + 1)[..=p - m];
+        for ((t, r), f) in row.iter().zip(&rp[..=p - m]).zip(&both[m..=p]) {
+            let w = t * r.re;
+            for (a, f) in acc.iter_mut().zip(f) {
+                *a += w * f;
             }
-            g[out + m] = sum.scale(sm);
-            sm *= s;
         }
+        let back = phase[m].conj().scale(sm);
+        g[m] = back * Complex::new(acc[0], acc[1]);
+        g[p + 1 + m] = back * Complex::new(acc[2], acc[3]);
+        sm *= s;
     }
     let shift = (to.at - from.at).conj().scale(1.0 / to.scale);
     accumulate(g, p, shift, local_derivative, dst);
@@ -852,6 +873,59 @@ mod tests {
     }
 
     #[test]
+    fn a_disks_own_multipole_to_a_neighbours_local_meets_the_bound() {
+        // the near pairs of the tree: a disk's own multipole (order 9, with
+        // and without its Stokeslet and rotlet, the logarithmic terms)
+        // straight into a local expansion about a disk of another radius at
+        // ratio `rho = (c_s + c_t) / d`, at the least order that reaches
+        // `rho`, below and above the source's order
+        let n = 16;
+        let [s] = <[Source; 1]>::try_from(cluster(Complex::new(3.0e4, -2.0e4), 1.25, 1, n))
+            .ok()
+            .unwrap();
+        let (own, from) = s.own(disk_order(n));
+        let mut free = vec![Complex::ZERO; expansion_len(disk_order(n))];
+        disk_free_field(&s.re, &s.im, s.phase, &mut free);
+        let free_direct = |x: Complex| {
+            let mut table = vec![Complex::ZERO; horner_len(n)];
+            horner_table(&s.re, &s.im, &mut table);
+            s.phase * exterior_velocity(&table, (s.phase.conj() * (x - s.a)).scale(1.0 / s.c))
+        };
+        let ct = 0.9;
+        let mut scratch = TranslationScratch::new();
+        for tol in [1e-2, 1e-6, 1e-10] {
+            let p = order_for(tol, 0.6).unwrap();
+            let b = Binomials::new(p).unwrap();
+            for rho in [0.1, 0.25, 0.4, 0.5] {
+                let q = (1..=p).find(|&q| rho <= reach(q, tol)).unwrap();
+                let to = Centre {
+                    at: s.a + Complex::expi(-1.1).scale((s.c + ct) / rho),
+                    scale: ct,
+                };
+                let cases: [(&[Complex], &dyn Fn(Complex) -> Complex); 2] =
+                    [(&own, &|x| s.direct(x)), (&free, &free_direct)];
+                for (src, direct) in cases {
+                    let strength = src.iter().map(|c| c.abs()).sum::<f64>();
+                    let mut local = vec![Complex::ZERO; expansion_len(p)];
+                    multipole_to_local(&b, src, from, &mut local, to, q, &mut scratch);
+                    let x: [Complex; 16] =
+                        core::array::from_fn(|j| to.at + Complex::expi(0.4 * j as f64).scale(ct));
+                    for (x, got) in x.iter().zip(local_velocities(&local, to, x)) {
+                        let want = direct(*x);
+                        assert_eq!(got, local_velocity(&local, to, *x));
+                        let err = (got - want).abs();
+                        let bound = strength * tol + 1e-13 * want.abs();
+                        assert!(
+                            err <= bound,
+                            "tol {tol:e}, rho {rho}, q {q}: {err:e} vs {bound:e}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
     fn scales_from_a_cluster_to_ten_thousand_disks_across() {
         // a small cluster M2M'd up through boxes doubling to 3e4 nm (some
         // 10^4 disks across) near coordinates 1e6, across to a box of that
@@ -947,10 +1021,10 @@ mod tests {
     #[test]
     fn binomials_by_pascal() {
         let b = Binomials::new(10).unwrap();
-        assert_eq!(b.get(3, 2), 6.0); // C(4, 2)
-        assert_eq!(b.get(1, 7), 1.0);
-        assert_eq!(b.get(0, 3), 0.0);
-        assert_eq!(b.get(5, 5), 126.0); // C(9, 5)
+        assert_eq!(b.row(3)[2], 6.0); // C(4, 2)
+        assert_eq!(b.row(1)[7], 1.0);
+        assert_eq!(b.row(0)[3], 0.0);
+        assert_eq!(b.row(5)[5], 126.0); // C(9, 5)
         assert_eq!(Binomials::footprint(10).unwrap().bytes, 12 * 15 * 8);
     }
 }
