@@ -873,7 +873,7 @@ mod tests {
     }
 
     /// A velocity field.
-    type Field = dyn Fn(Complex) -> Complex;
+    type Field<'a> = dyn Fn(Complex) -> Complex + 'a;
 
     #[test]
     fn a_disks_own_multipole_to_a_neighbours_local_meets_the_bound() {
@@ -905,7 +905,7 @@ mod tests {
                     at: s.a + Complex::expi(-1.1).scale((s.c + ct) / rho),
                     scale: ct,
                 };
-                let cases: [(&[Complex], &Field); 2] =
+                let cases: [(&[Complex], &Field<'_>); 2] =
                     [(&own, &|x| s.direct(x)), (&free, &free_direct)];
                 for (src, direct) in cases {
                     let strength = src.iter().map(|c| c.abs()).sum::<f64>();
