@@ -8,9 +8,13 @@
 //! sources `j` at the nodes of disk `i` splits, pair by pair and exactly once,
 //! into
 //!
-//! - near: the disks of the leaves of `near(leaf_of(i))`, evaluated exactly as
-//!   the direct path does (the Laurent series by Horner's rule, the
-//!   Stokeslet and rotlet in closed form), however close;
+//! - near: the disks of the leaves of `near(leaf_of(i))`. A pair of disks
+//!   closer than [`Opening::near`] (`(c_i + c_j) / |a_i - a_j| > near`) is
+//!   evaluated exactly as the direct path does (the Laurent series by
+//!   Horner's rule, the Stokeslet and rotlet in closed form), however close;
+//!   the others go from disk `j`'s own multipole straight into a local
+//!   expansion about disk `i` (M2L at the pair's order, as a far pair of
+//!   boxes), evaluated once at the nodes of `i` for all of them;
 //! - far: every source's own multipole ([`super::multipole`]) moved into its
 //!   leaf's (M2M), up the tree (M2M), across to the boxes of each box's far
 //!   list (M2L), down to the leaves (L2L), and evaluated at the leaf's nodes.
@@ -32,7 +36,10 @@
 //! `2 Nb - 1`) a multipole, a local expansion and a scale,
 //! `(8 (p + 1) + 1) 8` bytes: in all about `2 000 + 16 (N + 4) + 16 (8 p + 9)`
 //! bytes a disk, 5.2 KB at `N = 16` and tolerance 1e-2 (`p = 21` at
-//! `theta = 0.6`), 9.1 KB at 1e-13 (`p = 52` at 0.5), beside the GMRES
+//! `theta = 0.6`; `Hierarchy::footprint` gives 5 153 bytes a disk at
+//! 2 000 disks), 7.6 KB at 1e-6 (`p = 40`), 9.1 KB at 1e-13 (`p = 52` at
+//! 0.5); the disk-to-disk translations of near pairs take only stack room;
+//! beside the GMRES
 //! basis of the workspace (`8 (restart + 1) 2 N` bytes a disk, 10.5 KB at
 //! `N = 16`).
 //!
@@ -48,16 +55,24 @@
 //! | M2L scratch once per target box, not zeroed per pair | 813 M | 1 085 M |
 //! | M2L order per pair from its ratio | 640 M | 835 M |
 //! | opening of [`Opening::for_tolerance`] (4 and 0.6; 8 and 0.6) | 482 M | 801 M |
+//! | the same, rebuilt and measured again (issue 12, third session) | 517 M | 888 M |
+//! | stack room zeroed once per run of [`RUN`] boxes or disks (memset 70 M -> 4 M) | 451 M | |
+//! | near disk pairs at `(c_i + c_j) / d <= 0.4` translated disk to disk | 427 M | |
+//! | M2L in blocks of 4 orders, `phi` and `chi` in one pass | 289 M | |
+//! | M2M rotated so the shift is real, locals evaluated 8 nodes at a time | 263 M | |
+//! | L2L rotated likewise | 248 M | 508 M |
 //!
-//! and at 8 000 disks 4 309 M -> 2 016 M at 1e-2, 4 942 M -> 3 385 M at 1e-6. The opening sweep (2 000
-//! disks, per-pair orders), in M instructions: at 1e-2 leaves of 2, 3, 4,
-//! 6, 8 at `theta = 0.5` 524, 488, 484, 508, 640, leaves of 4 at 0.6, 0.7
-//! 482, 563; at 1e-6 leaves of 4, 6, 8, 12 at 0.5 872, 838, 835, 917,
-//! leaves of 6, 8, 12 at 0.6 886, 801, 832, 8 at 0.4, 0.7 1 057, 881.
-//! At the final opening, 1e-2: M2L 205 M (43 %), near pairs 119 M (25 %,
-//! 27 near disks a disk, was 100), upward pass 82 M, and 70 M of `memset`
-//! (the fixed-size stack expansions zeroed per box and per disk's M2M);
-//! 1e-6: near 319 M (40 %, 72 near disks a disk), M2L 270 M, upward 111 M.
+//! The near-pair threshold `near` was swept before the L2L rotation
+//! (2 000 disks, M instructions): at 1e-2 (leaves of 4, 0.6) `near` 0.3,
+//! 0.4, 0.5: 271, 263, 261, leaves of 6 or `theta = 0.5` at 0.4: 261, 259,
+//! leaves of 8: 279; at 1e-6 (leaves of 8, 0.6) none, 0.3, 0.4, 0.5: 665,
+//! 533, 536, 542, leaves of 12 or `theta = 0.5`: 600, 578. At the final
+//! opening, 1e-2: M2L 106 M (43 %, boxes and disk pairs), M2M 32 M,
+//! the shift of `chi` 25 M, the Fourier analysis of the traces 17 M, the
+//! remaining direct pairs 21 M (4.5 of 27 near disks a disk); 1e-6: M2L
+//! 290 M (57 %). One whole tree mobility solve (`SOLVE=1`, GMRES 1e-6,
+//! 11 iterations): 3.9 G instructions at tree tolerance 1e-2, 7.7 G at
+//! 1e-6, of which `Disks::validate`'s `O(Nb^2)` overlap check 168 M.
 
 use alloc::vec::Vec;
 
@@ -82,7 +97,8 @@ use crate::Error;
 
 /// The shape of the tree: at most `leaf` disks a leaf (at least 1), boxes
 /// well separated when `r_s + r_t <= theta |c_s - c_t|`, `theta` in
-/// `[THETA_RESERVED, 1)` (the tree's reserved lists are sized for it).
+/// `[THETA_RESERVED, 1)` (the tree's reserved lists are sized for it); and
+/// which near disk pairs are translated (`near`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Opening {
     pub leaf: usize,
@@ -99,7 +115,9 @@ impl Opening {
     /// leaves of 2 to 16 disks and `theta` from 0.4 to 0.7, measured at 1e-2
     /// (leaves of 4, `theta = 0.6`, used down to 1e-4) and 1e-6 (8 and 0.6,
     /// down to 1e-8); below, 8 and [`THETA`] (0.6 would need orders above
-    /// [`MAX_ORDER`] from about 1e-11).
+    /// [`MAX_ORDER`] from about 1e-11). Near pairs translated at `near =
+    /// 0.4`, the least count at 1e-2 and within 1 % of it at 1e-6 (module
+    /// doc); not measured below 1e-6.
     pub fn for_tolerance(tol: f64) -> Opening {
         let (leaf, theta) = if tol >= 1e-4 {
             (4, 0.6)
@@ -558,21 +576,56 @@ impl Hierarchy {
     }
 
     /// Adds to `u` (per node `[Re.., Im..]`, global frame) the far field at
-    /// `nodes`, all inside leaf `leaf`, from its local expansion.
-    pub fn add_far(&self, leaf: usize, nodes: &[Complex], u: &mut [f64]) {
-        let mut l = EMPTY;
-        self.add_far_in(leaf, nodes, u, &mut l);
-    }
-
-    /// [`Hierarchy::add_far`] with room `l` for the leaf's expansion.
-    fn add_far_in(&self, leaf: usize, nodes: &[Complex], u: &mut [f64], l: &mut Scratch) {
+    /// `nodes`, all inside leaf `leaf`, from its local expansion, with room
+    /// `l` for it.
+    fn add_far(&self, leaf: usize, nodes: &[Complex], u: &mut [f64], l: &mut Scratch) {
         let (e, c) = (self.box_len(), expansion_len(self.order));
         load(&self.local[leaf * e..(leaf + 1) * e], &mut l[..c]);
         add_local(&l[..c], self.centre(leaf), nodes, u);
     }
 
-    /// The Stokeslets and rotlets of `loads` through the tree: after this,
-    /// [`Hierarchy::add_far`] adds their far field.
+    /// After [`Hierarchy::pass_loads`]: writes into `b` (per node `[Re..,
+    /// Im..]`, global frame) the velocity of every disk's Stokeslet and
+    /// rotlet at `nodes`, those of disk `i`: the near disks in closed form
+    /// (disk `i` itself included) or, when well separated from disk `i`
+    /// (`near_theta`), through a local expansion about it, and the far ones
+    /// through the leaf's.
+    pub fn put_loads(
+        &self,
+        frames: &Frames,
+        loads: &Loads,
+        i: usize,
+        nodes: &[Complex],
+        b: &mut [f64],
+    ) {
+        let leaf = self.leaf_of(i);
+        let to = Centre {
+            at: frames.center[i],
+            scale: frames.radius[i],
+        };
+        let order =
+            |j: usize| self.near_order_of((to.at, to.scale), (frames.center[j], frames.radius[j]));
+        let n = nodes.len();
+        for (k, &x) in nodes.iter().enumerate() {
+            let v = self
+                .near(leaf)
+                .filter(|&j| order(j).is_none())
+                .fold(Complex::ZERO, |u, j| u + loads.of_disk(frames, j, x));
+            (b[k], b[n + k]) = (v.re, v.im);
+        }
+        let (mut local, mut scratch) = (EMPTY, TranslationScratch::new());
+        let cl = expansion_len(self.near_order);
+        for j in self.near(leaf) {
+            if let Some(q) = order(j) {
+                self.translate_disk(frames, j, &mut local[..cl], to, q, &mut scratch);
+            }
+        }
+        add_local(&local[..cl], to, nodes, b);
+        self.add_far(leaf, nodes, b, &mut local);
+    }
+
+    /// The Stokeslets and rotlets of `loads` through the tree, for
+    /// [`Hierarchy::put_loads`].
     pub fn pass_loads(&mut self, frames: &Frames, loads: &Loads) {
         self.pass(frames, 1, |j, out| {
             disk_loads(
@@ -650,7 +703,7 @@ impl LinOp for TreeInteraction<'_> {
                     }
                 }
                 add_local(&near[..cl], to, nodes, o);
-                h.add_far_in(leaf, nodes, o, &mut far);
+                h.add_far(leaf, nodes, o, &mut far);
                 add_identity(frames, i, &x[2 * n * i..2 * n * (i + 1)], o);
             }
         });

@@ -300,12 +300,7 @@ pub fn solve_mobility(
             h.pass_loads(frames, loads);
             let tree = &*h;
             fill_rhs(frames, &mut ws.rhs, input.background, |i, nodes, b| {
-                let leaf = tree.leaf_of(i);
-                put(nodes, b, |x| {
-                    tree.near(leaf)
-                        .fold(Complex::ZERO, |u, j| u + loads.of_disk(frames, j, x))
-                });
-                tree.add_far(leaf, nodes, b);
+                tree.put_loads(frames, loads, i, nodes, b)
             });
             ws.traces.copy_from_slice(&ws.rhs);
             let near = h.near_pairs * ws.fourier.len() as u64;

@@ -60,7 +60,9 @@
 //! machine, one core, loaded): one application 0.15 s at tolerance 1e-2,
 //! 0.3–0.5 s at 1e-13, against 1.5–3.5 s direct (before the changes whose
 //! instruction counts [`hierarchy`] lists: about half the instructions at
-//! 1e-2, 0.7 times at 1e-6); GMRES iterations flat in
+//! 1e-2, 0.7 times at 1e-6, then near disk pairs translated disk to disk
+//! and real-shift translations: 2.1 times fewer again at 1e-2, 1.75 at
+//! 1e-6; the seconds above are not measured again); GMRES iterations flat in
 //! `Nb` (27, 32, 34, 33 at 60, 600, 2 000, 5 000 disks at 1e-13).
 
 pub mod complex;

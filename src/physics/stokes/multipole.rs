@@ -59,6 +59,16 @@
 //! - local to velocity at `X`, `y = (X - c) / r`:
 //!   `U = phi(y) - y conj(sum_k k phi_k y^(k-1)) - conj(chi(y))`.
 //!
+//! Multipole to multipole and local to local run rotated: with
+//! `t = |t| e^{i a}` the coefficients turn by `e^{-i k a}` (`e^{i k a}`), so
+//! the shift is real and the matrix `T[k][l-k] |t|^(l-k)` (`T[m+1][k-m]
+//! |t|^(k-m)`) is real: `O(p^2)` real multiply-adds on `phi` and `chi` at
+//! once, then the turn back. Multipole to local sums the rows of `T` against
+//! `f_k u^k` in blocks of four orders `l`, `phi` and `chi` together, and
+//! takes a source of any order (a disk's own multipole, of order `N/2 + 1`,
+//! into a local expansion of another order: the near disk pairs of
+//! [`super::hierarchy`]).
+//!
 //! (shift) uses the derivative of the translated `phi` in the new
 //! expansion: multipole `r phi'_l = [l = 1] phi_0 - (l - 1) phi_{l-1}`, local
 //! `r phi'_m = (m + 1) phi_{m+1}`; the `p + 1`-st terms it produces are those
@@ -221,6 +231,19 @@ fn powers(z: Complex, out: &mut [Complex]) {
     }
 }
 
+/// The powers of `t / |t|` into `phase` and of `|t|` into `modulus`
+/// (`phase` all 1 for `t = 0`): the rotation that makes a shift by `t` real.
+fn rotation(t: Complex, phase: &mut [Complex], modulus: &mut [Complex]) {
+    let r = t.abs();
+    let turn = if r > 0.0 {
+        t.scale(1.0 / r)
+    } else {
+        Complex::new(1.0, 0.0)
+    };
+    powers(turn, phase);
+    powers(Complex::new(r, 0.0), modulus);
+}
+
 /// The free field of a disk with trace modes `re + i im` (FFT order, `n`
 /// values) and director phase `phase`, as its multipole of order
 /// [`disk_order`] about its centre at the scale of its radius (module doc;
@@ -327,12 +350,6 @@ pub fn multipole_to_multipole(
     let t = (from.at - to.at).scale(1.0 / to.scale);
     // rotated so the shift is real: with t = |t| e^{i a},
     // g_l e^{-i l a} = sum_k T[k][l-k] |t|^(l-k) (f_k s^k e^{-i k a}) - f_0 |t|^l / l
-    let r = t.abs();
-    let turn = if r > 0.0 {
-        t.scale(1.0 / r)
-    } else {
-        Complex::new(1.0, 0.0)
-    };
     let TranslationScratch {
         up: phase,
         vp: rp,
@@ -340,8 +357,7 @@ pub fn multipole_to_multipole(
         both,
         acc,
     } = scratch;
-    powers(turn, &mut phase[..=p]);
-    powers(Complex::new(r, 0.0), &mut rp[..=p]);
+    rotation(t, &mut phase[..=p], &mut rp[..=p]);
     let (phi, chi) = (&src[..=q], &src[q + 1..]);
     let mut sk = 1.0;
     for k in 1..=q.min(p) {
@@ -502,12 +518,6 @@ pub fn local_to_local(
     let s = to.scale / from.scale;
     // rotated so the shift is real: with t = |t| e^{i a},
     // g_m e^{i m a} / s^m = sum_k T[m+1][k-m] |t|^(k-m) (f_k e^{i k a})
-    let r = t.abs();
-    let turn = if r > 0.0 {
-        t.scale(1.0 / r)
-    } else {
-        Complex::new(1.0, 0.0)
-    };
     let TranslationScratch {
         up: phase,
         vp: rp,
@@ -515,8 +525,7 @@ pub fn local_to_local(
         both,
         ..
     } = scratch;
-    powers(turn, &mut phase[..=p]);
-    powers(Complex::new(r, 0.0), &mut rp[..=p]);
+    rotation(t, &mut phase[..=p], &mut rp[..=p]);
     let (phi, chi) = src.split_at(p + 1);
     for k in 0..=p {
         let (a, c) = (phi[k] * phase[k], chi[k] * phase[k]);
