@@ -603,21 +603,20 @@ impl Hierarchy {
             at: frames.center[i],
             scale: frames.radius[i],
         };
-        let order =
-            |j: usize| self.near_order_of((to.at, to.scale), (frames.center[j], frames.radius[j]));
         let n = nodes.len();
-        for (k, &x) in nodes.iter().enumerate() {
-            let v = self
-                .near(leaf)
-                .filter(|&j| order(j).is_none())
-                .fold(Complex::ZERO, |u, j| u + loads.of_disk(frames, j, x));
-            (b[k], b[n + k]) = (v.re, v.im);
-        }
+        b.fill(0.0);
         let (mut local, mut scratch) = (EMPTY, TranslationScratch::new());
         let cl = expansion_len(self.near_order);
         for j in self.near(leaf) {
-            if let Some(q) = order(j) {
-                self.translate_disk(frames, j, &mut local[..cl], to, q, &mut scratch);
+            let from = (frames.center[j], frames.radius[j]);
+            match self.near_order_of((to.at, to.scale), from) {
+                Some(q) => self.translate_disk(frames, j, &mut local[..cl], to, q, &mut scratch),
+                None => {
+                    for (k, &x) in nodes.iter().enumerate() {
+                        let v = loads.of_disk(frames, j, x);
+                        (b[k], b[n + k]) = (b[k] + v.re, b[n + k] + v.im);
+                    }
+                }
             }
         }
         add_local(&local[..cl], to, nodes, b);
