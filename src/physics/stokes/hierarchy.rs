@@ -70,9 +70,11 @@
 //! opening, 1e-2: M2L 106 M (43 %, boxes and disk pairs), M2M 32 M,
 //! the shift of `chi` 25 M, the Fourier analysis of the traces 17 M, the
 //! remaining direct pairs 21 M (4.5 of 27 near disks a disk); 1e-6: M2L
-//! 290 M (57 %). One whole tree mobility solve (`SOLVE=1`, GMRES 1e-6,
-//! 11 iterations): 3.9 G instructions at tree tolerance 1e-2, 7.7 G at
-//! 1e-6, of which `Disks::validate`'s `O(Nb^2)` overlap check 168 M.
+//! 290 M (57 %). One whole tree mobility solve (`SOLVE=1`: forces and
+//! torques on every disk, GMRES 1e-6, 11 iterations, right-hand side and
+//! velocities included): 7 618 M -> 3 797 M instructions at tree tolerance
+//! 1e-2, 12 910 M -> 7 393 M at 1e-6; of the 3 797 M, `Disks::validate`'s
+//! `O(Nb^2)` overlap check takes 168 M (its own, not the tree's).
 
 use alloc::vec::Vec;
 
@@ -116,8 +118,8 @@ impl Opening {
     /// (leaves of 4, `theta = 0.6`, used down to 1e-4) and 1e-6 (8 and 0.6,
     /// down to 1e-8); below, 8 and [`THETA`] (0.6 would need orders above
     /// [`MAX_ORDER`] from about 1e-11). Near pairs translated at `near =
-    /// 0.4`, the least count at 1e-2 and within 1 % of it at 1e-6 (module
-    /// doc); not measured below 1e-6.
+    /// 0.4`, within 1 % of the least count of the sweep at 1e-2 (0.5) and
+    /// at 1e-6 (0.3) (module doc); not measured below 1e-6.
     pub fn for_tolerance(tol: f64) -> Opening {
         let (leaf, theta) = if tol >= 1e-4 {
             (4, 0.6)
