@@ -62,6 +62,9 @@
 //! | M2M rotated so the shift is real, locals evaluated 8 nodes at a time | 263 M | |
 //! | L2L rotated likewise | 248 M | 508 M |
 //!
+//! At 10 000 disks, 1e-2: 2 737 M -> 1 296 M (31 of 36 near disks a
+//! disk translated).
+//!
 //! The near-pair threshold `near` was swept before the L2L rotation
 //! (2 000 disks, M instructions): at 1e-2 (leaves of 4, 0.6) `near` 0.3,
 //! 0.4, 0.5: 271, 263, 261, leaves of 6 or `theta = 0.5` at 0.4: 261, 259,
