@@ -63,7 +63,12 @@
 //! | L2L rotated likewise | 248 M | 508 M |
 //!
 //! At 10 000 disks, 1e-2: 2 737 M -> 1 296 M (31 of 36 near disks a
-//! disk translated).
+//! disk translated); at 3 000 disks, 1e-6: 1 317 M -> 728 M. Wall-clock
+//! (`bench_step`, box, knob 1e-2, serial, tree; load average 2.3–4.2 on 2
+//! cores, so indicative only): mobility stage 505 ms at 1 000 disks (1 093
+//! ms before, idle machine), 2 611–2 681 ms at 3 000 (2 813 ms before):
+//! the 3 000-disk time did not follow the instruction count, not
+//! explained (load or memory traffic; not measured).
 //!
 //! The near-pair threshold `near` was swept before the L2L rotation
 //! (2 000 disks, M instructions): at 1e-2 (leaves of 4, 0.6) `near` 0.3,
