@@ -8,9 +8,13 @@
 //! sources `j` at the nodes of disk `i` splits, pair by pair and exactly once,
 //! into
 //!
-//! - near: the disks of the leaves of `near(leaf_of(i))`, evaluated exactly as
-//!   the direct path does (the Laurent series by Horner's rule, the
-//!   Stokeslet and rotlet in closed form), however close;
+//! - near: the disks of the leaves of `near(leaf_of(i))`. A pair of disks
+//!   closer than [`Opening::near`] (`(c_i + c_j) / |a_i - a_j| > near`) is
+//!   evaluated exactly as the direct path does (the Laurent series by
+//!   Horner's rule, the Stokeslet and rotlet in closed form), however close;
+//!   the others go from disk `j`'s own multipole straight into a local
+//!   expansion about disk `i` (M2L at the pair's order, as a far pair of
+//!   boxes), evaluated once at the nodes of `i` for all of them;
 //! - far: every source's own multipole ([`super::multipole`]) moved into its
 //!   leaf's (M2M), up the tree (M2M), across to the boxes of each box's far
 //!   list (M2L), down to the leaves (L2L), and evaluated at the leaf's nodes.
@@ -32,7 +36,10 @@
 //! `2 Nb - 1`) a multipole, a local expansion and a scale,
 //! `(8 (p + 1) + 1) 8` bytes: in all about `2 000 + 16 (N + 4) + 16 (8 p + 9)`
 //! bytes a disk, 5.2 KB at `N = 16` and tolerance 1e-2 (`p = 21` at
-//! `theta = 0.6`), 9.1 KB at 1e-13 (`p = 52` at 0.5), beside the GMRES
+//! `theta = 0.6`; `Hierarchy::footprint` gives 5 153 bytes a disk at
+//! 2 000 disks), 7.6 KB at 1e-6 (`p = 40`), 9.1 KB at 1e-13 (`p = 52` at
+//! 0.5); the disk-to-disk translations of near pairs take only stack room;
+//! beside the GMRES
 //! basis of the workspace (`8 (restart + 1) 2 N` bytes a disk, 10.5 KB at
 //! `N = 16`).
 //!
@@ -48,27 +55,45 @@
 //! | M2L scratch once per target box, not zeroed per pair | 813 M | 1 085 M |
 //! | M2L order per pair from its ratio | 640 M | 835 M |
 //! | opening of [`Opening::for_tolerance`] (4 and 0.6; 8 and 0.6) | 482 M | 801 M |
+//! | the same, rebuilt and measured again (issue 12, third session) | 517 M | 888 M |
+//! | stack room zeroed once per run of [`RUN`] boxes or disks (memset 70 M -> 4 M) | 451 M | |
+//! | near disk pairs at `(c_i + c_j) / d <= 0.4` translated disk to disk | 427 M | |
+//! | M2L in blocks of 4 orders, `phi` and `chi` in one pass | 289 M | |
+//! | M2M rotated so the shift is real, locals evaluated 8 nodes at a time | 263 M | |
+//! | L2L rotated likewise | 248 M | 508 M |
 //!
-//! and at 8 000 disks 4 309 M -> 2 016 M at 1e-2, 4 942 M -> 3 385 M at 1e-6. The opening sweep (2 000
-//! disks, per-pair orders), in M instructions: at 1e-2 leaves of 2, 3, 4,
-//! 6, 8 at `theta = 0.5` 524, 488, 484, 508, 640, leaves of 4 at 0.6, 0.7
-//! 482, 563; at 1e-6 leaves of 4, 6, 8, 12 at 0.5 872, 838, 835, 917,
-//! leaves of 6, 8, 12 at 0.6 886, 801, 832, 8 at 0.4, 0.7 1 057, 881.
-//! At the final opening, 1e-2: M2L 205 M (43 %), near pairs 119 M (25 %,
-//! 27 near disks a disk, was 100), upward pass 82 M, and 70 M of `memset`
-//! (the fixed-size stack expansions zeroed per box and per disk's M2M);
-//! 1e-6: near 319 M (40 %, 72 near disks a disk), M2L 270 M, upward 111 M.
+//! At 10 000 disks, 1e-2: 2 737 M -> 1 296 M (31 of 36 near disks a
+//! disk translated); at 3 000 disks, 1e-6: 1 317 M -> 728 M. Wall-clock
+//! (`bench_step`, box, knob 1e-2, serial, tree; load average 2.3–4.2 on 2
+//! cores, so indicative only): mobility stage 505 ms at 1 000 disks (1 093
+//! ms before, idle machine), 2 611–2 681 ms at 3 000 (2 813 ms before):
+//! the 3 000-disk time did not follow the instruction count, not
+//! explained (load or memory traffic; not measured).
+//!
+//! The near-pair threshold `near` was swept before the L2L rotation
+//! (2 000 disks, M instructions): at 1e-2 (leaves of 4, 0.6) `near` 0.3,
+//! 0.4, 0.5: 271, 263, 261, leaves of 6 or `theta = 0.5` at 0.4: 261, 259,
+//! leaves of 8: 279; at 1e-6 (leaves of 8, 0.6) none, 0.3, 0.4, 0.5: 665,
+//! 533, 536, 542, leaves of 12 or `theta = 0.5`: 600, 578. At the final
+//! opening, 1e-2: M2L 106 M (43 %, boxes and disk pairs), M2M 32 M,
+//! the shift of `chi` 25 M, the Fourier analysis of the traces 17 M, the
+//! remaining direct pairs 21 M (4.5 of 27 near disks a disk); 1e-6: M2L
+//! 290 M (57 %). One whole tree mobility solve (`SOLVE=1`: forces and
+//! torques on every disk, GMRES 1e-6, 11 iterations, right-hand side and
+//! velocities included): 7 618 M -> 3 797 M instructions at tree tolerance
+//! 1e-2, 12 910 M -> 7 393 M at 1e-6; of the 3 797 M, `Disks::validate`'s
+//! `O(Nb^2)` overlap check takes 168 M (its own, not the tree's).
 
 use alloc::vec::Vec;
 
 use super::complex::Complex;
 use super::exterior::horner_len;
 use super::frames::Frames;
-use super::interaction::{add_free_field, add_identity, analyze_traces};
+use super::interaction::{add_free_field, add_identity, analyze_traces, GROUP};
 use super::multipole::{
-    self, disk_free_field, disk_loads, disk_order, expansion_len, local_to_local, local_velocity,
-    multipole_to_local, multipole_to_multipole, multipole_velocity, order_for, Binomials, Centre,
-    TranslationScratch, MAX_ORDER, THETA,
+    self, disk_free_field, disk_loads, disk_order, expansion_len, local_to_local, local_velocities,
+    local_velocity, multipole_to_local, multipole_to_multipole, multipole_velocity, order_for,
+    Binomials, Centre, TranslationScratch, MAX_ORDER, THETA,
 };
 use super::singularity::Loads;
 use crate::buffer::{filled, zeros, Footprint};
@@ -82,11 +107,16 @@ use crate::Error;
 
 /// The shape of the tree: at most `leaf` disks a leaf (at least 1), boxes
 /// well separated when `r_s + r_t <= theta |c_s - c_t|`, `theta` in
-/// `[THETA_RESERVED, 1)` (the tree's reserved lists are sized for it).
+/// `[THETA_RESERVED, 1)` (the tree's reserved lists are sized for it); and
+/// which near disk pairs are translated (`near`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Opening {
     pub leaf: usize,
     pub theta: f64,
+    /// Near disk pairs with `(c_i + c_j) / |a_i - a_j| <= near` (at most
+    /// `theta`) are translated disk to disk (M2L), the others evaluated
+    /// at every node.
+    pub near: f64,
 }
 
 impl Opening {
@@ -95,7 +125,9 @@ impl Opening {
     /// leaves of 2 to 16 disks and `theta` from 0.4 to 0.7, measured at 1e-2
     /// (leaves of 4, `theta = 0.6`, used down to 1e-4) and 1e-6 (8 and 0.6,
     /// down to 1e-8); below, 8 and [`THETA`] (0.6 would need orders above
-    /// [`MAX_ORDER`] from about 1e-11).
+    /// [`MAX_ORDER`] from about 1e-11). Near pairs translated at `near =
+    /// 0.4`, within 1 % of the least count of the sweep at 1e-2 (0.5) and
+    /// at 1e-6 (0.3) (module doc); not measured below 1e-6.
     pub fn for_tolerance(tol: f64) -> Opening {
         let (leaf, theta) = if tol >= 1e-4 {
             (4, 0.6)
@@ -104,7 +136,11 @@ impl Opening {
         } else {
             (8, THETA)
         };
-        Opening { leaf, theta }
+        Opening {
+            leaf,
+            theta,
+            near: 0.4,
+        }
     }
 }
 
@@ -112,6 +148,32 @@ impl Opening {
 type Scratch = [Complex; expansion_len(MAX_ORDER)];
 
 const EMPTY: Scratch = [Complex::ZERO; expansion_len(MAX_ORDER)];
+
+/// Boxes or disks handled by one call of [`for_each_chunk`], which zeroes
+/// its stack room once for all of them.
+const RUN: usize = 16;
+
+/// Adds to `u` (per node `[Re.., Im..]`) the velocity of the local
+/// expansion `local` about `centre` at `nodes`, [`GROUP`] nodes at a time
+/// (then one by one).
+fn add_local(local: &[Complex], centre: Centre, nodes: &[Complex], u: &mut [f64]) {
+    let n = nodes.len();
+    let mut add = |k: usize, v: Complex| {
+        u[k] += v.re;
+        u[n + k] += v.im;
+    };
+    let groups = nodes.chunks_exact(GROUP);
+    let rest = groups.remainder();
+    for (g, x) in groups.enumerate() {
+        let x: [Complex; GROUP] = core::array::from_fn(|l| x[l]);
+        for (l, v) in local_velocities(local, centre, x).into_iter().enumerate() {
+            add(g * GROUP + l, v);
+        }
+    }
+    for (k, &x) in rest.iter().enumerate() {
+        add(n - rest.len() + k, local_velocity(local, centre, x));
+    }
+}
 
 /// The tree, the expansions of its boxes and the disks' own multipoles.
 #[derive(Debug, Clone)]
@@ -136,9 +198,20 @@ pub struct Hierarchy {
     /// (the loads use the first `expansion_len(1)`).
     sources: Vec<Complex>,
     stride: usize,
-    /// Ordered (source, target) disk pairs evaluated directly, self pairs
+    /// Coefficients filled per disk by the last [`Hierarchy::pass`].
+    source_len: usize,
+    /// Near disk pairs `i != j` with `(c_i + c_j) / |a_i - a_j| <=
+    /// near_theta` go from disk `j`'s own multipole into a local expansion
+    /// about disk `i` (M2L at the pair's order, at most `near_order`)
+    /// instead of being evaluated at every node.
+    near_theta: f64,
+    near_order: usize,
+    /// Ordered (source, target) disk pairs of near leaves, self pairs
     /// included.
     pub near_pairs: u64,
+    /// Of those, the pairs translated (`near_theta`); the others, but the
+    /// self pairs, are evaluated directly.
+    pub translated_pairs: u64,
 }
 
 /// At most `2 Nb - 1` boxes (the tree's bound: every box that is not a leaf
@@ -189,6 +262,8 @@ impl Hierarchy {
         for (q, r) in reach.iter_mut().enumerate().take(order + 1).skip(1) {
             *r = multipole::reach(q, tol);
         }
+        let near_theta = opening.near.min(opening.theta);
+        let near_order = order_at(&reach[1..=order], near_theta);
         Ok(Hierarchy {
             tree,
             theta: opening.theta,
@@ -200,7 +275,11 @@ impl Hierarchy {
             local: zeros(per_box)?,
             sources: filled(n_disks.checked_mul(stride), Complex::ZERO)?,
             stride,
+            source_len: 0,
+            near_theta,
+            near_order,
             near_pairs: 0,
+            translated_pairs: 0,
         })
     }
 
@@ -241,7 +320,8 @@ impl Hierarchy {
             let reach = (centre_of(&boxes[b]) - centre_of(&boxes[p])).abs() + self.scale[b];
             self.scale[p] = self.scale[p].max(reach);
         }
-        self.near_pairs = 0;
+        let centre = |i: usize| (Complex::new(disks.x[i], disks.y[i]), disks.radius[i]);
+        let (mut near, mut translated) = (0, 0);
         for &t in self.tree.leaves() {
             let sources: u32 = self
                 .tree
@@ -249,8 +329,15 @@ impl Hierarchy {
                 .iter()
                 .map(|&s| boxes[s as usize].count)
                 .sum();
-            self.near_pairs += u64::from(boxes[t as usize].count) * u64::from(sources);
+            near += u64::from(boxes[t as usize].count) * u64::from(sources);
+            for i in self.disks_of(&boxes[t as usize]) {
+                let pairs = self
+                    .near(t as usize)
+                    .filter(|&j| j != i && self.near_order_of(centre(i), centre(j)).is_some());
+                translated += pairs.count() as u64;
+            }
         }
+        (self.near_pairs, self.translated_pairs) = (near, translated);
         Ok(())
     }
 
@@ -297,6 +384,7 @@ impl Hierarchy {
     /// multipole.
     fn gather(&mut self, frames: &Frames, q: usize, fill: impl Fn(usize, &mut [Complex])) {
         let len = expansion_len(q);
+        self.source_len = len;
         for (j, s) in self.sources.chunks_exact_mut(self.stride).enumerate() {
             fill(j, &mut s[..len]);
         }
@@ -340,12 +428,11 @@ impl Hierarchy {
         direct: impl Fn(usize) -> Complex,
     ) -> Site {
         let (boxes, e, c) = (self.tree.boxes(), self.box_len(), expansion_len(self.order));
-        let mut u = Complex::ZERO;
+        let (mut u, mut m) = (Complex::ZERO, EMPTY);
         let mut b = 0;
         loop {
             let t = &boxes[b];
             if t.radius <= self.theta * (x - centre_of(t)).abs() {
-                let mut m = EMPTY;
                 load(&self.multipole[b * e..(b + 1) * e], &mut m[..c]);
                 u += multipole_velocity(&m[..c], self.centre(b), x);
             } else if t.is_leaf() {
@@ -378,10 +465,15 @@ impl Hierarchy {
     /// The least order (at most the expansion order) within the tolerance
     /// at separation ratio `rho`.
     fn order_at(&self, rho: f64) -> usize {
-        self.reach[1..=self.order]
-            .iter()
-            .position(|&r| rho <= r)
-            .map_or(self.order, |q| q + 1)
+        order_at(&self.reach[1..=self.order], rho)
+    }
+
+    /// The order at which the near pair of target disk `(a_i, c_i)` and
+    /// source disk `(a_j, c_j)` is translated, or `None` when it is
+    /// evaluated directly.
+    fn near_order_of(&self, (ai, ci): (Complex, f64), (aj, cj): (Complex, f64)) -> Option<usize> {
+        let rho = (ci + cj) / (ai - aj).abs();
+        (rho <= self.near_theta).then(|| self.order_at(rho))
     }
 
     /// Values of one box's expansion in `multipole` and `local`.
@@ -395,30 +487,36 @@ impl Hierarchy {
         let nbox = self.tree.boxes().len();
         let mut multipole = core::mem::take(&mut self.multipole);
         let this = &*self;
-        let leaf_multipole = |b: usize, out: &mut [f64]| {
-            let t = &this.tree.boxes()[b];
-            let mut m = EMPTY;
-            if t.children == [NONE; 4] {
-                let to = this.centre(b);
-                for j in this.disks_of(t) {
-                    let from = Centre {
-                        at: frames.center[j],
-                        scale: frames.radius[j],
-                    };
-                    let src = &this.sources[j * this.stride..j * this.stride + len];
-                    multipole_to_multipole(&this.binomials, src, from, &mut m[..c], to);
+        let leaf_multipoles = |r: usize, out: &mut [f64]| {
+            let (mut m, mut scratch) = (EMPTY, TranslationScratch::new());
+            for (k, out) in out.chunks_exact_mut(e).enumerate() {
+                let b = r * RUN + k;
+                let t = &this.tree.boxes()[b];
+                m[..c].fill(Complex::ZERO);
+                if t.children == [NONE; 4] {
+                    let to = this.centre(b);
+                    for j in this.disks_of(t) {
+                        let from = Centre {
+                            at: frames.center[j],
+                            scale: frames.radius[j],
+                        };
+                        let src = &this.sources[j * this.stride..j * this.stride + len];
+                        let (b, dst) = (&this.binomials, &mut m[..c]);
+                        multipole_to_multipole(b, src, from, dst, to, &mut scratch);
+                    }
                 }
+                store(&m[..c], out);
             }
-            store(&m[..c], out);
         };
-        for_each_chunk(&mut multipole[..nbox * e], e, leaf_multipole);
+        for_each_chunk(&mut multipole[..nbox * e], RUN * e, leaf_multipoles);
+        let (mut child, mut parent, mut scratch) = (EMPTY, EMPTY, TranslationScratch::new());
         for b in (1..nbox).rev() {
             let p = self.tree.boxes()[b].parent as usize;
-            let (mut child, mut parent) = (EMPTY, EMPTY);
             load(&multipole[b * e..(b + 1) * e], &mut child[..c]);
             load(&multipole[p * e..(p + 1) * e], &mut parent[..c]);
             let (from, to) = (self.centre(b), self.centre(p));
-            multipole_to_multipole(&self.binomials, &child[..c], from, &mut parent[..c], to);
+            let (src, dst) = (&child[..c], &mut parent[..c]);
+            multipole_to_multipole(&self.binomials, src, from, dst, to, &mut scratch);
             store(&parent[..c], &mut multipole[p * e..(p + 1) * e]);
         }
         self.multipole = multipole;
@@ -430,22 +528,25 @@ impl Hierarchy {
         let nbox = self.tree.boxes().len();
         let mut local = core::mem::take(&mut self.local);
         let this = &*self;
-        for_each_chunk(&mut local[..nbox * e], e, |t, out| {
-            let (mut l, mut m) = (EMPTY, EMPTY);
-            let mut scratch = TranslationScratch::new();
-            let to = this.centre(t);
-            let target = &this.tree.boxes()[t];
-            for &s in this.tree.far(t) {
-                let s = s as usize;
-                let source = &this.tree.boxes()[s];
-                let rho = (source.radius + target.radius) / (to.at - centre_of(source)).abs();
-                let q = this.order_at(rho);
-                load(&this.multipole[s * e..(s + 1) * e], &mut m[..c]);
-                let from = this.centre(s);
-                let (b, dst) = (&this.binomials, &mut l[..c]);
-                multipole_to_local(b, &m[..c], from, dst, to, q, &mut scratch);
+        for_each_chunk(&mut local[..nbox * e], RUN * e, |r, run| {
+            let (mut l, mut m, mut scratch) = (EMPTY, EMPTY, TranslationScratch::new());
+            for (k, out) in run.chunks_exact_mut(e).enumerate() {
+                let t = r * RUN + k;
+                l[..c].fill(Complex::ZERO);
+                let to = this.centre(t);
+                let target = &this.tree.boxes()[t];
+                for &s in this.tree.far(t) {
+                    let s = s as usize;
+                    let source = &this.tree.boxes()[s];
+                    let rho = (source.radius + target.radius) / (to.at - centre_of(source)).abs();
+                    let q = this.order_at(rho);
+                    load(&this.multipole[s * e..(s + 1) * e], &mut m[..c]);
+                    let from = this.centre(s);
+                    let (b, dst) = (&this.binomials, &mut l[..c]);
+                    multipole_to_local(b, &m[..c], from, dst, to, q, &mut scratch);
+                }
+                store(&l[..c], out);
             }
-            store(&l[..c], out);
         });
         self.local = local;
     }
@@ -453,34 +554,87 @@ impl Hierarchy {
     /// Every box's local expansion down to its children (L2L), top-down.
     fn downward(&mut self) {
         let (e, c) = (self.box_len(), expansion_len(self.order));
+        let (mut parent, mut child, mut scratch) = (EMPTY, EMPTY, TranslationScratch::new());
         for b in 1..self.tree.boxes().len() {
             let p = self.tree.boxes()[b].parent as usize;
-            let (mut parent, mut child) = (EMPTY, EMPTY);
             load(&self.local[p * e..(p + 1) * e], &mut parent[..c]);
             load(&self.local[b * e..(b + 1) * e], &mut child[..c]);
             let (from, to) = (self.centre(p), self.centre(b));
-            local_to_local(&self.binomials, &parent[..c], from, &mut child[..c], to);
+            let (src, dst) = (&parent[..c], &mut child[..c]);
+            local_to_local(&self.binomials, src, from, dst, to, &mut scratch);
             store(&child[..c], &mut self.local[b * e..(b + 1) * e]);
         }
     }
 
-    /// Adds to `u` (per node `[Re.., Im..]`, global frame) the far field at
-    /// `nodes`, all inside leaf `leaf`, from its local expansion.
-    pub fn add_far(&self, leaf: usize, nodes: &[Complex], u: &mut [f64]) {
-        let (e, c) = (self.box_len(), expansion_len(self.order));
-        let mut l = EMPTY;
-        load(&self.local[leaf * e..(leaf + 1) * e], &mut l[..c]);
-        let centre = self.centre(leaf);
-        let n = nodes.len();
-        for (k, &x) in nodes.iter().enumerate() {
-            let v = local_velocity(&l[..c], centre, x);
-            u[k] += v.re;
-            u[n + k] += v.im;
-        }
+    /// Adds to `local` (about `to`) disk `j`'s own multipole of the last
+    /// [`Hierarchy::pass`], translated at order `q` (M2L).
+    fn translate_disk(
+        &self,
+        frames: &Frames,
+        j: usize,
+        local: &mut [Complex],
+        to: Centre,
+        q: usize,
+        scratch: &mut TranslationScratch,
+    ) {
+        let from = Centre {
+            at: frames.center[j],
+            scale: frames.radius[j],
+        };
+        let src = &self.sources[j * self.stride..j * self.stride + self.source_len];
+        multipole_to_local(&self.binomials, src, from, local, to, q, scratch);
     }
 
-    /// The Stokeslets and rotlets of `loads` through the tree: after this,
-    /// [`Hierarchy::add_far`] adds their far field.
+    /// Adds to `u` (per node `[Re.., Im..]`, global frame) the far field at
+    /// `nodes`, all inside leaf `leaf`, from its local expansion, with room
+    /// `l` for it.
+    fn add_far(&self, leaf: usize, nodes: &[Complex], u: &mut [f64], l: &mut Scratch) {
+        let (e, c) = (self.box_len(), expansion_len(self.order));
+        load(&self.local[leaf * e..(leaf + 1) * e], &mut l[..c]);
+        add_local(&l[..c], self.centre(leaf), nodes, u);
+    }
+
+    /// After [`Hierarchy::pass_loads`]: writes into `b` (per node `[Re..,
+    /// Im..]`, global frame) the velocity of every disk's Stokeslet and
+    /// rotlet at `nodes`, those of disk `i`: the near disks in closed form
+    /// (disk `i` itself included) or, when well separated from disk `i`
+    /// (`near_theta`), through a local expansion about it, and the far ones
+    /// through the leaf's.
+    pub fn put_loads(
+        &self,
+        frames: &Frames,
+        loads: &Loads,
+        i: usize,
+        nodes: &[Complex],
+        b: &mut [f64],
+    ) {
+        let leaf = self.leaf_of(i);
+        let to = Centre {
+            at: frames.center[i],
+            scale: frames.radius[i],
+        };
+        let n = nodes.len();
+        b.fill(0.0);
+        let (mut local, mut scratch) = (EMPTY, TranslationScratch::new());
+        let cl = expansion_len(self.near_order);
+        for j in self.near(leaf) {
+            let from = (frames.center[j], frames.radius[j]);
+            match self.near_order_of((to.at, to.scale), from) {
+                Some(q) => self.translate_disk(frames, j, &mut local[..cl], to, q, &mut scratch),
+                None => {
+                    for (k, &x) in nodes.iter().enumerate() {
+                        let v = loads.of_disk(frames, j, x);
+                        (b[k], b[n + k]) = (b[k] + v.re, b[n + k] + v.im);
+                    }
+                }
+            }
+        }
+        add_local(&local[..cl], to, nodes, b);
+        self.add_far(leaf, nodes, b, &mut local);
+    }
+
+    /// The Stokeslets and rotlets of `loads` through the tree, for
+    /// [`Hierarchy::put_loads`].
     pub fn pass_loads(&mut self, frames: &Frames, loads: &Loads) {
         self.pass(frames, 1, |j, out| {
             disk_loads(
@@ -531,18 +685,47 @@ impl LinOp for TreeInteraction<'_> {
         });
         let (h, tables) = (&*self.hierarchy, &*self.tables);
         let len = horner_len(n);
-        self.evaluations += (h.near_pairs - frames.len() as u64) * n as u64;
-        for_each_chunk(out, 2 * n, |i, o| {
-            let nodes = &frames.nodes[i * n..(i + 1) * n];
-            o.fill(0.0);
-            let leaf = h.leaf_of(i);
-            for j in h.near(leaf).filter(|&j| j != i) {
-                add_free_field(frames, j, &tables[j * len..(j + 1) * len], nodes, o);
+        let direct = h.near_pairs - h.translated_pairs - frames.len() as u64;
+        self.evaluations += direct * n as u64;
+        let cl = expansion_len(h.near_order);
+        for_each_chunk(out, RUN * 2 * n, |r, run| {
+            let (mut near, mut far, mut scratch) = (EMPTY, EMPTY, TranslationScratch::new());
+            for (k, o) in run.chunks_exact_mut(2 * n).enumerate() {
+                let i = r * RUN + k;
+                let nodes = &frames.nodes[i * n..(i + 1) * n];
+                let to = Centre {
+                    at: frames.center[i],
+                    scale: frames.radius[i],
+                };
+                o.fill(0.0);
+                near[..cl].fill(Complex::ZERO);
+                let leaf = h.leaf_of(i);
+                for j in h.near(leaf).filter(|&j| j != i) {
+                    let from = (frames.center[j], frames.radius[j]);
+                    match h.near_order_of((to.at, to.scale), from) {
+                        Some(q) => {
+                            h.translate_disk(frames, j, &mut near[..cl], to, q, &mut scratch)
+                        }
+                        None => {
+                            add_free_field(frames, j, &tables[j * len..(j + 1) * len], nodes, o)
+                        }
+                    }
+                }
+                add_local(&near[..cl], to, nodes, o);
+                h.add_far(leaf, nodes, o, &mut far);
+                add_identity(frames, i, &x[2 * n * i..2 * n * (i + 1)], o);
             }
-            h.add_far(leaf, nodes, o);
-            add_identity(frames, i, &x[2 * n * i..2 * n * (i + 1)], o);
         });
     }
+}
+
+/// The least order `q` with `rho <= reach[q - 1]` (`reach` from order 1),
+/// or the last.
+fn order_at(reach: &[f64], rho: f64) -> usize {
+    reach
+        .iter()
+        .position(|&r| rho <= r)
+        .map_or(reach.len(), |q| q + 1)
 }
 
 fn centre_of(b: &TreeBox) -> Complex {

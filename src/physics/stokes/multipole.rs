@@ -59,6 +59,16 @@
 //! - local to velocity at `X`, `y = (X - c) / r`:
 //!   `U = phi(y) - y conj(sum_k k phi_k y^(k-1)) - conj(chi(y))`.
 //!
+//! Multipole to multipole and local to local run rotated: with
+//! `t = |t| e^{i a}` the coefficients turn by `e^{-i k a}` (`e^{i k a}`), so
+//! the shift is real and the matrix `T[k][l-k] |t|^(l-k)` (`T[m+1][k-m]
+//! |t|^(k-m)`) is real: `O(p^2)` real multiply-adds on `phi` and `chi` at
+//! once, then the turn back. Multipole to local sums the rows of `T` against
+//! `f_k u^k` in blocks of four orders `l`, `phi` and `chi` together, and
+//! takes a source of any order (a disk's own multipole, of order `N/2 + 1`,
+//! into a local expansion of another order: the near disk pairs of
+//! [`super::hierarchy`]).
+//!
 //! (shift) uses the derivative of the translated `phi` in the new
 //! expansion: multipole `r phi'_l = [l = 1] phi_0 - (l - 1) phi_{l-1}`, local
 //! `r phi'_m = (m + 1) phi_{m+1}`; the `p + 1`-st terms it produces are those
@@ -152,21 +162,27 @@ pub struct Centre {
     pub scale: f64,
 }
 
-/// The table `T[a][b] = C(a + b - 1, b)`, `a, b <= m` (`T[0][0] = 1`,
-/// `T[0][b] = 0`), built by Pascal's rule `T[a][b] = T[a-1][b] + T[a][b-1]`.
+/// The table `T[a][b] = C(a + b - 1, b)`, `a <= m + 1`, `b <= m + LANES`
+/// (`T[0][0] = 1`, `T[0][b] = 0`), built by Pascal's rule
+/// `T[a][b] = T[a-1][b] + T[a][b-1]`; the `LANES - 1` columns past `m + 1`
+/// let [`multipole_to_local`] read whole blocks of [`LANES`].
 #[derive(Debug, Clone)]
 pub struct Binomials {
     m: usize,
     t: Vec<f64>,
 }
 
+/// Coefficients of a local expansion summed together in
+/// [`multipole_to_local`] (one AVX2 register).
+const LANES: usize = 4;
+
 impl Binomials {
     /// The table for translations between orders up to `m`.
     pub fn new(m: usize) -> Result<Self, Error> {
-        let w = m + 2;
-        let mut t = zeros(w.checked_mul(w))?;
+        let (rows, w) = (m + 2, m + 1 + LANES);
+        let mut t = zeros(rows.checked_mul(w))?;
         t[0] = 1.0;
-        for a in 1..w {
+        for a in 1..rows {
             t[a * w] = 1.0;
             for b in 1..w {
                 t[a * w + b] = t[(a - 1) * w + b] + t[a * w + b - 1];
@@ -175,19 +191,19 @@ impl Binomials {
         Ok(Binomials { m, t })
     }
 
-    /// The memory of [`Binomials::new`].
+    /// The memory of [`Binomials::new`]: `(m + 2) (m + 5)` values.
     pub fn footprint(m: usize) -> Option<Footprint> {
-        let w = m.checked_add(2)?;
-        Footprint::of::<f64>(w.checked_mul(w)?)
+        let w = m.checked_add(1 + LANES)?;
+        Footprint::of::<f64>(w.checked_mul(m.checked_add(2)?)?)
     }
 
-    fn get(&self, a: usize, b: usize) -> f64 {
-        self.t[a * (self.m + 2) + b]
+    fn width(&self) -> usize {
+        self.m + 1 + LANES
     }
 
-    /// `T[a][0 ..= m + 1]`.
+    /// `T[a][0 ..= m + LANES]`.
     fn row(&self, a: usize) -> &[f64] {
-        &self.t[a * (self.m + 2)..(a + 1) * (self.m + 2)]
+        &self.t[a * self.width()..(a + 1) * self.width()]
     }
 }
 
@@ -213,6 +229,19 @@ fn powers(z: Complex, out: &mut [Complex]) {
         *o = w;
         w = w * z;
     }
+}
+
+/// The powers of `t / |t|` into `phase` and of `|t|` into `modulus`
+/// (`phase` all 1 for `t = 0`): the rotation that makes a shift by `t` real.
+fn rotation(t: Complex, phase: &mut [Complex], modulus: &mut [Complex]) {
+    let r = t.abs();
+    let turn = if r > 0.0 {
+        t.scale(1.0 / r)
+    } else {
+        Complex::new(1.0, 0.0)
+    };
+    powers(turn, phase);
+    powers(Complex::new(r, 0.0), modulus);
 }
 
 /// The free field of a disk with trace modes `re + i im` (FFT order, `n`
@@ -314,44 +343,68 @@ pub fn multipole_to_multipole(
     from: Centre,
     dst: &mut [Complex],
     to: Centre,
+    scratch: &mut TranslationScratch,
 ) {
     let (q, p) = (src.len() / 2 - 1, dst.len() / 2 - 1);
     let s = from.scale / to.scale;
     let t = (from.at - to.at).scale(1.0 / to.scale);
-    let mut tp: Scratch = [Complex::ZERO; expansion_len(MAX_ORDER)];
-    powers(t, &mut tp[..=p]);
-    let mut g: Scratch = [Complex::ZERO; expansion_len(MAX_ORDER)];
-    for (f, out) in [(&src[..=q], 0), (&src[q + 1..], p + 1)] {
-        g[out] = f[0];
-        let mut sk = 1.0;
-        let mut scaled: Scratch = [Complex::ZERO; expansion_len(MAX_ORDER)];
-        for k in 1..=q.min(p) {
-            sk *= s;
-            scaled[k] = f[k].scale(sk);
-        }
-        for l in 1..=p {
-            let mut sum = -(f[0] * tp[l]).scale(1.0 / l as f64);
-            for k in 1..=l.min(q) {
-                sum += (scaled[k] * tp[l - k]).scale(b.get(k, l - k));
-            }
-            g[out + l] = sum;
+    // rotated so the shift is real: with t = |t| e^{i a},
+    // g_l e^{-i l a} = sum_k T[k][l-k] |t|^(l-k) (f_k s^k e^{-i k a}) - f_0 |t|^l / l
+    let TranslationScratch {
+        up: phase,
+        vp: rp,
+        g,
+        both,
+        acc,
+    } = scratch;
+    rotation(t, &mut phase[..=p], &mut rp[..=p]);
+    let (phi, chi) = (&src[..=q], &src[q + 1..]);
+    let mut sk = 1.0;
+    for k in 1..=q.min(p) {
+        sk *= s;
+        let back = phase[k].conj();
+        let (a, c) = ((phi[k] * back).scale(sk), (chi[k] * back).scale(sk));
+        both[k] = [a.re, a.im, c.re, c.im];
+    }
+    let f0 = [phi[0].re, phi[0].im, chi[0].re, chi[0].im];
+    for l in 1..=p {
+        let w = -rp[l].re / l as f64;
+        for (a, f) in acc.iter_mut().zip(f0) {
+            a[l] = w * f;
         }
     }
+    // k by k over rows of T (times the powers of |t|), phi and chi
+    // together, so the l loop vectorises
+    for (k, a) in both.iter().enumerate().take(q.min(p) + 1).skip(1) {
+        let row = &b.row(k)[..=p - k];
+        for (acc, a) in acc.iter_mut().zip(a) {
+            for ((o, t), r) in acc[k..=p].iter_mut().zip(row).zip(&rp[..=p - k]) {
+                *o += t * r.re * a;
+            }
+        }
+    }
+    (g[0], g[p + 1]) = (phi[0], chi[0]);
+    for l in 1..=p {
+        g[l] = phase[l] * Complex::new(acc[0][l], acc[1][l]);
+        g[p + 1 + l] = phase[l] * Complex::new(acc[2][l], acc[3][l]);
+    }
     let shift = (to.at - from.at).conj().scale(1.0 / to.scale);
-    accumulate(&mut g, p, shift, multipole_derivative, dst);
+    accumulate(g, p, shift, multipole_derivative, dst);
 }
 
-/// Stack room for [`multipole_to_local`], made once and reused for every
-/// pair of a target box (every entry it reads is written first, so the
-/// result does not depend on what a previous pair left).
+/// Stack room for the translations, made once and reused for every
+/// translation of a run of boxes or disks (every entry a translation reads it
+/// has written first, so the result does not depend on what a previous one
+/// left).
 #[derive(Debug, Clone)]
 pub struct TranslationScratch {
     up: Scratch,
     vp: Scratch,
     g: Scratch,
-    scaled: Scratch,
-    re: [f64; MAX_ORDER + 1],
-    im: [f64; MAX_ORDER + 1],
+    /// Per function `[Re phi, Im phi, Re chi, Im chi]`, per order: sums.
+    acc: [[f64; MAX_ORDER + 1]; 4],
+    /// Per `k`, `[Re, Im]` of `phi_k u^k` and of `chi_k u^k`.
+    both: [[f64; 4]; MAX_ORDER + 1],
 }
 
 impl TranslationScratch {
@@ -362,9 +415,8 @@ impl TranslationScratch {
             up: Z,
             vp: Z,
             g: Z,
-            scaled: Z,
-            re: [0.0; MAX_ORDER + 1],
-            im: [0.0; MAX_ORDER + 1],
+            acc: [[0.0; MAX_ORDER + 1]; 4],
+            both: [[0.0; 4]; MAX_ORDER + 1],
         }
     }
 }
@@ -376,11 +428,13 @@ impl Default for TranslationScratch {
 }
 
 /// Adds to the local expansion `dst` (order `p`, about `to`) the multipole
-/// `src` (order `p`, about `from`), translated at order `q <= p` (module
-/// doc: the first `q + 1` coefficients of each function in and out; the
-/// error is [`error_bound`]`(q, rho)` at the pair's separation ratio `rho`).
-/// The sources of `src` must lie outside `to.scale` of `to.at`, well
-/// separated (module doc).
+/// `src` (order `p_s`, about `from`), translated at order `q <= p` (module
+/// doc: the first `min(q, p_s) + 1` coefficients of each function in, the
+/// first `q + 1` out; the error is [`error_bound`]`(q, rho)` at the pair's
+/// separation ratio `rho`). The sources of `src` must lie outside
+/// `to.scale` of `to.at`, well separated (module doc). A source without
+/// logarithmic terms (`phi_0 = chi_0 = 0`, a free field) skips the
+/// logarithm.
 pub fn multipole_to_local(
     b: &Binomials,
     src: &[Complex],
@@ -390,45 +444,58 @@ pub fn multipole_to_local(
     q: usize,
     scratch: &mut TranslationScratch,
 ) {
-    let p = dst.len() / 2 - 1;
+    let ps = src.len() / 2 - 1;
+    let qs = q.min(ps);
     let d = to.at - from.at;
     let inv = d.recip();
     let (u, v) = (inv.scale(from.scale), -inv.scale(to.scale));
     let TranslationScratch {
-        up,
-        vp,
-        g,
-        scaled,
-        re,
-        im,
+        up, vp, g, both, ..
     } = scratch;
-    powers(u, &mut up[..=q]);
+    powers(u, &mut up[..=qs]);
     powers(v, &mut vp[..=q]);
-    let ld = log(d) - Complex::new(0.5, 0.0);
-    for (f, out) in [(&src[..=q], 0), (&src[p + 1..p + 2 + q], q + 1)] {
-        for k in 1..=q {
-            scaled[k] = f[k] * up[k];
-        }
-        let mut g0 = f[0] * ld;
-        for a in &scaled[1..=q] {
-            g0 += *a;
-        }
-        g[out] = g0;
-        // g_l / v^l summed k by k over rows of T, on separate real and
-        // imaginary parts so the l loop vectorises
-        for l in 1..=q {
-            let s = -f[0].scale(1.0 / l as f64);
-            (re[l], im[l]) = (s.re, s.im);
-        }
-        for (k, a) in scaled.iter().enumerate().take(q + 1).skip(1) {
-            let row = &b.row(k)[1..=q];
-            for ((r, i), t) in re[1..=q].iter_mut().zip(&mut im[1..=q]).zip(row) {
-                *r += t * a.re;
-                *i += t * a.im;
+    let (phi, chi) = (&src[..=qs], &src[ps + 1..ps + 2 + qs]);
+    let logarithmic = phi[0] != Complex::ZERO || chi[0] != Complex::ZERO;
+    let ld = if logarithmic {
+        log(d) - Complex::new(0.5, 0.0)
+    } else {
+        Complex::ZERO
+    };
+    let (mut g0, mut c0) = (phi[0] * ld, chi[0] * ld);
+    for k in 1..=qs {
+        let (a, c) = (phi[k] * up[k], chi[k] * up[k]);
+        both[k] = [a.re, a.im, c.re, c.im];
+        g0 += a;
+        c0 += c;
+    }
+    (g[0], g[q + 1]) = (g0, c0);
+    // g_l / v^l for LANES consecutive l at once, phi and chi together: one
+    // row block of T against the k-th coefficients of both, summed over k
+    // in increasing order
+    for l0 in (1..=q).step_by(LANES) {
+        let mut acc = [[0.0; LANES]; 4];
+        if logarithmic {
+            for (x, l) in (l0..l0 + LANES).enumerate() {
+                let w = -1.0 / l as f64;
+                for (a, f) in acc
+                    .iter_mut()
+                    .zip([phi[0].re, phi[0].im, chi[0].re, chi[0].im])
+                {
+                    a[x] = w * f;
+                }
             }
         }
-        for l in 1..=q {
-            g[out + l] = vp[l] * Complex::new(re[l], im[l]);
+        for (k, a) in both.iter().enumerate().take(qs + 1).skip(1) {
+            let t = &b.row(k)[l0..l0 + LANES];
+            for (acc, a) in acc.iter_mut().zip(a) {
+                for x in 0..LANES {
+                    acc[x] += t[x] * a;
+                }
+            }
+        }
+        for (x, l) in (l0..=q.min(l0 + LANES - 1)).enumerate() {
+            g[l] = vp[l] * Complex::new(acc[0][x], acc[1][x]);
+            g[q + 1 + l] = vp[l] * Complex::new(acc[2][x], acc[3][x]);
         }
     }
     let shift = d.conj().scale(1.0 / to.scale);
@@ -444,41 +511,94 @@ pub fn local_to_local(
     from: Centre,
     dst: &mut [Complex],
     to: Centre,
+    scratch: &mut TranslationScratch,
 ) {
     let p = dst.len() / 2 - 1;
     let t = (to.at - from.at).scale(1.0 / from.scale);
     let s = to.scale / from.scale;
-    let mut tp: Scratch = [Complex::ZERO; expansion_len(MAX_ORDER)];
-    powers(t, &mut tp[..=p]);
-    let mut g: Scratch = [Complex::ZERO; expansion_len(MAX_ORDER)];
-    for (f, out) in [(&src[..=p], 0), (&src[p + 1..], p + 1)] {
-        let mut sm = 1.0;
-        for m in 0..=p {
-            let mut sum = Complex::ZERO;
-            for k in m..=p {
-                sum += (f[k] * tp[k - m]).scale(b.get(m + 1, k - m));
+    // rotated so the shift is real: with t = |t| e^{i a},
+    // g_m e^{i m a} / s^m = sum_k T[m+1][k-m] |t|^(k-m) (f_k e^{i k a})
+    let TranslationScratch {
+        up: phase,
+        vp: rp,
+        g,
+        both,
+        ..
+    } = scratch;
+    rotation(t, &mut phase[..=p], &mut rp[..=p]);
+    let (phi, chi) = src.split_at(p + 1);
+    for k in 0..=p {
+        let (a, c) = (phi[k] * phase[k], chi[k] * phase[k]);
+        both[k] = [a.re, a.im, c.re, c.im];
+    }
+    let mut sm = 1.0;
+    for m in 0..=p {
+        // phi and chi together, k in increasing order
+        let mut acc = [0.0; 4];
+        let row = &b.row(m + 1)[..=p - m];
+        for ((t, r), f) in row.iter().zip(&rp[..=p - m]).zip(&both[m..=p]) {
+            let w = t * r.re;
+            for (a, f) in acc.iter_mut().zip(f) {
+                *a += w * f;
             }
-            g[out + m] = sum.scale(sm);
-            sm *= s;
         }
+        let back = phase[m].conj().scale(sm);
+        g[m] = back * Complex::new(acc[0], acc[1]);
+        g[p + 1 + m] = back * Complex::new(acc[2], acc[3]);
+        sm *= s;
     }
     let shift = (to.at - from.at).conj().scale(1.0 / to.scale);
-    accumulate(&mut g, p, shift, local_derivative, dst);
+    accumulate(g, p, shift, local_derivative, dst);
 }
 
-/// The velocity at `x` of the local expansion `local` about `centre`
-/// (module doc), by Horner's rule.
-pub fn local_velocity(local: &[Complex], centre: Centre, x: Complex) -> Complex {
+/// The velocities at `L` points `x` of the local expansion `local` about
+/// `centre` (module doc), by Horner's rule: `f = phi(y)`, `df = phi'(y)`,
+/// `g = chi(y)`, `U = f - y conj(df) - conj(g)`. The `L` recurrences run on
+/// separate real and imaginary arrays so they vectorise, with the operations
+/// of `Complex` arithmetic: each point's value does not depend on `L`.
+pub fn local_velocities<const L: usize>(
+    local: &[Complex],
+    centre: Centre,
+    x: [Complex; L],
+) -> [Complex; L] {
     let p = local.len() / 2 - 1;
-    let y = (x - centre.at).scale(1.0 / centre.scale);
+    let inv = 1.0 / centre.scale;
+    let y = x.map(|x| (x - centre.at).scale(inv));
+    let (yr, yi) = (y.map(|y| y.re), y.map(|y| y.im));
     let (phi, chi) = local.split_at(p + 1);
-    let (mut f, mut df, mut g) = (phi[p], Complex::ZERO, chi[p]);
+    let (mut fr, mut fi) = ([phi[p].re; L], [phi[p].im; L]);
+    let (mut dr, mut di) = ([0.0; L], [0.0; L]);
+    let (mut gr, mut gi) = ([chi[p].re; L], [chi[p].im; L]);
     for k in (0..p).rev() {
-        df = df * y + f;
-        f = f * y + phi[k];
-        g = g * y + chi[k];
+        let (a, c) = (phi[k], chi[k]);
+        for l in 0..L {
+            (dr[l], di[l]) = (
+                (dr[l] * yr[l] - di[l] * yi[l]) + fr[l],
+                (dr[l] * yi[l] + di[l] * yr[l]) + fi[l],
+            );
+            (fr[l], fi[l]) = (
+                (fr[l] * yr[l] - fi[l] * yi[l]) + a.re,
+                (fr[l] * yi[l] + fi[l] * yr[l]) + a.im,
+            );
+            (gr[l], gi[l]) = (
+                (gr[l] * yr[l] - gi[l] * yi[l]) + c.re,
+                (gr[l] * yi[l] + gi[l] * yr[l]) + c.im,
+            );
+        }
     }
-    f - y * df.conj() - g.conj()
+    core::array::from_fn(|l| {
+        let (f, df, g) = (
+            Complex::new(fr[l], fi[l]),
+            Complex::new(dr[l], di[l]),
+            Complex::new(gr[l], gi[l]),
+        );
+        f - y[l] * df.conj() - g.conj()
+    })
+}
+
+/// [`local_velocities`] at one point.
+pub fn local_velocity(local: &[Complex], centre: Centre, x: Complex) -> Complex {
+    local_velocities(local, centre, [x])[0]
 }
 
 /// The velocity at `x` (outside the sources) of the multipole `m` about
@@ -559,8 +679,8 @@ mod tests {
             let mut out = vec![Complex::ZERO; expansion_len(q)];
             let b = Binomials::new(q).unwrap();
             // a translation onto its own centre is the identity
-            multipole_to_multipole(&b, &free, at, &mut out, at);
-            multipole_to_multipole(&b, &loads, at, &mut out, at);
+            multipole_to_multipole(&b, &free, at, &mut out, at, &mut TranslationScratch::new());
+            multipole_to_multipole(&b, &loads, at, &mut out, at, &mut TranslationScratch::new());
             (out, at)
         }
     }
@@ -638,7 +758,7 @@ mod tests {
             for s in &disks {
                 let (own, at) = s.own(q);
                 strength += own.iter().map(|c| c.abs()).sum::<f64>();
-                multipole_to_multipole(&b, &own, at, &mut m, to);
+                multipole_to_multipole(&b, &own, at, &mut m, to, &mut TranslationScratch::new());
             }
             // targets at distance 12 / THETA: the criterion's edge for a point
             for k in 0..16 {
@@ -674,7 +794,7 @@ mod tests {
             for s in &disks {
                 let (own, at) = s.own(q);
                 strength += own.iter().map(|c| c.abs()).sum::<f64>();
-                multipole_to_multipole(&b, &own, at, &mut m, from);
+                multipole_to_multipole(&b, &own, at, &mut m, from, &mut TranslationScratch::new());
             }
             let to = Centre { at: ct, scale: rt };
             let mut local = vec![Complex::ZERO; expansion_len(p)];
@@ -696,7 +816,14 @@ mod tests {
                     scale: rt - off.abs(),
                 };
                 let mut lc = vec![Complex::ZERO; expansion_len(p)];
-                local_to_local(&b, &local, to, &mut lc, child);
+                local_to_local(
+                    &b,
+                    &local,
+                    to,
+                    &mut lc,
+                    child,
+                    &mut TranslationScratch::new(),
+                );
                 for j in 0..8 {
                     let x = child.at + Complex::expi(j as f64 + k as f64).scale(child.scale);
                     let want: Complex = disks.iter().fold(Complex::ZERO, |u, s| u + s.direct(x));
@@ -727,7 +854,7 @@ mod tests {
         for s in &disks {
             let (own, at) = s.own(disk_order(n));
             strength += own.iter().map(|c| c.abs()).sum::<f64>();
-            multipole_to_multipole(&b, &own, at, &mut m, from);
+            multipole_to_multipole(&b, &own, at, &mut m, from, &mut TranslationScratch::new());
         }
         let mut scratch = TranslationScratch::new();
         for tol in [1e-2, 1e-6, 1e-10] {
@@ -754,6 +881,62 @@ mod tests {
         }
     }
 
+    /// A velocity field.
+    type Field<'a> = dyn Fn(Complex) -> Complex + 'a;
+
+    #[test]
+    fn a_disks_own_multipole_to_a_neighbours_local_meets_the_bound() {
+        // the near pairs of the tree: a disk's own multipole (order 9, with
+        // and without its Stokeslet and rotlet, the logarithmic terms)
+        // straight into a local expansion about a disk of another radius at
+        // ratio `rho = (c_s + c_t) / d`, at the least order that reaches
+        // `rho`, below and above the source's order
+        let n = 16;
+        let [s] = <[Source; 1]>::try_from(cluster(Complex::new(3.0e4, -2.0e4), 1.25, 1, n))
+            .ok()
+            .unwrap();
+        let (own, from) = s.own(disk_order(n));
+        let mut free = vec![Complex::ZERO; expansion_len(disk_order(n))];
+        disk_free_field(&s.re, &s.im, s.phase, &mut free);
+        let free_direct = |x: Complex| {
+            let mut table = vec![Complex::ZERO; horner_len(n)];
+            horner_table(&s.re, &s.im, &mut table);
+            s.phase * exterior_velocity(&table, (s.phase.conj() * (x - s.a)).scale(1.0 / s.c))
+        };
+        let ct = 0.9;
+        let mut scratch = TranslationScratch::new();
+        for tol in [1e-2, 1e-6, 1e-10] {
+            let p = order_for(tol, 0.6).unwrap();
+            let b = Binomials::new(p).unwrap();
+            for rho in [0.1, 0.25, 0.4, 0.5] {
+                let q = (1..=p).find(|&q| rho <= reach(q, tol)).unwrap();
+                let to = Centre {
+                    at: s.a + Complex::expi(-1.1).scale((s.c + ct) / rho),
+                    scale: ct,
+                };
+                let cases: [(&[Complex], &Field<'_>); 2] =
+                    [(&own, &|x| s.direct(x)), (&free, &free_direct)];
+                for (src, direct) in cases {
+                    let strength = src.iter().map(|c| c.abs()).sum::<f64>();
+                    let mut local = vec![Complex::ZERO; expansion_len(p)];
+                    multipole_to_local(&b, src, from, &mut local, to, q, &mut scratch);
+                    let x: [Complex; 16] =
+                        core::array::from_fn(|j| to.at + Complex::expi(0.4 * j as f64).scale(ct));
+                    for (x, got) in x.iter().zip(local_velocities(&local, to, x)) {
+                        let want = direct(*x);
+                        assert_eq!(got, local_velocity(&local, to, *x));
+                        let err = (got - want).abs();
+                        let bound = strength * tol + 1e-13 * want.abs();
+                        assert!(
+                            err <= bound,
+                            "tol {tol:e}, rho {rho}, q {q}: {err:e} vs {bound:e}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+
     #[test]
     fn scales_from_a_cluster_to_ten_thousand_disks_across() {
         // a small cluster M2M'd up through boxes doubling to 3e4 nm (some
@@ -773,7 +956,7 @@ mod tests {
         let mut m = vec![Complex::ZERO; expansion_len(p)];
         for s in &disks {
             let (own, c) = s.own(q);
-            multipole_to_multipole(&b, &own, c, &mut m, at);
+            multipole_to_multipole(&b, &own, c, &mut m, at, &mut TranslationScratch::new());
         }
         while at.scale < 3.0e4 {
             let up = Centre {
@@ -781,7 +964,7 @@ mod tests {
                 scale: 2.0 * at.scale,
             };
             let mut next = vec![Complex::ZERO; expansion_len(p)];
-            multipole_to_multipole(&b, &m, at, &mut next, up);
+            multipole_to_multipole(&b, &m, at, &mut next, up, &mut TranslationScratch::new());
             (m, at) = (next, up);
         }
         let mut to = Centre {
@@ -804,7 +987,14 @@ mod tests {
                 scale: 0.5 * to.scale,
             };
             let mut next = vec![Complex::ZERO; expansion_len(p)];
-            local_to_local(&b, &local, to, &mut next, down);
+            local_to_local(
+                &b,
+                &local,
+                to,
+                &mut next,
+                down,
+                &mut TranslationScratch::new(),
+            );
             (local, to) = (next, down);
         }
         for k in 0..8 {
@@ -843,10 +1033,10 @@ mod tests {
     #[test]
     fn binomials_by_pascal() {
         let b = Binomials::new(10).unwrap();
-        assert_eq!(b.get(3, 2), 6.0); // C(4, 2)
-        assert_eq!(b.get(1, 7), 1.0);
-        assert_eq!(b.get(0, 3), 0.0);
-        assert_eq!(b.get(5, 5), 126.0); // C(9, 5)
-        assert_eq!(Binomials::footprint(10).unwrap().bytes, 144 * 8);
+        assert_eq!(b.row(3)[2], 6.0); // C(4, 2)
+        assert_eq!(b.row(1)[7], 1.0);
+        assert_eq!(b.row(0)[3], 0.0);
+        assert_eq!(b.row(5)[5], 126.0); // C(9, 5)
+        assert_eq!(Binomials::footprint(10).unwrap().bytes, 12 * 15 * 8);
     }
 }
