@@ -48,14 +48,14 @@ use alloc::vec::Vec;
 
 use super::basis::{field, SourceDisk};
 use super::dropout::{drop_gap, drops};
-use super::ladder::{fill, Kind};
+use super::ladder::{fill, values, Kind};
 use super::multipole::{
     disk_coefficients, order, to_director_frame, translate, translate_scratch, Source, Translation,
 };
 use crate::buffer::{filled, zeros, Footprint};
 use crate::numerics::geometry::{Disks, Fourier};
 use crate::numerics::tree::{Tree, TreeBox, NONE};
-use crate::parallel::for_each_chunk_pair;
+use crate::parallel::{for_each_chunk, for_each_chunk_pair};
 use crate::Error;
 
 /// The opening criterion of the screened-Laplace tree: boxes are far when
@@ -73,7 +73,8 @@ pub struct Hierarchy {
     tol: f64,
     /// Drop-out gap of the current screening length.
     gap: f64,
-    /// Per box: `ln K_k(R/rho)`, `K_{k+1}/K_k`, `ln I_k(R/rho)`, `I_{k+1}/I_k`, `k = 0..=p`.
+    /// Per box: `ln K_k(R/rho)`, `K_{k+1}/K_k`, `K_k`, `ln I_k(R/rho)`,
+    /// `I_{k+1}/I_k`, `I_k`, `k = 0..=p`.
     ladders: Vec<f64>,
     multipoles: Vec<f64>,
     locals: Vec<f64>,
@@ -81,9 +82,13 @@ pub struct Hierarchy {
     /// Per box: source of some far pair kept; holder of a local expansion.
     source_active: Vec<bool>,
     local_active: Vec<bool>,
-    /// Per disk: `ln K_n(z)`, `n = 0..=N/2`, and `ln I_m(z)`, `m = 0..=p`.
-    disk_ln_k: Vec<f64>,
-    disk_ln_i: Vec<f64>,
+    /// Per disk: `ln K_n(z)` and `K_n(z)`, `n = 0..=N/2`, and `ln I_m(z)`
+    /// and `I_m(z)`, `m = 0..=p`.
+    disk_k: Vec<f64>,
+    disk_i: Vec<f64>,
+    /// Per disk: the lab-frame coefficients `C_n`, `n = 0..=N/2`, of the
+    /// last product's argument ([`disk_coefficients`]).
+    lab: Vec<f64>,
     disk_scratch: Vec<f64>,
     /// Kernel evaluations of the near pairs in one product.
     near_evaluations: u64,
@@ -114,10 +119,12 @@ impl Lengths {
         let h = n / 2;
         let expansion = 2 * (p + 1);
         Lengths {
-            ladder: 4 * (p + 1),
+            ladder: 6 * (p + 1),
             expansion,
-            box_scratch: translate_scratch(h.max(p), p) + 2 * (h + 1),
-            disk_scratch: expansion + translate_scratch(p, p),
+            box_scratch: translate_scratch(h.max(p), p),
+            // The incoming far field, the near pairs' sum, and the scratch
+            // of one translation: box to disk, or disk to disk.
+            disk_scratch: 2 * expansion + translate_scratch(h.max(p), p),
         }
     }
 }
@@ -144,8 +151,9 @@ impl Hierarchy {
             box_scratch: zeros(per_box(l.box_scratch))?,
             source_active: filled(Some(boxes), false)?,
             local_active: filled(Some(boxes), false)?,
-            disk_ln_k: zeros(nb.checked_mul(n / 2 + 1))?,
-            disk_ln_i: zeros(nb.checked_mul(p + 1))?,
+            disk_k: zeros(nb.checked_mul(2 * (n / 2 + 1)))?,
+            disk_i: zeros(nb.checked_mul(2 * (p + 1)))?,
+            lab: zeros(nb.checked_mul(2 * (n / 2 + 1)))?,
             disk_scratch: zeros(nb.checked_mul(l.disk_scratch))?,
             near_evaluations: 0,
             far_pairs: [0, 0],
@@ -167,8 +175,9 @@ impl Hierarchy {
             of(boxes, l.box_scratch),
             Footprint::of::<bool>(boxes),
             Footprint::of::<bool>(boxes),
-            of(nb, n / 2 + 1),
-            of(nb, p + 1),
+            of(nb, 2 * (n / 2 + 1)),
+            of(nb, 2 * (p + 1)),
+            of(nb, 2 * (n / 2 + 1)),
             of(nb, l.disk_scratch),
         ])
     }
@@ -234,44 +243,44 @@ impl Hierarchy {
             }
             self.local_active[t] = local;
         }
-        let lad = 4 * (p + 1);
+        let lad = 6 * (p + 1);
         for (b, bx) in boxes.iter().enumerate() {
             let x = bx.radius / rho;
             let ladder = &mut self.ladders[b * lad..(b + 1) * lad];
-            let (ext, reg) = ladder.split_at_mut(2 * (p + 1));
-            if self.source_active[b] {
-                let (ln, ratio) = ext.split_at_mut(p + 1);
-                fill(Kind::Exterior, x, ln, ratio);
-            }
-            if self.local_active[b] {
-                let (ln, ratio) = reg.split_at_mut(p + 1);
-                fill(Kind::Regular, x, ln, ratio);
+            let (ext, reg) = ladder.split_at_mut(3 * (p + 1));
+            for (kind, active, ladder) in [
+                (Kind::Exterior, self.source_active[b], ext),
+                (Kind::Regular, self.local_active[b], reg),
+            ] {
+                if active {
+                    let (ln, rest) = ladder.split_at_mut(p + 1);
+                    let (ratio, value) = rest.split_at_mut(p + 1);
+                    fill(kind, x, ln, ratio);
+                    values(ln, value);
+                }
             }
         }
         let l = Lengths::of(n, p);
         for (i, s) in sources.iter().enumerate() {
             let scratch = &mut self.disk_scratch[i * l.disk_scratch..(i + 1) * l.disk_scratch];
-            let ln_k = &mut self.disk_ln_k[i * h1..(i + 1) * h1];
+            let (ln_k, k) = self.disk_k[2 * i * h1..2 * (i + 1) * h1].split_at_mut(h1);
             fill(Kind::Exterior, s.z, ln_k, &mut scratch[..h1]);
-            if self.local_active[self.tree.leaf_of(i) as usize] {
-                let ln_i = &mut self.disk_ln_i[i * (p + 1)..(i + 1) * (p + 1)];
-                fill(Kind::Regular, s.z, ln_i, &mut scratch[..p + 1]);
-            }
+            values(ln_k, k);
+            let (ln_i, v) = self.disk_i[2 * i * (p + 1)..2 * (i + 1) * (p + 1)].split_at_mut(p + 1);
+            fill(Kind::Regular, s.z, ln_i, &mut scratch[..p + 1]);
+            values(ln_i, v);
         }
-        // Kernel evaluations of the near pairs kept, per product.
-        let boxes = self.tree.boxes();
-        self.near_evaluations = 0;
-        for &t in self.tree.leaves() {
-            let bt = &boxes[t as usize];
-            for &s in self.tree.near(t as usize) {
-                let bs = &boxes[s as usize];
-                if !drops(circle(bs), circle(bt), self.gap) {
-                    let pairs = bt.count as u64 * bs.count as u64
-                        - if s == t { bt.count as u64 } else { 0 };
-                    self.near_evaluations += pairs * n as u64;
+        // Kernel evaluations of the near pairs summed node by node, per
+        // product (the others are translated).
+        let mut evaluations = 0;
+        for (i, si) in sources.iter().enumerate() {
+            for j in self.near_disks(i).filter(|&j| j != i) {
+                if !translated(si, &sources[j]) {
+                    evaluations += n as u64;
                 }
             }
         }
+        self.near_evaluations = evaluations;
         Ok(())
     }
 
@@ -296,16 +305,32 @@ impl Hierarchy {
         let boxes = tree.boxes();
         let nbox = boxes.len();
         let ladders = &self.ladders;
-        let ext_of = |b: usize| {
-            let lb = &ladders[b * lad..b * lad + 2 * (p + 1)];
-            (&lb[..p + 1], &lb[p + 1..])
+        // A box's ladder (ln, ratio, value) of either kind.
+        let ladder_of = |b: usize, kind: Kind| {
+            let at = b * lad
+                + if kind == Kind::Exterior {
+                    0
+                } else {
+                    3 * (p + 1)
+                };
+            let lb = &ladders[at..at + 3 * (p + 1)];
+            let (ln, rest) = lb.split_at(p + 1);
+            let (ratio, value) = rest.split_at(p + 1);
+            (ln, ratio, value)
         };
-        let reg_of = |b: usize| {
-            let lb = &ladders[b * lad + 2 * (p + 1)..(b + 1) * lad];
-            (&lb[..p + 1], &lb[p + 1..])
-        };
+        let ext_of = |b: usize| ladder_of(b, Kind::Exterior);
+        let reg_of = |b: usize| ladder_of(b, Kind::Regular);
+        // A disk's ladders (ln, value): K_n(z), n = 0..=N/2, and I_m(z), m = 0..=p.
+        let (disk_k, disk_i) = (&self.disk_k, &self.disk_i);
+        let k_of = |j: usize| disk_k[2 * j * h1..2 * (j + 1) * h1].split_at(h1);
+        let i_of = |j: usize| disk_i[2 * j * (p + 1)..2 * (j + 1) * (p + 1)].split_at(p + 1);
         let (source_active, local_active) = (&self.source_active, &self.local_active);
-        let disk_ln_k = &self.disk_ln_k;
+        // 0. Every disk's coefficients in the lab frame.
+        for_each_chunk(&mut self.lab, 2 * h1, |j, c| {
+            let s = &sources[j];
+            disk_coefficients(&coeffs[j * n..(j + 1) * n], s.cos_theta, s.sin_theta, c);
+        });
+        let lab = &self.lab;
         // 1. Multipoles.
         let multipoles = &mut self.multipoles[..nbox * e];
         for_each_chunk_pair(
@@ -319,23 +344,25 @@ impl Hierarchy {
                     return;
                 }
                 let bx = &boxes[b];
-                let (c, scratch) = scratch.split_at_mut(2 * h1);
-                let (target_ln, _) = ext_of(b);
+                let (target_ln, _, target) = ext_of(b);
                 for &j in &tree.order()[bx.first as usize..(bx.first + bx.count) as usize] {
                     let (j, s) = (j as usize, &sources[j as usize]);
-                    disk_coefficients(&coeffs[j * n..(j + 1) * n], s.cos_theta, s.sin_theta, c);
+                    let c = &lab[j * 2 * h1..(j + 1) * 2 * h1];
+                    let (ln, value) = k_of(j);
                     let src = Source {
                         center: [s.x, s.y],
-                        ln: &disk_ln_k[j * h1..(j + 1) * h1],
+                        ln,
                         ratio: &qz[j * h1..(j + 1) * h1],
+                        value,
                     };
                     let kind = Translation::MultipoleToMultipole;
-                    translate(kind, c, &src, bx.center, target_ln, rho, scratch, m);
+                    let to = bx.center;
+                    translate(kind, c, &src, to, target_ln, target, rho, scratch, m);
                 }
             },
         );
         // 2. Multipole to local.
-        let (multipoles, gap) = (&self.multipoles, self.gap);
+        let (multipoles, gap, tol) = (&self.multipoles, self.gap, self.tol);
         let locals = &mut self.locals[..nbox * e];
         for_each_chunk_pair(
             locals,
@@ -350,24 +377,28 @@ impl Hierarchy {
                     if drops(circle(bs), circle(bt), gap) {
                         continue;
                     }
+                    // The order this pair needs at its own ratio (module doc).
+                    let q = pair_order(tol, circle(bs), circle(bt)).min(p);
                     let s = s as usize;
-                    let (ln, ratio) = ext_of(s);
+                    let (ln, ratio, value) = ext_of(s);
                     let src = Source {
                         center: bs.center,
-                        ln,
+                        ln: &ln[..=q],
                         ratio,
+                        value,
                     };
-                    let (target_ln, _) = reg_of(t);
+                    let (target_ln, _, target) = reg_of(t);
                     let kind = Translation::MultipoleToLocal;
                     translate(
                         kind,
-                        &multipoles[s * e..(s + 1) * e],
+                        &multipoles[s * e..s * e + 2 * (q + 1)],
                         &src,
                         bt.center,
-                        target_ln,
+                        &target_ln[..=q],
+                        target,
                         rho,
                         scratch,
-                        loc,
+                        &mut loc[..2 * (q + 1)],
                     );
                 }
             },
@@ -380,13 +411,14 @@ impl Hierarchy {
                 continue;
             }
             let (done, rest) = self.locals.split_at_mut(t * e);
-            let (ln, ratio) = reg_of(parent);
+            let (ln, ratio, value) = reg_of(parent);
             let src = Source {
                 center: boxes[parent].center,
                 ln,
                 ratio,
+                value,
             };
-            let (target_ln, _) = reg_of(t);
+            let (target_ln, _, target) = reg_of(t);
             let kind = Translation::LocalToLocal;
             translate(
                 kind,
@@ -394,13 +426,17 @@ impl Hierarchy {
                 &src,
                 bt.center,
                 target_ln,
+                target,
                 rho,
                 scratch,
                 &mut rest[..e],
             );
         }
-        // 4. To the disks: the leaf's local expansion and the near disks.
-        let (locals, disk_ln_i) = (&self.locals, &self.disk_ln_i);
+        // 4. To the disks: the leaf's local expansion, the near disks far
+        // enough apart for Graf's theorem translated onto the disk's circle,
+        // the closer ones summed node by node, however close.
+        let locals = &self.locals;
+        let tol = self.tol;
         for_each_chunk_pair(
             out,
             n,
@@ -410,16 +446,18 @@ impl Hierarchy {
                 let si = &sources[i];
                 let leaf = tree.leaf_of(i) as usize;
                 let (u, scratch) = scratch.split_at_mut(e);
+                let (v, scratch) = scratch.split_at_mut(e);
                 u.fill(0.0);
+                let (target_ln, target) = i_of(i);
                 if local_active[leaf] {
                     let bl = &boxes[leaf];
-                    let (ln, ratio) = reg_of(leaf);
+                    let (ln, ratio, value) = reg_of(leaf);
                     let src = Source {
                         center: bl.center,
                         ln,
                         ratio,
+                        value,
                     };
-                    let target_ln = &disk_ln_i[i * (p + 1)..(i + 1) * (p + 1)];
                     let kind = Translation::LocalToLocal;
                     translate(
                         kind,
@@ -427,29 +465,59 @@ impl Hierarchy {
                         &src,
                         [si.x, si.y],
                         target_ln,
+                        target,
                         rho,
                         scratch,
                         u,
                     );
-                    to_director_frame(u, si.cos_theta, si.sin_theta);
                 }
+                v.copy_from_slice(u);
+                for j in near_sources(tree, gap, leaf).filter(|&j| j != i) {
+                    let sj = &sources[j];
+                    let Some(q) = pair_translation(tol, p, si, sj) else {
+                        continue;
+                    };
+                    let (ln, value) = k_of(j);
+                    let src = Source {
+                        center: [sj.x, sj.y],
+                        ln,
+                        ratio: &qz[j * h1..(j + 1) * h1],
+                        value,
+                    };
+                    translate(
+                        Translation::MultipoleToLocal,
+                        &lab[j * 2 * h1..(j + 1) * 2 * h1],
+                        &src,
+                        [si.x, si.y],
+                        &target_ln[..=q],
+                        target,
+                        rho,
+                        scratch,
+                        &mut v[..2 * (q + 1)],
+                    );
+                }
+                to_director_frame(u, si.cos_theta, si.sin_theta);
+                to_director_frame(v, si.cos_theta, si.sin_theta);
                 for (k, ok) in o.iter_mut().enumerate() {
                     let (ck, sk) = fourier.node(k);
-                    // sum_m U_m e^{i m psi_k}, real: U_0 + 2 Re sum_{m >= 1}.
+                    // sum_m V_m e^{i m psi_k}, real: V_0 + 2 Re sum_{m >= 1}.
                     let (mut c, mut s) = (1.0, 0.0);
-                    let mut v = u[0];
+                    let mut value = v[0];
                     for m in 1..=p {
                         (c, s) = (c * ck - s * sk, s * ck + c * sk);
-                        v += 2.0 * (u[2 * m] * c - u[2 * m + 1] * s);
+                        value += 2.0 * (v[2 * m] * c - v[2 * m + 1] * s);
                     }
                     let px = si.x + si.radius * (si.cos_theta * ck - si.sin_theta * sk);
                     let py = si.y + si.radius * (si.sin_theta * ck + si.cos_theta * sk);
                     for j in near_sources(tree, gap, leaf).filter(|&j| j != i) {
+                        let sj = &sources[j];
+                        if translated(si, sj) {
+                            continue;
+                        }
                         let w = &coeffs[j * n..(j + 1) * n];
-                        v += field::<false>(w, &sources[j], &qz[j * h1..(j + 1) * h1], rho, px, py)
-                            .u;
+                        value += field::<false>(w, sj, &qz[j * h1..(j + 1) * h1], rho, px, py).u;
                     }
-                    *ok = v;
+                    *ok = value;
                 }
             },
         );
@@ -468,6 +536,32 @@ fn near_sources(tree: &Tree, gap: f64, leaf: usize) -> impl Iterator<Item = usiz
         .filter(move |bt| !drops(circle(bt), circle(bl), gap))
         .flat_map(move |bt| tree.order()[bt.first as usize..(bt.first + bt.count) as usize].iter())
         .map(|&j| j as usize)
+}
+
+/// The expansion order that meets `tol` for source and target circles
+/// `s`, `t` at their own separation ratio `(R_s + R_t)/d`
+/// ([`super::multipole::order`]).
+fn pair_order(tol: f64, s: ([f64; 2], f64), t: ([f64; 2], f64)) -> usize {
+    let d = libm::hypot(s.0[0] - t.0[0], s.0[1] - t.0[1]);
+    order(tol, (s.1 + t.1) / d)
+}
+
+/// The order of the translation of disk `sj`'s field onto disk `si`'s
+/// circle (Graf, `K -> I`), when their ratio `(c_i + c_j)/d` is at most
+/// [`THETA`]: the order that meets `tol` at that ratio, at most `p`; `None`
+/// for a closer pair (summed node by node).
+fn pair_translation(tol: f64, p: usize, si: &SourceDisk, sj: &SourceDisk) -> Option<usize> {
+    translated(si, sj).then(|| {
+        let d = libm::hypot(si.x - sj.x, si.y - sj.y);
+        order(tol, (si.radius + sj.radius) / d).min(p)
+    })
+}
+
+/// Whether disks `si`, `sj` are far enough apart for
+/// [`pair_translation`]: `c_i + c_j <= THETA d`.
+fn translated(si: &SourceDisk, sj: &SourceDisk) -> bool {
+    let (dx, dy, c) = (si.x - sj.x, si.y - sj.y, si.radius + sj.radius);
+    c * c <= THETA * THETA * (dx * dx + dy * dy)
 }
 
 /// The circle of a box: centre and radius.

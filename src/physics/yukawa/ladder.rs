@@ -54,6 +54,15 @@ pub fn extend(ln: &mut [f64], ratio: &[f64]) {
     }
 }
 
+/// Fills `value[n] = exp(ln[n])`: the ladder's entries as plain doubles,
+/// for the translations whose factors are all normal doubles
+/// ([`super::multipole`]); elsewhere they overflow or vanish and are not read.
+pub fn values(ln: &[f64], value: &mut [f64]) {
+    for (v, l) in value.iter_mut().zip(ln) {
+        *v = libm::exp(*l);
+    }
+}
+
 /// A positive product `value * 2^(-500 shift)`, walked by factors (module doc).
 #[derive(Debug, Clone, Copy)]
 pub struct Product {

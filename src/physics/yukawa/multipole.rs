@@ -88,17 +88,20 @@ impl Translation {
 }
 
 /// The source of a translation: its centre, and its normaliser's ladder
-/// `ln B_n(X)`, `B_{n+1}/B_n` for `n = 0..=p_in` ([`super::ladder::fill`]).
+/// `ln B_n(X)`, `B_{n+1}/B_n` and `B_n` itself (`exp` of the logarithm,
+/// [`super::ladder::values`]; read only where it is a normal double) for
+/// `n = 0..=p_in` ([`super::ladder::fill`]).
 #[derive(Debug, Clone, Copy)]
 pub struct Source<'a> {
     pub center: [f64; 2],
     pub ln: &'a [f64],
     pub ratio: &'a [f64],
+    pub value: &'a [f64],
 }
 
 /// Scratch values of [`translate`] from order `p_in` to order `p_out`.
 pub fn translate_scratch(p_in: usize, p_out: usize) -> usize {
-    2 * (p_in + 1) + (p_out + 1) + 2 * (p_in + p_out + 1)
+    2 * (p_in + 1) + (p_out + 1) + 2 * (p_in + p_out + 1) + p_out
 }
 
 /// Bound on `|ln|` of each factor of a term computed as plain doubles: a
@@ -139,8 +142,8 @@ fn plain(
 /// Adds to `out` (`D_k`, `k = 0..=p_out`, complex interleaved) the
 /// translation `kind` of the expansion `src` (`C_n`, `n = 0..=p_in`) about
 /// `source` into an expansion about `center` with normaliser
-/// `ln S_k = target_ln[k]` (module doc). `scratch` has at least
-/// [`translate_scratch`] values.
+/// `ln S_k = target_ln[k]`, `S_k = target_value[k]` (module doc). `scratch`
+/// has at least [`translate_scratch`] values.
 #[allow(clippy::too_many_arguments)]
 pub fn translate(
     kind: Translation,
@@ -148,6 +151,7 @@ pub fn translate(
     source: &Source,
     center: [f64; 2],
     target_ln: &[f64],
+    target_value: &[f64],
     rho: f64,
     scratch: &mut [f64],
     out: &mut [f64],
@@ -188,23 +192,33 @@ pub fn translate(
         true => [-gamma[0], gamma[1]],
         false => [gamma[0], -gamma[1]],
     };
-    let f_val = &mut rest[..p_in + p_out + 1];
+    let sym = &mut rest[..p_in + 2 * p_out + 1];
+    let (mirror, f_val) = sym.split_at_mut(p_out);
     if plain(source.ln, target_ln, f_ln[0], f_ratio, d, f_val) {
+        // F_{|j|} for j = -p_out..=p_in + p_out.
+        for (m, f) in mirror.iter_mut().rev().zip(&f_val[1..]) {
+            *m = *f;
+        }
+        let sym = &*sym;
+        let f_val = &sym[p_out..];
         // Every factor is a normal double: D_k = S_k e^{-ik gamma} sum_n G_n T_n F_{|n-k|}.
-        for (n, gn) in g.chunks_mut(2).enumerate() {
-            let t = libm::exp(-source.ln[n]);
-            gn[0] *= t;
-            gn[1] *= t;
+        for (gn, b) in g.chunks_mut(2).zip(source.value) {
+            gn[0] /= b;
+            gn[1] /= b;
         }
         let mut phase = [1.0, 0.0];
+        let (g0, gs) = g.split_at(2);
         for k in 0..=p_out {
-            let (mut sr, mut si) = (g[0] * f_val[k], g[1] * f_val[k]);
-            for n in 1..=p_in {
-                let (fd, fs) = (f_val[n.abs_diff(k)], f_val[n + k]);
-                sr += g[2 * n] * (fd + fs);
-                si += g[2 * n + 1] * (fd - fs);
+            let (mut sr, mut si) = (g0[0] * f_val[k], g0[1] * f_val[k]);
+            // n = 1..=p_in: G_n (F_{|n-k|} + F_{n+k}) and conj(G_n) terms,
+            // both rows read upward (`sym`: F_{|j|} at `p_out + j`).
+            let toeplitz = &sym[p_out + 1 - k..p_out + 1 - k + p_in];
+            let hankel = &f_val[k + 1..k + 1 + p_in];
+            for ((gn, fd), fs) in gs.chunks_exact(2).zip(toeplitz).zip(hankel) {
+                sr += gn[0] * (fd + fs);
+                si += gn[1] * (fd - fs);
             }
-            let sk = libm::exp(target_ln[k]);
+            let sk = target_value[k];
             out[2 * k] += sk * (phase[0] * sr - phase[1] * si);
             out[2 * k + 1] += sk * (phase[0] * si + phase[1] * sr);
             phase = [
@@ -292,6 +306,7 @@ pub fn to_director_frame(d: &mut [f64], cos_theta: f64, sin_theta: f64) {
 mod tests {
     use super::super::basis::{bessel_k_ratios, field, SourceDisk};
     use super::super::dropout::{drop_gap, drops};
+    use super::super::ladder::values;
     use super::*;
     use alloc::vec;
     use alloc::vec::Vec;
@@ -301,6 +316,13 @@ mod tests {
         let (mut ln, mut ratio) = (vec![0.0; p + 1], vec![0.0; p + 1]);
         fill(kind, x, &mut ln, &mut ratio);
         (ln, ratio)
+    }
+
+    /// The values of a ladder's logarithms.
+    fn valued(ln: &[f64]) -> Vec<f64> {
+        let mut v = vec![0.0; ln.len()];
+        values(ln, &mut v);
+        v
     }
 
     /// The field of an expansion (module doc) at `(px, py)`.
@@ -387,10 +409,12 @@ mod tests {
             for (j, d) in self.disks.iter().enumerate() {
                 disk_coefficients(&self.w[j], d.cos_theta, d.sin_theta, &mut c);
                 let (ln, ratio) = ladder(Kind::Exterior, d.z, h);
+                let value = valued(&ln);
                 let source = Source {
                     center: [d.x, d.y],
                     ln: &ln,
                     ratio: &ratio,
+                    value: &value,
                 };
                 let kind = Translation::MultipoleToMultipole;
                 translate(
@@ -399,6 +423,7 @@ mod tests {
                     &source,
                     center,
                     &target_ln,
+                    &valued(&target_ln),
                     rho,
                     &mut scratch,
                     &mut out,
@@ -432,10 +457,12 @@ mod tests {
         let p_in = c.len() / 2 - 1;
         let (ln, ratio) = ladder(sk, from.1 / rho, p_in);
         let (target_ln, _) = ladder(tk, to.1 / rho, p);
+        let value = valued(&ln);
         let source = Source {
             center: from.0,
             ln: &ln,
             ratio: &ratio,
+            value: &value,
         };
         let mut out = vec![0.0; 2 * (p + 1)];
         let mut scratch = vec![0.0; translate_scratch(p_in, p)];
@@ -445,6 +472,7 @@ mod tests {
             &source,
             to.0,
             &target_ln,
+            &valued(&target_ln),
             rho,
             &mut scratch,
             &mut out,
