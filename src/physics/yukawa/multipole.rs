@@ -36,9 +36,13 @@
 //! `B_n` the source's normaliser (`K_n(X_a)` or `I_n(X_a)`), `S_k` the
 //! target's (`K_k(X_b)` or `I_k(X_b)`), `F` the shift function (`I` or `K`
 //! at `|a-b|/rho`), `gamma` the angle of the shift and `s = -1` for `K->I`.
-//! When every factor is a normal double within `e^{+-230}` (arguments and
-//! orders of the boxes that are not dropped out) the sum is a plain
-//! Toeplitz-like product, `S_k sum_n (C_n / B_n) F_{|n-k|}`; otherwise each
+//! When the normalisers and `F_0` are normal doubles within `e^{+-230}` and
+//! no `F_j` exceeds `e^{230}` (arguments and orders of the boxes that are
+//! not dropped out) the sum is a plain Toeplitz-like product,
+//! `S_k sum_n (C_n / B_n) F_{|n-k|}`: an `F_j` that underflows (a short
+//! `I`-shift) multiplies `S_k / B_n <= e^{460}`, so its terms are below
+//! `e^{-240}` of the coefficients wherever it loses digits (below
+//! `e^{-700}`); the plain path is exact there to round-off. Otherwise each
 //! term is walked outward from the diagonal `n = k` (where `F_0` sits) by
 //! ratios as a [`super::ladder::Product`], one exponential per row, so no
 //! factor can overflow.
@@ -108,16 +112,16 @@ pub fn translate_scratch(p_in: usize, p_out: usize) -> usize {
 /// product of three such factors stays within `e^{+-690}`.
 const PLAIN: f64 = 230.0;
 
-/// Whether every factor of the terms — source normaliser `exp(ln B_n)`,
-/// target normaliser `exp(ln S_k)`, shift function `F_j` (monotone in `j`,
-/// from `ln F_0` and its ratios; exact zeros for a shift `d = 0`) — is a
-/// normal double within `e^{+-PLAIN}`; then fills `f_val[j] = F_j`.
+/// Whether the normalisers of the terms — source `exp(ln B_n)`, target
+/// `exp(ln S_k)` — and the shift function's `F_0` are normal doubles within
+/// `e^{+-PLAIN}` and every `F_j` (monotone in `j`, from `ln F_0` and its
+/// ratios; exact zeros for a shift `d = 0`) is below `e^{PLAIN}` (module
+/// doc: those that underflow do not matter); then fills `f_val[j] = F_j`.
 fn plain(
     source_ln: &[f64],
     target_ln: &[f64],
     f0_ln: f64,
     f_ratio: &[f64],
-    d: f64,
     f_val: &mut [f64],
 ) -> bool {
     let within = |l: f64| l.abs() <= PLAIN;
@@ -135,8 +139,8 @@ fn plain(
         f *= r;
         *v = f;
     }
-    let last = f_val[f_val.len() - 1];
-    (d == 0.0 && last == 0.0) || within(libm::log(last))
+    // ln 0 = -inf (an underflow, or a shift by zero) passes; inf and NaN fail.
+    libm::log(f_val[f_val.len() - 1]) <= PLAIN
 }
 
 /// Adds to `out` (`D_k`, `k = 0..=p_out`, complex interleaved) the
@@ -194,7 +198,7 @@ pub fn translate(
     };
     let sym = &mut rest[..p_in + 2 * p_out + 1];
     let (mirror, f_val) = sym.split_at_mut(p_out);
-    if plain(source.ln, target_ln, f_ln[0], f_ratio, d, f_val) {
+    if plain(source.ln, target_ln, f_ln[0], f_ratio, f_val) {
         // F_{|j|} for j = -p_out..=p_in + p_out.
         for (m, f) in mirror.iter_mut().rev().zip(&f_val[1..]) {
             *m = *f;
