@@ -135,7 +135,9 @@ impl BlockCoarse {
             self.blocks.push([first, me, m, offset]);
             offset += (MODES * me) * (MODES * me);
         }
-        let (values, _) = self.work.split_at_mut(n);
+        // Modes 0 and 1 only (the basis of 4 functions has them as its
+        // first 3; N >= 8: cos 2 psi, its last, is not read).
+        let (values, _) = self.work.split_at_mut(MODES + 1);
         let mut pivot_at = 0;
         for &[first, m, _, offset] in &self.blocks {
             let disks = &self.disks[first..first + m];

@@ -507,17 +507,22 @@ impl Hierarchy {
                         (c, s) = (c * ck - s * sk, s * ck + c * sk);
                         value += 2.0 * (v[2 * m] * c - v[2 * m + 1] * s);
                     }
-                    let px = si.x + si.radius * (si.cos_theta * ck - si.sin_theta * sk);
-                    let py = si.y + si.radius * (si.sin_theta * ck + si.cos_theta * sk);
-                    for j in near_sources(tree, gap, leaf).filter(|&j| j != i) {
-                        let sj = &sources[j];
-                        if translated(si, sj) {
-                            continue;
-                        }
-                        let w = &coeffs[j * n..(j + 1) * n];
-                        value += field::<false>(w, sj, &qz[j * h1..(j + 1) * h1], rho, px, py).u;
-                    }
                     *ok = value;
+                }
+                // The closer pairs node by node (each node's sum in the
+                // order of the sources).
+                for j in near_sources(tree, gap, leaf).filter(|&j| j != i) {
+                    let sj = &sources[j];
+                    if translated(si, sj) {
+                        continue;
+                    }
+                    let (w, q) = (&coeffs[j * n..(j + 1) * n], &qz[j * h1..(j + 1) * h1]);
+                    for (k, ok) in o.iter_mut().enumerate() {
+                        let (ck, sk) = fourier.node(k);
+                        let px = si.x + si.radius * (si.cos_theta * ck - si.sin_theta * sk);
+                        let py = si.y + si.radius * (si.sin_theta * ck + si.cos_theta * sk);
+                        *ok += field::<false>(w, sj, q, rho, px, py).u;
+                    }
                 }
             },
         );
