@@ -168,7 +168,14 @@ fn the_tree_product_matches_the_direct_sum_on_2000_disks() {
         h.prepare(&disks, &sources, rho).unwrap();
         let start = std::time::Instant::now();
         let near = h.apply(&fourier, &sources, &qz, rho, &coeffs, &mut out);
-        eprintln!("near sources per disk {}", near as f64 / (nb * n) as f64);
+        // Only the closer pairs, (c_i + c_j)/d > theta = 0.6 (d < 4.17 nm),
+        // are summed node by node, the others translated
+        // (yukawa::hierarchy): at area fraction 0.38, about pi (4.17^2 -
+        // 2.5^2) 0.38 / (pi 1.25^2) = 2.7 disks a disk if uncorrelated
+        // (before, every disk of the near leaves was: about 30).
+        let per_node = near as f64 / (nb * n) as f64;
+        eprintln!("near sources per node summed node by node {per_node}");
+        assert!(per_node < 6.0, "{per_node}");
         let time = start.elapsed();
         let err = targets
             .iter()

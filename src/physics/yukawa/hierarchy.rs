@@ -15,20 +15,29 @@
 //!    multipole of its disks about its centre, normalised on its circle
 //!    `R_s` (each disk's field translated `K -> K`, [`super::multipole`]);
 //! 2. *multipole to local*: each box `t` sums the multipoles of its far list
-//!    as a local expansion about its centre, normalised on `R_t` (`K -> I`);
-//!    pairs at least the drop-out gap apart are skipped ([`super::dropout`]);
+//!    as a local expansion about its centre, normalised on `R_t` (`K -> I`),
+//!    each pair at the order its own ratio `(R_s + R_t)/d <= theta` needs
+//!    ([`super::multipole::order`]); pairs at least the drop-out gap apart
+//!    are skipped ([`super::dropout`]);
 //! 3. *local to local*: top-down, each box adds its parent's local
 //!    expansion (`I -> I`);
-//! 4. *to the disks*: each disk gets its leaf's local expansion on its own
-//!    circle (`I -> I`, rotated to its director frame) and sums it at its
-//!    nodes, and adds the fields of the disks of its near leaves exactly, by
-//!    the Fourier–Bessel series (as the dense path does), however close.
+//! 4. *to the disks*: each disk `i` gets its leaf's local expansion on its
+//!    own circle (`I -> I`); the disks `j` of its near leaves far enough
+//!    apart, `(c_i + c_j)/d_ij <= theta`, are translated onto the same
+//!    circle (`K -> I`, Graf, at the order of the pair's own ratio: the
+//!    bound of [`super::multipole`] with the disks' circles as the boxes');
+//!    the sum, rotated to the director frame, is summed at the nodes. The
+//!    closer pairs are added exactly, node by node, by the Fourier–Bessel
+//!    series (as the dense path does), however close. The incoming far
+//!    field of the forces ([`Hierarchy::incoming`]) is the leaf's part
+//!    only: the forces translate every near disk themselves.
 //!
 //! Every (source, target) disk pair is covered once (near leaf pair or one
 //! far box pair, [`crate::numerics::tree`]). Expansion order `p` from the
 //! tolerance and the opening criterion `theta` ([`super::multipole::order`]),
 //! drop-out gap from the tolerance: the result agrees with `E w` to
-//! `tol max|w|` per source box pair (module docs there).
+//! `tol max|w|` per source box pair and per translated near pair (module
+//! docs there).
 //!
 //! Steps 1, 2 and 4 run over boxes or disks in parallel
 //! ([`crate::parallel`]), each output summed in a fixed order; step 3 is
@@ -36,13 +45,37 @@
 //! allocated after [`Hierarchy::new`].
 //!
 //! Memory (closed form [`Hierarchy::footprint`]): the tree (about 2 KB a
-//! disk), and for at most `2 Nb - 1` boxes `15 p + N + 15` values each
-//! (ladders, multipole, local, translation scratch), for `Nb` disks
-//! `10 p + N/2 + 9` values each: about `40 p + 2.5 N + 39` values a disk, so
-//! at `N = 16` 11.6 KB a disk at `p = 28` (tolerance `1e-6`, the knob's
-//! `1e-2`), 22 KB at `p = 60` (`1e-13`). The near pairs are evaluated at
-//! every product, not stored (stored they would take `8 N^2` bytes per pair,
-//! about 60 KB a disk at 30 near disks).
+//! disk), and for at most `2 Nb - 1` boxes `18 p + 15` values each (ladders
+//! with their values, multipole, local, translation scratch; `p >= N/2`),
+//! for `Nb` disks `14 p + 2 N + 15` values each (ladders with their values,
+//! lab-frame coefficients, incoming and near sums, translation scratch):
+//! about `50 p + 2 N + 45` values a disk, so at `N = 16` 13.8 KB a disk at
+//! `p = 28` (tolerance `1e-6`, the knob's `1e-2`; 11.6 KB before the near
+//! pairs were translated and the ladder values stored), 26.6 KB at `p = 60`
+//! (`1e-13`). The near pairs are evaluated at every product, not stored
+//! (stored they would take `8 N^2` bytes per pair, about 60 KB a disk at 30
+//! near disks).
+//!
+//! Cost, measured in instructions (callgrind, `examples/yukawa_matvec.rs`:
+//! one product on a random box of 2 000 disks at 15 nm^2 a disk, `rho = 5`,
+//! `N = 16`, tolerance `1e-6`, serial), each row on top of the previous:
+//!
+//! | change | one product |
+//! |---|---:|
+//! | before (near leaves node by node, `p` for every pair, `exp` per mode) | 2 152 M |
+//! | near pairs at ratio `<= theta` translated (29.5 → 2.9 kernel evaluations a node), M2L order per pair, ladder values stored | 1 268 M |
+//! | Toeplitz and Hankel rows of the plain product read upward | 851 M |
+//! | the plain product also when a shift function underflows ([`super::multipole`]) | 711 M |
+//! | closer pairs summed source by source | 662 M |
+//!
+//! 3.3x fewer in all. The product error against the direct sum (2 000 disks,
+//! `tests/yukawa_tree.rs`) grew with the translated near pairs, within the
+//! tolerance: `1.4e-3`, `7.6e-6`, `1.4e-8`, `1.1e-10`, `1.1e-12`, `1.6e-14`
+//! at `1e-2` ... `1e-10` and `1e-13` (before `2.2e-4`, `3.6e-7`, `1.1e-9`,
+//! `3.0e-12`, `1.2e-14`, `1.2e-14`). `theta` and the leaf size were re-tuned
+//! by the same count: leaf 4 and `theta = 0.6` stay best (leaf 8: 1 412 M,
+//! leaf 16: 1 585 M, leaf 2: 1 399 M at the second row's code; `theta = 0.5`:
+//! 721 M, `0.7`: 856 M at the last row's code).
 
 use alloc::vec::Vec;
 
