@@ -357,6 +357,16 @@ impl Hierarchy {
         let (disk_k, disk_i) = (&self.disk_k, &self.disk_i);
         let k_of = |j: usize| disk_k[2 * j * h1..2 * (j + 1) * h1].split_at(h1);
         let i_of = |j: usize| disk_i[2 * j * (p + 1)..2 * (j + 1) * (p + 1)].split_at(p + 1);
+        // Disk `j`'s own field as the source of a translation.
+        let disk_source = |j: usize| {
+            let (ln, value) = k_of(j);
+            Source {
+                center: [sources[j].x, sources[j].y],
+                ln,
+                ratio: &qz[j * h1..(j + 1) * h1],
+                value,
+            }
+        };
         let (source_active, local_active) = (&self.source_active, &self.local_active);
         // 0. Every disk's coefficients in the lab frame.
         for_each_chunk(&mut self.lab, 2 * h1, |j, c| {
@@ -379,15 +389,9 @@ impl Hierarchy {
                 let bx = &boxes[b];
                 let (target_ln, _, target) = ext_of(b);
                 for &j in &tree.order()[bx.first as usize..(bx.first + bx.count) as usize] {
-                    let (j, s) = (j as usize, &sources[j as usize]);
+                    let j = j as usize;
                     let c = &lab[j * 2 * h1..(j + 1) * 2 * h1];
-                    let (ln, value) = k_of(j);
-                    let src = Source {
-                        center: [s.x, s.y],
-                        ln,
-                        ratio: &qz[j * h1..(j + 1) * h1],
-                        value,
-                    };
+                    let src = disk_source(j);
                     let kind = Translation::MultipoleToMultipole;
                     let to = bx.center;
                     translate(kind, c, &src, to, target_ln, target, rho, scratch, m);
@@ -510,17 +514,10 @@ impl Hierarchy {
                     let Some(q) = pair_translation(tol, p, si, sj) else {
                         continue;
                     };
-                    let (ln, value) = k_of(j);
-                    let src = Source {
-                        center: [sj.x, sj.y],
-                        ln,
-                        ratio: &qz[j * h1..(j + 1) * h1],
-                        value,
-                    };
                     translate(
                         Translation::MultipoleToLocal,
                         &lab[j * 2 * h1..(j + 1) * 2 * h1],
-                        &src,
+                        &disk_source(j),
                         [si.x, si.y],
                         &target_ln[..=q],
                         target,
