@@ -76,6 +76,15 @@
 //! by the same count: leaf 4 and `theta = 0.6` stay best (leaf 8: 1 412 M,
 //! leaf 16: 1 585 M, leaf 2: 1 399 M at the second row's code; `theta = 0.5`:
 //! 721 M, `0.7`: 856 M at the last row's code).
+//!
+//! The whole hydrophobic stage (`yukawa_matvec NB 1e-6 solve`: prepare,
+//! block coarse space, GMRES at `1e-6`, the final product and the forces)
+//! at 1 000 disks: 24.30 G → 9.77 G instructions (2.5x; 17 iterations):
+//! now 66 % the 19 products, 19 % the coarse space's assembly and LU
+//! ([`super::coarse`], `m^2 N` basis evaluations a block of `m` disks with
+//! its halo), 9 % the forces ([`super::stress`]). Not measured at 10 000
+//! disks by instruction counts; the serial solve there took 23 s of CPU
+//! (load average about 11), short of the 1 s a step.
 
 use alloc::vec::Vec;
 
