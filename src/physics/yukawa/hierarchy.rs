@@ -84,7 +84,7 @@
 //! ([`super::coarse`], `m^2 N` basis evaluations a block of `m` disks with
 //! its halo), 9 % the forces ([`super::stress`]). Not measured at 10 000
 //! disks by instruction counts; the serial solve there took 23 s of CPU
-//! (load average about 11), short of the 1 s a step.
+//! (load average 7 to 11 during the run), short of the 1 s a step.
 
 use alloc::vec::Vec;
 
