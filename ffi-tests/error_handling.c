@@ -263,6 +263,64 @@ int main(void) {
         EXPECT(janus_adams_bashforth2(0, yv, f, NULL, 0.0, 0.1), JANUS_STATUS_NO_PARTICLES);
     }
 
+    /* The thermal square root's bound: janus_options.sqrt_max_products out of
+     * [1, 1000] refused at creation naming it; a real step whose square root needs more
+     * products than allowed is NO_CONVERGENCE with its detail, the state
+     * (positions, time, step count) unchanged, and that state continued at
+     * the default bound lands where a fresh handle's first step does (the
+     * random stream is (seed, steps): it did not advance). */
+    {
+        janus_params hot = p;
+        hot.kbt = 4.11;
+        janus_options bound = o;
+        int64_t bad_bounds[] = {0, 1001, -1};
+        for (size_t k = 0; k < 3; k++) {
+            char detail[256];
+            bound.sqrt_max_products = bad_bounds[k];
+            EXPECT(janus_simulation_create(&hot, &bound, NB, X, Y, THETA, B, R, &out),
+                   JANUS_STATUS_INVALID_PARAMETER);
+            janus_last_error_message(detail, sizeof detail);
+            if (strstr(detail, "sqrt_max_products") == NULL) {
+                fprintf(stderr, "sqrt_max_products = %lld: '%s'\n", (long long)bad_bounds[k], detail);
+                failures++;
+            }
+        }
+        bound.sqrt_max_products = 2;
+        janus_simulation *short_root = make(&hot, &bound), *fresh = make(&hot, &o);
+        double before[3 * NB], after[3 * NB], t0, t1;
+        int64_t k0, k1;
+        state(short_root, before, &t0, &k0);
+        EXPECT(janus_simulation_step(short_root, 0.01, NULL), JANUS_STATUS_NO_CONVERGENCE);
+        char detail[512];
+        janus_last_error_message(detail, sizeof detail);
+        if (strstr(detail, "square root") == NULL ||
+            strstr(detail, "after 2 mobility products") == NULL ||
+            strstr(detail, "sqrt_max_products") == NULL) {
+            fprintf(stderr, "square root detail: '%s'\n", detail);
+            failures++;
+        }
+        state(short_root, after, &t1, &k1);
+        if (k1 != k0 || k1 != 0 || t1 != t0 || memcmp(before, after, sizeof before) != 0) {
+            fprintf(stderr, "the refused thermal step changed the state\n");
+            failures++;
+        }
+        janus_simulation *resumed = make(&hot, &o);
+        EXPECT(janus_simulation_set_state(resumed, t1, k1, after, after + NB, after + 2 * NB, 0,
+                                          0.0, NULL, NULL, NULL),
+               JANUS_STATUS_OK);
+        EXPECT(janus_simulation_step(resumed, 0.01, NULL), JANUS_STATUS_OK);
+        EXPECT(janus_simulation_step(fresh, 0.01, NULL), JANUS_STATUS_OK);
+        state(resumed, after, &t1, &k1);
+        state(fresh, before, &t0, &k0);
+        if (k1 != 1 || k0 != 1 || t1 != t0 || memcmp(before, after, sizeof before) != 0) {
+            fprintf(stderr, "the thermal run continued from the refused step differs\n");
+            failures++;
+        }
+        janus_simulation_free(short_root);
+        janus_simulation_free(fresh);
+        janus_simulation_free(resumed);
+    }
+
     /* The handle is usable and unchanged: one step lands where the reference's does. */
     {
         double s_ref[3 * NB], t, t_ref;

@@ -32,6 +32,8 @@ program scene
     call get_command_argument(3, arg)
     read (arg, *) options%thermal_seed
   end if
+  call refused(99_c_int64_t, 100_c_int64_t, "options.interactions")
+  call refused(JANUS_INTERACTIONS_AUTO, 0_c_int64_t, "sqrt_max_products")
   call check(janus_simulation_create(params, options, nb, x, y, theta, b, radius, sim), "create")
   report%struct_size = c_sizeof(report)
   call check(janus_step_report_default(report), "step_report_default")
@@ -43,6 +45,36 @@ program scene
   call janus_simulation_free(sim)
 
 contains
+
+  ! A bad janus_options%interactions or %sqrt_max_products is refused at
+  ! creation as INVALID_PARAMETER, the detail naming the option.
+  subroutine refused(interactions, sqrt_max_products, name)
+    integer(c_int64_t), intent(in) :: interactions, sqrt_max_products
+    character(len=*), intent(in) :: name
+    type(janus_options) :: bad
+    type(c_ptr) :: none
+    character(kind=c_char) :: detail(256)
+    character(len=256) :: text
+    integer(c_size_t) :: n
+    integer :: k
+    bad = options
+    bad%interactions = interactions
+    bad%sqrt_max_products = sqrt_max_products
+    if (janus_simulation_create(params, bad, nb, x, y, theta, b, radius, none) &
+        /= JANUS_STATUS_INVALID_PARAMETER) then
+      write (0, '(a, a)') "not refused: ", name
+      stop 1
+    end if
+    n = janus_last_error_message(detail, size(detail, kind=c_size_t))
+    text = ""
+    do k = 1, int(min(n, 255_c_size_t))
+      text(k:k) = detail(k)
+    end do
+    if (index(text, name) == 0) then
+      write (0, '(a, a, a, a)') "detail of ", name, ": ", trim(text)
+      stop 1
+    end if
+  end subroutine
 
   subroutine check(status, what)
     integer(c_int32_t), intent(in) :: status

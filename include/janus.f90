@@ -108,6 +108,7 @@ module janus
     real(c_double) :: design_gap
     integer(c_int64_t) :: thermal_seed
     integer(c_int64_t) :: interactions
+    integer(c_int64_t) :: sqrt_max_products
   end type
 
   type, bind(c) :: janus_step_report

@@ -544,12 +544,23 @@ typedef struct janus_options {
   int64_t thermal_seed;
   /**
    * A `janus_interactions` value: how both solves sum the particles'
-   * interactions (any other value is INVALID_PARAMETER). Appended last (a
+   * interactions (any other value is INVALID_PARAMETER). Appended (a
    * caller's shorter struct gets the default). Default
    * `JANUS_INTERACTIONS_AUTO`. (An `int64_t` like every other field:
    * a narrower one would leave padding bytes in the struct.)
    */
   int64_t interactions;
+  /**
+   * The most mobility products the thermal noise's Lanczos square root
+   * may take in one step (used when `janus_params.kbt > 0`), in [1,
+   * 1000] (else INVALID_PARAMETER at creation, the detail naming it): a
+   * step whose square root has
+   * not converged within them is NO_CONVERGENCE, its detail naming the
+   * products, the last relative change and the tolerance, and the state
+   * is unchanged. Appended last (a caller's shorter struct gets the
+   * default). Default 100.
+   */
+  int64_t sqrt_max_products;
 } janus_options;
 
 /**

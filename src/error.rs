@@ -101,7 +101,7 @@ impl fmt::Display for Error {
                 tolerance,
             } => write!(
                 f,
-                "the thermal noise's Lanczos square root of the mobility P M P did not converge: relative change {change:e} after {products} mobility products, tolerance {tolerance:e}"
+                "the thermal noise's Lanczos square root of the mobility P M P did not converge: relative change {change:e} after {products} mobility products, tolerance {tolerance:e} (the bound on the products: option sqrt_max_products)"
             ),
             Error::WorkspaceTooSmall { needed, given } => write!(
                 f,

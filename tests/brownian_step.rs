@@ -184,3 +184,90 @@ fn a_refused_thermal_step_changes_nothing() {
     }
     assert!(refused >= 3, "refused {refused} of 4");
 }
+
+fn bounded(c: &Config, sqrt_max_products: usize) -> Result<Simulation, Error> {
+    let params = Params {
+        kbt: KBT,
+        ..Params::default()
+    };
+    let options = Options {
+        thermal_seed: 5,
+        sqrt_max_products,
+        ..Options::default()
+    };
+    Simulation::new(params, options, Flow::None, particles(c))
+}
+
+/// `Options::sqrt_max_products` in `[1, 1000]`: 0 and 1001 refused at
+/// creation (and by the size query), naming it; the bounds accepted.
+#[test]
+fn the_square_roots_bound_is_checked() {
+    let c = six_cluster();
+    for max in [0, 1001, usize::MAX] {
+        let e = bounded(&c, max).err().unwrap();
+        assert!(
+            matches!(e, Error::OutOfRange { what: "sqrt_max_products", value, .. } if value == max as f64),
+            "{max}: {e:?}"
+        );
+        let options = Options {
+            sqrt_max_products: max,
+            ..Options::default()
+        };
+        let p = Params {
+            kbt: KBT,
+            ..Params::default()
+        };
+        assert!(Simulation::footprint(&p, &options, &Flow::None, 6).is_err());
+    }
+    for max in [1, 1000] {
+        bounded(&c, max).unwrap();
+    }
+}
+
+/// A real step whose Lanczos square root needs more products than the
+/// option allows (six disks take 17 at the default options; the bound here
+/// is 4) is refused as `SquareRootNoConvergence { products: 4, .. }`, with
+/// the message naming the products and the tolerance, and changes nothing:
+/// the state taken after the refusal (positions, time, step count, the AB2
+/// history: the stream is `(seed, steps)`) and continued at the default
+/// bound equals the run that was never refused, bit for bit.
+#[test]
+fn a_square_root_beyond_its_bound_refuses_the_step_and_changes_nothing() {
+    let c = six_cluster();
+    let mut reference = bounded(&c, 100).unwrap();
+    let products = reference.step(0.05).unwrap().thermal.unwrap().products;
+    assert!(products > 4, "the first step's square root took {products}");
+    let after_one = reference.state();
+    reference.step(0.05).unwrap();
+
+    let mut short = bounded(&c, 100).unwrap();
+    short.step(0.05).unwrap();
+    let mut short = {
+        let mut s = bounded(&c, 4).unwrap();
+        s.set_state(&short.state()).unwrap();
+        s
+    };
+    let e = short.step(0.05).err().unwrap();
+    let Error::SquareRootNoConvergence {
+        products: 4,
+        change,
+        tolerance,
+    } = e
+    else {
+        panic!("expected SquareRootNoConvergence after 4 products: {e:?}");
+    };
+    assert!(change > tolerance, "change {change}, tolerance {tolerance}");
+    let message = e.to_string();
+    assert!(
+        message.contains("did not converge") && message.contains("after 4 mobility products"),
+        "{message}"
+    );
+    assert_eq!(short.state(), after_one);
+    assert_eq!(short.steps(), 1);
+
+    let mut resumed = bounded(&c, 100).unwrap();
+    resumed.set_state(&short.state()).unwrap();
+    resumed.step(0.05).unwrap();
+    assert_eq!(bits(&resumed.state()), bits(&reference.state()));
+    assert_eq!(resumed.state(), reference.state());
+}

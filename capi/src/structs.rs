@@ -323,11 +323,20 @@ pub struct janus_options {
     /// gets the default). Default 16.
     pub thermal_seed: i64,
     /// A `janus_interactions` value: how both solves sum the particles'
-    /// interactions (any other value is INVALID_PARAMETER). Appended last (a
+    /// interactions (any other value is INVALID_PARAMETER). Appended (a
     /// caller's shorter struct gets the default). Default
     /// `JANUS_INTERACTIONS_AUTO`. (An `int64_t` like every other field:
     /// a narrower one would leave padding bytes in the struct.)
     pub interactions: i64,
+    /// The most mobility products the thermal noise's Lanczos square root
+    /// may take in one step (used when `janus_params.kbt > 0`), in [1,
+    /// 1000] (else INVALID_PARAMETER at creation, the detail naming it): a
+    /// step whose square root has
+    /// not converged within them is NO_CONVERGENCE, its detail naming the
+    /// products, the last relative change and the tolerance, and the state
+    /// is unchanged. Appended last (a caller's shorter struct gets the
+    /// default). Default 100.
+    pub sqrt_max_products: i64,
 }
 
 versioned!(janus_options, {
@@ -353,11 +362,12 @@ versioned!(janus_options, {
         design_gap: 0.0,
         thermal_seed: o.thermal_seed as i64,
         interactions: janus_interactions::Auto as i64,
+        sqrt_max_products: o.sqrt_max_products as i64,
     }
 }; points, gmres_tol, gmres_restart, gmres_max_iters, hydrophobic, repulsion,
    hydrodynamics, flow, shear_rate, taylor_green_amplitude, taylor_green_length,
    flow_callback, flow_user, threads, series_tol, tolerance, design_gap, thermal_seed,
-   interactions);
+   interactions, sqrt_max_products);
 
 /// Parameters of `janus_gmres`.
 #[repr(C)]

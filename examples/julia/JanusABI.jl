@@ -311,15 +311,24 @@ struct janus_options
     # gets the default). Default 16.
     thermal_seed::Int64
     # A `janus_interactions` value: how both solves sum the particles'
-    # interactions (any other value is INVALID_PARAMETER). Appended last (a
+    # interactions (any other value is INVALID_PARAMETER). Appended (a
     # caller's shorter struct gets the default). Default
     # `JANUS_INTERACTIONS_AUTO`. (An `int64_t` like every other field:
     # a narrower one would leave padding bytes in the struct.)
     interactions::Int64
+    # The most mobility products the thermal noise's Lanczos square root
+    # may take in one step (used when `janus_params.kbt > 0`), in [1,
+    # 1000] (else INVALID_PARAMETER at creation, the detail naming it): a
+    # step whose square root has
+    # not converged within them is NO_CONVERGENCE, its detail naming the
+    # products, the last relative change and the tolerance, and the state
+    # is unchanged. Appended last (a caller's shorter struct gets the
+    # default). Default 100.
+    sqrt_max_products::Int64
 end
 
 """A zeroed `janus_options` whose `struct_size` is `sizeof(janus_options)`."""
-janus_options() = janus_options(sizeof(janus_options), 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, C_NULL, C_NULL, 0, 0, 0, 0, 0, 0)
+janus_options() = janus_options(sizeof(janus_options), 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, C_NULL, C_NULL, 0, 0, 0, 0, 0, 0, 0)
 
 """What one `janus_simulation_step` did."""
 struct janus_step_report

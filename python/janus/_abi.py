@@ -427,11 +427,20 @@ class janus_options(C.Structure):
         # gets the default). Default 16.
         ("thermal_seed", C.c_int64),
         # A `janus_interactions` value: how both solves sum the particles'
-        # interactions (any other value is INVALID_PARAMETER). Appended last (a
+        # interactions (any other value is INVALID_PARAMETER). Appended (a
         # caller's shorter struct gets the default). Default
         # `JANUS_INTERACTIONS_AUTO`. (An `int64_t` like every other field:
         # a narrower one would leave padding bytes in the struct.)
         ("interactions", C.c_int64),
+        # The most mobility products the thermal noise's Lanczos square root
+        # may take in one step (used when `janus_params.kbt > 0`), in [1,
+        # 1000] (else INVALID_PARAMETER at creation, the detail naming it): a
+        # step whose square root has
+        # not converged within them is NO_CONVERGENCE, its detail naming the
+        # products, the last relative change and the tolerance, and the state
+        # is unchanged. Appended last (a caller's shorter struct gets the
+        # default). Default 100.
+        ("sqrt_max_products", C.c_int64),
     ]
 
 
@@ -503,10 +512,19 @@ count) continues bit for bit. Appended (a caller's shorter struct
 gets the default). Default 16."""
     interactions: int
     """A `janus_interactions` value: how both solves sum the particles'
-interactions (any other value is INVALID_PARAMETER). Appended last (a
+interactions (any other value is INVALID_PARAMETER). Appended (a
 caller's shorter struct gets the default). Default
 `JANUS_INTERACTIONS_AUTO`. (An `int64_t` like every other field:
 a narrower one would leave padding bytes in the struct.)"""
+    sqrt_max_products: int
+    """The most mobility products the thermal noise's Lanczos square root
+may take in one step (used when `janus_params.kbt > 0`), in [1,
+1000] (else INVALID_PARAMETER at creation, the detail naming it): a
+step whose square root has
+not converged within them is NO_CONVERGENCE, its detail naming the
+products, the last relative change and the tolerance, and the state
+is unchanged. Appended last (a caller's shorter struct gets the
+default). Default 100."""
 
     @classmethod
     def from_c(cls, s: janus_options) -> "Options":

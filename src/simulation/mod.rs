@@ -23,7 +23,9 @@ use crate::numerics::geometry::cells::Cells;
 use crate::numerics::geometry::fourier::check_points;
 use crate::numerics::geometry::{Disks, Fourier};
 use crate::numerics::solve::GmresParams;
-use crate::physics::brownian::workspace::ThermalStep;
+use crate::physics::brownian::workspace::{
+    check_sqrt_max_products, ThermalStep, THERMAL_PRODUCTS_MAX,
+};
 use crate::physics::external::External;
 use crate::physics::flow::Flow;
 use crate::physics::stokes::MobilityWorkspace;
@@ -89,6 +91,15 @@ pub struct Options {
     /// [`Interactions::Auto`]: the tree from
     /// [`interactions::TREE_CROSSOVER`] particles on).
     pub interactions: Interactions,
+    /// The most mobility products the thermal noise's Lanczos square root
+    /// may take in one step (used only when `Params::kbt > 0`), in
+    /// [`crate::physics::brownian::workspace::SQRT_MAX_PRODUCTS`] (`[1,
+    /// 1000]`, else `OutOfRange` at creation); the workspace holds
+    /// `min(3 Nb, sqrt_max_products)` Krylov vectors. A step whose square
+    /// root has not converged within them is refused as
+    /// `Error::SquareRootNoConvergence`, the state unchanged. Default
+    /// [`crate::physics::brownian::workspace::THERMAL_PRODUCTS_MAX`] (100).
+    pub sqrt_max_products: usize,
 }
 
 /// The default [`Options::thermal_seed`].
@@ -131,6 +142,7 @@ impl Default for Options {
             accuracy: None,
             thermal_seed: DEFAULT_THERMAL_SEED,
             interactions: Interactions::Auto,
+            sqrt_max_products: THERMAL_PRODUCTS_MAX,
         }
     }
 }
@@ -314,6 +326,7 @@ fn check_setup(params: &Params, options: &Options, flow: &Flow) -> Result<(), Er
     check_points(options.points)?;
     options.gmres.validate()?;
     crate::physics::yukawa::stress::check_series_tol(options.series_tol)?;
+    check_sqrt_max_products(options.sqrt_max_products)?;
     flow.validate()
 }
 
@@ -420,7 +433,7 @@ impl Simulation {
             false => None,
         };
         let thermal = match params.kbt > 0.0 {
-            true => Some(ThermalStep::new(nb)?),
+            true => Some(ThermalStep::new(nb, options.sqrt_max_products)?),
             false => None,
         };
         let flow_len = flow_len(flow, n, nb);
@@ -511,7 +524,7 @@ impl Simulation {
                 false => Some(Footprint::default()),
             },
             match params.kbt > 0.0 {
-                true => ThermalStep::footprint(nb),
+                true => ThermalStep::footprint(nb, options.sqrt_max_products),
                 false => Some(Footprint::default()),
             },
             // b, radius, the reference positions, the state, the dynamics

@@ -13,7 +13,7 @@
 //!    net-force modes), and one random-finite-difference sample `D` of the
 //!    drift `kBT div A = kBT div (P M P)`, from the stream `(Options::thermal_seed,
 //!    steps)` ([`crate::physics::brownian`]; `3 + L` mobility solves, `L <=`
-//!    [`crate::physics::brownian::workspace::THERMAL_PRODUCTS_MAX`] the Lanczos
+//!    `min(3 Nb, Options::sqrt_max_products)` (default 100) the Lanczos
 //!    products, reported in [`StepReport::thermal`]);
 //! 6. advance: with `kbt = 0`, Adams–Bashforth 2 on positions and angles
 //!    (Euler on the first step), second order; with `kbt > 0`,

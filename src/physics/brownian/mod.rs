@@ -109,7 +109,7 @@
 //! (README, accuracy study: 2e-3 to 5e-5 in a relaxed cluster) and would
 //! take about 1e12 samples to see; at larger `N` with a tight GMRES
 //! tolerance the noise is then the less accurate part, by at most that. A square root not converged in
-//! its workspace's most products is `SquareRootNoConvergence` (the products,
+//! its workspace's most products (`min(3 Nb, Options::sqrt_max_products)`, default 100) is `SquareRootNoConvergence` (the products,
 //! the last relative change and the tolerance; C status
 //! `JANUS_STATUS_NO_CONVERGENCE`), and nothing is written. Ritz values
 //! below `-tol * max` mean `A` is not semi-definite: refused; those within
