@@ -45,7 +45,7 @@ from .errors import (
     ThreadPoolError,
 )
 from .scene import SceneRun, read_particles, read_series, run_scene
-from .settings import FLOWS, Options, Params, default_options, default_params
+from .settings import FLOWS, INTERACTIONS, Options, Params, default_options, default_params
 from .simulation import (
     Densities,
     Diagnostics,
@@ -73,6 +73,7 @@ __all__ = [
     "FLOWS",
     "Forces",
     "GmresInfo",
+    "INTERACTIONS",
     "InvalidParameterError",
     "JanusError",
     "LengthMismatchError",

@@ -6,7 +6,8 @@ checks their values.
 ``Params`` and ``Options`` are the records generated from ``janus_params``
 and ``janus_options`` (fields, units, ranges and defaults in their
 docstrings). ``Options.flow`` may also be given by name: ``"none"``,
-``"shear"``, ``"taylor_green"`` (a callable flow is ``Simulation(flow=...)``).
+``"shear"``, ``"taylor_green"`` (a callable flow is ``Simulation(flow=...)``),
+and ``Options.interactions`` by name: ``"auto"``, ``"direct"``, ``"tree"``.
 """
 
 from __future__ import annotations
@@ -30,6 +31,18 @@ FLOWS = {
 }
 """The background flows by name, for ``Options.flow``."""
 
+INTERACTIONS = {
+    "auto": _abi.JANUS_INTERACTIONS_AUTO,
+    "direct": _abi.JANUS_INTERACTIONS_DIRECT,
+    "tree": _abi.JANUS_INTERACTIONS_TREE,
+}
+"""How both solves sum the interactions, by name, for
+``Options.interactions``: directly, through the quadtree, or by size (the
+tree from ``JANUS_TREE_CROSSOVER`` particles on; the default)."""
+
+NAMED = {"flow": FLOWS, "interactions": INTERACTIONS}
+"""The ``Options`` fields that also take a name."""
+
 R = TypeVar("R", _abi.Params, _abi.Options)
 
 
@@ -44,10 +57,11 @@ def _default(record: Any) -> Any:
 def _field_value(record: Any, field: dataclasses.Field, value: Any) -> Any:
     """``value`` as the type of ``field``, or an error naming it."""
     name = f"{record.__name__.lower()}.{field.name}"
-    if record is Options and field.name == "flow" and isinstance(value, str):
-        if value not in FLOWS:
-            raise InvalidParameterError(f"{name} = {value!r}: not one of {sorted(FLOWS)}")
-        return FLOWS[value]
+    if record is Options and field.name in NAMED and isinstance(value, str):
+        names = NAMED[field.name]
+        if value not in names:
+            raise InvalidParameterError(f"{name} = {value!r}: not one of {sorted(names)}")
+        return names[value]
     if field.type == "int":
         # bool is an integer: the effect switches take True and False.
         if not isinstance(value, numbers.Integral):
@@ -83,7 +97,7 @@ def default_options(**changes: Any) -> _abi.Options:
     """The library's default options (``janus_options_default``: N = 16,
     GMRES 1e-13, one thread, no flow), with ``changes`` (field names of
     ``Options``, e.g. ``points=24``, ``flow="shear", shear_rate=0.05``,
-    ``tolerance=1e-4``)."""
+    ``tolerance=1e-4``, ``interactions="tree"``)."""
     return _with(Options, _default(Options), changes)
 
 

@@ -147,7 +147,9 @@ class Simulation:
     the library's defaults (``options={"points": 24}``). ``flow`` is a flow
     by name (``"shear"``, with ``options={"shear_rate": ...}``) or a
     callable ``f(x, y) -> (u, v)``; ``tolerance`` (and ``design_gap``) set
-    the accuracy knob, ``threads`` the handle's thread pool. The handle is
+    the accuracy knob, ``threads`` the handle's thread pool,
+    ``interactions`` how both solves sum the interactions (``"direct"``,
+    ``"tree"`` or ``"auto"``, the default: ``INTERACTIONS``). The handle is
     freed by ``close()``, at the end of a ``with`` block, or when the object
     is collected.
     """
@@ -166,6 +168,7 @@ class Simulation:
         tolerance: Optional[float] = None,
         design_gap: Optional[float] = None,
         threads: Optional[int] = None,
+        interactions: Optional[str] = None,
     ) -> None:
         x = vector("x", x)
         nb = x.shape[0]
@@ -176,7 +179,7 @@ class Simulation:
         p = resolve(Params, params)
         o = resolve(
             Options, options, flow=kind, tolerance=tolerance, design_gap=design_gap,
-            threads=threads,
+            threads=threads, interactions=interactions,
         )
         c_options = o.to_c()
         if self._flow is not None:

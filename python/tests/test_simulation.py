@@ -94,6 +94,53 @@ def test_defaults_come_from_the_library_and_change_by_keyword() -> None:
     assert s.options.taylor_green_amplitude == 0.1
 
 
+def test_the_interactions_switch_by_name_keyword_or_mapping() -> None:
+    """``interactions`` (Rust ``Options::interactions``, C
+    ``janus_options.interactions``): by name as a keyword or in the options;
+    the tree's far field is accurate to the GMRES tolerance (1e-13), so its
+    dynamics are the direct path's to round-off amplified by the solves'
+    conditioning (1e-9 relative); a bad name or value is refused, naming
+    the field."""
+    direct = janus.Simulation(X, Y, THETA, B, interactions="direct")
+    tree = janus.Simulation(X, Y, THETA, B, options={"interactions": "tree"})
+    auto = janus.Simulation(X, Y, THETA, B)
+    assert direct.options.interactions == janus.INTERACTIONS["direct"] == 1
+    assert tree.options.interactions == janus.INTERACTIONS["tree"] == 2
+    assert auto.options.interactions == janus.INTERACTIONS["auto"] == 0
+    # Auto below the crossover is the direct path bit for bit.
+    assert_bits(observe(auto), observe(direct), "auto against direct")
+    d, t = observe(direct), observe(tree)
+    assert np.allclose(t, d, rtol=1e-9, atol=1e-9 * np.abs(d).max())
+    with pytest.raises(janus.InvalidParameterError, match="options.interactions"):
+        janus.Simulation(X, Y, THETA, B, interactions="fast")
+    with pytest.raises(janus.InvalidParameterError, match="options.interactions"):
+        janus.Simulation(X, Y, THETA, B, options={"interactions": 99})
+
+
+def test_a_square_root_beyond_its_bound_is_no_convergence_and_changes_nothing() -> None:
+    """``Options.sqrt_max_products``: a thermal step whose Lanczos square
+    root needs more than 2 products is refused (``NoConvergenceError``,
+    naming the products), the state unchanged: continued at the default
+    bound it is a fresh run's first step bit for bit."""
+    hot = {"kbt": 4.11}
+    short = janus.Simulation(X, Y, THETA, B, params=hot, options={"sqrt_max_products": 2})
+    before = short.state
+    with pytest.raises(janus.NoConvergenceError, match="after 2 mobility products"):
+        short.step(0.01)
+    after = short.state
+    assert (after.steps, after.time) == (0, 0.0)
+    assert_bits(np.concatenate([after.x, after.y, after.theta]),
+                np.concatenate([before.x, before.y, before.theta]), "refused step")
+    resumed = janus.Simulation(X, Y, THETA, B, params=hot)
+    resumed.set_state(after)
+    resumed.step(0.01)
+    fresh = janus.Simulation(X, Y, THETA, B, params=hot)
+    fresh.step(0.01)
+    assert_bits(observe(resumed), observe(fresh), "continued after the refusal")
+    with pytest.raises(janus.InvalidParameterError, match="sqrt_max_products"):
+        janus.Simulation(X, Y, THETA, B, params=hot, options={"sqrt_max_products": 0})
+
+
 def test_the_handle_is_freed_by_close_with_and_the_collector() -> None:
     with janus.Simulation(X, Y, THETA, B) as s:
         assert len(s) == 3 and not s.closed
