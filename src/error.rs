@@ -47,6 +47,12 @@ pub enum Error {
         change: f64,
         tolerance: f64,
     },
+    /// The Lanczos square root met a negative eigenvalue of the thermal
+    /// noise's projected mobility `P M P` (below `-tol` times the largest):
+    /// the discretisation does not resolve the configuration, in practice
+    /// its closest pair, `pair = (i, j, gap)` (nm) when the caller knows
+    /// it. The thermal step was refused.
+    IndefiniteMobility { pair: Option<(usize, usize, f64)> },
     /// A caller-provided workspace is smaller than the size query asked for.
     WorkspaceTooSmall { needed: usize, given: usize },
     /// Memory for a buffer could not be reserved: `bytes` of it (`None`: its
@@ -103,6 +109,20 @@ impl fmt::Display for Error {
                 f,
                 "the thermal noise's Lanczos square root of the mobility P M P did not converge: relative change {change:e} after {products} mobility products, tolerance {tolerance:e} (the bound on the products: option sqrt_max_products)"
             ),
+            Error::IndefiniteMobility { pair } => {
+                write!(
+                    f,
+                    "the thermal noise's projected mobility P M P has a negative eigenvalue: \
+                     its discretisation does not resolve the closest pair"
+                )?;
+                if let Some((i, j, gap)) = pair {
+                    write!(f, " (disks {i} and {j}, gap {gap:.2e} nm)")?;
+                }
+                write!(
+                    f,
+                    "; raise the points per particle N or use the accuracy knob with refine"
+                )
+            }
             Error::WorkspaceTooSmall { needed, given } => write!(
                 f,
                 "workspace too small: {needed} values needed, {given} given"

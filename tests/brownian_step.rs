@@ -271,3 +271,47 @@ fn a_square_root_beyond_its_bound_refuses_the_step_and_changes_nothing() {
     assert_eq!(bits(&resumed.state()), bits(&reference.state()));
     assert_eq!(resumed.state(), reference.state());
 }
+
+/// A pair 0.05 nm apart at `N = 16` with the default GMRES tolerance: the
+/// symmetrised discretised `P M P` has a negative eigenvalue that the first
+/// step's Krylov space finds (at the default seed 16, for every one of 8 x 8
+/// orientations scanned; not for every seed), and the step is refused as
+/// `IndefiniteMobility`, naming the closest pair, its gap and the remedies,
+/// the state unchanged; the remedy named, the accuracy knob (here at 1e-2,
+/// which picks `N = 48` for this gap), steps.
+#[test]
+fn an_indefinite_projected_mobility_names_the_pair_and_the_remedy() {
+    let c = pair(0.05, 0.0, 0.0, 1.0);
+    let mut sim = thermal(&c, KBT, 16, Effects::default());
+    let before = sim.state();
+    let e = sim.step(1e-4).err().unwrap();
+    let Error::IndefiniteMobility {
+        pair: Some((0, 1, gap)),
+    } = e
+    else {
+        panic!("expected IndefiniteMobility naming disks 0 and 1: {e:?}");
+    };
+    assert!((gap - 0.05).abs() < 1e-12, "gap {gap}");
+    let message = e.to_string();
+    for part in [
+        "negative eigenvalue",
+        "disks 0 and 1, gap 5.00e-2 nm",
+        "raise the points per particle N or use the accuracy knob with refine",
+    ] {
+        assert!(message.contains(part), "{message}");
+    }
+    assert_eq!(sim.state(), before);
+    let options = Options {
+        accuracy: Some(janus::Accuracy {
+            tolerance: 1e-2,
+            design_gap: None,
+        }),
+        ..Options::default()
+    };
+    let params = Params {
+        kbt: KBT,
+        ..Params::default()
+    };
+    let mut knob = Simulation::new(params, options, Flow::None, particles(&c)).unwrap();
+    knob.step(1e-4).unwrap();
+}

@@ -143,6 +143,12 @@ fn closest_gaps_and_convergence_ratios_agree() {
             d.min_gap_in(&mut cells).unwrap().to_bits(),
             d.min_gap().to_bits()
         );
+        // The closest pair: the same gap, and a pair that has it.
+        let (fast, direct) = (d.closest_pair_in(&mut cells).unwrap(), d.closest_pair());
+        assert_eq!(fast.map(|p| p.2.to_bits()), direct.map(|p| p.2.to_bits()));
+        if let Some((i, j, gap)) = fast {
+            assert!(i < j && d.gap(i, j).to_bits() == gap.to_bits());
+        }
         for design_gap in [None, Some(0.01), Some(0.4), Some(5.0), Some(1e3)] {
             let fast = convergence_ratio_in(&d, design_gap, &mut cells).unwrap();
             assert_eq!(

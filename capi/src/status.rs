@@ -120,7 +120,9 @@ pub(crate) fn status_of(e: &Error) -> janus_status {
         Error::LengthMismatch { .. } => janus_status::LengthMismatch,
         Error::NonFinite { .. } => janus_status::NonFinite,
         Error::NonPositive { .. } => janus_status::NonPositive,
-        Error::InvalidParameter { .. } | Error::OutOfRange { .. } => janus_status::InvalidParameter,
+        Error::InvalidParameter { .. }
+        | Error::OutOfRange { .. }
+        | Error::IndefiniteMobility { .. } => janus_status::InvalidParameter,
         Error::Overlap { .. } | Error::StepTooLarge { .. } => janus_status::Overlap,
         Error::NoConvergence { .. } | Error::SquareRootNoConvergence { .. } => {
             janus_status::NoConvergence

@@ -181,36 +181,54 @@ impl Disks<'_> {
     /// The smallest surface-to-surface gap over all pairs (infinite for one
     /// disk). `O(Nb^2)`: [`Disks::min_gap_in`] is the same in `O(Nb)`.
     pub fn min_gap(&self) -> f64 {
-        (0..self.len())
-            .flat_map(|i| (i + 1..self.len()).map(move |j| (i, j)))
-            .map(|(i, j)| self.gap(i, j))
-            .fold(f64::INFINITY, f64::min)
+        gap_of(self.closest_pair())
+    }
+
+    /// The pair `(i, j, gap)`, `i < j`, of the smallest surface-to-surface
+    /// gap (the first in the order of `i`, then `j`, among equal ones);
+    /// `None` for one disk. `O(Nb^2)`: [`Disks::closest_pair_in`] finds the
+    /// same gap in `O(Nb)`.
+    pub fn closest_pair(&self) -> Option<(usize, usize, f64)> {
+        let mut closest = None;
+        for i in 0..self.len() {
+            for j in i + 1..self.len() {
+                closer(&mut closest, i, j, self.gap(i, j));
+            }
+        }
+        closest
     }
 
     /// [`Disks::min_gap`] through `cells` (room for the disks, finite
-    /// centres), the same value: the least gap of the pairs closer than a
-    /// range `h` (from `4 max c`, times 4 until found) is the least of all
-    /// when it is below `h - 2 max c` (every other pair's gap is at least
-    /// that, less `1e-9 h` for rounding), or when `h` spans the centres (all
-    /// pairs are then tried). `O(Nb)` per range. Errors: those of
-    /// [`Cells::build`].
+    /// centres), the same value: [`Disks::closest_pair_in`]'s gap.
     pub fn min_gap_in(&self, cells: &mut Cells) -> Result<f64, Error> {
+        Ok(gap_of(self.closest_pair_in(cells)?))
+    }
+
+    /// [`Disks::closest_pair`] through `cells`: the same gap (a pair of it:
+    /// among equal gaps, the first the cells visit). The least gap of the
+    /// pairs closer than a range `h` (from `4 max c`, times 4 until found)
+    /// is the least of all when it is below `h - 2 max c` (every other
+    /// pair's gap is at least that, less `1e-9 h` for rounding), or when `h`
+    /// spans the centres (all pairs are then tried). `O(Nb)` per range.
+    /// Errors: those of [`Cells::build`].
+    pub fn closest_pair_in(&self, cells: &mut Cells) -> Result<Option<(usize, usize, f64)>, Error> {
         let largest = self.largest_radius();
         let extent = self.extent();
         if !extent.is_finite() {
             // Not a configuration; the direct scan, which ends.
-            return Ok(self.min_gap());
+            return Ok(self.closest_pair());
         }
         let mut range = 4.0 * largest;
         loop {
             cells.build(self.x, self.y, range)?;
-            let mut least = f64::INFINITY;
+            let mut closest = None;
             let _ = cells.pairs(self.x, self.y, |i, j| -> ControlFlow<()> {
-                least = least.min(self.gap(i, j));
+                let (i, j) = (i.min(j), i.max(j));
+                closer(&mut closest, i, j, self.gap(i, j));
                 ControlFlow::Continue(())
             });
-            if least < range - 2.0 * largest - 1e-9 * range || range > extent {
-                return Ok(least);
+            if gap_of(closest) < range - 2.0 * largest - 1e-9 * range || range > extent {
+                return Ok(closest);
             }
             range *= 4.0;
         }
@@ -225,6 +243,18 @@ impl Disks<'_> {
     /// overlap).
     pub fn gap(&self, i: usize, j: usize) -> f64 {
         self.distance(i, j) - self.radius[i] - self.radius[j]
+    }
+}
+
+/// The gap of a closest pair, infinite without one.
+fn gap_of(pair: Option<(usize, usize, f64)>) -> f64 {
+    pair.map_or(f64::INFINITY, |(_, _, gap)| gap)
+}
+
+/// Keeps `(i, j, gap)` in `closest` when its gap is smaller (a NaN gap never is).
+fn closer(closest: &mut Option<(usize, usize, f64)>, i: usize, j: usize, gap: f64) {
+    if gap < gap_of(*closest) {
+        *closest = Some((i, j, gap));
     }
 }
 

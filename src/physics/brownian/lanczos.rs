@@ -126,7 +126,7 @@ pub type Operator<'a> = dyn FnMut(&[f64], &mut [f64]) -> Result<(), Error> + 'a;
 
 /// `out = A^{1/2} b` to relative change `tol` in `(0, 1)`, `A` applied by
 /// `apply(v, Av)`. Errors: `LengthMismatch`; `SquareRootNoConvergence` after
-/// the workspace's `max` products; `InvalidParameter` when a Ritz value is below
+/// the workspace's `max` products; `IndefiniteMobility` (no pair) when a Ritz value is below
 /// `-tol` times the largest (`A` is not semi-definite); any error of `apply`.
 /// `out` is written only on success; allocates nothing.
 pub fn lanczos_sqrt(
@@ -238,9 +238,7 @@ fn ritz_sqrt(ws: &mut LanczosWorkspace, k: usize, tol: f64) -> Result<(), Error>
     for m in 0..k {
         let lambda = t[m * k + m];
         if lambda < -tol * largest {
-            return Err(Error::InvalidParameter {
-                what: "brownian: the projected mobility has a negative eigenvalue",
-            });
+            return Err(Error::IndefiniteMobility { pair: None });
         }
         let s = libm::sqrt(lambda.max(0.0)) * ws.q[m];
         for l in 0..k {
@@ -370,7 +368,7 @@ mod tests {
         let mut out = [9.0; 4];
         let mut ws = LanczosWorkspace::new(4, 4).unwrap();
         let e = lanczos_sqrt(&mut ws, &[1.0; 4], &mut out, 1e-12, &mut apply).unwrap_err();
-        assert!(matches!(e, Error::InvalidParameter { .. }), "{e}");
+        assert!(matches!(e, Error::IndefiniteMobility { pair: None }), "{e}");
         let mut positive = |v: &[f64], av: &mut [f64]| {
             for i in 0..4 {
                 av[i] = diag[i].abs() * (i + 1) as f64 * v[i];

@@ -12,6 +12,7 @@
 //! Generalised vectors are laid out `[x_0..x_{Nb-1}, y_0.., theta_0..]`.
 
 use crate::check::{length, positive, within};
+use crate::numerics::geometry::Disks;
 use crate::physics::brownian::centre::{add_net_force_part, centre_mobility};
 use crate::physics::brownian::lanczos::{lanczos_sqrt, LanczosReport};
 use crate::physics::brownian::stream::{fill_normal, Stream};
@@ -64,8 +65,9 @@ impl Simulation {
     /// `NonFinite`/`OutOfRange` naming `kBT` or `dt`, `NonPositive` `dt`,
     /// `LengthMismatch`, `SquareRootNoConvergence` (the square root, after
     /// the workspace's most products), `NoConvergence` (a mobility solve),
-    /// `InvalidParameter` (a negative eigenvalue of `P M P`, or a radius of
-    /// at least `e^{1/2}` nm, naming `kbt`); nothing is written on error and
+    /// `IndefiniteMobility` (a negative eigenvalue of `P M P`, naming the
+    /// closest pair and its gap), `InvalidParameter` (a radius of at least
+    /// `e^{1/2}` nm, naming `kbt`); nothing is written on error and
     /// the state is unchanged. Allocates nothing.
     #[allow(clippy::too_many_arguments)]
     pub fn thermal_velocities(
@@ -100,7 +102,20 @@ impl Simulation {
         let tol = square_root_tolerance(self.options.gmres.tol);
         let input = &mut ws.input;
         let mut apply = |v: &[f64], av: &mut [f64]| self.projected_mobility(input, v, av);
-        let report = lanczos_sqrt(&mut ws.lanczos, &ws.noise, &mut ws.root, tol, &mut apply)?;
+        let report = match lanczos_sqrt(&mut ws.lanczos, &ws.noise, &mut ws.root, tol, &mut apply) {
+            // Name the pair the discretisation most likely fails to resolve.
+            Err(Error::IndefiniteMobility { pair: None }) => {
+                let disks = Disks {
+                    x: &self.state.x,
+                    y: &self.state.y,
+                    theta: &self.state.theta,
+                    radius: &self.radius,
+                };
+                let pair = disks.closest_pair_in(&mut self.cells)?;
+                return Err(Error::IndefiniteMobility { pair });
+            }
+            report => report?,
+        };
         add_net_force_part(&mut ws.root, libm::sqrt(m), means);
         let scale = libm::sqrt(2.0 * kbt / dt);
         for (out, part) in [vx, vy, omega].into_iter().zip(ws.root.chunks(nb)) {
