@@ -49,7 +49,7 @@
 use janus::external::ExternalView;
 use janus::flow::Flow;
 use janus::simulation::{Options, Particles, Simulation};
-use janus::Params;
+use janus::{Accuracy, Params};
 use std::f64::consts::{PI, TAU};
 
 const KBT: f64 = 4.11;
@@ -193,27 +193,53 @@ fn boltzmann(per_gap: usize, per_angle: usize) -> Vec<f64> {
 /// Runs the chain for `batches` batches of `batch_ns` after `burn_ns`;
 /// returns each batch's bin fractions and the series (one value per sample)
 /// of the gap, `cos phi_0` and `cos phi_1`.
+/// With `refine`, [`Simulation::refine`] runs before every step (the
+/// accuracy knob raising the points as the pair closes), and every batch's
+/// end is reported on stderr (the steps, the points, the closest gap so far).
 fn sample(
     burn_ns: f64,
     batch_ns: f64,
     batches: usize,
     options: Options,
+    refine: bool,
 ) -> (Vec<Vec<f64>>, [Vec<f64>; 3]) {
     let mut sim = pair(2.0 * RADIUS + 0.6, PI / 2.0, PI / 2.0, KBT, options);
-    let advance = |sim: &mut Simulation, steps: usize| {
+    let mut closest = f64::INFINITY;
+    let mut advance = |sim: &mut Simulation, steps: usize| {
         for _ in 0..steps {
+            if refine {
+                sim.refine().unwrap();
+            }
             set_spring(sim);
-            sim.step(DT).unwrap();
+            if let Err(e) = sim.step(DT) {
+                let s = sim.state_view();
+                panic!(
+                    "step {} refused at N = {}, gap {:.4} nm (closest so far {closest:.4} nm): {e}",
+                    s.steps,
+                    sim.options().points,
+                    relative(sim)[0] - 2.0 * RADIUS
+                );
+            }
+            closest = closest.min(relative(sim)[0] - 2.0 * RADIUS);
         }
+        closest
     };
     advance(&mut sim, (burn_ns / DT).round() as usize);
     let per_batch = (batch_ns / DT).round() as usize / THIN;
     let mut series: [Vec<f64>; 3] = Default::default();
     let fractions = (0..batches)
-        .map(|_| {
+        .map(|batch| {
             let mut h = vec![0.0; BINS];
-            for _ in 0..per_batch {
-                advance(&mut sim, THIN);
+            for i in 0..per_batch {
+                let closest = advance(&mut sim, THIN);
+                if refine && (i + 1) % (per_batch / 10).max(1) == 0 {
+                    eprintln!(
+                        "batch {batch}, {} %: step {}, N = {}, closest gap {closest:.4} nm",
+                        (i + 1) * 100 / per_batch,
+                        sim.state_view().steps,
+                        sim.options().points
+                    );
+                }
                 let [d, _, phi0, phi1] = relative(&sim);
                 for b in bins(d, phi0, phi1).into_iter().flatten() {
                     h[b] += 1.0 / per_batch as f64;
@@ -224,6 +250,9 @@ fn sample(
                 {
                     s.push(v);
                 }
+            }
+            if refine {
+                eprintln!("batch {batch} fractions {h:?}");
             }
             h
         })
@@ -255,8 +284,8 @@ fn autocorrelation_time(x: &[f64]) -> f64 {
     tau
 }
 
-fn check(batch_ns: f64, batches: usize) {
-    let (fractions, series) = sample(20.0, batch_ns, batches, options(1));
+fn check(batch_ns: f64, batches: usize, options: Options, refine: bool) {
+    let (fractions, series) = sample(20.0, batch_ns, batches, options, refine);
     let tau = series.map(|s| autocorrelation_time(&s) * THIN as f64 * DT);
     println!(
         "autocorrelation times (gap, cos phi_0, cos phi_1) {tau:.2?} ns, batches of {batch_ns} ns"
@@ -302,5 +331,25 @@ fn check(batch_ns: f64, batches: usize) {
 /// `N = 24`; README).
 #[test]
 fn a_pair_samples_the_boltzmann_distribution() {
-    check(100.0, 10);
+    check(100.0, 10, options(1), false);
+}
+
+/// The run ten times longer (1 000 000 steps: 10 batches of 1000 ns; the
+/// environment's `JANUS_LONG_BATCHES` sets fewer), with the accuracy knob
+/// at 1e-3 (GMRES 1e-7) and [`Simulation::refine`] before every step, so
+/// that the points follow the pair's closest gap. Not in CI (`cargo test
+/// --release -p janus --test brownian_boltzmann -- --ignored --nocapture`);
+/// its result is in the README's thermal section.
+#[test]
+#[ignore = "1 000 000 thermal steps: run by hand"]
+fn a_pair_samples_the_boltzmann_distribution_ten_times_longer_with_refine() {
+    let options = Options {
+        accuracy: Some(Accuracy {
+            tolerance: 1e-3,
+            design_gap: None,
+        }),
+        ..options(1)
+    };
+    let batches = std::env::var("JANUS_LONG_BATCHES").map_or(10, |b| b.parse().unwrap());
+    check(1000.0, batches, options, true);
 }
