@@ -147,3 +147,28 @@ fn tree_steps_do_not_allocate() {
     });
     assert_eq!(allocations, 0, "allocations during tree steps");
 }
+
+/// `Simulation::diagnostics` allocates nothing: its result is a value, and
+/// the area fraction's convex hull is built in a buffer reserved at
+/// creation (it allocated twice a call, the sorted points and the hull).
+/// The area fraction is the allocating function's, bit for bit.
+#[test]
+fn diagnostics_do_not_allocate() {
+    let c = random_box(8, 14.0, 14.0, 1.25, 0.5, 11).unwrap();
+    let b = vec![1.0; 8];
+    let mut sim = Simulation::new(
+        Params::default(),
+        Options::default(),
+        Flow::None,
+        c.particles(&b),
+    )
+    .unwrap();
+    sim.step(0.2).unwrap();
+    sim.diagnostics().unwrap();
+    let (allocations, d) = allocations_in(|| sim.diagnostics().unwrap());
+    assert_eq!(allocations, 0, "allocations in diagnostics");
+    let s = sim.state_view();
+    let radius = vec![1.25; 8];
+    let phi = janus::diagnostics::area::solid_area_fraction(s.x, s.y, &radius).unwrap();
+    assert_eq!(d.area_fraction.to_bits(), phi.to_bits());
+}

@@ -17,7 +17,7 @@ pub use dynamics::{Dynamics, Energy};
 
 use alloc::vec::Vec;
 
-use crate::buffer::{copied, zeros, Footprint};
+use crate::buffer::{copied, with_room, zeros, Footprint};
 use crate::check::{finite_of_length, length, positive, within};
 use crate::numerics::geometry::cells::Cells;
 use crate::numerics::geometry::fourier::check_points;
@@ -31,6 +31,7 @@ use crate::physics::flow::Flow;
 use crate::physics::stokes::MobilityWorkspace;
 use crate::physics::yukawa::{ForceWorkspace, ScreenedLaplace, VALUES_PER_DISK};
 use crate::simulation::accuracy::{resolve_in, Accuracy};
+use crate::simulation::diagnostics::hull::hull_room;
 use crate::simulation::interactions::Interactions;
 use crate::{Error, Params};
 
@@ -364,6 +365,9 @@ pub struct Simulation {
     pub(crate) scratch: Scratch,
     /// The cell list of the pair checks and the repulsion (`O(Nb)` each).
     pub(crate) cells: Cells,
+    /// The diagnostics' convex hull: room for
+    /// [`crate::simulation::diagnostics::hull::hull_room`]`(Nb)` vertices.
+    pub(crate) hull: Vec<[f64; 2]>,
 }
 
 impl Simulation {
@@ -465,6 +469,7 @@ impl Simulation {
                 next: StateBuffers::new(&particles)?,
             },
             cells,
+            hull: with_room(hull_room(nb))?,
         };
         disks.validate_in(&mut sim.cells)?;
         finite_of_length("b", particles.b, nb)?;
@@ -542,6 +547,8 @@ impl Simulation {
             Footprint::of::<f64>(crate::physics::yukawa::density::density_scratch(n)),
             state(),
             Cells::footprint(nb),
+            // the diagnostics' hull
+            hull_room(nb).and_then(Footprint::of::<[f64; 2]>),
         ]);
         total.ok_or(Error::OutOfMemory { bytes: None })
     }

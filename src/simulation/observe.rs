@@ -61,6 +61,9 @@ impl Simulation {
     }
 
     /// The diagnostics of the current state (computing the energy if needed).
+    /// Allocates nothing (the convex hull of the area fraction is built in
+    /// a buffer reserved at creation); `O(Nb log Nb)` for the hull's sort
+    /// and `O(Nb^2)` for the strain (README).
     pub fn diagnostics(&mut self) -> Result<Diagnostics, Error> {
         let energy = self.dynamics()?.energy;
         let c = self.diagnostic_radius();
@@ -76,7 +79,7 @@ impl Simulation {
             s2: order::s2(&s.theta)?,
             local_s2: order::local_s2_in(&s.x, &s.y, &s.theta, 4.0 * c, &mut self.cells)?,
             strain: strain::strain(&self.reference_x, &self.reference_y, &s.x, &s.y, 4.0 * c).ok(),
-            area_fraction: area::solid_area_fraction(&s.x, &s.y, &self.radius)?,
+            area_fraction: area::solid_area_fraction_in(&s.x, &s.y, &self.radius, &mut self.hull)?,
             center_of_mass: area::center_of_mass(&s.x, &s.y)?,
             closest_gap: disks.min_gap_in(&mut self.cells)?,
             predicted_error: predicted_error_in(&disks, self.options.points, &mut self.cells)?,

@@ -8,16 +8,32 @@
 //! `|H| + perimeter(H) c + pi c^2` (Steiner's formula). For unequal radii we
 //! offset by the largest radius, a region that contains every disk.
 
-use super::hull::convex_hull;
+use alloc::vec::Vec;
+
+use super::hull::{convex_hull_in, hull_room};
 use super::polygon::{perimeter, signed_area};
+use crate::buffer::with_room;
 use crate::check::finite_slices;
 use crate::Error;
 use core::f64::consts::PI;
 
 /// `phi = sum_i pi c_i^2 / (|H| + perimeter(H) c_max + pi c_max^2)`, with `H`
 /// the convex hull of the centres and `c_max` the largest radius (see the
-/// module notes). One disk gives 1.
+/// module notes). One disk gives 1. Allocates the hull's buffer
+/// ([`solid_area_fraction_in`] with the caller's allocates nothing).
 pub fn solid_area_fraction(x: &[f64], y: &[f64], radius: &[f64]) -> Result<f64, Error> {
+    let mut buffer = with_room(hull_room(x.len().min(y.len())))?;
+    solid_area_fraction_in(x, y, radius, &mut buffer)
+}
+
+/// [`solid_area_fraction`] with the hull built in `buffer` (capacity at
+/// least [`hull_room`] of the particles: [`convex_hull_in`]).
+pub fn solid_area_fraction_in(
+    x: &[f64],
+    y: &[f64],
+    radius: &[f64],
+    buffer: &mut Vec<[f64; 2]>,
+) -> Result<f64, Error> {
     finite_slices(("x", x), &[("y", y), ("radius", radius)])?;
     for (index, &c) in radius.iter().enumerate() {
         if c <= 0.0 {
@@ -28,8 +44,8 @@ pub fn solid_area_fraction(x: &[f64], y: &[f64], radius: &[f64]) -> Result<f64, 
         }
     }
     let c_max = radius.iter().copied().fold(0.0, f64::max);
-    let hull = convex_hull(x, y)?;
-    let region = signed_area(&hull) + perimeter(&hull) * c_max + PI * c_max * c_max;
+    let hull = convex_hull_in(x, y, buffer)?;
+    let region = signed_area(hull) + perimeter(hull) * c_max + PI * c_max * c_max;
     let solid: f64 = radius.iter().map(|c| PI * c * c).sum();
     Ok(solid / region)
 }

@@ -4,7 +4,7 @@
 
 use alloc::vec::Vec;
 
-use crate::buffer::filled;
+use crate::buffer::with_room;
 use crate::Error;
 
 /// `(q - p) x (r - p)`: positive when `p, q, r` turn left.
@@ -15,38 +15,72 @@ fn cross(p: [f64; 2], q: [f64; 2], r: [f64; 2]) -> f64 {
 /// Vertices of the convex hull of the (finite) points `(x[k], y[k])`, in
 /// counter-clockwise order, without collinear or repeated vertices. One
 /// distinct point gives one vertex, collinear points their two ends.
-/// Allocates one buffer of `2 len` vertices, fallibly (a sort in place).
+/// Allocates one buffer of [`hull_room`] vertices, fallibly, and returns it
+/// ([`convex_hull_in`] with the caller's buffer allocates nothing).
 pub fn convex_hull(x: &[f64], y: &[f64]) -> Result<Vec<[f64; 2]>, Error> {
-    let mut points = filled(Some(x.len().min(y.len())), [0.0; 2])?;
-    for (p, (&a, &b)) in points.iter_mut().zip(x.iter().zip(y)) {
-        *p = [a, b];
-    }
-    // Points equal in both keys are equal bit for bit: their order is moot.
-    points.sort_unstable_by(|p, q| p[0].total_cmp(&q[0]).then(p[1].total_cmp(&q[1])));
-    points.dedup();
-    if points.len() < 3 {
-        return Ok(points);
-    }
-    // Each chain has at most `len` vertices: pushing never reallocates.
-    let mut hull = filled(points.len().checked_mul(2), [0.0; 2])?;
-    hull.clear();
-    chain(points.iter().copied(), &mut hull);
-    hull.pop();
-    chain(points.iter().rev().copied(), &mut hull);
-    hull.pop();
-    Ok(hull)
+    let mut buffer = with_room(hull_room(x.len().min(y.len())))?;
+    let sorted = convex_hull_in(x, y, &mut buffer)?.len();
+    // The hull follows the sorted points: moved to the front in place.
+    let start = buffer.len() - sorted;
+    buffer.drain(..start);
+    Ok(buffer)
 }
 
-/// Appends to `out` one monotone chain through sorted points: keeps only
+/// The vertices [`convex_hull_in`] needs room for, for `n` points: `3 n`
+/// (the sorted points, then the two chains of at most `n` each); `None` on
+/// overflow.
+pub fn hull_room(n: usize) -> Option<usize> {
+    n.checked_mul(3)
+}
+
+/// [`convex_hull`] into `buffer` (its capacity at least [`hull_room`] of the
+/// points, else `WorkspaceTooSmall`): the points are sorted at its front,
+/// the hull follows them and is returned. Allocates nothing.
+pub fn convex_hull_in<'a>(
+    x: &[f64],
+    y: &[f64],
+    buffer: &'a mut Vec<[f64; 2]>,
+) -> Result<&'a [[f64; 2]], Error> {
+    let n = x.len().min(y.len());
+    let needed = hull_room(n).ok_or(Error::OutOfMemory { bytes: None })?;
+    if buffer.capacity() < needed {
+        return Err(Error::WorkspaceTooSmall {
+            needed,
+            given: buffer.capacity(),
+        });
+    }
+    buffer.clear();
+    buffer.extend(x.iter().zip(y).map(|(&a, &b)| [a, b]));
+    // Points equal in both keys are equal bit for bit: their order is moot.
+    buffer.sort_unstable_by(|p, q| p[0].total_cmp(&q[0]).then(p[1].total_cmp(&q[1])));
+    buffer.dedup();
+    let m = buffer.len();
+    if m < 3 {
+        buffer.extend_from_within(..);
+        return Ok(&buffer[m..]);
+    }
+    // Each chain has at most `m` vertices: pushing never reallocates.
+    chain(buffer, 0..m);
+    buffer.pop();
+    chain(buffer, (0..m).rev());
+    buffer.pop();
+    Ok(&buffer[m..])
+}
+
+/// Appends to `buffer` one monotone chain through the sorted points
+/// `buffer[k]`, `k` from `order` (all before the chain's start): keeps only
 /// strict left turns. It ends at the last point, which starts the other
 /// chain.
-fn chain(points: impl Iterator<Item = [f64; 2]>, out: &mut Vec<[f64; 2]>) {
-    let base = out.len();
-    for p in points {
-        while out.len() >= base + 2 && cross(out[out.len() - 2], out[out.len() - 1], p) <= 0.0 {
-            out.pop();
+fn chain(buffer: &mut Vec<[f64; 2]>, order: impl Iterator<Item = usize>) {
+    let base = buffer.len();
+    for k in order {
+        let p = buffer[k];
+        while buffer.len() >= base + 2
+            && cross(buffer[buffer.len() - 2], buffer[buffer.len() - 1], p) <= 0.0
+        {
+            buffer.pop();
         }
-        out.push(p);
+        buffer.push(p);
     }
 }
 
