@@ -293,9 +293,30 @@ fn check(batch_ns: f64, batches: usize, options: Options, refine: bool) {
     for t in tau {
         assert!(batch_ns >= 5.0 * t, "batches of {batch_ns} ns, tau {t} ns");
     }
+    judge(&fractions);
+}
+
+/// The bound on the gap bins' `sum z^2` for `batches` batches (module doc):
+/// each `z` is Student's t with `nu = batches - 1` degrees of freedom, `z^2`
+/// of mean `nu / (nu - 2)` and variance `2 nu^2 (nu - 1) / ((nu - 2)^2 (nu -
+/// 4))`; the sum over the gap bins (taken as independent) at most three
+/// standard deviations above its mean, rounded down: 24 for 10 batches, 33
+/// for 7, 44 for 6. Needs at least 6 batches.
+fn gap_chi2_bound(batches: usize) -> f64 {
+    assert!(batches >= 6, "{batches} batches: the bound needs 6");
+    let nu = (batches - 1) as f64;
+    let bins = (GAP_EDGES.len() - 1) as f64;
+    let mean = nu / (nu - 2.0);
+    let var = 2.0 * nu * nu * (nu - 1.0) / ((nu - 2.0).powi(2) * (nu - 4.0));
+    (bins * mean + 3.0 * (bins * var).sqrt()).floor()
+}
+
+/// Every bin's batch mean against the Boltzmann probability (module doc)
+/// and the gap bins' `sum z^2` against [`gap_chi2_bound`].
+fn judge(fractions: &[Vec<f64>]) {
     let fine = boltzmann(2, 6);
     let coarse = boltzmann(1, 4);
-    let k = batches as f64;
+    let k = fractions.len() as f64;
     let (mut chi2, mut chi2_gap) = (0.0, 0.0);
     let mut failed = vec![];
     for b in 0..BINS {
@@ -317,9 +338,13 @@ fn check(batch_ns: f64, batches: usize, options: Options, refine: bool) {
             failed.push(b);
         }
     }
-    println!("sum of z^2 over {BINS} bins: {chi2:.1}, over the gap bins: {chi2_gap:.1}");
+    let limit = gap_chi2_bound(fractions.len());
+    println!(
+        "{} batches; sum of z^2 over {BINS} bins: {chi2:.1}, over the gap bins: {chi2_gap:.1} (bound {limit})",
+        fractions.len()
+    );
     assert!(failed.is_empty(), "bins too rare or off: {failed:?}");
-    assert!(chi2_gap <= 24.0, "gap bins: sum of z^2 {chi2_gap}");
+    assert!(chi2_gap <= limit, "gap bins: sum of z^2 {chi2_gap}");
 }
 
 /// 10 batches of 100 ns (100 000 steps, about 50 s; the correlation times
@@ -352,4 +377,28 @@ fn a_pair_samples_the_boltzmann_distribution_ten_times_longer_with_refine() {
     };
     let batches = std::env::var("JANUS_LONG_BATCHES").map_or(10, |b| b.parse().unwrap());
     check(1000.0, batches, options, true);
+}
+
+/// The statistics of [`a_pair_samples_the_boltzmann_distribution_ten_times_longer_with_refine`]
+/// from its stderr (the file `JANUS_LONG_LOG`), for a run stopped before
+/// its last batch: the batches it finished (at least 6), judged as the
+/// test judges them. The batches' length (1000 ns) is more than 90 times
+/// the longest correlation time the CI run measured (11 ns); the log does
+/// not hold the series to measure it again.
+#[test]
+#[ignore = "reads the log of the long run"]
+fn the_long_runs_log_samples_the_boltzmann_distribution() {
+    let path = std::env::var("JANUS_LONG_LOG").expect("JANUS_LONG_LOG: the long run's stderr");
+    let log = std::fs::read_to_string(path).unwrap();
+    let fractions: Vec<Vec<f64>> = log
+        .lines()
+        .filter_map(|l| l.split_once(" fractions ["))
+        .map(|(_, list)| {
+            list.trim_end_matches(']')
+                .split(", ")
+                .map(|v| v.parse().unwrap())
+                .collect()
+        })
+        .collect();
+    judge(&fractions);
 }
