@@ -9,6 +9,13 @@ use janus::flow::Flow;
 use janus::simulation::{Options, Simulation};
 use janus::Params;
 
+/// Eight disks of a random box, `b = 1`, under `params`.
+fn eight(params: Params) -> Simulation {
+    let c = random_box(8, 14.0, 14.0, 1.25, 0.5, 11).unwrap();
+    let b = vec![1.0; 8];
+    Simulation::new(params, Options::default(), Flow::None, c.particles(&b)).unwrap()
+}
+
 #[test]
 fn steps_do_not_allocate() {
     let c = random_box(8, 14.0, 14.0, 1.25, 0.5, 11).unwrap();
@@ -39,13 +46,10 @@ fn steps_do_not_allocate() {
 /// drift's displaced solves) allocates nothing either.
 #[test]
 fn thermal_steps_do_not_allocate() {
-    let c = random_box(8, 14.0, 14.0, 1.25, 0.5, 11).unwrap();
-    let b = vec![1.0; 8];
-    let params = Params {
+    let mut sim = eight(Params {
         kbt: 4.11,
         ..Params::default()
-    };
-    let mut sim = Simulation::new(params, Options::default(), Flow::None, c.particles(&b)).unwrap();
+    });
     sim.step(0.05).unwrap();
     let (allocations, ()) = allocations_in(|| {
         for _ in 0..3 {
@@ -104,15 +108,7 @@ fn parts_and_fields_do_not_allocate() {
 /// a workspace made beforehand.
 #[test]
 fn thermal_parts_do_not_allocate() {
-    let c = random_box(8, 14.0, 14.0, 1.25, 0.5, 11).unwrap();
-    let b = vec![1.0; 8];
-    let mut sim = Simulation::new(
-        Params::default(),
-        Options::default(),
-        Flow::None,
-        c.particles(&b),
-    )
-    .unwrap();
+    let mut sim = eight(Params::default());
     let mut ws = janus::brownian::workspace::ThermalWorkspace::new(8, 48).unwrap();
     let mut v = [vec![0.0; 8], vec![0.0; 8], vec![0.0; 8]];
     let (allocations, ()) = allocations_in(|| {
@@ -154,15 +150,7 @@ fn tree_steps_do_not_allocate() {
 /// The area fraction is the allocating function's, bit for bit.
 #[test]
 fn diagnostics_do_not_allocate() {
-    let c = random_box(8, 14.0, 14.0, 1.25, 0.5, 11).unwrap();
-    let b = vec![1.0; 8];
-    let mut sim = Simulation::new(
-        Params::default(),
-        Options::default(),
-        Flow::None,
-        c.particles(&b),
-    )
-    .unwrap();
+    let mut sim = eight(Params::default());
     sim.step(0.2).unwrap();
     sim.diagnostics().unwrap();
     let (allocations, d) = allocations_in(|| sim.diagnostics().unwrap());
