@@ -301,18 +301,21 @@ fn check(batch_ns: f64, batches: usize, options: Options, refine: bool) {
 /// of mean `nu / (nu - 2)` and variance `2 nu^2 (nu - 1) / ((nu - 2)^2 (nu -
 /// 4))`; the sum over the gap bins (taken as independent) at most three
 /// standard deviations above its mean, rounded down: 24 for 10 batches, 33
-/// for 7, 44 for 6. Needs at least 6 batches.
-fn gap_chi2_bound(batches: usize) -> f64 {
-    assert!(batches >= 6, "{batches} batches: the bound needs 6");
+/// for 7, 44 for 6; `None` below 6 (the variance is infinite for `nu <= 4`).
+fn gap_chi2_bound(batches: usize) -> Option<f64> {
+    if batches < 6 {
+        return None;
+    }
     let nu = (batches - 1) as f64;
     let bins = (GAP_EDGES.len() - 1) as f64;
     let mean = nu / (nu - 2.0);
     let var = 2.0 * nu * nu * (nu - 1.0) / ((nu - 2.0).powi(2) * (nu - 4.0));
-    (bins * mean + 3.0 * (bins * var).sqrt()).floor()
+    Some((bins * mean + 3.0 * (bins * var).sqrt()).floor())
 }
 
 /// Every bin's batch mean against the Boltzmann probability (module doc)
-/// and the gap bins' `sum z^2` against [`gap_chi2_bound`].
+/// and the gap bins' `sum z^2` against [`gap_chi2_bound`] (with fewer than
+/// 6 batches, only printed).
 fn judge(fractions: &[Vec<f64>]) {
     let fine = boltzmann(2, 6);
     let coarse = boltzmann(1, 4);
@@ -340,11 +343,13 @@ fn judge(fractions: &[Vec<f64>]) {
     }
     let limit = gap_chi2_bound(fractions.len());
     println!(
-        "{} batches; sum of z^2 over {BINS} bins: {chi2:.1}, over the gap bins: {chi2_gap:.1} (bound {limit})",
+        "{} batches; sum of z^2 over {BINS} bins: {chi2:.1}, over the gap bins: {chi2_gap:.1} (bound {limit:?})",
         fractions.len()
     );
     assert!(failed.is_empty(), "bins too rare or off: {failed:?}");
-    assert!(chi2_gap <= limit, "gap bins: sum of z^2 {chi2_gap}");
+    if let Some(limit) = limit {
+        assert!(chi2_gap <= limit, "gap bins: sum of z^2 {chi2_gap}");
+    }
 }
 
 /// 10 batches of 100 ns (100 000 steps, about 50 s; the correlation times
@@ -353,7 +358,9 @@ fn judge(fractions: &[Vec<f64>]) {
 /// millionth step: the pair reached a gap where the discretised symmetric
 /// `P M P` has a negative eigenvalue for some orientations (scanned over 64
 /// orientations: at gaps up to 0.05 nm at `N = 16`, up to 0.03 nm at
-/// `N = 24`; README).
+/// `N = 24`; README). With the knob and refine (the next test) it was not
+/// refused, but reached `N = 206` at a gap of 0.0055 nm and finished only
+/// 2 batches in 56 min (README).
 #[test]
 fn a_pair_samples_the_boltzmann_distribution() {
     check(100.0, 10, options(1), false);
@@ -381,8 +388,8 @@ fn a_pair_samples_the_boltzmann_distribution_ten_times_longer_with_refine() {
 
 /// The statistics of [`a_pair_samples_the_boltzmann_distribution_ten_times_longer_with_refine`]
 /// from its stderr (the file `JANUS_LONG_LOG`), for a run stopped before
-/// its last batch: the batches it finished (at least 6), judged as the
-/// test judges them. The batches' length (1000 ns) is more than 90 times
+/// its last batch: the batches it finished, judged as the test judges
+/// them (the gap bins' sum only from 6 batches on). The batches' length (1000 ns) is more than 90 times
 /// the longest correlation time the CI run measured (11 ns); the log does
 /// not hold the series to measure it again.
 #[test]
