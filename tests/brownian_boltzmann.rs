@@ -49,7 +49,7 @@
 use janus::external::ExternalView;
 use janus::flow::Flow;
 use janus::simulation::{Options, Particles, Simulation};
-use janus::Params;
+use janus::{Accuracy, Params};
 use std::f64::consts::{PI, TAU};
 
 const KBT: f64 = 4.11;
@@ -193,27 +193,53 @@ fn boltzmann(per_gap: usize, per_angle: usize) -> Vec<f64> {
 /// Runs the chain for `batches` batches of `batch_ns` after `burn_ns`;
 /// returns each batch's bin fractions and the series (one value per sample)
 /// of the gap, `cos phi_0` and `cos phi_1`.
+/// With `refine`, [`Simulation::refine`] runs before every step (the
+/// accuracy knob raising the points as the pair closes), and every batch's
+/// end is reported on stderr (the steps, the points, the closest gap so far).
 fn sample(
     burn_ns: f64,
     batch_ns: f64,
     batches: usize,
     options: Options,
+    refine: bool,
 ) -> (Vec<Vec<f64>>, [Vec<f64>; 3]) {
     let mut sim = pair(2.0 * RADIUS + 0.6, PI / 2.0, PI / 2.0, KBT, options);
-    let advance = |sim: &mut Simulation, steps: usize| {
+    let mut closest = f64::INFINITY;
+    let mut advance = |sim: &mut Simulation, steps: usize| {
         for _ in 0..steps {
+            if refine {
+                sim.refine().unwrap();
+            }
             set_spring(sim);
-            sim.step(DT).unwrap();
+            if let Err(e) = sim.step(DT) {
+                let s = sim.state_view();
+                panic!(
+                    "step {} refused at N = {}, gap {:.4} nm (closest so far {closest:.4} nm): {e}",
+                    s.steps,
+                    sim.options().points,
+                    relative(sim)[0] - 2.0 * RADIUS
+                );
+            }
+            closest = closest.min(relative(sim)[0] - 2.0 * RADIUS);
         }
+        closest
     };
     advance(&mut sim, (burn_ns / DT).round() as usize);
     let per_batch = (batch_ns / DT).round() as usize / THIN;
     let mut series: [Vec<f64>; 3] = Default::default();
     let fractions = (0..batches)
-        .map(|_| {
+        .map(|batch| {
             let mut h = vec![0.0; BINS];
-            for _ in 0..per_batch {
-                advance(&mut sim, THIN);
+            for i in 0..per_batch {
+                let closest = advance(&mut sim, THIN);
+                if refine && (i + 1) % (per_batch / 10).max(1) == 0 {
+                    eprintln!(
+                        "batch {batch}, {} %: step {}, N = {}, closest gap {closest:.4} nm",
+                        (i + 1) * 100 / per_batch,
+                        sim.state_view().steps,
+                        sim.options().points
+                    );
+                }
                 let [d, _, phi0, phi1] = relative(&sim);
                 for b in bins(d, phi0, phi1).into_iter().flatten() {
                     h[b] += 1.0 / per_batch as f64;
@@ -224,6 +250,9 @@ fn sample(
                 {
                     s.push(v);
                 }
+            }
+            if refine {
+                eprintln!("batch {batch} fractions {h:?}");
             }
             h
         })
@@ -255,8 +284,8 @@ fn autocorrelation_time(x: &[f64]) -> f64 {
     tau
 }
 
-fn check(batch_ns: f64, batches: usize) {
-    let (fractions, series) = sample(20.0, batch_ns, batches, options(1));
+fn check(batch_ns: f64, batches: usize, options: Options, refine: bool) {
+    let (fractions, series) = sample(20.0, batch_ns, batches, options, refine);
     let tau = series.map(|s| autocorrelation_time(&s) * THIN as f64 * DT);
     println!(
         "autocorrelation times (gap, cos phi_0, cos phi_1) {tau:.2?} ns, batches of {batch_ns} ns"
@@ -264,9 +293,33 @@ fn check(batch_ns: f64, batches: usize) {
     for t in tau {
         assert!(batch_ns >= 5.0 * t, "batches of {batch_ns} ns, tau {t} ns");
     }
+    judge(&fractions);
+}
+
+/// The bound on the gap bins' `sum z^2` for `batches` batches (module doc):
+/// each `z` is Student's t with `nu = batches - 1` degrees of freedom, `z^2`
+/// of mean `nu / (nu - 2)` and variance `2 nu^2 (nu - 1) / ((nu - 2)^2 (nu -
+/// 4))`; the sum over the gap bins (taken as independent) at most three
+/// standard deviations above its mean, rounded down: 24 for 10 batches, 33
+/// for 7, 44 for 6; `None` below 6 (the variance is infinite for `nu <= 4`).
+fn gap_chi2_bound(batches: usize) -> Option<f64> {
+    if batches < 6 {
+        return None;
+    }
+    let nu = (batches - 1) as f64;
+    let bins = (GAP_EDGES.len() - 1) as f64;
+    let mean = nu / (nu - 2.0);
+    let var = 2.0 * nu * nu * (nu - 1.0) / ((nu - 2.0).powi(2) * (nu - 4.0));
+    Some((bins * mean + 3.0 * (bins * var).sqrt()).floor())
+}
+
+/// Every bin's batch mean against the Boltzmann probability (module doc)
+/// and the gap bins' `sum z^2` against [`gap_chi2_bound`] (with fewer than
+/// 6 batches, only printed).
+fn judge(fractions: &[Vec<f64>]) {
     let fine = boltzmann(2, 6);
     let coarse = boltzmann(1, 4);
-    let k = batches as f64;
+    let k = fractions.len() as f64;
     let (mut chi2, mut chi2_gap) = (0.0, 0.0);
     let mut failed = vec![];
     for b in 0..BINS {
@@ -288,9 +341,15 @@ fn check(batch_ns: f64, batches: usize) {
             failed.push(b);
         }
     }
-    println!("sum of z^2 over {BINS} bins: {chi2:.1}, over the gap bins: {chi2_gap:.1}");
+    let limit = gap_chi2_bound(fractions.len());
+    println!(
+        "{} batches; sum of z^2 over {BINS} bins: {chi2:.1}, over the gap bins: {chi2_gap:.1} (bound {limit:?})",
+        fractions.len()
+    );
     assert!(failed.is_empty(), "bins too rare or off: {failed:?}");
-    assert!(chi2_gap <= 24.0, "gap bins: sum of z^2 {chi2_gap}");
+    if let Some(limit) = limit {
+        assert!(chi2_gap <= limit, "gap bins: sum of z^2 {chi2_gap}");
+    }
 }
 
 /// 10 batches of 100 ns (100 000 steps, about 50 s; the correlation times
@@ -299,8 +358,54 @@ fn check(batch_ns: f64, batches: usize) {
 /// millionth step: the pair reached a gap where the discretised symmetric
 /// `P M P` has a negative eigenvalue for some orientations (scanned over 64
 /// orientations: at gaps up to 0.05 nm at `N = 16`, up to 0.03 nm at
-/// `N = 24`; README).
+/// `N = 24`; README). With the knob and refine (the next test) it was not
+/// refused, but reached `N = 206` at a gap of 0.0055 nm and finished only
+/// 2 batches in 56 min (README).
 #[test]
 fn a_pair_samples_the_boltzmann_distribution() {
-    check(100.0, 10);
+    check(100.0, 10, options(1), false);
+}
+
+/// The run ten times longer (1 000 000 steps: 10 batches of 1000 ns; the
+/// environment's `JANUS_LONG_BATCHES` sets fewer), with the accuracy knob
+/// at 1e-3 (GMRES 1e-7) and [`Simulation::refine`] before every step, so
+/// that the points follow the pair's closest gap. Not in CI (`cargo test
+/// --release -p janus --test brownian_boltzmann -- --ignored --nocapture`);
+/// its result is in the README's thermal section.
+#[test]
+#[ignore = "1 000 000 thermal steps: run by hand"]
+fn a_pair_samples_the_boltzmann_distribution_ten_times_longer_with_refine() {
+    let options = Options {
+        accuracy: Some(Accuracy {
+            tolerance: 1e-3,
+            design_gap: None,
+        }),
+        ..options(1)
+    };
+    let batches = std::env::var("JANUS_LONG_BATCHES").map_or(10, |b| b.parse().unwrap());
+    check(1000.0, batches, options, true);
+}
+
+/// The statistics of [`a_pair_samples_the_boltzmann_distribution_ten_times_longer_with_refine`]
+/// from its stderr (the file `JANUS_LONG_LOG`), for a run stopped before
+/// its last batch: the batches it finished, judged as the test judges
+/// them (the gap bins' sum only from 6 batches on). The batches' length (1000 ns) is more than 90 times
+/// the longest correlation time the CI run measured (11 ns); the log does
+/// not hold the series to measure it again.
+#[test]
+#[ignore = "reads the log of the long run"]
+fn the_long_runs_log_samples_the_boltzmann_distribution() {
+    let path = std::env::var("JANUS_LONG_LOG").expect("JANUS_LONG_LOG: the long run's stderr");
+    let log = std::fs::read_to_string(path).unwrap();
+    let fractions: Vec<Vec<f64>> = log
+        .lines()
+        .filter_map(|l| l.split_once(" fractions ["))
+        .map(|(_, list)| {
+            list.trim_end_matches(']')
+                .split(", ")
+                .map(|v| v.parse().unwrap())
+                .collect()
+        })
+        .collect();
+    judge(&fractions);
 }
