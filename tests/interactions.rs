@@ -5,24 +5,35 @@
 
 mod common;
 
-use common::state_bits;
+use common::{from_checkpoint, pair, state_bits, Config};
 use janus::accuracy::dynamics_errors;
 use janus::config::random_box::random_box;
 use janus::flow::Flow;
 use janus::simulation::interactions::{Interactions, TREE_CROSSOVER};
-use janus::simulation::{Dynamics, Options, Simulation};
+use janus::simulation::{Dynamics, Options, Simulation, DEFAULT_SERIES_TOL};
 use janus::solve::GmresParams;
 use janus::{Accuracy, Params};
 
-fn simulation(nb: usize, options: Options) -> Simulation {
+/// A random box of `nb` disks, `b = 1`.
+fn random(nb: usize) -> Config {
     let side = (nb as f64 * 15.0).sqrt();
     let c = random_box(nb, side, side, 1.25, 0.3, 5).unwrap();
-    let b = vec![1.0; nb];
+    Config {
+        b: vec![1.0; nb],
+        x: c.x,
+        y: c.y,
+        theta: c.theta,
+        radius: c.radius,
+    }
+}
+
+fn simulation(nb: usize, options: Options) -> Simulation {
+    let c = random(nb);
     Simulation::new(
         Params::default(),
         options,
         Flow::Shear { rate: 0.05 },
-        c.particles(&b),
+        c.particles(),
     )
     .unwrap()
 }
@@ -46,33 +57,134 @@ fn auto_below_the_crossover_is_the_direct_path_bit_for_bit() {
     assert_eq!(run(Interactions::Auto), run(Interactions::Direct));
 }
 
+/// The knob at `tolerance` on one path.
+fn knob(tolerance: f64, interactions: Interactions) -> Options {
+    Options {
+        accuracy: Some(Accuracy {
+            tolerance,
+            design_gap: None,
+        }),
+        interactions,
+        ..Options::default()
+    }
+}
+
+/// The errors (forces and torques; velocities and angular velocities) of
+/// the tree path's dynamics against the direct path's, the knob at
+/// `tolerance` on both (so both take the same `N`).
+fn tree_against_direct(
+    params: Params,
+    flow: impl Fn() -> Flow,
+    c: &Config,
+    tolerance: f64,
+) -> (f64, f64) {
+    let dynamics = |interactions| -> Dynamics {
+        let mut sim =
+            Simulation::new(params, knob(tolerance, interactions), flow(), c.particles()).unwrap();
+        sim.dynamics().unwrap().clone()
+    };
+    dynamics_errors(
+        &dynamics(Interactions::Tree),
+        &dynamics(Interactions::Direct),
+    )
+}
+
 /// With the knob at `t`, forces, torques and velocities through the tree
 /// are within `t` of the direct path's (relative to the largest): both
 /// resolve the same points; the tree adds a far-field error at the GMRES
 /// tolerance (`1e-4 t`, the knob's rule), which acts as a residual.
 #[test]
 fn the_tree_path_agrees_with_the_direct_path() {
+    let c = random(100);
     for tolerance in [1e-2, 1e-6, 1e-10] {
-        let options = |interactions| Options {
-            accuracy: Some(Accuracy {
-                tolerance,
-                design_gap: None,
-            }),
-            interactions,
-            ..Options::default()
-        };
-        let dynamics = |interactions| -> Dynamics {
-            let mut sim = simulation(100, options(interactions));
-            sim.dynamics().unwrap().clone()
-        };
-        let (direct, tree) = (dynamics(Interactions::Direct), dynamics(Interactions::Tree));
-        let (forces, velocities) = dynamics_errors(&tree, &direct);
+        let flow = || Flow::Shear { rate: 0.05 };
+        let (forces, velocities) = tree_against_direct(Params::default(), flow, &c, tolerance);
         println!("tolerance {tolerance:e}: forces {forces:.1e}, velocities {velocities:.1e}");
         assert!(
             forces <= tolerance && velocities <= tolerance,
             "{tolerance:e}: {forces:e}, {velocities:e}"
         );
     }
+}
+
+/// The same on the hard cases of the accuracy study, the whole step's
+/// outputs (forces and torques of the hydrophobic and repulsion stages, the
+/// rigid velocities of the mobility solve under them), no background flow
+/// (a shear would dominate the velocities' scale): the relaxed and the
+/// striated 60-particle clusters (closest gaps 0.39 and 0.094 nm), a pair at
+/// 0.05 nm and the relaxed cluster at `rho/c = 100`. The bound is the
+/// request: the GMRES and far-field tolerance is `1e-4 t`, and the study
+/// measured the velocity error at up to 2 500 times the GMRES tolerance in
+/// dense clusters (README, "Error against time"), i.e. `0.25 t`.
+#[test]
+fn the_tree_path_agrees_with_the_direct_path_on_the_hard_cases() {
+    let screening = Params {
+        rho: 125.0,
+        ..Params::default()
+    };
+    let relaxed = from_checkpoint("benches/data/relaxed_60.toml");
+    let cases = [
+        ("relaxed", Params::default(), relaxed.clone()),
+        (
+            "striated",
+            Params::default(),
+            from_checkpoint("benches/data/striated_60.toml"),
+        ),
+        ("pair 0.05 nm", Params::default(), pair(0.05, 0.4, 2.8, 1.0)),
+        ("rho/c = 100", screening, relaxed),
+    ];
+    for (name, params, c) in &cases {
+        for tolerance in [1e-2, 1e-6, 1e-10] {
+            let (forces, velocities) = tree_against_direct(*params, || Flow::None, c, tolerance);
+            println!(
+                "{name}, tolerance {tolerance:e}: forces {forces:.1e}, velocities {velocities:.1e}"
+            );
+            assert!(
+                forces <= tolerance && velocities <= tolerance,
+                "{name} {tolerance:e}: {forces:e}, {velocities:e}"
+            );
+        }
+    }
+}
+
+/// A random box of 2 000 disks (the default scene's area fraction 0.33,
+/// closest gap 0.3 nm), the knob at 1e-2 through the tree, against the
+/// tree at the same `N` with GMRES, far field and series at round-off
+/// (1e-13, 1e-17): the direct path itself would need `8 (N Nb)^2` bytes,
+/// 10 GB and more, for its matrix, while the tree's products at 1e-13 are
+/// the direct sums to round-off at 2 000 disks (`tests/yukawa_tree.rs`,
+/// `tests/stokes_tree.rs`), so the reference is the direct result to about
+/// 1e-12. Too long for CI on this machine (two evaluations of a 2 000-disk
+/// step through the tree): `--ignored`.
+#[test]
+#[ignore]
+fn the_tree_path_meets_the_knob_on_2000_disks() {
+    let (c, tolerance) = (random(2000), 1e-2);
+    let run = |options: Options| -> (Dynamics, Options) {
+        let mut sim =
+            Simulation::new(Params::default(), options, Flow::None, c.particles()).unwrap();
+        (sim.dynamics().unwrap().clone(), *sim.options())
+    };
+    let (tree, chosen) = run(knob(tolerance, Interactions::Tree));
+    let (reference, _) = run(Options {
+        points: chosen.points,
+        gmres: GmresParams {
+            tol: 1e-13,
+            ..chosen.gmres
+        },
+        series_tol: DEFAULT_SERIES_TOL,
+        interactions: Interactions::Tree,
+        ..Options::default()
+    });
+    let (forces, velocities) = dynamics_errors(&tree, &reference);
+    println!(
+        "2 000 disks, tolerance {tolerance:e}, N = {}: forces {forces:.1e}, velocities {velocities:.1e}",
+        chosen.points
+    );
+    assert!(
+        forces <= tolerance && velocities <= tolerance,
+        "{forces:e}, {velocities:e}"
+    );
 }
 
 /// Memory through the tree at `N = 16` with the knob at 1e-2 (GMRES and far

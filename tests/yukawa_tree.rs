@@ -18,18 +18,6 @@ use janus::yukawa::basis::{bessel_k_ratios, field, SourceDisk};
 use janus::yukawa::hierarchy::Hierarchy;
 use janus::yukawa::{hydrophobic_forces, ForceWorkspace, ScreenedLaplace, VALUES_PER_DISK as V};
 use janus::Params;
-use janus_scene::checkpoint::Checkpoint;
-
-fn from_checkpoint(file: &str) -> Config {
-    let cp = Checkpoint::read(std::path::Path::new(file)).unwrap();
-    Config {
-        x: cp.state.x,
-        y: cp.state.y,
-        theta: cp.state.theta,
-        radius: cp.radius,
-        b: cp.b,
-    }
-}
 
 /// Forces, torques and energy from a given solver.
 fn forces_of(s: &mut ScreenedLaplace, c: &Config, params: &Params) -> Hydrophobic {

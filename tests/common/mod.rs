@@ -27,12 +27,35 @@ impl Config {
         }
     }
 
+    /// The disks with their shifts, as `Simulation::new` takes them.
+    pub fn particles(&self) -> janus::simulation::Particles<'_> {
+        janus::simulation::Particles {
+            x: &self.x,
+            y: &self.y,
+            theta: &self.theta,
+            b: &self.b,
+            radius: &self.radius,
+        }
+    }
+
     pub fn len(&self) -> usize {
         self.x.len()
     }
 
     pub fn min_gap(&self) -> f64 {
         self.disks().min_gap()
+    }
+}
+
+/// The configuration of a scene run's checkpoint (`benches/data/*.toml`).
+pub fn from_checkpoint(file: &str) -> Config {
+    let cp = janus_scene::checkpoint::Checkpoint::read(std::path::Path::new(file)).unwrap();
+    Config {
+        x: cp.state.x,
+        y: cp.state.y,
+        theta: cp.state.theta,
+        radius: cp.radius,
+        b: cp.b,
     }
 }
 
