@@ -27,7 +27,9 @@
 //! `--interactions` selects how both solves sum the particles'
 //! interactions (`Options::interactions`, default `auto`: the tree from
 //! `TREE_CROSSOVER` particles on); the memory limit applies to the path
-//! chosen, so `direct` skips the large sizes.
+//! chosen, so `direct` skips the large sizes. Each row's configuration
+//! ends with the path taken (`direct` or `tree`); `scripts/crossover.sh`
+//! sets the two side by side at 200, 400 and 800 particles.
 //!
 //! With `--kbt KBT` (thermal noise, issue 16) the random boxes are
 //! `Nb = 60, 1000` (or `--sizes`), each stepped without and with the
@@ -321,6 +323,17 @@ fn options(points: usize, tolerance: Option<f64>, interactions: Interactions) ->
     }
 }
 
+/// The path `interactions` takes at `nb` particles (what `auto` chose):
+/// `scripts/crossover.sh` pairs the rows of the direct and the tree runs by
+/// the configuration's name without it.
+fn path(interactions: Interactions, nb: usize) -> &'static str {
+    if interactions.uses_tree(nb) {
+        Interactions::Tree.name()
+    } else {
+        Interactions::Direct.name()
+    }
+}
+
 /// Area per particle, nm^2: the default scene's area fraction
 /// `pi 1.25^2 / 15 = 0.33`.
 const AREA_PER_PARTICLE: f64 = 15.0;
@@ -344,9 +357,10 @@ fn main() {
                 let particles = conf.particles(&b);
                 for &knob in &a.knobs {
                     let name = format!(
-                        "{mode:?} {} {}",
+                        "{mode:?} {} {} {}",
                         conf.len(),
-                        knob.map_or("N = 16".into(), |t| format!("knob {t:e}"))
+                        knob.map_or("N = 16".into(), |t| format!("knob {t:e}")),
+                        path(a.interactions, conf.len())
                     );
                     let resolved = options(16, knob, a.interactions)
                         .resolved(&conf.disks())
