@@ -4,13 +4,17 @@
 //! a step but the advance), over the points per particle `N`, the GMRES
 //! tolerance and the force stage's series tolerance.
 //!
-//! `cargo run --release --example accuracy_vs_time [-- OUT.png] [--knob]`
+//! `cargo run --release --example accuracy_vs_time [-- OUT.png] [--knob] [--knob-plot KNOB.png]`
+//! `cargo run --release --example accuracy_vs_time -- --box 2000`
 //! `cargo run --release --example accuracy_vs_time -- --state CHECKPOINT [--reference N]`
 //!
 //! Prints a table (markdown) and draws the error-time plane as a PNG (default
 //! `docs/img/accuracy_vs_time.png`); then, for the accuracy knob
 //! (`Options::accuracy`) at tolerances 1e-2 to 1e-10, the points it picks, the
-//! achieved errors and the time (`--knob`: only this second table). The cases:
+//! achieved errors and the time, through the direct path and through the
+//! tree (`Options::interactions`), with the plot of both (default
+//! `docs/img/accuracy_knob.png`; `--knob`: only this second table and plot).
+//! `--box NB`: the tree alone on a random box of `NB` disks. The cases:
 //! - `relaxed`: the 60-particle cluster after 400 ns of `scenes/relax_60_b1.toml`
 //!   (`benches/data/relaxed_60.toml`, smallest gap 0.39 nm);
 //! - `striated`: the dense striated structure after 400 ns of
@@ -27,8 +31,10 @@ use std::path::Path;
 use std::time::Instant;
 
 use janus::accuracy::dynamics_errors;
+use janus::config::random_box::random_box;
 use janus::config::Configuration;
 use janus::flow::Flow;
+use janus::simulation::interactions::Interactions;
 use janus::simulation::{Dynamics, Options, Particles, Simulation, DEFAULT_SERIES_TOL};
 use janus::solve::GmresParams;
 use janus::{Accuracy, Params};
@@ -127,42 +133,115 @@ fn options(points: usize, gmres_tol: f64, series_tol: f64) -> Options {
     }
 }
 
+/// The knob at `tolerance` on one interaction path.
+fn knob_options(tolerance: f64, interactions: Interactions) -> Options {
+    Options {
+        accuracy: Some(Accuracy {
+            tolerance,
+            design_gap: None,
+        }),
+        interactions,
+        ..Options::default()
+    }
+}
+
 /// The accuracy knob at tolerances 1e-2 .. 1e-10 on each case (where its
-/// `N` stays below the reference's).
-fn knob() {
-    println!("| case | tolerance | N | GMRES tol | force error | velocity error | ms |");
-    println!("| --- | ---: | ---: | ---: | ---: | ---: | ---: |");
+/// `N` stays below the reference's), through both interaction paths: each
+/// path's errors against the converged (direct) reference and its time, and
+/// the tree's largest difference from the direct path. Draws both paths'
+/// error against time to `plot` (the contact pair only in the table: with two
+/// disks the tree has no far boxes).
+fn knob(plot: &str) {
+    println!("| case | tolerance | N | GMRES tol | direct: force error | velocity error | ms | tree: force error | velocity error | ms | tree - direct |");
+    println!("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |");
+    let mut series: Vec<(String, Vec<[f64; 2]>)> = Vec::new();
     for case in cases() {
         let tight = options(case.reference, 1e-14, DEFAULT_SERIES_TOL);
         let (reference, _) = evaluate(&case, tight, 1);
+        let (mut direct, mut tree) = (Vec::new(), Vec::new());
         for tolerance in [1e-2, 1e-4, 1e-6, 1e-8, 1e-10] {
-            let o = Options {
-                accuracy: Some(Accuracy {
-                    tolerance,
-                    design_gap: None,
-                }),
-                ..Options::default()
-            };
-            let chosen = *Simulation::new(case.params, o, Flow::None, case.particles())
-                .expect("simulation")
-                .options();
+            let o = knob_options(tolerance, Interactions::Direct);
+            let chosen = o.resolved(&case.particles().disks()).expect("options");
             if chosen.points + 16 > case.reference {
                 println!(
-                    "| {} | {tolerance:.0e} | {} | — | (not measured: reference N = {}) | | |",
+                    "| {} | {tolerance:.0e} | {} | — | (not measured: reference N = {}) | | | | | | |",
                     case.name, chosen.points, case.reference
                 );
                 continue;
             }
             let (d, seconds) = evaluate(&case, o, 3);
+            let (t, tree_seconds) = evaluate(&case, knob_options(tolerance, Interactions::Tree), 3);
             let (ef, ev) = dynamics_errors(&d, &reference);
+            let (tf, tv) = dynamics_errors(&t, &reference);
+            let (df, dv) = dynamics_errors(&t, &d);
             println!(
-                "| {} | {tolerance:.0e} | {} | {:.0e} | {ef:.1e} | {ev:.1e} | {:.2} |",
+                "| {} | {tolerance:.0e} | {} | {:.0e} | {ef:.1e} | {ev:.1e} | {:.2} | {tf:.1e} | {tv:.1e} | {:.2} | {:.1e} |",
                 case.name,
                 chosen.points,
                 chosen.gmres.tol,
-                seconds * 1e3
+                seconds * 1e3,
+                tree_seconds * 1e3,
+                df.max(dv)
             );
+            let point = |e: f64, s: f64| [(s * 1e3).log10(), e.max(1e-16).log10()];
+            direct.push(point(ef.max(ev), seconds));
+            tree.push(point(tf.max(tv), tree_seconds));
         }
+        if case.config.x.len() > 2 {
+            series.push((format!("{} direct", case.name), direct));
+            series.push((format!("{} tree", case.name), tree));
+        }
+    }
+    let named: Vec<(&str, &[[f64; 2]])> = series
+        .iter()
+        .map(|(name, points)| (name.as_str(), points.as_slice()))
+        .collect();
+    let picture = janus_scene::plot::plot(
+        "The accuracy knob at 1e-2 ... 1e-10: direct and tree",
+        "log10 time per evaluation (ms)",
+        "log10 relative error (forces, velocities)",
+        &named,
+    )
+    .expect("draw the plot");
+    std::fs::write(plot, picture.png).expect("write the plot");
+    eprintln!("wrote {plot}");
+}
+
+/// `--box NB`: a random box of `NB` disks at the default scene's area
+/// fraction through the tree, the knob at 1e-2 and 1e-6, against the tree
+/// at the same `N` with GMRES and far field at 1e-13 and the series at
+/// round-off (the direct path's matrix, `8 (N NB)^2` bytes, does not fit
+/// for thousands of disks; the tree's products at 1e-13 are the direct sums
+/// to round-off, `tests/yukawa_tree.rs`, `tests/stokes_tree.rs`). One
+/// evaluation each.
+fn large_box(nb: usize) {
+    let side = 30.0 * (nb as f64 / 60.0).sqrt();
+    let config = random_box(nb, side, side, 1.25, 0.5, 1).expect("random box");
+    let case = Case {
+        name: "box",
+        b: vec![1.0; nb],
+        config,
+        params: Params::default(),
+        reference: 0,
+        points: &[],
+    };
+    println!("| case | tolerance | N | GMRES tol | tree: force error | velocity error | s |");
+    println!("| --- | ---: | ---: | ---: | ---: | ---: | ---: |");
+    for tolerance in [1e-2, 1e-6] {
+        let (t, seconds) = evaluate(&case, knob_options(tolerance, Interactions::Tree), 1);
+        let chosen = knob_options(tolerance, Interactions::Tree)
+            .resolved(&case.particles().disks())
+            .expect("options");
+        let round_off = Options {
+            interactions: Interactions::Tree,
+            ..options(chosen.points, 1e-13, DEFAULT_SERIES_TOL)
+        };
+        let (reference, _) = evaluate(&case, round_off, 1);
+        let (tf, tv) = dynamics_errors(&t, &reference);
+        println!(
+            "| {nb} disks | {tolerance:.0e} | {} | {:.0e} | {tf:.1e} | {tv:.1e} | {seconds:.1} |",
+            chosen.points, chosen.gmres.tol
+        );
     }
 }
 
@@ -218,8 +297,13 @@ fn main() {
         state(file, reference);
         return;
     }
+    if let Some(nb) = value(&args, "--box") {
+        large_box(nb.parse().expect("a particle count"));
+        return;
+    }
+    let knob_plot = value(&args, "--knob-plot").unwrap_or("docs/img/accuracy_knob.png");
     if args.iter().any(|a| a == "--knob") {
-        knob();
+        knob(knob_plot);
         return;
     }
     let out = args
@@ -280,5 +364,5 @@ fn main() {
     std::fs::write(&out, plot.png).expect("write the plot");
     eprintln!("wrote {out}");
     println!();
-    knob();
+    knob(knob_plot);
 }
