@@ -136,10 +136,7 @@ fn options(points: usize, gmres_tol: f64, series_tol: f64) -> Options {
 /// The knob at `tolerance` on one interaction path.
 fn knob_options(tolerance: f64, interactions: Interactions) -> Options {
     Options {
-        accuracy: Some(Accuracy {
-            tolerance,
-            design_gap: None,
-        }),
+        accuracy: Some(Accuracy::of(tolerance)),
         interactions,
         ..Options::default()
     }
@@ -192,19 +189,28 @@ fn knob(plot: &str) {
             series.push((format!("{} tree", case.name), tree));
         }
     }
+    write_plot(
+        "The accuracy knob at 1e-2 ... 1e-10: direct and tree",
+        &series,
+        plot,
+    );
+}
+
+/// Draws named series of (log10 ms, log10 error) points to `out` (PNG).
+fn write_plot(title: &str, series: &[(String, Vec<[f64; 2]>)], out: &str) {
     let named: Vec<(&str, &[[f64; 2]])> = series
         .iter()
         .map(|(name, points)| (name.as_str(), points.as_slice()))
         .collect();
-    let picture = janus_scene::plot::plot(
-        "The accuracy knob at 1e-2 ... 1e-10: direct and tree",
+    let plot = janus_scene::plot::plot(
+        title,
         "log10 time per evaluation (ms)",
         "log10 relative error (forces, velocities)",
         &named,
     )
     .expect("draw the plot");
-    std::fs::write(plot, picture.png).expect("write the plot");
-    eprintln!("wrote {plot}");
+    std::fs::write(out, plot.png).expect("write the plot");
+    eprintln!("wrote {out}");
 }
 
 /// `--box NB`: a random box of `NB` disks at the default scene's area
@@ -350,19 +356,11 @@ fn main() {
             .collect();
         series.push((case.name.to_owned(), pareto));
     }
-    let named: Vec<(&str, &[[f64; 2]])> = series
-        .iter()
-        .map(|(name, points)| (name.as_str(), points.as_slice()))
-        .collect();
-    let plot = janus_scene::plot::plot(
+    write_plot(
         "Error against time per evaluation (best settings)",
-        "log10 time per evaluation (ms)",
-        "log10 relative error (forces, velocities)",
-        &named,
-    )
-    .expect("draw the plot");
-    std::fs::write(&out, plot.png).expect("write the plot");
-    eprintln!("wrote {out}");
+        &series,
+        &out,
+    );
     println!();
     knob(knob_plot);
 }

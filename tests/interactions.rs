@@ -60,10 +60,7 @@ fn auto_below_the_crossover_is_the_direct_path_bit_for_bit() {
 /// The knob at `tolerance` on one path.
 fn knob(tolerance: f64, interactions: Interactions) -> Options {
     Options {
-        accuracy: Some(Accuracy {
-            tolerance,
-            design_gap: None,
-        }),
+        accuracy: Some(Accuracy::of(tolerance)),
         interactions,
         ..Options::default()
     }

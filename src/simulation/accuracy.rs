@@ -47,6 +47,16 @@ pub struct Accuracy {
     pub design_gap: Option<f64>,
 }
 
+impl Accuracy {
+    /// `tolerance` for the configuration's own closest pair (no design gap).
+    pub fn of(tolerance: f64) -> Accuracy {
+        Accuracy {
+            tolerance,
+            design_gap: None,
+        }
+    }
+}
+
 /// The parameters [`resolve`] picks.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Resolution {
