@@ -1,7 +1,8 @@
 //! The interaction switch (`Options::interactions`): `auto` below the
 //! crossover is the direct path bit for bit; the tree path agrees with the
-//! direct one within the accuracy knob's tolerance; its memory per particle
-//! at 100 000 particles.
+//! direct one within the accuracy knob's tolerance (a random box in shear,
+//! the accuracy study's hard cases; a 2 000-disk box, `--ignored`); its
+//! memory per particle at 100 000 particles.
 
 mod common;
 
