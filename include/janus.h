@@ -86,10 +86,10 @@
 
 /**
  * The particle count from which `JANUS_INTERACTIONS_AUTO` takes the tree
- * (provisional: not yet measured against the direct path).
+ * (measured: `TREE_CROSSOVER`'s doc in the kernel).
  * (Equal to the kernel's `TREE_CROSSOVER`, a test checks.)
  */
-#define JANUS_TREE_CROSSOVER 400
+#define JANUS_TREE_CROSSOVER 100
 
 /**
  * The most threads a handle's pool may have (`janus_options.threads`).

@@ -242,9 +242,9 @@ pub enum janus_interactions {
 }
 
 /// The particle count from which `JANUS_INTERACTIONS_AUTO` takes the tree
-/// (provisional: not yet measured against the direct path).
+/// (measured: `TREE_CROSSOVER`'s doc in the kernel).
 /// (Equal to the kernel's `TREE_CROSSOVER`, a test checks.)
-pub const JANUS_TREE_CROSSOVER: i64 = 400;
+pub const JANUS_TREE_CROSSOVER: i64 = 100;
 
 /// The most threads a handle's pool may have (`janus_options.threads`).
 /// More threads than cores never helps (results are the same for every

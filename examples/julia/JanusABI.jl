@@ -42,9 +42,9 @@ rebuilding is all such a program needs."""
 const JANUS_ABI_VERSION = 2
 
 """The particle count from which `JANUS_INTERACTIONS_AUTO` takes the tree
-(provisional: not yet measured against the direct path).
+(measured: `TREE_CROSSOVER`'s doc in the kernel).
 (Equal to the kernel's `TREE_CROSSOVER`, a test checks.)"""
-const JANUS_TREE_CROSSOVER = 400
+const JANUS_TREE_CROSSOVER = 100
 
 """The most threads a handle's pool may have (`janus_options.threads`).
 More threads than cores never helps (results are the same for every

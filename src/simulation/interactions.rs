@@ -4,14 +4,16 @@
 //! multipole and local expansions to the GMRES tolerance), or the one
 //! expected to be faster for the size.
 
-/// The particle count from which [`Interactions::Auto`] takes the tree.
-/// Provisional, not measured yet: the direct path costs `O(Nb^2)` in time
-/// and `8 (N Nb)^2` bytes (356 MB and 2.9 s a step at 400 particles, `N =
-/// 16`), the tree path `O(Nb)` with a larger constant (one Stokes operator
-/// application 0.15 s through the tree against 1.5–3.5 s direct at 2 000
-/// disks); `examples/bench_step.rs --interactions direct|tree` measures the
-/// crossover.
-pub const TREE_CROSSOVER: usize = 400;
+/// The particle count from which [`Interactions::Auto`] takes the tree,
+/// measured (`bench_step --interactions direct|tree`, random boxes at the
+/// default area fraction, one thread, median of 3 steps, idle machine): at
+/// `N = 16` with the knob at 1e-2 the direct path takes 33.5, 102 and 229
+/// ms a step at 60, 100 and 150 particles, the tree 41.9, 89.6 and 161 ms
+/// (at 200: 424 against 266 ms); at the knob's 1e-6 (`N = 34`) the tree is
+/// already faster at 60 (141 against 179 ms). The direct path also takes
+/// `8 (N Nb)^2` bytes (24 MB at 100 particles), the tree about 50 KB a
+/// particle.
+pub const TREE_CROSSOVER: usize = 100;
 
 /// The interaction path of both solves (`Options::interactions`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
