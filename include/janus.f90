@@ -62,7 +62,7 @@ module janus
   integer(c_int64_t), parameter :: JANUS_INTERACTIONS_DIRECT = 1
   integer(c_int64_t), parameter :: JANUS_INTERACTIONS_TREE = 2
   ! The particle count from which JANUS_INTERACTIONS_AUTO takes the tree.
-  integer(c_int64_t), parameter :: JANUS_TREE_CROSSOVER = 400
+  integer(c_int64_t), parameter :: JANUS_TREE_CROSSOVER = 100
 
   type, bind(c) :: janus_gmres_params
     integer(c_size_t) :: struct_size
