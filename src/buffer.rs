@@ -88,6 +88,16 @@ pub fn with_room<T>(len: Option<usize>) -> Result<Vec<T>, Error> {
     Ok(v)
 }
 
+/// A copy of `v` with the room `v` has reserved, not only its length (what
+/// `Vec::clone` keeps): the clone of a workspace whose buffers grow into
+/// reserved room within a step must not allocate there either. Aborts on
+/// exhaustion, as `Vec::clone` does.
+pub fn clone_with_room<T: Clone>(v: &Vec<T>) -> Vec<T> {
+    let mut c = Vec::with_capacity(v.capacity());
+    c.extend_from_slice(v);
+    c
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -65,7 +65,11 @@ fn tree_solve_allocates_nothing() {
     let n = 16;
     let (bx, by) = sample_at_nodes(&scene, n, Some(&taylor_green));
     let ws = MobilityWorkspace::new_tree(n, nb, GmresParams::default(), 1e-13).unwrap();
+    // A clone made before the first solve keeps the reserved room of its
+    // tree and cell lists (`Vec::clone` would keep only their lengths).
+    let twin = ws.clone();
     assert_solves_allocate_nothing(&scene, ws, (&bx, &by), 2, "a tree solve_mobility");
+    assert_solves_allocate_nothing(&scene, twin, (&bx, &by), 2, "a clone's tree solve");
 }
 
 #[test]

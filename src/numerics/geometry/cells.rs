@@ -25,7 +25,7 @@ use crate::buffer::{self, Footprint};
 use crate::Error;
 
 /// The disks sorted into hashed square cells (module doc).
-#[derive(Clone, Debug)]
+#[derive(Debug)]
 pub struct Cells {
     capacity: usize,
     grid: Grid,
@@ -38,6 +38,19 @@ pub struct Cells {
 /// The number of buckets for `nb` disks: the least power of two `>= 2 nb`.
 fn buckets(nb: usize) -> Option<usize> {
     nb.checked_mul(2)?.checked_next_power_of_two()
+}
+
+impl Clone for Cells {
+    /// The same cells with the same reserved room ([`buffer::clone_with_room`]).
+    fn clone(&self) -> Self {
+        Cells {
+            capacity: self.capacity,
+            grid: self.grid,
+            start: buffer::clone_with_room(&self.start),
+            members: buffer::clone_with_room(&self.members),
+            cell: buffer::clone_with_room(&self.cell),
+        }
+    }
 }
 
 impl Cells {

@@ -49,10 +49,21 @@ pub(crate) fn traverse(
 
 /// One list in compressed rows: the entries of box `t` are
 /// `entries[start[t] .. start[t + 1]]`.
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 pub(crate) struct Rows {
     pub(crate) start: Vec<u32>,
     pub(crate) entries: Vec<u32>,
+}
+
+impl Clone for Rows {
+    /// The same rows with the same reserved room
+    /// ([`crate::buffer::clone_with_room`]).
+    fn clone(&self) -> Self {
+        Rows {
+            start: crate::buffer::clone_with_room(&self.start),
+            entries: crate::buffer::clone_with_room(&self.entries),
+        }
+    }
 }
 
 impl Rows {

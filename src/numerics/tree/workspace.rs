@@ -31,7 +31,7 @@ pub const NEAR_PER_DISK: usize = 25;
 
 /// An adaptive quadtree over up to `nb` disks, with its far and near lists
 /// (module [`super`]).
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 pub struct Tree {
     capacity: usize,
     leaf: usize,
@@ -43,6 +43,27 @@ pub struct Tree {
     far: Rows,
     near: Rows,
     stack: Vec<[u32; 2]>,
+}
+
+impl Clone for Tree {
+    /// The same tree with the same reserved room
+    /// ([`crate::buffer::clone_with_room`]): a clone builds without
+    /// allocating, as the original does.
+    fn clone(&self) -> Self {
+        use crate::buffer::clone_with_room as room;
+        Tree {
+            capacity: self.capacity,
+            leaf: self.leaf,
+            boxes: room(&self.boxes),
+            order: room(&self.order),
+            scratch: room(&self.scratch),
+            leaves: room(&self.leaves),
+            leaf_of: room(&self.leaf_of),
+            far: self.far.clone(),
+            near: self.near.clone(),
+            stack: room(&self.stack),
+        }
+    }
 }
 
 /// The sizes of a tree's buffers: boxes, disks, far pairs, near pairs, stack.
