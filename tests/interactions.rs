@@ -190,7 +190,7 @@ fn the_tree_path_meets_the_knob_on_2000_disks() {
 /// Memory through the tree at `N = 16` with the knob at 1e-2 (GMRES and far
 /// field at 1e-6, the series at 1e-4), in closed form: linear in `Nb` (the
 /// same per particle at 10 000 and 100 000 within 10 %). The issue asks for
-/// at most 64 KB a particle; the whole simulation takes 48.2 KB (printed;
+/// at most 64 KB a particle; the whole simulation takes 50.4 KB (printed;
 /// the breakdown: `cargo run --release --example footprint`). The direct
 /// path would need `8 (N Nb)^2` bytes for its matrix alone.
 fn memory_options() -> Options {

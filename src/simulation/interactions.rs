@@ -11,7 +11,7 @@
 /// ms a step at 60, 100 and 150 particles, the tree 41.9, 89.6 and 161 ms
 /// (at 200: 424 against 266 ms); at the knob's 1e-6 (`N = 34`) the tree is
 /// already faster at 60 (141 against 179 ms). The direct path also takes
-/// `8 (N Nb)^2` bytes (24 MB at 100 particles), the tree about 50 KB a
+/// `8 (N Nb)^2` bytes for its matrix (20.5 MB at 100 particles), the tree about 50 KB a
 /// particle.
 pub const TREE_CROSSOVER: usize = 100;
 

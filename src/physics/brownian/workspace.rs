@@ -17,7 +17,10 @@ use crate::Simulation;
 pub const THERMAL_PRODUCTS_MAX: usize = 100;
 
 /// The valid range of [`crate::Options::sqrt_max_products`]: `[1, 1000]`.
-/// At least one product is needed to start the Krylov space; above 1000 the
+/// At least one product is needed to start the Krylov space (with 1 only a
+/// noise whose Krylov space is invariant after one product converges: the
+/// convergence check compares two successive roots, so any other step is
+/// refused); above 1000 the
 /// Lanczos workspace (`8 (3 nb + 1) max + 8 max^2` bytes: 8 MB of its
 /// projection alone at 1000) and its full re-orthogonalisation (`O(max^2
 /// nb)` a step) outgrow any use: a square root that has not converged in

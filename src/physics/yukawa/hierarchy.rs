@@ -44,14 +44,15 @@
 //! sequential: results do not depend on the thread count. Nothing is
 //! allocated after [`Hierarchy::new`].
 //!
-//! Memory (closed form [`Hierarchy::footprint`]): the tree (about 2 KB a
+//! Memory (closed form [`Hierarchy::footprint`]): the tree (about 0.8 KB a
 //! disk), and for at most `2 Nb - 1` boxes `18 p + 15` values each (ladders
 //! with their values, multipole, local, translation scratch; `p >= N/2`),
 //! for `Nb` disks `14 p + 2 N + 15` values each (ladders with their values,
 //! lab-frame coefficients, incoming and near sums, translation scratch):
-//! about `50 p + 2 N + 45` values a disk, so at `N = 16` 13.8 KB a disk at
-//! `p = 28` (tolerance `1e-6`, the knob's `1e-2`; 11.6 KB before the near
-//! pairs were translated and the ladder values stored), 26.6 KB at `p = 60`
+//! about `50 p + 2 N + 45` values a disk, so at `N = 16` 11.8 KB a disk at
+//! `p = 28` (tolerance `1e-6`, the knob's `1e-2`), 12.6 KB with the tree
+//! (10.4 KB before the near pairs were translated and the ladder values
+//! stored), 25.4 KB with the tree at `p = 60`
 //! (`1e-13`). The near pairs are evaluated at every product, not stored
 //! (stored they would take `8 N^2` bytes per pair, about 60 KB a disk at 30
 //! near disks).

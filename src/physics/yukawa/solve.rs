@@ -40,12 +40,12 @@
 //! ([`super::hierarchy`]: near leaves exact, far boxes by multipole and
 //! local expansions to a tolerance, boxes beyond the drop-out gap skipped),
 //! and the coarse space is solved exactly only within blocks of nearby disks
-//! ([`super::coarse`]). Memory `O(Nb)`: about 35 KB a disk at `N = 16` with
+//! ([`super::coarse`]). Memory `O(Nb)`: about 37 KB a disk at `N = 16` with
 //! the far field at `1e-6` (the knob's `1e-2`: the block coarse space 18.5,
-//! the hierarchy 9.6 and its tree 0.8, the Krylov basis 5.2), 45 KB at
-//! `1e-13` ([`ScreenedLaplace::footprint_tree`], `examples/footprint.rs`);
+//! the hierarchy 11.8 and its tree 0.8, the Krylov basis 5.2; printed by
+//! `examples/footprint.rs`, closed form [`ScreenedLaplace::footprint_tree`]);
 //! without the Krylov basis, which a simulation with hydrodynamics lends
-//! from the mobility workspace ([`ScreenedLaplace::new_tree_lent`]), 29.5 KB.
+//! from the mobility workspace ([`ScreenedLaplace::new_tree_lent`]), 31.7 KB.
 //! The direct path is unchanged.
 
 use alloc::vec::Vec;

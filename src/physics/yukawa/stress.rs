@@ -94,7 +94,8 @@ pub const MAX_FORCE_MODES: usize = 512;
 pub const VALUES_PER_DISK: usize = 5;
 
 /// Runs of disks the force stage works in, each with one share of the
-/// scratch ([`ForceWorkspace`]): the most threads that can work at once. 64
+/// scratch ([`ForceWorkspace`]): the force stage's parallelism is capped at
+/// 64 runs (below `JANUS_MAX_THREADS`, 256). 64
 /// shares take 1.3 MB at `N = 16`, 13 bytes a disk at 100 000 disks (a
 /// share a disk took 20.9 KB a disk).
 pub const FORCE_LANES: usize = 64;
