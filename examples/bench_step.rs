@@ -323,11 +323,11 @@ fn options(points: usize, tolerance: Option<f64>, interactions: Interactions) ->
     }
 }
 
-/// The path `interactions` takes at `nb` particles (what `auto` chose):
+/// The path `options` take at `nb` particles (what `auto` chose):
 /// `scripts/crossover.sh` pairs the rows of the direct and the tree runs by
 /// the configuration's name without it.
-fn path(interactions: Interactions, nb: usize) -> &'static str {
-    if interactions.uses_tree(nb) {
+fn path(options: &Options, nb: usize) -> &'static str {
+    if options.interactions.uses_tree(nb, options.gmres.tol) {
         Interactions::Tree.name()
     } else {
         Interactions::Direct.name()
@@ -356,15 +356,15 @@ fn main() {
                 let (conf, b) = configuration(mode, nb, &relaxed);
                 let particles = conf.particles(&b);
                 for &knob in &a.knobs {
+                    let resolved = options(16, knob, a.interactions)
+                        .resolved(&conf.disks())
+                        .expect("options");
                     let name = format!(
                         "{mode:?} {} {} {}",
                         conf.len(),
                         knob.map_or("N = 16".into(), |t| format!("knob {t:e}")),
-                        path(a.interactions, conf.len())
+                        path(&resolved, conf.len())
                     );
-                    let resolved = options(16, knob, a.interactions)
-                        .resolved(&conf.disks())
-                        .expect("options");
                     let closed = Simulation::footprint(
                         &Params::default(),
                         &resolved,

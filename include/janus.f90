@@ -61,8 +61,11 @@ module janus
   integer(c_int64_t), parameter :: JANUS_INTERACTIONS_AUTO = 0
   integer(c_int64_t), parameter :: JANUS_INTERACTIONS_DIRECT = 1
   integer(c_int64_t), parameter :: JANUS_INTERACTIONS_TREE = 2
-  ! The particle count from which JANUS_INTERACTIONS_AUTO takes the tree.
+  ! The particle count from which JANUS_INTERACTIONS_AUTO takes the tree
+  ! (at gmres_tol >= JANUS_TREE_CROSSOVER_TOL; JANUS_TREE_CROSSOVER_TIGHT below).
   integer(c_int64_t), parameter :: JANUS_TREE_CROSSOVER = 100
+  integer(c_int64_t), parameter :: JANUS_TREE_CROSSOVER_TIGHT = 400
+  real(c_double), parameter :: JANUS_TREE_CROSSOVER_TOL = 1d-6
 
   type, bind(c) :: janus_gmres_params
     integer(c_size_t) :: struct_size

@@ -86,10 +86,23 @@
 
 /**
  * The particle count from which `JANUS_INTERACTIONS_AUTO` takes the tree
- * (measured: `TREE_CROSSOVER`'s doc in the kernel).
- * (Equal to the kernel's `TREE_CROSSOVER`, a test checks.)
+ * when `gmres_tol >= JANUS_TREE_CROSSOVER_TOL` (measured: `TREE_CROSSOVER`'s
+ * doc in the kernel). (Equal to the kernel's `TREE_CROSSOVER`, a test checks.)
  */
 #define JANUS_TREE_CROSSOVER 100
+
+/**
+ * The particle count from which `JANUS_INTERACTIONS_AUTO` takes the tree
+ * when `gmres_tol < JANUS_TREE_CROSSOVER_TOL` (the default 1e-13).
+ * (Equal to the kernel's `TREE_CROSSOVER_TIGHT`, a test checks.)
+ */
+#define JANUS_TREE_CROSSOVER_TIGHT 400
+
+/**
+ * The GMRES tolerance from which (and looser) `JANUS_TREE_CROSSOVER`
+ * applies. (Equal to the kernel's `TREE_CROSSOVER_TOL`, a test checks.)
+ */
+#define JANUS_TREE_CROSSOVER_TOL 1e-6
 
 /**
  * The most threads a handle's pool may have (`janus_options.threads`).
@@ -265,8 +278,9 @@ enum janus_interactions
 #endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
  {
   /**
-   * The tree from `JANUS_TREE_CROSSOVER` particles on, every pair directly
-   * below (the default).
+   * The tree from `JANUS_TREE_CROSSOVER` particles on (from
+   * `JANUS_TREE_CROSSOVER_TIGHT` when `gmres_tol < JANUS_TREE_CROSSOVER_TOL`),
+   * every pair directly below (the default).
    */
   JANUS_INTERACTIONS_AUTO = 0,
   /**

@@ -12,7 +12,7 @@ use counting::bytes_in;
 use janus::accuracy::dynamics_errors;
 use janus::config::random_box::random_box;
 use janus::flow::Flow;
-use janus::simulation::interactions::{Interactions, TREE_CROSSOVER};
+use janus::simulation::interactions::{Interactions, TREE_CROSSOVER, TREE_CROSSOVER_TIGHT};
 use janus::simulation::{Dynamics, Options, Simulation, DEFAULT_SERIES_TOL};
 use janus::solve::GmresParams;
 use janus::{Accuracy, Params};
@@ -39,6 +39,36 @@ fn simulation(nb: usize, options: Options) -> Simulation {
         c.particles(),
     )
     .unwrap()
+}
+
+/// Between the two crossovers `auto` follows the GMRES tolerance: at the
+/// default 1e-13 (high far-field orders) 120 particles go directly, with
+/// the knob at 1e-2 (GMRES 1e-6) through the tree, bit for bit each.
+#[test]
+fn auto_between_the_crossovers_follows_the_tolerance() {
+    const { assert!(TREE_CROSSOVER <= 120 && 120 < TREE_CROSSOVER_TIGHT) };
+    let run = |interactions, accuracy| {
+        let mut sim = simulation(
+            120,
+            Options {
+                interactions,
+                accuracy,
+                ..Options::default()
+            },
+        );
+        sim.step(0.2).unwrap();
+        state_bits(&sim)
+    };
+    let knob = Some(Accuracy::of(1e-2));
+    assert_eq!(
+        run(Interactions::Auto, None),
+        run(Interactions::Direct, None)
+    );
+    assert_eq!(run(Interactions::Auto, knob), run(Interactions::Tree, knob));
+    assert_ne!(
+        run(Interactions::Tree, knob),
+        run(Interactions::Direct, knob)
+    );
 }
 
 #[test]

@@ -1213,10 +1213,13 @@ mod sizes {
         old.struct_size = core::mem::offset_of!(janus_options, interactions);
         let read = unsafe { structs::read(&old, "options") }.unwrap();
         assert_eq!(read.interactions, janus_interactions::Auto as i64);
+        use kernel::simulation::interactions as k;
+        assert_eq!(structs::JANUS_TREE_CROSSOVER, k::TREE_CROSSOVER as i64);
         assert_eq!(
-            structs::JANUS_TREE_CROSSOVER,
-            kernel::simulation::interactions::TREE_CROSSOVER as i64
+            structs::JANUS_TREE_CROSSOVER_TIGHT,
+            k::TREE_CROSSOVER_TIGHT as i64
         );
+        assert_eq!(structs::JANUS_TREE_CROSSOVER_TOL, k::TREE_CROSSOVER_TOL);
     }
 
     type Case = (i64, i64, (i64, i64, i64), janus_flow, (f64, f64));

@@ -228,8 +228,9 @@ pub enum janus_flow {
 #[repr(i64)]
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum janus_interactions {
-    /// The tree from `JANUS_TREE_CROSSOVER` particles on, every pair directly
-    /// below (the default).
+    /// The tree from `JANUS_TREE_CROSSOVER` particles on (from
+    /// `JANUS_TREE_CROSSOVER_TIGHT` when `gmres_tol < JANUS_TREE_CROSSOVER_TOL`),
+    /// every pair directly below (the default).
     Auto = 0,
     /// Every pair directly: the dense interaction matrix (`8 (N nb)^2`
     /// bytes) and every disk's Stokes field at every other disk's nodes; the
@@ -242,9 +243,18 @@ pub enum janus_interactions {
 }
 
 /// The particle count from which `JANUS_INTERACTIONS_AUTO` takes the tree
-/// (measured: `TREE_CROSSOVER`'s doc in the kernel).
-/// (Equal to the kernel's `TREE_CROSSOVER`, a test checks.)
+/// when `gmres_tol >= JANUS_TREE_CROSSOVER_TOL` (measured: `TREE_CROSSOVER`'s
+/// doc in the kernel). (Equal to the kernel's `TREE_CROSSOVER`, a test checks.)
 pub const JANUS_TREE_CROSSOVER: i64 = 100;
+
+/// The particle count from which `JANUS_INTERACTIONS_AUTO` takes the tree
+/// when `gmres_tol < JANUS_TREE_CROSSOVER_TOL` (the default 1e-13).
+/// (Equal to the kernel's `TREE_CROSSOVER_TIGHT`, a test checks.)
+pub const JANUS_TREE_CROSSOVER_TIGHT: i64 = 400;
+
+/// The GMRES tolerance from which (and looser) `JANUS_TREE_CROSSOVER`
+/// applies. (Equal to the kernel's `TREE_CROSSOVER_TOL`, a test checks.)
+pub const JANUS_TREE_CROSSOVER_TOL: f64 = 1e-6;
 
 /// The most threads a handle's pool may have (`janus_options.threads`).
 /// More threads than cores never helps (results are the same for every

@@ -314,17 +314,43 @@ fn fortran_types() -> Vec<(String, Vec<(String, String)>)> {
 
 /// The `integer(...), parameter :: NAME = VALUE` constants of janus.f90 as
 /// [`layout::c_layout`] prints the header's (JANUS_HEADER_ABI_VERSION is
-/// the header's JANUS_ABI_VERSION).
+/// the header's JANUS_ABI_VERSION); the real ones are checked by
+/// [`fortran_real_constants_match_the_header`].
 fn fortran_constants() -> Vec<String> {
     let text = std::fs::read_to_string(root().join("include/janus.f90")).unwrap();
     text.lines()
         .filter_map(|l| l.trim().split_once(", parameter :: "))
+        .filter(|(ty, _)| ty.starts_with("integer"))
         .map(|(_, rest)| {
             let (name, value) = rest.split_once(" = ").unwrap();
             let name = name.replace("JANUS_HEADER_ABI_VERSION", "JANUS_ABI_VERSION");
             format!("const {name} {value}")
         })
         .collect()
+}
+
+/// The `real(c_double), parameter :: NAME = VALUE` constants of janus.f90
+/// equal the header's `#define NAME VALUE` as numbers, and there is at
+/// least one.
+#[test]
+fn fortran_real_constants_match_the_header() {
+    let f90 = std::fs::read_to_string(root().join("include/janus.f90")).unwrap();
+    let header = std::fs::read_to_string(root().join("include/janus.h")).unwrap();
+    let reals: Vec<(&str, f64)> = f90
+        .lines()
+        .filter_map(|l| l.trim().strip_prefix("real(c_double), parameter :: "))
+        .map(|rest| {
+            let (name, value) = rest.split_once(" = ").unwrap();
+            (name, value.replace('d', "e").parse().unwrap())
+        })
+        .collect();
+    assert!(!reals.is_empty());
+    for (name, value) in reals {
+        let define = format!("#define {name} ");
+        let line = header.lines().find(|l| l.starts_with(&define));
+        let c: f64 = line.expect(name)[define.len()..].trim().parse().unwrap();
+        assert_eq!(c, value, "{name}");
+    }
 }
 
 /// A Fortran program printing [`layout::c_layout`]'s `struct` and `field`

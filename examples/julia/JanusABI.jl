@@ -42,9 +42,14 @@ rebuilding is all such a program needs."""
 const JANUS_ABI_VERSION = 2
 
 """The particle count from which `JANUS_INTERACTIONS_AUTO` takes the tree
-(measured: `TREE_CROSSOVER`'s doc in the kernel).
-(Equal to the kernel's `TREE_CROSSOVER`, a test checks.)"""
+when `gmres_tol >= JANUS_TREE_CROSSOVER_TOL` (measured: `TREE_CROSSOVER`'s
+doc in the kernel). (Equal to the kernel's `TREE_CROSSOVER`, a test checks.)"""
 const JANUS_TREE_CROSSOVER = 100
+
+"""The particle count from which `JANUS_INTERACTIONS_AUTO` takes the tree
+when `gmres_tol < JANUS_TREE_CROSSOVER_TOL` (the default 1e-13).
+(Equal to the kernel's `TREE_CROSSOVER_TIGHT`, a test checks.)"""
+const JANUS_TREE_CROSSOVER_TIGHT = 400
 
 """The most threads a handle's pool may have (`janus_options.threads`).
 More threads than cores never helps (results are the same for every
@@ -123,8 +128,9 @@ const JANUS_LAYER_DOUBLE = janus_layer(1)
 """How both solves sum the particles' interactions, for
 `janus_options.interactions`."""
 const janus_interactions = Int64
-"""The tree from `JANUS_TREE_CROSSOVER` particles on, every pair directly
-below (the default)."""
+"""The tree from `JANUS_TREE_CROSSOVER` particles on (from
+`JANUS_TREE_CROSSOVER_TIGHT` when `gmres_tol < JANUS_TREE_CROSSOVER_TOL`),
+every pair directly below (the default)."""
 const JANUS_INTERACTIONS_AUTO = janus_interactions(0)
 """Every pair directly: the dense interaction matrix (`8 (N nb)^2`
 bytes) and every disk's Stokes field at every other disk's nodes; the

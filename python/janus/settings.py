@@ -38,7 +38,9 @@ INTERACTIONS = {
 }
 """How both solves sum the interactions, by name, for
 ``Options.interactions``: directly, through the quadtree, or by size (the
-tree from ``JANUS_TREE_CROSSOVER`` particles on; the default)."""
+tree from ``JANUS_TREE_CROSSOVER`` particles on at ``gmres_tol >=
+JANUS_TREE_CROSSOVER_TOL``, from ``JANUS_TREE_CROSSOVER_TIGHT`` at tighter
+tolerances; the default)."""
 
 NAMED = {"flow": FLOWS, "interactions": INTERACTIONS}
 """The ``Options`` fields that also take a name."""

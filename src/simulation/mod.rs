@@ -90,7 +90,7 @@ pub struct Options {
     /// How both solves sum the particles' interactions: directly, through
     /// the quadtree (far field to `gmres.tol`), or by size (default
     /// [`Interactions::Auto`]: the tree from
-    /// [`interactions::TREE_CROSSOVER`] particles on).
+    /// [`interactions::crossover`] particles on).
     pub interactions: Interactions,
     /// The most mobility products the thermal noise's Lanczos square root
     /// may take in one step (used only when `Params::kbt > 0`), in
@@ -418,7 +418,8 @@ impl Simulation {
         let effects = options.effects;
         // Every buffer before the pairwise checks, the largest first: a
         // problem too large for memory fails at once, before O(Nb^2) work.
-        let (tree, tol) = (options.interactions.uses_tree(nb), options.gmres.tol);
+        let tol = options.gmres.tol;
+        let tree = options.interactions.uses_tree(nb, tol);
         let (yukawa, forces) = match effects.hydrophobic {
             true => (
                 // Through the tree with hydrodynamics the screened solve
@@ -511,7 +512,8 @@ impl Simulation {
             return Err(Error::NoParticles);
         }
         let (n, effects, restart) = (options.points, options.effects, options.gmres.restart);
-        let (tree, tol) = (options.interactions.uses_tree(nb), options.gmres.tol);
+        let tol = options.gmres.tol;
+        let tree = options.interactions.uses_tree(nb, tol);
         let of_nb = || Footprint::of::<f64>(nb);
         let state = || Footprint::total([of_nb(), of_nb(), of_nb(), of_nb(), of_nb(), of_nb()]);
         let flow_buffer = || Footprint::of::<f64>(flow_len(flow, n, nb)?);
