@@ -6,7 +6,7 @@
 
 /// The particle count from which [`Interactions::Auto`] takes the tree at
 /// a GMRES tolerance of [`TREE_CROSSOVER_TOL`] or looser (the accuracy
-/// knob's 1e-2 .. 1e-4), measured (`bench_step --interactions direct|tree`,
+/// knob at 1e-2 and looser: its GMRES tolerance is 1e-4 times its own), measured (`bench_step --interactions direct|tree`,
 /// random boxes at the default area fraction, one thread, median of 3
 /// steps, idle machine): at `N = 16` with the knob at 1e-2 (GMRES 1e-6) the
 /// direct path takes 33.5, 102 and 229 ms a step at 60, 100 and 150
