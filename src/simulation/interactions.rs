@@ -6,9 +6,9 @@
 
 /// The particle count from which [`Interactions::Auto`] takes the tree at
 /// a GMRES tolerance of [`TREE_CROSSOVER_TOL`] or looser (the accuracy
-/// knob at 1e-2 and looser: its GMRES tolerance is 1e-4 times its own), measured (`bench_step --interactions direct|tree`,
-/// random boxes at the default area fraction, one thread, median of 3
-/// steps, idle machine): at `N = 16` with the knob at 1e-2 (GMRES 1e-6) the
+/// knob at 1e-2 and looser: its GMRES tolerance is 1e-4 times its own),
+/// measured (`bench_step --interactions direct|tree`, random boxes at the
+/// default area fraction, one thread, median of 3 steps, idle machine): at `N = 16` with the knob at 1e-2 (GMRES 1e-6) the
 /// direct path takes 33.5, 102 and 229 ms a step at 60, 100 and 150
 /// particles, the tree 41.9, 89.6 and 161 ms (at 200: 424 against 266 ms).
 /// The direct path also takes `8 (N Nb)^2` bytes for its matrix (20.5 MB at
