@@ -108,21 +108,22 @@ ensembles:
   vesicle_tg:
     description: >-
       Each member of vesicle_relax_20 (the same seed) in Taylor-Green flow
-      (l = 2 nm) at V0 = 0.2 nm/ns, centred on a vortex as
+      (l = 2 nm) at V0 = 0.15, 0.2 and 0.25 nm/ns (the paper: intact at 0.15,
+      disintegrates at 0.2), centred on a vortex as
       scenes/vesicle_tg_0.2.toml, for 200 ns (the paper's pictures are at
       0.2 us), the accuracy knob at 1e-2. The single runs started from a
       100 ns relaxation and ran 600 ns; this machine's time allowed neither.
     template: workflow/templates/vesicle_tg.toml
     start: vesicle_relax_20
     fixed: {t_end: 200.0, length: 2.0, recenter: "true", numerics: "tolerance = 0.01"}
-    vary: {amplitude: [0.2]}
+    vary: {amplitude: [0.15, 0.2, 0.25]}
     seeds: [1, 2, 3, 4, 5, 6, 7, 8]
     quantities: [F_kBT_per_nm, S2_local, E, closest_gap_min, predicted_error_max]
     series: [F, S2_local]
     times: [100, 200]
     free_energy: total
     rupture: true
-    paper: {ruptured: {amplitude0.2: 1}}
+    paper: {ruptured: {amplitude0.15: 0, amplitude0.2: 1}}
     runtime: 40
   vesicle_relax_20_ring:
     description: >-

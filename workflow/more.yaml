@@ -22,29 +22,63 @@ ensembles:
     free_energy: total
     paper: {F_kBT_per_nm: 30.0}
     runtime: 20
+  relax_60_b0_400:
+    description: >-
+      scenes/relax_60_b0.toml at full length (2000 steps, 400 ns) from 8
+      random boxes (seeds 1-8; seed 1 is that very run): the equilibrium `F`
+      per particle, and the start of the striated structure in flow.
+    template: workflow/templates/relax_box.toml
+    fixed: {count: 60, width: 30.0, steps: 2000}
+    vary: {b: [0.0]}
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+    quantities: [F_per_particle_kBT_per_nm, S2_local, S2, E, area_fraction, closest_gap_min]
+    series: [F, S2_local]
+    times: [100, 200]
+    paper: {F_per_particle_kBT_per_nm: 1.4}
+    single_seed: 1
+    runtime: 60
+  relax_60_b1_400:
+    description: >-
+      scenes/relax_60_b1.toml at full length (2000 steps, 400 ns) from 8
+      random boxes (seeds 1-8; seed 1 is that very run): the equilibrium `F`
+      per particle, and the start of the multi-domain bilayer in flow.
+    template: workflow/templates/relax_box.toml
+    fixed: {count: 60, width: 30.0, steps: 2000}
+    vary: {b: [1.0]}
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+    quantities: [F_per_particle_kBT_per_nm, S2_local, S2, E, area_fraction, closest_gap_min]
+    series: [F, S2_local]
+    times: [100, 200]
+    paper: {F_per_particle_kBT_per_nm: 0.55}
+    single_seed: 1
+    runtime: 60
   relax_60_b2_400:
     description: >-
-      scenes/relax_60_b2.toml at full length (2000 steps, 400 ns), seed 1:
-      the start of the multilamellar shear runs (section 4).
+      scenes/relax_60_b2.toml at full length (2000 steps, 400 ns) from 8
+      random boxes (seeds 1-8; seed 1 is that very run): the equilibrium `F`
+      per particle, and the start of the multilamellar structure in flow.
     template: workflow/templates/relax_box.toml
     fixed: {count: 60, width: 30.0, steps: 2000}
     vary: {b: [2.0]}
-    seeds: [1]
-    quantities: [F_per_particle_kBT_per_nm, S2_local, closest_gap_min]
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+    quantities: [F_per_particle_kBT_per_nm, S2_local, S2, E, area_fraction, closest_gap_min]
     series: [F, S2_local]
+    times: [100, 200]
     paper: {F_per_particle_kBT_per_nm: 0.26}
+    single_seed: 1
     runtime: 60
   multilamellar_shear:
     description: >-
       The relaxed multilamellar structure of relax_60_b2_400 in shear at the
       rates of Table I for 600 ns, as scenes/multilamellar_shear_*.toml (seed
       1: those very runs); mu_asm with the strain's slope fitted over windows
-      of the run.
+      of the run, at 8 starts (relax_60_b2_400).
     template: workflow/templates/shear_checkpoint.toml
     start: relax_60_b2_400
-    fixed: {t_end: 600.0}
+    fixed: {t_end: 600.0, numerics: ""}
     vary: {rate: [0.05, 0.1, 0.15]}
-    seeds: [1]
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+    single_seed: 1
     quantities: [mu_asm, F_per_particle_kBT_per_nm, S2_local, E, area_fraction]
     series: [F, S2_local, E]
     windows: [[0, 600], [0, 100], [100, 600], [300, 600], [0, 300], [100, 200], [200, 300], [300, 400], [400, 500], [500, 600]]
@@ -91,3 +125,20 @@ ensembles:
     rupture: true
     paper: {ruptured: {rate0.066: 1}}
     runtime: 30
+  striated_shear:
+    description: >-
+      The striated structures of relax_60_b0_400 in shear at the rates of
+      Table I for 100 ns, as scenes/striated_shear_*.toml (the accuracy knob
+      at 1e-2 with a design gap of 0.02 nm, which refines N as the stria
+      press together); mu_asm fitted over windows of the run.
+    template: workflow/templates/shear_checkpoint.toml
+    start: relax_60_b0_400
+    fixed: {t_end: 100.0, numerics: "tolerance = 1e-2\ndesign_gap = 0.02"}
+    vary: {rate: [0.1, 0.125, 0.15]}
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+    single_seed: 1
+    quantities: [mu_asm, F_per_particle_kBT_per_nm, S2_local, E, area_fraction, closest_gap_min, predicted_error_max]
+    series: [F, S2_local, E]
+    windows: [[0, 100], [0, 50], [50, 100], [20, 100]]
+    paper: {mu_asm: {rate0.1: 2500, rate0.125: 1400, rate0.15: 60}}
+    runtime: 240
