@@ -193,22 +193,34 @@ fn boltzmann(per_gap: usize, per_angle: usize) -> Vec<f64> {
 /// Runs the chain for `batches` batches of `batch_ns` after `burn_ns`;
 /// returns each batch's bin fractions and the series (one value per sample)
 /// of the gap, `cos phi_0` and `cos phi_1`.
-/// With `refine`, [`Simulation::refine`] runs before every step (the
-/// accuracy knob raising the points as the pair closes), and every batch's
-/// end is reported on stderr (the steps, the points, the closest gap so far).
+/// With a `rebuild` ([`Simulation::refine`], the accuracy knob raising the
+/// points as the pair closes, or [`Simulation::adapt`], also lowering them as
+/// it opens), it runs before every step, and every tenth of a batch is
+/// reported on stderr (the steps, the points, the closest gap so far, the
+/// rebuilds and the range of the points since the last report, the
+/// wall-clock seconds since the start), and every batch's fractions.
 fn sample(
     burn_ns: f64,
     batch_ns: f64,
     batches: usize,
     options: Options,
-    refine: bool,
+    rebuild: Option<Rebuild>,
 ) -> (Vec<Vec<f64>>, [Vec<f64>; 3]) {
+    let refine = rebuild.is_some();
     let mut sim = pair(2.0 * RADIUS + 0.6, PI / 2.0, PI / 2.0, KBT, options);
     let mut closest = f64::INFINITY;
+    // rebuilds and the least and largest points since the last report
+    let mut rebuilds = (0usize, usize::MAX, 0usize);
+    let started = std::time::Instant::now();
     let mut advance = |sim: &mut Simulation, steps: usize| {
         for _ in 0..steps {
-            if refine {
-                sim.refine().unwrap();
+            if let Some(rebuild) = rebuild {
+                if rebuild(sim).unwrap().is_some() {
+                    rebuilds.0 += 1;
+                }
+                let n = sim.options().points;
+                rebuilds.1 = rebuilds.1.min(n);
+                rebuilds.2 = rebuilds.2.max(n);
             }
             set_spring(sim);
             if let Err(e) = sim.step(DT) {
@@ -222,7 +234,8 @@ fn sample(
             }
             closest = closest.min(relative(sim)[0] - 2.0 * RADIUS);
         }
-        closest
+        let since = core::mem::replace(&mut rebuilds, (0, usize::MAX, 0));
+        (closest, since)
     };
     advance(&mut sim, (burn_ns / DT).round() as usize);
     let per_batch = (batch_ns / DT).round() as usize / THIN;
@@ -230,15 +243,24 @@ fn sample(
     let fractions = (0..batches)
         .map(|batch| {
             let mut h = vec![0.0; BINS];
+            let mut span = (0usize, usize::MAX, 0usize);
             for i in 0..per_batch {
-                let closest = advance(&mut sim, THIN);
+                let (closest, since) = advance(&mut sim, THIN);
+                span.0 += since.0;
+                span.1 = span.1.min(since.1);
+                span.2 = span.2.max(since.2);
                 if refine && (i + 1) % (per_batch / 10).max(1) == 0 {
                     eprintln!(
-                        "batch {batch}, {} %: step {}, N = {}, closest gap {closest:.4} nm",
+                        "batch {batch}, {} %: step {}, N = {}, closest gap {closest:.4} nm, {} rebuilds, N in [{}, {}] since the last report, {:.0} s",
                         (i + 1) * 100 / per_batch,
                         sim.state_view().steps,
-                        sim.options().points
+                        sim.options().points,
+                        span.0,
+                        span.1,
+                        span.2,
+                        started.elapsed().as_secs_f64()
                     );
+                    span = (0, usize::MAX, 0);
                 }
                 let [d, _, phi0, phi1] = relative(&sim);
                 for b in bins(d, phi0, phi1).into_iter().flatten() {
@@ -284,8 +306,11 @@ fn autocorrelation_time(x: &[f64]) -> f64 {
     tau
 }
 
-fn check(batch_ns: f64, batches: usize, options: Options, refine: bool) {
-    let (fractions, series) = sample(20.0, batch_ns, batches, options, refine);
+/// [`Simulation::refine`] or [`Simulation::adapt`].
+type Rebuild = fn(&mut Simulation) -> Result<Option<usize>, janus::Error>;
+
+fn check(batch_ns: f64, batches: usize, options: Options, rebuild: Option<Rebuild>) {
+    let (fractions, series) = sample(20.0, batch_ns, batches, options, rebuild);
     let tau = series.map(|s| autocorrelation_time(&s) * THIN as f64 * DT);
     println!(
         "autocorrelation times (gap, cos phi_0, cos phi_1) {tau:.2?} ns, batches of {batch_ns} ns"
@@ -363,7 +388,7 @@ fn judge(fractions: &[Vec<f64>]) {
 /// 2 batches in 56 min (README).
 #[test]
 fn a_pair_samples_the_boltzmann_distribution() {
-    check(100.0, 10, options(1), false);
+    check(100.0, 10, options(1), None);
 }
 
 /// The run ten times longer (1 000 000 steps: 10 batches of 1000 ns; the
@@ -383,7 +408,27 @@ fn a_pair_samples_the_boltzmann_distribution_ten_times_longer_with_refine() {
         ..options(1)
     };
     let batches = std::env::var("JANUS_LONG_BATCHES").map_or(10, |b| b.parse().unwrap());
-    check(1000.0, batches, options, true);
+    check(1000.0, batches, options, Some(Simulation::refine));
+}
+
+/// [`a_pair_samples_the_boltzmann_distribution_ten_times_longer_with_refine`]
+/// with [`Simulation::adapt`] before every step instead: the points rise as
+/// the pair closes and fall again as it opens (README's thermal section has
+/// its result). Not in CI (`cargo test --release -p janus --test
+/// brownian_boltzmann -- --ignored --nocapture ..._with_adapt`; the
+/// environment's `JANUS_LONG_BATCHES` sets fewer batches).
+#[test]
+#[ignore = "1 000 000 thermal steps: run by hand"]
+fn a_pair_samples_the_boltzmann_distribution_ten_times_longer_with_adapt() {
+    let options = Options {
+        accuracy: Some(Accuracy {
+            tolerance: 1e-3,
+            design_gap: None,
+        }),
+        ..options(1)
+    };
+    let batches = std::env::var("JANUS_LONG_BATCHES").map_or(10, |b| b.parse().unwrap());
+    check(1000.0, batches, options, Some(Simulation::adapt));
 }
 
 /// The statistics of [`a_pair_samples_the_boltzmann_distribution_ten_times_longer_with_refine`]
