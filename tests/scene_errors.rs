@@ -117,6 +117,21 @@ fn out_of_range_values_are_named() {
         ),
         (
             "[run]",
+            "[numerics]\ncoarsen = true\n[run]",
+            "scene.toml: [numerics] coarsen: needs `tolerance`",
+        ),
+        (
+            "[run]",
+            "[numerics]\ntolerance = 1e-3\ncoarsen = true\n[run]",
+            "scene.toml: [numerics] coarsen: needs `refine = true`",
+        ),
+        (
+            "[run]",
+            "[numerics]\ntolerance = 1e-3\nrefine = true\ncoarsen = 1\n[run]",
+            "scene.toml: [numerics] coarsen: expected true or false, found 1",
+        ),
+        (
+            "[run]",
             "[physics]\nM = -1.0\n[run]",
             "scene.toml: [physics] M: must be >= 0, found -1",
         ),

@@ -166,6 +166,59 @@ fn a_resume_continues_at_the_refined_points() {
     let _ = std::fs::remove_dir_all(&tmp);
 }
 
+/// Two particles pushed apart by a strong repulsion from 0.01 nm: with
+/// `coarsen` the knob lowers the points as the gap opens.
+const OPENING: &str = r#"
+name = "opening"
+[particles]
+kind = "list"
+x = [0.0, 2.52]
+y = [0.0, 0.0]
+theta = [0.0, 0.0]
+b = 1.0
+[physics]
+M = 20.0
+rho0 = 1.0
+[run]
+dt = 0.02
+steps = 40
+[output]
+every = 5
+snapshots = 0
+[numerics]
+tolerance = 1e-3
+refine = true
+coarsen = true
+"#;
+
+#[test]
+fn a_resume_continues_at_the_coarsened_points() {
+    let tmp = std::env::temp_dir().join(format!("janus-scene-coarsen-{}", std::process::id()));
+    let (straight, split) = (tmp.join("straight"), tmp.join("split"));
+    let _ = std::fs::remove_dir_all(&tmp);
+
+    let full = run(&job_of(OPENING, 40, &straight, None)).unwrap();
+    let half = run(&job_of(OPENING, 20, &split, None)).unwrap();
+    let checkpoint = Checkpoint::read(&split.join("checkpoint.toml")).unwrap();
+    assert_eq!(checkpoint, half.checkpoint);
+    let coarsened_gap = checkpoint.design_gap.expect("coarsened by step 20");
+    let resumed = run(&job_of(OPENING, 40, &split, Some(checkpoint))).unwrap();
+    assert_same_states(&full.checkpoint.state, &resumed.checkpoint.state);
+    assert_eq!(strip(&full.rows), strip(&resumed.rows));
+    // the points fell in both halves, and every row is within the tolerance
+    let points: Vec<usize> = full.rows.iter().map(|r| r.points).collect();
+    println!("points {points:?}");
+    let at = |step| full.rows.iter().find(|r| r.step == step).unwrap().points;
+    assert!(at(0) > at(20) && at(20) > at(40), "{points:?}");
+    assert!(full.rows.iter().all(|r| r.predicted_error <= 1e-3));
+    assert!(resumed.checkpoint.design_gap.unwrap() > coarsened_gap);
+    // without `coarsen` the same scene keeps the points it started with
+    let kept = OPENING.replace("coarsen = true", "");
+    let refined = run(&job_of(&kept, 40, &tmp.join("refine"), None)).unwrap();
+    assert!(refined.rows.iter().all(|r| r.points == at(0)));
+    let _ = std::fs::remove_dir_all(&tmp);
+}
+
 #[test]
 fn a_series_of_another_format_stops_the_resume() {
     let dir = std::env::temp_dir().join(format!("janus-scene-format-{}", std::process::id()));

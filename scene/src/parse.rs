@@ -102,6 +102,7 @@ pub fn parse_scene(file: &str, text: &str) -> Result<Scene, SceneError> {
         gmres: numerics.gmres,
         accuracy: numerics.accuracy,
         refine: numerics.refine,
+        coarsen: numerics.coarsen,
         thermal_seed: numerics.thermal_seed,
         interactions: numerics.interactions,
         run,
@@ -323,6 +324,7 @@ struct Numerics {
     gmres: GmresParams,
     accuracy: Option<Accuracy>,
     refine: bool,
+    coarsen: bool,
     thermal_seed: u64,
     interactions: Interactions,
 }
@@ -330,13 +332,14 @@ struct Numerics {
 /// `[numerics]`: the points, GMRES parameters, the accuracy knob (with
 /// `tolerance`, `points` and `gmres_tol` are chosen by the kernel and may
 /// not be given), whether the knob's points follow closing pairs
-/// (`refine`, needs `tolerance`), the thermal seed and the interaction path
+/// (`refine`, needs `tolerance`) and open again (`coarsen`, needs `refine`),
+/// the thermal seed and the interaction path
 /// (`interactions`: "direct", "tree" or "auto").
 fn numerics(s: Section) -> Result<Numerics, SceneError> {
     let d = GmresParams::default();
     let accuracy = match s.number("tolerance")? {
         None => {
-            for key in ["design_gap", "refine"] {
+            for key in ["design_gap", "refine", "coarsen"] {
                 if s.has(key) {
                     return Err(s.error(key, "needs `tolerance`"));
                 }
@@ -384,6 +387,10 @@ fn numerics(s: Section) -> Result<Numerics, SceneError> {
         max_iters: s.integer("max_iters", Some(d.max_iters as u64), 1, 10_000_000)? as usize,
     };
     let refine = s.boolean("refine", false)?;
+    let coarsen = s.boolean("coarsen", false)?;
+    if coarsen && !refine {
+        return Err(s.error("coarsen", "needs `refine = true`"));
+    }
     let seed = janus::simulation::DEFAULT_THERMAL_SEED;
     let thermal_seed = s.integer("thermal_seed", Some(seed), 0, i64::MAX as u64)?;
     let paths = [Interactions::Direct, Interactions::Tree, Interactions::Auto];
@@ -400,6 +407,7 @@ fn numerics(s: Section) -> Result<Numerics, SceneError> {
         gmres,
         accuracy,
         refine,
+        coarsen,
         thermal_seed,
         interactions,
     })

@@ -314,7 +314,12 @@ pub fn run_prepared(prepared: Prepared) -> Result<Summary, String> {
             }
         };
         if job.scene.refine {
-            match r.sim.refine() {
+            let rebuilt = if job.scene.coarsen {
+                r.sim.adapt()
+            } else {
+                r.sim.refine()
+            };
+            match rebuilt {
                 Ok(None) => {}
                 Ok(Some(n)) if !job.quiet => r.progress.say(&format!(
                     "{}: step {}: the closest pair is {:.4} nm apart: N = {n} points per particle",

@@ -119,6 +119,9 @@ pub struct Scene {
     /// With the knob: more points whenever a pair closes beyond what the
     /// current ones resolve (`janus::Simulation::refine`, `[numerics] refine`).
     pub refine: bool,
+    /// With `refine`: fewer points again when the closest pair has opened
+    /// enough (`janus::Simulation::adapt`, `[numerics] coarsen`).
+    pub coarsen: bool,
     /// The seed of the thermal noise's stream, used when `[physics] kbt > 0`
     /// (`[numerics] thermal_seed`, `janus::Options::thermal_seed`).
     pub thermal_seed: u64,

@@ -189,15 +189,37 @@ fn set_external(sim: &mut Simulation, scene: &Scene) -> Result<(), janus::Error>
 }
 
 /// The simulation of `scene` continued from `checkpoint`, at the design gap
-/// the checkpoint's run had reached (`Simulation::refine`).
+/// the checkpoint's run had reached (`Simulation::refine`). Its points are
+/// resolved from the reference configuration capped at that gap, which is
+/// what a refining run's points were (its design gap lies below the gaps
+/// it started from); a coarsening run's design gap can lie above them, so
+/// with `[numerics] coarsen` the points are resolved from the checkpoint's
+/// positions (capped at the design gap, as `Simulation::adapt` resolved
+/// them), and the strain reference is then set back to the reference
+/// configuration (`Simulation::set_reference`).
 pub fn resumed(scene: &Scene, checkpoint: &Checkpoint) -> Result<Simulation, String> {
     let accuracy = scene.accuracy.map(|a| Accuracy {
         design_gap: checkpoint.design_gap.or(a.design_gap),
         ..a
     });
     let restoring = |e| format!("restoring the checkpoint: {e}");
-    let mut sim =
-        simulation_with(scene, accuracy, &Start::reference_of(checkpoint)).map_err(restoring)?;
+    let reference = Start::reference_of(checkpoint);
+    let mut sim = if scene.coarsen {
+        let at_checkpoint = Start {
+            x: checkpoint.state.x.clone(),
+            y: checkpoint.state.y.clone(),
+            ..reference
+        };
+        let mut sim = simulation_with(scene, accuracy, &at_checkpoint).map_err(restoring)?;
+        let mut at_reference = checkpoint.state.clone();
+        at_reference.x.clone_from(&checkpoint.reference_x);
+        at_reference.y.clone_from(&checkpoint.reference_y);
+        sim.set_state(&at_reference).map_err(restoring)?;
+        sim.set_reference();
+        sim
+    } else {
+        simulation_with(scene, accuracy, &reference).map_err(restoring)?
+    };
     sim.set_state(&checkpoint.state).map_err(restoring)?;
     // the scene's external force, as at the start (equal to the
     // checkpoint's when the scene is unchanged)
