@@ -431,6 +431,68 @@ fn a_pair_samples_the_boltzmann_distribution_ten_times_longer_with_adapt() {
     check(1000.0, batches, options, Some(Simulation::adapt));
 }
 
+/// [`Simulation::adapt`] on the thermal pair keeps the run reproducible: 3000
+/// steps with `adapt` before each (the points both rising and falling)
+/// repeat bit for bit, and a simulation created at step 1500's state and
+/// design gap continues the run bit for bit (the noise's stream is a
+/// function of the seed and the step count, which the rebuilds keep).
+#[test]
+fn adapting_a_thermal_pair_is_reproducible_and_resumable() {
+    let options = Options {
+        accuracy: Some(Accuracy {
+            tolerance: 1e-3,
+            design_gap: None,
+        }),
+        ..options(7)
+    };
+    let bits = |sim: &Simulation| {
+        let s = sim.state_view();
+        let all = s.x.iter().chain(s.y).chain(s.theta);
+        all.map(|v| v.to_bits()).collect::<Vec<_>>()
+    };
+    // `steps` steps with adapt before each; the points after each rebuild
+    let run = |sim: &mut Simulation, steps: usize| {
+        let mut points = vec![];
+        for _ in 0..steps {
+            if let Some(n) = sim.adapt().unwrap() {
+                points.push(n);
+            }
+            set_spring(sim);
+            sim.step(DT).unwrap();
+        }
+        points
+    };
+    let start = || pair(2.0 * RADIUS + 0.6, PI / 2.0, PI / 2.0, KBT, options);
+    let mut a = start();
+    let first = run(&mut a, 1500);
+    let middle = (a.state(), *a.options());
+    let second = run(&mut a, 1500);
+    let rose = |p: &[usize]| p.windows(2).any(|w| w[1] > w[0]);
+    let fell = |p: &[usize]| p.windows(2).any(|w| w[1] < w[0]);
+    let all = [first.clone(), second.clone()].concat();
+    assert!(
+        rose(&all) && fell(&all),
+        "points after each rebuild {all:?}"
+    );
+    let mut b = start();
+    assert_eq!(run(&mut b, 3000), all);
+    assert_eq!(bits(&a), bits(&b), "repeated bit for bit");
+    let (state, o) = middle;
+    let [x, y, theta] = [&state.x, &state.y, &state.theta];
+    let particles = Particles {
+        x,
+        y,
+        theta,
+        b: &[1.0, 1.0],
+        radius: &[RADIUS, RADIUS],
+    };
+    let mut c = Simulation::new(params(KBT), o, Flow::None, particles).unwrap();
+    c.set_state(&state).unwrap();
+    assert_eq!(c.options(), &o, "the same points at the same design gap");
+    assert_eq!(run(&mut c, 1500), second);
+    assert_eq!(bits(&a), bits(&c), "resumed bit for bit");
+}
+
 /// The statistics of [`a_pair_samples_the_boltzmann_distribution_ten_times_longer_with_refine`]
 /// from its stderr (the file `JANUS_LONG_LOG`), for a run stopped before
 /// its last batch: the batches it finished, judged as the test judges
