@@ -324,6 +324,13 @@ module janus
       integer(c_int32_t) :: janus_simulation_refine
     end function
 
+    function janus_simulation_adapt(simulation, points) bind(c, name="janus_simulation_adapt")
+      import :: c_int32_t, c_int64_t, c_ptr
+      type(c_ptr), value :: simulation
+      integer(c_int64_t), intent(out) :: points
+      integer(c_int32_t) :: janus_simulation_adapt
+    end function
+
     function janus_simulation_step(simulation, dt, report) bind(c, name="janus_simulation_step")
       import :: c_int32_t, c_double, c_ptr, janus_step_report
       type(c_ptr), value :: simulation

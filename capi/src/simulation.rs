@@ -637,6 +637,47 @@ pub unsafe extern "C" fn janus_simulation_refine(
     }
 }
 
+/// `janus_simulation_refine`, and otherwise coarsening (the Rust API's
+/// `Simulation::adapt`): with the accuracy knob, when the current points
+/// resolve the closest pair and the knob's design for 0.8 of its gap needs
+/// at most 3/4 of them, rebuilds the simulation with those fewer points (the
+/// predicted error stays within the tolerance; the hysteresis keeps a pair
+/// oscillating within about a factor 2 of its gap from rebuilding at every
+/// step), keeping the state, the Adams–Bashforth history, the external
+/// forces and the strain reference (and, with the temperature on, the
+/// noise's stream: a function of the seed and the step count). `*points`
+/// receives the new points per particle, or 0 when nothing changed (also
+/// without the knob). Call it between steps: it allocates on the heap, so a
+/// handle made by `janus_simulation_create_in` is refused. Errors:
+/// NULL_POINTER, INVALID_PARAMETER (a caller-memory handle, or a gap that
+/// would need more than 1024 points), OUT_OF_MEMORY, PANIC; on error nothing
+/// changes.
+///
+/// # Safety
+/// `simulation` must be NULL or a live handle; `points` NULL (an error) or
+/// writable.
+#[no_mangle]
+pub unsafe extern "C" fn janus_simulation_adapt(
+    simulation: *mut janus_simulation,
+    points: *mut i64,
+) -> janus_status {
+    unsafe {
+        on_handle(simulation, |h| {
+            non_null(points, "points")?;
+            if h.region.is_some() {
+                return Err(fail(
+                    janus_status::InvalidParameter,
+                    format_args!(
+                        "adaptation reallocates: it needs a janus_simulation_create handle"
+                    ),
+                ));
+            }
+            let adapted = h.sim.adapt().map_err(fail_with)?;
+            store(points, adapted.map_or(0, |n| n as i64), "points")
+        })
+    }
+}
+
 /// Advances the simulation by `dt` ns: the hydrophobic solve, repulsion,
 /// the external forces (`janus_simulation_set_external_forces`) added,
 /// background flow, mobility solve at the current state (each stage only if

@@ -197,6 +197,11 @@ fn caller_memory_handle_matches_the_heap_handle() {
         janus_status::InvalidParameter
     );
     assert_eq!(points, -1);
+    assert_eq!(
+        unsafe { janus_simulation_adapt(carved, &mut points) },
+        janus_status::InvalidParameter
+    );
+    assert_eq!(points, -1);
     unsafe {
         janus_simulation_free(carved);
         janus_simulation_free(heap);
@@ -535,6 +540,66 @@ fn refinement_matches_the_rust_api() {
     let (mut n, mut gmres_tol, mut series_tol) = (0, 0.0, 0.0);
     let s = unsafe { janus_simulation_resolution(sim, &mut n, &mut gmres_tol, &mut series_tol) };
     assert_eq!((s, n as usize), (janus_status::Ok, refined));
+    unsafe { janus_simulation_free(sim) };
+}
+
+/// `janus_simulation_adapt` refines as a pair closes and coarsens as it opens
+/// again, as the Rust API's `Simulation::adapt` does, and the two continue
+/// bit for bit; with nothing to change it reports 0; NULL and an unresolvable
+/// gap are refused, the points kept.
+#[test]
+fn adaptation_matches_the_rust_api() {
+    let mut o = options(1, true);
+    o.tolerance = 1e-6;
+    let sim = create(&o);
+    let mut native = native_with(kernel::Options {
+        accuracy: Some(kernel::Accuracy {
+            tolerance: 1e-6,
+            design_gap: None,
+        }),
+        ..Default::default()
+    });
+    let n0 = native.options().points;
+    let mut points = -1;
+    let adapt = |sim, points: &mut i64| unsafe { janus_simulation_adapt(sim, points) };
+    assert_eq!(adapt(sim, &mut points), janus_status::Ok);
+    assert_eq!(points, 0, "resolved at creation");
+    let moved = |x: [f64; 3], native: &mut kernel::Simulation| {
+        set_x(sim, &x);
+        let mut state = native.state();
+        state.x = x.to_vec();
+        native.set_state(&state).unwrap();
+    };
+    // particle 1 moved to a 0.07 nm gap from particle 0: refined
+    moved([X[0], 2.56, X[2]], &mut native);
+    assert_eq!(adapt(sim, &mut points), janus_status::Ok);
+    let refined = native.adapt().unwrap().expect("refined");
+    assert_eq!(points as usize, refined);
+    assert!(refined > n0);
+    // and back: coarsened
+    moved(X, &mut native);
+    assert_eq!(adapt(sim, &mut points), janus_status::Ok);
+    let coarsened = native.adapt().unwrap().expect("coarsened");
+    assert_eq!(points as usize, coarsened);
+    assert!(coarsened < refined);
+    step(sim);
+    native.step(DT).unwrap();
+    assert_bits(&observe(sim), &observe_native(&mut native));
+    assert_eq!(adapt(sim, &mut points), janus_status::Ok);
+    assert_eq!(points, 0, "nothing more to do");
+    assert_eq!(
+        unsafe { janus_simulation_adapt(sim, std::ptr::null_mut()) },
+        janus_status::NullPointer
+    );
+    // a 1e-9 nm gap would need more than 1024 points: refused, N kept
+    let x = [X[0], ((2.5f64 + 1e-9).powi(2) - Y[1] * Y[1]).sqrt(), X[2]];
+    set_x(sim, &x);
+    points = -1;
+    assert_eq!(adapt(sim, &mut points), janus_status::InvalidParameter);
+    assert_eq!(points, -1);
+    let (mut n, mut gmres_tol, mut series_tol) = (0, 0.0, 0.0);
+    let s = unsafe { janus_simulation_resolution(sim, &mut n, &mut gmres_tol, &mut series_tol) };
+    assert_eq!((s, n as usize), (janus_status::Ok, coarsened));
     unsafe { janus_simulation_free(sim) };
 }
 

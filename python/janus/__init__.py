@@ -6,7 +6,7 @@ A thin ctypes layer over ``libjanus``, the kernel's C ABI:
 
 - ``Simulation(x, y, theta, b, radius, params=..., options=...)`` with
   ``step``, ``dynamics``, ``diagnostics``, ``state`` / ``set_state``,
-  ``refine``; the step's parts (``set_external_forces``,
+  ``refine``, ``adapt``; the step's parts (``set_external_forces``,
   ``hydrophobic_forces``, ``repulsion_forces``, ``mobility``) and the fields
   (``order_parameter``, ``fluid_velocity``, their gradients, ``du/dn``, the
   densities, the local order); NumPy arrays in and out; results equal the

@@ -325,6 +325,16 @@ class Simulation:
         check(lib().janus_simulation_refine(self._live(), ctypes.byref(points)))
         return points.value
 
+    def adapt(self) -> int:
+        """``refine``, and otherwise coarsening: with the accuracy knob, when
+        the current points resolve the closest pair and the knob's design for
+        0.8 of its gap needs at most 3/4 of them, rebuilds with those fewer
+        points, keeping the state (``janus_simulation_adapt``). Returns the new
+        points per particle, 0 when nothing changed."""
+        points = ctypes.c_int64()
+        check(lib().janus_simulation_adapt(self._live(), ctypes.byref(points)))
+        return points.value
+
     # ------------------------------------------------------ the step's parts
 
     @property

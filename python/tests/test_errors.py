@@ -182,7 +182,7 @@ def test_a_closed_simulation_refuses_every_call() -> None:
     s.close()
     assert s.closed
     for call in [lambda: s.step(0.01), s.dynamics, s.diagnostics, lambda: s.state,
-                 lambda: s.set_state(None), s.refine, s.set_reference, lambda: s.resolution,
+                 lambda: s.set_state(None), s.refine, s.adapt, s.set_reference, lambda: s.resolution,
                  lambda: s.order_parameter([9.0], [9.0]), lambda: s.fluid_velocity([9.0], [9.0])]:
         package_raises(janus.NullPointerError, call, "closed")
 

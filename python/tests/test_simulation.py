@@ -84,6 +84,26 @@ def test_the_accuracy_knob_picks_the_points_and_refine_follows_pairs() -> None:
     assert plain.refine() == 0
 
 
+def test_adapt_refines_as_a_pair_closes_and_coarsens_as_it_opens() -> None:
+    s = janus.Simulation(X, Y, THETA, B, tolerance=1e-4)
+    start = s.resolution.points
+    assert s.adapt() == 0  # resolved at creation
+    state = s.state
+    state.x = np.array([0.0, 2.56, 1.4])  # particle 1 at a 0.07 nm gap
+    s.set_state(state)
+    refined = s.adapt()
+    assert refined > start and s.resolution.points == refined
+    assert s.diagnostics().predicted_error <= 1e-4
+    state.x = np.array(X)
+    s.set_state(state)
+    assert s.refine() == 0  # refine never lowers the points
+    coarsened = s.adapt()
+    assert 0 < coarsened <= 0.75 * refined
+    assert s.diagnostics().predicted_error <= 1e-4
+    assert s.adapt() == 0
+    assert janus.Simulation(X, Y, THETA, B).adapt() == 0  # without the knob
+
+
 def test_defaults_come_from_the_library_and_change_by_keyword() -> None:
     p = janus.default_params()
     assert (p.rho, p.gamma, p.repulsion_modulus, p.repulsion_distance, p.mu) == (5, 4.1, 2, 0.5, 1)

@@ -533,12 +533,13 @@ enum Op {
     FluidVelocity,
     OrderParameter,
     Refine,
+    Adapt,
     SetReference,
     Len,
     Resolution,
 }
 
-const OPS: [Op; 13] = [
+const OPS: [Op; 14] = [
     Op::Step,
     Op::Step,
     Op::Step,
@@ -549,6 +550,7 @@ const OPS: [Op; 13] = [
     Op::FluidVelocity,
     Op::OrderParameter,
     Op::Refine,
+    Op::Adapt,
     Op::SetReference,
     Op::Len,
     Op::Resolution,
@@ -628,7 +630,8 @@ fn operate(d: &mut Draw, t: &mut Tally, h: &mut Handle) -> bool {
         Op::Diagnostics => (diagnostics(d, t, h, sim), false),
         Op::FluidVelocity => (field(d, t, h, sim, true), false),
         Op::OrderParameter => (field(d, t, h, sim, false), false),
-        Op::Refine => (refine(d, t, h, sim), false),
+        Op::Refine => (refine(d, t, h, sim, false), false),
+        Op::Adapt => (refine(d, t, h, sim, true), false),
         Op::SetReference => {
             let call = h.call(d, "janus_simulation_set_reference", String::new());
             let status = t.call(&call, || unsafe { janus_simulation_set_reference(sim) });
@@ -958,13 +961,30 @@ fn field(
     Outcome::new(call, status, out)
 }
 
-/// `janus_simulation_refine`: OK gives 0 or a valid point count, and keeps
-/// the state.
-fn refine(d: &mut Draw, t: &mut Tally, h: &Handle, sim: *mut janus_simulation) -> Outcome {
+/// `janus_simulation_refine` (or, with `adapt`, `janus_simulation_adapt`):
+/// OK gives 0 or a valid point count, and keeps the state.
+fn refine(
+    d: &mut Draw,
+    t: &mut Tally,
+    h: &Handle,
+    sim: *mut janus_simulation,
+    adapt: bool,
+) -> Outcome {
     let mut points = i64::MIN;
     let p = d.pointer("points", &mut points as *mut i64);
-    let call = h.call(d, "janus_simulation_refine", String::new());
-    let status = t.call(&call, || unsafe { janus_simulation_refine(sim, p) });
+    let entry = if adapt {
+        "janus_simulation_adapt"
+    } else {
+        "janus_simulation_refine"
+    };
+    let call = h.call(d, entry, String::new());
+    let status = t.call(&call, || unsafe {
+        if adapt {
+            janus_simulation_adapt(sim, p)
+        } else {
+            janus_simulation_refine(sim, p)
+        }
+    });
     let mut o = Outcome::new(call, status, Vec::new());
     o.untouched = points == i64::MIN;
     o.mutates = Mutates::Resolution;
