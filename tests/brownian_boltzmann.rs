@@ -385,7 +385,8 @@ fn judge(fractions: &[Vec<f64>]) {
 /// orientations: at gaps up to 0.05 nm at `N = 16`, up to 0.03 nm at
 /// `N = 24`; README). With the knob and refine (the next test) it was not
 /// refused, but reached `N = 206` at a gap of 0.0055 nm and finished only
-/// 2 batches in 56 min (README).
+/// 2 batches in 56 min; with the knob and adapt (the one after) it
+/// finished, 619 s, and passed (README).
 #[test]
 fn a_pair_samples_the_boltzmann_distribution() {
     check(100.0, 10, options(1), None);
@@ -416,7 +417,10 @@ fn a_pair_samples_the_boltzmann_distribution_ten_times_longer_with_refine() {
 /// the pair closes and fall again as it opens (README's thermal section has
 /// its result). Not in CI (`cargo test --release -p janus --test
 /// brownian_boltzmann -- --ignored --nocapture ..._with_adapt`; the
-/// environment's `JANUS_LONG_BATCHES` sets fewer batches).
+/// environment's `JANUS_LONG_BATCHES` sets fewer batches). Measured: 619 s
+/// at `nice 19` beside another job, `N` between 10 and 206, 15 473
+/// rebuilds; every bin within its bound, the gap bins' sum of squared
+/// z-scores 21.1 (bound 24), the closest gap bin 3.4 standard errors high.
 #[test]
 #[ignore = "1 000 000 thermal steps: run by hand"]
 fn a_pair_samples_the_boltzmann_distribution_ten_times_longer_with_adapt() {
