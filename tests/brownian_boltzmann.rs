@@ -190,7 +190,7 @@ fn boltzmann(per_gap: usize, per_angle: usize) -> Vec<f64> {
     p
 }
 
-/// Runs the chain for `batches` batches of `batch_ns` after `burn_ns`;
+/// Runs the chain at time step `dt` for `batches` batches of `batch_ns` after `burn_ns`;
 /// returns each batch's bin fractions and the series (one value per sample)
 /// of the gap, `cos phi_0` and `cos phi_1`.
 /// With a `rebuild` ([`Simulation::refine`], the accuracy knob raising the
@@ -205,6 +205,7 @@ fn sample(
     batches: usize,
     options: Options,
     rebuild: Option<Rebuild>,
+    dt: f64,
 ) -> (Vec<Vec<f64>>, [Vec<f64>; 3]) {
     let refine = rebuild.is_some();
     let mut sim = pair(2.0 * RADIUS + 0.6, PI / 2.0, PI / 2.0, KBT, options);
@@ -223,7 +224,7 @@ fn sample(
                 rebuilds.2 = rebuilds.2.max(n);
             }
             set_spring(sim);
-            if let Err(e) = sim.step(DT) {
+            if let Err(e) = sim.step(dt) {
                 let s = sim.state_view();
                 panic!(
                     "step {} refused at N = {}, gap {:.4} nm (closest so far {closest:.4} nm): {e}",
@@ -237,8 +238,8 @@ fn sample(
         let since = core::mem::replace(&mut rebuilds, (0, usize::MAX, 0));
         (closest, since)
     };
-    advance(&mut sim, (burn_ns / DT).round() as usize);
-    let per_batch = (batch_ns / DT).round() as usize / THIN;
+    advance(&mut sim, (burn_ns / dt).round() as usize);
+    let per_batch = (batch_ns / dt).round() as usize / THIN;
     let mut series: [Vec<f64>; 3] = Default::default();
     let fractions = (0..batches)
         .map(|batch| {
@@ -309,9 +310,9 @@ fn autocorrelation_time(x: &[f64]) -> f64 {
 /// [`Simulation::refine`] or [`Simulation::adapt`].
 type Rebuild = fn(&mut Simulation) -> Result<Option<usize>, janus::Error>;
 
-fn check(batch_ns: f64, batches: usize, options: Options, rebuild: Option<Rebuild>) {
-    let (fractions, series) = sample(20.0, batch_ns, batches, options, rebuild);
-    let tau = series.map(|s| autocorrelation_time(&s) * THIN as f64 * DT);
+fn check(batch_ns: f64, batches: usize, options: Options, rebuild: Option<Rebuild>, dt: f64) {
+    let (fractions, series) = sample(20.0, batch_ns, batches, options, rebuild, dt);
+    let tau = series.map(|s| autocorrelation_time(&s) * THIN as f64 * dt);
     println!(
         "autocorrelation times (gap, cos phi_0, cos phi_1) {tau:.2?} ns, batches of {batch_ns} ns"
     );
@@ -389,7 +390,7 @@ fn judge(fractions: &[Vec<f64>]) {
 /// finished, 619 s, and passed (README).
 #[test]
 fn a_pair_samples_the_boltzmann_distribution() {
-    check(100.0, 10, options(1), None);
+    check(100.0, 10, options(1), None, DT);
 }
 
 /// The run ten times longer (1 000 000 steps: 10 batches of 1000 ns; the
@@ -409,7 +410,7 @@ fn a_pair_samples_the_boltzmann_distribution_ten_times_longer_with_refine() {
         ..options(1)
     };
     let batches = std::env::var("JANUS_LONG_BATCHES").map_or(10, |b| b.parse().unwrap());
-    check(1000.0, batches, options, Some(Simulation::refine));
+    check(1000.0, batches, options, Some(Simulation::refine), DT);
 }
 
 /// [`a_pair_samples_the_boltzmann_distribution_ten_times_longer_with_refine`]
@@ -417,7 +418,8 @@ fn a_pair_samples_the_boltzmann_distribution_ten_times_longer_with_refine() {
 /// the pair closes and fall again as it opens (README's thermal section has
 /// its result). Not in CI (`cargo test --release -p janus --test
 /// brownian_boltzmann -- --ignored --nocapture ..._with_adapt`; the
-/// environment's `JANUS_LONG_BATCHES` sets fewer batches). Measured: 619 s
+/// environment's `JANUS_LONG_BATCHES` sets fewer batches, `JANUS_LONG_DT`
+/// another time step, ns). Measured: 619 s
 /// at `nice 19` beside another job, `N` between 10 and 206, 15 473
 /// rebuilds; every bin within its bound, the gap bins' sum of squared
 /// z-scores 21.1 (bound 24), the closest gap bin 3.4 standard errors high.
@@ -432,7 +434,8 @@ fn a_pair_samples_the_boltzmann_distribution_ten_times_longer_with_adapt() {
         ..options(1)
     };
     let batches = std::env::var("JANUS_LONG_BATCHES").map_or(10, |b| b.parse().unwrap());
-    check(1000.0, batches, options, Some(Simulation::adapt));
+    let dt = std::env::var("JANUS_LONG_DT").map_or(DT, |t| t.parse().unwrap());
+    check(1000.0, batches, options, Some(Simulation::adapt), dt);
 }
 
 /// [`Simulation::adapt`] on the thermal pair keeps the run reproducible: 3000
