@@ -419,16 +419,17 @@ fn a_pair_samples_the_boltzmann_distribution_ten_times_longer_with_refine() {
 /// its result). Not in CI (`cargo test --release -p janus --test
 /// brownian_boltzmann -- --ignored --nocapture ..._with_adapt`; the
 /// environment's `JANUS_LONG_BATCHES` sets fewer batches, `JANUS_LONG_DT`
-/// another time step, ns). Measured: 619 s
+/// another time step, ns, `JANUS_LONG_TOL` another tolerance). Measured: 619 s
 /// at `nice 19` beside another job, `N` between 10 and 206, 15 473
 /// rebuilds; every bin within its bound, the gap bins' sum of squared
 /// z-scores 21.1 (bound 24), the closest gap bin 3.4 standard errors high.
 #[test]
 #[ignore = "1 000 000 thermal steps: run by hand"]
 fn a_pair_samples_the_boltzmann_distribution_ten_times_longer_with_adapt() {
+    let tolerance = std::env::var("JANUS_LONG_TOL").map_or(1e-3, |t| t.parse().unwrap());
     let options = Options {
         accuracy: Some(Accuracy {
-            tolerance: 1e-3,
+            tolerance,
             design_gap: None,
         }),
         ..options(1)

@@ -22,14 +22,18 @@ pub const REFINE_GAP_FRACTION: f64 = 0.8;
 /// knob's design for [`REFINE_GAP_FRACTION`] of the closest gap, what
 /// [`Simulation::refine`] would pick there) are at most this fraction of the
 /// current ones. The hysteresis: at small gaps `N` grows like `g^(-1/2)`
-/// (`-ln r ~ 2 sqrt(g / c)` for equal radii), so after a rebuild at gap `g`
-/// the next one needs the pair to close below `REFINE_GAP_FRACTION g` (to
-/// refine) or to open beyond about `g / COARSEN_FRACTION^2` = `1.8 g` (to
-/// coarsen): a pair oscillating between gaps less than a factor 1.8/0.8 =
-/// 2.2 apart rebuilds at most twice. A step's cost grows faster than `N`
-/// (measured `N^1.7` between 38 and 206 points on a thermal pair), so the
+/// (`-ln r ~ 2 sqrt(g / c)` for equal radii; measured `g^(-0.6)` between
+/// 0.05 and 0.1 nm at 1e-3, with the rounding to even `N`), so once the
+/// points are those of a design gap `g_d`, the next rebuild needs the pair
+/// to close below about `g_d` (to refine) or to open beyond about
+/// `g_d / (REFINE_GAP_FRACTION COARSEN_FRACTION^2)` = `2.2 g_d` (2.0 at
+/// the measured exponent) to coarsen: a pair moving within that band does
+/// not rebuild at all (`tests::a_slowly_oscillating_pair_...`). A step's
+/// cost grows faster than `N` (`N^1.7` between 38 and 206 points on the
+/// thermal pair of `tests/brownian_boltzmann.rs`: 0.9 and 15 ms), so the
 /// points kept above what the gap needs cost at most `(1/0.75)^1.7` = 1.6
-/// times the step of a just-resolved pair.
+/// times the step of a just-resolved pair, while a wider band (a smaller
+/// fraction) would cost more per step and a narrower one more rebuilds.
 pub const COARSEN_FRACTION: f64 = 0.75;
 
 impl Simulation {
