@@ -190,28 +190,41 @@ fn boltzmann(per_gap: usize, per_angle: usize) -> Vec<f64> {
     p
 }
 
-/// Runs the chain for `batches` batches of `batch_ns` after `burn_ns`;
+/// Runs the chain at time step `dt` for `batches` batches of `batch_ns` after `burn_ns`;
 /// returns each batch's bin fractions and the series (one value per sample)
 /// of the gap, `cos phi_0` and `cos phi_1`.
-/// With `refine`, [`Simulation::refine`] runs before every step (the
-/// accuracy knob raising the points as the pair closes), and every batch's
-/// end is reported on stderr (the steps, the points, the closest gap so far).
+/// With a `rebuild` ([`Simulation::refine`], the accuracy knob raising the
+/// points as the pair closes, or [`Simulation::adapt`], also lowering them as
+/// it opens), it runs before every step, and every tenth of a batch is
+/// reported on stderr (the steps, the points, the closest gap so far, the
+/// rebuilds and the range of the points since the last report, the
+/// wall-clock seconds since the start), and every batch's fractions.
 fn sample(
     burn_ns: f64,
     batch_ns: f64,
     batches: usize,
     options: Options,
-    refine: bool,
+    rebuild: Option<Rebuild>,
+    dt: f64,
 ) -> (Vec<Vec<f64>>, [Vec<f64>; 3]) {
+    let refine = rebuild.is_some();
     let mut sim = pair(2.0 * RADIUS + 0.6, PI / 2.0, PI / 2.0, KBT, options);
     let mut closest = f64::INFINITY;
+    // rebuilds and the least and largest points since the last report
+    let mut rebuilds = (0usize, usize::MAX, 0usize);
+    let started = std::time::Instant::now();
     let mut advance = |sim: &mut Simulation, steps: usize| {
         for _ in 0..steps {
-            if refine {
-                sim.refine().unwrap();
+            if let Some(rebuild) = rebuild {
+                if rebuild(sim).unwrap().is_some() {
+                    rebuilds.0 += 1;
+                }
+                let n = sim.options().points;
+                rebuilds.1 = rebuilds.1.min(n);
+                rebuilds.2 = rebuilds.2.max(n);
             }
             set_spring(sim);
-            if let Err(e) = sim.step(DT) {
+            if let Err(e) = sim.step(dt) {
                 let s = sim.state_view();
                 panic!(
                     "step {} refused at N = {}, gap {:.4} nm (closest so far {closest:.4} nm): {e}",
@@ -222,23 +235,33 @@ fn sample(
             }
             closest = closest.min(relative(sim)[0] - 2.0 * RADIUS);
         }
-        closest
+        let since = core::mem::replace(&mut rebuilds, (0, usize::MAX, 0));
+        (closest, since)
     };
-    advance(&mut sim, (burn_ns / DT).round() as usize);
-    let per_batch = (batch_ns / DT).round() as usize / THIN;
+    advance(&mut sim, (burn_ns / dt).round() as usize);
+    let per_batch = (batch_ns / dt).round() as usize / THIN;
     let mut series: [Vec<f64>; 3] = Default::default();
     let fractions = (0..batches)
         .map(|batch| {
             let mut h = vec![0.0; BINS];
+            let mut span = (0usize, usize::MAX, 0usize);
             for i in 0..per_batch {
-                let closest = advance(&mut sim, THIN);
+                let (closest, since) = advance(&mut sim, THIN);
+                span.0 += since.0;
+                span.1 = span.1.min(since.1);
+                span.2 = span.2.max(since.2);
                 if refine && (i + 1) % (per_batch / 10).max(1) == 0 {
                     eprintln!(
-                        "batch {batch}, {} %: step {}, N = {}, closest gap {closest:.4} nm",
+                        "batch {batch}, {} %: step {}, N = {}, closest gap {closest:.4} nm, {} rebuilds, N in [{}, {}] since the last report, {:.0} s",
                         (i + 1) * 100 / per_batch,
                         sim.state_view().steps,
-                        sim.options().points
+                        sim.options().points,
+                        span.0,
+                        span.1,
+                        span.2,
+                        started.elapsed().as_secs_f64()
                     );
+                    span = (0, usize::MAX, 0);
                 }
                 let [d, _, phi0, phi1] = relative(&sim);
                 for b in bins(d, phi0, phi1).into_iter().flatten() {
@@ -284,9 +307,12 @@ fn autocorrelation_time(x: &[f64]) -> f64 {
     tau
 }
 
-fn check(batch_ns: f64, batches: usize, options: Options, refine: bool) {
-    let (fractions, series) = sample(20.0, batch_ns, batches, options, refine);
-    let tau = series.map(|s| autocorrelation_time(&s) * THIN as f64 * DT);
+/// [`Simulation::refine`] or [`Simulation::adapt`].
+type Rebuild = fn(&mut Simulation) -> Result<Option<usize>, janus::Error>;
+
+fn check(batch_ns: f64, batches: usize, options: Options, rebuild: Option<Rebuild>, dt: f64) {
+    let (fractions, series) = sample(20.0, batch_ns, batches, options, rebuild, dt);
+    let tau = series.map(|s| autocorrelation_time(&s) * THIN as f64 * dt);
     println!(
         "autocorrelation times (gap, cos phi_0, cos phi_1) {tau:.2?} ns, batches of {batch_ns} ns"
     );
@@ -360,10 +386,11 @@ fn judge(fractions: &[Vec<f64>]) {
 /// orientations: at gaps up to 0.05 nm at `N = 16`, up to 0.03 nm at
 /// `N = 24`; README). With the knob and refine (the next test) it was not
 /// refused, but reached `N = 206` at a gap of 0.0055 nm and finished only
-/// 2 batches in 56 min (README).
+/// 2 batches in 56 min; with the knob and adapt (the one after) it
+/// finished, 619 s, and passed (README).
 #[test]
 fn a_pair_samples_the_boltzmann_distribution() {
-    check(100.0, 10, options(1), false);
+    check(100.0, 10, options(1), None, DT);
 }
 
 /// The run ten times longer (1 000 000 steps: 10 batches of 1000 ns; the
@@ -383,7 +410,95 @@ fn a_pair_samples_the_boltzmann_distribution_ten_times_longer_with_refine() {
         ..options(1)
     };
     let batches = std::env::var("JANUS_LONG_BATCHES").map_or(10, |b| b.parse().unwrap());
-    check(1000.0, batches, options, true);
+    check(1000.0, batches, options, Some(Simulation::refine), DT);
+}
+
+/// [`a_pair_samples_the_boltzmann_distribution_ten_times_longer_with_refine`]
+/// with [`Simulation::adapt`] before every step instead: the points rise as
+/// the pair closes and fall again as it opens (README's thermal section has
+/// its result). Not in CI (`cargo test --release -p janus --test
+/// brownian_boltzmann -- --ignored --nocapture ..._with_adapt`; the
+/// environment's `JANUS_LONG_BATCHES` sets fewer batches, `JANUS_LONG_DT`
+/// another time step, ns, `JANUS_LONG_TOL` another tolerance). Measured: 619 s
+/// at `nice 19` beside another job, `N` between 10 and 206, 15 473
+/// rebuilds; every bin within its bound, the gap bins' sum of squared
+/// z-scores 21.1 (bound 24), the closest gap bin 3.4 standard errors high.
+#[test]
+#[ignore = "1 000 000 thermal steps: run by hand"]
+fn a_pair_samples_the_boltzmann_distribution_ten_times_longer_with_adapt() {
+    let tolerance = std::env::var("JANUS_LONG_TOL").map_or(1e-3, |t| t.parse().unwrap());
+    let options = Options {
+        accuracy: Some(Accuracy {
+            tolerance,
+            design_gap: None,
+        }),
+        ..options(1)
+    };
+    let batches = std::env::var("JANUS_LONG_BATCHES").map_or(10, |b| b.parse().unwrap());
+    let dt = std::env::var("JANUS_LONG_DT").map_or(DT, |t| t.parse().unwrap());
+    check(1000.0, batches, options, Some(Simulation::adapt), dt);
+}
+
+/// [`Simulation::adapt`] on the thermal pair keeps the run reproducible: 3000
+/// steps with `adapt` before each (the points both rising and falling)
+/// repeat bit for bit, and a simulation created at step 1500's state and
+/// design gap continues the run bit for bit (the noise's stream is a
+/// function of the seed and the step count, which the rebuilds keep).
+#[test]
+fn adapting_a_thermal_pair_is_reproducible_and_resumable() {
+    let options = Options {
+        accuracy: Some(Accuracy {
+            tolerance: 1e-3,
+            design_gap: None,
+        }),
+        ..options(7)
+    };
+    let bits = |sim: &Simulation| {
+        let s = sim.state_view();
+        let all = s.x.iter().chain(s.y).chain(s.theta);
+        all.map(|v| v.to_bits()).collect::<Vec<_>>()
+    };
+    // `steps` steps with adapt before each; the points after each rebuild
+    let run = |sim: &mut Simulation, steps: usize| {
+        let mut points = vec![];
+        for _ in 0..steps {
+            if let Some(n) = sim.adapt().unwrap() {
+                points.push(n);
+            }
+            set_spring(sim);
+            sim.step(DT).unwrap();
+        }
+        points
+    };
+    let start = || pair(2.0 * RADIUS + 0.6, PI / 2.0, PI / 2.0, KBT, options);
+    let mut a = start();
+    let first = run(&mut a, 1500);
+    let middle = (a.state(), *a.options());
+    let second = run(&mut a, 1500);
+    let rose = |p: &[usize]| p.windows(2).any(|w| w[1] > w[0]);
+    let fell = |p: &[usize]| p.windows(2).any(|w| w[1] < w[0]);
+    let all = [first.clone(), second.clone()].concat();
+    assert!(
+        rose(&all) && fell(&all),
+        "points after each rebuild {all:?}"
+    );
+    let mut b = start();
+    assert_eq!(run(&mut b, 3000), all);
+    assert_eq!(bits(&a), bits(&b), "repeated bit for bit");
+    let (state, o) = middle;
+    let [x, y, theta] = [&state.x, &state.y, &state.theta];
+    let particles = Particles {
+        x,
+        y,
+        theta,
+        b: &[1.0, 1.0],
+        radius: &[RADIUS, RADIUS],
+    };
+    let mut c = Simulation::new(params(KBT), o, Flow::None, particles).unwrap();
+    c.set_state(&state).unwrap();
+    assert_eq!(c.options(), &o, "the same points at the same design gap");
+    assert_eq!(run(&mut c, 1500), second);
+    assert_eq!(bits(&a), bits(&c), "resumed bit for bit");
 }
 
 /// The statistics of [`a_pair_samples_the_boltzmann_distribution_ten_times_longer_with_refine`]
