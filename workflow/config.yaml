@@ -6,6 +6,8 @@
 #   quantities   summary.json keys tabulated (docs/scenes.md)
 #   series       series.csv columns tabulated at each of `times` (ns) and plotted
 #   paper        the paper's values, by quantity (plotted, and checked against our spread)
+#   rupture      true for a vesicle: pore, ruptured, t_rupture (scripts/rupture.py)
+#   shape        true for a vesicle: a2, a4, psi4, roundness (scripts/shape.py)
 #   single_seed  a seed whose own value the tables give beside the statistics (the single run)
 #   runtime      minutes per member asked of Slurm (default 60); mem_mb (default 1000)
 runner: target/release/examples/scene
@@ -123,6 +125,7 @@ ensembles:
     times: [100, 200]
     free_energy: total
     rupture: true
+    shape: true
     paper: {ruptured: {amplitude0.15: 0, amplitude0.2: 1}}
     runtime: 40
   vesicle_relax_20_ring:

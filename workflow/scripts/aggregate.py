@@ -29,6 +29,10 @@ fraction that ruptures) and `t_rupture` (ns, `null` for an intact member)
 of `rupture.py`, and below the table the rupture per point and, for an
 ensemble varying one parameter, each seed's bracket of the threshold.
 
+With `shape: true` (a vesicle), also the outline's Fourier amplitudes
+`a2`, `a4`, the corner direction `psi4` and the `roundness` of `shape.py`
+at the end of the run.
+
 With `windows: [[t0, t1], ...]` (a shear), also `mu_asm[t0-t1]`: `mu_asm`
 with the strain's slope fitted over that window only (`fit_window.py`).
 
@@ -57,6 +61,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from fit_window import mu_asm, shear_of, window_name  # noqa: E402
 from rupture import brackets, rupture  # noqa: E402
+from shape import shape  # noqa: E402
 
 FREE_ENERGY_COLUMNS = ("F", "F_hydrophobic", "F_repulsion")
 TIME_TOLERANCE = 1e-6
@@ -122,6 +127,8 @@ def member_values(run_dir, spec):
             values[f"{column}@{time:g}"] = v
     if spec.get("rupture"):
         values.update(rupture(run_dir))
+    if spec.get("shape"):
+        values.update(shape(run_dir))
     if spec.get("windows"):
         rate, mu = shear_of(run_dir)
         for w in spec["windows"]:

@@ -25,6 +25,7 @@ import expand_scene  # noqa: E402
 import fit_window  # noqa: E402
 import include_tables  # noqa: E402
 import rupture  # noqa: E402
+import shape  # noqa: E402
 import summary_table  # noqa: E402
 import run_member  # noqa: E402
 
@@ -265,6 +266,53 @@ def test_rupture_of_a_run_and_each_seeds_bracket(tmp_path):
         {"seed": 2, "intact_up_to": 0.066, "ruptures_from": None, "consistent": True},
         {"seed": 3, "intact_up_to": 0.066, "ruptures_from": 0.05, "consistent": False},
     ]
+
+
+def square(points, angle=0.0, centre=(0.0, 0.0)):
+    """`points` points evenly spaced in polar angle on the outline of the
+    square of half-width 1 with its corners on the diagonals, turned by
+    `angle` and moved to `centre`: `(x, y, phi, r)`."""
+    phi = [2 * math.pi * k / points + 0.001 for k in range(points)]
+    r = [1 / max(abs(math.cos(p)), abs(math.sin(p))) for p in phi]
+    x = [centre[0] + a * math.cos(p + angle) for a, p in zip(r, phi)]
+    y = [centre[1] + a * math.sin(p + angle) for a, p in zip(r, phi)]
+    return x, y, phi, r
+
+
+def test_the_outline_modes_are_the_fourier_coefficients_of_the_radius():
+    np = pytest.importorskip("numpy")
+    # evenly in angle about the centre (the square's is its centre of mass
+    # for a point count divisible by 4): a_n is |c_n / c_0| of the discrete
+    # Fourier transform of r(phi)
+    x, y, _, r = square(400)
+    c = np.fft.fft(r)
+    for n in (2, 4):
+        assert shape.mode(x, y, n)[0] == pytest.approx(abs(c[n] / c[0]), abs=1e-9)
+    assert shape.mode(x, y, 4)[0] == pytest.approx(0.0697, abs=1e-4)  # the docstring's value
+    # corners on the diagonals: psi_4 = +-pi/4; turned by 0.3: by 0.3 less
+    # (mod pi/2); moved: the same
+    assert abs(shape.mode(x, y, 4)[1]) == pytest.approx(math.pi / 4, abs=1e-3)
+    xt, yt, _, _ = square(400, angle=0.3, centre=(5.0, -2.0))
+    assert shape.mode(xt, yt, 4)[0] == pytest.approx(shape.mode(x, y, 4)[0], abs=1e-9)
+    assert shape.mode(xt, yt, 4)[1] == pytest.approx(math.pi / 4 + 0.3 - math.pi / 2, abs=1e-3)
+    # a circle: nothing (both leaflets of a ring)
+    xr, yr, _, _ = ring(30, 12.0)
+    assert shape.mode(xr, yr, 4)[0] < 1e-12 and shape.mode(xr, yr, 2)[0] < 1e-12
+
+
+def test_the_shape_of_a_run_is_its_last_outline_and_its_area_over_length(tmp_path):
+    run = tmp_path / "run"
+    (run / "particles").mkdir(parents=True)
+    # a circle of radius 1 (A = pi, L = 2 pi) becoming the unit square's outline (A = 4, L = 8)
+    (run / "series.csv").write_text(
+        f"step,t,vesicle_area,vesicle_length\n0,0.0,{math.pi},{2 * math.pi}\n10,2.0,4.0,8.0\n")
+    for step, (x, y) in ((0, ring(30, 12.0)[:2]), (10, square(400)[:2])):
+        rows = ["i,x,y,theta,radius"] + [f"{i},{a},{b},0.0,1.25" for i, (a, b) in enumerate(zip(x, y))]
+        (run / "particles" / f"step_{step:07d}.csv").write_text("\n".join(rows) + "\n")
+    got = shape.shape(run)
+    assert got["roundness"] == pytest.approx(math.pi / 4, abs=1e-12)
+    assert got["a4"] == pytest.approx(shape.mode(*square(400)[:2], 4)[0], abs=1e-12)
+    assert got["a2"] < 1e-9
 
 
 def test_mu_asm_over_a_window_is_the_slope_of_that_window_only():
