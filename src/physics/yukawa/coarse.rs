@@ -17,9 +17,20 @@
 //!
 //! `O_b` keeping the block's own disks: each block solves its extended
 //! problem exactly and keeps its own part.
-//! `A_e[(i,m),(j,m')] = delta + sum_k F_i[m,k] (K-basis m' of disk j at node k
-//! of disk i)` (`F_i` the analysis weights of modes 0, 1: `1/N`, `2/N cos`,
-//! `2/N sin`), each LU-factored once per solve. The coupling beyond the
+//! `A_e[(i,m),(j,m')] = delta + P_m[K-basis m' of disk j on the circle of
+//! disk i]`, `P_m` the exact Fourier projection onto mode `m` (`1`,
+//! `cos psi`, `sin psi`), in closed form by Graf's theorem
+//! ([`Hierarchy::coarse_block`]: one shift ladder a pair instead of `N`
+//! basis evaluations), each LU-factored once per solve. (Until issue 12's
+//! fourth session the projection was the `N`-point analysis of the basis
+//! at the nodes, `sum_k F_i[m,k] (K-basis m' of disk j at node k of disk
+//! i)`; the two differ by the aliased modes `+-N`, of relative size
+//! `(c_i / d)^(N - 1)` and below, which changes the preconditioner only:
+//! GMRES solves the same system to the same tolerance. Measured
+//! (callgrind, `bench_step --sizes 200 --modes box --knobs 1e-2
+//! --interactions tree --steps 1`, two steps): the assembly 696 M -> 243 M
+//! instructions (the LU factors 147 M of it, unchanged), 8 and 16 GMRES
+//! iterations unchanged.) The coupling beyond the
 //! halos is left to GMRES; it decays like `exp(-d/rho)`. Measured
 //! (`tests/yukawa_tree.rs`, `rho/c = 4`, knob `1e-2`): 15, 22, 26 iterations
 //! at 60, 600, 2 000 disks (without halos 15, 31, 36): growing slowly.
@@ -30,10 +41,9 @@
 
 use alloc::vec::Vec;
 
-use super::basis::{basis_values, SourceDisk};
-use super::hierarchy::Hierarchy;
+use super::basis::SourceDisk;
+use super::hierarchy::{Hierarchy, COARSE_SCRATCH};
 use crate::buffer::{filled, with_room, zeros, Footprint};
-use crate::numerics::geometry::Fourier;
 use crate::numerics::solve::{lu_factor, lu_solve};
 use crate::numerics::tree::NONE;
 use crate::Error;
@@ -90,13 +100,10 @@ impl BlockCoarse {
     pub fn assemble(
         &mut self,
         hierarchy: &Hierarchy,
-        fourier: &Fourier,
         sources: &[SourceDisk],
         qz: &[f64],
         rho: f64,
     ) -> Result<(), Error> {
-        let n = fourier.len();
-        let h1 = n / 2 + 1;
         let tree = hierarchy.tree();
         let boxes = tree.boxes();
         self.blocks.clear();
@@ -135,9 +142,9 @@ impl BlockCoarse {
             self.blocks.push([first, me, m, offset]);
             offset += (MODES * me) * (MODES * me);
         }
-        // Modes 0 and 1 only (the basis of 4 functions has them as its
-        // first 3; N >= 8: cos 2 psi, its last, is not read).
-        let (values, _) = self.work.split_at_mut(MODES + 1);
+        // Each pair's 3 x 3 block in closed form (Graf, modes 0 and 1 only:
+        // `Hierarchy::coarse_block`).
+        let scratch = &mut self.work[..COARSE_SCRATCH];
         let mut pivot_at = 0;
         for &[first, m, _, offset] in &self.blocks {
             let disks = &self.disks[first..first + m];
@@ -145,21 +152,12 @@ impl BlockCoarse {
             let a = &mut self.factors[offset..offset + dim * dim];
             a.fill(0.0);
             for (bi, &i) in disks.iter().enumerate() {
-                let s = &sources[i as usize];
-                for k in 0..n {
-                    let (ck, sk) = fourier.node(k);
-                    let weights = [1.0, 2.0 * ck, 2.0 * sk].map(|w| w / n as f64);
-                    let px = s.x + s.radius * (s.cos_theta * ck - s.sin_theta * sk);
-                    let py = s.y + s.radius * (s.sin_theta * ck + s.cos_theta * sk);
-                    for (bj, &j) in disks.iter().enumerate().filter(|&(bj, _)| bj != bi) {
-                        let j = j as usize;
-                        basis_values(&sources[j], &qz[j * h1..(j + 1) * h1], rho, px, py, values);
-                        for (mi, w) in weights.iter().enumerate() {
-                            let row = &mut a[(MODES * bi + mi) * dim..(MODES * bi + mi + 1) * dim];
-                            for mj in 0..MODES {
-                                row[MODES * bj + mj] += w * values[mj];
-                            }
-                        }
+                for (bj, &j) in disks.iter().enumerate().filter(|&(bj, _)| bj != bi) {
+                    let block =
+                        hierarchy.coarse_block(sources, qz, rho, i as usize, j as usize, scratch);
+                    for (mi, row) in block.iter().enumerate() {
+                        let at = (MODES * bi + mi) * dim + MODES * bj;
+                        a[at..at + MODES].copy_from_slice(row);
                     }
                 }
                 for mi in 0..MODES {

@@ -93,7 +93,8 @@ use super::basis::{field, SourceDisk};
 use super::dropout::{drop_gap, drops};
 use super::ladder::{fill, values, Kind};
 use super::multipole::{
-    disk_coefficients, order, to_director_frame, translate, translate_scratch, Source, Translation,
+    disk_coefficients, order, plain, to_director_frame, translate, translate_scratch, Source,
+    Translation,
 };
 use crate::buffer::{filled, zeros, Footprint};
 use crate::numerics::geometry::{Disks, Fourier};
@@ -255,6 +256,109 @@ impl Hierarchy {
     /// disks that are not dropped out), `i` itself included.
     pub fn near_disks(&self, i: usize) -> impl Iterator<Item = usize> + '_ {
         near_sources(&self.tree, self.gap, self.tree.leaf_of(i) as usize)
+    }
+
+    /// The coupling of disk `j`'s field onto disk `i`'s circle (`i != j`,
+    /// after [`Hierarchy::prepare`] for the same `sources`, `qz` and `rho`)
+    /// in the coarse space of modes 0 and 1: `block[m][m']` is the
+    /// real-layout coefficient `m` (`1`, `cos psi`, `sin psi` in disk `i`'s
+    /// director frame) on disk `i`'s circle of disk `j`'s basis function
+    /// `m'` (`K_0(r/rho)/K_0(z)`, `K_1(r/rho)/K_1(z) cos psi`,
+    /// `K_1(r/rho)/K_1(z) sin psi` in its own frame). Exact, not
+    /// truncated: with sources and targets of modes `|n|, |k| <= 1` only,
+    /// Graf's `K -> I` series ([`super::multipole`]) has finitely many
+    /// terms, `D_k = (-1)^k S_k e^{-ik gamma} sum_{|n| <= 1} C_n
+    /// K_{|n-k|}(d/rho) e^{in gamma} / K_{|n|}(z_j)`, `S_k = I_k(z_i)`,
+    /// valid for every pair of disjoint disks (`c_i < d`). `scratch` has
+    /// at least [`COARSE_SCRATCH`] values.
+    pub fn coarse_block(
+        &self,
+        sources: &[SourceDisk],
+        qz: &[f64],
+        rho: f64,
+        i: usize,
+        j: usize,
+        scratch: &mut [f64],
+    ) -> [[f64; 3]; 3] {
+        let (n, p) = (self.n, self.p);
+        let h1 = n / 2 + 1;
+        let (si, sj) = (&sources[i], &sources[j]);
+        let (k_ln, k_value) = self.disk_k[2 * j * h1..2 * (j + 1) * h1].split_at(h1);
+        let (i_ln, i_value) = self.disk_i[2 * i * (p + 1)..2 * (i + 1) * (p + 1)].split_at(p + 1);
+        let source = Source {
+            center: [sj.x, sj.y],
+            ln: &k_ln[..2],
+            ratio: &qz[j * h1..(j + 1) * h1],
+            value: &k_value[..2],
+        };
+        let (c, rest) = scratch.split_at_mut(6);
+        let (out, rest) = rest.split_at_mut(4);
+        let units = [
+            [1.0, 0.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0, 0.0],
+            [0.0, 0.0, 1.0, 0.0],
+        ];
+        let mut block = [[0.0; 3]; 3];
+        // The shift (b - a, from disk j to disk i) and its ladder, once for
+        // the three sources: F_l = K_l(d/rho), l = 0..=2.
+        let (dx, dy) = (si.x - sj.x, si.y - sj.y);
+        let d = libm::hypot(dx, dy);
+        let gamma = [dx / d, dy / d];
+        let (mut f_ln, mut f_ratio, mut f) = ([0.0; 1], [0.0; 3], [0.0; 3]);
+        fill(Kind::Exterior, d / rho, &mut f_ln, &mut f_ratio);
+        if plain(&k_ln[..2], &i_ln[..2], f_ln[0], &f_ratio, &mut f) {
+            // translate's plain path at p_in = p_out = 1 (super::multipole):
+            // G_n = C_n e^{i n gamma} / B_n, D_k = S_k (-1)^k e^{-ik gamma}
+            // [G_0 F_k + G_1 F_{|1-k|} + conj(G_1) F_{1+k}].
+            for (m, unit) in units.iter().enumerate() {
+                disk_coefficients(unit, sj.cos_theta, sj.sin_theta, c);
+                let g0 = [c[0] / k_value[0], c[1] / k_value[0]];
+                let g1 = [
+                    (c[2] * gamma[0] - c[3] * gamma[1]) / k_value[1],
+                    (c[2] * gamma[1] + c[3] * gamma[0]) / k_value[1],
+                ];
+                // k = 0: F_1 (G_1 + conj G_1); k = 1: F_0 G_1 + F_2 conj G_1.
+                let d0 = [g0[0] * f[0] + 2.0 * g1[0] * f[1], g0[1] * f[0]];
+                let s1 = [
+                    g0[0] * f[1] + g1[0] * (f[0] + f[2]),
+                    g0[1] * f[1] + g1[1] * (f[0] - f[2]),
+                ];
+                // (-1) e^{-i gamma} = (-gamma_x, gamma_y)
+                let phase = [-gamma[0], gamma[1]];
+                out[0] = i_value[0] * d0[0];
+                out[1] = i_value[0] * d0[1];
+                out[2] = i_value[1] * (phase[0] * s1[0] - phase[1] * s1[1]);
+                out[3] = i_value[1] * (phase[0] * s1[1] + phase[1] * s1[0]);
+                to_director_frame(out, si.cos_theta, si.sin_theta);
+                // On the circle: U_0 + 2 Re(U_1 e^{i psi}).
+                block[0][m] = out[0];
+                block[1][m] = 2.0 * out[2];
+                block[2][m] = -2.0 * out[3];
+            }
+            return block;
+        }
+        // Normalisers or shift beyond plain doubles: translate walks the
+        // terms by ratios.
+        for (m, unit) in units.iter().enumerate() {
+            disk_coefficients(unit, sj.cos_theta, sj.sin_theta, c);
+            out.fill(0.0);
+            translate(
+                Translation::MultipoleToLocal,
+                &c[..4],
+                &source,
+                [si.x, si.y],
+                &i_ln[..2],
+                &i_value[..2],
+                rho,
+                rest,
+                out,
+            );
+            to_director_frame(out, si.cos_theta, si.sin_theta);
+            block[0][m] = out[0];
+            block[1][m] = 2.0 * out[2];
+            block[2][m] = -2.0 * out[3];
+        }
+        block
     }
 
     /// Builds the tree for `disks` and the ladders of boxes and disks for
@@ -614,6 +718,11 @@ fn circle(b: &TreeBox) -> ([f64; 2], f64) {
     (b.center, b.radius)
 }
 
+/// Scratch values of [`Hierarchy::coarse_block`]: the lab coefficients
+/// of one unit source (modes 0 ..= 2), the translated modes 0, 1 and
+/// [`translate_scratch`]`(1, 1)`.
+pub const COARSE_SCRATCH: usize = 6 + 4 + 13;
+
 /// The far-field tolerance must lie in `(0, 1)`.
 pub fn check_tolerance(tol: f64) -> Result<(), Error> {
     match tol > 0.0 && tol < 1.0 {
@@ -621,5 +730,80 @@ pub fn check_tolerance(tol: f64) -> Result<(), Error> {
         false => Err(Error::InvalidParameter {
             what: "tree tolerance must lie in (0, 1)",
         }),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::basis::{basis_values, bessel_k_ratios};
+    use super::*;
+    use alloc::vec;
+
+    /// The closed-form coarse blocks equal the projection of each source's
+    /// modes 0, 1 onto the target's modes 0, 1 by a 4096-point quadrature
+    /// (whose aliasing is below round-off), for pairs from a gap of 0.01 nm
+    /// to 40 nm, disks of three radii at any angle, `rho / c` from 0.002
+    /// (the normalisers beyond plain doubles: the translations walked by
+    /// ratios) to 50.
+    #[test]
+    fn coarse_blocks_are_the_projection_of_the_fields() {
+        let (n, quad) = (16, 4096);
+        let x = [0.0, 2.51, -1.3, 9.0, 42.0];
+        let y = [0.0, 0.0, 2.6, -4.0, 7.0];
+        let theta = [0.3, 2.2, -1.1, 4.0, 0.9];
+        let radius = [1.25, 1.25, 0.9, 1.25, 2.0];
+        let disks = Disks {
+            x: &x,
+            y: &y,
+            theta: &theta,
+            radius: &radius,
+        };
+        for rho in [0.004, 0.5, 5.0, 50.0] {
+            let nb = x.len();
+            let h1 = n / 2 + 1;
+            let mut qz = vec![0.0; nb * h1];
+            let sources: Vec<SourceDisk> = (0..nb)
+                .map(|i| SourceDisk::new(x[i], y[i], theta[i], radius[i], rho))
+                .collect();
+            for (s, q) in sources.iter().zip(qz.chunks_mut(h1)) {
+                bessel_k_ratios(s.z, q);
+            }
+            let mut h = Hierarchy::new(n, nb, 1e-6).unwrap();
+            h.prepare(&disks, &sources, rho).unwrap();
+            let mut scratch = [0.0; COARSE_SCRATCH];
+            assert!(COARSE_SCRATCH >= 10 + super::super::multipole::translate_scratch(1, 1));
+            for i in 0..nb {
+                for j in (0..nb).filter(|&j| j != i) {
+                    let got = h.coarse_block(&sources, &qz, rho, i, j, &mut scratch);
+                    let mut want = [[0.0; 3]; 3];
+                    let si = &sources[i];
+                    for k in 0..quad {
+                        let a = 2.0 * core::f64::consts::PI * k as f64 / quad as f64;
+                        let (ck, sk) = (libm::cos(a), libm::sin(a));
+                        let px = si.x + si.radius * (si.cos_theta * ck - si.sin_theta * sk);
+                        let py = si.y + si.radius * (si.sin_theta * ck + si.cos_theta * sk);
+                        let mut values = [0.0; 4];
+                        let q = &qz[j * h1..(j + 1) * h1];
+                        basis_values(&sources[j], q, rho, px, py, &mut values);
+                        for (m, w) in [1.0, 2.0 * ck, 2.0 * sk].iter().enumerate() {
+                            for mp in 0..3 {
+                                want[m][mp] += w * values[mp] / quad as f64;
+                            }
+                        }
+                    }
+                    for m in 0..3 {
+                        for mp in 0..3 {
+                            let err = (got[m][mp] - want[m][mp]).abs();
+                            assert!(
+                                err <= 1e-14 + 1e-12 * want[m][mp].abs(),
+                                "rho {rho} ({i}, {j}) [{m}][{mp}]: {} vs {}",
+                                got[m][mp],
+                                want[m][mp]
+                            );
+                        }
+                    }
+                }
+            }
+        }
     }
 }

@@ -117,7 +117,7 @@ const PLAIN: f64 = 230.0;
 /// `e^{+-PLAIN}` and every `F_j` (monotone in `j`, from `ln F_0` and its
 /// ratios; exact zeros for a shift `d = 0`) is below `e^{PLAIN}` (module
 /// doc: those that underflow do not matter); then fills `f_val[j] = F_j`.
-fn plain(
+pub(super) fn plain(
     source_ln: &[f64],
     target_ln: &[f64],
     f0_ln: f64,

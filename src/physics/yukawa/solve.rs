@@ -332,7 +332,7 @@ impl ScreenedLaplace {
         let product = match (&mut self.hierarchy, &mut self.blocks) {
             (Some(h), Some(blocks)) => {
                 h.prepare(disks, &self.sources, rho)?;
-                blocks.assemble(h, &self.fourier, &self.sources, &self.qz, rho)?;
+                blocks.assemble(h, &self.sources, &self.qz, rho)?;
                 Product::Tree {
                     hierarchy: h,
                     blocks,
