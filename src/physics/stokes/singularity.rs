@@ -22,12 +22,16 @@ use super::frames::Frames;
 use crate::buffer::{filled, zeros, Footprint};
 use crate::Error;
 
-/// Stokeslet velocity at `zeta = x - a` for force `f` in a fluid of viscosity `mu`.
+/// Stokeslet velocity at `zeta = x - a` for force `f` in a fluid of viscosity `mu`,
+/// from `|zeta|^2` alone (no square root): `zeta / conj(zeta) = zeta^2 / |zeta|^2`,
+/// `log|zeta| = log(|zeta|^2) / 2`. `|zeta|^2` neither overflows nor
+/// underflows for offsets between points within
+/// [`crate::numerics::geometry::disks::COORDINATES`] outside the disks
+/// (radii at least 1e-3 nm).
 pub fn stokeslet(f: Complex, mu: f64, zeta: Complex) -> Complex {
-    let unit = zeta.scale(1.0 / zeta.abs());
-    // zeta / conj(zeta) = unit^2
-    let dyad = (f + f.conj() * unit * unit).scale(0.5);
-    (dyad - f.scale(libm::log(zeta.abs()))).scale(1.0 / (4.0 * PI * mu))
+    let r2 = zeta.norm_sqr();
+    let dyad = (f + (f.conj() * zeta * zeta).scale(1.0 / r2)).scale(0.5);
+    (dyad - f.scale(0.5 * libm::log(r2))).scale(1.0 / (4.0 * PI * mu))
 }
 
 /// Rotlet velocity at `zeta = x - a` for torque `t` in a fluid of viscosity `mu`.

@@ -82,8 +82,10 @@
 //! block coarse space, GMRES at `1e-6`, the final product and the forces)
 //! at 1 000 disks: 24.30 G → 9.77 G instructions (2.5x; 17 iterations):
 //! now 66 % the 19 products, 19 % the coarse space's assembly and LU
-//! ([`super::coarse`], `m^2 N` basis evaluations a block of `m` disks with
-//! its halo), 9 % the forces ([`super::stress`]). Not measured at 10 000
+//! ([`super::coarse`], then `m^2 N` basis evaluations a block of `m` disks
+//! with its halo; since issue 12's fourth session `m^2` closed-form pair
+//! blocks, [`Hierarchy::coarse_block`], not re-measured at 1 000), 9 % the
+//! forces ([`super::stress`]). Not measured at 10 000
 //! disks by instruction counts; the serial solve there took 23 s of CPU
 //! (load average 7 to 11 during the run), short of the issue's 1 s a step.
 
