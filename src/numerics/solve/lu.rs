@@ -25,12 +25,17 @@ pub fn lu_factor(a: &mut [f64], n: usize, pivots: &mut [usize]) -> Result<(), Er
             }
         }
         let inv = 1.0 / a[k * n + k];
-        for i in k + 1..n {
-            let l = a[i * n + k] * inv;
-            a[i * n + k] = l;
+        // Rows below k minus l times row k, on disjoint slices (the update
+        // of each element is the same as indexed, so it vectorises with
+        // the same results bit for bit).
+        let (top, below) = a[..n * n].split_at_mut((k + 1) * n);
+        let pivot_row = &top[k * n + k + 1..];
+        for row in below.chunks_exact_mut(n) {
+            let l = row[k] * inv;
+            row[k] = l;
             if l != 0.0 {
-                for c in k + 1..n {
-                    a[i * n + c] -= l * a[k * n + c];
+                for (x, &u) in row[k + 1..].iter_mut().zip(pivot_row) {
+                    *x -= l * u;
                 }
             }
         }
@@ -98,6 +103,38 @@ mod tests {
                 .map(|(u, v)| (u - v).abs())
                 .fold(0.0, f64::max);
             assert!(err < 1e-10, "n = {n}: {err:e}");
+        }
+    }
+
+    /// The elimination on row slices gives the factors of the indexed
+    /// textbook loop bit for bit (same operations on every element).
+    #[test]
+    fn factors_are_those_of_the_indexed_loop_bit_for_bit() {
+        for n in [1, 7, 64, 193] {
+            let mut a = matrix(n);
+            let mut b = a.clone();
+            let (mut pa, mut pb) = (vec![0; n], vec![0; n]);
+            lu_factor(&mut a, n, &mut pa).unwrap();
+            for k in 0..n {
+                let p = (k..n)
+                    .max_by(|&i, &j| b[i * n + k].abs().total_cmp(&b[j * n + k].abs()))
+                    .unwrap_or(k);
+                pb[k] = p;
+                for c in 0..n {
+                    b.swap(k * n + c, p * n + c);
+                }
+                let inv = 1.0 / b[k * n + k];
+                for i in k + 1..n {
+                    let l = b[i * n + k] * inv;
+                    b[i * n + k] = l;
+                    for c in k + 1..n {
+                        b[i * n + c] -= l * b[k * n + c];
+                    }
+                }
+            }
+            assert_eq!(pa, pb);
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&a), bits(&b), "n = {n}");
         }
     }
 
