@@ -1,8 +1,10 @@
 //! Dense LU factorisation with partial pivoting, `P A = L U`, in place on a
 //! row-major `n x n` matrix, and the solve with its factors. Used for the small
-//! coarse-space systems of the preconditioners (size `3 Nb`), so an `O(n^3)`
+//! coarse-space systems of the preconditioners (size `3 Nb`, or `3` times a
+//! block with its halo), so an `O(n^3)`
 //! textbook algorithm is what the job needs.
 
+use super::vector::dot;
 use crate::Error;
 
 /// Factors `a` (row-major, `n x n`) in place: afterwards its strict lower
@@ -49,13 +51,15 @@ pub fn lu_solve(a: &[f64], n: usize, pivots: &[usize], b: &mut [f64]) {
     for (k, &p) in pivots.iter().enumerate().take(n) {
         b.swap(k, p);
     }
+    // Each row's sum as a dot product (four partial sums in a fixed order,
+    // [`dot`]: it vectorises, and the bits do not depend on the thread count).
     for i in 0..n {
-        let s: f64 = (0..i).map(|c| a[i * n + c] * b[c]).sum();
-        b[i] -= s;
+        let (done, rest) = b.split_at_mut(i);
+        rest[0] -= dot(&a[i * n..i * n + i], done);
     }
     for i in (0..n).rev() {
-        let s: f64 = (i + 1..n).map(|c| a[i * n + c] * b[c]).sum();
-        b[i] = (b[i] - s) / a[i * n + i];
+        let (head, done) = b[..n].split_at_mut(i + 1);
+        head[i] = (head[i] - dot(&a[i * n + i + 1..(i + 1) * n], done)) / a[i * n + i];
     }
 }
 
