@@ -1,8 +1,8 @@
 //! Dense LU factorisation with partial pivoting, `P A = L U`, in place on a
 //! row-major `n x n` matrix, and the solve with its factors. Used for the small
 //! coarse-space systems of the preconditioners (size `3 Nb`, or `3` times a
-//! block with its halo), so an `O(n^3)`
-//! textbook algorithm is what the job needs.
+//! block with its halo), so an `O(n^3)` textbook algorithm is what the job
+//! needs.
 
 use super::vector::dot;
 use crate::Error;
