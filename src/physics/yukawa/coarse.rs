@@ -30,7 +30,8 @@
 //! (callgrind, `bench_step --sizes 200 --modes box --knobs 1e-2
 //! --interactions tree --steps 1`, two steps): the assembly 696 M -> 243 M
 //! instructions (the LU factors 147 M of it, unchanged), 8 and 16 GMRES
-//! iterations unchanged.) The coupling beyond the
+//! iterations unchanged; the 15, 22, 26 iterations below are also those
+//! of the closed form.) The coupling beyond the
 //! halos is left to GMRES; it decays like `exp(-d/rho)`. Measured
 //! (`tests/yukawa_tree.rs`, `rho/c = 4`, knob `1e-2`): 15, 22, 26 iterations
 //! at 60, 600, 2 000 disks (without halos 15, 31, 36): growing slowly.
