@@ -129,8 +129,9 @@ ensembles:
     description: >-
       The striated structures of relax_60_b0_400 in shear at the rates of
       Table I for 100 ns, as scenes/striated_shear_*.toml (the accuracy knob
-      at 1e-2 with a design gap of 0.02 nm, which refines N as the stria
-      press together); mu_asm fitted over windows of the run.
+      at 1e-2 with a design gap of 0.02 nm, which resolves the stria's gaps
+      down to 0.02 nm: N = 76 from creation on); mu_asm fitted over windows
+      of the run.
     template: workflow/templates/shear_checkpoint.toml
     start: relax_60_b0_400
     fixed: {t_end: 100.0, numerics: "tolerance = 1e-2\ndesign_gap = 0.02"}
@@ -160,7 +161,7 @@ ensembles:
     free_energy: total
     rupture: true
     shape: true
-    runtime: 60
+    runtime: 200
   vesicle_relax_20_saddle2:
     description: >-
       As vesicle_relax_20, the vesicle built around (pi l / 2, pi l / 2) for

@@ -9,9 +9,10 @@ mode of the outline is
 
 0 for particles evenly spaced on a circle (for `n` below their count). It
 depends on how the points sample the outline: for a square outline, 0.215
-with 60 points evenly spaced along it (as a vesicle's particles are) and
-0.0697 with points evenly spaced in angle, whatever the square's size and
-orientation (`workflow/tests/test_aggregate.py`). `a_2` measures an
+(to 1e-3, wherever the points start) with 60 points evenly spaced along it,
+as a vesicle's particles are, and 0.0697 with points evenly spaced in angle
+about its centre, whatever the square's size and orientation
+(`workflow/tests/test_aggregate.py`). `a_2` measures an
 elongation, `a_4` a square or rhomboid. The angle `psi_4 = -arg(sum_i r_i
 exp(-4 i phi_i)) / 4`, in [-pi/4, pi/4], is the direction of a corner: 0
 for a square with its corners on the axes (a diamond), +-pi/4 (the same

@@ -295,6 +295,16 @@ def test_the_outline_modes_are_the_fourier_coefficients_of_the_radius():
     xt, yt, _, _ = square(400, angle=0.3, centre=(5.0, -2.0))
     assert shape.mode(xt, yt, 4)[0] == pytest.approx(shape.mode(x, y, 4)[0], abs=1e-9)
     assert shape.mode(xt, yt, 4)[1] == pytest.approx(math.pi / 4 + 0.3 - math.pi / 2, abs=1e-3)
+    # a square's outline with 60 points evenly spaced along it (as a
+    # vesicle's particles are), at a few offsets along it: 0.215 (docstring)
+    for offset in (0.0, 0.013, 0.07):
+        along = []
+        for k in range(60):
+            u = (8 * k / 60 + offset) % 8  # arc length on the square of side 2
+            side, t = int(u // 2), u % 2 - 1
+            along.append([(1, t), (-t, 1), (-1, -t), (t, -1)][side])
+        a4 = shape.mode([p[0] for p in along], [p[1] for p in along], 4)[0]
+        assert a4 == pytest.approx(0.215, abs=1e-3)
     # a circle: nothing (both leaflets of a ring)
     xr, yr, _, _ = ring(30, 12.0)
     assert shape.mode(xr, yr, 4)[0] < 1e-12 and shape.mode(xr, yr, 2)[0] < 1e-12
