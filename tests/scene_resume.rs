@@ -219,6 +219,59 @@ fn a_resume_continues_at_the_coarsened_points() {
     let _ = std::fs::remove_dir_all(&tmp);
 }
 
+/// A coarsening run resumed from a checkpoint written before its first
+/// rebuild: its points are still those of the reference configuration,
+/// though the pair has opened since (0.020 nm needs N = 96 at 1e-3, 0.021
+/// nm 94, a coarsening about 0.044 nm), and the resume continues at them.
+#[test]
+fn a_coarsening_run_resumes_before_its_first_rebuild() {
+    let tmp = std::env::temp_dir().join(format!("janus-scene-unbuilt-{}", std::process::id()));
+    let (straight, split) = (tmp.join("straight"), tmp.join("split"));
+    let _ = std::fs::remove_dir_all(&tmp);
+    let slowly = OPENING
+        .replace("dt = 0.02", "dt = 0.0005")
+        .replace("every = 5", "every = 2");
+    let full = run(&job_of(&slowly, 8, &straight, None)).unwrap();
+    let half = run(&job_of(&slowly, 4, &split, None)).unwrap();
+    let checkpoint = Checkpoint::read(&split.join("checkpoint.toml")).unwrap();
+    assert_eq!(checkpoint, half.checkpoint);
+    let gaps: Vec<_> = full
+        .rows
+        .iter()
+        .map(|r| (r.step, r.closest_gap, r.points))
+        .collect();
+    // no rebuild in the whole run: the points of the start throughout
+    assert_eq!(checkpoint.design_gap, None);
+    assert_eq!(full.checkpoint.design_gap, None);
+    assert!(full.rows.iter().all(|r| r.points == full.rows[0].points));
+    // though the checkpoint's positions would need other points
+    let at_checkpoint = janus::accuracy::resolve(
+        &janus::Accuracy::of(1e-3),
+        &janus::geometry::Disks {
+            x: &checkpoint.state.x,
+            y: &checkpoint.state.y,
+            theta: &checkpoint.state.theta,
+            radius: &checkpoint.radius,
+        },
+    )
+    .unwrap();
+    assert_ne!(at_checkpoint.points, full.rows[0].points, "{gaps:?}");
+    let resumed = run(&job_of(&slowly, 8, &split, Some(checkpoint))).unwrap();
+    assert_same_states(&full.checkpoint.state, &resumed.checkpoint.state);
+    assert_eq!(strip(&full.rows), strip(&resumed.rows));
+    // the same scene refining only (no rebuild either) resumes right too
+    let refining = slowly.replace("coarsen = true", "");
+    let (straight, split) = (tmp.join("straight_refine"), tmp.join("split_refine"));
+    let full = run(&job_of(&refining, 8, &straight, None)).unwrap();
+    run(&job_of(&refining, 4, &split, None)).unwrap();
+    let checkpoint = Checkpoint::read(&split.join("checkpoint.toml")).unwrap();
+    assert_eq!(checkpoint.design_gap, None);
+    let resumed = run(&job_of(&refining, 8, &split, Some(checkpoint))).unwrap();
+    assert_same_states(&full.checkpoint.state, &resumed.checkpoint.state);
+    assert_eq!(strip(&full.rows), strip(&resumed.rows));
+    let _ = std::fs::remove_dir_all(&tmp);
+}
+
 #[test]
 fn a_series_of_another_format_stops_the_resume() {
     let dir = std::env::temp_dir().join(format!("janus-scene-format-{}", std::process::id()));

@@ -16,11 +16,16 @@
 //! API) are saved in a `[state.external]` table (`fx`, `fy`, `torque`), written
 //! only when they are not all zero, so that a run without them writes the
 //! same checkpoint as before.
+//!
+//! With a design gap (`[numerics] design_gap`) the points per particle the
+//! run had reached are saved next to it (`[numerics] points`); a checkpoint
+//! written before they were saved has none and still reads.
 
 use std::fmt::Write as _;
 use std::path::Path;
 
 use janus::external::External;
+use janus::geometry::fourier::MAX_POINTS;
 use janus::simulation::{Previous, State};
 use toml::{Table, Value};
 
@@ -84,6 +89,11 @@ pub struct Checkpoint {
     /// The accuracy knob's design gap in force, when the run has one: a run
     /// whose points were refined (`[numerics] refine`) resumes at them.
     pub design_gap: Option<f64>,
+    /// The points per particle the run had reached, saved with the design
+    /// gap (`None` without one, and in checkpoints written before they were
+    /// saved): a resume picks the configuration its points are resolved
+    /// from by them (`setup::resumed`).
+    pub points: Option<usize>,
 }
 
 fn hex(v: f64) -> String {
@@ -135,6 +145,9 @@ impl Checkpoint {
         hex_array(&mut out, "reference_y", &self.reference_y);
         if let Some(g) = self.design_gap {
             let _ = writeln!(out, "\n[numerics]\ndesign_gap = {}", hex(g));
+            if let Some(n) = self.points {
+                let _ = writeln!(out, "points = {n}");
+            }
         }
         header(&out) + &out
     }
@@ -170,9 +183,13 @@ impl Checkpoint {
         let particles = Part::of(&root, "particles")?;
         let x = state.numbers("x", None, Valid::Finite)?;
         let n = Some(x.len());
-        let design_gap = match root.get("numerics") {
-            None => None,
-            Some(_) => Some(Part::of(&root, "numerics")?.number("design_gap", Valid::Positive)?),
+        let (design_gap, points) = match root.get("numerics") {
+            None => (None, None),
+            Some(_) => {
+                let numerics = Part::of(&root, "numerics")?;
+                let gap = numerics.number("design_gap", Valid::Positive)?;
+                (Some(gap), numerics.points()?)
+            }
         };
         let previous = match state.table.get("previous") {
             None => None,
@@ -220,6 +237,7 @@ impl Checkpoint {
             reference_x: particles.numbers("reference_x", n, Valid::Finite)?,
             reference_y: particles.numbers("reference_y", n, Valid::Finite)?,
             design_gap,
+            points,
         })
     }
 }
@@ -290,6 +308,24 @@ impl<'a> Part<'a> {
         self.value(key, v, valid)
     }
 
+    /// The optional `points`: an even integer in `[8, MAX_POINTS]`, as the
+    /// accuracy knob picks them.
+    fn points(&self) -> Result<Option<usize>, String> {
+        let Some(v) = self.table.get("points") else {
+            return Ok(None);
+        };
+        v.as_integer()
+            .and_then(|n| usize::try_from(n).ok())
+            .filter(|n| (8..=MAX_POINTS).contains(n) && n % 2 == 0)
+            .map(Some)
+            .ok_or_else(|| {
+                self.error(
+                    "points",
+                    format!("must be an even integer in [8, {MAX_POINTS}], found {v}"),
+                )
+            })
+    }
+
     /// An array of `len` numbers (`None`: at least one).
     fn numbers(&self, key: &str, len: Option<usize>, valid: Valid) -> Result<Vec<f64>, String> {
         let items = self
@@ -348,6 +384,7 @@ mod tests {
             reference_x: odd.to_vec(),
             reference_y: odd.to_vec(),
             design_gap: Some(0.1 + 0.2),
+            points: Some(96),
         }
     }
 
@@ -365,9 +402,14 @@ mod tests {
                 ..c.state.clone()
             },
             design_gap: None,
-            ..c
+            points: None,
+            ..c.clone()
         };
         assert_eq!(Checkpoint::parse(&fresh.to_toml()).unwrap(), fresh);
+        // one written before the points were saved still reads
+        let older = Checkpoint { points: None, ..c };
+        assert!(!older.to_toml().contains("points"));
+        assert_eq!(Checkpoint::parse(&older.to_toml()).unwrap(), older);
         assert!(Checkpoint::parse("format = \"other\"").is_err());
     }
 
@@ -452,7 +494,7 @@ mod tests {
     #[test]
     fn values_no_run_writes_are_refused() {
         type Spoil = fn(&mut Checkpoint);
-        let cases: [(&str, Spoil); 10] = [
+        let cases: [(&str, Spoil); 12] = [
             (
                 "[numerics] design_gap: must be a finite number > 0, found NaN",
                 |c| c.design_gap = Some(f64::NAN),
@@ -460,6 +502,14 @@ mod tests {
             (
                 "[numerics] design_gap: must be a finite number > 0, found 0",
                 |c| c.design_gap = Some(0.0),
+            ),
+            (
+                "[numerics] points: must be an even integer in [8, 1024], found 9",
+                |c| c.points = Some(9),
+            ),
+            (
+                "[numerics] points: must be an even integer in [8, 1024], found 1026",
+                |c| c.points = Some(1026),
             ),
             ("[state] x[1]: must be a finite number, found inf", |c| {
                 c.state.x[1] = f64::INFINITY

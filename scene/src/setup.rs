@@ -189,14 +189,23 @@ fn set_external(sim: &mut Simulation, scene: &Scene) -> Result<(), janus::Error>
 }
 
 /// The simulation of `scene` continued from `checkpoint`, at the design gap
-/// the checkpoint's run had reached (`Simulation::refine`). Its points are
-/// resolved from the reference configuration capped at that gap, which is
-/// what a refining run's points were (its design gap lies below the gaps
-/// it started from); a coarsening run's design gap can lie above them, so
-/// with `[numerics] coarsen` the points are resolved from the checkpoint's
-/// positions (capped at the design gap, as `Simulation::adapt` resolved
-/// them), and the strain reference is then set back to the reference
-/// configuration (`Simulation::set_reference`).
+/// and the points the checkpoint's run had reached (`Simulation::refine`,
+/// `Simulation::adapt`). A run's points are those its last rebuild resolved
+/// or, before any, those of its start: resolved from the reference
+/// configuration (capped at the scene's design gap). A refining run's
+/// rebuilds resolve for a design gap below every gap at the time, so the
+/// reference configuration capped at it gives the same points; a coarsening
+/// run's design gap can lie above the reference configuration's gaps, and
+/// its points are then resolved from the checkpoint's positions (capped at
+/// the design gap, as `Simulation::adapt` resolved them at the rebuild:
+/// pairs closer than the design gap now are still resolved by the points,
+/// else the run would have refined). Which of the two: with `[numerics]
+/// coarsen`, the reference configuration when it gives the checkpoint's
+/// points (`Checkpoint::points`), else the checkpoint's positions, whose
+/// strain reference is then set back to the reference configuration
+/// (`Simulation::set_reference`); a checkpoint without the points (written
+/// before they were saved) takes the reference configuration when its
+/// design gap is the scene's (no rebuild changed it).
 pub fn resumed(scene: &Scene, checkpoint: &Checkpoint) -> Result<Simulation, String> {
     let accuracy = scene.accuracy.map(|a| Accuracy {
         design_gap: checkpoint.design_gap.or(a.design_gap),
@@ -204,7 +213,17 @@ pub fn resumed(scene: &Scene, checkpoint: &Checkpoint) -> Result<Simulation, Str
     });
     let restoring = |e| format!("restoring the checkpoint: {e}");
     let reference = Start::reference_of(checkpoint);
-    let mut sim = if scene.coarsen {
+    let from_reference = simulation_with(scene, accuracy, &reference);
+    let rebuilt = match (&from_reference, checkpoint.points) {
+        (Ok(sim), Some(points)) => sim.options().points != points,
+        (Ok(_), None) => {
+            let bits = |g: Option<f64>| g.map(f64::to_bits);
+            let given = scene.accuracy.and_then(|a| a.design_gap);
+            bits(checkpoint.design_gap) != bits(given)
+        }
+        (Err(_), _) => true,
+    };
+    let mut sim = if scene.coarsen && rebuilt {
         let at_checkpoint = Start {
             x: checkpoint.state.x.clone(),
             y: checkpoint.state.y.clone(),
@@ -218,7 +237,7 @@ pub fn resumed(scene: &Scene, checkpoint: &Checkpoint) -> Result<Simulation, Str
         sim.set_reference();
         sim
     } else {
-        simulation_with(scene, accuracy, &reference).map_err(restoring)?
+        from_reference.map_err(restoring)?
     };
     sim.set_state(&checkpoint.state).map_err(restoring)?;
     // the scene's external force, as at the start (equal to the
@@ -243,5 +262,10 @@ pub fn checkpoint_of(
         reference_x: reference.x.clone(),
         reference_y: reference.y.clone(),
         design_gap: sim.options().accuracy.and_then(|a| a.design_gap),
+        points: sim
+            .options()
+            .accuracy
+            .and_then(|a| a.design_gap)
+            .map(|_| sim.options().points),
     }
 }
