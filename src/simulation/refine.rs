@@ -79,8 +79,10 @@ impl Simulation {
     /// gap follows the closest pair: a design gap given at creation is
     /// replaced when the pair separates (it is not a floor). Allocating:
     /// call it between steps. Returns the new points per particle; `None`
-    /// when nothing changed or without the knob. Errors: those of `refine`;
-    /// on error nothing changes. Not calling it leaves every run as it was:
+    /// when nothing changed or without the knob (also when the design for
+    /// the closest gap is out of the knob's reach, over 1024 points: the
+    /// current points resolve the pair, `refine` said so). Errors: those of
+    /// `refine`; on error nothing changes. Not calling it leaves every run as it was:
     /// `refine` never coarsens.
     pub fn adapt(&mut self) -> Result<Option<usize>, Error> {
         let Some(accuracy) = self.options.accuracy else {
@@ -105,7 +107,14 @@ impl Simulation {
             design_gap: Some(gap),
             ..accuracy
         };
-        let coarse = resolve_in(&design, &disks, &mut self.cells)?;
+        let coarse = match resolve_in(&design, &disks, &mut self.cells) {
+            Ok(coarse) => coarse,
+            // a design beyond the knob's reach (more than 1024 points) is
+            // finer than the current points, which resolve the pair (refine
+            // said so): nothing to coarsen
+            Err(Error::InvalidParameter { .. }) => return Ok(None),
+            Err(e) => return Err(e),
+        };
         if coarse.points as f64 > COARSEN_FRACTION * self.options.points as f64 {
             return Ok(None);
         }
@@ -397,6 +406,44 @@ mod tests {
             "coarsened {coarsened} times"
         );
         std::println!("over 400 steps of a pair between 0.005 and 0.5 nm: refined {refined}, coarsened {coarsened} times");
+    }
+
+    /// A pair resolved near the cap of 1024 points, whose coarsening design
+    /// (0.8 of its gap) would need more: already resolved, so nothing to do,
+    /// not an error.
+    #[test]
+    fn a_resolved_pair_near_the_cap_is_left_alone() {
+        let resolve_at = |gap: f64, design_gap: Option<f64>| {
+            let (x, y, theta, radius) = ([0.0, 2.5 + gap], [0.0; 2], [0.3, 2.9], [1.25; 2]);
+            let disks = Disks {
+                x: &x,
+                y: &y,
+                theta: &theta,
+                radius: &radius,
+            };
+            crate::simulation::accuracy::resolve(&knob(design_gap).unwrap(), &disks)
+        };
+        // the widest gap (in steps of 1%) whose 0.8 needs more than 1024
+        // points: the least points for which the bug showed
+        let gap = (0..400)
+            .map(|k| 1e-4 * libm::pow(1.01, k as f64))
+            .rev()
+            .find(|&g| {
+                resolve_at(g, None).is_ok() && resolve_at(g, Some(REFINE_GAP_FRACTION * g)).is_err()
+            })
+            .expect("a gap near the cap");
+        let mut sim = pair(gap, knob(None)).unwrap();
+        let before = *sim.options();
+        assert!(before.points > 900, "N = {}", before.points);
+        assert!(predicted_error(&sim.disks(), before.points) <= TOL);
+        let state = sim.state();
+        assert_eq!(sim.adapt(), Ok(None), "gap {gap}: N = {}", before.points);
+        std::println!(
+            "N = {} at {gap} nm, 0.8 of it beyond 1024 points",
+            before.points
+        );
+        assert_eq!(*sim.options(), before);
+        assert_eq!(sim.state(), state);
     }
 
     #[test]
