@@ -21,19 +21,24 @@ pub const REFINE_GAP_FRACTION: f64 = 0.8;
 /// [`Simulation::adapt`] coarsens only when the points it would choose (the
 /// knob's design for [`REFINE_GAP_FRACTION`] of the closest gap, what
 /// [`Simulation::refine`] would pick there) are at most this fraction of the
-/// current ones. The hysteresis: at small gaps `N` grows like `g^(-1/2)`
-/// (`-ln r ~ 2 sqrt(g / c)` for equal radii; measured `g^(-0.6)` between
-/// 0.05 and 0.1 nm at 1e-3, with the rounding to even `N`), so once the
-/// points are those of a design gap `g_d`, the next rebuild needs the pair
-/// to close below about `g_d` (to refine) or to open beyond about
-/// `g_d / (REFINE_GAP_FRACTION COARSEN_FRACTION^2)` = `2.2 g_d` (2.0 at
-/// the measured exponent) to coarsen: a pair moving within that band does
-/// not rebuild at all (`tests::a_slowly_oscillating_pair_...`). A step's
-/// cost grows faster than `N` (`N^1.7` between 38 and 206 points on the
-/// thermal pair of `tests/brownian_boltzmann.rs`: 0.9 and 15 ms), so the
-/// points kept above what the gap needs cost at most `(1/0.75)^1.7` = 1.6
-/// times the step of a just-resolved pair, while a wider band (a smaller
-/// fraction) would cost more per step and a narrower one more rebuilds.
+/// current ones. The hysteresis: at small gaps `N` grows like `g^(-a)`,
+/// `a = 1/2` (`-ln r ~ 2 sqrt(g / c)` for equal radii; the knob's formula
+/// gives `N(0.05 nm) = 62` and `N(0.1 nm) = 44` at 1e-3, `a = 0.49`), so
+/// once the points are those of a design gap `g_d`, the next rebuild needs
+/// the pair to close below about `g_d` (to refine) or to open beyond about
+/// `g_d COARSEN_FRACTION^(-1/a) / REFINE_GAP_FRACTION` = `2.2 g_d` to
+/// coarsen (between 2.0 and 2.6 `g_d` for design gaps from 0.004 to 0.3 nm
+/// at 1e-3, from the rounding to even `N`): a pair moving within that band
+/// does not rebuild at all (`tests::a_slowly_oscillating_pair_...`). A
+/// step's cost grows faster than `N` (`N^1.7` between 38 and 206 points on
+/// the thermal pair of `tests/brownian_boltzmann.rs`: 0.9 and 15 ms), so
+/// the points kept above what the gap needs cost, just before a
+/// coarsening, `(1/0.75)^1.7` = 1.6 times the step at the points for 0.8
+/// of the gap (what `refine` would pick) and about
+/// `(1 / (0.75 * 0.8^a))^1.7` = 2.0 times (1.8 to 2.1 over those design
+/// gaps) the step of a pair resolved at its actual gap, while a wider band
+/// (a smaller fraction) would cost more per step and a narrower one more
+/// rebuilds.
 pub const COARSEN_FRACTION: f64 = 0.75;
 
 impl Simulation {
