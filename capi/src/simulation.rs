@@ -620,19 +620,32 @@ pub unsafe extern "C" fn janus_simulation_refine(
     simulation: *mut janus_simulation,
     points: *mut i64,
 ) -> janus_status {
+    unsafe { rebuild(simulation, points, "refinement", Simulation::refine) }
+}
+
+/// The body of `janus_simulation_refine` and `janus_simulation_adapt`: a
+/// caller-memory handle refused (`what` reallocates), else `op` run on
+/// the simulation and its new points (0: none) stored in `*points`.
+///
+/// # Safety
+/// Those of `janus_simulation_refine`.
+unsafe fn rebuild(
+    simulation: *mut janus_simulation,
+    points: *mut i64,
+    what: &str,
+    op: fn(&mut Simulation) -> Result<Option<usize>, Error>,
+) -> janus_status {
     unsafe {
         on_handle(simulation, |h| {
             non_null(points, "points")?;
             if h.region.is_some() {
                 return Err(fail(
                     janus_status::InvalidParameter,
-                    format_args!(
-                        "refinement reallocates: it needs a janus_simulation_create handle"
-                    ),
+                    format_args!("{what} reallocates: it needs a janus_simulation_create handle"),
                 ));
             }
-            let refined = h.sim.refine().map_err(fail_with)?;
-            store(points, refined.map_or(0, |n| n as i64), "points")
+            let rebuilt = op(&mut h.sim).map_err(fail_with)?;
+            store(points, rebuilt.map_or(0, |n| n as i64), "points")
         })
     }
 }
@@ -661,21 +674,7 @@ pub unsafe extern "C" fn janus_simulation_adapt(
     simulation: *mut janus_simulation,
     points: *mut i64,
 ) -> janus_status {
-    unsafe {
-        on_handle(simulation, |h| {
-            non_null(points, "points")?;
-            if h.region.is_some() {
-                return Err(fail(
-                    janus_status::InvalidParameter,
-                    format_args!(
-                        "adaptation reallocates: it needs a janus_simulation_create handle"
-                    ),
-                ));
-            }
-            let adapted = h.sim.adapt().map_err(fail_with)?;
-            store(points, adapted.map_or(0, |n| n as i64), "points")
-        })
-    }
+    unsafe { rebuild(simulation, points, "adaptation", Simulation::adapt) }
 }
 
 /// Advances the simulation by `dt` ns: the hydrophobic solve, repulsion,
