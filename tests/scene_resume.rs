@@ -202,6 +202,17 @@ fn a_resume_continues_at_the_coarsened_points() {
     let checkpoint = Checkpoint::read(&split.join("checkpoint.toml")).unwrap();
     assert_eq!(checkpoint, half.checkpoint);
     let coarsened_gap = checkpoint.design_gap.expect("coarsened by step 20");
+    assert_eq!(checkpoint.points, Some(half.rows.last().unwrap().points));
+    // a checkpoint written before the points were kept resumes the same
+    let older = tmp.join("older");
+    run(&job_of(OPENING, 20, &older, None)).unwrap();
+    let without_points = Checkpoint {
+        points: None,
+        ..checkpoint.clone()
+    };
+    let from_older = run(&job_of(OPENING, 40, &older, Some(without_points))).unwrap();
+    assert_same_states(&full.checkpoint.state, &from_older.checkpoint.state);
+    assert_eq!(strip(&full.rows), strip(&from_older.rows));
     let resumed = run(&job_of(OPENING, 40, &split, Some(checkpoint))).unwrap();
     assert_same_states(&full.checkpoint.state, &resumed.checkpoint.state);
     assert_eq!(strip(&full.rows), strip(&resumed.rows));
