@@ -21,19 +21,24 @@ pub const REFINE_GAP_FRACTION: f64 = 0.8;
 /// [`Simulation::adapt`] coarsens only when the points it would choose (the
 /// knob's design for [`REFINE_GAP_FRACTION`] of the closest gap, what
 /// [`Simulation::refine`] would pick there) are at most this fraction of the
-/// current ones. The hysteresis: at small gaps `N` grows like `g^(-1/2)`
-/// (`-ln r ~ 2 sqrt(g / c)` for equal radii; measured `g^(-0.6)` between
-/// 0.05 and 0.1 nm at 1e-3, with the rounding to even `N`), so once the
-/// points are those of a design gap `g_d`, the next rebuild needs the pair
-/// to close below about `g_d` (to refine) or to open beyond about
-/// `g_d / (REFINE_GAP_FRACTION COARSEN_FRACTION^2)` = `2.2 g_d` (2.0 at
-/// the measured exponent) to coarsen: a pair moving within that band does
-/// not rebuild at all (`tests::a_slowly_oscillating_pair_...`). A step's
-/// cost grows faster than `N` (`N^1.7` between 38 and 206 points on the
-/// thermal pair of `tests/brownian_boltzmann.rs`: 0.9 and 15 ms), so the
-/// points kept above what the gap needs cost at most `(1/0.75)^1.7` = 1.6
-/// times the step of a just-resolved pair, while a wider band (a smaller
-/// fraction) would cost more per step and a narrower one more rebuilds.
+/// current ones. The hysteresis: at small gaps `N` grows like `g^(-a)`,
+/// `a = 1/2` (`-ln r ~ 2 sqrt(g / c)` for equal radii; the knob's formula
+/// gives `N(0.05 nm) = 62` and `N(0.1 nm) = 44` at 1e-3, `a = 0.49`), so
+/// once the points are those of a design gap `g_d`, the next rebuild needs
+/// the pair to close below about `g_d` (to refine) or to open beyond about
+/// `g_d COARSEN_FRACTION^(-1/a) / REFINE_GAP_FRACTION` = `2.2 g_d` to
+/// coarsen (between 2.0 and 2.6 `g_d` for design gaps from 0.004 to 0.3 nm
+/// at 1e-3, from the rounding to even `N`): a pair moving within that band
+/// does not rebuild at all (`tests::a_slowly_oscillating_pair_...`). A
+/// step's cost grows faster than `N` (`N^1.7` between 38 and 206 points on
+/// the thermal pair of `tests/brownian_boltzmann.rs`: 0.9 and 15 ms), so
+/// the points kept above what the gap needs cost, just before a
+/// coarsening, `(1/0.75)^1.7` = 1.6 times the step at the points for 0.8
+/// of the gap (what `refine` would pick) and about
+/// `(1 / (0.75 * 0.8^a))^1.7` = 2.0 times (1.8 to 2.1 over those design
+/// gaps) the step of a pair resolved at its actual gap, while a wider band
+/// (a smaller fraction) would cost more per step and a narrower one more
+/// rebuilds.
 pub const COARSEN_FRACTION: f64 = 0.75;
 
 impl Simulation {
@@ -79,8 +84,10 @@ impl Simulation {
     /// gap follows the closest pair: a design gap given at creation is
     /// replaced when the pair separates (it is not a floor). Allocating:
     /// call it between steps. Returns the new points per particle; `None`
-    /// when nothing changed or without the knob. Errors: those of `refine`;
-    /// on error nothing changes. Not calling it leaves every run as it was:
+    /// when nothing changed or without the knob (also when the design for
+    /// the closest gap is out of the knob's reach, over 1024 points: the
+    /// current points resolve the pair, `refine` said so). Errors: those of
+    /// `refine`; on error nothing changes. Not calling it leaves every run as it was:
     /// `refine` never coarsens.
     pub fn adapt(&mut self) -> Result<Option<usize>, Error> {
         let Some(accuracy) = self.options.accuracy else {
@@ -105,7 +112,14 @@ impl Simulation {
             design_gap: Some(gap),
             ..accuracy
         };
-        let coarse = resolve_in(&design, &disks, &mut self.cells)?;
+        let coarse = match resolve_in(&design, &disks, &mut self.cells) {
+            Ok(coarse) => coarse,
+            // a design beyond the knob's reach (more than 1024 points) is
+            // finer than the current points, which resolve the pair (refine
+            // said so): nothing to coarsen
+            Err(Error::InvalidParameter { .. }) => return Ok(None),
+            Err(e) => return Err(e),
+        };
         if coarse.points as f64 > COARSEN_FRACTION * self.options.points as f64 {
             return Ok(None);
         }
@@ -397,6 +411,44 @@ mod tests {
             "coarsened {coarsened} times"
         );
         std::println!("over 400 steps of a pair between 0.005 and 0.5 nm: refined {refined}, coarsened {coarsened} times");
+    }
+
+    /// A pair resolved near the cap of 1024 points, whose coarsening design
+    /// (0.8 of its gap) would need more: already resolved, so nothing to do,
+    /// not an error.
+    #[test]
+    fn a_resolved_pair_near_the_cap_is_left_alone() {
+        let resolve_at = |gap: f64, design_gap: Option<f64>| {
+            let (x, y, theta, radius) = ([0.0, 2.5 + gap], [0.0; 2], [0.3, 2.9], [1.25; 2]);
+            let disks = Disks {
+                x: &x,
+                y: &y,
+                theta: &theta,
+                radius: &radius,
+            };
+            crate::simulation::accuracy::resolve(&knob(design_gap).unwrap(), &disks)
+        };
+        // the widest gap (in steps of 1%) whose 0.8 needs more than 1024
+        // points: the least points for which the bug showed
+        let gap = (0..400)
+            .map(|k| 1e-4 * libm::pow(1.01, k as f64))
+            .rev()
+            .find(|&g| {
+                resolve_at(g, None).is_ok() && resolve_at(g, Some(REFINE_GAP_FRACTION * g)).is_err()
+            })
+            .expect("a gap near the cap");
+        let mut sim = pair(gap, knob(None)).unwrap();
+        let before = *sim.options();
+        assert!(before.points > 900, "N = {}", before.points);
+        assert!(predicted_error(&sim.disks(), before.points) <= TOL);
+        let state = sim.state();
+        assert_eq!(sim.adapt(), Ok(None), "gap {gap}: N = {}", before.points);
+        std::println!(
+            "N = {} at {gap} nm, 0.8 of it beyond 1024 points",
+            before.points
+        );
+        assert_eq!(*sim.options(), before);
+        assert_eq!(sim.state(), state);
     }
 
     #[test]
