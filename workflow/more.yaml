@@ -1,13 +1,14 @@
-# Ensembles defined and NOT run here (this machine's CPU time, shared by
-# five engineers, did not reach them; docs/reproduction.md says what each
-# would test). Run them with
+# Ensembles defined and NOT run (yet) here (this machine's CPU time did not
+# reach them; docs/reproduction.md says what each would test). Run them with
 #
-#   nice -n 19 snakemake --cores 2 --configfile workflow/more.yaml
+#   nice -n 19 snakemake --configfile workflow/more.yaml --cores 2
 #
-# (their tables and plots go to docs/ensembles/ like the others'; this file's
-# ensembles replace config.yaml's, so nothing is spliced into
-# docs/reproduction.md until they are moved to config.yaml). Keys as in
-# config.yaml.
+# (`--configfile` takes several files: put it before the other options or
+# the targets). Their tables and plots go to docs/ensembles/ like the
+# others'; this file's ensembles are the targets instead of config.yaml's,
+# whose ensembles stay known as starts (multilamellar_shear starts from
+# relax_60_b2_400), and nothing is spliced into docs/reproduction.md until
+# they are moved to config.yaml. Keys as in config.yaml.
 ensembles:
   vesicle_relax_100:
     description: >-
