@@ -17,9 +17,9 @@ document: docs/reproduction.md
 # The summary table of docs/reproduction.md (rule summary): one line per
 # result, from the ensembles' tables (scripts/summary_table.py).
 summary:
-  - {line: "equilibrium `F` per particle, b = 1, at 100 ns (kBT/nm)", ensemble: relax_60_b1, point: b1.0,
+  - {line: "equilibrium `F` per particle, b = 1, at 400 ns (kBT/nm)", ensemble: relax_60_b1_400, point: b1.0,
      quantity: F_per_particle_kBT_per_nm, paper: "about 0.55 (equilibrium)"}
-  - {line: "equilibrium `F` per particle, b = 2, at 100 ns (kBT/nm)", ensemble: relax_60_b2, point: b2.0,
+  - {line: "equilibrium `F` per particle, b = 2, at 400 ns (kBT/nm)", ensemble: relax_60_b2_400, point: b2.0,
      quantity: F_per_particle_kBT_per_nm, paper: "about 0.26 (equilibrium)"}
   - {line: "vesicle baseline `F` after 20 ns of relaxation (kBT/nm)", ensemble: vesicle_relax_20, point: base,
      quantity: F_kBT_per_nm, paper: "about 30"}
@@ -37,8 +37,16 @@ summary:
      quantity: S2_local, paper: "about 0.7 after the rupture (0.9 at peaks)"}
   - {line: "exact ring (no jitter) in shear 0.066 1/ns: ruptured", ensemble: vesicle_shear_ring, point: rate0.066,
      quantity: ruptured, paper: "1 (ruptures)"}
+  - {line: "vesicle perturbed by 0.01 nm (not 0.1) in shear 0.066 1/ns: fraction ruptured", ensemble: vesicle_shear_j001,
+     point: rate0.066, quantity: ruptured, paper: "1 (ruptures)"}
+  - {line: "vesicle relaxed 100 ns (not 20) in shear 0.066 1/ns: fraction ruptured", ensemble: vesicle_shear_relax100,
+     point: rate0.066, quantity: ruptured, paper: "1 (ruptures)"}
+  - {line: "vesicle in Taylor–Green 0.15 nm/ns: fraction ruptured by 200 ns", ensemble: vesicle_tg,
+     point: amplitude0.15, quantity: ruptured, paper: "0 (intact)"}
   - {line: "vesicle in Taylor–Green 0.2 nm/ns: fraction ruptured by 200 ns", ensemble: vesicle_tg,
      point: amplitude0.2, quantity: ruptured, paper: "1 (disintegrates)"}
+  - {line: "vesicle in Taylor–Green 0.25 nm/ns: fraction ruptured by 200 ns", ensemble: vesicle_tg,
+     point: amplitude0.25, quantity: ruptured, paper: "— (not run; disintegrates at 0.2)"}
 ensembles:
   relax_60_b1:
     description: >-
@@ -194,3 +202,87 @@ ensembles:
     free_energy: total
     rupture: true
     runtime: 60
+  vesicle_relax_100:
+    description: >-
+      As vesicle_relax_20, relaxed for 500 steps (100 ns, as the single
+      Taylor-Green runs' start and scenes/vesicle_relax.toml).
+    template: workflow/templates/vesicle_relax.toml
+    fixed: {count: 60, gap: 0.5, center: "[0.0, 0.0]", jitter: 0.1, steps: 500, numerics: "tolerance = 0.01"}
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+    quantities: [F_kBT_per_nm, S2_local, closest_gap_min, predicted_error_max]
+    series: [F, S2_local]
+    times: [0, 20, 100]
+    free_energy: total
+    paper: {F_kBT_per_nm: 30.0}
+    runtime: 20
+  relax_60_b1_400:
+    description: >-
+      scenes/relax_60_b1.toml at full length (2000 steps, 400 ns) from 8
+      random boxes (seeds 1-8; seed 1 is that very run): the equilibrium `F`
+      per particle, and the start of the multi-domain bilayer in flow.
+    template: workflow/templates/relax_box.toml
+    fixed: {count: 60, width: 30.0, steps: 2000}
+    vary: {b: [1.0]}
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+    quantities: [F_per_particle_kBT_per_nm, S2_local, S2, E, area_fraction, closest_gap_min]
+    series: [F, S2_local]
+    times: [100, 200]
+    paper: {F_per_particle_kBT_per_nm: 0.55}
+    single_seed: 1
+    runtime: 60
+  relax_60_b2_400:
+    description: >-
+      scenes/relax_60_b2.toml at full length (2000 steps, 400 ns) from 8
+      random boxes (seeds 1-8; seed 1 is that very run): the equilibrium `F`
+      per particle, and the start of the multilamellar structure in flow.
+    template: workflow/templates/relax_box.toml
+    fixed: {count: 60, width: 30.0, steps: 2000}
+    vary: {b: [2.0]}
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+    quantities: [F_per_particle_kBT_per_nm, S2_local, S2, E, area_fraction, closest_gap_min]
+    series: [F, S2_local]
+    times: [100, 200]
+    paper: {F_per_particle_kBT_per_nm: 0.26}
+    single_seed: 1
+    runtime: 60
+  vesicle_relax_20_j001:
+    description: >-
+      As vesicle_relax_20 with a jitter ten times smaller (0.01 nm).
+    template: workflow/templates/vesicle_relax.toml
+    fixed: {count: 60, gap: 0.5, center: "[0.0, 0.0]", jitter: 0.01, steps: 100, numerics: "tolerance = 0.01"}
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+    quantities: [F_kBT_per_nm, S2_local, closest_gap_min, predicted_error_max]
+    series: [F, S2_local]
+    free_energy: total
+    runtime: 10
+  vesicle_shear_j001:
+    description: >-
+      The vesicles of vesicle_relax_20_j001 (jitter 0.01 nm) in shear at 0.066
+      1/ns for 160 ns: does the rupture need the 0.1 nm perturbation?
+    template: workflow/templates/vesicle_shear.toml
+    start: vesicle_relax_20_j001
+    fixed: {t_end: 160.0, numerics: "tolerance = 0.01"}
+    vary: {rate: [0.066]}
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+    quantities: [F_kBT_per_nm, S2_local, E, closest_gap_min, predicted_error_max]
+    series: [F, S2_local]
+    free_energy: total
+    rupture: true
+    paper: {ruptured: {rate0.066: 1}}
+    runtime: 30
+  vesicle_shear_relax100:
+    description: >-
+      The vesicles of vesicle_relax_100 (relaxed 100 ns instead of 20) in
+      shear at 0.066 1/ns for 160 ns: the relaxation length's effect, paired
+      by seed with vesicle_shear.
+    template: workflow/templates/vesicle_shear.toml
+    start: vesicle_relax_100
+    fixed: {t_end: 160.0, numerics: "tolerance = 0.01"}
+    vary: {rate: [0.066]}
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+    quantities: [F_kBT_per_nm, S2_local, E, closest_gap_min, predicted_error_max]
+    series: [F, S2_local]
+    free_energy: total
+    rupture: true
+    paper: {ruptured: {rate0.066: 1}}
+    runtime: 30

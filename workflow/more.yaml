@@ -10,24 +10,16 @@
 # relax_60_b2_400), and nothing is spliced into docs/reproduction.md until
 # they are moved to config.yaml. Keys as in config.yaml.
 ensembles:
-  vesicle_relax_100:
-    description: >-
-      As vesicle_relax_20, relaxed for 500 steps (100 ns, as the single
-      Taylor-Green runs' start and scenes/vesicle_relax.toml).
-    template: workflow/templates/vesicle_relax.toml
-    fixed: {count: 60, gap: 0.5, center: "[0.0, 0.0]", jitter: 0.1, steps: 500, numerics: "tolerance = 0.01"}
-    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
-    quantities: [F_kBT_per_nm, S2_local, closest_gap_min, predicted_error_max]
-    series: [F, S2_local]
-    times: [0, 20, 100]
-    free_energy: total
-    paper: {F_kBT_per_nm: 30.0}
-    runtime: 20
   relax_60_b0_400:
     description: >-
       scenes/relax_60_b0.toml at full length (2000 steps, 400 ns) from 8
       random boxes (seeds 1-8; seed 1 is that very run): the equilibrium `F`
-      per particle, and the start of the striated structure in flow.
+      per particle, and the start of the striated structure in flow. Run in
+      session 7 at the paper's N = 16: seed 2 stopped at step 516 (103 ns)
+      with a reported overlap (the striated gaps are under-resolved at
+      N = 16), so this ensemble needs the accuracy knob with refine (a
+      [numerics] placeholder in templates/relax_box.toml) before it can be
+      aggregated; the other seven reached 400 ns.
     template: workflow/templates/relax_box.toml
     fixed: {count: 60, width: 30.0, steps: 2000}
     vary: {b: [0.0]}
@@ -36,36 +28,6 @@ ensembles:
     series: [F, S2_local]
     times: [100, 200]
     paper: {F_per_particle_kBT_per_nm: 1.4}
-    single_seed: 1
-    runtime: 60
-  relax_60_b1_400:
-    description: >-
-      scenes/relax_60_b1.toml at full length (2000 steps, 400 ns) from 8
-      random boxes (seeds 1-8; seed 1 is that very run): the equilibrium `F`
-      per particle, and the start of the multi-domain bilayer in flow.
-    template: workflow/templates/relax_box.toml
-    fixed: {count: 60, width: 30.0, steps: 2000}
-    vary: {b: [1.0]}
-    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
-    quantities: [F_per_particle_kBT_per_nm, S2_local, S2, E, area_fraction, closest_gap_min]
-    series: [F, S2_local]
-    times: [100, 200]
-    paper: {F_per_particle_kBT_per_nm: 0.55}
-    single_seed: 1
-    runtime: 60
-  relax_60_b2_400:
-    description: >-
-      scenes/relax_60_b2.toml at full length (2000 steps, 400 ns) from 8
-      random boxes (seeds 1-8; seed 1 is that very run): the equilibrium `F`
-      per particle, and the start of the multilamellar structure in flow.
-    template: workflow/templates/relax_box.toml
-    fixed: {count: 60, width: 30.0, steps: 2000}
-    vary: {b: [2.0]}
-    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
-    quantities: [F_per_particle_kBT_per_nm, S2_local, S2, E, area_fraction, closest_gap_min]
-    series: [F, S2_local]
-    times: [100, 200]
-    paper: {F_per_particle_kBT_per_nm: 0.26}
     single_seed: 1
     runtime: 60
   multilamellar_shear:
@@ -85,47 +47,6 @@ ensembles:
     windows: [[0, 600], [0, 100], [100, 600], [300, 600], [0, 300], [100, 200], [200, 300], [300, 400], [400, 500], [500, 600]]
     paper: {mu_asm: {rate0.05: 401, rate0.1: 66, rate0.15: 42}}
     runtime: 120
-  vesicle_relax_20_j001:
-    description: >-
-      As vesicle_relax_20 with a jitter ten times smaller (0.01 nm).
-    template: workflow/templates/vesicle_relax.toml
-    fixed: {count: 60, gap: 0.5, center: "[0.0, 0.0]", jitter: 0.01, steps: 100, numerics: "tolerance = 0.01"}
-    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
-    quantities: [F_kBT_per_nm, S2_local, closest_gap_min, predicted_error_max]
-    series: [F, S2_local]
-    free_energy: total
-    runtime: 10
-  vesicle_shear_j001:
-    description: >-
-      The vesicles of vesicle_relax_20_j001 (jitter 0.01 nm) in shear at 0.066
-      1/ns for 160 ns: does the rupture need the 0.1 nm perturbation?
-    template: workflow/templates/vesicle_shear.toml
-    start: vesicle_relax_20_j001
-    fixed: {t_end: 160.0, numerics: "tolerance = 0.01"}
-    vary: {rate: [0.066]}
-    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
-    quantities: [F_kBT_per_nm, S2_local, E, closest_gap_min, predicted_error_max]
-    series: [F, S2_local]
-    free_energy: total
-    rupture: true
-    paper: {ruptured: {rate0.066: 1}}
-    runtime: 30
-  vesicle_shear_relax100:
-    description: >-
-      The vesicles of vesicle_relax_100 (relaxed 100 ns instead of 20) in
-      shear at 0.066 1/ns for 160 ns: the relaxation length's effect, paired
-      by seed with vesicle_shear.
-    template: workflow/templates/vesicle_shear.toml
-    start: vesicle_relax_100
-    fixed: {t_end: 160.0, numerics: "tolerance = 0.01"}
-    vary: {rate: [0.066]}
-    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
-    quantities: [F_kBT_per_nm, S2_local, E, closest_gap_min, predicted_error_max]
-    series: [F, S2_local]
-    free_energy: total
-    rupture: true
-    paper: {ruptured: {rate0.066: 1}}
-    runtime: 30
   striated_shear:
     description: >-
       The striated structures of relax_60_b0_400 in shear at the rates of

@@ -11,10 +11,15 @@ an error naming it.
 
 The workflow's rule `summary` writes it to `REPORT/summary_table.md`,
 spliced into the document between `<!-- ensemble summary -->` markers.
+The same from the command line, without Snakemake's view of which runs
+are missing: `summary_table.py CONFIG REPORT` (the `summary` of CONFIG).
 """
 
 import csv
+import sys
 from pathlib import Path
+
+import yaml
 
 
 def number(text):
@@ -55,3 +60,19 @@ def table(lines, report):
     out = ["| " + " | ".join(header) + " |", "|" + " --- |" * len(header)]
     out += ["| " + " | ".join(c[h] for h in header) + " |" for c in cells]
     return "\n".join(out) + "\n"
+
+
+def main(argv):
+    if len(argv) != 2:
+        sys.exit("usage: summary_table.py CONFIG REPORT")
+    with open(argv[0]) as f:
+        lines = yaml.safe_load(f)["summary"]
+    try:
+        text = table(lines, argv[1])
+    except ValueError as e:
+        sys.exit(f"{argv[0]}: {e}")
+    (Path(argv[1]) / "summary_table.md").write_text(text)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])

@@ -15,6 +15,7 @@ import sys
 from pathlib import Path
 
 import pytest
+import yaml
 
 HERE = Path(__file__).parent
 sys.path.insert(0, str(HERE.parent / "scripts"))
@@ -352,3 +353,8 @@ def test_the_summary_table_has_one_line_per_entry_from_the_ensembles_tables(tmp_
         summary_table.table([{**lines[0], "point": "rate0.1"}], tmp_path)
     with pytest.raises(ValueError, match="no table"):
         summary_table.table([{**lines[0], "ensemble": "other"}], tmp_path)
+    # the command line writes the same table from a configuration's summary
+    config = tmp_path / "config.yaml"
+    config.write_text(yaml.safe_dump({"summary": lines}))
+    summary_table.main([str(config), str(tmp_path)])
+    assert (tmp_path / "summary_table.md").read_text() == text
