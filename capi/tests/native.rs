@@ -488,21 +488,27 @@ fn set_x(sim: *mut janus_simulation, x: &[f64; 3]) {
     assert_eq!(s, janus_status::Ok);
 }
 
+/// A C handle and the Rust API's simulation of the same disks, both with the
+/// accuracy knob at `tolerance` and no design gap.
+fn knob_pair(tolerance: f64) -> (*mut janus_simulation, kernel::Simulation) {
+    let mut o = options(1, true);
+    o.tolerance = tolerance;
+    let native = native_with(kernel::Options {
+        accuracy: Some(kernel::Accuracy {
+            tolerance,
+            design_gap: None,
+        }),
+        ..Default::default()
+    });
+    (create(&o), native)
+}
+
 /// `janus_simulation_refine` raises the points as the Rust API's
 /// `Simulation::refine` does when a pair closes, and the two continue bit for
 /// bit; with the points sufficient it reports 0; NULL is refused.
 #[test]
 fn refinement_matches_the_rust_api() {
-    let mut o = options(1, true);
-    o.tolerance = 1e-6;
-    let sim = create(&o);
-    let mut native = native_with(kernel::Options {
-        accuracy: Some(kernel::Accuracy {
-            tolerance: 1e-6,
-            design_gap: None,
-        }),
-        ..Default::default()
-    });
+    let (sim, mut native) = knob_pair(1e-6);
     let mut points = -1;
     assert_eq!(
         unsafe { janus_simulation_refine(sim, &mut points) },
@@ -549,16 +555,7 @@ fn refinement_matches_the_rust_api() {
 /// gap are refused, the points kept.
 #[test]
 fn adaptation_matches_the_rust_api() {
-    let mut o = options(1, true);
-    o.tolerance = 1e-6;
-    let sim = create(&o);
-    let mut native = native_with(kernel::Options {
-        accuracy: Some(kernel::Accuracy {
-            tolerance: 1e-6,
-            design_gap: None,
-        }),
-        ..Default::default()
-    });
+    let (sim, mut native) = knob_pair(1e-6);
     let n0 = native.options().points;
     let mut points = -1;
     let adapt = |sim, points: &mut i64| unsafe { janus_simulation_adapt(sim, points) };
