@@ -324,6 +324,14 @@ def test_the_shape_of_a_run_is_its_last_outline_and_its_area_over_length(tmp_pat
     assert got["roundness"] == pytest.approx(math.pi / 4, abs=1e-12)
     assert got["a4"] == pytest.approx(shape.mode(*square(400)[:2], 4)[0], abs=1e-12)
     assert got["a2"] < 1e-9
+    # a run without a vesicle's columns, and one without particle states, are named
+    (run / "series.csv").write_text("step,t,vesicle_area,vesicle_length\n0,0.0,,\n")
+    with pytest.raises(ValueError, match="no vesicle_area"):
+        shape.shape(run)
+    for f in (run / "particles").iterdir():
+        f.unlink()
+    with pytest.raises(ValueError, match="no particle states"):
+        shape.shape(run)
 
 
 def test_mu_asm_over_a_window_is_the_slope_of_that_window_only():
@@ -358,3 +366,10 @@ def test_the_summary_table_has_one_line_per_entry_from_the_ensembles_tables(tmp_
     config.write_text(yaml.safe_dump({"summary": lines}))
     summary_table.main([str(config), str(tmp_path)])
     assert (tmp_path / "summary_table.md").read_text() == text
+    # a line it cannot fill stops the command line naming it, the table left as it was
+    config.write_text(yaml.safe_dump({"summary": [{**lines[0], "ensemble": "other"}]}))
+    with pytest.raises(SystemExit, match="no table .*other.csv"):
+        summary_table.main([str(config), str(tmp_path)])
+    assert (tmp_path / "summary_table.md").read_text() == text
+    with pytest.raises(SystemExit, match="usage"):
+        summary_table.main([str(config)])
