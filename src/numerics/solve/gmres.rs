@@ -115,7 +115,7 @@ pub fn gmres_scratch(dim: usize, restart: usize) -> usize {
 /// Solves A x = b; `x` holds the initial guess on entry and the solution on exit.
 ///
 /// The iteration runs on the problem scaled by a power of two,
-/// `A (x / 2^k) = b / 2^k` ([`scale_exponent`]): `k = 0`, the problem as
+/// `A (x / 2^k) = b / 2^k`: `k = 0`, the problem as
 /// given and its results bit for bit, whenever the largest `|b_i|` lies in
 /// `[2^-200, 2^200)`; otherwise the scaled right-hand side's largest entry
 /// lies in `[1, 2)`, so that no norm or residual overflows or underflows for

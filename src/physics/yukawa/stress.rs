@@ -101,7 +101,8 @@ pub const VALUES_PER_DISK: usize = 5;
 pub const FORCE_LANES: usize = 64;
 
 /// Scratch of [`hydrophobic_forces`] for `Nb` disks of `N` nodes, allocated
-/// once: `min(Nb, FORCE_LANES)` shares of [`per_disk`] values.
+/// once: `min(Nb, FORCE_LANES)` shares, each the incoming coefficients, the
+/// `I_m` ratios and a translation's scratch.
 #[derive(Debug, Clone)]
 pub struct ForceWorkspace {
     nb: usize,
