@@ -1360,8 +1360,10 @@ janus_status janus_simulation_refine(struct janus_simulation *simulation,
  * forces and the strain reference (and, with the temperature on, the
  * noise's stream: a function of the seed and the step count). `*points`
  * receives the new points per particle, or 0 when nothing changed (also
- * without the knob). Call it between steps: it allocates on the heap, so a
- * handle made by `janus_simulation_create_in` is refused. Errors:
+ * without the knob, and when the current points resolve the closest pair
+ * but the knob's design for 0.8 of its gap would need more than 1024
+ * points: nothing to coarsen). Call it between steps: it allocates on the
+ * heap, so a handle made by `janus_simulation_create_in` is refused. Errors:
  * NULL_POINTER, INVALID_PARAMETER (a caller-memory handle, or a gap that
  * would need more than 1024 points), OUT_OF_MEMORY, PANIC; on error nothing
  * changes.
