@@ -16,18 +16,18 @@ comparisons:
     runs: {"kBT = 4.11 pN nm": out/relax_60_b1_thermal, "deterministic": out/relax_60_b1_m40}
     quantities: [F_per_particle_kBT_per_nm, S2_local, S2, closest_gap_min, predicted_error_max]
     series: [F, S2_local, closest_gap, points]
-    times: [1, 10, 25, 50, 100]
+    times: [1, 10, 25, 50]
   thermal_relax_b2:
     description: >-
       scenes/relax_60_b2_thermal.toml against scenes/relax_60_b2_m40.toml.
     runs: {"kBT = 4.11 pN nm": out/relax_60_b2_thermal, "deterministic": out/relax_60_b2_m40}
     quantities: [F_per_particle_kBT_per_nm, S2_local, S2, closest_gap_min, predicted_error_max]
     series: [F, S2_local, closest_gap, points]
-    times: [1, 10, 25, 50, 100]
+    times: [1, 10, 25, 50]
   thermal_relax_b0:
     description: >-
       scenes/relax_60_b0_thermal.toml against scenes/relax_60_b0_m40.toml.
     runs: {"kBT = 4.11 pN nm": out/relax_60_b0_thermal, "deterministic": out/relax_60_b0_m40}
     quantities: [F_per_particle_kBT_per_nm, S2_local, S2, closest_gap_min, predicted_error_max]
     series: [F, S2_local, closest_gap, points]
-    times: [1, 10, 25, 50, 100]
+    times: [1, 10, 25, 50]
