@@ -20,17 +20,25 @@ use std::f64::consts::PI;
 
 const KBT: f64 = 4.11;
 
-fn simulation(c: &Config, points: usize) -> Simulation {
+fn simulation(c: &Config, n: usize) -> Simulation {
+    simulation_with(c, points(n))
+}
+
+/// The options with `n` points per particle.
+fn points(n: usize) -> Options {
+    Options {
+        points: n,
+        ..Options::default()
+    }
+}
+
+fn simulation_with(c: &Config, options: Options) -> Simulation {
     let particles = Particles {
         x: &c.x,
         y: &c.y,
         theta: &c.theta,
         b: &c.b,
         radius: &c.radius,
-    };
-    let options = Options {
-        points,
-        ..Options::default()
     };
     Simulation::new(Params::default(), options, Flow::None, particles).unwrap()
 }
@@ -149,8 +157,8 @@ fn projected_mobility_of_six_disks_is_positive_semidefinite() {
 /// `sqrt(kappa)` (`|A^{1/2} - B^{1/2}| <= |A - B| / (2 sqrt(lambda_min))`),
 /// `kappa` the condition number on the subspace; times 10 for the stop's
 /// estimate. `M`'s asymmetry `e` (measured) is printed: it no longer enters.
-fn lanczos_square_root_matches_the_dense_one(c: &Config, points: usize) {
-    let mut sim = simulation(c, points);
+fn lanczos_square_root_matches_the_dense_one(c: &Config, options: Options) {
+    let mut sim = simulation_with(c, options);
     let nb = c.len();
     let n = 3 * nb;
     let m = grand_mobility(&mut sim);
@@ -195,7 +203,11 @@ fn lanczos_square_root_matches_the_dense_one(c: &Config, points: usize) {
         .zip(&dense)
         .fold(0.0f64, |e, (a, b)| e.max((a - b).abs()))
         / max_abs(&dense);
-    let bound = 10.0 * square_root_tolerance(sim.options().gmres.tol) * kappa.sqrt();
+    let knob = sim.options().accuracy.map(|a| a.tolerance);
+    let tol = square_root_tolerance(sim.options().gmres.tol, knob);
+    // With the knob, the root is as accurate as its rule says: within a
+    // tenth of the requested accuracy (module doc of `janus::brownian`).
+    let bound = knob.map_or(10.0 * tol * kappa.sqrt(), |a| 0.1 * a);
     println!("Lanczos: {report:?}, error {err:.2e}, bound {bound:.2e} (asymmetry {asym:.1e}, kappa {kappa:.1})");
     assert!(err <= bound, "error {err:e} > {bound:e}");
     // Rank 3 nb - 2; the products are exact only to the GMRES tolerance, so the
@@ -216,7 +228,32 @@ fn lanczos_square_root_matches_the_dense_one(c: &Config, points: usize) {
 /// The six-disk cluster at `N = 32` (asymmetry 3e-9).
 #[test]
 fn lanczos_root_of_six_disks_matches_the_dense_one() {
-    lanczos_square_root_matches_the_dense_one(&six_cluster(), 32);
+    lanczos_square_root_matches_the_dense_one(&six_cluster(), points(32));
+}
+
+/// The six-disk cluster with the accuracy knob at 1e-2 (it picks `N` and
+/// GMRES 1e-6): the root stops at a tenth of the requested accuracy, 1e-3
+/// (not at `10 t` = 1e-5), and lies within that of the dense root of the
+/// same discretisation's `M`.
+#[test]
+fn lanczos_root_with_the_knob_is_within_a_tenth_of_its_accuracy() {
+    let options = Options {
+        accuracy: Some(janus::Accuracy::of(1e-2)),
+        ..Options::default()
+    };
+    lanczos_square_root_matches_the_dense_one(&six_cluster(), options);
+    // (t, knob) -> tolerance, to the rounding of `10 t` and `a / 10`; never
+    // tighter than its products allow, nor than the floor.
+    for (t, knob, tol) in [
+        (1e-6, Some(1e-2), 1e-3),
+        (1e-3, Some(1e-2), 1e-2),
+        (1e-13, Some(1e-9), 1e-6),
+        (1e-13, None, 1e-6),
+        (1e-6, None, 1e-5),
+    ] {
+        let got = square_root_tolerance(t, knob);
+        assert!((got - tol).abs() <= 1e-15 * tol, "{t} {knob:?}: {got}");
+    }
 }
 
 /// A pair at a 0.05 nm gap with `N = 16`: the asymmetry (3e-3 of `max|M|`)
@@ -227,7 +264,7 @@ fn lanczos_root_of_six_disks_matches_the_dense_one() {
 /// found to the Lanczos tolerance.
 #[test]
 fn lanczos_root_of_a_close_pair_at_few_points_matches_the_dense_one() {
-    lanczos_square_root_matches_the_dense_one(&pair(0.05, 0.3, 2.0, 1.0), 16);
+    lanczos_square_root_matches_the_dense_one(&pair(0.05, 0.3, 2.0, 1.0), points(16));
 }
 
 /// Sample covariance of `samples` draws of one step's thermal velocities.
@@ -370,7 +407,7 @@ fn bad_input_is_refused_and_changes_nothing() {
     }
     let mut short = ThermalWorkspace::new(6, 2).unwrap();
     let e = call(&mut sim, &mut short, KBT, 0.2).unwrap_err();
-    let tol = square_root_tolerance(sim.options().gmres.tol);
+    let tol = square_root_tolerance(sim.options().gmres.tol, None);
     let Error::SquareRootNoConvergence {
         products,
         change,

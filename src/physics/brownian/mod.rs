@@ -96,13 +96,21 @@
 //! tridiagonal, `A^{1/2} b ~ |b| V_k T_k^{1/2} e_1`, `T_k^{1/2}` from the
 //! eigen-decomposition of the small `T_k` ([`eigen`]). `M` is never formed:
 //! each iteration is one mobility solve. Stop when two consecutive iterates
-//! differ by at most `tol` relative; `tol` follows the accuracy of each
-//! application of `M`, the mobility's GMRES tolerance `t`: `tol = max(10 t,
-//! 1e-6)` ([`projection::square_root_tolerance`]; a square root resolved
-//! beyond the error of the products it is built from buys nothing; with it
-//! the covariance's relative bias is `O(tol)`, below the discretisation
-//! error when the accuracy knob picks `t` at 1e-4 of the requested
-//! accuracy). The floor 1e-6: `10 t` at the default `t = 1e-13` was not
+//! differ by at most `tol` relative ([`projection::square_root_tolerance`]).
+//! With the accuracy knob at a requested accuracy `a` (of the forces and
+//! the velocities), `tol = a / 10`: the deterministic velocities `M F`
+//! that the noise must balance are themselves accurate only to `a`, so a
+//! covariance resolved to a tenth of that adds a tenth to the error of
+//! the balance (the effective temperature of the fluctuation–dissipation
+//! pair), and a tighter root buys nothing; it stays at least `10 t`, the
+//! accuracy of the products it is built from (the knob picks the GMRES
+//! tolerance `t` at 1e-4 of `a`). For 60 particles at `a` = 1e-2 this is
+//! 19 mobility solves a step instead of 34 at `10 t` (README, "Thermal
+//! noise"), and the root of the six-disk cluster lies within `a / 10` of
+//! the dense one (`tests/brownian.rs`). Without the knob `tol = max(10
+//! t, 1e-6)`: a square root resolved beyond the error of its products
+//! buys nothing, and with it the covariance's relative bias is
+//! `O(tol)`. The floor 1e-6: `10 t` at the default `t = 1e-13` was not
 //! reached in 100 products for 60 particles (the last change 1e-7: every
 //! thermal step refused; `examples/bench_step.rs --kbt`). A relative bias
 //! of 1e-6 in the covariance is below the discretisation error at `N <= 24`

@@ -31,10 +31,13 @@ pub const KBT_RANGE: &str = "[0, 100] pN nm";
 pub const SQUARE_ROOT_TOL_MIN: f64 = 1e-6;
 
 /// The Lanczos square root's relative tolerance for the mobility's GMRES
-/// tolerance `t`: `max(10 t, 1e-6)`, at most 0.5 (module doc of
-/// [`crate::physics::brownian`]).
-pub fn square_root_tolerance(t: f64) -> f64 {
-    (10.0 * t).clamp(SQUARE_ROOT_TOL_MIN, 0.5)
+/// tolerance `t` and the accuracy knob's requested accuracy `a` (when the
+/// knob is on): `max(a / 10, 10 t)`, without the knob `10 t`; at least
+/// 1e-6, at most 0.5 (module doc of [`crate::physics::brownian`]).
+pub fn square_root_tolerance(t: f64, accuracy: Option<f64>) -> f64 {
+    let products = 10.0 * t;
+    let wanted = accuracy.map_or(products, |a| (0.1 * a).max(products));
+    wanted.clamp(SQUARE_ROOT_TOL_MIN, 0.5)
 }
 
 /// Removes the mean of the `x` and of the `y` components of the generalised
@@ -60,8 +63,9 @@ impl Simulation {
     /// `M` the grand mobility at the current state without the background
     /// flow (the isolated-disk mobility with hydrodynamics off), `m` the
     /// net-force modes' ([`centre_mobility`]). The square root is
-    /// converged to [`square_root_tolerance`] of the mobility's GMRES
-    /// tolerance (10 times it, at least 1e-6). Errors:
+    /// converged to [`square_root_tolerance`] (a tenth of the accuracy
+    /// knob's requested accuracy, without the knob 10 times the mobility's
+    /// GMRES tolerance; at least 1e-6). Errors:
     /// `NonFinite`/`OutOfRange` naming `kBT` or `dt`, `NonPositive` `dt`,
     /// `LengthMismatch`, `SquareRootNoConvergence` (the square root, after
     /// the workspace's most products), `NoConvergence` (a mobility solve),
@@ -99,7 +103,8 @@ impl Simulation {
         self.fresh = false;
         fill_normal(seed, step, Stream::Noise, &mut ws.noise);
         let means = project_net_force(&mut ws.noise);
-        let tol = square_root_tolerance(self.options.gmres.tol);
+        let knob = self.options.accuracy.map(|a| a.tolerance);
+        let tol = square_root_tolerance(self.options.gmres.tol, knob);
         let input = &mut ws.input;
         let mut apply = |v: &[f64], av: &mut [f64]| self.projected_mobility(input, v, av);
         let report = match lanczos_sqrt(&mut ws.lanczos, &ws.noise, &mut ws.root, tol, &mut apply) {
