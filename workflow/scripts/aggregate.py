@@ -306,10 +306,21 @@ def plot_series(path, name, spec, series):
         key = ("F_kBT_per_nm" if total else "F_per_particle_kBT_per_nm") if column == "F" else column
         if isinstance(paper.get(key), (int, float)):
             ax.axhline(paper[key], color="C3", ls="--", lw=1, label="paper")
-        ax.set_xlabel("t (ns)")
-        unit = "(kBT/nm)" if total else "per particle (kBT/nm)"
-        ax.set_ylabel(f"{column} {unit}" if column in FREE_ENERGY_COLUMNS else column)
-        ax.legend(fontsize=7)
+        label_axes(ax, column, total)
+    save_figure(fig, name, path)
+
+
+def label_axes(ax, column, total):
+    """A series plot's axis labels (`F` per particle in kBT/nm, or in total
+    when `total`) and its legend."""
+    ax.set_xlabel("t (ns)")
+    unit = "(kBT/nm)" if total else "per particle (kBT/nm)"
+    ax.set_ylabel(f"{column} {unit}" if column in FREE_ENERGY_COLUMNS else column)
+    ax.legend(fontsize=7)
+
+
+def save_figure(fig, name, path):
+    """Titles the figure `name`, writes it to `path` and closes it."""
     fig.suptitle(name, fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=110)

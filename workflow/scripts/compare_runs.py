@@ -32,7 +32,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import yaml  # noqa: E402
 
-from aggregate import FREE_ENERGY_COLUMNS, markdown_table, member_values  # noqa: E402
+from aggregate import label_axes, markdown_table, member_values, save_figure  # noqa: E402
 
 
 def compare(spec):
@@ -66,14 +66,8 @@ def plot(path, name, spec, series):
                 raise ValueError(f"run {label!r}: series.csv has no column {column!r}")
             y = [math.nan if v is None else v for v in s[column]]
             ax.plot(s["t"], y, color=f"C{colour}", lw=1.0, label=label)
-        ax.set_xlabel("t (ns)")
-        unit = "(kBT/nm)" if total else "per particle (kBT/nm)"
-        ax.set_ylabel(f"{column} {unit}" if column in FREE_ENERGY_COLUMNS else column)
-        ax.legend(fontsize=7)
-    fig.suptitle(name, fontsize=10)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+        label_axes(ax, column, total)
+    save_figure(fig, name, path)
 
 
 def write(name, spec, report):
