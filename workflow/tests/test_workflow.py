@@ -6,28 +6,15 @@ step) and final checkpoint, bit for bit.
 
 Needs `snakemake` (`.ci/run` installs it) and the runner
 `target/release/examples/scene` (built by the workflow's `build` rule when
-missing). Snakemake runs in a temporary folder (`--directory`), so the
-repository gets no `.snakemake/` and no output.
+missing); the sweep and the Snakemake calls: tiny_sweep.py.
 """
 
 import csv
 import shutil
 import subprocess
-import textwrap
-from pathlib import Path
 
 import pytest
-
-ROOT = Path(__file__).resolve().parents[2]
-RUNNER = ROOT / "target" / "release" / "examples" / "scene"
-
-
-def snakemake(work, *args):
-    cmd = ["snakemake", "-s", str(ROOT / "workflow" / "Snakefile"), "--directory", str(work),
-           "--configfile", str(work / "config.yaml"), "--cores", "1", *args]
-    done = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
-    assert done.returncode == 0, done.stdout + done.stderr
-    return done.stdout + done.stderr
+from tiny_sweep import RUNNER, run_tiny_sweep, snakemake
 
 
 def series_without_timing(run):
@@ -39,22 +26,7 @@ def series_without_timing(run):
 @pytest.fixture(scope="module")
 def sweep(tmp_path_factory):
     work = tmp_path_factory.mktemp("sweep")
-    (work / "config.yaml").write_text(textwrap.dedent(f"""\
-        runner: {RUNNER}
-        runs: runs
-        report: report
-        ensembles:
-          tiny:
-            template: {ROOT / "workflow" / "templates" / "shear_box.toml"}
-            fixed: {{count: 10, steps: 20}}
-            vary: {{rate: [0.05, 0.1]}}
-            seeds: [1, 2]
-            quantities: [F_per_particle_kBT_per_nm, S2_local, mu_asm]
-            series: [F, S2_local]
-            times: [2]
-            paper: {{F_per_particle_kBT_per_nm: 1.7}}
-        """))
-    log = snakemake(work)
+    log = run_tiny_sweep(work)
     return work, log
 
 
