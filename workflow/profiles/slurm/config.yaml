@@ -10,10 +10,9 @@
 # repository must be on a file system the compute nodes share. Set
 # slurm_partition and slurm_account to your cluster's. keep-going: a member
 # that fails (its log, RUNS/logs/, says why) does not stop the others.
-# Not run on a cluster: this machine has no Slurm. What was tried here is
-# the dry run, `snakemake --profile workflow/profiles/slurm -n` (Snakemake
-# 9.27.1, snakemake-executor-plugin-slurm 2.8.0), which reads this profile
-# and plans the jobs.
+# Run here on a one-node Slurm only (workflow/tests/test_workflow_slurm.py,
+# with snakemake-executor-plugin-slurm 2.8.0, the partition `one_node` and
+# `--slurm-status-command squeue`), never on a real multi-node cluster.
 executor: slurm
 jobs: 200
 latency-wait: 60
