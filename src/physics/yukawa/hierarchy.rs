@@ -95,8 +95,8 @@ use super::basis::{field, SourceDisk};
 use super::dropout::{drop_gap, drops};
 use super::ladder::{fill, values, Kind};
 use super::multipole::{
-    disk_coefficients, order, plain, to_director_frame, translate, translate_scratch, Source,
-    Translation,
+    disk_coefficients, order, order_table, plain, table_order, to_director_frame, translate,
+    translate_scratch, Source, Translation,
 };
 use crate::buffer::{filled, zeros, Footprint};
 use crate::numerics::geometry::{Disks, Fourier};
@@ -136,6 +136,9 @@ pub struct Hierarchy {
     /// last product's argument ([`disk_coefficients`]).
     lab: Vec<f64>,
     disk_scratch: Vec<f64>,
+    /// The squared separation ratios at which the order steps
+    /// ([`order_table`]), `q = 1..p`.
+    reach: Vec<f64>,
     /// Kernel evaluations of the near pairs in one product.
     near_evaluations: u64,
     /// Far pairs of the tree, and those kept (not dropped out).
@@ -185,6 +188,8 @@ impl Hierarchy {
         let tree = Tree::new(nb, LEAF)?;
         let boxes = 2 * nb - 1;
         let per_box = |len: usize| boxes.checked_mul(len);
+        let mut reach = zeros(Some(p - 1))?;
+        order_table(tol, &mut reach);
         Ok(Hierarchy {
             tree,
             n,
@@ -201,6 +206,7 @@ impl Hierarchy {
             disk_i: zeros(nb.checked_mul(2 * (p + 1)))?,
             lab: zeros(nb.checked_mul(2 * (n / 2 + 1)))?,
             disk_scratch: zeros(nb.checked_mul(l.disk_scratch))?,
+            reach,
             near_evaluations: 0,
             far_pairs: [0, 0],
         })
@@ -225,6 +231,7 @@ impl Hierarchy {
             of(nb, 2 * (p + 1)),
             of(nb, 2 * (n / 2 + 1)),
             of(nb, l.disk_scratch),
+            Footprint::of::<f64>(p - 1),
         ])
     }
 
@@ -515,7 +522,7 @@ impl Hierarchy {
             },
         );
         // 2. Multipole to local.
-        let (multipoles, gap, tol) = (&self.multipoles, self.gap, self.tol);
+        let (multipoles, gap, reach) = (&self.multipoles, self.gap, &self.reach);
         let locals = &mut self.locals[..nbox * e];
         for_each_chunk_pair(
             locals,
@@ -531,7 +538,7 @@ impl Hierarchy {
                         continue;
                     }
                     // The order this pair needs at its own ratio (module doc).
-                    let q = pair_order(tol, circle(bs), circle(bt)).min(p);
+                    let q = pair_order(reach, circle(bs), circle(bt)).min(p);
                     let s = s as usize;
                     let (ln, ratio, value) = ext_of(s);
                     let src = Source {
@@ -589,7 +596,6 @@ impl Hierarchy {
         // enough apart for Graf's theorem translated onto the disk's circle,
         // the closer ones summed node by node, however close.
         let locals = &self.locals;
-        let tol = self.tol;
         for_each_chunk_pair(
             out,
             n,
@@ -627,7 +633,7 @@ impl Hierarchy {
                 v.copy_from_slice(u);
                 for j in near_sources(tree, gap, leaf).filter(|&j| j != i) {
                     let sj = &sources[j];
-                    let Some(q) = pair_translation(tol, p, si, sj) else {
+                    let Some(q) = pair_translation(reach, si, sj) else {
                         continue;
                     };
                     translate(
@@ -689,23 +695,22 @@ fn near_sources(tree: &Tree, gap: f64, leaf: usize) -> impl Iterator<Item = usiz
         .map(|&j| j as usize)
 }
 
-/// The expansion order that meets `tol` for source and target circles
-/// `s`, `t` at their own separation ratio `(R_s + R_t)/d`
-/// ([`super::multipole::order`]).
-fn pair_order(tol: f64, s: ([f64; 2], f64), t: ([f64; 2], f64)) -> usize {
-    let d = libm::hypot(s.0[0] - t.0[0], s.0[1] - t.0[1]);
-    order(tol, (s.1 + t.1) / d)
+/// The expansion order that meets the tolerance for source and target
+/// circles `s`, `t` at their own separation ratio `(R_s + R_t)/d`
+/// ([`super::multipole::order`], from its table `reach`).
+fn pair_order(reach: &[f64], s: ([f64; 2], f64), t: ([f64; 2], f64)) -> usize {
+    let (dx, dy, c) = (s.0[0] - t.0[0], s.0[1] - t.0[1], s.1 + t.1);
+    table_order(reach, c * c / (dx * dx + dy * dy))
 }
 
 /// The order of the translation of disk `sj`'s field onto disk `si`'s
 /// circle (Graf, `K -> I`), when their ratio `(c_i + c_j)/d` is at most
-/// [`THETA`]: the order that meets `tol` at that ratio, at most `p`; `None`
+/// [`THETA`]: the order that meets the tolerance at that ratio (from the
+/// table `reach` of orders up to `p`, [`order_table`]), at most `p`; `None`
 /// for a closer pair (summed node by node).
-fn pair_translation(tol: f64, p: usize, si: &SourceDisk, sj: &SourceDisk) -> Option<usize> {
-    translated(si, sj).then(|| {
-        let d = libm::hypot(si.x - sj.x, si.y - sj.y);
-        order(tol, (si.radius + sj.radius) / d).min(p)
-    })
+fn pair_translation(reach: &[f64], si: &SourceDisk, sj: &SourceDisk) -> Option<usize> {
+    let circles = |s: &SourceDisk| ([s.x, s.y], s.radius);
+    translated(si, sj).then(|| pair_order(reach, circles(si), circles(sj)))
 }
 
 /// Whether disks `si`, `sj` are far enough apart for

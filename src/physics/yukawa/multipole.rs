@@ -61,12 +61,40 @@
 
 use super::ladder::{extend, fill, Kind, Product};
 use crate::numerics::geometry::fourier::complex_mode;
+use crate::numerics::special::k0e_k1e;
 
 /// The expansion order `p` for tolerance `tol` and separation ratio `theta`
 /// (module doc): the smallest `p` with `theta^{p+1}/(1 - theta) <= tol`.
 pub fn order(tol: f64, theta: f64) -> usize {
     let p = libm::ceil(libm::log(tol * (1.0 - theta)) / libm::log(theta)) - 1.0;
     p.max(1.0) as usize
+}
+
+/// The orders of [`order`] for `tol` as a table: `reach[q - 1]` is the
+/// square of the largest ratio `theta` with `order(tol, theta) <= q`,
+/// `q = 1..=reach.len()` (found by bisection to the last bit,
+/// deterministic), so that the order of a pair of squared ratio `t` is
+/// [`table_order`]`(reach, t)`, without a logarithm.
+pub fn order_table(tol: f64, reach: &mut [f64]) {
+    for (q, r) in (1..).zip(reach.iter_mut()) {
+        let (mut lo, mut hi) = (0.0, 1.0);
+        for _ in 0..64 {
+            let mid = 0.5 * (lo + hi);
+            if order(tol, mid) <= q {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        *r = lo * lo;
+    }
+}
+
+/// The order of a pair of squared separation ratio `ratio2` from the table
+/// of [`order_table`]: `order(tol, sqrt(ratio2))`, at most
+/// `reach.len() + 1`.
+pub fn table_order(reach: &[f64], ratio2: f64) -> usize {
+    1 + reach.partition_point(|&r| r < ratio2)
 }
 
 /// The translation kinds (module doc).
@@ -112,11 +140,30 @@ pub fn translate_scratch(p_in: usize, p_out: usize) -> usize {
 /// product of three such factors stays within `e^{+-690}`.
 const PLAIN: f64 = 230.0;
 
+/// Rows of the plain product of [`translate`] summed together (one AVX2
+/// register).
+const LANES: usize = 4;
+
+/// Whether `|l| <= PLAIN`.
+fn within(l: f64) -> bool {
+    l.abs() <= PLAIN
+}
+
 /// Whether the normalisers of the terms — source `exp(ln B_n)`, target
-/// `exp(ln S_k)` — and the shift function's `F_0` are normal doubles within
-/// `e^{+-PLAIN}` and every `F_j` (monotone in `j`, from `ln F_0` and its
-/// ratios; exact zeros for a shift `d = 0`) is below `e^{PLAIN}` (module
-/// doc: those that underflow do not matter); then fills `f_val[j] = F_j`.
+/// `exp(ln S_k)` — are normal doubles within `e^{+-PLAIN}`. A ladder's
+/// logarithms are monotone in the order (`ln K_n` sums logarithms of ratios
+/// `>= 1`, `ln I_n` of ratios `<= 1`, [`super::ladder`]; a NaN reaches the
+/// last entry), so its first and last entries decide.
+fn plain_normalisers(source_ln: &[f64], target_ln: &[f64]) -> bool {
+    let ends = |ln: &[f64]| within(ln[0]) && within(ln[ln.len() - 1]);
+    ends(source_ln) && ends(target_ln)
+}
+
+/// Whether the normalisers ([`plain_normalisers`]) and the shift function's
+/// `F_0` are normal doubles within `e^{+-PLAIN}` and every `F_j` (monotone
+/// in `j`, from `ln F_0` and its ratios; exact zeros for a shift `d = 0`)
+/// is below `e^{PLAIN}` (module doc: those that underflow do not matter);
+/// then fills `f_val[j] = F_j`.
 pub(super) fn plain(
     source_ln: &[f64],
     target_ln: &[f64],
@@ -124,11 +171,7 @@ pub(super) fn plain(
     f_ratio: &[f64],
     f_val: &mut [f64],
 ) -> bool {
-    let within = |l: f64| l.abs() <= PLAIN;
-    if !(source_ln.iter().all(|&l| within(l))
-        && target_ln.iter().all(|&l| within(l))
-        && within(f0_ln))
-    {
+    if !(plain_normalisers(source_ln, target_ln) && within(f0_ln)) {
         return false;
     }
     let mut f = libm::exp(f0_ln);
@@ -139,8 +182,61 @@ pub(super) fn plain(
         f *= r;
         *v = f;
     }
-    // ln 0 = -inf (an underflow, or a shift by zero) passes; inf and NaN fail.
-    libm::log(f_val[f_val.len() - 1]) <= PLAIN
+    below_plain(f_val)
+}
+
+/// `e^{PLAIN}` (the double nearest; its logarithm is `PLAIN` exactly).
+const EXP_PLAIN: f64 = 7.722018499983836e99;
+
+/// Whether the last (largest) of the shift values is at most `e^{PLAIN}`:
+/// 0 (an underflow, or a shift by zero) passes; inf and NaN fail.
+fn below_plain(f_val: &[f64]) -> bool {
+    f_val[f_val.len() - 1] <= EXP_PLAIN
+}
+
+/// The shift function `F_j` of a translation at `x = d/rho`: for the plain
+/// product ([`plain`]) fills `f_val[j] = F_j`, `j = 0..f_val.len()`, and
+/// returns true; otherwise fills `f_ln[0] = ln F_0` and the ratios
+/// `f_ratio[j] = F_{j+1}/F_j` for the walked terms and returns false.
+/// `K_j(x)` (`x > 0`) comes from `K_0 = e^{ln K0e(x) - x}`, `K_1 = K_0
+/// K1e/K0e` and the upward recurrence `K_{j+1} = K_{j-1} + (2j/x) K_j`
+/// (stable: `K` is the dominant solution upward; no division); `I_j` from
+/// its ratios ([`super::ladder::fill`]).
+fn shift(
+    kind: Kind,
+    x: f64,
+    source_ln: &[f64],
+    target_ln: &[f64],
+    f_ln: &mut [f64],
+    f_ratio: &mut [f64],
+    f_val: &mut [f64],
+) -> bool {
+    if kind == Kind::Exterior && plain_normalisers(source_ln, target_ln) {
+        let (k0, k1) = k0e_k1e(x);
+        let ln0 = libm::log(k0) - x;
+        if within(ln0) {
+            let (f0, two_over_x) = (libm::exp(ln0), 2.0 / x);
+            let (mut prev, mut f) = (f0, f0 * (k1 / k0));
+            f_val[0] = f0;
+            for (j, v) in (1..).zip(f_val[1..].iter_mut()) {
+                *v = f;
+                (prev, f) = (f, prev + j as f64 * two_over_x * f);
+            }
+            if below_plain(f_val) {
+                return true;
+            }
+        }
+    }
+    fill(kind, x, &mut f_ln[..1], f_ratio);
+    plain(source_ln, target_ln, f_ln[0], f_ratio, f_val)
+}
+
+/// `values[at..at + LANES]`.
+#[inline(always)]
+fn lanes_at(values: &[f64], at: usize) -> &[f64; LANES] {
+    values[at..]
+        .first_chunk()
+        .expect("the rows of the plain product lie inside the ladder")
 }
 
 /// Adds to `out` (`D_k`, `k = 0..=p_out`, complex interleaved) the
@@ -177,8 +273,6 @@ pub fn translate(
     let (g, rest) = scratch.split_at_mut(2 * (p_in + 1));
     let (f_ln, rest) = rest.split_at_mut(p_out + 1);
     let (f_ratio, rest) = rest.split_at_mut(p_in + p_out + 1);
-    // ln F_0 and the ratios; the other logarithms only if walked.
-    fill(shift_kind, d / rho, &mut f_ln[..1], f_ratio);
     // G_n = C_n e^{i n gamma}
     let mut e = [1.0, 0.0];
     for n in 0..=p_in {
@@ -198,7 +292,17 @@ pub fn translate(
     };
     let sym = &mut rest[..p_in + 2 * p_out + 1];
     let (mirror, f_val) = sym.split_at_mut(p_out);
-    if plain(source.ln, target_ln, f_ln[0], f_ratio, f_val) {
+    // The shift values; ln F_0 and the ratios when walked (the other
+    // logarithms only then).
+    if shift(
+        shift_kind,
+        d / rho,
+        source.ln,
+        target_ln,
+        f_ln,
+        f_ratio,
+        f_val,
+    ) {
         // F_{|j|} for j = -p_out..=p_in + p_out.
         for (m, f) in mirror.iter_mut().rev().zip(&f_val[1..]) {
             *m = *f;
@@ -210,25 +314,56 @@ pub fn translate(
             gn[0] /= b;
             gn[1] /= b;
         }
-        let mut phase = [1.0, 0.0];
         let (g0, gs) = g.split_at(2);
-        for k in 0..=p_out {
-            let (mut sr, mut si) = (g0[0] * f_val[k], g0[1] * f_val[k]);
-            // n = 1..=p_in: G_n (F_{|n-k|} + F_{n+k}) and conj(G_n) terms,
-            // both rows read upward (`sym`: F_{|j|} at `p_out + j`).
-            let toeplitz = &sym[p_out + 1 - k..p_out + 1 - k + p_in];
-            let hankel = &f_val[k + 1..k + 1 + p_in];
-            for ((gn, fd), fs) in gs.chunks_exact(2).zip(toeplitz).zip(hankel) {
-                sr += gn[0] * (fd + fs);
-                si += gn[1] * (fd - fs);
+        // Row k: S_k sum_n (...), n = 1..=p_in: G_n (F_{|n-k|} + F_{n+k}) and
+        // conj(G_n) terms (`sym`: F_{|j|} at `p_out + j`), each row's sum
+        // over n in increasing order; LANES rows at once, the remainder
+        // one by one (the same sums).
+        let mut rows = [[0.0; LANES]; 2];
+        let mut phase = [1.0, 0.0];
+        let mut k0 = 0;
+        while k0 <= p_out {
+            let lanes = LANES.min(p_out + 1 - k0);
+            if lanes == LANES {
+                let [sr, si] = &mut rows;
+                for x in 0..LANES {
+                    sr[x] = g0[0] * f_val[k0 + x];
+                    si[x] = g0[1] * f_val[k0 + x];
+                }
+                for (n, gn) in (1..).zip(gs.chunks_exact(2)) {
+                    // F_{|n-k|} for k = k0 + LANES - 1 down to k0, F_{n+k} up.
+                    let fd = lanes_at(sym, p_out + n - k0 - (LANES - 1));
+                    let fs = lanes_at(f_val, k0 + n);
+                    for x in 0..LANES {
+                        let d = fd[LANES - 1 - x];
+                        sr[x] += gn[0] * (d + fs[x]);
+                        si[x] += gn[1] * (d - fs[x]);
+                    }
+                }
+            } else {
+                for x in 0..lanes {
+                    let k = k0 + x;
+                    let (mut sr, mut si) = (g0[0] * f_val[k], g0[1] * f_val[k]);
+                    let toeplitz = &sym[p_out + 1 - k..p_out + 1 - k + p_in];
+                    let hankel = &f_val[k + 1..k + 1 + p_in];
+                    for ((gn, fd), fs) in gs.chunks_exact(2).zip(toeplitz).zip(hankel) {
+                        sr += gn[0] * (fd + fs);
+                        si += gn[1] * (fd - fs);
+                    }
+                    (rows[0][x], rows[1][x]) = (sr, si);
+                }
             }
-            let sk = target_value[k];
-            out[2 * k] += sk * (phase[0] * sr - phase[1] * si);
-            out[2 * k + 1] += sk * (phase[0] * si + phase[1] * sr);
-            phase = [
-                phase[0] * step[0] - phase[1] * step[1],
-                phase[0] * step[1] + phase[1] * step[0],
-            ];
+            for x in 0..lanes {
+                let (k, sr, si) = (k0 + x, rows[0][x], rows[1][x]);
+                let sk = target_value[k];
+                out[2 * k] += sk * (phase[0] * sr - phase[1] * si);
+                out[2 * k + 1] += sk * (phase[0] * si + phase[1] * sr);
+                phase = [
+                    phase[0] * step[0] - phase[1] * step[1],
+                    phase[0] * step[1] + phase[1] * step[0],
+                ];
+            }
+            k0 += lanes;
         }
         return;
     }
@@ -591,6 +726,25 @@ mod tests {
             let p = order(tol, 0.5);
             let bound = |p: usize| libm::pow(0.5, (p + 1) as f64) / 0.5;
             assert!(bound(p) <= tol && bound(p - 1) > tol, "{tol}");
+        }
+    }
+
+    /// The table's orders are [`order`]'s (capped at `p`) at ratios from
+    /// 1e-3 to the opening criterion's 0.6.
+    #[test]
+    fn tabled_orders_are_the_orders() {
+        for tol in [0.3, 1e-2, 1e-6, 1e-10, 1e-13] {
+            let p = order(tol, 0.6);
+            let mut reach = vec![0.0; p - 1];
+            order_table(tol, &mut reach);
+            for k in 1..=6000 {
+                let r = 1e-4 * k as f64 + 1e-7 * libm::sin(k as f64);
+                assert_eq!(
+                    table_order(&reach, r * r),
+                    order(tol, r).min(p),
+                    "{tol} {r}"
+                );
+            }
         }
     }
 
