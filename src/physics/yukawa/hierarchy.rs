@@ -538,7 +538,7 @@ impl Hierarchy {
                         continue;
                     }
                     // The order this pair needs at its own ratio (module doc).
-                    let q = pair_order(reach, circle(bs), circle(bt)).min(p);
+                    let q = pair_order(reach, circle(bs), circle(bt));
                     let s = s as usize;
                     let (ln, ratio, value) = ext_of(s);
                     let src = Source {
@@ -697,7 +697,11 @@ fn near_sources(tree: &Tree, gap: f64, leaf: usize) -> impl Iterator<Item = usiz
 
 /// The expansion order that meets the tolerance for source and target
 /// circles `s`, `t` at their own separation ratio `(R_s + R_t)/d`
-/// ([`super::multipole::order`], from its table `reach`).
+/// ([`super::multipole::order`], from its table `reach`: at most `p`).
+/// The squared ratio `(R_s + R_t)^2/|d|^2` is rounded otherwise than
+/// `(R_s + R_t)/hypot(d)` squared: a pair within a few ulps of a step may
+/// get the order next to the one of the ratio by `hypot`, which meets
+/// the bound to round-off.
 fn pair_order(reach: &[f64], s: ([f64; 2], f64), t: ([f64; 2], f64)) -> usize {
     let (dx, dy, c) = (s.0[0] - t.0[0], s.0[1] - t.0[1], s.1 + t.1);
     table_order(reach, c * c / (dx * dx + dy * dy))

@@ -71,22 +71,24 @@ pub fn order(tol: f64, theta: f64) -> usize {
 }
 
 /// The orders of [`order`] for `tol` as a table: `reach[q - 1]` is the
-/// square of the largest ratio `theta` with `order(tol, theta) <= q`,
-/// `q = 1..=reach.len()` (found by bisection to the last bit,
-/// deterministic), so that the order of a pair of squared ratio `t` is
-/// [`table_order`]`(reach, t)`, without a logarithm.
+/// square of the largest double `theta` with `order(tol, theta) <= q`,
+/// `q = 1..=reach.len()`, so that the order of a pair of squared ratio `t`
+/// is [`table_order`]`(reach, t)`, without a logarithm. Found by bisection
+/// on the bits of the doubles in `[0, 1)` (ordered as the doubles; `order`
+/// is 1 at 0 and grows without bound towards 1): exact to the last bit,
+/// deterministic.
 pub fn order_table(tol: f64, reach: &mut [f64]) {
     for (q, r) in (1..).zip(reach.iter_mut()) {
-        let (mut lo, mut hi) = (0.0, 1.0);
-        for _ in 0..64 {
-            let mid = 0.5 * (lo + hi);
-            if order(tol, mid) <= q {
-                lo = mid;
-            } else {
-                hi = mid;
+        let (mut lo, mut hi) = (0u64, 1.0f64.to_bits());
+        while hi - lo > 1 {
+            let mid = lo + (hi - lo) / 2;
+            match order(tol, f64::from_bits(mid)) <= q {
+                true => lo = mid,
+                false => hi = mid,
             }
         }
-        *r = lo * lo;
+        let theta = f64::from_bits(lo);
+        *r = theta * theta;
     }
 }
 
@@ -319,13 +321,12 @@ pub fn translate(
         // conj(G_n) terms (`sym`: F_{|j|} at `p_out + j`), each row's sum
         // over n in increasing order; LANES rows at once, the remainder
         // one by one (the same sums).
-        let mut rows = [[0.0; LANES]; 2];
+        let (mut sr, mut si) = ([0.0; LANES], [0.0; LANES]);
         let mut phase = [1.0, 0.0];
         let mut k0 = 0;
         while k0 <= p_out {
             let lanes = LANES.min(p_out + 1 - k0);
             if lanes == LANES {
-                let [sr, si] = &mut rows;
                 for x in 0..LANES {
                     sr[x] = g0[0] * f_val[k0 + x];
                     si[x] = g0[1] * f_val[k0 + x];
@@ -335,29 +336,26 @@ pub fn translate(
                     let fd = lanes_at(sym, p_out + n - k0 - (LANES - 1));
                     let fs = lanes_at(f_val, k0 + n);
                     for x in 0..LANES {
-                        let d = fd[LANES - 1 - x];
-                        sr[x] += gn[0] * (d + fs[x]);
-                        si[x] += gn[1] * (d - fs[x]);
+                        let f = fd[LANES - 1 - x];
+                        sr[x] += gn[0] * (f + fs[x]);
+                        si[x] += gn[1] * (f - fs[x]);
                     }
                 }
             } else {
-                for x in 0..lanes {
-                    let k = k0 + x;
-                    let (mut sr, mut si) = (g0[0] * f_val[k], g0[1] * f_val[k]);
+                for (k, (r, i)) in (k0..=p_out).zip(sr.iter_mut().zip(&mut si)) {
+                    (*r, *i) = (g0[0] * f_val[k], g0[1] * f_val[k]);
                     let toeplitz = &sym[p_out + 1 - k..p_out + 1 - k + p_in];
                     let hankel = &f_val[k + 1..k + 1 + p_in];
                     for ((gn, fd), fs) in gs.chunks_exact(2).zip(toeplitz).zip(hankel) {
-                        sr += gn[0] * (fd + fs);
-                        si += gn[1] * (fd - fs);
+                        *r += gn[0] * (fd + fs);
+                        *i += gn[1] * (fd - fs);
                     }
-                    (rows[0][x], rows[1][x]) = (sr, si);
                 }
             }
-            for x in 0..lanes {
-                let (k, sr, si) = (k0 + x, rows[0][x], rows[1][x]);
+            for (k, (&r, &i)) in (k0..k0 + lanes).zip(sr.iter().zip(&si)) {
                 let sk = target_value[k];
-                out[2 * k] += sk * (phase[0] * sr - phase[1] * si);
-                out[2 * k + 1] += sk * (phase[0] * si + phase[1] * sr);
+                out[2 * k] += sk * (phase[0] * r - phase[1] * i);
+                out[2 * k + 1] += sk * (phase[0] * i + phase[1] * r);
                 phase = [
                     phase[0] * step[0] - phase[1] * step[1],
                     phase[0] * step[1] + phase[1] * step[0],
@@ -730,20 +728,30 @@ mod tests {
     }
 
     /// The table's orders are [`order`]'s (capped at `p`) at ratios from
-    /// 1e-3 to the opening criterion's 0.6.
+    /// 1e-4 to the opening criterion's 0.6, and at every double within 64
+    /// ulps of each step (where a bisection short of the last bit, or a
+    /// squared ratio that merged two doubles, would show: squaring is
+    /// strictly increasing on the normal doubles).
     #[test]
     fn tabled_orders_are_the_orders() {
         for tol in [0.3, 1e-2, 1e-6, 1e-10, 1e-13] {
             let p = order(tol, 0.6);
             let mut reach = vec![0.0; p - 1];
             order_table(tol, &mut reach);
+            let agrees = |r: f64| {
+                let q = table_order(&reach, r * r);
+                assert_eq!(q, order(tol, r).min(p), "{tol} {r:e}");
+                q
+            };
             for k in 1..=6000 {
-                let r = 1e-4 * k as f64 + 1e-7 * libm::sin(k as f64);
-                assert_eq!(
-                    table_order(&reach, r * r),
-                    order(tol, r).min(p),
-                    "{tol} {r}"
-                );
+                agrees(1e-4 * k as f64 + 1e-7 * libm::sin(k as f64));
+            }
+            for &t in &reach {
+                let step = libm::sqrt(t).to_bits();
+                let orders: Vec<usize> = (step - 64..=step + 64)
+                    .map(|b| agrees(f64::from_bits(b)))
+                    .collect();
+                assert!(orders[0] < orders[128], "{tol} {t:e}");
             }
         }
     }
