@@ -280,11 +280,47 @@ pub fn k0e_k1e(x: f64) -> (f64, f64) {
         (f64::NAN, f64::NAN)
     } else if x == 0.0 {
         (f64::INFINITY, f64::INFINITY)
-    } else if x <= SERIES_END {
-        let (e, l, t) = (exp(x), log(x), 0.25 * x * x);
+    } else {
+        match paired(x) {
+            (k0, k1, false) => {
+                let e = exp(x);
+                (e * k0, e * k1)
+            }
+            scaled => (scaled.0, scaled.1),
+        }
+    }
+}
+
+/// `(k0(x), k1(x))` together, bit for bit the two functions, as
+/// [`k0e_k1e`]: the unscaled pair, without the exponential on the series
+/// branch.
+pub fn k0_k1(x: f64) -> (f64, f64) {
+    if x.is_nan() || x < 0.0 {
+        (f64::NAN, f64::NAN)
+    } else if x == 0.0 {
+        (f64::INFINITY, f64::INFINITY)
+    } else {
+        match paired(x) {
+            (g0, g1, true) => {
+                let e = exp(-x);
+                (e * g0, e * g1)
+            }
+            plain => (plain.0, plain.1),
+        }
+    }
+}
+
+/// The two branches of the pairs, `x > 0`: `(K0, K1, false)` by the power
+/// series for `x <= SERIES_END`, `(e^x K0, e^x K1, true)` by the Chebyshev
+/// sums above. Inlined into both pairs (a call kept them apart: 1.4 % more
+/// instructions in a tree product, `yukawa::hierarchy`).
+#[inline(always)]
+fn paired(x: f64) -> (f64, f64, bool) {
+    if x <= SERIES_END {
+        let (l, t) = (log(x), 0.25 * x * x);
         let k0 = power(&K0_SERIES, t) - l * i0(x);
         let k1 = 1.0 / x + (l * i1(x) + 0.5 * x * power(&K1_SERIES, t));
-        (e * k0, e * k1)
+        (k0, k1, false)
     } else {
         let (g0, g1) = if x <= MID_END {
             chebyshev2(&K0_MID, &K1_MID, 2.0 * x - 3.0)
@@ -292,7 +328,7 @@ pub fn k0e_k1e(x: f64) -> (f64, f64) {
             chebyshev2(&K0_TAIL, &K1_TAIL, 4.0 / x - 1.0)
         };
         let r = sqrt(x);
-        (g0 / r, g1 / r)
+        (g0 / r, g1 / r, true)
     }
 }
 
@@ -340,6 +376,26 @@ mod tests {
         }
         let (a, b) = k0e_k1e(f64::NAN);
         assert!(a.is_nan() && b.is_nan() && k0e_k1e(-1.0).0.is_nan());
+    }
+
+    /// The unscaled pair is `k0` and `k1`, bit for bit, likewise.
+    #[test]
+    fn paired_evaluation_equals_k0_and_k1() {
+        let mut x = 1e-300;
+        while x < 800.0 {
+            let (a, b) = k0_k1(x);
+            assert_eq!(
+                (a.to_bits(), b.to_bits()),
+                (k0(x).to_bits(), k1(x).to_bits()),
+                "x = {x}"
+            );
+            x *= 1.0137;
+        }
+        for x in [1.0, 2.0, 0.0, f64::INFINITY] {
+            assert_eq!(k0_k1(x), (k0(x), k1(x)), "x = {x}");
+        }
+        let (a, b) = k0_k1(f64::NAN);
+        assert!(a.is_nan() && b.is_nan() && k0_k1(-1.0).0.is_nan());
     }
 
     /// Upward recurrence `K_{n+1}(x) = K_{n-1}(x) + (2n/x) K_n(x)` from `K0`, `K1`

@@ -14,4 +14,4 @@ mod reference;
 mod series;
 
 pub use bessel_i::{i0, i0e, i1, i1e};
-pub use bessel_k::{k0, k0e, k0e_k1e, k1, k1e};
+pub use bessel_k::{k0, k0_k1, k0e, k0e_k1e, k1, k1e};

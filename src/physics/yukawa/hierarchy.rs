@@ -68,8 +68,10 @@
 //! | Toeplitz and Hankel rows of the plain product read upward | 851 M |
 //! | the plain product also when a shift function underflows ([`super::multipole`]) | 711 M |
 //! | closer pairs summed source by source | 662 M |
+//! | `K` shifts by the upward recurrence, plain product four rows at once, orders from a table ([`super::multipole`]) | 580 M |
+//! | `K_0`, `K_1` of a `K` shift unscaled (`special::k0_k1`: a logarithm and an exponential fewer a shift) | 572 M |
 //!
-//! 3.3x fewer in all. The product error against the direct sum (2 000 disks,
+//! 3.8x fewer in all. The product error against the direct sum (2 000 disks,
 //! `tests/yukawa_tree.rs`) grew with the translated near pairs, within the
 //! tolerance: `1.4e-3`, `7.6e-6`, `1.4e-8`, `1.1e-10`, `1.1e-12`, `1.6e-14`
 //! at `1e-2` ... `1e-10` and `1e-13` (before `2.2e-4`, `3.6e-7`, `1.1e-9`,
@@ -85,7 +87,8 @@
 //! ([`super::coarse`], then `m^2 N` basis evaluations a block of `m` disks
 //! with its halo; since issue 12's fourth session `m^2` closed-form pair
 //! blocks, [`Hierarchy::coarse_block`], not re-measured at 1 000), 9 % the
-//! forces ([`super::stress`]). Not measured at 10 000
+//! forces ([`super::stress`]); 8.04 G at the table's sixth row, 7.20 G at
+//! its seventh, 7.11 G at its last. Not measured at 10 000
 //! disks by instruction counts; the serial solve there took 23 s of CPU
 //! (load average 7 to 11 during the run), short of the issue's 1 s a step.
 

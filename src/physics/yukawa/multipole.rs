@@ -61,7 +61,7 @@
 
 use super::ladder::{extend, fill, Kind, Product};
 use crate::numerics::geometry::fourier::complex_mode;
-use crate::numerics::special::k0e_k1e;
+use crate::numerics::special::k0_k1;
 
 /// The expansion order `p` for tolerance `tol` and separation ratio `theta`
 /// (module doc): the smallest `p` with `theta^{p+1}/(1 - theta) <= tol`.
@@ -187,8 +187,10 @@ pub(super) fn plain(
     below_plain(f_val)
 }
 
-/// `e^{PLAIN}` (the double nearest; its logarithm is `PLAIN` exactly).
+/// `e^{PLAIN}` and `e^{-PLAIN}` (the doubles nearest; their logarithms
+/// are `+-PLAIN` exactly).
 const EXP_PLAIN: f64 = 7.722018499983836e99;
+const EXP_MINUS_PLAIN: f64 = 1.2949981925089835e-100;
 
 /// Whether the last (largest) of the shift values is at most `e^{PLAIN}`:
 /// 0 (an underflow, or a shift by zero) passes; inf and NaN fail.
@@ -200,10 +202,11 @@ fn below_plain(f_val: &[f64]) -> bool {
 /// product ([`plain`]) fills `f_val[j] = F_j`, `j = 0..f_val.len()`, and
 /// returns true; otherwise fills `f_ln[0] = ln F_0` and the ratios
 /// `f_ratio[j] = F_{j+1}/F_j` for the walked terms and returns false.
-/// `K_j(x)` (`x > 0`) comes from `K_0 = e^{ln K0e(x) - x}`, `K_1 = K_0
-/// K1e/K0e` and the upward recurrence `K_{j+1} = K_{j-1} + (2j/x) K_j`
-/// (stable: `K` is the dominant solution upward; no division); `I_j` from
-/// its ratios ([`super::ladder::fill`]).
+/// `K_j(x)` (`x > 0`) comes from `K_0`, `K_1` (plain when `K_0` lies
+/// within `e^{+-PLAIN}`) and the upward recurrence `K_{j+1} = K_{j-1} +
+/// (2j/x) K_j` (stable: `K` is the dominant solution upward; no
+/// logarithm, no division); `I_j` from its ratios
+/// ([`super::ladder::fill`]).
 fn shift(
     kind: Kind,
     x: f64,
@@ -214,12 +217,10 @@ fn shift(
     f_val: &mut [f64],
 ) -> bool {
     if kind == Kind::Exterior && plain_normalisers(source_ln, target_ln) {
-        let (k0, k1) = k0e_k1e(x);
-        let ln0 = libm::log(k0) - x;
-        if within(ln0) {
-            let (f0, two_over_x) = (libm::exp(ln0), 2.0 / x);
-            let (mut prev, mut f) = (f0, f0 * (k1 / k0));
-            f_val[0] = f0;
+        let (mut prev, mut f) = k0_k1(x);
+        if (EXP_MINUS_PLAIN..=EXP_PLAIN).contains(&prev) {
+            let two_over_x = 2.0 / x;
+            f_val[0] = prev;
             for (j, v) in (1..).zip(f_val[1..].iter_mut()) {
                 *v = f;
                 (prev, f) = (f, prev + j as f64 * two_over_x * f);
@@ -754,6 +755,58 @@ mod tests {
                 assert!(orders[0] < orders[128], "{tol} {t:e}");
             }
         }
+    }
+
+    /// The `K`-shift values by the upward recurrence ([`shift`]) against
+    /// those from the ladder's logarithm and ratios ([`plain`]), from
+    /// `x = 1e-6` (where high orders overflow) to past the underflow of
+    /// `K_0` below `e^-230`: the same choice of the plain product, and
+    /// values within the two paths' roundings. The recurrence's `K_j` is
+    /// within `3 j + 4` roundings of `K_j` (each step adds three to the
+    /// larger of its inputs' errors, `K_0` and `K_1` within two), the
+    /// ladder's within `4 j` (a ratio's error does not grow upward, one
+    /// more for its product) plus `|ln K_0| + 4` (the logarithm of `F_0`
+    /// rounded to a unit in its last place, `exp` of it).
+    #[test]
+    fn k_shifts_by_recurrence_are_the_ladders() {
+        let (mut x, mut plains, mut walks) = (1e-6, 0, 0);
+        while x < 300.0 {
+            for len in [9, 41, 121] {
+                let (mut f_ln, mut f_ratio) = (vec![0.0; len], vec![0.0; len]);
+                let mut f_val = vec![0.0; len];
+                let by_recurrence = super::shift(
+                    Kind::Exterior,
+                    x,
+                    &[0.0],
+                    &[0.0],
+                    &mut f_ln,
+                    &mut f_ratio,
+                    &mut f_val,
+                );
+                let (mut ln, mut ratio) = (vec![0.0; 1], vec![0.0; len]);
+                fill(Kind::Exterior, x, &mut ln, &mut ratio);
+                let mut by_ladder = vec![0.0; len];
+                assert_eq!(
+                    by_recurrence,
+                    plain(&[0.0], &[0.0], ln[0], &ratio, &mut by_ladder),
+                    "x = {x:e}, {len} values"
+                );
+                if !by_recurrence {
+                    walks += 1;
+                    continue;
+                }
+                plains += 1;
+                for (j, (a, b)) in f_val.iter().zip(&by_ladder).enumerate() {
+                    let ulps = (7 * j) as f64 + ln[0].abs() + 8.0;
+                    assert!(
+                        (a - b).abs() <= ulps * f64::EPSILON * b,
+                        "x = {x:e}, K_{j}: {a:e} against {b:e}"
+                    );
+                }
+            }
+            x *= 1.07;
+        }
+        assert!(plains > 100 && walks > 100, "{plains} {walks}");
     }
 
     #[test]
