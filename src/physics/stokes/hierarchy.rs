@@ -56,7 +56,7 @@
 //! | M2L order per pair from its ratio | 640 M | 835 M |
 //! | opening of [`Opening::for_tolerance`] (4 and 0.6; 8 and 0.6) | 482 M | 801 M |
 //! | the same, rebuilt and measured again (issue 12, third session) | 517 M | 888 M |
-//! | stack room zeroed once per run of [`RUN`] boxes or disks (memset 70 M -> 4 M) | 451 M | |
+//! | stack room zeroed once per run of `RUN` (16) boxes or disks (memset 70 M -> 4 M) | 451 M | |
 //! | near disk pairs at `(c_i + c_j) / d <= 0.4` translated disk to disk | 427 M | |
 //! | M2L in blocks of 4 orders, `phi` and `chi` in one pass | 289 M | |
 //! | M2M rotated so the shift is real, locals evaluated 8 nodes at a time | 263 M | |

@@ -165,7 +165,7 @@ pub struct Centre {
 /// The table `T[a][b] = C(a + b - 1, b)`, `a <= m + 1`, `b <= m + LANES`
 /// (`T[0][0] = 1`, `T[0][b] = 0`), built by Pascal's rule
 /// `T[a][b] = T[a-1][b] + T[a][b-1]`; the `LANES - 1` columns past `m + 1`
-/// let [`multipole_to_local`] read whole blocks of [`LANES`].
+/// let [`multipole_to_local`] read whole blocks of `LANES` (4).
 #[derive(Debug, Clone)]
 pub struct Binomials {
     m: usize,
