@@ -87,8 +87,11 @@
 //! ([`super::coarse`], then `m^2 N` basis evaluations a block of `m` disks
 //! with its halo; since issue 12's fourth session `m^2` closed-form pair
 //! blocks, [`Hierarchy::coarse_block`], not re-measured at 1 000), 9 % the
-//! forces ([`super::stress`]); 8.04 G at the table's sixth row, 7.20 G at
-//! its seventh, 7.11 G at its last. Not measured at 10 000
+//! forces ([`super::stress`]); the whole process (callgrind without a
+//! toggle: the solve 89 %, the forces 10 %; the example's toggle on
+//! `*ScreenedLaplace*solve*` collects only the forces) 8.04 G at the
+//! table's sixth row, 7.20 G at its seventh, 7.11 G at its last. Not
+//! measured at 10 000
 //! disks by instruction counts; the serial solve there took 23 s of CPU
 //! (load average 7 to 11 during the run), short of the issue's 1 s a step.
 
