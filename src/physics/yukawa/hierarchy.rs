@@ -68,8 +68,10 @@
 //! | Toeplitz and Hankel rows of the plain product read upward | 851 M |
 //! | the plain product also when a shift function underflows ([`super::multipole`]) | 711 M |
 //! | closer pairs summed source by source | 662 M |
+//! | `K` shifts by the upward recurrence, plain product four rows at once, orders from a table ([`super::multipole`]) | 580 M |
+//! | `K_0`, `K_1` of a `K` shift unscaled (`special::k0_k1`: a logarithm and an exponential fewer a shift) | 572 M |
 //!
-//! 3.3x fewer in all. The product error against the direct sum (2 000 disks,
+//! 3.8x fewer in all. The product error against the direct sum (2 000 disks,
 //! `tests/yukawa_tree.rs`) grew with the translated near pairs, within the
 //! tolerance: `1.4e-3`, `7.6e-6`, `1.4e-8`, `1.1e-10`, `1.1e-12`, `1.6e-14`
 //! at `1e-2` ... `1e-10` and `1e-13` (before `2.2e-4`, `3.6e-7`, `1.1e-9`,
@@ -85,7 +87,11 @@
 //! ([`super::coarse`], then `m^2 N` basis evaluations a block of `m` disks
 //! with its halo; since issue 12's fourth session `m^2` closed-form pair
 //! blocks, [`Hierarchy::coarse_block`], not re-measured at 1 000), 9 % the
-//! forces ([`super::stress`]). Not measured at 10 000
+//! forces ([`super::stress`]); the whole process (callgrind without a
+//! toggle: the solve 89 %, the forces 10 %; the example's toggle on
+//! `*ScreenedLaplace*solve*` collects only the forces) 8.04 G at the
+//! table's sixth row, 7.20 G at its seventh, 7.11 G at its last. Not
+//! measured at 10 000
 //! disks by instruction counts; the serial solve there took 23 s of CPU
 //! (load average 7 to 11 during the run), short of the issue's 1 s a step.
 
@@ -95,8 +101,8 @@ use super::basis::{field, SourceDisk};
 use super::dropout::{drop_gap, drops};
 use super::ladder::{fill, values, Kind};
 use super::multipole::{
-    disk_coefficients, order, plain, to_director_frame, translate, translate_scratch, Source,
-    Translation,
+    disk_coefficients, order, order_table, plain, table_order, to_director_frame, translate,
+    translate_scratch, Source, Translation,
 };
 use crate::buffer::{filled, zeros, Footprint};
 use crate::numerics::geometry::{Disks, Fourier};
@@ -136,6 +142,9 @@ pub struct Hierarchy {
     /// last product's argument ([`disk_coefficients`]).
     lab: Vec<f64>,
     disk_scratch: Vec<f64>,
+    /// The squared separation ratios at which the order steps
+    /// ([`order_table`]), `q = 1..p`.
+    reach: Vec<f64>,
     /// Kernel evaluations of the near pairs in one product.
     near_evaluations: u64,
     /// Far pairs of the tree, and those kept (not dropped out).
@@ -185,6 +194,8 @@ impl Hierarchy {
         let tree = Tree::new(nb, LEAF)?;
         let boxes = 2 * nb - 1;
         let per_box = |len: usize| boxes.checked_mul(len);
+        let mut reach = zeros(Some(p - 1))?;
+        order_table(tol, &mut reach);
         Ok(Hierarchy {
             tree,
             n,
@@ -201,6 +212,7 @@ impl Hierarchy {
             disk_i: zeros(nb.checked_mul(2 * (p + 1)))?,
             lab: zeros(nb.checked_mul(2 * (n / 2 + 1)))?,
             disk_scratch: zeros(nb.checked_mul(l.disk_scratch))?,
+            reach,
             near_evaluations: 0,
             far_pairs: [0, 0],
         })
@@ -225,6 +237,7 @@ impl Hierarchy {
             of(nb, 2 * (p + 1)),
             of(nb, 2 * (n / 2 + 1)),
             of(nb, l.disk_scratch),
+            Footprint::of::<f64>(p - 1),
         ])
     }
 
@@ -515,7 +528,7 @@ impl Hierarchy {
             },
         );
         // 2. Multipole to local.
-        let (multipoles, gap, tol) = (&self.multipoles, self.gap, self.tol);
+        let (multipoles, gap, reach) = (&self.multipoles, self.gap, &self.reach);
         let locals = &mut self.locals[..nbox * e];
         for_each_chunk_pair(
             locals,
@@ -531,7 +544,7 @@ impl Hierarchy {
                         continue;
                     }
                     // The order this pair needs at its own ratio (module doc).
-                    let q = pair_order(tol, circle(bs), circle(bt)).min(p);
+                    let q = pair_order(reach, circle(bs), circle(bt));
                     let s = s as usize;
                     let (ln, ratio, value) = ext_of(s);
                     let src = Source {
@@ -589,7 +602,6 @@ impl Hierarchy {
         // enough apart for Graf's theorem translated onto the disk's circle,
         // the closer ones summed node by node, however close.
         let locals = &self.locals;
-        let tol = self.tol;
         for_each_chunk_pair(
             out,
             n,
@@ -627,7 +639,7 @@ impl Hierarchy {
                 v.copy_from_slice(u);
                 for j in near_sources(tree, gap, leaf).filter(|&j| j != i) {
                     let sj = &sources[j];
-                    let Some(q) = pair_translation(tol, p, si, sj) else {
+                    let Some(q) = pair_translation(reach, si, sj) else {
                         continue;
                     };
                     translate(
@@ -689,23 +701,26 @@ fn near_sources(tree: &Tree, gap: f64, leaf: usize) -> impl Iterator<Item = usiz
         .map(|&j| j as usize)
 }
 
-/// The expansion order that meets `tol` for source and target circles
-/// `s`, `t` at their own separation ratio `(R_s + R_t)/d`
-/// ([`super::multipole::order`]).
-fn pair_order(tol: f64, s: ([f64; 2], f64), t: ([f64; 2], f64)) -> usize {
-    let d = libm::hypot(s.0[0] - t.0[0], s.0[1] - t.0[1]);
-    order(tol, (s.1 + t.1) / d)
+/// The expansion order that meets the tolerance for source and target
+/// circles `s`, `t` at their own separation ratio `(R_s + R_t)/d`
+/// ([`super::multipole::order`], from its table `reach`: at most `p`).
+/// The squared ratio `(R_s + R_t)^2/|d|^2` is rounded otherwise than
+/// `(R_s + R_t)/hypot(d)` squared: a pair within a few ulps of a step may
+/// get the order next to the one of the ratio by `hypot`, which meets
+/// the bound to round-off.
+fn pair_order(reach: &[f64], s: ([f64; 2], f64), t: ([f64; 2], f64)) -> usize {
+    let (dx, dy, c) = (s.0[0] - t.0[0], s.0[1] - t.0[1], s.1 + t.1);
+    table_order(reach, c * c / (dx * dx + dy * dy))
 }
 
 /// The order of the translation of disk `sj`'s field onto disk `si`'s
 /// circle (Graf, `K -> I`), when their ratio `(c_i + c_j)/d` is at most
-/// [`THETA`]: the order that meets `tol` at that ratio, at most `p`; `None`
+/// [`THETA`]: the order that meets the tolerance at that ratio (from the
+/// table `reach` of orders up to `p`, [`order_table`]), at most `p`; `None`
 /// for a closer pair (summed node by node).
-fn pair_translation(tol: f64, p: usize, si: &SourceDisk, sj: &SourceDisk) -> Option<usize> {
-    translated(si, sj).then(|| {
-        let d = libm::hypot(si.x - sj.x, si.y - sj.y);
-        order(tol, (si.radius + sj.radius) / d).min(p)
-    })
+fn pair_translation(reach: &[f64], si: &SourceDisk, sj: &SourceDisk) -> Option<usize> {
+    let circles = |s: &SourceDisk| ([s.x, s.y], s.radius);
+    translated(si, sj).then(|| pair_order(reach, circles(si), circles(sj)))
 }
 
 /// Whether disks `si`, `sj` are far enough apart for

@@ -61,12 +61,42 @@
 
 use super::ladder::{extend, fill, Kind, Product};
 use crate::numerics::geometry::fourier::complex_mode;
+use crate::numerics::special::k0_k1;
 
 /// The expansion order `p` for tolerance `tol` and separation ratio `theta`
 /// (module doc): the smallest `p` with `theta^{p+1}/(1 - theta) <= tol`.
 pub fn order(tol: f64, theta: f64) -> usize {
     let p = libm::ceil(libm::log(tol * (1.0 - theta)) / libm::log(theta)) - 1.0;
     p.max(1.0) as usize
+}
+
+/// The orders of [`order`] for `tol` as a table: `reach[q - 1]` is the
+/// square of the largest double `theta` with `order(tol, theta) <= q`,
+/// `q = 1..=reach.len()`, so that the order of a pair of squared ratio `t`
+/// is [`table_order`]`(reach, t)`, without a logarithm. Found by bisection
+/// on the bits of the doubles in `[0, 1)` (ordered as the doubles; `order`
+/// is 1 at 0 and grows without bound towards 1): exact to the last bit,
+/// deterministic.
+pub fn order_table(tol: f64, reach: &mut [f64]) {
+    for (q, r) in (1..).zip(reach.iter_mut()) {
+        let (mut lo, mut hi) = (0u64, 1.0f64.to_bits());
+        while hi - lo > 1 {
+            let mid = lo + (hi - lo) / 2;
+            match order(tol, f64::from_bits(mid)) <= q {
+                true => lo = mid,
+                false => hi = mid,
+            }
+        }
+        let theta = f64::from_bits(lo);
+        *r = theta * theta;
+    }
+}
+
+/// The order of a pair of squared separation ratio `ratio2` from the table
+/// of [`order_table`]: `order(tol, sqrt(ratio2))`, at most
+/// `reach.len() + 1`.
+pub fn table_order(reach: &[f64], ratio2: f64) -> usize {
+    1 + reach.partition_point(|&r| r < ratio2)
 }
 
 /// The translation kinds (module doc).
@@ -112,11 +142,30 @@ pub fn translate_scratch(p_in: usize, p_out: usize) -> usize {
 /// product of three such factors stays within `e^{+-690}`.
 const PLAIN: f64 = 230.0;
 
+/// Rows of the plain product of [`translate`] summed together (one AVX2
+/// register).
+const LANES: usize = 4;
+
+/// Whether `|l| <= PLAIN`.
+fn within(l: f64) -> bool {
+    l.abs() <= PLAIN
+}
+
 /// Whether the normalisers of the terms — source `exp(ln B_n)`, target
-/// `exp(ln S_k)` — and the shift function's `F_0` are normal doubles within
-/// `e^{+-PLAIN}` and every `F_j` (monotone in `j`, from `ln F_0` and its
-/// ratios; exact zeros for a shift `d = 0`) is below `e^{PLAIN}` (module
-/// doc: those that underflow do not matter); then fills `f_val[j] = F_j`.
+/// `exp(ln S_k)` — are normal doubles within `e^{+-PLAIN}`. A ladder's
+/// logarithms are monotone in the order (`ln K_n` sums logarithms of ratios
+/// `>= 1`, `ln I_n` of ratios `<= 1`, [`super::ladder`]; a NaN reaches the
+/// last entry), so its first and last entries decide.
+fn plain_normalisers(source_ln: &[f64], target_ln: &[f64]) -> bool {
+    let ends = |ln: &[f64]| within(ln[0]) && within(ln[ln.len() - 1]);
+    ends(source_ln) && ends(target_ln)
+}
+
+/// Whether the normalisers ([`plain_normalisers`]) and the shift function's
+/// `F_0` are normal doubles within `e^{+-PLAIN}` and every `F_j` (monotone
+/// in `j`, from `ln F_0` and its ratios; exact zeros for a shift `d = 0`)
+/// is below `e^{PLAIN}` (module doc: those that underflow do not matter);
+/// then fills `f_val[j] = F_j`.
 pub(super) fn plain(
     source_ln: &[f64],
     target_ln: &[f64],
@@ -124,11 +173,7 @@ pub(super) fn plain(
     f_ratio: &[f64],
     f_val: &mut [f64],
 ) -> bool {
-    let within = |l: f64| l.abs() <= PLAIN;
-    if !(source_ln.iter().all(|&l| within(l))
-        && target_ln.iter().all(|&l| within(l))
-        && within(f0_ln))
-    {
+    if !(plain_normalisers(source_ln, target_ln) && within(f0_ln)) {
         return false;
     }
     let mut f = libm::exp(f0_ln);
@@ -139,8 +184,62 @@ pub(super) fn plain(
         f *= r;
         *v = f;
     }
-    // ln 0 = -inf (an underflow, or a shift by zero) passes; inf and NaN fail.
-    libm::log(f_val[f_val.len() - 1]) <= PLAIN
+    below_plain(f_val)
+}
+
+/// `e^{PLAIN}` and `e^{-PLAIN}` (the doubles nearest; their logarithms
+/// are `+-PLAIN` exactly).
+const EXP_PLAIN: f64 = 7.722018499983836e99;
+const EXP_MINUS_PLAIN: f64 = 1.2949981925089835e-100;
+
+/// Whether the last (largest) of the shift values is at most `e^{PLAIN}`:
+/// 0 (an underflow, or a shift by zero) passes; inf and NaN fail.
+fn below_plain(f_val: &[f64]) -> bool {
+    f_val[f_val.len() - 1] <= EXP_PLAIN
+}
+
+/// The shift function `F_j` of a translation at `x = d/rho`: for the plain
+/// product ([`plain`]) fills `f_val[j] = F_j`, `j = 0..f_val.len()`, and
+/// returns true; otherwise fills `f_ln[0] = ln F_0` and the ratios
+/// `f_ratio[j] = F_{j+1}/F_j` for the walked terms and returns false.
+/// `K_j(x)` (`x > 0`) comes from `K_0`, `K_1` (plain when `K_0` lies
+/// within `e^{+-PLAIN}`) and the upward recurrence `K_{j+1} = K_{j-1} +
+/// (2j/x) K_j` (stable: `K` is the dominant solution upward; no
+/// logarithm, no division); `I_j` from its ratios
+/// ([`super::ladder::fill`]).
+fn shift(
+    kind: Kind,
+    x: f64,
+    source_ln: &[f64],
+    target_ln: &[f64],
+    f_ln: &mut [f64],
+    f_ratio: &mut [f64],
+    f_val: &mut [f64],
+) -> bool {
+    if kind == Kind::Exterior && plain_normalisers(source_ln, target_ln) {
+        let (mut prev, mut f) = k0_k1(x);
+        if (EXP_MINUS_PLAIN..=EXP_PLAIN).contains(&prev) {
+            let two_over_x = 2.0 / x;
+            f_val[0] = prev;
+            for (j, v) in (1..).zip(f_val[1..].iter_mut()) {
+                *v = f;
+                (prev, f) = (f, prev + j as f64 * two_over_x * f);
+            }
+            if below_plain(f_val) {
+                return true;
+            }
+        }
+    }
+    fill(kind, x, &mut f_ln[..1], f_ratio);
+    plain(source_ln, target_ln, f_ln[0], f_ratio, f_val)
+}
+
+/// `values[at..at + LANES]`.
+#[inline(always)]
+fn lanes_at(values: &[f64], at: usize) -> &[f64; LANES] {
+    values[at..]
+        .first_chunk()
+        .expect("the rows of the plain product lie inside the ladder")
 }
 
 /// Adds to `out` (`D_k`, `k = 0..=p_out`, complex interleaved) the
@@ -177,8 +276,6 @@ pub fn translate(
     let (g, rest) = scratch.split_at_mut(2 * (p_in + 1));
     let (f_ln, rest) = rest.split_at_mut(p_out + 1);
     let (f_ratio, rest) = rest.split_at_mut(p_in + p_out + 1);
-    // ln F_0 and the ratios; the other logarithms only if walked.
-    fill(shift_kind, d / rho, &mut f_ln[..1], f_ratio);
     // G_n = C_n e^{i n gamma}
     let mut e = [1.0, 0.0];
     for n in 0..=p_in {
@@ -198,7 +295,17 @@ pub fn translate(
     };
     let sym = &mut rest[..p_in + 2 * p_out + 1];
     let (mirror, f_val) = sym.split_at_mut(p_out);
-    if plain(source.ln, target_ln, f_ln[0], f_ratio, f_val) {
+    // The shift values; ln F_0 and the ratios when walked (the other
+    // logarithms only then).
+    if shift(
+        shift_kind,
+        d / rho,
+        source.ln,
+        target_ln,
+        f_ln,
+        f_ratio,
+        f_val,
+    ) {
         // F_{|j|} for j = -p_out..=p_in + p_out.
         for (m, f) in mirror.iter_mut().rev().zip(&f_val[1..]) {
             *m = *f;
@@ -210,25 +317,52 @@ pub fn translate(
             gn[0] /= b;
             gn[1] /= b;
         }
-        let mut phase = [1.0, 0.0];
         let (g0, gs) = g.split_at(2);
-        for k in 0..=p_out {
-            let (mut sr, mut si) = (g0[0] * f_val[k], g0[1] * f_val[k]);
-            // n = 1..=p_in: G_n (F_{|n-k|} + F_{n+k}) and conj(G_n) terms,
-            // both rows read upward (`sym`: F_{|j|} at `p_out + j`).
-            let toeplitz = &sym[p_out + 1 - k..p_out + 1 - k + p_in];
-            let hankel = &f_val[k + 1..k + 1 + p_in];
-            for ((gn, fd), fs) in gs.chunks_exact(2).zip(toeplitz).zip(hankel) {
-                sr += gn[0] * (fd + fs);
-                si += gn[1] * (fd - fs);
+        // Row k: S_k sum_n (...), n = 1..=p_in: G_n (F_{|n-k|} + F_{n+k}) and
+        // conj(G_n) terms (`sym`: F_{|j|} at `p_out + j`), each row's sum
+        // over n in increasing order; LANES rows at once, the remainder
+        // one by one (the same sums).
+        let (mut sr, mut si) = ([0.0; LANES], [0.0; LANES]);
+        let mut phase = [1.0, 0.0];
+        let mut k0 = 0;
+        while k0 <= p_out {
+            let lanes = LANES.min(p_out + 1 - k0);
+            if lanes == LANES {
+                for x in 0..LANES {
+                    sr[x] = g0[0] * f_val[k0 + x];
+                    si[x] = g0[1] * f_val[k0 + x];
+                }
+                for (n, gn) in (1..).zip(gs.chunks_exact(2)) {
+                    // F_{|n-k|} for k = k0 + LANES - 1 down to k0, F_{n+k} up.
+                    let fd = lanes_at(sym, p_out + n - k0 - (LANES - 1));
+                    let fs = lanes_at(f_val, k0 + n);
+                    for x in 0..LANES {
+                        let f = fd[LANES - 1 - x];
+                        sr[x] += gn[0] * (f + fs[x]);
+                        si[x] += gn[1] * (f - fs[x]);
+                    }
+                }
+            } else {
+                for (k, (r, i)) in (k0..=p_out).zip(sr.iter_mut().zip(&mut si)) {
+                    (*r, *i) = (g0[0] * f_val[k], g0[1] * f_val[k]);
+                    let toeplitz = &sym[p_out + 1 - k..p_out + 1 - k + p_in];
+                    let hankel = &f_val[k + 1..k + 1 + p_in];
+                    for ((gn, fd), fs) in gs.chunks_exact(2).zip(toeplitz).zip(hankel) {
+                        *r += gn[0] * (fd + fs);
+                        *i += gn[1] * (fd - fs);
+                    }
+                }
             }
-            let sk = target_value[k];
-            out[2 * k] += sk * (phase[0] * sr - phase[1] * si);
-            out[2 * k + 1] += sk * (phase[0] * si + phase[1] * sr);
-            phase = [
-                phase[0] * step[0] - phase[1] * step[1],
-                phase[0] * step[1] + phase[1] * step[0],
-            ];
+            for (k, (&r, &i)) in (k0..k0 + lanes).zip(sr.iter().zip(&si)) {
+                let sk = target_value[k];
+                out[2 * k] += sk * (phase[0] * r - phase[1] * i);
+                out[2 * k + 1] += sk * (phase[0] * i + phase[1] * r);
+                phase = [
+                    phase[0] * step[0] - phase[1] * step[1],
+                    phase[0] * step[1] + phase[1] * step[0],
+                ];
+            }
+            k0 += lanes;
         }
         return;
     }
@@ -592,6 +726,87 @@ mod tests {
             let bound = |p: usize| libm::pow(0.5, (p + 1) as f64) / 0.5;
             assert!(bound(p) <= tol && bound(p - 1) > tol, "{tol}");
         }
+    }
+
+    /// The table's orders are [`order`]'s (capped at `p`) at ratios from
+    /// 1e-4 to the opening criterion's 0.6, and at every double within 64
+    /// ulps of each step (where a bisection short of the last bit, or a
+    /// squared ratio that merged two doubles, would show: squaring is
+    /// strictly increasing on the normal doubles).
+    #[test]
+    fn tabled_orders_are_the_orders() {
+        for tol in [0.3, 1e-2, 1e-6, 1e-10, 1e-13] {
+            let p = order(tol, 0.6);
+            let mut reach = vec![0.0; p - 1];
+            order_table(tol, &mut reach);
+            let agrees = |r: f64| {
+                let q = table_order(&reach, r * r);
+                assert_eq!(q, order(tol, r).min(p), "{tol} {r:e}");
+                q
+            };
+            for k in 1..=6000 {
+                agrees(1e-4 * k as f64 + 1e-7 * libm::sin(k as f64));
+            }
+            for &t in &reach {
+                let step = libm::sqrt(t).to_bits();
+                let orders: Vec<usize> = (step - 64..=step + 64)
+                    .map(|b| agrees(f64::from_bits(b)))
+                    .collect();
+                assert!(orders[0] < orders[128], "{tol} {t:e}");
+            }
+        }
+    }
+
+    /// The `K`-shift values by the upward recurrence ([`shift`]) against
+    /// those from the ladder's logarithm and ratios ([`plain`]), from
+    /// `x = 1e-6` (where high orders overflow) to past the underflow of
+    /// `K_0` below `e^-230`: the same choice of the plain product, and
+    /// values within the two paths' roundings. The recurrence's `K_j` is
+    /// within `3 j + 4` roundings of `K_j` (each step adds three to the
+    /// larger of its inputs' errors, `K_0` and `K_1` within two), the
+    /// ladder's within `4 j` (a ratio's error does not grow upward, one
+    /// more for its product) plus `|ln K_0| + 4` (the logarithm of `F_0`
+    /// rounded to a unit in its last place, `exp` of it).
+    #[test]
+    fn k_shifts_by_recurrence_are_the_ladders() {
+        let (mut x, mut plains, mut walks) = (1e-6, 0, 0);
+        while x < 300.0 {
+            for len in [9, 41, 121] {
+                let (mut f_ln, mut f_ratio) = (vec![0.0; len], vec![0.0; len]);
+                let mut f_val = vec![0.0; len];
+                let by_recurrence = super::shift(
+                    Kind::Exterior,
+                    x,
+                    &[0.0],
+                    &[0.0],
+                    &mut f_ln,
+                    &mut f_ratio,
+                    &mut f_val,
+                );
+                let (mut ln, mut ratio) = (vec![0.0; 1], vec![0.0; len]);
+                fill(Kind::Exterior, x, &mut ln, &mut ratio);
+                let mut by_ladder = vec![0.0; len];
+                assert_eq!(
+                    by_recurrence,
+                    plain(&[0.0], &[0.0], ln[0], &ratio, &mut by_ladder),
+                    "x = {x:e}, {len} values"
+                );
+                if !by_recurrence {
+                    walks += 1;
+                    continue;
+                }
+                plains += 1;
+                for (j, (a, b)) in f_val.iter().zip(&by_ladder).enumerate() {
+                    let ulps = (7 * j) as f64 + ln[0].abs() + 8.0;
+                    assert!(
+                        (a - b).abs() <= ulps * f64::EPSILON * b,
+                        "x = {x:e}, K_{j}: {a:e} against {b:e}"
+                    );
+                }
+            }
+            x *= 1.07;
+        }
+        assert!(plains > 100 && walks > 100, "{plains} {walks}");
     }
 
     #[test]
