@@ -103,14 +103,22 @@ def series_value(series, column, time, path):
     raise ValueError(f"{path}: no row at t = {time} (last t = {series['t'][-1]})")
 
 
+def free_energy_scale(summary, spec):
+    """The factor from the runner's `F` (pN) to the table's unit: kBT/nm per
+    particle, or for the whole assembly with `free_energy: total`
+    (module doc), from the run's `summary`."""
+    scale = summary["F_per_particle_kBT_per_nm"] / summary["F"]
+    if spec.get("free_energy", "per_particle") == "total":
+        scale *= summary["particles"]
+    return scale
+
+
 def member_values(run_dir, spec):
     """A member's quantities: `(values, series)` from its run folder."""
     run_dir = Path(run_dir)
     summary = json.loads((run_dir / "summary.json").read_text())
     series = read_series(run_dir / "series.csv")
-    scale = summary["F_per_particle_kBT_per_nm"] / summary["F"]
-    if spec.get("free_energy", "per_particle") == "total":
-        scale *= summary["particles"]
+    scale = free_energy_scale(summary, spec)
     values = {}
     for key in spec.get("quantities", []):
         if key == "F_kBT_per_nm":

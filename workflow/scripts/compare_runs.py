@@ -16,12 +16,20 @@ none is) it writes
 - `REPORT/img/NAME_series.png`: each `series` column against `t`, one line
   a run.
 
-A run folder without its files, a series without a row at a time asked
-for, or an unknown comparison is an error naming it; nothing is written
+A run that ended early (a step refused, say) is listed in `stopped: [LABEL,
+...]`: it needs only its `series.csv`; its `summary.json` quantities are
+`—`, its series values are given at the `times` it reached (`—` after),
+its free energy in the unit of the comparison's first finished run (whose
+particle count it must have, when both folders hold the runner's
+`particles/step_0000000.csv`), and every run gets the row `t_last`, the
+last time of its series. A run folder without its files (`summary.json`
+unless stopped), a series without a row at a time asked for within the
+run, or an unknown comparison is an error naming it; nothing is written
 for that comparison then. The tables are spliced into a document like the
 ensembles' (`include_tables.py`, markers `<!-- ensemble NAME -->`).
 """
 
+import json
 import math
 import sys
 from pathlib import Path
@@ -32,7 +40,17 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import yaml  # noqa: E402
 
-from aggregate import label_axes, markdown_table, member_values, save_figure  # noqa: E402
+from aggregate import (  # noqa: E402
+    FREE_ENERGY_COLUMNS,
+    TIME_TOLERANCE,
+    free_energy_scale,
+    label_axes,
+    markdown_table,
+    member_values,
+    read_series,
+    save_figure,
+    series_value,
+)
 
 
 def compare(spec):
@@ -41,16 +59,57 @@ def compare(spec):
     runs = spec.get("runs") or {}
     if len(runs) < 2:
         raise ValueError("runs: give at least two runs to compare")
+    stopped = spec.get("stopped") or []
+    unknown = [label for label in stopped if label not in runs]
+    if unknown:
+        raise ValueError(f"stopped: {unknown} are not among the runs")
+    finished = [label for label in runs if label not in stopped]
+    if not finished:
+        raise ValueError("stopped: at least one run must have finished (its summary gives the unit of F)")
     values, series = {}, {}
-    for label, folder in runs.items():
-        folder = Path(folder)
-        for needed in ("summary.json", "series.csv"):
+    for label in [*finished, *stopped]:
+        folder = Path(runs[label])
+        for needed in ("series.csv",) if label in stopped else ("summary.json", "series.csv"):
             if not (folder / needed).exists():
                 raise ValueError(f"run {label!r}: no {folder / needed} (run its scene first)")
-        values[label], series[label] = member_values(folder, spec)
-    keys = list(dict.fromkeys(k for v in values.values() for k in v))
+        if label in stopped:
+            values[label], series[label] = stopped_values(folder, spec, Path(runs[finished[0]]))
+        else:
+            values[label], series[label] = member_values(folder, spec)
+        values[label]["t_last"] = series[label]["t"][-1]
+    keys = list(dict.fromkeys(k for label in runs for k in values[label]))
     rows = [{"quantity": f"`{k}`", **{label: values[label].get(k) for label in runs}} for k in keys]
     return rows, series
+
+
+def particle_count(folder):
+    """The particles of a run folder (rows of the runner's first
+    `particles/` table), or None without that table."""
+    first = folder / "particles" / "step_0000000.csv"
+    if not first.exists():
+        return None
+    return len(first.read_text().splitlines()) - 1
+
+
+def stopped_values(folder, spec, finished):
+    """A run that ended early: its series values at the `times` it reached
+    (None after) and None for the `summary.json` quantities, the free
+    energy in the unit of the finished run `finished`."""
+    ours, theirs = particle_count(folder), particle_count(finished)
+    if None not in (ours, theirs) and ours != theirs:
+        raise ValueError(f"{folder}: {ours} particles, not the {theirs} of {finished} (the unit of F)")
+    scale = free_energy_scale(json.loads((finished / "summary.json").read_text()), spec)
+    s = read_series(folder / "series.csv")
+    values = {key: None for key in spec.get("quantities", [])}
+    for time in spec.get("times", []):
+        for column in spec.get("series", []):
+            reached = time <= s["t"][-1] + TIME_TOLERANCE
+            v = series_value(s, column, time, folder / "series.csv") if reached else None
+            values[f"{column}@{time:g}"] = v * scale if column in FREE_ENERGY_COLUMNS and v is not None else v
+    for column in FREE_ENERGY_COLUMNS:
+        if column in s:
+            s[column] = [v * scale if v is not None else None for v in s[column]]
+    return values, s
 
 
 def plot(path, name, spec, series):
