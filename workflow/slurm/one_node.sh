@@ -142,6 +142,18 @@ stop_daemon() {
     say "$2 ($pid) stopped"
 }
 
+# start_daemon PIDFILE NAME: starts the Slurm daemon NAME (its log
+# /var/log/slurm/NAME.log) unless it runs; prints NAME when it started it
+start_daemon() {
+    if running "$1" "$2"; then
+        say "$2 already running"
+    else
+        "$2" || fail "$2 did not start" "/var/log/slurm/$2.log"
+        say "$2 started"
+        echo "$2"
+    fi
+}
+
 start() {
     local tool
     for tool in munged munge unmunge mungekey slurmctld slurmd scontrol sinfo squeue srun sbatch; do
@@ -182,22 +194,9 @@ start() {
     install -d -o slurm -g slurm /var/lib/slurm/slurmctld /var/log/slurm
     install -d /var/lib/slurm/slurmd
 
-    if running "$CTLD_PID" slurmctld; then
-        say "slurmctld already running"
-    else
-        slurmctld || fail "slurmctld did not start" /var/log/slurm/slurmctld.log
-        say "slurmctld started"
-        echo slurmctld
-    fi
+    start_daemon "$CTLD_PID" slurmctld
     wait_for "slurmctld (scontrol ping)" /var/log/slurm/slurmctld.log controller_up
-
-    if running "$SLURMD_PID" slurmd; then
-        say "slurmd already running"
-    else
-        slurmd || fail "slurmd did not start" /var/log/slurm/slurmd.log
-        say "slurmd started"
-        echo slurmd
-    fi
+    start_daemon "$SLURMD_PID" slurmd
     wait_for "node $HOST ready (sinfo: idle, mix or alloc)" /var/log/slurm/slurmd.log node_ready
 
     # a job, end to end (munge credentials, slurmstepd), in bounded time

@@ -357,45 +357,36 @@ mod tests {
         assert_accurate(k1e, Column::K1e);
     }
 
-    /// The paired evaluation is the two functions, bit for bit, on every
-    /// branch and at the special arguments.
-    #[test]
-    fn paired_evaluation_equals_k0e_and_k1e() {
+    /// `pair(x)` is `(first(x), second(x))`, bit for bit, on every branch
+    /// (a geometric sweep of `x` from 1e-300 past 800) and at the special
+    /// arguments (NaN and negative `x` give NaN).
+    fn assert_pair_is(pair: fn(f64) -> (f64, f64), first: fn(f64) -> f64, second: fn(f64) -> f64) {
         let mut x = 1e-300;
         while x < 800.0 {
-            let (a, b) = k0e_k1e(x);
+            let (a, b) = pair(x);
             assert_eq!(
                 (a.to_bits(), b.to_bits()),
-                (k0e(x).to_bits(), k1e(x).to_bits()),
+                (first(x).to_bits(), second(x).to_bits()),
                 "x = {x}"
             );
             x *= 1.0137;
         }
         for x in [1.0, 2.0, 0.0, f64::INFINITY] {
-            assert_eq!(k0e_k1e(x), (k0e(x), k1e(x)), "x = {x}");
+            assert_eq!(pair(x), (first(x), second(x)), "x = {x}");
         }
-        let (a, b) = k0e_k1e(f64::NAN);
-        assert!(a.is_nan() && b.is_nan() && k0e_k1e(-1.0).0.is_nan());
+        let (a, b) = pair(f64::NAN);
+        assert!(a.is_nan() && b.is_nan() && pair(-1.0).0.is_nan());
     }
 
-    /// The unscaled pair is `k0` and `k1`, bit for bit, likewise.
+    #[test]
+    fn paired_evaluation_equals_k0e_and_k1e() {
+        assert_pair_is(k0e_k1e, k0e, k1e);
+    }
+
+    /// The unscaled pair, likewise.
     #[test]
     fn paired_evaluation_equals_k0_and_k1() {
-        let mut x = 1e-300;
-        while x < 800.0 {
-            let (a, b) = k0_k1(x);
-            assert_eq!(
-                (a.to_bits(), b.to_bits()),
-                (k0(x).to_bits(), k1(x).to_bits()),
-                "x = {x}"
-            );
-            x *= 1.0137;
-        }
-        for x in [1.0, 2.0, 0.0, f64::INFINITY] {
-            assert_eq!(k0_k1(x), (k0(x), k1(x)), "x = {x}");
-        }
-        let (a, b) = k0_k1(f64::NAN);
-        assert!(a.is_nan() && b.is_nan() && k0_k1(-1.0).0.is_nan());
+        assert_pair_is(k0_k1, k0, k1);
     }
 
     /// Upward recurrence `K_{n+1}(x) = K_{n-1}(x) + (2n/x) K_n(x)` from `K0`, `K1`
