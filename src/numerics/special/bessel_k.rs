@@ -276,36 +276,31 @@ pub fn k1e(x: f64) -> f64 {
 /// the price of one: the logarithm, exponential or square root is shared and
 /// the two Chebyshev recurrences run side by side.
 pub fn k0e_k1e(x: f64) -> (f64, f64) {
-    if x.is_nan() || x < 0.0 {
-        (f64::NAN, f64::NAN)
-    } else if x == 0.0 {
-        (f64::INFINITY, f64::INFINITY)
-    } else {
-        match paired(x) {
-            (k0, k1, false) => {
-                let e = exp(x);
-                (e * k0, e * k1)
-            }
-            scaled => (scaled.0, scaled.1),
-        }
-    }
+    pair(x, true)
 }
 
 /// `(k0(x), k1(x))` together, bit for bit the two functions, as
 /// [`k0e_k1e`]: the unscaled pair, without the exponential on the series
 /// branch.
 pub fn k0_k1(x: f64) -> (f64, f64) {
+    pair(x, false)
+}
+
+/// The pair scaled by `e^x` (`scaled`) or not: [`paired`]'s branch times
+/// `e^{+-x}` where its scaling is the other one.
+#[inline(always)]
+fn pair(x: f64, scaled: bool) -> (f64, f64) {
     if x.is_nan() || x < 0.0 {
         (f64::NAN, f64::NAN)
     } else if x == 0.0 {
         (f64::INFINITY, f64::INFINITY)
     } else {
         match paired(x) {
-            (g0, g1, true) => {
-                let e = exp(-x);
-                (e * g0, e * g1)
+            (a, b, branch) if branch == scaled => (a, b),
+            (a, b, _) => {
+                let e = exp(if scaled { x } else { -x });
+                (e * a, e * b)
             }
-            plain => (plain.0, plain.1),
         }
     }
 }
