@@ -84,34 +84,3 @@ ensembles:
     rupture: true
     shape: true
     runtime: 200
-  vesicle_relax_20_saddle2:
-    description: >-
-      As vesicle_relax_20, the vesicle built around (pi l / 2, pi l / 2) for
-      l = 2 nm, a stagnation point between four Taylor-Green cells, instead
-      of the origin.
-    template: workflow/templates/vesicle_relax.toml
-    fixed: {count: 60, gap: 0.5, center: "[3.141592653589793, 3.141592653589793]", jitter: 0.1, steps: 100, numerics: "tolerance = 0.01"}
-    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
-    quantities: [F_kBT_per_nm, S2_local, closest_gap_min, predicted_error_max]
-    series: [F, S2_local]
-    free_energy: total
-    runtime: 10
-  vesicle_tg_saddle:
-    description: >-
-      The vesicles of vesicle_relax_20_saddle2 in Taylor-Green flow (l = 2 nm)
-      at V0 = 0.2 nm/ns for 200 ns, left on the stagnation point between four
-      cells (recenter false): vesicle_tg's members placed otherwise, paired
-      by seed.
-    template: workflow/templates/vesicle_tg.toml
-    start: vesicle_relax_20_saddle2
-    fixed: {t_end: 200.0, length: 2.0, recenter: "false", numerics: "tolerance = 0.01"}
-    vary: {amplitude: [0.2]}
-    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
-    quantities: [F_kBT_per_nm, S2_local, E, closest_gap_min, predicted_error_max]
-    series: [F, S2_local]
-    times: [100, 200]
-    free_energy: total
-    rupture: true
-    shape: true
-    paper: {ruptured: {amplitude0.2: 1}}
-    runtime: 40
