@@ -47,6 +47,10 @@ summary:
      point: amplitude0.2, quantity: ruptured, paper: "1 (disintegrates)"}
   - {line: "vesicle in Taylor–Green 0.25 nm/ns: fraction ruptured by 200 ns", ensemble: vesicle_tg,
      point: amplitude0.25, quantity: ruptured, paper: "— (not run; disintegrates at 0.2)"}
+  - {line: "vesicle on a stagnation point in Taylor–Green 0.2 nm/ns: fraction ruptured by 200 ns",
+     ensemble: vesicle_tg_saddle, point: amplitude0.2, quantity: ruptured, paper: "1 (disintegrates; placement not given)"}
+  - {line: "vesicle on a stagnation point in Taylor–Green 0.2 nm/ns: `F` at 200 ns (kBT/nm)",
+     ensemble: vesicle_tg_saddle, point: amplitude0.2, quantity: F_kBT_per_nm, paper: "a jump (no number)"}
 ensembles:
   relax_60_b1:
     description: >-
