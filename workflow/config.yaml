@@ -47,6 +47,8 @@ summary:
      point: amplitude0.2, quantity: ruptured, paper: "1 (disintegrates)"}
   - {line: "vesicle in Taylor–Green 0.25 nm/ns: fraction ruptured by 200 ns", ensemble: vesicle_tg,
      point: amplitude0.25, quantity: ruptured, paper: "— (not run; disintegrates at 0.2)"}
+  - {line: "vesicle on a stagnation point in Taylor–Green 0.15 nm/ns: fraction ruptured by 200 ns",
+     ensemble: vesicle_tg_saddle, point: amplitude0.15, quantity: ruptured, paper: "0 (intact; placement not given)"}
   - {line: "vesicle on a stagnation point in Taylor–Green 0.2 nm/ns: fraction ruptured by 200 ns",
      ensemble: vesicle_tg_saddle, point: amplitude0.2, quantity: ruptured, paper: "1 (disintegrates; placement not given)"}
   - {line: "vesicle on a stagnation point in Taylor–Green 0.2 nm/ns: `F` at 200 ns (kBT/nm)",
@@ -305,13 +307,13 @@ ensembles:
   vesicle_tg_saddle:
     description: >-
       The vesicles of vesicle_relax_20_saddle2 in Taylor-Green flow (l = 2 nm)
-      at V0 = 0.2 nm/ns for 200 ns, left on the stagnation point between four
+      at V0 = 0.15 and 0.2 nm/ns for 200 ns, left on the stagnation point between four
       cells (recenter false): vesicle_tg's members placed otherwise, paired
       by seed.
     template: workflow/templates/vesicle_tg.toml
     start: vesicle_relax_20_saddle2
     fixed: {t_end: 200.0, length: 2.0, recenter: "false", numerics: "tolerance = 0.01"}
-    vary: {amplitude: [0.2]}
+    vary: {amplitude: [0.15, 0.2]}
     seeds: [1, 2, 3, 4, 5, 6, 7, 8]
     quantities: [F_kBT_per_nm, S2_local, E, closest_gap_min, predicted_error_max]
     series: [F, S2_local]
@@ -319,5 +321,5 @@ ensembles:
     free_energy: total
     rupture: true
     shape: true
-    paper: {ruptured: {amplitude0.2: 1}}
+    paper: {ruptured: {amplitude0.15: 0, amplitude0.2: 1}}
     runtime: 40
