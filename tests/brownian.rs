@@ -205,9 +205,22 @@ fn lanczos_square_root_matches_the_dense_one(c: &Config, options: Options) {
         / max_abs(&dense);
     let knob = sim.options().accuracy.map(|a| a.tolerance);
     let tol = square_root_tolerance(sim.options().gmres.tol, knob);
-    // With the knob, the root is as accurate as its rule says: within a
-    // tenth of the requested accuracy (module doc of `janus::brownian`).
-    let bound = knob.map_or(10.0 * tol * kappa.sqrt(), |a| 0.1 * a);
+    // With the knob, the root stopped at the knob's tolerance (its last
+    // change above `10 t`, where it would have stopped without the knob)
+    // and is as accurate as the rule claims for this case: within a tenth
+    // of the requested accuracy (module doc of `janus::brownian`; the
+    // analysis bound `10 tol sqrt(kappa)` is the looser one here).
+    if knob.is_some() {
+        let t = sim.options().gmres.tol;
+        assert!(
+            report.change <= tol && report.change > 10.0 * t,
+            "{report:?}, tolerance {tol:e}, 10 t = {:e}",
+            10.0 * t
+        );
+    }
+    let bound = knob.map_or(10.0 * tol * kappa.sqrt(), |a| {
+        (0.1 * a).min(10.0 * tol * kappa.sqrt())
+    });
     println!("Lanczos: {report:?}, error {err:.2e}, bound {bound:.2e} (asymmetry {asym:.1e}, kappa {kappa:.1})");
     assert!(err <= bound, "error {err:e} > {bound:e}");
     // Rank 3 nb - 2; the products are exact only to the GMRES tolerance, so the
