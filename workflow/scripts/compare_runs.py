@@ -60,6 +60,8 @@ def compare(spec):
     if len(runs) < 2:
         raise ValueError("runs: give at least two runs to compare")
     stopped = spec.get("stopped") or []
+    if not isinstance(stopped, list):
+        raise ValueError(f"stopped: give a list of run labels, not {stopped!r}")
     unknown = [label for label in stopped if label not in runs]
     if unknown:
         raise ValueError(f"stopped: {unknown} are not among the runs")
@@ -67,6 +69,8 @@ def compare(spec):
     if not finished:
         raise ValueError("stopped: at least one run must have finished (its summary gives the unit of F)")
     values, series = {}, {}
+    # the finished runs first (a stopped one takes the first's unit of F);
+    # the table and the plot in the order of `runs`
     for label in [*finished, *stopped]:
         folder = Path(runs[label])
         for needed in ("series.csv",) if label in stopped else ("summary.json", "series.csv"):
@@ -79,7 +83,7 @@ def compare(spec):
         values[label]["t_last"] = series[label]["t"][-1]
     keys = list(dict.fromkeys(k for label in runs for k in values[label]))
     rows = [{"quantity": f"`{k}`", **{label: values[label].get(k) for label in runs}} for k in keys]
-    return rows, series
+    return rows, {label: series[label] for label in runs}
 
 
 def particle_count(folder):

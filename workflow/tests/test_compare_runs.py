@@ -103,12 +103,17 @@ def test_a_stopped_run_is_compared_at_the_times_it_reached(tmp_path):
     assert cells["t_last"]["seed 2"] == pytest.approx(1.0, abs=1e-12)
     assert cells["t_last"]["seed 1"] == pytest.approx(2.0, abs=1e-12)
     assert cells["F@2"]["seed 1"] is not None and len(series["seed 2"]["t"]) == 2
+    # the plot's lines in the order of `runs`, as the table's columns
+    assert list(series) == ["seed 1", "seed 2"]
 
 
 def test_stopped_runs_are_checked(tmp_path):
     bad = spec()
     bad["stopped"] = ["seed 7"]
     with pytest.raises(ValueError, match=r"stopped: \['seed 7'\] are not among the runs"):
+        compare_runs.compare(bad)
+    bad["stopped"] = "seed 2"
+    with pytest.raises(ValueError, match="stopped: give a list of run labels, not 'seed 2'"):
         compare_runs.compare(bad)
     bad["stopped"] = ["seed 1", "seed 2"]
     with pytest.raises(ValueError, match="at least one run must have finished"):

@@ -31,9 +31,10 @@ SCRIPT = ROOT / "workflow" / "slurm" / "one_node.sh"
 TOOLS = ("munged", "munge", "unmunge", "mungekey", "slurmctld", "slurmd", "scontrol", "sinfo", "squeue",
          "srun", "sbatch", "scancel")
 SWEEP_TIMEOUT = 240
-# one_node.sh gives up on each daemon after 60 s: start waits for three
-# and a test job, stop for the jobs and three daemons
-SCRIPT_TIMEOUT = 300
+# one_node.sh gives up on each wait after 60 s: start, restarting two
+# daemons after a change of its configuration, waits up to six times (360 s
+# and its 10 s probes), stop for the jobs and three daemons
+SCRIPT_TIMEOUT = 420
 
 
 def missing():
@@ -64,7 +65,13 @@ def cluster():
         pytest.skip(message)
     started = []
     try:
-        done = one_node("start")
+        try:
+            done = one_node("start")
+        except subprocess.TimeoutExpired as e:
+            # stop what it had started before the time ran out
+            out = e.stdout.decode() if isinstance(e.stdout, bytes) else (e.stdout or "")
+            started = out.split()
+            raise
         started = done.stdout.split()
         assert done.returncode == 0, done.stderr
         yield
