@@ -51,6 +51,8 @@ summary:
      ensemble: vesicle_tg_saddle, point: amplitude0.15, quantity: ruptured, paper: "0 (intact; placement not given)"}
   - {line: "vesicle on a stagnation point in Taylor–Green 0.2 nm/ns: fraction ruptured by 200 ns",
      ensemble: vesicle_tg_saddle, point: amplitude0.2, quantity: ruptured, paper: "1 (disintegrates; placement not given)"}
+  - {line: "vesicle at l = 4, V0 = 0.1 nm/ns: the outline's fourth mode `a4` at 1 us (0.215 for a square)",
+     ensemble: vesicle_tg_l4, point: amplitude0.1, quantity: a4, paper: "a rhomboid (no number)"}
   - {line: "vesicle on a stagnation point in Taylor–Green 0.2 nm/ns: `F` at 200 ns (kBT/nm)",
      ensemble: vesicle_tg_saddle, point: amplitude0.2, quantity: F_kBT_per_nm, paper: "a jump (no number)"}
 ensembles:
@@ -323,3 +325,22 @@ ensembles:
     shape: true
     paper: {ruptured: {amplitude0.15: 0, amplitude0.2: 1}}
     runtime: 40
+  vesicle_tg_l4:
+    description: >-
+      The vesicles of vesicle_relax_100 in Taylor-Green flow at V0 = 0.1 nm/ns
+      with the cell size l = 4 nm for 1 us, centred on a vortex as
+      scenes/vesicle_tg_l4.toml (the accuracy knob at 1e-2): the paper's
+      rhomboid (Figure BTG_Scale(d)) against our single run's rounded shape,
+      measured by the outline's fourth Fourier mode (workflow/scripts/shape.py).
+    template: workflow/templates/vesicle_tg.toml
+    start: vesicle_relax_100
+    fixed: {t_end: 1000.0, length: 4.0, recenter: "true", numerics: "tolerance = 0.01"}
+    vary: {amplitude: [0.1]}
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+    quantities: [F_kBT_per_nm, S2_local, E, closest_gap_min, predicted_error_max]
+    series: [F, S2_local]
+    times: [200, 600]
+    free_energy: total
+    rupture: true
+    shape: true
+    runtime: 200

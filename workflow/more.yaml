@@ -65,22 +65,3 @@ ensembles:
     windows: [[0, 100], [0, 50], [50, 100], [20, 100]]
     paper: {mu_asm: {rate0.1: 2500, rate0.125: 1400, rate0.15: 60}}
     runtime: 240
-  vesicle_tg_l4:
-    description: >-
-      The vesicles of vesicle_relax_100 in Taylor-Green flow at V0 = 0.1 nm/ns
-      with the cell size l = 4 nm for 1 us, centred on a vortex as
-      scenes/vesicle_tg_l4.toml (the accuracy knob at 1e-2): the paper's
-      rhomboid (Figure BTG_Scale(d)) against our single run's rounded shape,
-      measured by the outline's fourth Fourier mode (workflow/scripts/shape.py).
-    template: workflow/templates/vesicle_tg.toml
-    start: vesicle_relax_100
-    fixed: {t_end: 1000.0, length: 4.0, recenter: "true", numerics: "tolerance = 0.01"}
-    vary: {amplitude: [0.1]}
-    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
-    quantities: [F_kBT_per_nm, S2_local, E, closest_gap_min, predicted_error_max]
-    series: [F, S2_local]
-    times: [200, 600]
-    free_energy: total
-    rupture: true
-    shape: true
-    runtime: 200
