@@ -113,6 +113,14 @@ def free_energy_scale(summary, spec):
     return scale
 
 
+def scale_free_energy(series, scale):
+    """Multiplies the free-energy columns of `series` by `scale` in place
+    (missing values stay None)."""
+    for column in FREE_ENERGY_COLUMNS:
+        if column in series:
+            series[column] = [v * scale if v is not None else None for v in series[column]]
+
+
 def member_values(run_dir, spec):
     """A member's quantities: `(values, series)` from its run folder."""
     run_dir = Path(run_dir)
@@ -141,9 +149,7 @@ def member_values(run_dir, spec):
         rate, mu = shear_of(run_dir)
         for w in spec["windows"]:
             values[window_name(w)] = mu_asm(series, rate, mu, *w)
-    for column in FREE_ENERGY_COLUMNS:
-        if column in series:
-            series[column] = [v * scale if v is not None else None for v in series[column]]
+    scale_free_energy(series, scale)
     return values, series
 
 

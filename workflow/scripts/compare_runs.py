@@ -49,6 +49,7 @@ from aggregate import (  # noqa: E402
     member_values,
     read_series,
     save_figure,
+    scale_free_energy,
     series_value,
 )
 
@@ -110,9 +111,7 @@ def stopped_values(folder, spec, finished):
             reached = time <= s["t"][-1] + TIME_TOLERANCE
             v = series_value(s, column, time, folder / "series.csv") if reached else None
             values[f"{column}@{time:g}"] = v * scale if column in FREE_ENERGY_COLUMNS and v is not None else v
-    for column in FREE_ENERGY_COLUMNS:
-        if column in s:
-            s[column] = [v * scale if v is not None else None for v in s[column]]
+    scale_free_energy(s, scale)
     return values, s
 
 
