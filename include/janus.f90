@@ -88,6 +88,7 @@ module janus
     real(c_double) :: repulsion_distance
     real(c_double) :: mu
     real(c_double) :: kbt
+    real(c_double) :: contact_gap
   end type
 
   type, bind(c) :: janus_options
@@ -130,6 +131,7 @@ module janus
     real(c_double) :: seconds_flow
     real(c_double) :: seconds_mobility
     real(c_double) :: seconds_advance
+    integer(c_int64_t) :: rejected
   end type
 
   type, bind(c) :: janus_diagnostics

@@ -429,10 +429,21 @@ typedef struct janus_params {
    * and the drift `kBT div (P M P)` (README, Thermal fluctuations); the
    * random numbers are a function of `janus_options.thermal_seed` and the
    * step count.
-   * Appended last (a caller's shorter struct, from a header without it,
-   * gets 0). Default 0.
+   * Appended (a caller's shorter struct, from a header without it, gets
+   * 0). Default 0.
    */
   double kbt;
+  /**
+   * The thermal step's hard core, nm, in [0, 1e3] (else INVALID_PARAMETER;
+   * NaN NON_FINITE): with `kbt > 0`, a step whose move would bring a pair
+   * closer than this gap, or into overlap, is rejected — the particles
+   * stay, time and the step count advance, and the step report's
+   * `rejected` is 1 — the Metropolis rule for a hard core (README,
+   * Thermal fluctuations). 0: only overlapping moves are rejected. Unused
+   * with `kbt = 0`. Appended last (a caller's shorter struct gets 0).
+   * Default 0.
+   */
+  double contact_gap;
 } janus_params;
 
 /**
@@ -641,6 +652,13 @@ typedef struct janus_step_report {
    * Wall time of the Adams–Bashforth update, s.
    */
   double seconds_advance;
+  /**
+   * 1 if the temperature is on and the step's move was rejected by the
+   * hard core (`janus_params.contact_gap`): the particles stayed, time
+   * advanced; else 0. Appended last (a caller's shorter struct does not
+   * get it).
+   */
+  int64_t rejected;
 } janus_step_report;
 
 /**

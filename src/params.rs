@@ -8,6 +8,7 @@
 //! | `rho0` (nm) | `[1e-3, 1e3]` | [`REPULSION_DISTANCES`] |
 //! | `mu` (pN ns/nm^2) | `[1e-6, 1e6]` | [`VISCOSITIES`] |
 //! | `kbt` (pN nm) | `[0, 100]`, 0 = no thermal noise | [`KBT`] |
+//! | `contact_gap` (nm) | `[0, 1e3]` | [`CONTACT_GAPS`] |
 //! | `b` | `[-1e3, 1e3]` | [`SHIFTS`] |
 //! | radii (nm), their ratio | `[1e-3, 1e3]`, largest/smallest `<= 10` | [`crate::numerics::geometry::disks::RADII`], [`RADIUS_RATIO_MAX`] |
 
@@ -64,6 +65,12 @@ pub const SHIFTS: (f64, f64) = (-1e3, 1e3);
 /// [`SHIFTS`] in words, for errors.
 pub const SHIFT_RANGE: &str = "[-1e3, 1e3]";
 
+/// The valid range of the thermal step's hard core
+/// [`Params::contact_gap`], nm: `[0, 1e3]` (the range of the radii).
+pub const CONTACT_GAPS: (f64, f64) = (0.0, 1e3);
+/// [`CONTACT_GAPS`] in words, for errors.
+pub const CONTACT_GAP_RANGE: &str = "[0, 1e3] nm";
+
 /// The largest ratio of two particles' radii in one simulation: 10. The
 /// field of a neighbour of radius `c_j`, translated onto a circle of radius
 /// `c_i`, decays like `(c_i / (c_i + c_j))^m` at contact, so the force stage
@@ -90,6 +97,16 @@ pub struct Params {
     /// noise off: the step is then the deterministic AB2 step; above `0` it
     /// is the Euler–Maruyama step of [`crate::physics::brownian`] ([`crate::simulation::step`]).
     pub kbt: f64,
+    /// The hard core of the thermal step, nm, in [`CONTACT_GAPS`]: with
+    /// `kbt > 0`, a step that would bring a pair closer than this gap (or
+    /// into overlap) is rejected — the particles stay, time advances — the
+    /// Metropolis rule for a hard core ([`crate::simulation::step`]). Rigid
+    /// disks whose surfaces do not come closer than `contact_gap`: a
+    /// soft repulsion (`M P(s)`, bounded at contact) cannot keep them apart
+    /// against the noise, and below the gap the kernel's resolution is not
+    /// spent. `0` (the default): only overlapping moves are rejected. Unused
+    /// with `kbt = 0`, where a step that overlaps is an error, as it was.
+    pub contact_gap: f64,
 }
 
 /// The paper's particle radius `c`, nm.
@@ -104,6 +121,7 @@ impl Default for Params {
             repulsion_distance: 0.5,
             mu: 1.0,
             kbt: 0.0,
+            contact_gap: 0.0,
         }
     }
 }
@@ -126,6 +144,13 @@ impl Params {
         )?;
         viscosity(self.mu)?;
         within("kbt", 0, self.kbt, KBT, KBT_RANGE)?;
+        within(
+            "contact_gap",
+            0,
+            self.contact_gap,
+            CONTACT_GAPS,
+            CONTACT_GAP_RANGE,
+        )?;
         if !self.repulsion_modulus.is_finite() {
             return Err(Error::NonFinite {
                 what: "repulsion_modulus",
@@ -260,5 +285,16 @@ mod tests {
         };
         assert_eq!(out(d, &b, &c), "repulsion_distance");
         assert!(Params { mu: 1e-6, ..p }.validate().is_ok());
+        let gap = |contact_gap| Params { contact_gap, ..p };
+        assert_eq!(gap(1e3).validate_for(&b, &c), Ok(()));
+        assert_eq!(out(gap(1.1e3), &b, &c), "contact_gap");
+        assert_eq!(out(gap(-1e-9), &b, &c), "contact_gap");
+        assert!(matches!(
+            gap(f64::NAN).validate(),
+            Err(Error::NonFinite {
+                what: "contact_gap",
+                ..
+            })
+        ));
     }
 }

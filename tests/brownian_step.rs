@@ -163,26 +163,29 @@ fn the_mean_centre_moves_by_its_own_noise() {
     }
 }
 
-/// A step refused (here: the noise of a huge step, relative displacements
-/// of `sqrt(2 kBT m dt)` ~ 40 nm, carries particles of a cluster through
-/// each other) leaves the state bit for bit as it was; a small step then
-/// succeeds.
+/// A thermal move that would carry particles through each other (here: the
+/// noise of a huge step, relative displacements of `sqrt(2 kBT m dt)` ~
+/// 40 nm, in a cluster) is not an error but rejected by the hard core
+/// (`Params::contact_gap`, the module doc of `simulation::step`): positions
+/// and angles stay bit for bit, time and the step count advance, the report
+/// says so; a small step then moves the particles.
 #[test]
-fn a_refused_thermal_step_changes_nothing() {
+fn a_thermal_move_through_a_neighbour_is_rejected() {
     let c = six_cluster();
-    let mut refused = 0;
+    let mut rejected = 0;
     for seed in 0..4 {
         let mut sim = thermal(&c, 100.0, seed, Effects::default());
         let before = bits(&sim.state());
-        if sim.step(500.0).is_err() {
-            assert_eq!(bits(&sim.state()), before, "seed {seed}");
-            assert_eq!(sim.steps(), 0);
-            refused += 1;
-            sim.step(1e-4).unwrap();
+        let report = sim.step(500.0).unwrap();
+        assert_eq!(report.rejected, bits(&sim.state()) == before, "seed {seed}");
+        if report.rejected {
+            assert_eq!((sim.steps(), sim.state().time), (1, 500.0));
+            rejected += 1;
+            assert!(!sim.step(1e-4).unwrap().rejected);
             assert_ne!(bits(&sim.state()), before);
         }
     }
-    assert!(refused >= 3, "refused {refused} of 4");
+    assert!(rejected >= 3, "rejected {rejected} of 4");
 }
 
 fn bounded(c: &Config, sqrt_max_products: usize) -> Result<Simulation, Error> {

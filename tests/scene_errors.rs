@@ -508,6 +508,22 @@ fn the_temperature_and_the_thermal_seed_are_checked() {
     }
     let s = parse_scene("scene.toml", &physics("4.11")).unwrap();
     assert_eq!(s.params.kbt, 4.11);
+    assert_eq!(s.params.contact_gap, 0.0);
+    let core = |v: &str| GOOD.replace("[run]", &format!("[physics]\ncontact_gap = {v}\n[run]"));
+    for v in ["-0.01", "1001", "nan", "\"wide\""] {
+        let e = error(&core(v));
+        assert!(
+            e.starts_with("scene.toml: [physics] contact_gap: "),
+            "{v}: {e}"
+        );
+    }
+    assert_eq!(
+        parse_scene("scene.toml", &core("0.05"))
+            .unwrap()
+            .params
+            .contact_gap,
+        0.05
+    );
     assert_eq!(s.thermal_seed, janus::simulation::DEFAULT_THERMAL_SEED);
     let seeded = |v: &str| format!("{GOOD}[numerics]\nthermal_seed = {v}\n");
     for v in ["-1", "1.5", "\"one\""] {

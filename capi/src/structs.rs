@@ -170,9 +170,18 @@ pub struct janus_params {
     /// and the drift `kBT div (P M P)` (README, Thermal fluctuations); the
     /// random numbers are a function of `janus_options.thermal_seed` and the
     /// step count.
-    /// Appended last (a caller's shorter struct, from a header without it,
-    /// gets 0). Default 0.
+    /// Appended (a caller's shorter struct, from a header without it, gets
+    /// 0). Default 0.
     pub kbt: f64,
+    /// The thermal step's hard core, nm, in [0, 1e3] (else INVALID_PARAMETER;
+    /// NaN NON_FINITE): with `kbt > 0`, a step whose move would bring a pair
+    /// closer than this gap, or into overlap, is rejected — the particles
+    /// stay, time and the step count advance, and the step report's
+    /// `rejected` is 1 — the Metropolis rule for a hard core (README,
+    /// Thermal fluctuations). 0: only overlapping moves are rejected. Unused
+    /// with `kbt = 0`. Appended last (a caller's shorter struct gets 0).
+    /// Default 0.
+    pub contact_gap: f64,
 }
 
 versioned!(janus_params, {
@@ -185,8 +194,9 @@ versioned!(janus_params, {
         repulsion_distance: p.repulsion_distance,
         mu: p.mu,
         kbt: p.kbt,
+        contact_gap: p.contact_gap,
     }
-}; rho, gamma, repulsion_modulus, repulsion_distance, mu, kbt);
+}; rho, gamma, repulsion_modulus, repulsion_distance, mu, kbt, contact_gap);
 
 impl janus_params {
     pub(crate) fn to_kernel(self) -> kernel::Params {
@@ -197,6 +207,7 @@ impl janus_params {
             repulsion_distance: self.repulsion_distance,
             mu: self.mu,
             kbt: self.kbt,
+            contact_gap: self.contact_gap,
         }
     }
 }
@@ -455,12 +466,18 @@ pub struct janus_step_report {
     pub seconds_mobility: f64,
     /// Wall time of the Adams–Bashforth update, s.
     pub seconds_advance: f64,
+    /// 1 if the temperature is on and the step's move was rejected by the
+    /// hard core (`janus_params.contact_gap`): the particles stayed, time
+    /// advanced; else 0. Appended last (a caller's shorter struct does not
+    /// get it).
+    pub rejected: i64,
 }
 
 versioned!(janus_step_report, janus_step_report::from_kernel(&Default::default());
     hydrophobic_iterations, hydrophobic_residual, mobility_iterations, mobility_residual,
     repulsion, flow, screened_laplace_evaluations, stokes_evaluations, flow_samples,
-    seconds_hydrophobic, seconds_repulsion, seconds_flow, seconds_mobility, seconds_advance);
+    seconds_hydrophobic, seconds_repulsion, seconds_flow, seconds_mobility, seconds_advance,
+    rejected);
 
 impl janus_step_report {
     pub(crate) fn from_kernel(r: &kernel::StepReport) -> Self {
@@ -486,6 +503,7 @@ impl janus_step_report {
             seconds_flow: t.flow,
             seconds_mobility: t.mobility,
             seconds_advance: t.advance,
+            rejected: r.rejected as i64,
         }
     }
 }
@@ -646,7 +664,7 @@ mod tests {
 
     #[test]
     fn boundaries_are_the_prefix_sizes() {
-        assert_eq!(janus_params::BOUNDARIES, &[16, 24, 32, 40, 48, 56]);
+        assert_eq!(janus_params::BOUNDARIES, &[16, 24, 32, 40, 48, 56, 64]);
         assert_eq!(janus_gmres_info::BOUNDARIES, &[16, 24]);
         assert_eq!(
             *janus_options::BOUNDARIES.last().unwrap(),
@@ -716,7 +734,7 @@ mod tests {
     #[test]
     fn bad_sizes_are_refused_and_output_prefixes_respected() {
         let mut p = janus_params::defaults();
-        for size in [0, 8, 20, 64, usize::MAX] {
+        for size in [0, 8, 20, 72, usize::MAX] {
             p.struct_size = size;
             assert_eq!(
                 unsafe { read(&p, "params") }.unwrap_err(),

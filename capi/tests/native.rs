@@ -662,3 +662,57 @@ fn thermal_steps_match_the_rust_api_bit_for_bit() {
         unsafe { janus_simulation_free(sim) };
     }
 }
+
+/// The thermal step's hard core (`janus_params.contact_gap`): with pair 1-2
+/// of the scene already closer (0.384 nm) than the contact gap (0.45 nm),
+/// about half the moves are rejected; C and Rust reject the same steps
+/// (`janus_step_report.rejected`) and agree bit for bit after every step.
+#[test]
+fn the_hard_core_rejects_the_same_moves_in_c_and_rust() {
+    let hot = janus_params {
+        kbt: 4.11,
+        contact_gap: 0.45,
+        ..params()
+    };
+    let o = janus_options {
+        thermal_seed: 3,
+        ..options(1, true)
+    };
+    let mut sim = null_mut();
+    let s = unsafe {
+        janus_simulation_create(
+            &hot,
+            &o,
+            3,
+            X.as_ptr(),
+            Y.as_ptr(),
+            THETA.as_ptr(),
+            B.as_ptr(),
+            R.as_ptr(),
+            &mut sim,
+        )
+    };
+    assert_eq!(s, janus_status::Ok);
+    let params = kernel::Params {
+        kbt: 4.11,
+        contact_gap: 0.45,
+        ..Default::default()
+    };
+    let options = kernel::Options {
+        thermal_seed: 3,
+        ..Default::default()
+    };
+    let mut native = native_at(params, options);
+    let mut rejected = 0;
+    for _ in 0..20 {
+        let mut report: janus_step_report = sized();
+        let s = unsafe { janus_simulation_step(sim, DT, &mut report) };
+        assert_eq!(s, janus_status::Ok);
+        let r = native.step(DT).unwrap();
+        assert_eq!(report.rejected, r.rejected as i64);
+        rejected += r.rejected as usize;
+        assert_bits(&observe(sim), &observe_native(&mut native));
+    }
+    assert!((1..20).contains(&rejected), "rejected {rejected} of 20");
+    unsafe { janus_simulation_free(sim) };
+}

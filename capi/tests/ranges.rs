@@ -115,6 +115,17 @@ fn out_of_range_parameters_are_refused_at_creation() {
         let p = janus_params { kbt, ..params() };
         refused(create_with(&p, &o, &B), status, "kbt");
     }
+    for (contact_gap, status) in [
+        (-1e-3, janus_status::InvalidParameter),
+        (1.1e3, janus_status::InvalidParameter),
+        (f64::NAN, janus_status::NonFinite),
+    ] {
+        let p = janus_params {
+            contact_gap,
+            ..params()
+        };
+        refused(create_with(&p, &o, &B), status, "contact_gap");
+    }
     let unseeded = janus_options {
         thermal_seed: -1,
         ..o

@@ -239,13 +239,22 @@ struct janus_params
     # and the drift `kBT div (P M P)` (README, Thermal fluctuations); the
     # random numbers are a function of `janus_options.thermal_seed` and the
     # step count.
-    # Appended last (a caller's shorter struct, from a header without it,
-    # gets 0). Default 0.
+    # Appended (a caller's shorter struct, from a header without it, gets
+    # 0). Default 0.
     kbt::Cdouble
+    # The thermal step's hard core, nm, in [0, 1e3] (else INVALID_PARAMETER;
+    # NaN NON_FINITE): with `kbt > 0`, a step whose move would bring a pair
+    # closer than this gap, or into overlap, is rejected — the particles
+    # stay, time and the step count advance, and the step report's
+    # `rejected` is 1 — the Metropolis rule for a hard core (README,
+    # Thermal fluctuations). 0: only overlapping moves are rejected. Unused
+    # with `kbt = 0`. Appended last (a caller's shorter struct gets 0).
+    # Default 0.
+    contact_gap::Cdouble
 end
 
 """A zeroed `janus_params` whose `struct_size` is `sizeof(janus_params)`."""
-janus_params() = janus_params(sizeof(janus_params), 0, 0, 0, 0, 0, 0)
+janus_params() = janus_params(sizeof(janus_params), 0, 0, 0, 0, 0, 0, 0)
 
 """Numerical options, physics switches, background flow and threads."""
 struct janus_options
@@ -368,10 +377,15 @@ struct janus_step_report
     seconds_mobility::Cdouble
     # Wall time of the Adams–Bashforth update, s.
     seconds_advance::Cdouble
+    # 1 if the temperature is on and the step's move was rejected by the
+    # hard core (`janus_params.contact_gap`): the particles stayed, time
+    # advanced; else 0. Appended last (a caller's shorter struct does not
+    # get it).
+    rejected::Int64
 end
 
 """A zeroed `janus_step_report` whose `struct_size` is `sizeof(janus_step_report)`."""
-janus_step_report() = janus_step_report(sizeof(janus_step_report), 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0)
+janus_step_report() = janus_step_report(sizeof(janus_step_report), 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0)
 
 """Diagnostics of the current state (paper section IV)."""
 struct janus_diagnostics

@@ -295,9 +295,18 @@ infinite or non-positive values)."""
         # and the drift `kBT div (P M P)` (README, Thermal fluctuations); the
         # random numbers are a function of `janus_options.thermal_seed` and the
         # step count.
-        # Appended last (a caller's shorter struct, from a header without it,
-        # gets 0). Default 0.
+        # Appended (a caller's shorter struct, from a header without it, gets
+        # 0). Default 0.
         ("kbt", C.c_double),
+        # The thermal step's hard core, nm, in [0, 1e3] (else INVALID_PARAMETER;
+        # NaN NON_FINITE): with `kbt > 0`, a step whose move would bring a pair
+        # closer than this gap, or into overlap, is rejected — the particles
+        # stay, time and the step count advance, and the step report's
+        # `rejected` is 1 — the Metropolis rule for a hard core (README,
+        # Thermal fluctuations). 0: only overlapping moves are rejected. Unused
+        # with `kbt = 0`. Appended last (a caller's shorter struct gets 0).
+        # Default 0.
+        ("contact_gap", C.c_double),
     ]
 
 
@@ -346,8 +355,17 @@ must then be below e^(1/2) nm, else INVALID_PARAMETER naming `kbt`),
 and the drift `kBT div (P M P)` (README, Thermal fluctuations); the
 random numbers are a function of `janus_options.thermal_seed` and the
 step count.
-Appended last (a caller's shorter struct, from a header without it,
-gets 0). Default 0."""
+Appended (a caller's shorter struct, from a header without it, gets
+0). Default 0."""
+    contact_gap: float
+    """The thermal step's hard core, nm, in [0, 1e3] (else INVALID_PARAMETER;
+NaN NON_FINITE): with `kbt > 0`, a step whose move would bring a pair
+closer than this gap, or into overlap, is rejected — the particles
+stay, time and the step count advance, and the step report's
+`rejected` is 1 — the Metropolis rule for a hard core (README,
+Thermal fluctuations). 0: only overlapping moves are rejected. Unused
+with `kbt = 0`. Appended last (a caller's shorter struct gets 0).
+Default 0."""
 
     @classmethod
     def from_c(cls, s: janus_params) -> "Params":
@@ -578,6 +596,11 @@ class janus_step_report(C.Structure):
         ("seconds_mobility", C.c_double),
         # Wall time of the Adams–Bashforth update, s.
         ("seconds_advance", C.c_double),
+        # 1 if the temperature is on and the step's move was rejected by the
+        # hard core (`janus_params.contact_gap`): the particles stayed, time
+        # advanced; else 0. Appended last (a caller's shorter struct does not
+        # get it).
+        ("rejected", C.c_int64),
     ]
 
 
@@ -618,6 +641,11 @@ class StepReport:
     """Wall time of the mobility stage, s."""
     seconds_advance: float
     """Wall time of the Adams–Bashforth update, s."""
+    rejected: int
+    """1 if the temperature is on and the step's move was rejected by the
+hard core (`janus_params.contact_gap`): the particles stayed, time
+advanced; else 0. Appended last (a caller's shorter struct does not
+get it)."""
 
     @classmethod
     def from_c(cls, s: janus_step_report) -> "StepReport":

@@ -91,7 +91,7 @@ def _with(record: Any, base: Any, changes: Mapping[str, Any]) -> Any:
 def default_params(**changes: Any) -> _abi.Params:
     """The paper's parameters (``janus_params_default``), with ``changes``
     (field names of ``Params``: ``rho``, ``gamma``, ``repulsion_modulus``,
-    ``repulsion_distance``, ``mu``, ``kbt``)."""
+    ``repulsion_distance``, ``mu``, ``kbt``, ``contact_gap``)."""
     return _with(Params, _default(Params), changes)
 
 

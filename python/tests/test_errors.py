@@ -78,6 +78,8 @@ def test_every_failure_status_has_its_class() -> None:
         (janus.InvalidParameterError, lambda: sim(params={"mu": 1e-305}), "mu"),
         (janus.InvalidParameterError, lambda: sim(params={"kbt": -1.0}), "kbt"),
         (janus.NonFiniteError, lambda: sim(params={"kbt": math.nan}), "kbt"),
+        (janus.InvalidParameterError, lambda: sim(params={"contact_gap": -0.1}), "contact_gap"),
+        (janus.NonFiniteError, lambda: sim(params={"contact_gap": math.nan}), "contact_gap"),
         (janus.InvalidParameterError, lambda: sim(options={"thermal_seed": -1}), "thermal_seed"),
         (janus.InvalidParameterError, lambda: sim(b=1e200), "b[0]"),
         (janus.InvalidParameterError, lambda: sim(options={"gmres_tol": 2.0}), "GMRES tol"),

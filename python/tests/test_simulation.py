@@ -161,6 +161,25 @@ def test_a_square_root_beyond_its_bound_is_no_convergence_and_changes_nothing() 
         janus.Simulation(X, Y, THETA, B, params=hot, options={"sqrt_max_products": 0})
 
 
+def test_the_hard_core_rejects_moves_and_keeps_the_particles() -> None:
+    """With the temperature on and pair 1-2 already closer (0.384 nm) than
+    the contact gap (0.45 nm), some moves are rejected: the report says so,
+    positions and angles stay bit for bit, time and the count advance."""
+    hot = {"kbt": 4.11, "contact_gap": 0.45}
+    s = janus.Simulation(X, Y, THETA, B, params=hot, options={"thermal_seed": 3})
+    rejected = 0
+    for _ in range(20):
+        before = s.state
+        report = s.step(0.01)
+        after = s.state
+        assert (after.steps, after.time) == (before.steps + 1, before.time + 0.01)
+        moved = np.concatenate([after.x, after.y, after.theta])
+        if report.rejected:
+            rejected += 1
+            assert_bits(moved, np.concatenate([before.x, before.y, before.theta]), "rejected")
+    assert 0 < rejected < 20
+
+
 def test_the_handle_is_freed_by_close_with_and_the_collector() -> None:
     with janus.Simulation(X, Y, THETA, B) as s:
         assert len(s) == 3 and not s.closed

@@ -231,6 +231,7 @@ fn physics(s: Section) -> Result<(Params, [f64; 3]), SceneError> {
         repulsion_distance: s.positive("rho0", Some(d.repulsion_distance))?,
         mu: s.positive("mu", Some(d.mu))?,
         kbt: s.finite("kbt", d.kbt)?,
+        contact_gap: s.finite("contact_gap", d.contact_gap)?,
     };
     p.validate().map_err(|e| {
         let key = match e {

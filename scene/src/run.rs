@@ -55,6 +55,8 @@ struct Runner<'a> {
     /// The accuracy model's estimate has exceeded the requested tolerance.
     warned: bool,
     progress: Progress,
+    /// Steps whose thermal move was rejected since the last row.
+    rejected: u64,
 }
 
 impl Runner<'_> {
@@ -93,7 +95,9 @@ impl Runner<'_> {
             gmres_hydrophobic: last.and_then(|(r, _)| r.hydrophobic.map(|s| s.iterations)),
             gmres_mobility: last.and_then(|(r, _)| r.mobility.map(|s| s.iterations)),
             step_seconds: last.map(|(_, started)| started.elapsed().as_secs_f64()),
+            rejected: (self.sim.params().kbt > 0.0).then_some(self.rejected),
         };
+        self.rejected = 0;
         self.warn_if_unresolved(&row);
         self.rows.push(row);
         let particles = ParticleTable::of(&mut self.sim)?;
@@ -265,6 +269,7 @@ pub fn run_prepared(prepared: Prepared) -> Result<Summary, String> {
         frames,
         warned: false,
         progress: Progress::new(&job.scene.name, steps, total, job.quiet),
+        rejected: 0,
     };
     if r.rows.last().map(|row| row.step) != Some(r.sim.steps()) {
         // a resume without the earlier series: both start at the checkpoint
@@ -313,6 +318,7 @@ pub fn run_prepared(prepared: Prepared) -> Result<Summary, String> {
                 return Err(stopped(&r, what));
             }
         };
+        r.rejected += report.rejected as u64;
         if job.scene.refine {
             let rebuilt = if job.scene.coarsen {
                 r.sim.adapt()

@@ -7,7 +7,7 @@
 //! field and a JSON `null`.
 
 /// The column names, in order; units in `docs/scenes.md`.
-pub const COLUMNS: [&str; 19] = [
+pub const COLUMNS: [&str; 20] = [
     "step",
     "t",
     "F",
@@ -27,6 +27,7 @@ pub const COLUMNS: [&str; 19] = [
     "gmres_hydrophobic",
     "gmres_mobility",
     "step_seconds",
+    "rejected",
 ];
 
 /// The diagnostics of one output step.
@@ -59,6 +60,10 @@ pub struct Row {
     pub gmres_mobility: Option<usize>,
     /// Wall time of that step (with its diagnostics), s.
     pub step_seconds: Option<f64>,
+    /// With the temperature on, the steps since the previous row whose move
+    /// the hard core rejected (`janus::Params::contact_gap`); `None` with
+    /// it off.
+    pub rejected: Option<u64>,
 }
 
 /// One value of a row: an integer, a number, or missing.
@@ -100,7 +105,7 @@ impl Value {
 
 impl Row {
     /// The row's values, in the order of [`COLUMNS`].
-    fn fields(&self) -> [Value; 19] {
+    fn fields(&self) -> [Value; 20] {
         let num = |v: f64| Value::Num(v);
         [
             Value::Int(self.step),
@@ -122,6 +127,7 @@ impl Row {
             Value::int(self.gmres_hydrophobic),
             Value::int(self.gmres_mobility),
             Value::num(self.step_seconds),
+            self.rejected.map_or(Value::Missing, Value::Int),
         ]
     }
 
@@ -158,6 +164,7 @@ impl Row {
             gmres_hydrophobic: int(&f[16])?,
             gmres_mobility: int(&f[17])?,
             step_seconds: opt(&f[18])?,
+            rejected: int(&f[19])?.map(|v| v as u64),
         })
     }
 }
@@ -186,6 +193,7 @@ impl Row {
             gmres_hydrophobic: None,
             gmres_mobility: None,
             step_seconds: None,
+            rejected: None,
         }
     }
 }
@@ -310,6 +318,7 @@ mod tests {
             gmres_hydrophobic: Some(7),
             gmres_mobility: None,
             step_seconds: Some(0.4),
+            rejected: Some(3),
         }
     }
 

@@ -53,11 +53,34 @@
 //!   ones (else `StepTooLarge`: the step would carry particles through each
 //!   other; [`crate::numerics::geometry::sweep`]). Refused, not split: splitting would
 //!   change the results of the steps it splits; a caller retries with a
-//!   smaller `dt`. These checks change nothing in an accepted step.
+//!   smaller `dt`. These checks change nothing in an accepted step. With
+//!   the temperature on, these two are not errors: the move is rejected
+//!   (below).
+//!
+//! **The hard core** (temperature on). A proposed move that overlaps at its
+//! end, or at any moment of the straight-line motion, or brings a pair
+//! closer than [`crate::Params::contact_gap`] (a pair already closer may stay
+//! or move apart, not approach; [`crate::numerics::geometry::sweep`]) is
+//! *rejected*: positions and angles stay, time and the step count advance
+//! (the next step draws the next step's noise), and
+//! [`StepReport::rejected`] says so. This is the Metropolis rule for a hard
+//! core: a rejected move is a stay, not a redraw, so for a symmetric
+//! proposal (free diffusion) the chain keeps the equilibrium density
+//! exactly up to the wall (redrawing until a move is accepted would deplete
+//! it within about one step's displacement of the wall;
+//! `tests/brownian_hard_core.rs` measures both). With forces and the drift
+//! the proposal is Euler–Maruyama's, and the rule adds no Metropolis
+//! correction (it would need the energy and the mobility at the proposal):
+//! the invariant density carries the scheme's `O(dt)` error, near the wall
+//! as elsewhere as far as measured. Why it is needed: the paper's repulsion
+//! `M P(s)` is bounded at contact, so the noise carries pairs into contact
+//! with a probability that no finite `M` removes, and a pair at a gap of
+//! 1e-3 nm needs hundreds of points per disk (the accuracy knob's
+//! `refine`); the contact gap keeps the noise out of that region.
 
 use crate::check::{finite_result, positive, within};
 use crate::clock::Clock;
-use crate::numerics::geometry::sweep::swept_overlap_in;
+use crate::numerics::geometry::sweep::{swept_overlap_in, swept_within_in};
 use crate::numerics::timestep::adams_bashforth2;
 use crate::physics::brownian::lanczos::LanczosReport;
 use crate::simulation::dynamics::{Dynamics, Energy};
@@ -151,6 +174,10 @@ pub struct StepReport {
     /// The thermal square root (its mobility products), if the temperature
     /// is on; the drift takes two more products.
     pub thermal: Option<LanczosReport>,
+    /// With the temperature on, whether the step's move was rejected by the
+    /// hard core ([`crate::Params::contact_gap`]; module doc): the
+    /// configuration stayed, time advanced. Always `false` with it off.
+    pub rejected: bool,
     pub counts: KernelCounts,
     /// Per-stage wall time, if a clock was available.
     pub seconds: Option<StageTimes>,
@@ -216,7 +243,7 @@ impl Simulation {
         };
         let mut watch = Stopwatch::new(clock);
         report.thermal = self.thermal_stage(dt)?;
-        self.advance(dt)?;
+        report.rejected = self.advance(dt)?;
         if clock.is_some() {
             // Results computed earlier (by `dynamics`) may carry no timings.
             report
@@ -253,8 +280,10 @@ impl Simulation {
     }
 
     /// Proposes the AB2 update (Euler–Maruyama with the temperature on) into
-    /// the scratch state, checks it, and accepts it.
-    fn advance(&mut self, dt: f64) -> Result<(), Error> {
+    /// the scratch state, checks it, and accepts it; `Ok(true)` when the
+    /// temperature is on and the hard core rejected the move (the state then
+    /// advances in time only).
+    fn advance(&mut self, dt: f64) -> Result<bool, Error> {
         let (cur, next, d) = (&self.state, &mut self.scratch.next, &self.dynamics);
         next.x.copy_from_slice(&cur.x);
         next.y.copy_from_slice(&cur.y);
@@ -279,15 +308,36 @@ impl Simulation {
             theta: &next.theta,
             radius: &self.radius,
         };
-        disks.validate_in(&mut self.cells)?;
         let before = crate::numerics::geometry::Disks {
             x: &cur.x,
             y: &cur.y,
             theta: &cur.theta,
             radius: &self.radius,
         };
-        if let Some((i, j)) = swept_overlap_in(&before, &next.x, &next.y, &mut self.cells)? {
-            return Err(Error::StepTooLarge { i, j });
+        let rejected = match self.thermal {
+            None => {
+                disks.validate_in(&mut self.cells)?;
+                if let Some((i, j)) = swept_overlap_in(&before, &next.x, &next.y, &mut self.cells)?
+                {
+                    return Err(Error::StepTooLarge { i, j });
+                }
+                false
+            }
+            Some(_) => match disks.validate_in(&mut self.cells) {
+                Err(Error::Overlap { .. }) => true,
+                Err(e) => return Err(e),
+                Ok(()) => {
+                    let gap = self.params.contact_gap;
+                    swept_within_in(&before, &next.x, &next.y, gap, &mut self.cells)?.is_some()
+                }
+            },
+        };
+        // A rejected move keeps the configuration (module doc): the new state
+        // is the old one's positions and angles.
+        if rejected {
+            next.x.copy_from_slice(&cur.x);
+            next.y.copy_from_slice(&cur.y);
+            next.theta.copy_from_slice(&cur.theta);
         }
         next.vx.copy_from_slice(&d.vx);
         next.vy.copy_from_slice(&d.vy);
@@ -297,7 +347,7 @@ impl Simulation {
         next.steps = cur.steps + 1;
         core::mem::swap(&mut self.state, &mut self.scratch.next);
         self.fresh = false;
-        Ok(())
+        Ok(rejected)
     }
 
     /// Forces, torques, energy and velocities at the current state, from the

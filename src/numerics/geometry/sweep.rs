@@ -12,6 +12,17 @@
 //! (the minimum of a convex quadratic). The pair overlaps during the motion
 //! when that minimum is at most `c_i + c_j`, although both end points may be
 //! apart: a step that carries one disk through another.
+//!
+//! With a hard core of gap `g >= 0` (the thermal step's
+//! [`crate::Params::contact_gap`]) the pair *comes within* `g` when
+//!
+//! ```text
+//! |d(t*)| <= c_i + c_j   or   |d(t*)| < min(c_i + c_j + g, |d_0|):
+//! ```
+//!
+//! it overlaps, or it approaches closer than the gap `g` — a pair that
+//! starts within `g` may stay or move apart but not come closer. At `g = 0`
+//! the second condition implies the first: the overlap check.
 
 use core::ops::ControlFlow;
 
@@ -24,10 +35,18 @@ use crate::Error;
 /// centres `(x, y)` (at `t = 1`; the same radii). `None` when no pair does.
 /// `O(Nb^2)`; allocates nothing. [`swept_overlap_in`] is the same in `O(Nb)`.
 pub fn swept_overlap(before: &Disks, x: &[f64], y: &[f64]) -> Option<(usize, usize)> {
+    swept_within(before, x, y, 0.0)
+}
+
+/// The first pair `(i, j)`, `i < j`, of `before` that comes within the gap
+/// `gap` (module doc) during the straight-line motion to `(x, y)`; `None`
+/// when no pair does. [`swept_overlap`] at `gap = 0`. `O(Nb^2)`; allocates
+/// nothing. [`swept_within_in`] is the same in `O(Nb)`.
+pub fn swept_within(before: &Disks, x: &[f64], y: &[f64], gap: f64) -> Option<(usize, usize)> {
     let n = before.len();
     (0..n)
         .flat_map(|i| (i + 1..n).map(move |j| (i, j)))
-        .find(|&(i, j)| swept(before, x, y, i, j))
+        .find(|&(i, j)| swept(before, x, y, gap, i, j))
 }
 
 /// [`swept_overlap`] through `cells` (room for the disks; finite centres),
@@ -42,13 +61,28 @@ pub fn swept_overlap_in(
     y: &[f64],
     cells: &mut Cells,
 ) -> Result<Option<(usize, usize)>, Error> {
+    swept_within_in(before, x, y, 0.0, cells)
+}
+
+/// [`swept_within`] through `cells`, the same pair: as
+/// [`swept_overlap_in`], the cells built for `2 max c + gap + 2 max |a' - a|`.
+pub fn swept_within_in(
+    before: &Disks,
+    x: &[f64],
+    y: &[f64],
+    gap: f64,
+    cells: &mut Cells,
+) -> Result<Option<(usize, usize)>, Error> {
     let moved = (0..before.len()).fold(0.0, |m: f64, k| {
         m.max(libm::hypot(x[k] - before.x[k], y[k] - before.y[k]))
     });
-    cells.build(before.x, before.y, 2.0 * (before.largest_radius() + moved))?;
-    let first = cells.pairs(before.x, before.y, |i, j| match swept(before, x, y, i, j) {
-        true => ControlFlow::Break((i, j)),
-        false => ControlFlow::Continue(()),
+    let range = 2.0 * (before.largest_radius() + moved) + gap;
+    cells.build(before.x, before.y, range)?;
+    let first = cells.pairs(before.x, before.y, |i, j| {
+        match swept(before, x, y, gap, i, j) {
+            true => ControlFlow::Break((i, j)),
+            false => ControlFlow::Continue(()),
+        }
     });
     Ok(match first {
         ControlFlow::Break(pair) => Some(pair),
@@ -56,9 +90,9 @@ pub fn swept_overlap_in(
     })
 }
 
-/// True when disks `i` and `j` overlap or touch at some moment of the
-/// motion (module doc).
-fn swept(before: &Disks, x: &[f64], y: &[f64], i: usize, j: usize) -> bool {
+/// True when disks `i` and `j` come within `gap` (overlap or touch at
+/// `gap = 0`) at some moment of the motion (module doc).
+fn swept(before: &Disks, x: &[f64], y: &[f64], gap: f64, i: usize, j: usize) -> bool {
     let (d0x, d0y) = (before.x[i] - before.x[j], before.y[i] - before.y[j]);
     let (ex, ey) = (x[i] - x[j] - d0x, y[i] - y[j] - d0y);
     let ee = ex * ex + ey * ey;
@@ -67,7 +101,8 @@ fn swept(before: &Disks, x: &[f64], y: &[f64], i: usize, j: usize) -> bool {
         false => 0.0,
     };
     let closest = libm::hypot(d0x + t * ex, d0y + t * ey);
-    closest <= before.radius[i] + before.radius[j]
+    let contact = before.radius[i] + before.radius[j];
+    closest <= contact || closest < (contact + gap).min(libm::hypot(d0x, d0y))
 }
 
 #[cfg(test)]
@@ -97,5 +132,38 @@ mod tests {
         assert_eq!(sweep([3.0, 1.9], [-3.0, 1.9], 0.0), Some((0, 1)));
         assert_eq!(sweep([3.0, 0.0], [6.0, 0.0], 3.0), None);
         assert_eq!(sweep([3.0, 0.0], [-1.0, 0.0], 2.0), Some((0, 1)));
+    }
+
+    /// The hard core: disk 1 (radius 1) approaching disk 0 at the origin
+    /// from x = 3 (gap 1) to 2.5 (gap 0.5) comes within a gap of 0.6, not
+    /// of 0.4; passing sideways at a height of 2.3 comes within 0.5 on the
+    /// way. From x = 2.3 (already within 0.5) it may stay or move apart, not
+    /// approach; at gap 0 every case is the overlap check's.
+    #[test]
+    fn a_pair_may_not_approach_within_the_gap() {
+        let within = |from: [f64; 2], to: [f64; 2], gap: f64| {
+            let (x, y, theta, radius) = ([0.0, from[0]], [0.0, from[1]], [0.0; 2], [1.0; 2]);
+            let before = Disks {
+                x: &x,
+                y: &y,
+                theta: &theta,
+                radius: &radius,
+            };
+            let (x1, y1) = ([0.0, to[0]], [0.0, to[1]]);
+            let found = swept_within(&before, &x1, &y1, gap);
+            if gap == 0.0 {
+                assert_eq!(found, swept_overlap(&before, &x1, &y1));
+            }
+            found
+        };
+        assert_eq!(within([3.0, 0.0], [2.5, 0.0], 0.6), Some((0, 1)));
+        assert_eq!(within([3.0, 0.0], [2.5, 0.0], 0.4), None);
+        assert_eq!(within([3.0, 2.3], [-3.0, 2.3], 0.5), Some((0, 1)));
+        assert_eq!(within([3.0, 2.3], [-3.0, 2.3], 0.0), None);
+        assert_eq!(within([2.3, 0.0], [2.3, 0.0], 0.5), None);
+        assert_eq!(within([2.3, 0.0], [2.4, 0.0], 0.5), None);
+        assert_eq!(within([2.3, 0.0], [2.2, 0.0], 0.5), Some((0, 1)));
+        assert_eq!(within([2.3, 0.0], [2.2, 0.0], 0.0), None);
+        assert_eq!(within([3.0, 0.0], [-3.0, 0.0], 0.0), Some((0, 1)));
     }
 }
