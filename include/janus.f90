@@ -26,7 +26,7 @@ module janus
 
   ! JANUS_ABI_VERSION of janus.h (Fortran names ignore case, so the constant
   ! cannot share the name of the function janus_abi_version).
-  integer(c_int32_t), parameter :: JANUS_HEADER_ABI_VERSION = 2
+  integer(c_int32_t), parameter :: JANUS_HEADER_ABI_VERSION = 3
 
   integer(c_int32_t), parameter :: JANUS_STATUS_OK = 0
   integer(c_int32_t), parameter :: JANUS_STATUS_NULL_POINTER = 1

@@ -104,8 +104,11 @@ pub struct Params {
     /// disks whose surfaces do not come closer than `contact_gap`: a
     /// soft repulsion (`M P(s)`, bounded at contact) cannot keep them apart
     /// against the noise, and below the gap the kernel's resolution is not
-    /// spent. `0` (the default): only overlapping moves are rejected. Unused
-    /// with `kbt = 0`, where a step that overlaps is an error, as it was.
+    /// spent. `0` (the default): only moves that overlap, or come closer
+    /// than the drift's clearance (1.6e-3 nm at `c` = 1.25 nm;
+    /// [`crate::physics::brownian::drift::rfd_clearance`]), are rejected.
+    /// Unused with `kbt = 0`, where a step that overlaps is an error, as it
+    /// was.
     pub contact_gap: f64,
 }
 

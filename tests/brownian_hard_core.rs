@@ -278,3 +278,36 @@ fn rejected_moves_keep_the_configuration_and_a_pair_within_the_core_only_separat
     };
     assert_eq!(deterministic(0.0), deterministic(CONTACT_GAP));
 }
+
+/// With the contact gap at 0, a pair pressed together (a host force of
+/// 40 pN along the line of centres: the gap's density `exp(-F g / kBT)`
+/// has the scale 0.1 nm, so many proposals land at the wall) never comes
+/// closer than the drift's clearance (`brownian::drift::rfd_clearance`,
+/// 1.6e-3 nm here), below which the random finite difference's displaced
+/// configurations could overlap and a step fail: 5000 steps, none refused.
+#[test]
+fn a_pair_pressed_together_stops_at_the_drifts_clearance() {
+    let clearance = janus::brownian::drift::rfd_clearance(&[RADIUS, RADIUS]);
+    assert!((clearance - 13e-4 * RADIUS).abs() < 1e-15);
+    let mut sim = pair(0.05, 2, 0.0);
+    let (mut closest, mut rejected) = (f64::INFINITY, 0);
+    for _ in 0..5000 {
+        let (_, [ux, uy]) = gap(&sim);
+        let f = 40.0;
+        let external = ExternalView {
+            fx: &[f * ux, -f * ux],
+            fy: &[f * uy, -f * uy],
+            torque: &[0.0, 0.0],
+        };
+        sim.set_external_forces(external).unwrap();
+        rejected += sim.step(DT).unwrap().rejected as usize;
+        closest = closest.min(gap(&sim).0);
+    }
+    println!("closest gap {closest:.2e} nm, {rejected} of 5000 rejected");
+    assert!(closest >= clearance, "closest {closest}");
+    assert!(
+        closest < 10.0 * clearance,
+        "closest {closest}: the wall was not met"
+    );
+    assert!(rejected > 500, "{rejected} rejected");
+}

@@ -43,6 +43,15 @@ pub use structs::*;
 /// existing entry, struct field or value changes meaning (never for
 /// additions); compare it with `janus_abi_version()` at run time.
 ///
+/// 3: with `janus_params.kbt > 0`, a step whose move would overlap two
+/// particles (at its end or on the way) is rejected by the hard core
+/// (`janus_params.contact_gap`): it returns OK, the particles stay, time
+/// and the step count advance, and `janus_step_report.rejected` is 1. ABI 2
+/// returned OVERLAP or STEP_TOO_LARGE with the state unchanged. With
+/// `kbt = 0` nothing changed; a caller of ABI 2 that retried a refused
+/// thermal step with a smaller `dt` now gets OK (its shorter report has no
+/// `rejected`: compare the step count and the positions).
+///
 /// 2: `janus_*_default` read the `struct_size` the caller set and write only
 /// that many bytes (BAD_STRUCT_SIZE, nothing written, for 0 or an unknown
 /// size). 1 wrote the library's whole struct and set `struct_size` itself,
@@ -57,7 +66,7 @@ pub use structs::*;
 /// step that reads the unfilled struct fails with BAD_STRUCT_SIZE too.
 /// Setting `struct_size = sizeof(...)` before each `janus_*_default` and
 /// rebuilding is all such a program needs.
-pub const JANUS_ABI_VERSION: u32 = 2;
+pub const JANUS_ABI_VERSION: u32 = 3;
 
 /// The library's version, "major.minor.patch", NUL-terminated and static.
 #[no_mangle]

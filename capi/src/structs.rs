@@ -178,8 +178,9 @@ pub struct janus_params {
     /// closer than this gap, or into overlap, is rejected — the particles
     /// stay, time and the step count advance, and the step report's
     /// `rejected` is 1 — the Metropolis rule for a hard core (README,
-    /// Thermal fluctuations). 0: only overlapping moves are rejected. Unused
-    /// with `kbt = 0`. Appended last (a caller's shorter struct gets 0).
+    /// Thermal fluctuations). 0: only moves that overlap or come closer than
+    /// the drift's clearance (13e-4 times the smallest radius, 1.6e-3 nm
+    /// for 1.25 nm) are rejected. Unused with `kbt = 0`. Appended last (a caller's shorter struct gets 0).
     /// Default 0.
     pub contact_gap: f64,
 }

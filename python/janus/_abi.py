@@ -26,6 +26,15 @@ from typing import Any, ClassVar, Dict, Tuple
 # existing entry, struct field or value changes meaning (never for
 # additions); compare it with `janus_abi_version()` at run time.
 #
+# 3: with `janus_params.kbt > 0`, a step whose move would overlap two
+# particles (at its end or on the way) is rejected by the hard core
+# (`janus_params.contact_gap`): it returns OK, the particles stay, time
+# and the step count advance, and `janus_step_report.rejected` is 1. ABI 2
+# returned OVERLAP or STEP_TOO_LARGE with the state unchanged. With
+# `kbt = 0` nothing changed; a caller of ABI 2 that retried a refused
+# thermal step with a smaller `dt` now gets OK (its shorter report has no
+# `rejected`: compare the step count and the positions).
+#
 # 2: `janus_*_default` read the `struct_size` the caller set and write only
 # that many bytes (BAD_STRUCT_SIZE, nothing written, for 0 or an unknown
 # size). 1 wrote the library's whole struct and set `struct_size` itself,
@@ -40,7 +49,7 @@ from typing import Any, ClassVar, Dict, Tuple
 # step that reads the unfilled struct fails with BAD_STRUCT_SIZE too.
 # Setting `struct_size = sizeof(...)` before each `janus_*_default` and
 # rebuilding is all such a program needs.
-JANUS_ABI_VERSION = 2
+JANUS_ABI_VERSION = 3
 
 # The particle count from which `JANUS_INTERACTIONS_AUTO` takes the tree
 # when `gmres_tol >= JANUS_TREE_CROSSOVER_TOL` (measured: `TREE_CROSSOVER`'s
@@ -303,8 +312,9 @@ infinite or non-positive values)."""
         # closer than this gap, or into overlap, is rejected — the particles
         # stay, time and the step count advance, and the step report's
         # `rejected` is 1 — the Metropolis rule for a hard core (README,
-        # Thermal fluctuations). 0: only overlapping moves are rejected. Unused
-        # with `kbt = 0`. Appended last (a caller's shorter struct gets 0).
+        # Thermal fluctuations). 0: only moves that overlap or come closer than
+        # the drift's clearance (13e-4 times the smallest radius, 1.6e-3 nm
+        # for 1.25 nm) are rejected. Unused with `kbt = 0`. Appended last (a caller's shorter struct gets 0).
         # Default 0.
         ("contact_gap", C.c_double),
     ]
@@ -363,8 +373,9 @@ NaN NON_FINITE): with `kbt > 0`, a step whose move would bring a pair
 closer than this gap, or into overlap, is rejected — the particles
 stay, time and the step count advance, and the step report's
 `rejected` is 1 — the Metropolis rule for a hard core (README,
-Thermal fluctuations). 0: only overlapping moves are rejected. Unused
-with `kbt = 0`. Appended last (a caller's shorter struct gets 0).
+Thermal fluctuations). 0: only moves that overlap or come closer than
+the drift's clearance (13e-4 times the smallest radius, 1.6e-3 nm
+for 1.25 nm) are rejected. Unused with `kbt = 0`. Appended last (a caller's shorter struct gets 0).
 Default 0."""
 
     @classmethod

@@ -55,8 +55,9 @@ struct Runner<'a> {
     /// The accuracy model's estimate has exceeded the requested tolerance.
     warned: bool,
     progress: Progress,
-    /// Steps whose thermal move was rejected since the last row.
-    rejected: u64,
+    /// Steps whose thermal move was rejected since the last row; `None`
+    /// when not known (a resume without the earlier series).
+    rejected: Option<u64>,
 }
 
 impl Runner<'_> {
@@ -95,9 +96,9 @@ impl Runner<'_> {
             gmres_hydrophobic: last.and_then(|(r, _)| r.hydrophobic.map(|s| s.iterations)),
             gmres_mobility: last.and_then(|(r, _)| r.mobility.map(|s| s.iterations)),
             step_seconds: last.map(|(_, started)| started.elapsed().as_secs_f64()),
-            rejected: (self.sim.params().kbt > 0.0).then_some(self.rejected),
+            rejected: self.rejected.filter(|_| self.sim.params().kbt > 0.0),
         };
-        self.rejected = 0;
+        self.rejected = Some(0);
         self.warn_if_unresolved(&row);
         self.rows.push(row);
         let particles = ParticleTable::of(&mut self.sim)?;
@@ -269,11 +270,15 @@ pub fn run_prepared(prepared: Prepared) -> Result<Summary, String> {
         frames,
         warned: false,
         progress: Progress::new(&job.scene.name, steps, total, job.quiet),
-        rejected: 0,
+        rejected: Some(0),
     };
     if r.rows.last().map(|row| row.step) != Some(r.sim.steps()) {
         // a resume without the earlier series: both start at the checkpoint
+        // (where the count of rejected steps is not known)
         r.frames.clear();
+        if job.resume.is_some() {
+            r.rejected = None;
+        }
         r.record(None)?;
     } else if r.frames.is_empty() {
         // a resume with the series but without the trajectory
@@ -318,7 +323,9 @@ pub fn run_prepared(prepared: Prepared) -> Result<Summary, String> {
                 return Err(stopped(&r, what));
             }
         };
-        r.rejected += report.rejected as u64;
+        if let Some(count) = r.rejected.as_mut() {
+            *count += report.rejected as u64;
+        }
         if job.scene.refine {
             let rebuilt = if job.scene.coarsen {
                 r.sim.adapt()

@@ -133,7 +133,7 @@ impl Row {
 
     /// A CSV record of [`to_csv`].
     fn from_record(f: &csv::StringRecord) -> Option<Row> {
-        if f.len() != COLUMNS.len() {
+        if f.len() != COLUMNS.len() && f.len() != COLUMNS_BEFORE_REJECTED {
             return None;
         }
         let opt = |s: &str| match s {
@@ -164,7 +164,10 @@ impl Row {
             gmres_hydrophobic: int(&f[16])?,
             gmres_mobility: int(&f[17])?,
             step_seconds: opt(&f[18])?,
-            rejected: int(&f[19])?.map(|v| v as u64),
+            rejected: match f.get(19) {
+                Some(v) => int(v)?.map(|v| v as u64),
+                None => None,
+            },
         })
     }
 }
@@ -223,11 +226,18 @@ fn records(text: &str) -> impl Iterator<Item = (u64, Option<csv::StringRecord>)>
     })
 }
 
-/// Whether `record` is the header line of [`to_csv`].
+/// The columns before `rejected` was added: a series written then is read
+/// with `rejected` missing (a run from before the hard core resumes).
+const COLUMNS_BEFORE_REJECTED: usize = 19;
+
+/// Whether `record` is the header line of [`to_csv`] (or of the series
+/// before the `rejected` column).
 fn is_header(record: Option<(u64, Option<csv::StringRecord>)>) -> bool {
-    record
-        .and_then(|(_, r)| r)
-        .is_some_and(|r| r.iter().eq(COLUMNS))
+    record.and_then(|(_, r)| r).is_some_and(|r| {
+        r.iter().eq(COLUMNS)
+            || r.iter()
+                .eq(COLUMNS[..COLUMNS_BEFORE_REJECTED].iter().copied())
+    })
 }
 
 /// Reads a series written by [`to_csv`]; `None` if it is not one.
@@ -340,6 +350,29 @@ mod tests {
         assert_eq!(columns["E"][0].as_f64(), Some(1e-17));
         assert_eq!(columns["step"], serde_json::json!([0, 10]));
         assert!(from_csv("x,y\n1,2\n").is_none());
+    }
+
+    /// A series written before the `rejected` column (19 columns) is read,
+    /// `rejected` missing, so that a run from then resumes.
+    #[test]
+    fn a_series_without_the_rejected_column_is_read() {
+        let rows = vec![row(0), row(10)];
+        let csv = to_csv(&rows).unwrap();
+        let old: String = csv
+            .lines()
+            .map(|l| format!("{}\n", &l[..l.rfind(',').unwrap()]))
+            .collect();
+        assert_eq!(old.lines().nth(1).unwrap().split(',').count(), 19);
+        let read = from_csv(&old).unwrap();
+        let want: Vec<Row> = rows
+            .iter()
+            .map(|r| Row {
+                rejected: None,
+                ..*r
+            })
+            .collect();
+        assert_eq!(read, want);
+        assert_eq!(rows_up_to(&old, 10, rows[1].t).unwrap(), want);
     }
 
     #[test]

@@ -4,7 +4,9 @@
 //! `mu_asm = gdot mu / E'` (eq. mu_asm) with `E'` the slope of a least-squares
 //! line through `E(t)` over the whole run; the closest gap of the run and
 //! the accuracy model's largest error estimate; with the temperature on,
-//! the steps whose move the hard core rejected. Written as `summary.json`.
+//! the steps whose move the hard core rejected (`null` without it, or when
+//! a row's count is not known: a resume without the earlier series).
+//! Written as `summary.json`.
 
 use janus::diagnostics::viscosity::linear_fit;
 
@@ -46,7 +48,7 @@ pub fn summary_json(scene: &Scene, particles: usize, rows: &[Row]) -> String {
         "mu_asm": num(mu_asm),
         "closest_gap_min": num(rows.iter().filter_map(|r| r.closest_gap).reduce(f64::min)),
         "predicted_error_max": num(rows.iter().map(|r| r.predicted_error).reduce(f64::max)),
-        "rejected_steps": count(rows.iter().filter_map(|r| r.rejected).reduce(|a, b| a + b)),
+        "rejected_steps": count(rows.iter().map(|r| r.rejected).sum::<Option<u64>>()),
     });
     format!("{doc:#}\n")
 }
@@ -104,6 +106,13 @@ mod tests {
         let json = summary_json(&scene, 2, &[thermal(0), thermal(1), thermal(2)]);
         let counted: serde_json::Value = serde_json::from_str(&json).unwrap();
         assert_eq!(counted["rejected_steps"], 6);
+        let unknown = Row {
+            rejected: None,
+            ..thermal(0)
+        };
+        let json = summary_json(&scene, 2, &[unknown, thermal(1), thermal(2)]);
+        let resumed: serde_json::Value = serde_json::from_str(&json).unwrap();
+        assert_eq!(resumed["rejected_steps"], serde_json::Value::Null);
         // E' = 0.002 / ns, mu_asm = 0.1 * 1 / 0.002 = 50 mPa s; F = 41.14 pN
         // over 2 particles is 5 kBT/nm
         let f = doc["F_per_particle_kBT_per_nm"].as_f64().unwrap();

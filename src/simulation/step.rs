@@ -60,19 +60,29 @@
 //! **The hard core** (temperature on). A proposed move that overlaps at its
 //! end, or at any moment of the straight-line motion, or brings a pair
 //! closer than [`crate::Params::contact_gap`] (a pair already closer may stay
-//! or move apart, not approach; [`crate::numerics::geometry::sweep`]) is
+//! or move apart, not approach; [`crate::numerics::geometry::sweep`]) — or
+//! than the drift's clearance, if that is larger
+//! ([`crate::physics::brownian::drift::rfd_clearance`], 1.6e-3 nm at
+//! `c` = 1.25 nm: closer, the drift's displaced configurations could
+//! overlap and the next step would fail) — is
 //! *rejected*: positions and angles stay, time and the step count advance
 //! (the next step draws the next step's noise), and
 //! [`StepReport::rejected`] says so. This is the Metropolis rule for a hard
 //! core: a rejected move is a stay, not a redraw, so for a symmetric
 //! proposal (free diffusion) the chain keeps the equilibrium density
 //! exactly up to the wall (redrawing until a move is accepted would deplete
-//! it within about one step's displacement of the wall;
-//! `tests/brownian_hard_core.rs` measures both). With forces and the drift
-//! the proposal is Euler–Maruyama's, and the rule adds no Metropolis
+//! it within about one step's displacement of the wall:
+//! `tests/brownian_hard_core.rs` measures the first and cites an
+//! independent model's measurement of the second). With forces and the
+//! drift the proposal is Euler–Maruyama's and the rule adds no Metropolis
 //! correction (it would need the energy and the mobility at the proposal):
-//! the invariant density carries the scheme's `O(dt)` error, near the wall
-//! as elsewhere as far as measured. Why it is needed: the paper's repulsion
+//! away from the wall the invariant density carries the scheme's `O(dt)`
+//! error; at a wall with a force or a varying mobility pressing on it the
+//! error is **not measured** (rejection schemes can have an `O(dt^{1/2})`
+//! boundary layer there). A rejection holds every particle for the step,
+//! so the dynamics slow by the fraction of steps rejected
+//! (`StepReport::rejected`; the runner counts them).
+//! Why it is needed: the paper's repulsion
 //! `M P(s)` is bounded at contact, so the noise carries pairs into contact
 //! with a probability that no finite `M` removes, and a pair at a gap of
 //! 1e-3 nm needs hundreds of points per disk (the accuracy knob's
@@ -82,6 +92,7 @@ use crate::check::{finite_result, positive, within};
 use crate::clock::Clock;
 use crate::numerics::geometry::sweep::{swept_overlap_in, swept_within_in};
 use crate::numerics::timestep::adams_bashforth2;
+use crate::physics::brownian::drift::rfd_clearance;
 use crate::physics::brownian::lanczos::LanczosReport;
 use crate::simulation::dynamics::{Dynamics, Energy};
 use crate::simulation::Simulation;
@@ -327,7 +338,7 @@ impl Simulation {
                 Err(Error::Overlap { .. }) => true,
                 Err(e) => return Err(e),
                 Ok(()) => {
-                    let gap = self.params.contact_gap;
+                    let gap = self.params.contact_gap.max(rfd_clearance(&self.radius));
                     swept_within_in(&before, &next.x, &next.y, gap, &mut self.cells)?.is_some()
                 }
             },

@@ -23,6 +23,23 @@ use crate::Error;
 /// The random finite difference's step, relative to the smallest radius.
 pub const RFD_STEP: f64 = 1e-4;
 
+/// The random finite difference's step `delta` (nm) for disks of radii
+/// `radius`: [`RFD_STEP`] times the smallest.
+pub fn rfd_delta(radius: &[f64]) -> f64 {
+    RFD_STEP * radius.iter().fold(f64::INFINITY, |m, &r| m.min(r))
+}
+
+/// The gap (nm) from which the random finite difference's displaced
+/// configurations cannot overlap: each disk moves by `delta/2 |W~|`, and a
+/// component of `W~` is at most 8.57 in magnitude (the stream's bound,
+/// [`crate::physics::brownian::stream`]), so a pair's gap shrinks by at most
+/// `2 (delta / 2) sqrt(2) 8.57 = 12.1 delta`; this is `13 delta`
+/// (1.6e-3 nm for `c` = 1.25 nm). The thermal step's hard core is never
+/// closer ([`crate::simulation::step`]).
+pub fn rfd_clearance(radius: &[f64]) -> f64 {
+    13.0 * rfd_delta(radius)
+}
+
 impl Simulation {
     /// One sample of the thermal drift velocities `(vx, vy, omega)` at
     /// temperature `kbt` (pN nm) from the stream `(seed, step)` (module doc);
@@ -48,7 +65,7 @@ impl Simulation {
         }
         self.fresh = false;
         fill_normal(seed, step, Stream::Drift, &mut ws.direction);
-        let delta = RFD_STEP * self.radius.iter().fold(f64::INFINITY, |m, &r| m.min(r));
+        let delta = rfd_delta(&self.radius);
         for (part, s) in
             ws.saved
                 .chunks_mut(nb)
