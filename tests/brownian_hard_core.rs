@@ -11,28 +11,39 @@
 //! proposal's divided by its acceptance probability, which falls to 1/2 at
 //! the wall).
 //!
-//! The test: two disks with only a host-side spring on their gap (the
+//! The tests: two disks with only a host-side force on their gap (the
 //! hydrophobic, repulsion and hydrodynamic interactions off: the mobility is
-//! the isolated disks', constant, so the noise needs no drift and the
-//! proposal is symmetric wherever the spring is slack),
-//! `U_s = (k/2) (g - g_s)^2` for `g > g_s` and nothing below, and the hard
-//! core at `g = delta < g_s`. Between `delta` and `g_s` the pair diffuses
-//! freely and hits the wall often. The density of the gap is
-//! `p(g) ~ (2c + g) exp(-U_s(g) / kBT)` for `g >= delta`, zero below (the
+//! the isolated disks', constant, so the noise needs no drift), the hard
+//! core at `g = delta` = 0.5 nm, and the gap's density
+//! `p(g) ~ (2c + g) exp(-U(g) / kBT)` for `g >= delta`, zero below (the
 //! factor `2c + g = d` is the polar Jacobian of the relative position); its
 //! bins are integrated by the midpoint rule, in closed form but for that.
+//!
+//! - *The free wall*: a spring `U = (k/2) (g - g_s)^2` for `g > g_s` = 1 nm
+//!   and nothing below: between `delta` and `g_s` the pair diffuses freely
+//!   and the proposal is symmetric where it meets the wall.
+//! - *A force on the wall*: a constant 20 pN pressing the pair together,
+//!   `U = F g` (the density's scale `kBT / F` = 0.21 nm): the proposal is
+//!   Euler–Maruyama's, not symmetric, where the rule rejects. The error of
+//!   rejection schemes at such a wall can be `O(dt^{1/2})`; measured here
+//!   at `dt` = 0.01 and 0.0025 ns (10 000 ns each, one run each) the three
+//!   bins within 0.1 nm of the wall agree with the density within 0.5 %
+//!   and 0.8 %, the open bin beyond 1.3 nm within 5.5 % (its sampling
+//!   error): no boundary layer above the sampling error.
 //!
 //! Statistics: batch means, 40 batches of 250 ns (1 000 000 steps, about
 //! 4 s), each at least 5 integrated autocorrelation times of the gap long
 //! (asserted; about 1.4 ns); each bin's batch mean within 5 standard errors
 //! (Student's t, 39 degrees of freedom: two-sided probability about 1e-5
-//! per bin) plus Euler–Maruyama's bias in the spring, `O(lambda dt)` with
-//! `lambda = 2 m k` (the relative mobility `2 m`, `m = (1/2 - ln c) / (4 pi
-//! mu)` = 0.022 nm/(pN ns), times the spring's 30 pN/nm: 1.3 % at `dt` =
-//! 0.01 ns, allowed as 3 %). No sum of `z^2` over the bins: neighbouring
+//! per bin) plus 3 % of the probability for Euler–Maruyama's bias: in the
+//! spring `O(lambda dt)` with `lambda = 2 m k` (the relative mobility `2 m`,
+//! `m = (1/2 - ln c) / (4 pi mu)` = 0.022 nm/(pN ns), times the spring's
+//! 30 pN/nm: 1.3 % at `dt` = 0.01 ns); at the pressed wall measured (above)
+//! within 0.5 %. No sum of `z^2` over the bins: neighbouring
 //! bins move together (one excursion of the gap fills several), so the
-//! sum's spread is not that of independent bins. The two bins next to the
-//! wall are each about 0.8 steps' relative displacement (`sqrt(2 (2 m kBT)
+//! sum's spread is not that of independent bins. In the free wall's test
+//! the two bins next to the wall are each about 0.8 steps' relative
+//! displacement (`sqrt(2 (2 m kBT)
 //! dt)` = 0.060 nm per component) wide: a wall rule that depletes or piles
 //! up density there
 //! moves them. Measured with an independent model of the same chain (numpy,
@@ -55,12 +66,35 @@ const CONTACT_GAP: f64 = 0.5;
 /// The spring's start `g_s` (nm) and stiffness `k` (pN/nm).
 const SPRING_GAP: f64 = 1.0;
 const SPRING: f64 = 30.0;
-/// The gap bins' edges, nm; the last bin is open (its probability 4e-3).
-const GAP_EDGES: [f64; 10] = [0.5, 0.55, 0.6, 0.7, 0.85, 1.0, 1.2, 1.5, 2.0, f64::INFINITY];
-const BINS: usize = GAP_EDGES.len() - 1;
+/// The force pressing the pair on the wall, pN.
+const PRESS: f64 = 20.0;
 const DT: f64 = 0.01;
 /// Samples every `THIN` steps.
 const THIN: usize = 10;
+
+/// A host force on the pair's gap: its energy `U(g)` (pN nm), the force
+/// `-U'(g)` pulling the two together (pN), and the bins' edges (nm; the
+/// last bin open).
+struct Setting {
+    energy: fn(f64) -> f64,
+    pull: fn(f64) -> f64,
+    edges: &'static [f64],
+}
+
+/// The free wall (module doc): the spring beyond 1 nm; the last bin's
+/// probability is 4e-3.
+const FREE_WALL: Setting = Setting {
+    energy: |g| 0.5 * SPRING * (g - SPRING_GAP).max(0.0).powi(2),
+    pull: |g| SPRING * (g - SPRING_GAP).max(0.0),
+    edges: &[0.5, 0.55, 0.6, 0.7, 0.85, 1.0, 1.2, 1.5, 2.0, f64::INFINITY],
+};
+
+/// The pressed wall (module doc): 20 pN at every gap.
+const PRESSED_WALL: Setting = Setting {
+    energy: |g| PRESS * g,
+    pull: |_| PRESS,
+    edges: &[0.5, 0.52, 0.55, 0.6, 0.7, 0.85, 1.0, 1.3, f64::INFINITY],
+};
 
 /// The free pair: no forces of the kernel's, no hydrodynamics.
 fn pair(gap: f64, seed: u64, contact_gap: f64) -> Simulation {
@@ -97,36 +131,35 @@ fn gap(sim: &Simulation) -> (f64, [f64; 2]) {
     (d - 2.0 * RADIUS, [dx / d, dy / d])
 }
 
-fn spring_energy(g: f64) -> f64 {
-    0.5 * SPRING * (g - SPRING_GAP).max(0.0).powi(2)
-}
-
-/// Sets the spring's equal and opposite forces for the current state.
-fn set_spring(sim: &mut Simulation) {
+/// One thermal step of `dt` with the host force `pull` (pN, pulling the
+/// two together along their line of centres) set for the current state;
+/// whether the hard core rejected it.
+fn step(sim: &mut Simulation, pull: fn(f64) -> f64, dt: f64) -> bool {
     let (g, [ux, uy]) = gap(sim);
-    let f = SPRING * (g - SPRING_GAP).max(0.0);
+    let f = pull(g);
     let external = ExternalView {
         fx: &[f * ux, -f * ux],
         fy: &[f * uy, -f * uy],
         torque: &[0.0, 0.0],
     };
     sim.set_external_forces(external).unwrap();
+    sim.step(dt).unwrap().rejected
 }
 
-fn bin(g: f64) -> Option<usize> {
-    GAP_EDGES.windows(2).position(|w| g >= w[0] && g < w[1])
+fn bin(edges: &[f64], g: f64) -> Option<usize> {
+    edges.windows(2).position(|w| g >= w[0] && g < w[1])
 }
 
 /// The equilibrium probability of every bin: the density of the module doc
-/// by the midpoint rule, 1e-4 nm apart up to a gap of 6 nm (where `U_s` is
-/// 18 kBT).
-fn equilibrium() -> Vec<f64> {
-    let h = 1e-4;
-    let mut p = vec![0.0; BINS];
+/// by the midpoint rule, 1e-5 nm apart up to a gap of 6 nm (where either
+/// energy exceeds 18 kBT).
+fn equilibrium(s: &Setting) -> Vec<f64> {
+    let h = 1e-5;
+    let mut p = vec![0.0; s.edges.len() - 1];
     let nodes = ((6.0 - CONTACT_GAP) / h).round() as usize;
     for k in 0..nodes {
         let g = CONTACT_GAP + (k as f64 + 0.5) * h;
-        p[bin(g).unwrap()] += (2.0 * RADIUS + g) * (-spring_energy(g) / KBT).exp();
+        p[bin(s.edges, g).unwrap()] += (2.0 * RADIUS + g) * (-(s.energy)(g) / KBT).exp();
     }
     let total: f64 = p.iter().sum();
     p.iter_mut().for_each(|v| *v /= total);
@@ -156,34 +189,32 @@ fn autocorrelation_time(x: &[f64]) -> f64 {
     tau
 }
 
-/// One thermal step with the spring set; whether the hard core rejected it.
-fn step(sim: &mut Simulation) -> bool {
-    set_spring(sim);
-    sim.step(DT).unwrap().rejected
-}
-
-#[test]
-fn a_free_pair_with_a_hard_core_samples_its_equilibrium() {
+/// The run of the module doc for `setting`: 20 ns of burn-in, 40 batches of
+/// 250 ns at `dt` = 0.01 ns from a gap of 0.8 nm (the seed from
+/// `JANUS_HARD_CORE_SEED`, default 1); asserts the batches' length, that
+/// the wall was met, and every bin against its bound.
+fn check(setting: &Setting) {
     let (burn_ns, batch_ns, batches) = (20.0, 250.0, 40);
     let seed = std::env::var("JANUS_HARD_CORE_SEED").map_or(1, |s| s.parse().unwrap());
     let mut sim = pair(0.8, seed, CONTACT_GAP);
+    let bins = setting.edges.len() - 1;
     let (mut rejected, mut steps) = (0usize, 0usize);
     for _ in 0..(burn_ns / DT).round() as usize {
-        step(&mut sim);
+        step(&mut sim, setting.pull, DT);
     }
     let per_batch = (batch_ns / DT).round() as usize / THIN;
     let mut series = vec![];
     let fractions: Vec<Vec<f64>> = (0..batches)
         .map(|_| {
-            let mut h = vec![0.0; BINS];
+            let mut h = vec![0.0; bins];
             for _ in 0..per_batch {
                 for _ in 0..THIN {
-                    rejected += step(&mut sim) as usize;
+                    rejected += step(&mut sim, setting.pull, DT) as usize;
                     steps += 1;
                 }
                 let g = gap(&sim).0;
                 assert!(g >= CONTACT_GAP, "gap {g} within the hard core");
-                h[bin(g).unwrap()] += 1.0 / per_batch as f64;
+                h[bin(setting.edges, g).unwrap()] += 1.0 / per_batch as f64;
                 series.push(g);
             }
             h
@@ -198,17 +229,17 @@ fn a_free_pair_with_a_hard_core_samples_its_equilibrium() {
     // The wall is met: a rule that never rejected would not be tested.
     assert!(rejected * 100 > steps, "{rejected} of {steps} rejected");
 
-    let p = equilibrium();
+    let p = equilibrium(setting);
     let k = batches as f64;
     let mut failed = vec![];
-    for b in 0..BINS {
+    for b in 0..bins {
         let mean = fractions.iter().map(|f| f[b]).sum::<f64>() / k;
         let var = fractions.iter().map(|f| (f[b] - mean).powi(2)).sum::<f64>() / (k - 1.0);
         let se = (var / k).sqrt();
         println!(
             "gaps [{}, {}): sampled {mean:.4} (se {se:.4}), equilibrium {:.4}",
-            GAP_EDGES[b],
-            GAP_EDGES[b + 1],
+            setting.edges[b],
+            setting.edges[b + 1],
             p[b]
         );
         if (mean - p[b]).abs() > 5.0 * se + 0.03 * p[b] {
@@ -216,6 +247,16 @@ fn a_free_pair_with_a_hard_core_samples_its_equilibrium() {
         }
     }
     assert!(failed.is_empty(), "bins off: {failed:?}");
+}
+
+#[test]
+fn a_free_pair_with_a_hard_core_samples_its_equilibrium() {
+    check(&FREE_WALL);
+}
+
+#[test]
+fn a_pair_pressed_on_the_hard_core_samples_its_equilibrium() {
+    check(&PRESSED_WALL);
 }
 
 /// A pair that starts within the hard core (gap 0.3 nm against 0.5): every
@@ -238,7 +279,7 @@ fn rejected_moves_keep_the_configuration_and_a_pair_within_the_core_only_separat
             s.steps,
         );
         let g0 = gap(&sim).0;
-        let r = step(&mut sim);
+        let r = step(&mut sim, FREE_WALL.pull, DT);
         let s = sim.state_view();
         assert_eq!((s.time, s.steps), (time + DT, steps + 1));
         match r {
@@ -292,15 +333,7 @@ fn a_pair_pressed_together_stops_at_the_drifts_clearance() {
     let mut sim = pair(0.05, 2, 0.0);
     let (mut closest, mut rejected) = (f64::INFINITY, 0);
     for _ in 0..5000 {
-        let (_, [ux, uy]) = gap(&sim);
-        let f = 40.0;
-        let external = ExternalView {
-            fx: &[f * ux, -f * ux],
-            fy: &[f * uy, -f * uy],
-            torque: &[0.0, 0.0],
-        };
-        sim.set_external_forces(external).unwrap();
-        rejected += sim.step(DT).unwrap().rejected as usize;
+        rejected += step(&mut sim, |_| 40.0, DT) as usize;
         closest = closest.min(gap(&sim).0);
     }
     println!("closest gap {closest:.2e} nm, {rejected} of 5000 rejected");

@@ -77,9 +77,10 @@
 //! drift the proposal is Euler–Maruyama's and the rule adds no Metropolis
 //! correction (it would need the energy and the mobility at the proposal):
 //! away from the wall the invariant density carries the scheme's `O(dt)`
-//! error; at a wall with a force or a varying mobility pressing on it the
-//! error is **not measured** (rejection schemes can have an `O(dt^{1/2})`
-//! boundary layer there). A rejection holds every particle for the step,
+//! error; at a wall with a constant force pressing on it (free-draining)
+//! the tests measure no boundary layer above 1 % (rejection schemes can
+//! have an `O(dt^{1/2})` one); with the many-body mobility varying near the
+//! wall it is **not measured**. A rejection holds every particle for the step,
 //! so the dynamics slow by the fraction of steps rejected
 //! (`StepReport::rejected`; the runner counts them).
 //! Why it is needed: the paper's repulsion
