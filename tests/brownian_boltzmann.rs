@@ -46,6 +46,9 @@
 //! and standard deviation 5.6 (bins taken as independent): at most 24,
 //! three standard deviations above its mean.
 
+mod batch_means;
+
+use batch_means::{autocorrelation_time, mean_and_error};
 use janus::external::ExternalView;
 use janus::flow::Flow;
 use janus::simulation::{Options, Particles, Simulation};
@@ -283,30 +286,6 @@ fn sample(
     (fractions, series)
 }
 
-/// The integrated autocorrelation time of `x`, in samples:
-/// `1 + 2 sum_{t >= 1} rho(t)`, summed while `rho(t) > 0` (the first
-/// negative estimate ends the window).
-fn autocorrelation_time(x: &[f64]) -> f64 {
-    let n = x.len();
-    let mean = x.iter().sum::<f64>() / n as f64;
-    let c = |t: usize| {
-        (0..n - t)
-            .map(|i| (x[i] - mean) * (x[i + t] - mean))
-            .sum::<f64>()
-            / n as f64
-    };
-    let c0 = c(0);
-    let mut tau = 1.0;
-    for t in 1..n / 2 {
-        let rho = c(t) / c0;
-        if rho <= 0.0 {
-            break;
-        }
-        tau += 2.0 * rho;
-    }
-    tau
-}
-
 /// [`Simulation::refine`] or [`Simulation::adapt`].
 type Rebuild = fn(&mut Simulation) -> Result<Option<usize>, janus::Error>;
 
@@ -345,13 +324,10 @@ fn gap_chi2_bound(batches: usize) -> Option<f64> {
 fn judge(fractions: &[Vec<f64>]) {
     let fine = boltzmann(2, 6);
     let coarse = boltzmann(1, 4);
-    let k = fractions.len() as f64;
     let (mut chi2, mut chi2_gap) = (0.0, 0.0);
     let mut failed = vec![];
     for b in 0..BINS {
-        let mean = fractions.iter().map(|f| f[b]).sum::<f64>() / k;
-        let var = fractions.iter().map(|f| (f[b] - mean).powi(2)).sum::<f64>() / (k - 1.0);
-        let se = (var / k).sqrt();
+        let (mean, se) = mean_and_error(fractions, b);
         let quadrature = (fine[b] - coarse[b]).abs();
         let bound = 5.0 * se + quadrature + 0.03 * fine[b];
         let z2 = ((mean - fine[b]) / se).powi(2);

@@ -54,6 +54,9 @@
 //! steps each: the first bin's mean 0.0451, its spread between seeds 0.0011
 //! (0.0432 to 0.0485); every other bin's mean within 2 % of equilibrium.
 
+mod batch_means;
+
+use batch_means::{autocorrelation_time, mean_and_error};
 use janus::external::ExternalView;
 use janus::flow::Flow;
 use janus::simulation::{Effects, Options, Particles, Simulation};
@@ -112,6 +115,11 @@ fn pair(gap: f64, seed: u64, contact_gap: f64) -> Simulation {
         },
         ..Options::default()
     };
+    pair_with(gap, params, options)
+}
+
+/// Two b = 1 disks on the x axis `gap` apart.
+fn pair_with(gap: f64, params: Params, options: Options) -> Simulation {
     let (x, y, theta) = ([0.0, 2.0 * RADIUS + gap], [0.0, 0.0], [0.0, 0.0]);
     let particles = Particles {
         x: &x,
@@ -166,29 +174,6 @@ fn equilibrium(s: &Setting) -> Vec<f64> {
     p
 }
 
-/// The integrated autocorrelation time of `x` in samples (as in
-/// `tests/brownian_boltzmann.rs`).
-fn autocorrelation_time(x: &[f64]) -> f64 {
-    let n = x.len();
-    let mean = x.iter().sum::<f64>() / n as f64;
-    let c = |t: usize| {
-        (0..n - t)
-            .map(|i| (x[i] - mean) * (x[i + t] - mean))
-            .sum::<f64>()
-            / n as f64
-    };
-    let c0 = c(0);
-    let mut tau = 1.0;
-    for t in 1..n / 2 {
-        let rho = c(t) / c0;
-        if rho <= 0.0 {
-            break;
-        }
-        tau += 2.0 * rho;
-    }
-    tau
-}
-
 /// The run of the module doc for `setting`: 20 ns of burn-in, 40 batches of
 /// 250 ns at `dt` = 0.01 ns from a gap of 0.8 nm (the seed from
 /// `JANUS_HARD_CORE_SEED`, default 1); asserts the batches' length, that
@@ -230,19 +215,14 @@ fn check(setting: &Setting) {
     assert!(rejected * 100 > steps, "{rejected} of {steps} rejected");
 
     let p = equilibrium(setting);
-    let k = batches as f64;
     let mut failed = vec![];
-    for b in 0..bins {
-        let mean = fractions.iter().map(|f| f[b]).sum::<f64>() / k;
-        let var = fractions.iter().map(|f| (f[b] - mean).powi(2)).sum::<f64>() / (k - 1.0);
-        let se = (var / k).sqrt();
+    for (b, (&want, edge)) in p.iter().zip(setting.edges.windows(2)).enumerate() {
+        let (mean, se) = mean_and_error(&fractions, b);
         println!(
-            "gaps [{}, {}): sampled {mean:.4} (se {se:.4}), equilibrium {:.4}",
-            setting.edges[b],
-            setting.edges[b + 1],
-            p[b]
+            "gaps [{}, {}): sampled {mean:.4} (se {se:.4}), equilibrium {want:.4}",
+            edge[0], edge[1]
         );
-        if (mean - p[b]).abs() > 5.0 * se + 0.03 * p[b] {
+        if (mean - want).abs() > 5.0 * se + 0.03 * want {
             failed.push(b);
         }
     }
@@ -302,15 +282,7 @@ fn rejected_moves_keep_the_configuration_and_a_pair_within_the_core_only_separat
             contact_gap,
             ..Params::default()
         };
-        let (x, y, theta) = ([0.0, 2.0 * RADIUS + 0.3], [0.0, 0.1], [0.0, 1.0]);
-        let particles = Particles {
-            x: &x,
-            y: &y,
-            theta: &theta,
-            b: &[1.0, 1.0],
-            radius: &[RADIUS, RADIUS],
-        };
-        let mut sim = Simulation::new(params, Options::default(), Flow::None, particles).unwrap();
+        let mut sim = pair_with(0.3, params, Options::default());
         for _ in 0..3 {
             assert!(!sim.step(0.2).unwrap().rejected);
         }

@@ -621,21 +621,7 @@ fn thermal_steps_match_the_rust_api_bit_for_bit() {
             thermal_seed: 3,
             ..options(threads, true)
         };
-        let mut sim = null_mut();
-        let s = unsafe {
-            janus_simulation_create(
-                &hot,
-                &o,
-                3,
-                X.as_ptr(),
-                Y.as_ptr(),
-                THETA.as_ptr(),
-                B.as_ptr(),
-                R.as_ptr(),
-                &mut sim,
-            )
-        };
-        assert_eq!(s, janus_status::Ok);
+        let sim = create_with_params(&hot, &o);
         let particles = kernel::Particles {
             x: &X,
             y: &Y,
@@ -678,21 +664,7 @@ fn the_hard_core_rejects_the_same_moves_in_c_and_rust() {
         thermal_seed: 3,
         ..options(1, true)
     };
-    let mut sim = null_mut();
-    let s = unsafe {
-        janus_simulation_create(
-            &hot,
-            &o,
-            3,
-            X.as_ptr(),
-            Y.as_ptr(),
-            THETA.as_ptr(),
-            B.as_ptr(),
-            R.as_ptr(),
-            &mut sim,
-        )
-    };
-    assert_eq!(s, janus_status::Ok);
+    let sim = create_with_params(&hot, &o);
     let params = kernel::Params {
         kbt: 4.11,
         contact_gap: 0.45,

@@ -58,12 +58,21 @@ pub fn try_create(o: *const janus_options) -> (janus_status, *mut janus_simulati
 /// lengths) with the default parameters and the options at `o`.
 pub fn try_create_of(
     o: *const janus_options,
+    particles: [&[f64]; 5],
+) -> (janus_status, *mut janus_simulation) {
+    try_create_with(&params(), o, particles)
+}
+
+/// [`try_create_of`] with the parameters `p`.
+pub fn try_create_with(
+    p: &janus_params,
+    o: *const janus_options,
     [x, y, theta, b, r]: [&[f64]; 5],
 ) -> (janus_status, *mut janus_simulation) {
     let mut sim = null_mut();
     let s = unsafe {
         janus_simulation_create(
-            &params(),
+            p,
             o,
             x.len() as i64,
             x.as_ptr(),
@@ -103,7 +112,12 @@ pub fn try_create_in(
 }
 
 pub fn create(o: &janus_options) -> *mut janus_simulation {
-    let (s, sim) = try_create(o);
+    create_with_params(&params(), o)
+}
+
+/// The scene's simulation with the parameters `p` and the options `o`.
+pub fn create_with_params(p: &janus_params, o: &janus_options) -> *mut janus_simulation {
+    let (s, sim) = try_create_with(p, o, [&X, &Y, &THETA, &B, &R]);
     assert_eq!(s, janus_status::Ok);
     sim
 }

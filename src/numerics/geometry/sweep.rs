@@ -109,6 +109,24 @@ fn swept(before: &Disks, x: &[f64], y: &[f64], gap: f64, i: usize, j: usize) -> 
 mod tests {
     use super::*;
 
+    /// `check` of disk 0 at the origin and disk 1 at `from` (radii 1)
+    /// moving to the centres `(x1, y1)`.
+    fn moved<R>(
+        from: [f64; 2],
+        x1: [f64; 2],
+        y1: [f64; 2],
+        check: impl Fn(&Disks, &[f64], &[f64]) -> R,
+    ) -> R {
+        let (x, y, theta, radius) = ([0.0, from[0]], [0.0, from[1]], [0.0; 2], [1.0; 2]);
+        let before = Disks {
+            x: &x,
+            y: &y,
+            theta: &theta,
+            radius: &radius,
+        };
+        check(&before, &x1, &y1)
+    }
+
     /// Disk 1 (radius 1) jumps from x = 3 to x = -3 across disk 0 (radius 1)
     /// at the origin: apart at both ends, overlapping at t = 1/2. Stopping at
     /// x = 2.5 never overlaps; passing disk 0 sideways at a height of 2.5
@@ -116,14 +134,7 @@ mod tests {
     #[test]
     fn a_jump_through_a_neighbour_is_seen() {
         let sweep = |from: [f64; 2], to: [f64; 2], x0_to: f64| {
-            let (x, y, theta, radius) = ([0.0, from[0]], [0.0, from[1]], [0.0; 2], [1.0; 2]);
-            let before = Disks {
-                x: &x,
-                y: &y,
-                theta: &theta,
-                radius: &radius,
-            };
-            swept_overlap(&before, &[x0_to, to[0]], &[0.0, to[1]])
+            moved(from, [x0_to, to[0]], [0.0, to[1]], swept_overlap)
         };
         assert_eq!(sweep([3.0, 0.0], [-3.0, 0.0], 0.0), Some((0, 1)));
         assert_eq!(sweep([3.0, 0.0], [2.5, 0.0], 0.0), None);
@@ -142,19 +153,13 @@ mod tests {
     #[test]
     fn a_pair_may_not_approach_within_the_gap() {
         let within = |from: [f64; 2], to: [f64; 2], gap: f64| {
-            let (x, y, theta, radius) = ([0.0, from[0]], [0.0, from[1]], [0.0; 2], [1.0; 2]);
-            let before = Disks {
-                x: &x,
-                y: &y,
-                theta: &theta,
-                radius: &radius,
-            };
-            let (x1, y1) = ([0.0, to[0]], [0.0, to[1]]);
-            let found = swept_within(&before, &x1, &y1, gap);
-            if gap == 0.0 {
-                assert_eq!(found, swept_overlap(&before, &x1, &y1));
-            }
-            found
+            moved(from, [0.0, to[0]], [0.0, to[1]], |before, x1, y1| {
+                let found = swept_within(before, x1, y1, gap);
+                if gap == 0.0 {
+                    assert_eq!(found, swept_overlap(before, x1, y1));
+                }
+                found
+            })
         };
         assert_eq!(within([3.0, 0.0], [2.5, 0.0], 0.6), Some((0, 1)));
         assert_eq!(within([3.0, 0.0], [2.5, 0.0], 0.4), None);
