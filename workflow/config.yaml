@@ -62,7 +62,7 @@ ensembles:
       seeds 1-8), 500 steps of 0.2 ns (100 ns): scenes/relax_60_b1.toml cut at
       100 ns, at 8 initial configurations (seed 1 is its first 500 steps).
     template: workflow/templates/relax_box.toml
-    fixed: {count: 60, width: 30.0, steps: 500}
+    fixed: {count: 60, width: 30.0, steps: 500, numerics: ""}
     vary: {b: [1.0]}
     seeds: [1, 2, 3, 4, 5, 6, 7, 8]
     quantities: [F_per_particle_kBT_per_nm, S2_local, S2, E, area_fraction, closest_gap_min]
@@ -77,7 +77,7 @@ ensembles:
       (30 x 30 nm, seeds 1-8), 500 steps of 0.2 ns (100 ns): scenes/relax_60_b2.toml
       cut at 100 ns, at 8 initial configurations (seed 1 is its first 500 steps).
     template: workflow/templates/relax_box.toml
-    fixed: {count: 60, width: 30.0, steps: 500}
+    fixed: {count: 60, width: 30.0, steps: 500, numerics: ""}
     vary: {b: [2.0]}
     seeds: [1, 2, 3, 4, 5, 6, 7, 8]
     quantities: [F_per_particle_kBT_per_nm, S2_local, S2, E, area_fraction, closest_gap_min]
@@ -229,7 +229,7 @@ ensembles:
       random boxes (seeds 1-8; seed 1 is that very run): the equilibrium `F`
       per particle, and the start of the multi-domain bilayer in flow.
     template: workflow/templates/relax_box.toml
-    fixed: {count: 60, width: 30.0, steps: 2000}
+    fixed: {count: 60, width: 30.0, steps: 2000, numerics: ""}
     vary: {b: [1.0]}
     seeds: [1, 2, 3, 4, 5, 6, 7, 8]
     quantities: [F_per_particle_kBT_per_nm, S2_local, S2, E, area_fraction, closest_gap_min]
@@ -244,7 +244,7 @@ ensembles:
       random boxes (seeds 1-8; seed 1 is that very run): the equilibrium `F`
       per particle, and the start of the multilamellar structure in flow.
     template: workflow/templates/relax_box.toml
-    fixed: {count: 60, width: 30.0, steps: 2000}
+    fixed: {count: 60, width: 30.0, steps: 2000, numerics: ""}
     vary: {b: [2.0]}
     seeds: [1, 2, 3, 4, 5, 6, 7, 8]
     quantities: [F_per_particle_kBT_per_nm, S2_local, S2, E, area_fraction, closest_gap_min]

@@ -13,15 +13,15 @@ ensembles:
   relax_60_b0_400:
     description: >-
       scenes/relax_60_b0.toml at full length (2000 steps, 400 ns) from 8
-      random boxes (seeds 1-8; seed 1 is that very run): the equilibrium `F`
-      per particle, and the start of the striated structure in flow. Run in
-      session 7 at the paper's N = 16: seed 2 stopped at step 516 (103 ns)
-      with a reported overlap (the striated gaps are under-resolved at
-      N = 16), so this ensemble needs the accuracy knob with refine (a
-      [numerics] placeholder in templates/relax_box.toml) before it can be
-      aggregated; the other seven reached 400 ns.
+      random boxes (seeds 1-8), the accuracy knob at 1e-2 with refinement
+      (N from 16 up as gaps close, GMRES 1e-6): the equilibrium `F` per
+      particle, and the start of the striated structure in flow. At the
+      paper's N = 16 (session 7) seed 2 stopped at step 516 (103 ns) with a
+      reported overlap (the striated gaps are under-resolved at N = 16); the
+      other seven reached 400 ns. So seed 1 is not scenes/relax_60_b0.toml's
+      run (its numerics differ).
     template: workflow/templates/relax_box.toml
-    fixed: {count: 60, width: 30.0, steps: 2000}
+    fixed: {count: 60, width: 30.0, steps: 2000, numerics: "tolerance = 0.01\nrefine = true"}
     vary: {b: [0.0]}
     seeds: [1, 2, 3, 4, 5, 6, 7, 8]
     quantities: [F_per_particle_kBT_per_nm, S2_local, S2, E, area_fraction, closest_gap_min]

@@ -142,15 +142,17 @@ def test_templates_need_every_placeholder_and_use_every_value():
 
 def test_the_relaxation_template_is_the_paper_scene_of_seed_1():
     """The ensemble's seed 1 is scenes/relax_60_b1.toml: same keys and
-    values except the name, description, length and pictures."""
+    values except the name, description, length and pictures, and an empty
+    [numerics] (the runner's defaults, as the scene's absent one)."""
     import tomllib
 
     ours = tomllib.loads(expand_scene.expand(HERE.parent / "templates" / "relax_box.toml",
                                              {"name": "x", "seed": 1, "count": 60, "width": 30.0, "b": 1.0,
-                                              "steps": 2000}))
+                                              "steps": 2000, "numerics": ""}))
     paper = tomllib.loads((HERE.parent.parent / "scenes" / "relax_60_b1.toml").read_text())
     for key in ("particles", "run"):
         assert ours[key] == paper[key]
+    assert ours.pop("numerics") == {} and "numerics" not in paper
     assert ours.keys() - {"name", "description"} == paper.keys() - {"name", "description"}
 
 
