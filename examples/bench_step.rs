@@ -21,8 +21,13 @@
 //! cargo run --release [--features rayon] --example bench_step -- [--steps K]
 //!     [--only sizes|points] [--sizes 60,200,..] [--modes box,cluster]
 //!     [--knobs 1e-2,1e-6,none] [--threads 1,2] [--memory-limit GB]
-//!     [--interactions direct|tree|auto]
+//!     [--interactions direct|tree|auto] [--warm-start on|off] [--dt NS]
 //! ```
+//!
+//! Each step is `dt` = 0.01 ns (`--dt`; the scenes take 0.2). `--warm-start
+//! on` starts each step's two solves from the previous step's solutions
+//! (`Options::warm_start`, default off): the iterations it saves depend on
+//! how far a step moves the particles, so on `dt`.
 //!
 //! `--interactions` selects how both solves sum the particles'
 //! interactions (`Options::interactions`, default `auto`: the tree from
@@ -90,6 +95,8 @@ struct Args {
     memory_limit: f64,
     interactions: Interactions,
     kbt: Option<f64>,
+    warm_start: bool,
+    dt: f64,
 }
 
 /// The values of a comma-separated list.
@@ -111,6 +118,8 @@ fn args() -> Args {
         memory_limit: 4.0,
         interactions: Interactions::Auto,
         kbt: None,
+        warm_start: false,
+        dt: 0.01,
     };
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
@@ -136,6 +145,14 @@ fn args() -> Args {
             "--threads" => a.threads = list(&value, number),
             "--memory-limit" => a.memory_limit = value.parse().expect("--memory-limit GB"),
             "--kbt" => a.kbt = Some(value.parse().expect("--kbt KBT")),
+            "--dt" => a.dt = value.parse().expect("--dt NS"),
+            "--warm-start" => {
+                a.warm_start = match value.as_str() {
+                    "on" => true,
+                    "off" => false,
+                    _ => panic!("--warm-start: on or off, not {value}"),
+                }
+            }
             "--interactions" => {
                 let paths = [Interactions::Direct, Interactions::Tree, Interactions::Auto];
                 a.interactions = paths
@@ -167,8 +184,8 @@ struct Measured {
     products: f64,
 }
 
-fn measure(particles: Particles, options: Options, steps: usize) -> Measured {
-    measure_at(Params::default(), particles, options, steps).expect("step")
+fn measure(particles: Particles, options: Options, steps: usize, dt: f64) -> Measured {
+    measure_at(Params::default(), particles, options, steps, dt).expect("step")
 }
 
 /// [`measure`] under `params`; a refused step is the error.
@@ -177,18 +194,19 @@ fn measure_at(
     particles: Particles,
     options: Options,
     steps: usize,
+    dt: f64,
 ) -> Result<Measured, janus::Error> {
     let before = LIVE.load(Ordering::Relaxed);
     PEAK.store(before, Ordering::Relaxed);
     let mut sim = Simulation::new(params, options, Flow::None, particles)?;
-    sim.step(0.01)?;
+    sim.step(dt)?;
     let megabytes = (PEAK.load(Ordering::Relaxed) - before) as f64 / 1e6;
     let mut rows = Vec::new();
     let mut last = None;
     let mut products = 0;
     for _ in 0..steps {
         let t = Instant::now();
-        let r = sim.step(0.01)?;
+        let r = sim.step(dt)?;
         products += r.thermal.map_or(0, |t| t.products);
         rows.push((t.elapsed().as_secs_f64(), r.seconds.unwrap_or_default()));
         last = Some(r);
@@ -221,10 +239,10 @@ fn thermal(a: &Args, kbt: f64, relaxed: &Checkpoint) {
     for &nb in &a.sizes {
         let (conf, b) = configuration(Mode::Box, nb, relaxed);
         for &knob in &a.knobs {
-            let o = options(16, knob, a.interactions);
+            let o = options(16, knob, a.interactions, a.warm_start);
             let knob = knob.map_or("none".into(), |t| format!("{t:e}"));
-            let cold = measure(conf.particles(&b), o, a.steps);
-            match measure_at(params, conf.particles(&b), o, a.steps) {
+            let cold = measure(conf.particles(&b), o, a.steps, a.dt);
+            match measure_at(params, conf.particles(&b), o, a.steps, a.dt) {
                 Ok(hot) => println!(
                     "| {nb} | {knob} | {} | {:.1} | {:.1} | {:.2} | {:.1} | {:.0} |",
                     hot.points,
@@ -311,7 +329,12 @@ fn on_threads<R: Send>(threads: usize, f: impl FnOnce() -> R + Send) -> Option<R
     }
 }
 
-fn options(points: usize, tolerance: Option<f64>, interactions: Interactions) -> Options {
+fn options(
+    points: usize,
+    tolerance: Option<f64>,
+    interactions: Interactions,
+    warm_start: bool,
+) -> Options {
     Options {
         points,
         accuracy: tolerance.map(|tolerance| Accuracy {
@@ -319,6 +342,7 @@ fn options(points: usize, tolerance: Option<f64>, interactions: Interactions) ->
             design_gap: None,
         }),
         interactions,
+        warm_start,
         ..Options::default()
     }
 }
@@ -356,7 +380,7 @@ fn main() {
                 let (conf, b) = configuration(mode, nb, &relaxed);
                 let particles = conf.particles(&b);
                 for &knob in &a.knobs {
-                    let resolved = options(16, knob, a.interactions)
+                    let resolved = options(16, knob, a.interactions, a.warm_start)
                         .resolved(&conf.disks())
                         .expect("options");
                     let name = format!(
@@ -379,7 +403,7 @@ fn main() {
                         continue;
                     }
                     for &threads in &a.threads {
-                        match on_threads(threads, || measure(particles, options(16, knob, a.interactions), a.steps)) {
+                        match on_threads(threads, || measure(particles, options(16, knob, a.interactions, a.warm_start), a.steps, a.dt)) {
                             Some(m) => row(&name, threads, &m, closed),
                             None => println!("| {name} | {threads} | skipped: more than one thread needs --features rayon |"),
                         }
@@ -400,12 +424,17 @@ fn main() {
         println!();
         header("relaxed 60");
         for n in [8, 12, 16, 24, 32, 48, 64] {
-            let opts = options(n, None, Interactions::Direct);
+            let opts = options(n, None, Interactions::Direct, false);
             let closed = Simulation::footprint(&Params::default(), &opts, &Flow::None, 60)
                 .expect("footprint")
                 .bytes as f64
                 / 1e6;
-            row("relaxed 60", 1, &measure(particles, opts, a.steps), closed);
+            row(
+                "relaxed 60",
+                1,
+                &measure(particles, opts, a.steps, a.dt),
+                closed,
+            );
         }
     }
 }

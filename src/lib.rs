@@ -65,5 +65,5 @@ pub use simulation::{accuracy, config, diagnostics, observe, parts, refine, step
 pub use accuracy::Accuracy;
 pub use error::Error;
 pub use params::Params;
-pub use simulation::{Effects, Options, Particles, Simulation, State, StateView};
+pub use simulation::{Effects, Options, Particles, Simulation, SolverGuess, State, StateView};
 pub use step::StepReport;

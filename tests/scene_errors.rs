@@ -132,6 +132,11 @@ fn out_of_range_values_are_named() {
         ),
         (
             "[run]",
+            "[numerics]\nwarm_start = \"yes\"\n[run]",
+            "scene.toml: [numerics] warm_start: expected true or false, found \"yes\"",
+        ),
+        (
+            "[run]",
             "[physics]\nM = -1.0\n[run]",
             "scene.toml: [physics] M: must be >= 0, found -1",
         ),

@@ -441,3 +441,52 @@ fn a_resume_through_the_tree_continues_bit_for_bit() {
     );
     let _ = std::fs::remove_dir_all(&tmp);
 }
+
+/// With the warm start (`[numerics] warm_start = true`): the checkpoint keeps
+/// the solutions the next step's solves start from (`[guess]`), and a resume
+/// continues bit for bit, also across the knob's refinements (which rebuild
+/// the solves and drop the guesses); without them the resumed run would
+/// start cold and differ in the last bits.
+#[test]
+fn a_warm_resume_continues_bit_for_bit() {
+    let tmp = std::env::temp_dir().join(format!("janus-scene-warm-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&tmp);
+    let warm = |text: &str| match text.contains("[numerics]") {
+        true => text.replace("[numerics]", "[numerics]\nwarm_start = true"),
+        false => format!("{text}[numerics]\nwarm_start = true\n"),
+    };
+    for (name, text, steps) in [("box", warm(SCENE), 50), ("closing", warm(CLOSING), 20)] {
+        let (straight, split) = (
+            tmp.join(name).join("straight"),
+            tmp.join(name).join("split"),
+        );
+        let full = run(&job_of(&text, steps, &straight, None)).unwrap();
+        let half = run(&job_of(&text, steps / 2, &split, None)).unwrap();
+        let checkpoint = Checkpoint::read(&split.join("checkpoint.toml")).unwrap();
+        assert_eq!(checkpoint, half.checkpoint);
+        assert!(
+            checkpoint.guess.hydrophobic.is_some() && checkpoint.guess.mobility.is_some(),
+            "{name}: the guesses are kept"
+        );
+        let cold = Checkpoint {
+            guess: Default::default(),
+            ..checkpoint.clone()
+        };
+        let resumed = run(&job_of(&text, steps, &split, Some(checkpoint))).unwrap();
+        assert_same_states(&full.checkpoint.state, &resumed.checkpoint.state);
+        assert_eq!(strip(&full.rows), strip(&resumed.rows), "{name}");
+        let restarted = run(&job_of(
+            &text,
+            steps,
+            &tmp.join(name).join("cold"),
+            Some(cold),
+        ))
+        .unwrap();
+        assert_ne!(
+            bits(&restarted.checkpoint.state.x),
+            bits(&full.checkpoint.state.x),
+            "{name}: the guesses make a difference"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&tmp);
+}

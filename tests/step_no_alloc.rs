@@ -124,24 +124,37 @@ fn thermal_parts_do_not_allocate() {
 }
 
 /// Through the tree (`Interactions::Tree`), a step allocates nothing
-/// either: the trees, expansions and lists were reserved at creation.
+/// either: the trees, expansions and lists were reserved at creation; nor
+/// with the warm start (`Options::warm_start`: its guesses too), on either
+/// path.
 #[test]
-fn tree_steps_do_not_allocate() {
+fn tree_and_warm_steps_do_not_allocate() {
+    use janus::simulation::interactions::Interactions;
     let c = random_box(60, 32.0, 32.0, 1.25, 0.3, 5).unwrap();
     let b = vec![1.0; 60];
-    let options = Options {
-        interactions: janus::simulation::interactions::Interactions::Tree,
-        ..Options::default()
-    };
-    let flow = Flow::Shear { rate: 0.05 };
-    let mut sim = Simulation::new(Params::default(), options, flow, c.particles(&b)).unwrap();
-    sim.step(0.2).unwrap();
-    let (allocations, ()) = allocations_in(|| {
-        for _ in 0..2 {
-            sim.step(0.2).unwrap();
-        }
-    });
-    assert_eq!(allocations, 0, "allocations during tree steps");
+    for (interactions, warm_start) in [
+        (Interactions::Tree, false),
+        (Interactions::Tree, true),
+        (Interactions::Direct, true),
+    ] {
+        let options = Options {
+            interactions,
+            warm_start,
+            ..Options::default()
+        };
+        let flow = Flow::Shear { rate: 0.05 };
+        let mut sim = Simulation::new(Params::default(), options, flow, c.particles(&b)).unwrap();
+        sim.step(0.2).unwrap();
+        let (allocations, ()) = allocations_in(|| {
+            for _ in 0..2 {
+                sim.step(0.2).unwrap();
+            }
+        });
+        assert_eq!(
+            allocations, 0,
+            "allocations during steps, {interactions:?}, warm start {warm_start}"
+        );
+    }
 }
 
 /// `Simulation::diagnostics` allocates nothing: its result is a value, and

@@ -20,14 +20,14 @@ fn on_threads<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
         .install(f)
 }
 
-fn run(threads: usize) -> Vec<u64> {
+fn run(threads: usize, options: Options) -> Vec<u64> {
     on_threads(threads, || {
         let c = random_box(12, 16.0, 16.0, 1.25, 0.5, 21).unwrap();
         let b = vec![1.0; 12];
         let particles = c.particles(&b);
         let mut sim = Simulation::new(
             Params::default(),
-            Options::default(),
+            options,
             Flow::Shear { rate: 0.05 },
             particles,
         )
@@ -54,7 +54,17 @@ fn run(threads: usize) -> Vec<u64> {
 
 #[test]
 fn one_and_two_threads_agree_bit_for_bit() {
-    assert_eq!(run(1), run(2));
+    assert_eq!(run(1, Options::default()), run(2, Options::default()));
+}
+
+/// With the warm start too: the guesses are the solutions, which agree.
+#[test]
+fn warm_steps_agree_bit_for_bit_on_one_and_two_threads() {
+    let warm = Options {
+        warm_start: true,
+        ..Options::default()
+    };
+    assert_eq!(run(1, warm), run(2, warm));
 }
 
 /// The thermal parts (`janus::brownian`) on `threads` threads: noise and

@@ -94,6 +94,7 @@ fn kernel_options(o: &janus_options) -> Result<Options, janus_status> {
         thermal_seed: count(o.thermal_seed, "options.thermal_seed")? as u64,
         interactions: interactions_of(o.interactions)?,
         sqrt_max_products: count(o.sqrt_max_products, "options.sqrt_max_products")?,
+        warm_start: false,
     })
 }
 

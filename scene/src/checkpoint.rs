@@ -20,13 +20,18 @@
 //! With a design gap (`[numerics] design_gap`) the points per particle the
 //! run had reached are saved next to it (`[numerics] points`); a checkpoint
 //! written before they were saved has none and still reads.
+//!
+//! A warm-started run (`[numerics] warm_start`) also saves the solutions its
+//! next step's solves start from (`[guess]`: `hydrophobic`, `mobility`,
+//! each when kept; `janus::Simulation::solver_guess`), so that its resume
+//! continues bit for bit; a run without them writes no `[guess]`.
 
 use std::fmt::Write as _;
 use std::path::Path;
 
 use janus::external::External;
 use janus::geometry::fourier::MAX_POINTS;
-use janus::simulation::{Previous, State};
+use janus::simulation::{Previous, SolverGuess, State};
 use toml::{Table, Value};
 
 use crate::input_file::{read_text, MAX_CHECKPOINT_BYTES};
@@ -94,6 +99,35 @@ pub struct Checkpoint {
     /// saved): a resume picks the configuration its points are resolved
     /// from by them (`setup::resumed`).
     pub points: Option<usize>,
+    /// The solutions the next step's solves start from
+    /// (`janus::Options::warm_start`; empty without it).
+    pub guess: Guess,
+}
+
+/// The kept solutions of a warm-started run (`janus::SolverGuess`), owned;
+/// `[guess]` in the file, each key present when kept.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Guess {
+    pub hydrophobic: Option<Vec<f64>>,
+    pub mobility: Option<Vec<f64>>,
+}
+
+impl Guess {
+    /// A copy of the simulation's.
+    pub fn of(g: SolverGuess) -> Guess {
+        Guess {
+            hydrophobic: g.hydrophobic.map(<[f64]>::to_vec),
+            mobility: g.mobility.map(<[f64]>::to_vec),
+        }
+    }
+
+    /// Borrowed, for `Simulation::set_solver_guess`.
+    pub fn view(&self) -> SolverGuess<'_> {
+        SolverGuess {
+            hydrophobic: self.hydrophobic.as_deref(),
+            mobility: self.mobility.as_deref(),
+        }
+    }
 }
 
 fn hex(v: f64) -> String {
@@ -147,6 +181,18 @@ impl Checkpoint {
             let _ = writeln!(out, "\n[numerics]\ndesign_gap = {}", hex(g));
             if let Some(n) = self.points {
                 let _ = writeln!(out, "points = {n}");
+            }
+        }
+        let kept = [
+            ("hydrophobic", &self.guess.hydrophobic),
+            ("mobility", &self.guess.mobility),
+        ];
+        if kept.iter().any(|(_, v)| v.is_some()) {
+            let _ = writeln!(out, "\n[guess]");
+            for (key, v) in kept {
+                if let Some(v) = v {
+                    hex_array(&mut out, key, v);
+                }
             }
         }
         header(&out) + &out
@@ -214,6 +260,20 @@ impl Checkpoint {
                 })
             }
         };
+        let guess = match root.get("guess") {
+            None => Guess::default(),
+            Some(_) => {
+                let g = Part::of(&root, "guess")?;
+                let kept = |key| match g.table.get(key) {
+                    None => Ok(None),
+                    Some(_) => g.numbers(key, None, Valid::Finite).map(Some),
+                };
+                Guess {
+                    hydrophobic: kept("hydrophobic")?,
+                    mobility: kept("mobility")?,
+                }
+            }
+        };
         let steps = state
             .table
             .get("steps")
@@ -238,6 +298,7 @@ impl Checkpoint {
             reference_y: particles.numbers("reference_y", n, Valid::Finite)?,
             design_gap,
             points,
+            guess,
         })
     }
 }
@@ -385,6 +446,10 @@ mod tests {
             reference_y: odd.to_vec(),
             design_gap: Some(0.1 + 0.2),
             points: Some(96),
+            guess: Guess {
+                hydrophobic: Some(odd.to_vec()),
+                mobility: Some([odd, odd].concat()),
+            },
         }
     }
 
@@ -403,9 +468,20 @@ mod tests {
             },
             design_gap: None,
             points: None,
+            guess: Guess::default(),
             ..c.clone()
         };
+        assert!(!fresh.to_toml().contains("[guess]"));
         assert_eq!(Checkpoint::parse(&fresh.to_toml()).unwrap(), fresh);
+        // one guess kept, the other not
+        let half = Checkpoint {
+            guess: Guess {
+                mobility: None,
+                ..c.guess.clone()
+            },
+            ..c.clone()
+        };
+        assert_eq!(Checkpoint::parse(&half.to_toml()).unwrap(), half);
         // one written before the points were saved still reads
         let older = Checkpoint { points: None, ..c };
         assert!(!older.to_toml().contains("points"));

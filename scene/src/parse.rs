@@ -105,6 +105,7 @@ pub fn parse_scene(file: &str, text: &str) -> Result<Scene, SceneError> {
         coarsen: numerics.coarsen,
         thermal_seed: numerics.thermal_seed,
         interactions: numerics.interactions,
+        warm_start: numerics.warm_start,
         run,
         output,
     })
@@ -328,14 +329,16 @@ struct Numerics {
     coarsen: bool,
     thermal_seed: u64,
     interactions: Interactions,
+    warm_start: bool,
 }
 
 /// `[numerics]`: the points, GMRES parameters, the accuracy knob (with
 /// `tolerance`, `points` and `gmres_tol` are chosen by the kernel and may
 /// not be given), whether the knob's points follow closing pairs
 /// (`refine`, needs `tolerance`) and open again (`coarsen`, needs `refine`),
-/// the thermal seed and the interaction path
-/// (`interactions`: "direct", "tree" or "auto").
+/// the thermal seed, the interaction path
+/// (`interactions`: "direct", "tree" or "auto") and the warm start
+/// (`warm_start`).
 fn numerics(s: Section) -> Result<Numerics, SceneError> {
     let d = GmresParams::default();
     let accuracy = match s.number("tolerance")? {
@@ -402,6 +405,7 @@ fn numerics(s: Section) -> Result<Numerics, SceneError> {
         .into_iter()
         .find(|p| p.name() == chosen)
         .unwrap_or_default();
+    let warm_start = s.boolean("warm_start", false)?;
     s.finish()?;
     Ok(Numerics {
         points: points as usize,
@@ -411,6 +415,7 @@ fn numerics(s: Section) -> Result<Numerics, SceneError> {
         coarsen,
         thermal_seed,
         interactions,
+        warm_start,
     })
 }
 

@@ -128,6 +128,10 @@ pub struct Scene {
     /// How both solves sum the interactions (`[numerics] interactions`,
     /// `janus::Options::interactions`).
     pub interactions: Interactions,
+    /// Whether each step's solves start from the previous step's solutions
+    /// (`[numerics] warm_start`, `janus::Options::warm_start`; the
+    /// checkpoint keeps them, so a resume continues bit for bit).
+    pub warm_start: bool,
     pub run: RunSpec,
     pub output: OutputSpec,
 }

@@ -11,7 +11,7 @@ use janus::flow::Flow;
 use janus::simulation::{Options, Particles, Simulation};
 use janus::Accuracy;
 
-use crate::checkpoint::Checkpoint;
+use crate::checkpoint::{Checkpoint, Guess};
 use crate::kernel_error::scene_error;
 use crate::scene::{FlowSpec, Initial, Scene};
 
@@ -165,6 +165,7 @@ fn simulation_with(
         accuracy,
         thermal_seed: scene.thermal_seed,
         interactions: scene.interactions,
+        warm_start: scene.warm_start,
         ..Options::default()
     };
     let mut sim = Simulation::new(
@@ -240,6 +241,10 @@ pub fn resumed(scene: &Scene, checkpoint: &Checkpoint) -> Result<Simulation, Str
         from_reference.map_err(restoring)?
     };
     sim.set_state(&checkpoint.state).map_err(restoring)?;
+    // the solutions the next step's solves start from (after set_state,
+    // which drops them)
+    sim.set_solver_guess(checkpoint.guess.view())
+        .map_err(restoring)?;
     // the scene's external force, as at the start (equal to the
     // checkpoint's when the scene is unchanged)
     set_external(&mut sim, scene).map_err(restoring)?;
@@ -267,5 +272,6 @@ pub fn checkpoint_of(
             .accuracy
             .and_then(|a| a.design_gap)
             .map(|_| sim.options().points),
+        guess: Guess::of(sim.solver_guess()),
     }
 }

@@ -7,6 +7,7 @@ pub mod accuracy;
 pub mod config;
 pub mod diagnostics;
 mod dynamics;
+pub mod guess;
 pub mod interactions;
 pub mod observe;
 pub mod parts;
@@ -14,6 +15,7 @@ pub mod refine;
 pub mod step;
 
 pub use dynamics::{Dynamics, Energy};
+pub use guess::SolverGuess;
 
 use alloc::vec::Vec;
 
@@ -101,6 +103,17 @@ pub struct Options {
     /// `Error::SquareRootNoConvergence`, the state unchanged. Default
     /// [`crate::physics::brownian::workspace::THERMAL_PRODUCTS_MAX`] (100).
     pub sqrt_max_products: usize,
+    /// Whether a step's two GMRES solves start from the previous step's
+    /// solutions (the screened-Laplace trace `y` and the Stokes traces)
+    /// instead of from their right-hand sides. The stopping rule is the same
+    /// (relative residual `gmres.tol`), so results agree with a cold start
+    /// to the solves' tolerance, in fewer iterations ([`SolverGuess`]). The
+    /// guesses are part of what continues a run bit for bit:
+    /// [`Simulation::solver_guess`] and [`Simulation::set_solver_guess`]
+    /// beside the [`State`]. Only the step reads or writes them: the parts
+    /// ([`Simulation::hydrophobic_forces`], [`Simulation::mobility`], the
+    /// thermal noise's products) start cold. Default `false`.
+    pub warm_start: bool,
 }
 
 /// The default [`Options::thermal_seed`].
@@ -144,6 +157,7 @@ impl Default for Options {
             thermal_seed: DEFAULT_THERMAL_SEED,
             interactions: Interactions::Auto,
             sqrt_max_products: THERMAL_PRODUCTS_MAX,
+            warm_start: false,
         }
     }
 }
@@ -646,6 +660,7 @@ impl Simulation {
     /// ranges (`Disks::validate`), no overlap, a step count within
     /// [`crate::simulation::step::STEP_COUNT_MAX`], a previous `dt` within
     /// [`crate::simulation::step::TIME_STEPS`]; on error nothing changes.
+    /// Drops the solutions kept for a warm start ([`crate::simulation::guess`]).
     pub fn set_state(&mut self, state: &State) -> Result<(), Error> {
         self.check_external(state)?;
         self.set_state_view(state.view())?;
@@ -689,6 +704,7 @@ impl Simulation {
         }
         self.state.copy_from(state);
         self.fresh = false;
+        self.drop_solver_guess();
         Ok(())
     }
 

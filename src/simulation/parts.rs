@@ -14,8 +14,9 @@
 
 use crate::check::{finite_of_length, length};
 use crate::numerics::geometry::Disks;
+use crate::numerics::solve::Start;
 use crate::physics::repulsion::repulsion_in;
-use crate::physics::stokes::{isolated_mobility, solve_mobility, MobilityInput};
+use crate::physics::stokes::{isolated_mobility, solve_mobility_from, MobilityInput};
 use crate::physics::yukawa::{hydrophobic_forces, VALUES_PER_DISK};
 use crate::simulation::step::SolveReport;
 use crate::simulation::Simulation;
@@ -60,6 +61,18 @@ impl Simulation {
         fy: &mut [f64],
         torque: &mut [f64],
     ) -> Result<HydrophobicPart, Error> {
+        self.hydrophobic_into(fx, fy, torque, Start::RightHandSide)
+    }
+
+    /// [`Simulation::hydrophobic_forces`] with the solve started from
+    /// `start` (the step's: [`Simulation::step_start`]).
+    pub(crate) fn hydrophobic_into(
+        &mut self,
+        fx: &mut [f64],
+        fy: &mut [f64],
+        torque: &mut [f64],
+        start: Start,
+    ) -> Result<HydrophobicPart, Error> {
         lengths(self.len(), [fx, fy, torque])?;
         let (Some(solver), Some(work)) = (&mut self.yukawa, &mut self.scratch.forces) else {
             for v in [fx, fy, torque] {
@@ -75,8 +88,10 @@ impl Simulation {
         };
         let before = solver.evaluations();
         let info = match (&mut self.mobility, solver.owns_krylov()) {
-            (Some(ws), false) => solver.solve_in(&disks, &self.b, self.params.rho, ws.krylov())?,
-            _ => solver.solve(&disks, &self.b, self.params.rho)?,
+            (Some(ws), false) => {
+                solver.solve_in_from(&disks, &self.b, self.params.rho, ws.krylov(), start)?
+            }
+            _ => solver.solve_from(&disks, &self.b, self.params.rho, start)?,
         };
         let out = &mut self.scratch.hydrophobic;
         let force_evaluations = hydrophobic_forces(solver, self.params.gamma, work, out)?;
@@ -162,7 +177,8 @@ impl Simulation {
         // The Stokes workspace will hold this solve, not the step's.
         self.fresh = false;
         let flow_samples = self.sample_flow();
-        let (solve, evaluations) = self.mobility_into([fx, fy, torque], [vx, vy, omega])?;
+        let (solve, evaluations) =
+            self.mobility_into([fx, fy, torque], [vx, vy, omega], Start::RightHandSide)?;
         Ok(MobilityPart {
             solve,
             evaluations,
@@ -203,9 +219,10 @@ impl Simulation {
         &mut self,
         forces: [&[f64]; 3],
         velocities: [&mut [f64]; 3],
+        start: Start,
     ) -> Result<(Option<SolveReport>, u64), Error> {
         let with_flow = !self.flow.is_none();
-        self.grand_mobility_into(forces, velocities, with_flow)
+        self.grand_mobility_into(forces, velocities, with_flow, start)
     }
 
     /// [`Simulation::mobility_into`], with the sampled background flow only
@@ -216,6 +233,7 @@ impl Simulation {
         forces: [&[f64]; 3],
         velocities: [&mut [f64]; 3],
         with_flow: bool,
+        start: Start,
     ) -> Result<(Option<SolveReport>, u64), Error> {
         let [fx, fy, torque] = forces;
         let [vx, vy, omega] = velocities;
@@ -237,7 +255,7 @@ impl Simulation {
         };
         match &mut self.mobility {
             Some(ws) => {
-                let info = solve_mobility(ws, &input, vx, vy, omega)?;
+                let info = solve_mobility_from(ws, &input, vx, vy, omega, start)?;
                 let report = SolveReport {
                     iterations: info.iterations,
                     residual: info.residual,

@@ -387,7 +387,8 @@ impl Simulation {
         let mut watch = Stopwatch::new(clock);
         let nb = self.len();
 
-        let hydrophobic = self.hydrophobic_forces(&mut d.fx, &mut d.fy, &mut d.torque)?;
+        let start = self.step_start();
+        let hydrophobic = self.hydrophobic_into(&mut d.fx, &mut d.fy, &mut d.torque, start)?;
         d.energy = Energy {
             hydrophobic: hydrophobic.energy,
             repulsion: 0.0,
@@ -429,7 +430,7 @@ impl Simulation {
 
         let forces = [&d.fx[..], &d.fy[..], &d.torque[..]];
         let velocities = [&mut d.vx[..], &mut d.vy[..], &mut d.omega[..]];
-        let (mobility, evaluations) = self.mobility_into(forces, velocities)?;
+        let (mobility, evaluations) = self.mobility_into(forces, velocities, start)?;
         report.mobility = mobility;
         report.counts.stokes = evaluations;
         times.mobility = watch.lap();

@@ -5,13 +5,18 @@
 //! Krylov basis and the Hessenberg least-squares problem stored in a
 //! workspace of [`gmres_scratch`] values.
 //!
+//! [`Guess`]: where each of a sequence of solves starts ([`Start`]: the
+//! right-hand side, or the previous solution, a warm start).
+//!
 //! `lu_factor`, `lu_solve` (crate-internal): dense LU with partial pivoting for the small
 //! coarse-space systems of the preconditioners.
 
 mod givens;
 pub mod gmres;
+pub mod guess;
 pub(crate) mod lu;
 pub mod vector;
 
 pub use gmres::{gmres, gmres_scratch, FnOp, GmresInfo, GmresParams, LinOp};
+pub use guess::{Guess, Start};
 pub(crate) use lu::{lu_factor, lu_solve};

@@ -13,6 +13,7 @@
 
 use crate::check::{length, positive, within};
 use crate::numerics::geometry::Disks;
+use crate::numerics::solve::Start;
 use crate::physics::brownian::centre::{add_net_force_part, centre_mobility};
 use crate::physics::brownian::lanczos::{lanczos_sqrt, LanczosReport};
 use crate::physics::brownian::stream::{fill_normal, Stream};
@@ -146,7 +147,7 @@ impl Simulation {
         let (g, t) = rest.split_at(nb);
         let (ux, rest) = av.split_at_mut(nb);
         let (uy, om) = rest.split_at_mut(nb);
-        self.grand_mobility_into([f, g, t], [ux, uy, om], false)?;
+        self.grand_mobility_into([f, g, t], [ux, uy, om], false, Start::RightHandSide)?;
         project_net_force(av);
         Ok(())
     }

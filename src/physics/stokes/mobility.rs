@@ -26,7 +26,7 @@ use crate::buffer::{filled, zeros, Footprint};
 use crate::check::{finite_of_length, length};
 use crate::numerics::geometry::cells::Cells;
 use crate::numerics::geometry::{Disks, Fourier};
-use crate::numerics::solve::{gmres, gmres_scratch, GmresParams};
+use crate::numerics::solve::{gmres, gmres_scratch, GmresParams, Guess, Start};
 use crate::parallel::for_each_chunk;
 use crate::Error;
 
@@ -48,6 +48,8 @@ pub struct MobilityWorkspace {
     pub(super) hierarchy: Option<Hierarchy>,
     rhs: Vec<f64>,
     traces: Vec<f64>,
+    /// The last solution of the solves from [`Start::Previous`].
+    guess: Guess,
     gmres_work: Vec<f64>,
     /// The cell list of the overlap check ([`Disks::validate_in`]).
     cells: Cells,
@@ -76,6 +78,7 @@ impl MobilityWorkspace {
             hierarchy: None,
             rhs: zeros(dim)?,
             traces: zeros(dim)?,
+            guess: Guess::new(dim)?,
             gmres_work,
             cells: Cells::new(n_disks)?,
         })
@@ -92,6 +95,7 @@ impl MobilityWorkspace {
             Loads::footprint(n_disks),
             Footprint::of::<f64>(dim),
             Footprint::of::<f64>(dim),
+            Guess::footprint(dim),
             Footprint::of::<f64>(gmres_scratch(dim, restart)),
             Cells::footprint(n_disks),
         ])
@@ -134,6 +138,18 @@ impl MobilityWorkspace {
     /// ([`crate::physics::yukawa::ScreenedLaplace::solve_in`]).
     pub fn krylov(&mut self) -> &mut [f64] {
         &mut self.gmres_work
+    }
+
+    /// The kept solution of the solves from [`Start::Previous`] (the
+    /// traces, `[Re.., Im..]` of each disk's nodes, disk after disk), and
+    /// room to set it ([`Guess`]).
+    pub fn guess_mut(&mut self) -> &mut Guess {
+        &mut self.guess
+    }
+
+    /// The kept solution ([`MobilityWorkspace::guess_mut`]).
+    pub fn guess(&self) -> &Guess {
+        &self.guess
     }
 
     /// The expansion order of a tree workspace (`None`: direct).
@@ -284,6 +300,21 @@ pub fn solve_mobility(
     vy: &mut [f64],
     omega: &mut [f64],
 ) -> Result<MobilityInfo, Error> {
+    solve_mobility_from(ws, input, vx, vy, omega, Start::RightHandSide)
+}
+
+/// [`solve_mobility`] with GMRES started from `start`
+/// ([`crate::numerics::solve::guess`]; from the right-hand side it is
+/// `solve_mobility`'s result, bit for bit; the kept guess changes only on
+/// success).
+pub fn solve_mobility_from(
+    ws: &mut MobilityWorkspace,
+    input: &MobilityInput,
+    vx: &mut [f64],
+    vy: &mut [f64],
+    omega: &mut [f64],
+    start: Start,
+) -> Result<MobilityInfo, Error> {
     ws.solved = false;
     validate(ws, input)?;
     let nb = ws.n_disks();
@@ -303,7 +334,7 @@ pub fn solve_mobility(
             fill_rhs(frames, &mut ws.rhs, input.background, |_, nodes, b| {
                 put(nodes, b, |x| loads.velocity(frames, x))
             });
-            ws.traces.copy_from_slice(&ws.rhs);
+            ws.guess.start(start, &ws.rhs, &mut ws.traces);
             let mut op = Interaction {
                 fourier: &ws.fourier,
                 frames,
@@ -327,7 +358,7 @@ pub fn solve_mobility(
             fill_rhs(frames, &mut ws.rhs, input.background, |i, nodes, b| {
                 tree.put_loads(frames, loads, i, nodes, b)
             });
-            ws.traces.copy_from_slice(&ws.rhs);
+            ws.guess.start(start, &ws.rhs, &mut ws.traces);
             let near = h.near_pairs * ws.fourier.len() as u64;
             let mut op = TreeInteraction {
                 fourier: &ws.fourier,
@@ -348,6 +379,7 @@ pub fn solve_mobility(
         }
     };
     let info = result?;
+    ws.guess.keep(start, &ws.traces);
     analyze_traces(&ws.fourier, &ws.traces, &mut ws.modes, &mut ws.tables);
     if let Some(h) = ws.hierarchy.as_mut() {
         h.gather_solution(&ws.frames, &ws.modes, &ws.loads);

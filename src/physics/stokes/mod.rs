@@ -82,4 +82,6 @@ pub use field::fluid_velocity;
 pub use frames::node_positions;
 pub use gradient::fluid_velocity_gradient;
 pub use isolated::isolated_mobility;
-pub use mobility::{solve_mobility, MobilityInfo, MobilityInput, MobilityWorkspace};
+pub use mobility::{
+    solve_mobility, solve_mobility_from, MobilityInfo, MobilityInput, MobilityWorkspace,
+};

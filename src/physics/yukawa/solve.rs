@@ -61,7 +61,7 @@ use crate::numerics::geometry::disks::strictly_inside;
 use crate::numerics::geometry::{Disks, Fourier};
 use crate::numerics::solve::vector::dot;
 use crate::numerics::solve::{
-    gmres, gmres_scratch, lu_factor, lu_solve, GmresInfo, GmresParams, LinOp,
+    gmres, gmres_scratch, lu_factor, lu_solve, GmresInfo, GmresParams, Guess, LinOp, Start,
 };
 use crate::parallel::for_each_chunk;
 use crate::Error;
@@ -83,6 +83,8 @@ pub struct ScreenedLaplace {
     /// Fourier coefficients of `trace` (real layout), disk after disk.
     coeffs: Vec<f64>,
     rhs: Vec<f64>,
+    /// The last solution `y` of the solves from [`Start::Previous`].
+    guess: Guess,
     /// The interaction matrix `E` (module doc), row-major; empty with the tree.
     matrix: Vec<f64>,
     /// The hierarchical interactions and the block coarse space (instead of
@@ -135,6 +137,7 @@ impl ScreenedLaplace {
             trace: zeros(dim)?,
             coeffs: zeros(dim)?,
             rhs: zeros(dim)?,
+            guess: Guess::new(dim)?,
             matrix,
             hierarchy: None,
             blocks: None,
@@ -181,6 +184,7 @@ impl ScreenedLaplace {
             trace: zeros(dim)?,
             coeffs: zeros(dim)?,
             rhs: zeros(dim)?,
+            guess: Guess::new(dim)?,
             matrix: Vec::new(),
             hierarchy: Some(hierarchy),
             blocks: Some(BlockCoarse::new(n, nb)?),
@@ -212,6 +216,7 @@ impl ScreenedLaplace {
             Footprint::of::<f64>(dim),
             Footprint::of::<f64>(dim),
             Footprint::of::<f64>(dim),
+            Guess::footprint(dim),
             Hierarchy::footprint(n, nb, tol),
             BlockCoarse::footprint(n, nb),
             Footprint::of::<f64>(nb.checked_mul(COARSE)?),
@@ -241,6 +246,7 @@ impl ScreenedLaplace {
             Footprint::of::<f64>(dim),
             Footprint::of::<f64>(dim),
             Footprint::of::<f64>(dim),
+            Guess::footprint(dim),
             Footprint::of::<f64>(dim.checked_mul(dim)?),
             Footprint::of::<f64>(coarse.checked_mul(coarse)?),
             Footprint::of::<usize>(coarse),
@@ -271,6 +277,17 @@ impl ScreenedLaplace {
         self.solved
     }
 
+    /// The kept solution of the solves from [`Start::Previous`], and room
+    /// to set it ([`Guess`]).
+    pub fn guess_mut(&mut self) -> &mut Guess {
+        &mut self.guess
+    }
+
+    /// The kept solution ([`ScreenedLaplace::guess_mut`]).
+    pub fn guess(&self) -> &Guess {
+        &self.guess
+    }
+
     /// Screening length of the last solve.
     pub fn rho(&self) -> f64 {
         self.rho
@@ -280,8 +297,20 @@ impl ScreenedLaplace {
     /// length `rho`. On error the previous solution is lost but nothing else
     /// changes.
     pub fn solve(&mut self, disks: &Disks, b: &[f64], rho: f64) -> Result<GmresInfo, Error> {
+        self.solve_from(disks, b, rho, Start::RightHandSide)
+    }
+
+    /// [`ScreenedLaplace::solve`] started from `start`
+    /// ([`ScreenedLaplace::solve_in`]).
+    pub fn solve_from(
+        &mut self,
+        disks: &Disks,
+        b: &[f64],
+        rho: f64,
+        start: Start,
+    ) -> Result<GmresInfo, Error> {
         let mut krylov = core::mem::take(&mut self.work);
-        let result = self.solve_in(disks, b, rho, &mut krylov);
+        let result = self.solve_in_from(disks, b, rho, &mut krylov, start);
         self.work = krylov;
         result
     }
@@ -296,6 +325,21 @@ impl ScreenedLaplace {
         b: &[f64],
         rho: f64,
         krylov: &mut [f64],
+    ) -> Result<GmresInfo, Error> {
+        self.solve_in_from(disks, b, rho, krylov, Start::RightHandSide)
+    }
+
+    /// [`ScreenedLaplace::solve_in`] with GMRES started from `start`
+    /// ([`crate::numerics::solve::guess`]; from the right-hand side it is
+    /// `solve_in`'s result, bit for bit); the kept guess changes only on
+    /// success.
+    pub fn solve_in_from(
+        &mut self,
+        disks: &Disks,
+        b: &[f64],
+        rho: f64,
+        krylov: &mut [f64],
+        start: Start,
     ) -> Result<GmresInfo, Error> {
         let needed = gmres_scratch(self.coeffs.len(), self.gmres.restart);
         if krylov.len() < needed {
@@ -328,7 +372,7 @@ impl ScreenedLaplace {
                 *g = hydrophobicity(b, s.radius, cos_k);
             }
         }
-        self.trace.copy_from_slice(&self.rhs);
+        self.guess.start(start, &self.rhs, &mut self.trace);
         let product = match (&mut self.hierarchy, &mut self.blocks) {
             (Some(h), Some(blocks)) => {
                 h.prepare(disks, &self.sources, rho)?;
@@ -359,6 +403,9 @@ impl ScreenedLaplace {
             coeffs: &mut self.coeffs,
         };
         let result = gmres(&mut op, &self.rhs, &mut self.trace, &self.gmres, krylov);
+        if result.is_ok() {
+            self.guess.keep(start, &self.trace);
+        }
         // w = B y, and the coefficients of w.
         op.correct(&self.trace);
         if let Product::Tree { evaluations, .. } = op.product {

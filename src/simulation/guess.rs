@@ -1,0 +1,88 @@
+//! The step's warm start ([`crate::Options::warm_start`]): each step's
+//! screened-Laplace and mobility solves start from the previous step's
+//! solutions ([`crate::numerics::solve::guess`]).
+//!
+//! The kept solutions are what a run needs beside its [`crate::State`] to
+//! continue bit for bit: [`Simulation::solver_guess`] reads them,
+//! [`Simulation::set_solver_guess`] puts them back (after
+//! [`Simulation::set_state`], which drops them: they belong to the state
+//! they were solved at). Without them a restored run starts cold and agrees
+//! with the uninterrupted one to the solves' tolerance.
+
+use crate::numerics::solve::Start;
+use crate::simulation::Simulation;
+use crate::Error;
+
+/// The solutions a step's solves start from, borrowed: the screened-Laplace
+/// unknown `y` (`N` node values a particle, particle after particle) and the
+/// Stokes traces (`2 N` values a particle: the real parts at the nodes, then
+/// the imaginary ones). `None`: none kept (before the first step, after
+/// [`Simulation::set_state`], without warm start, or without that solve:
+/// hydrophobic attraction or hydrodynamics off).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct SolverGuess<'a> {
+    pub hydrophobic: Option<&'a [f64]>,
+    pub mobility: Option<&'a [f64]>,
+}
+
+impl Simulation {
+    /// Where the step's solves start: their previous solutions with
+    /// [`crate::Options::warm_start`], else their right-hand sides.
+    pub(crate) fn step_start(&self) -> Start {
+        match self.options.warm_start {
+            true => Start::Previous,
+            false => Start::RightHandSide,
+        }
+    }
+
+    /// The solutions kept for the next step's solves ([`SolverGuess`]).
+    pub fn solver_guess(&self) -> SolverGuess<'_> {
+        SolverGuess {
+            hydrophobic: self.yukawa.as_ref().and_then(|s| s.guess().get()),
+            mobility: self.mobility.as_ref().and_then(|m| m.guess().get()),
+        }
+    }
+
+    /// Replaces the kept solutions (e.g. from a checkpoint, after
+    /// [`Simulation::set_state`]); `None` drops one. Errors, nothing changed:
+    /// `LengthMismatch` (`N Nb` and `2 N Nb` values), `NonFinite`,
+    /// `InvalidParameter` for a guess of a solve the simulation does not
+    /// make.
+    pub fn set_solver_guess(&mut self, guess: SolverGuess) -> Result<(), Error> {
+        let (n, nb) = (self.options.points, self.len());
+        let absent = |what: &'static str| Error::InvalidParameter { what };
+        if let Some(y) = guess.hydrophobic {
+            if self.yukawa.is_none() {
+                return Err(absent(
+                    "hydrophobic guess: the simulation makes no screened-Laplace solve (hydrophobic attraction off)",
+                ));
+            }
+            crate::check::finite_of_length("hydrophobic guess", y, n * nb)?;
+        }
+        if let Some(t) = guess.mobility {
+            if self.mobility.is_none() {
+                return Err(absent(
+                    "mobility guess: the simulation makes no mobility solve (hydrodynamics off)",
+                ));
+            }
+            crate::check::finite_of_length("mobility guess", t, 2 * n * nb)?;
+        }
+        if let Some(s) = self.yukawa.as_mut() {
+            s.guess_mut().set("hydrophobic guess", guess.hydrophobic)?;
+        }
+        if let Some(m) = self.mobility.as_mut() {
+            m.guess_mut().set("mobility guess", guess.mobility)?;
+        }
+        Ok(())
+    }
+
+    /// Drops the kept solutions (the state they were solved at is gone).
+    pub(crate) fn drop_solver_guess(&mut self) {
+        if let Some(s) = self.yukawa.as_mut() {
+            s.guess_mut().clear();
+        }
+        if let Some(m) = self.mobility.as_mut() {
+            m.guess_mut().clear();
+        }
+    }
+}
