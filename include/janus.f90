@@ -113,6 +113,7 @@ module janus
     integer(c_int64_t) :: thermal_seed
     integer(c_int64_t) :: interactions
     integer(c_int64_t) :: sqrt_max_products
+    integer(c_int64_t) :: warm_start
   end type
 
   type, bind(c) :: janus_step_report
@@ -360,6 +361,24 @@ module janus
       real(c_double), intent(in) :: x(*), y(*), theta(*)
       real(c_double), intent(in), optional :: previous_vx(*), previous_vy(*), previous_omega(*)
       integer(c_int32_t) :: janus_simulation_set_state
+    end function
+
+    function janus_simulation_get_solver_guess(simulation, hydrophobic, has_hydrophobic, mobility, &
+        has_mobility) bind(c, name="janus_simulation_get_solver_guess")
+      import :: c_int32_t, c_int64_t, c_double, c_ptr
+      type(c_ptr), value :: simulation
+      real(c_double), intent(out) :: hydrophobic(*), mobility(*)
+      integer(c_int64_t), intent(out) :: has_hydrophobic, has_mobility
+      integer(c_int32_t) :: janus_simulation_get_solver_guess
+    end function
+
+    function janus_simulation_set_solver_guess(simulation, has_hydrophobic, hydrophobic, has_mobility, &
+        mobility) bind(c, name="janus_simulation_set_solver_guess")
+      import :: c_int32_t, c_int64_t, c_double, c_ptr
+      type(c_ptr), value :: simulation
+      integer(c_int64_t), value :: has_hydrophobic, has_mobility
+      real(c_double), intent(in), optional :: hydrophobic(*), mobility(*)
+      integer(c_int32_t) :: janus_simulation_set_solver_guess
     end function
 
     function janus_simulation_dynamics(simulation, fx, fy, torque, vx, vy, omega, &

@@ -592,10 +592,23 @@ typedef struct janus_options {
    * step whose square root has
    * not converged within them is NO_CONVERGENCE, its detail naming the
    * products, the last relative change and the tolerance, and the state
-   * is unchanged. Appended last (a caller's shorter struct gets the
+   * is unchanged. Appended (a caller's shorter struct gets the
    * default). Default 100.
    */
   int64_t sqrt_max_products;
+  /**
+   * Nonzero: each step's two GMRES solves start from the previous step's
+   * solutions instead of their right-hand sides (the same stopping rule:
+   * results agree with a cold start to `gmres_tol`, in fewer
+   * iterations). A run then continues bit for bit only when the
+   * solutions are saved and set back with the state
+   * (`janus_simulation_get_solver_guess`, `..._set_solver_guess`, after
+   * `janus_simulation_set_state`, which drops them). The parts
+   * (`janus_simulation_hydrophobic_forces`, `janus_simulation_mobility`,
+   * the thermal noise) start cold and keep nothing. Appended last (a
+   * caller's shorter struct gets the default). Default 0.
+   */
+  int64_t warm_start;
 } janus_options;
 
 /**
@@ -1495,6 +1508,51 @@ janus_status janus_simulation_set_state(struct janus_simulation *simulation,
                                         const double *previous_vx,
                                         const double *previous_vy,
                                         const double *previous_omega);
+
+/**
+ * Reads the solutions the next step's solves start from
+ * (`janus_options.warm_start`): `hydrophobic` (`points * nb` doubles, the
+ * screened-Laplace unknown at each particle's nodes, particle after
+ * particle) and `mobility` (`2 * points * nb` doubles, each particle's
+ * Stokes traces: the real parts at its nodes, then the imaginary ones),
+ * `points` as `janus_simulation_resolution` gives it; `*has_hydrophobic`
+ * and `*has_mobility` 1 when one is kept (else 0, and the array zeros:
+ * before the first step, after `janus_simulation_set_state`, without warm
+ * start, or without that solve). Saved with the state and set back after
+ * it (`janus_simulation_set_solver_guess`), a warm-started run continues
+ * bit for bit.
+ *
+ * Errors: NULL_POINTER. Nothing is written on error.
+ *
+ * # Safety
+ * `simulation` must be NULL or a live handle; the arrays NULL or writable
+ * for their lengths; the flags NULL or writable.
+ */
+janus_status janus_simulation_get_solver_guess(struct janus_simulation *simulation,
+                                               double *hydrophobic,
+                                               int64_t *has_hydrophobic,
+                                               double *mobility,
+                                               int64_t *has_mobility);
+
+/**
+ * Replaces the solutions the next step's solves start from (arguments as
+ * in `janus_simulation_get_solver_guess`, read): a flag 0 drops that one
+ * (its array is then not read and may be NULL). Call it after
+ * `janus_simulation_set_state`, which drops them.
+ *
+ * Errors: NULL_POINTER, NON_FINITE, INVALID_PARAMETER (a guess of a solve
+ * the simulation does not make: hydrophobic attraction or hydrodynamics
+ * off). On error nothing changes.
+ *
+ * # Safety
+ * `simulation` must be NULL or a live handle; each array whose flag is
+ * nonzero readable for its length.
+ */
+janus_status janus_simulation_set_solver_guess(struct janus_simulation *simulation,
+                                               int64_t has_hydrophobic,
+                                               const double *hydrophobic,
+                                               int64_t has_mobility,
+                                               const double *mobility);
 
 /**
  * Forces `fx, fy` (pN), torques (pN nm), velocities `vx, vy` (nm/ns) and

@@ -8,7 +8,7 @@ use kernel::buffer::Footprint;
 use kernel::simulation::interactions::Interactions;
 use kernel::simulation::PreviousView;
 use kernel::solve::GmresParams;
-use kernel::{Accuracy, Effects, Error, Options, Particles, Simulation, StateView};
+use kernel::{Accuracy, Effects, Error, Options, Particles, Simulation, SolverGuess, StateView};
 
 use crate::arena::{self, try_box};
 use crate::boundary::{count, guard, input, non_null, output, positive_count, store};
@@ -94,7 +94,7 @@ fn kernel_options(o: &janus_options) -> Result<Options, janus_status> {
         thermal_seed: count(o.thermal_seed, "options.thermal_seed")? as u64,
         interactions: interactions_of(o.interactions)?,
         sqrt_max_products: count(o.sqrt_max_products, "options.sqrt_max_products")?,
-        warm_start: false,
+        warm_start: o.warm_start != 0,
     })
 }
 
@@ -855,6 +855,93 @@ pub unsafe extern "C" fn janus_simulation_set_state(
                 previous,
             };
             h.sim.set_state_view(state).map_err(fail_with)
+        })
+    }
+}
+
+/// Reads the solutions the next step's solves start from
+/// (`janus_options.warm_start`): `hydrophobic` (`points * nb` doubles, the
+/// screened-Laplace unknown at each particle's nodes, particle after
+/// particle) and `mobility` (`2 * points * nb` doubles, each particle's
+/// Stokes traces: the real parts at its nodes, then the imaginary ones),
+/// `points` as `janus_simulation_resolution` gives it; `*has_hydrophobic`
+/// and `*has_mobility` 1 when one is kept (else 0, and the array zeros:
+/// before the first step, after `janus_simulation_set_state`, without warm
+/// start, or without that solve). Saved with the state and set back after
+/// it (`janus_simulation_set_solver_guess`), a warm-started run continues
+/// bit for bit.
+///
+/// Errors: NULL_POINTER. Nothing is written on error.
+///
+/// # Safety
+/// `simulation` must be NULL or a live handle; the arrays NULL or writable
+/// for their lengths; the flags NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn janus_simulation_get_solver_guess(
+    simulation: *mut janus_simulation,
+    hydrophobic: *mut f64,
+    has_hydrophobic: *mut i64,
+    mobility: *mut f64,
+    has_mobility: *mut i64,
+) -> janus_status {
+    unsafe {
+        on_handle(simulation, |h| {
+            let n = h.sim.options().points * h.sim.len();
+            let y = output(hydrophobic, n, "hydrophobic")?;
+            let t = output(mobility, 2 * n, "mobility")?;
+            for p in [has_hydrophobic, has_mobility] {
+                non_null(p, "has_hydrophobic or has_mobility")?;
+            }
+            let g = h.sim.solver_guess();
+            for (out, kept, flag, what) in [
+                (y, g.hydrophobic, has_hydrophobic, "has_hydrophobic"),
+                (t, g.mobility, has_mobility, "has_mobility"),
+            ] {
+                match kept {
+                    Some(v) => out.copy_from_slice(v),
+                    None => out.fill(0.0),
+                }
+                store(flag, i64::from(kept.is_some()), what)?;
+            }
+            Ok(())
+        })
+    }
+}
+
+/// Replaces the solutions the next step's solves start from (arguments as
+/// in `janus_simulation_get_solver_guess`, read): a flag 0 drops that one
+/// (its array is then not read and may be NULL). Call it after
+/// `janus_simulation_set_state`, which drops them.
+///
+/// Errors: NULL_POINTER, NON_FINITE, INVALID_PARAMETER (a guess of a solve
+/// the simulation does not make: hydrophobic attraction or hydrodynamics
+/// off). On error nothing changes.
+///
+/// # Safety
+/// `simulation` must be NULL or a live handle; each array whose flag is
+/// nonzero readable for its length.
+#[no_mangle]
+pub unsafe extern "C" fn janus_simulation_set_solver_guess(
+    simulation: *mut janus_simulation,
+    has_hydrophobic: i64,
+    hydrophobic: *const f64,
+    has_mobility: i64,
+    mobility: *const f64,
+) -> janus_status {
+    unsafe {
+        on_handle(simulation, |h| {
+            let n = h.sim.options().points * h.sim.len();
+            let guess = SolverGuess {
+                hydrophobic: match has_hydrophobic {
+                    0 => None,
+                    _ => Some(input(hydrophobic, n, "hydrophobic")?),
+                },
+                mobility: match has_mobility {
+                    0 => None,
+                    _ => Some(input(mobility, 2 * n, "mobility")?),
+                },
+            };
+            h.sim.set_solver_guess(guess).map_err(fail_with)
         })
     }
 }

@@ -356,9 +356,20 @@ pub struct janus_options {
     /// step whose square root has
     /// not converged within them is NO_CONVERGENCE, its detail naming the
     /// products, the last relative change and the tolerance, and the state
-    /// is unchanged. Appended last (a caller's shorter struct gets the
+    /// is unchanged. Appended (a caller's shorter struct gets the
     /// default). Default 100.
     pub sqrt_max_products: i64,
+    /// Nonzero: each step's two GMRES solves start from the previous step's
+    /// solutions instead of their right-hand sides (the same stopping rule:
+    /// results agree with a cold start to `gmres_tol`, in fewer
+    /// iterations). A run then continues bit for bit only when the
+    /// solutions are saved and set back with the state
+    /// (`janus_simulation_get_solver_guess`, `..._set_solver_guess`, after
+    /// `janus_simulation_set_state`, which drops them). The parts
+    /// (`janus_simulation_hydrophobic_forces`, `janus_simulation_mobility`,
+    /// the thermal noise) start cold and keep nothing. Appended last (a
+    /// caller's shorter struct gets the default). Default 0.
+    pub warm_start: i64,
 }
 
 versioned!(janus_options, {
@@ -385,11 +396,12 @@ versioned!(janus_options, {
         thermal_seed: o.thermal_seed as i64,
         interactions: janus_interactions::Auto as i64,
         sqrt_max_products: o.sqrt_max_products as i64,
+        warm_start: o.warm_start as i64,
     }
 }; points, gmres_tol, gmres_restart, gmres_max_iters, hydrophobic, repulsion,
    hydrodynamics, flow, shear_rate, taylor_green_amplitude, taylor_green_length,
    flow_callback, flow_user, threads, series_tol, tolerance, design_gap, thermal_seed,
-   interactions, sqrt_max_products);
+   interactions, sqrt_max_products, warm_start);
 
 /// Parameters of `janus_gmres`.
 #[repr(C)]

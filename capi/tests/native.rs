@@ -688,3 +688,104 @@ fn the_hard_core_rejects_the_same_moves_in_c_and_rust() {
     assert!((1..20).contains(&rejected), "rejected {rejected} of 20");
     unsafe { janus_simulation_free(sim) };
 }
+
+/// `janus_options.warm_start`: steps through C match the Rust API's warm
+/// steps bit for bit; the guesses read through C are the Rust API's, and set
+/// back into a fresh handle after its state they continue the run bit for
+/// bit. Bad guesses (NULL, non-finite, a solve the handle does not make)
+/// are refused and change nothing.
+#[test]
+fn warm_steps_and_their_guesses_match_the_rust_api() {
+    let mut o = options(1, true);
+    o.warm_start = 1;
+    let sim = create(&o);
+    let mut native = native_with(kernel::Options {
+        warm_start: true,
+        ..Default::default()
+    });
+    for _ in 0..STEPS {
+        step(sim);
+        native.step(DT).unwrap();
+    }
+    assert_bits(&observe(sim), &observe_native(&mut native));
+    let n = 16 * 3;
+    let (mut y, mut t) = (vec![0.0; n], vec![0.0; 2 * n]);
+    let (mut has_y, mut has_t) = (0, 0);
+    let get = |sim, y: &mut [f64], t: &mut [f64], has_y: &mut i64, has_t: &mut i64| unsafe {
+        janus_simulation_get_solver_guess(sim, y.as_mut_ptr(), has_y, t.as_mut_ptr(), has_t)
+    };
+    assert_eq!(
+        get(sim, &mut y, &mut t, &mut has_y, &mut has_t),
+        janus_status::Ok
+    );
+    assert_eq!((has_y, has_t), (1, 1));
+    let g = native.solver_guess();
+    assert_bits(&y, g.hydrophobic.unwrap());
+    assert_bits(&t, g.mobility.unwrap());
+    // A fresh handle at the saved state, with and then without the guesses.
+    let state = native.state();
+    let resumed = create(&o);
+    let set_state = |h| {
+        let p = state.previous.as_ref().unwrap();
+        unsafe {
+            janus_simulation_set_state(
+                h,
+                state.time,
+                state.steps as i64,
+                state.x.as_ptr(),
+                state.y.as_ptr(),
+                state.theta.as_ptr(),
+                1,
+                p.dt,
+                p.vx.as_ptr(),
+                p.vy.as_ptr(),
+                p.omega.as_ptr(),
+            )
+        }
+    };
+    assert_eq!(set_state(resumed), janus_status::Ok);
+    let set = |h, y: *const f64, t: *const f64| unsafe {
+        janus_simulation_set_solver_guess(h, 1, y, 1, t)
+    };
+    assert_eq!(set(resumed, y.as_ptr(), t.as_ptr()), janus_status::Ok);
+    // refused, nothing changed: NULL, then a non-finite value
+    assert_eq!(
+        set(resumed, std::ptr::null(), t.as_ptr()),
+        janus_status::NullPointer
+    );
+    let mut spoiled = t.clone();
+    spoiled[5] = f64::NAN;
+    assert_eq!(
+        set(resumed, y.as_ptr(), spoiled.as_ptr()),
+        janus_status::NonFinite
+    );
+    let (mut y2, mut t2) = (vec![0.0; n], vec![0.0; 2 * n]);
+    assert_eq!(
+        get(resumed, &mut y2, &mut t2, &mut has_y, &mut has_t),
+        janus_status::Ok
+    );
+    assert_bits(&t2, &t);
+    for _ in 0..2 {
+        step(sim);
+        step(resumed);
+    }
+    assert_bits(&observe(resumed), &observe(sim));
+    // set_state drops the guesses: flags 0, arrays zeros
+    assert_eq!(set_state(resumed), janus_status::Ok);
+    assert_eq!(
+        get(resumed, &mut y2, &mut t2, &mut has_y, &mut has_t),
+        janus_status::Ok
+    );
+    assert_eq!((has_y, has_t), (0, 0));
+    assert!(y2.iter().chain(&t2).all(|&v| v == 0.0));
+    // without hydrodynamics there is no mobility solve to start
+    let dry = create(&options(1, false));
+    let status =
+        unsafe { janus_simulation_set_solver_guess(dry, 0, std::ptr::null(), 1, t.as_ptr()) };
+    assert_eq!(status, janus_status::InvalidParameter);
+    unsafe {
+        janus_simulation_free(sim);
+        janus_simulation_free(resumed);
+        janus_simulation_free(dry);
+    }
+}

@@ -17,7 +17,7 @@ include("JanusABI.jl")
 const ABI = JanusABI
 
 export Simulation, JanusError, default_params, default_options, step!, dynamics, state,
-    set_state!, diagnostics
+    set_state!, solver_guess, set_solver_guess!, diagnostics
 
 """A failed janus call: its status (`ABI.JANUS_STATUS_*`) and message."""
 struct JanusError <: Exception
@@ -149,6 +149,43 @@ function set_state!(sim::Simulation, s)
     x, y, theta, pvx, pvy, pom = (Vector{Cdouble}(v) for v in arrays)
     check(ABI.janus_simulation_set_state(sim.handle, s.time, s.steps, x, y, theta,
                                          s.has_previous, s.previous_dt, pvx, pvy, pom))
+    return sim
+end
+
+"""The points per particle `N` in effect."""
+function points(sim::Simulation)
+    n, gmres_tol, series_tol = Ref{Int64}(0), Ref{Cdouble}(0), Ref{Cdouble}(0)
+    check(ABI.janus_simulation_resolution(sim.handle, n, gmres_tol, series_tol))
+    return n[]
+end
+
+"""The solutions a warm-started step's solves start from
+(`janus_options.warm_start`): `hydrophobic` (`N nb` values) and `mobility`
+(`2 N nb`), `nothing` where none is kept. Give them back to
+`set_solver_guess!` after `set_state!` (which drops them) to continue bit
+for bit."""
+function solver_guess(sim::Simulation)
+    n = points(sim) * sim.nb
+    y, t = Vector{Cdouble}(undef, n), Vector{Cdouble}(undef, 2n)
+    has_y, has_t = Ref{Int64}(0), Ref{Int64}(0)
+    check(ABI.janus_simulation_get_solver_guess(sim.handle, y, has_y, t, has_t))
+    return (; hydrophobic = has_y[] != 0 ? y : nothing, mobility = has_t[] != 0 ? t : nothing)
+end
+
+"""Restores guesses returned by `solver_guess` (`nothing` drops one)."""
+function set_solver_guess!(sim::Simulation, g)
+    n = points(sim) * sim.nb
+    lengths = (; hydrophobic = n, mobility = 2n)
+    arrays = map(keys(lengths)) do name
+        v = getfield(g, name)
+        v === nothing && return C_NULL
+        length(v) == lengths[name] ||
+            throw(DimensionMismatch("$name has $(length(v)) values, not $(lengths[name])"))
+        return Vector{Cdouble}(v)
+    end
+    y, t = arrays
+    check(ABI.janus_simulation_set_solver_guess(sim.handle, Int64(y !== C_NULL), y,
+                                                Int64(t !== C_NULL), t))
     return sim
 end
 

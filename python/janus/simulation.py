@@ -68,6 +68,17 @@ class State:
     previous_omega: np.ndarray
 
 
+class SolverGuess(NamedTuple):
+    """The solutions a warm-started step's solves start from
+    (``Simulation.solver_guess``): the screened-Laplace unknown at each
+    particle's ``N`` nodes, particle after particle, and the Stokes traces
+    (``2 N`` values a particle: real parts, then imaginary ones); ``None``
+    where none is kept."""
+
+    hydrophobic: Optional[np.ndarray]
+    mobility: Optional[np.ndarray]
+
+
 class Resolution(NamedTuple):
     """The numerics in effect: points per particle ``N``, the GMRES tolerance
     and the force stage's series tolerance (given, or chosen by the
@@ -299,6 +310,42 @@ class Simulation:
                 handle, float(state.time), int(state.steps), *map(pointer, arrays[:3]),
                 int(bool(state.has_previous)), float(state.previous_dt),
                 *map(pointer, arrays[3:]),
+            )
+        )
+
+    @property
+    def solver_guess(self) -> SolverGuess:
+        """The solutions the next step's solves start from
+        (``options={"warm_start": 1}``; new arrays, ``None`` where none is
+        kept): save them with ``state`` and give them back to
+        ``set_solver_guess`` after ``set_state`` (which drops them), and a
+        warm-started run continues bit for bit."""
+        n = self.resolution.points * self.nb
+        y, t = np.empty(n), np.empty(2 * n)
+        has_y, has_t = ctypes.c_int64(), ctypes.c_int64()
+        check(
+            lib().janus_simulation_get_solver_guess(
+                self._live(), pointer(y), ctypes.byref(has_y), pointer(t), ctypes.byref(has_t)
+            )
+        )
+        return SolverGuess(y if has_y.value else None, t if has_t.value else None)
+
+    def set_solver_guess(self, guess: SolverGuess) -> None:
+        """Replaces the solutions the next step's solves start from by those
+        ``solver_guess`` returned (``None`` drops one)."""
+        handle = self._live()
+        n = self.resolution.points * self.nb
+        arrays = [
+            None if v is None else vector(name, v, length)
+            for name, v, length in (
+                ("hydrophobic", guess.hydrophobic, n),
+                ("mobility", guess.mobility, 2 * n),
+            )
+        ]
+        y, t = (None if a is None else pointer(a) for a in arrays)
+        check(
+            lib().janus_simulation_set_solver_guess(
+                handle, int(arrays[0] is not None), y, int(arrays[1] is not None), t
             )
         )
 

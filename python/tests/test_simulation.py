@@ -39,6 +39,38 @@ def test_a_restored_state_continues_bit_for_bit() -> None:
     assert b.state.steps == 6 and b.state.time == a.state.time
 
 
+def test_a_warm_started_run_continues_bit_for_bit_with_its_guesses() -> None:
+    opts = {"shear_rate": 0.05, "warm_start": 1}
+    a = janus.Simulation(X, Y, THETA, B, flow="shear", options=opts)
+    assert a.solver_guess == janus.SolverGuess(None, None)
+    cold = janus.Simulation(X, Y, THETA, B, flow="shear", options={"shear_rate": 0.05})
+    for _ in range(3):
+        a.step(0.01)
+        cold.step(0.01)
+    saved, guess = a.state, a.solver_guess
+    n = a.resolution.points * len(a)
+    assert guess.hydrophobic.shape == (n,) and guess.mobility.shape == (2 * n,)
+    warm_its = [a.step(0.02) for _ in range(3)]
+    cold_its = [cold.step(0.02) for _ in range(3)]
+    assert sum(r.mobility_iterations for r in warm_its) < sum(r.mobility_iterations for r in cold_its)
+    b = janus.Simulation(X, Y, THETA, B, flow="shear", options=opts)
+    b.set_state(saved)
+    assert b.solver_guess == janus.SolverGuess(None, None), "set_state drops the guesses"
+    b.set_solver_guess(guess)
+    for _ in range(3):
+        b.step(0.02)
+    assert_bits(observe(b), observe(a), "resumed warm run")
+    # bad guesses are refused, the kept ones stay
+    kept = b.solver_guess
+    with pytest.raises(janus.LengthMismatchError):
+        b.set_solver_guess(janus.SolverGuess(kept.hydrophobic[1:], None))
+    spoiled = kept.mobility.copy()
+    spoiled[3] = np.nan
+    with pytest.raises(janus.NonFiniteError):
+        b.set_solver_guess(janus.SolverGuess(kept.hydrophobic, spoiled))
+    assert_bits(b.solver_guess.mobility, kept.mobility, "unchanged after a refused guess")
+
+
 def test_a_python_flow_equals_the_built_in_shear_bit_for_bit() -> None:
     built_in = janus.Simulation(X, Y, THETA, B, flow="shear", options={"shear_rate": 0.05})
     python = janus.Simulation(X, Y, THETA, B, flow=lambda x, y: (0.05 * y, 0.0))
