@@ -55,6 +55,16 @@ summary:
      ensemble: vesicle_tg_l4, point: amplitude0.1, quantity: a4, paper: "a rhomboid (no number)"}
   - {line: "vesicle on a stagnation point in Taylor–Green 0.2 nm/ns: `F` at 200 ns (kBT/nm)",
      ensemble: vesicle_tg_saddle, point: amplitude0.2, quantity: F_kBT_per_nm, paper: "a jump (no number)"}
+  - {line: "multilamellar in shear 0.05 1/ns: `mu_asm`, strain fitted over 0-600 ns (mPa s)", ensemble: multilamellar_shear,
+     point: rate0.05, quantity: mu_asm, paper: "401"}
+  - {line: "multilamellar in shear 0.1 1/ns: `mu_asm`, 0-600 ns (mPa s)", ensemble: multilamellar_shear,
+     point: rate0.1, quantity: mu_asm, paper: "66"}
+  - {line: "multilamellar in shear 0.15 1/ns: `mu_asm`, 0-600 ns (mPa s)", ensemble: multilamellar_shear,
+     point: rate0.15, quantity: mu_asm, paper: "42"}
+  - {line: "multilamellar in shear 0.05 1/ns: `mu_asm`, strain fitted over 0-100 ns (mPa s)", ensemble: multilamellar_shear,
+     point: rate0.05, quantity: "mu_asm[0-100]", paper: "401 (its window not stated)"}
+  - {line: "multilamellar in shear 0.15 1/ns: `mu_asm`, 0-100 ns (mPa s)", ensemble: multilamellar_shear,
+     point: rate0.15, quantity: "mu_asm[0-100]", paper: "42 (its window not stated)"}
 ensembles:
   relax_60_b1:
     description: >-
@@ -344,3 +354,21 @@ ensembles:
     rupture: true
     shape: true
     runtime: 200
+  multilamellar_shear:
+    description: >-
+      The relaxed multilamellar structure of relax_60_b2_400 in shear at the
+      rates of Table I for 600 ns, as scenes/multilamellar_shear_*.toml (seed
+      1: those very runs); mu_asm with the strain's slope fitted over windows
+      of the run, at 8 starts (relax_60_b2_400). Run in issue 15's sessions
+      10 and 11 (about 72 000 steps).
+    template: workflow/templates/shear_checkpoint.toml
+    start: relax_60_b2_400
+    fixed: {t_end: 600.0, numerics: ""}
+    vary: {rate: [0.05, 0.1, 0.15]}
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+    single_seed: 1
+    quantities: [mu_asm, F_per_particle_kBT_per_nm, S2_local, E, area_fraction]
+    series: [F, S2_local, E]
+    windows: [[0, 600], [0, 100], [100, 600], [300, 600], [0, 300], [100, 200], [200, 300], [300, 400], [400, 500], [500, 600]]
+    paper: {mu_asm: {rate0.05: 401, rate0.1: 66, rate0.15: 42}}
+    runtime: 120

@@ -1,14 +1,15 @@
-# Ensembles defined and NOT run (yet) here (this machine's CPU time did not
-# reach them; docs/reproduction.md says what each would test). Run them with
+# Ensembles defined and not run to the end (yet) here (this machine's CPU
+# time did not reach them; docs/reproduction.md says what each would test). Run them with
 #
 #   nice -n 19 snakemake --configfile workflow/more.yaml --cores 2
 #
 # (`--configfile` takes several files: put it before the other options or
 # the targets). Their tables and plots go to docs/ensembles/ like the
 # others'; this file's ensembles are the targets instead of config.yaml's,
-# whose ensembles stay known as starts (multilamellar_shear starts from
-# relax_60_b2_400), and nothing is spliced into docs/reproduction.md until
-# they are moved to config.yaml. Keys as in config.yaml.
+# whose ensembles stay known as starts (as config.yaml's multilamellar_shear
+# starts from its relax_60_b2_400; here striated_shear starts from this
+# file's relax_60_b0_400), and nothing is spliced into docs/reproduction.md
+# until they are moved to config.yaml. Keys as in config.yaml.
 ensembles:
   relax_60_b0_400:
     description: >-
@@ -30,23 +31,6 @@ ensembles:
     paper: {F_per_particle_kBT_per_nm: 1.4}
     single_seed: 1
     runtime: 60
-  multilamellar_shear:
-    description: >-
-      The relaxed multilamellar structure of relax_60_b2_400 in shear at the
-      rates of Table I for 600 ns, as scenes/multilamellar_shear_*.toml (seed
-      1: those very runs); mu_asm with the strain's slope fitted over windows
-      of the run, at 8 starts (relax_60_b2_400).
-    template: workflow/templates/shear_checkpoint.toml
-    start: relax_60_b2_400
-    fixed: {t_end: 600.0, numerics: ""}
-    vary: {rate: [0.05, 0.1, 0.15]}
-    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
-    single_seed: 1
-    quantities: [mu_asm, F_per_particle_kBT_per_nm, S2_local, E, area_fraction]
-    series: [F, S2_local, E]
-    windows: [[0, 600], [0, 100], [100, 600], [300, 600], [0, 300], [100, 200], [200, 300], [300, 400], [400, 500], [500, 600]]
-    paper: {mu_asm: {rate0.05: 401, rate0.1: 66, rate0.15: 42}}
-    runtime: 120
   striated_shear:
     description: >-
       The striated structures of relax_60_b0_400 in shear at the rates of

@@ -5,7 +5,8 @@ quantity, paper}`: `line` names the result, `paper` gives the paper's
 value in words (its number, when it has one, is the ensemble's own `paper`
 for that quantity). For each line the table gives the paper's value, ours
 from `REPORT/ENSEMBLE.csv` (written by `aggregate.py`) as mean ± standard
-error with `n` and the spread, and whether the paper's number lies in the
+error with `n` (and the members without a finite value, `+k null`) and
+the spread, and whether the paper's number lies in the
 spread. A line whose ensemble, point or quantity is not in the report is
 an error naming it.
 
@@ -43,11 +44,15 @@ def cell_row(line, report):
                          f"with quantity {line['quantity']!r}")
     r = rows[0]
     mean, sem = number(r["mean"]), number(r["sem"])
+    # members without a finite value (a `mu_asm` whose strain does not grow)
+    # are counted beside n, as in the ensemble's own table
+    nulls = int(r.get("n_null") or 0)
+    n = r["n"] + (f" +{nulls} null" if nulls else "")
     inside = {"True": "yes", "False": "no"}.get(r["paper_inside"], "—")
     return {
         "result": line["line"],
         "paper": line.get("paper", fmt(number(r["paper"]))),
-        "ours: mean ± s.e. (n)": f"{fmt(mean)} ± {fmt(sem)} ({r['n']})",
+        "ours: mean ± s.e. (n)": f"{fmt(mean)} ± {fmt(sem)} ({n})",
         "spread (min – max)": f"{fmt(number(r['min']))} – {fmt(number(r['max']))}",
         "paper inside spread": inside,
         "ensemble": f"`{line['ensemble']}`",

@@ -368,10 +368,22 @@ def test_the_summary_table_has_one_line_per_entry_from_the_ensembles_tables(tmp_
     config.write_text(yaml.safe_dump({"summary": lines}))
     summary_table.main([str(config), str(tmp_path)])
     assert (tmp_path / "summary_table.md").read_text() == text
+    # members without a finite value are counted beside n
+    (tmp_path / "nulls.csv").write_text(
+        "point,quantity,single,n,n_null,mean,std,sem,min,max,paper,paper_inside\n"
+        "rate0.05,mu_asm,,5,3,135.5,117.9,52.71,32.37,299.2,401,False\n")
+    line = {"line": "mu", "ensemble": "nulls", "point": "rate0.05", "quantity": "mu_asm"}
+    assert "| mu | 401 | 135.5 ± 52.71 (5 +3 null) | 32.37 – 299.2 | no | `nulls` |" in summary_table.table([line], tmp_path)
     # a line it cannot fill stops the command line naming it, the table left as it was
     config.write_text(yaml.safe_dump({"summary": [{**lines[0], "ensemble": "other"}]}))
     with pytest.raises(SystemExit, match="no table .*other.csv"):
         summary_table.main([str(config), str(tmp_path)])
     assert (tmp_path / "summary_table.md").read_text() == text
+    # members without a finite value are counted beside n
+    (tmp_path / "nulls.csv").write_text(
+        "point,quantity,single,n,n_null,mean,std,sem,min,max,paper,paper_inside\n"
+        "rate0.05,mu_asm,,5,3,135.5,117.9,52.71,32.37,299.2,401,False\n")
+    line = {"line": "mu", "ensemble": "nulls", "point": "rate0.05", "quantity": "mu_asm"}
+    assert "| mu | 401 | 135.5 ± 52.71 (5 +3 null) | 32.37 – 299.2 | no | `nulls` |" in summary_table.table([line], tmp_path)
     with pytest.raises(SystemExit, match="usage"):
         summary_table.main([str(config)])
