@@ -49,3 +49,62 @@ ensembles:
     windows: [[0, 100], [0, 50], [50, 100], [20, 100]]
     paper: {mu_asm: {rate0.1: 2500, rate0.125: 1400, rate0.15: 60}}
     runtime: 240
+  # The vesicle's construction (issue 15): the paper gives neither the
+  # count nor the gap of its vesicle, and ours (60 particles, 0.5 nm, a 20 ns
+  # relaxation) is a guess. Four constructions each relaxed from 8 seeded
+  # perturbations (as vesicle_relax_20) and sheared at our marginal rate
+  # 0.058 (5 of 8 of vesicle_shear rupture) and at the paper's 0.066 (7 of
+  # 8): does the rupture threshold move with the construction?
+  vesicle_relax_20_n52: &construction_relax
+    description: >-
+      vesicle_relax_20 built of 52 particles (gap 0.5 nm): a smaller,
+      more curved ring.
+    template: workflow/templates/vesicle_relax.toml
+    fixed: {count: 52, gap: 0.5, center: "[0.0, 0.0]", jitter: 0.1, steps: 100, numerics: "tolerance = 0.01"}
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+    quantities: [F_kBT_per_nm, S2_local, closest_gap_min, predicted_error_max]
+    series: [F, S2_local]
+    times: [0, 20]
+    free_energy: total
+    runtime: 10
+  vesicle_relax_20_n68:
+    <<: *construction_relax
+    description: >-
+      vesicle_relax_20 built of 68 particles (gap 0.5 nm): a larger,
+      flatter ring.
+    fixed: {count: 68, gap: 0.5, center: "[0.0, 0.0]", jitter: 0.1, steps: 100, numerics: "tolerance = 0.01"}
+  vesicle_relax_20_gap03:
+    <<: *construction_relax
+    description: vesicle_relax_20 built with gaps of 0.3 nm (60 particles).
+    fixed: {count: 60, gap: 0.3, center: "[0.0, 0.0]", jitter: 0.1, steps: 100, numerics: "tolerance = 0.01"}
+  vesicle_relax_20_gap07:
+    <<: *construction_relax
+    description: vesicle_relax_20 built with gaps of 0.7 nm (60 particles).
+    fixed: {count: 60, gap: 0.7, center: "[0.0, 0.0]", jitter: 0.1, steps: 100, numerics: "tolerance = 0.01"}
+  vesicle_shear_n52: &construction_shear
+    description: >-
+      The vesicles of vesicle_relax_20_n52 in shear at 0.058 and 0.066 1/ns
+      for 160 ns (as vesicle_shear).
+    template: workflow/templates/vesicle_shear.toml
+    start: vesicle_relax_20_n52
+    fixed: {t_end: 160.0, numerics: "tolerance = 0.01"}
+    vary: {rate: [0.058, 0.066]}
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+    quantities: [F_kBT_per_nm, S2_local, E, closest_gap_min, predicted_error_max]
+    series: [F, S2_local]
+    free_energy: total
+    rupture: true
+    paper: {ruptured: {rate0.066: 1}}
+    runtime: 30
+  vesicle_shear_n68:
+    <<: *construction_shear
+    description: The vesicles of vesicle_relax_20_n68 in shear at 0.058 and 0.066 1/ns for 160 ns.
+    start: vesicle_relax_20_n68
+  vesicle_shear_gap03:
+    <<: *construction_shear
+    description: The vesicles of vesicle_relax_20_gap03 in shear at 0.058 and 0.066 1/ns for 160 ns.
+    start: vesicle_relax_20_gap03
+  vesicle_shear_gap07:
+    <<: *construction_shear
+    description: The vesicles of vesicle_relax_20_gap07 in shear at 0.058 and 0.066 1/ns for 160 ns.
+    start: vesicle_relax_20_gap07
