@@ -363,20 +363,21 @@ module janus
       integer(c_int32_t) :: janus_simulation_set_state
     end function
 
-    function janus_simulation_get_solver_guess(simulation, hydrophobic, has_hydrophobic, mobility, &
-        has_mobility) bind(c, name="janus_simulation_get_solver_guess")
+    function janus_simulation_get_solver_guess(simulation, hydrophobic, hydrophobic_len, has_hydrophobic, &
+        mobility, mobility_len, has_mobility) bind(c, name="janus_simulation_get_solver_guess")
       import :: c_int32_t, c_int64_t, c_double, c_ptr
       type(c_ptr), value :: simulation
-      real(c_double), intent(out) :: hydrophobic(*), mobility(*)
+      real(c_double), intent(out), optional :: hydrophobic(*), mobility(*)
+      integer(c_int64_t), value :: hydrophobic_len, mobility_len
       integer(c_int64_t), intent(out) :: has_hydrophobic, has_mobility
       integer(c_int32_t) :: janus_simulation_get_solver_guess
     end function
 
-    function janus_simulation_set_solver_guess(simulation, has_hydrophobic, hydrophobic, has_mobility, &
-        mobility) bind(c, name="janus_simulation_set_solver_guess")
+    function janus_simulation_set_solver_guess(simulation, has_hydrophobic, hydrophobic, hydrophobic_len, &
+        has_mobility, mobility, mobility_len) bind(c, name="janus_simulation_set_solver_guess")
       import :: c_int32_t, c_int64_t, c_double, c_ptr
       type(c_ptr), value :: simulation
-      integer(c_int64_t), value :: has_hydrophobic, has_mobility
+      integer(c_int64_t), value :: has_hydrophobic, has_mobility, hydrophobic_len, mobility_len
       real(c_double), intent(in), optional :: hydrophobic(*), mobility(*)
       integer(c_int32_t) :: janus_simulation_set_solver_guess
     end function

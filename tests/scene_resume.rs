@@ -455,7 +455,16 @@ fn a_warm_resume_continues_bit_for_bit() {
         true => text.replace("[numerics]", "[numerics]\nwarm_start = true"),
         false => format!("{text}[numerics]\nwarm_start = true\n"),
     };
-    for (name, text, steps) in [("box", warm(SCENE), 50), ("closing", warm(CLOSING), 20)] {
+    // every output step recorded (`every = 1`): the resumed series, GMRES
+    // iterations included, is the uninterrupted one's
+    let each = |text: String| {
+        text.replace("every = 25", "every = 1")
+            .replace("every = 5", "every = 1")
+    };
+    for (name, text, steps) in [
+        ("box", each(warm(SCENE)), 50),
+        ("closing", each(warm(CLOSING)), 20),
+    ] {
         let (straight, split) = (
             tmp.join(name).join("straight"),
             tmp.join(name).join("split"),
@@ -488,5 +497,15 @@ fn a_warm_resume_continues_bit_for_bit() {
             "{name}: the guesses make a difference"
         );
     }
+    // A scene resumed with the warm start turned off ignores the guesses
+    // and starts cold.
+    let (text, steps) = (warm(SCENE), 50);
+    let split = tmp.join("off").join("split");
+    run(&job_of(&text, steps / 2, &split, None)).unwrap();
+    let checkpoint = Checkpoint::read(&split.join("checkpoint.toml")).unwrap();
+    assert!(checkpoint.guess.hydrophobic.is_some());
+    let off = text.replace("warm_start = true", "warm_start = false");
+    let resumed = run(&job_of(&off, steps, &split, Some(checkpoint))).unwrap();
+    assert_eq!(resumed.checkpoint.guess, Default::default());
     let _ = std::fs::remove_dir_all(&tmp);
 }

@@ -57,14 +57,19 @@ fn one_and_two_threads_agree_bit_for_bit() {
     assert_eq!(run(1, Options::default()), run(2, Options::default()));
 }
 
-/// With the warm start too: the guesses are the solutions, which agree.
+/// With the warm start too, on both paths: the guesses are the solutions,
+/// which agree.
 #[test]
 fn warm_steps_agree_bit_for_bit_on_one_and_two_threads() {
-    let warm = Options {
-        warm_start: true,
-        ..Options::default()
-    };
-    assert_eq!(run(1, warm), run(2, warm));
+    use janus::simulation::interactions::Interactions;
+    for interactions in [Interactions::Direct, Interactions::Tree] {
+        let warm = Options {
+            warm_start: true,
+            interactions,
+            ..Options::default()
+        };
+        assert_eq!(run(1, warm), run(2, warm), "{interactions:?}");
+    }
 }
 
 /// The thermal parts (`janus::brownian`) on `threads` threads: noise and

@@ -107,25 +107,22 @@ fn warm_steps_take_fewer_iterations_and_agree_with_cold_ones() {
 fn a_solve_at_the_state_of_its_guess_returns_the_kept_solution() {
     let mut sim = simulation(true, Interactions::Direct);
     sim.step(0.05).unwrap();
-    let before = sim.dynamics().unwrap().clone();
-    let state = sim.state();
+    // The step from state s1 evaluates there and, advancing, keeps that
+    // evaluation's solutions for the next step.
+    let s1 = sim.state();
+    let at_s1 = sim.dynamics().unwrap().clone();
+    sim.step(0.05).unwrap();
     let guess = sim.solver_guess();
     let (y, t) = (
         guess.hydrophobic.unwrap().to_vec(),
         guess.mobility.unwrap().to_vec(),
     );
-    // set_state drops the guesses; put back those solved at this very state
-    sim.set_state(&state).unwrap();
+    // set_state drops the guesses; put back those solved at s1, at s1
+    sim.set_state(&s1).unwrap();
     assert_eq!(sim.solver_guess(), SolverGuess::default());
-    sim.set_solver_guess(SolverGuess {
-        hydrophobic: Some(&y),
-        mobility: Some(&t),
-    })
-    .unwrap();
-    let report = sim.step(0.05).unwrap();
+    sim.set_solver_guess(sim_guess(&y, &t)).unwrap();
     // The kept solution meets the residual already: no iteration, the
     // same forces and velocities bit for bit.
-    assert_eq!(iterations(&report), (0, 0));
     let bits = |d: &janus::simulation::Dynamics| -> Vec<u64> {
         d.fx.iter()
             .chain(&d.fy)
@@ -136,10 +133,45 @@ fn a_solve_at_the_state_of_its_guess_returns_the_kept_solution() {
             .map(|v| v.to_bits())
             .collect()
     };
-    let mut again = simulation(true, Interactions::Direct);
-    again.set_state(&state).unwrap();
-    again.set_solver_guess(sim_guess(&y, &t)).unwrap();
-    assert_eq!(bits(again.dynamics().unwrap()), bits(&before));
+    assert_eq!(bits(sim.dynamics().unwrap()), bits(&at_s1));
+    let report = sim.step(0.05).unwrap();
+    assert_eq!(iterations(&report), (0, 0));
+}
+
+/// Observing a warm run (its dynamics and diagnostics, and a recomputation
+/// after the cached results were dropped by new external forces) leaves
+/// its steps bit for bit as they were: only a step that advances changes
+/// the guesses.
+#[test]
+fn observing_a_warm_run_leaves_it_as_it_was() {
+    let (mut plain, mut observed) = (
+        simulation(true, Interactions::Tree),
+        simulation(true, Interactions::Tree),
+    );
+    let zero = vec![0.0; NB];
+    for k in 0..4 {
+        // external forces that change every step, set in both runs
+        let push = vec![0.5 * (k + 1) as f64; NB];
+        let external = janus::external::ExternalView {
+            fx: &push,
+            fy: &zero,
+            torque: &zero,
+        };
+        plain.set_external_forces(external).unwrap();
+        plain.step(0.05).unwrap();
+        // the observed run evaluates with the old forces first
+        observed.dynamics().unwrap();
+        observed.diagnostics().unwrap();
+        let before = observed.solver_guess().mobility.map(<[f64]>::to_vec);
+        observed.set_external_forces(external).unwrap();
+        observed.dynamics().unwrap();
+        assert_eq!(
+            observed.solver_guess().mobility.map(<[f64]>::to_vec),
+            before
+        );
+        observed.step(0.05).unwrap();
+    }
+    assert_eq!(state_bits(&observed), state_bits(&plain));
 }
 
 fn sim_guess<'a>(y: &'a [f64], t: &'a [f64]) -> SolverGuess<'a> {
@@ -171,6 +203,13 @@ fn a_run_continues_bit_for_bit_from_its_state_and_guesses() {
         resumed.step(0.05).unwrap();
     }
     assert_eq!(state_bits(&resumed), state_bits(&whole));
+    // without the guesses the first step starts cold: other bits
+    let mut cold = simulation(true, Interactions::Tree);
+    cold.set_state(&state).unwrap();
+    for _ in 0..3 {
+        cold.step(0.05).unwrap();
+    }
+    assert_ne!(state_bits(&cold), state_bits(&whole));
 }
 
 /// The parts (hydrophobic forces, a host's mobility product) start cold and
@@ -184,12 +223,23 @@ fn the_parts_leave_the_steps_guesses_alone() {
     );
     let mut f = [vec![0.0; NB], vec![0.0; NB], vec![0.0; NB]];
     let mut v = [vec![0.0; NB], vec![0.0; NB], vec![0.0; NB]];
+    let mut cold = simulation(false, Interactions::Direct);
+    let mut g = [vec![0.0; NB], vec![0.0; NB], vec![0.0; NB]];
     for _ in 0..3 {
         plain.step(0.05).unwrap();
         probed.step(0.05).unwrap();
         let [fx, fy, torque] = &mut f;
         let part = probed.hydrophobic_forces(fx, fy, torque).unwrap();
-        assert!(part.solve.unwrap().iterations > 0, "the part starts cold");
+        // it starts cold: the same iterations and forces as a cold
+        // simulation's at the same state
+        cold.set_state(&probed.state()).unwrap();
+        let [gx, gy, gt] = &mut g;
+        let reference = cold.hydrophobic_forces(gx, gy, gt).unwrap();
+        assert_eq!(
+            part.solve.unwrap().iterations,
+            reference.solve.unwrap().iterations
+        );
+        assert_eq!(f, g, "the part's forces are the cold ones");
         let host = [vec![3.0; NB], vec![-1.0; NB], vec![0.5; NB]];
         let [vx, vy, omega] = &mut v;
         probed
@@ -213,9 +263,11 @@ fn a_bad_guess_is_refused_and_nothing_changes() {
     let short = vec![0.0; n * NB - 1];
     let mut spoiled = t.clone();
     spoiled[7] = f64::INFINITY;
+    // valid values beside the bad ones, so that a partial update would show
+    let (other_y, other_t) = (vec![0.5; n * NB], vec![0.25; 2 * n * NB]);
     for (bad, what) in [
-        (sim_guess(&short, &t), "short hydrophobic guess"),
-        (sim_guess(&y, &spoiled), "non-finite mobility guess"),
+        (sim_guess(&short, &other_t), "short hydrophobic guess"),
+        (sim_guess(&other_y, &spoiled), "non-finite mobility guess"),
     ] {
         let result = sim.set_solver_guess(bad);
         assert!(
@@ -252,4 +304,11 @@ fn a_bad_guess_is_refused_and_nothing_changes() {
         }),
         Err(Error::InvalidParameter { .. })
     ));
+    // Without the warm start no guess is taken.
+    let mut off = simulation(false, Interactions::Direct);
+    assert!(matches!(
+        off.set_solver_guess(sim_guess(&other_y, &other_t)),
+        Err(Error::InvalidParameter { .. })
+    ));
+    assert_eq!(off.solver_guess(), SolverGuess::default());
 }

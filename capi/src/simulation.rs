@@ -860,35 +860,42 @@ pub unsafe extern "C" fn janus_simulation_set_state(
 }
 
 /// Reads the solutions the next step's solves start from
-/// (`janus_options.warm_start`): `hydrophobic` (`points * nb` doubles, the
-/// screened-Laplace unknown at each particle's nodes, particle after
-/// particle) and `mobility` (`2 * points * nb` doubles, each particle's
-/// Stokes traces: the real parts at its nodes, then the imaginary ones),
-/// `points` as `janus_simulation_resolution` gives it; `*has_hydrophobic`
-/// and `*has_mobility` 1 when one is kept (else 0, and the array zeros:
-/// before the first step, after `janus_simulation_set_state`, without warm
-/// start, or without that solve). Saved with the state and set back after
-/// it (`janus_simulation_set_solver_guess`), a warm-started run continues
-/// bit for bit.
+/// (`janus_options.warm_start`): `hydrophobic`, the screened-Laplace unknown
+/// at each particle's nodes, particle after particle (`points * nb`
+/// doubles), and `mobility`, each particle's Stokes traces: the real parts
+/// at its nodes, then the imaginary ones (`2 * points * nb` doubles);
+/// `points` as `janus_simulation_resolution` gives it now (a refinement or
+/// adaptation changes it and drops the guesses). `hydrophobic_len` and
+/// `mobility_len` give the arrays' lengths, which must be those; an array
+/// may be NULL (its length is then not read), and is then not written.
+/// `*has_hydrophobic` and `*has_mobility` are 1 when one is kept (else 0,
+/// and the array zeros): 0 before the first step, after
+/// `janus_simulation_set_state` or a refinement, without warm start, or
+/// without that solve (hydrophobic attraction or hydrodynamics off). Saved
+/// with the state and set back after it (`janus_simulation_set_solver_guess`),
+/// a warm-started run continues bit for bit.
 ///
-/// Errors: NULL_POINTER. Nothing is written on error.
+/// Errors: NULL_POINTER (a flag), LENGTH_MISMATCH (its detail naming the
+/// array and the length it needs). Nothing is written on error.
 ///
 /// # Safety
-/// `simulation` must be NULL or a live handle; the arrays NULL or writable
-/// for their lengths; the flags NULL or writable.
+/// `simulation` must be NULL or a live handle; each array NULL or writable
+/// for its given length; the flags NULL or writable.
 #[no_mangle]
 pub unsafe extern "C" fn janus_simulation_get_solver_guess(
     simulation: *mut janus_simulation,
     hydrophobic: *mut f64,
+    hydrophobic_len: i64,
     has_hydrophobic: *mut i64,
     mobility: *mut f64,
+    mobility_len: i64,
     has_mobility: *mut i64,
 ) -> janus_status {
     unsafe {
         on_handle(simulation, |h| {
-            let n = h.sim.options().points * h.sim.len();
-            let y = output(hydrophobic, n, "hydrophobic")?;
-            let t = output(mobility, 2 * n, "mobility")?;
+            let [ny, nt] = guess_lengths(&h.sim);
+            let y = guess_array(hydrophobic, hydrophobic_len, ny, "hydrophobic")?;
+            let t = guess_array(mobility, mobility_len, nt, "mobility")?;
             for p in [has_hydrophobic, has_mobility] {
                 non_null(p, "has_hydrophobic or has_mobility")?;
             }
@@ -897,9 +904,11 @@ pub unsafe extern "C" fn janus_simulation_get_solver_guess(
                 (y, g.hydrophobic, has_hydrophobic, "has_hydrophobic"),
                 (t, g.mobility, has_mobility, "has_mobility"),
             ] {
-                match kept {
-                    Some(v) => out.copy_from_slice(v),
-                    None => out.fill(0.0),
+                if let Some(out) = out {
+                    match kept {
+                        Some(v) => out.copy_from_slice(v),
+                        None => out.fill(0.0),
+                    }
                 }
                 store(flag, i64::from(kept.is_some()), what)?;
             }
@@ -910,40 +919,87 @@ pub unsafe extern "C" fn janus_simulation_get_solver_guess(
 
 /// Replaces the solutions the next step's solves start from (arguments as
 /// in `janus_simulation_get_solver_guess`, read): a flag 0 drops that one
-/// (its array is then not read and may be NULL). Call it after
-/// `janus_simulation_set_state`, which drops them.
+/// (its array and length are then not read; the array may be NULL). Call
+/// it after `janus_simulation_set_state`, which drops them.
 ///
-/// Errors: NULL_POINTER, NON_FINITE, INVALID_PARAMETER (a guess of a solve
-/// the simulation does not make: hydrophobic attraction or hydrodynamics
-/// off). On error nothing changes.
+/// Errors: NULL_POINTER, LENGTH_MISMATCH, NON_FINITE, INVALID_PARAMETER (a
+/// guess without `janus_options.warm_start`, or of a solve the simulation
+/// does not make: hydrophobic attraction or hydrodynamics off). On error
+/// nothing changes.
 ///
 /// # Safety
 /// `simulation` must be NULL or a live handle; each array whose flag is
-/// nonzero readable for its length.
+/// nonzero readable for its given length.
 #[no_mangle]
 pub unsafe extern "C" fn janus_simulation_set_solver_guess(
     simulation: *mut janus_simulation,
     has_hydrophobic: i64,
     hydrophobic: *const f64,
+    hydrophobic_len: i64,
     has_mobility: i64,
     mobility: *const f64,
+    mobility_len: i64,
 ) -> janus_status {
     unsafe {
         on_handle(simulation, |h| {
-            let n = h.sim.options().points * h.sim.len();
+            let [ny, nt] = guess_lengths(&h.sim);
+            let read = |has: i64, p: *const f64, len: i64, n: usize, what: &'static str| match has {
+                0 => Ok(None),
+                _ => {
+                    non_null(p, what)?;
+                    guess_length(len, n, what)?;
+                    input(p, n, what).map(Some)
+                }
+            };
             let guess = SolverGuess {
-                hydrophobic: match has_hydrophobic {
-                    0 => None,
-                    _ => Some(input(hydrophobic, n, "hydrophobic")?),
-                },
-                mobility: match has_mobility {
-                    0 => None,
-                    _ => Some(input(mobility, 2 * n, "mobility")?),
-                },
+                hydrophobic: read(
+                    has_hydrophobic,
+                    hydrophobic,
+                    hydrophobic_len,
+                    ny,
+                    "hydrophobic",
+                )?,
+                mobility: read(has_mobility, mobility, mobility_len, nt, "mobility")?,
             };
             h.sim.set_solver_guess(guess).map_err(fail_with)
         })
     }
+}
+
+/// The lengths of the two guesses: `points * nb` and twice that.
+fn guess_lengths(sim: &Simulation) -> [usize; 2] {
+    let n = sim.options().points * sim.len();
+    [n, 2 * n]
+}
+
+/// LENGTH_MISMATCH unless the caller's `len` is the `n` a guess needs.
+fn guess_length(len: i64, n: usize, what: &str) -> Result<(), janus_status> {
+    match usize::try_from(len) == Ok(n) {
+        true => Ok(()),
+        false => Err(fail(
+            janus_status::LengthMismatch,
+            format_args!("{what}: the array has length {len}, the guess needs {n}"),
+        )),
+    }
+}
+
+/// The caller's array for a guess: `None` for NULL, else its `n` values
+/// once `len` is checked.
+///
+/// # Safety
+/// `p` must be NULL or writable for `len` values.
+unsafe fn guess_array<'a>(
+    p: *mut f64,
+    len: i64,
+    n: usize,
+    what: &str,
+) -> Result<Option<&'a mut [f64]>, janus_status> {
+    if p.is_null() {
+        return Ok(None);
+    }
+    guess_length(len, n, what)?;
+    // SAFETY: non-NULL and, as checked, `n` writable values.
+    unsafe { output(p, n, what) }.map(Some)
 }
 
 /// Forces `fx, fy` (pN), torques (pN nm), velocities `vx, vy` (nm/ns) and

@@ -712,13 +712,11 @@ fn warm_steps_and_their_guesses_match_the_rust_api() {
     let (mut y, mut t) = (vec![0.0; n], vec![0.0; 2 * n]);
     let (mut has_y, mut has_t) = (0, 0);
     let get = |sim, y: &mut [f64], t: &mut [f64], has_y: &mut i64, has_t: &mut i64| unsafe {
-        janus_simulation_get_solver_guess(sim, y.as_mut_ptr(), has_y, t.as_mut_ptr(), has_t)
+        let (ny, nt) = (y.len() as i64, t.len() as i64);
+        janus_simulation_get_solver_guess(sim, y.as_mut_ptr(), ny, has_y, t.as_mut_ptr(), nt, has_t)
     };
-    assert_eq!(
-        get(sim, &mut y, &mut t, &mut has_y, &mut has_t),
-        janus_status::Ok
-    );
-    assert_eq!((has_y, has_t), (1, 1));
+    let status = get(sim, &mut y, &mut t, &mut has_y, &mut has_t);
+    assert_eq!((status, has_y, has_t), (janus_status::Ok, 1, 1));
     let g = native.solver_guess();
     assert_bits(&y, g.hydrophobic.unwrap());
     assert_bits(&t, g.mobility.unwrap());
@@ -744,27 +742,35 @@ fn warm_steps_and_their_guesses_match_the_rust_api() {
         }
     };
     assert_eq!(set_state(resumed), janus_status::Ok);
-    let set = |h, y: *const f64, t: *const f64| unsafe {
-        janus_simulation_set_solver_guess(h, 1, y, 1, t)
+    let set = |h, y: &[f64], t: *const f64, t_len: usize| unsafe {
+        let (ny, nt) = (y.len() as i64, t_len as i64);
+        janus_simulation_set_solver_guess(h, 1, y.as_ptr(), ny, 1, t, nt)
     };
-    assert_eq!(set(resumed, y.as_ptr(), t.as_ptr()), janus_status::Ok);
-    // refused, nothing changed: NULL, then a non-finite value
-    assert_eq!(
-        set(resumed, std::ptr::null(), t.as_ptr()),
-        janus_status::NullPointer
-    );
+    assert_eq!(set(resumed, &y, t.as_ptr(), 2 * n), janus_status::Ok);
+    // refused, nothing changed: NULL, a wrong length, a non-finite value,
+    // each beside a valid other guess (so that a partial update would show)
+    let other = vec![0.5; n];
     let mut spoiled = t.clone();
     spoiled[5] = f64::NAN;
-    assert_eq!(
-        set(resumed, y.as_ptr(), spoiled.as_ptr()),
-        janus_status::NonFinite
-    );
+    for (mobility, len, status) in [
+        (std::ptr::null(), 2 * n, janus_status::NullPointer),
+        (t.as_ptr(), 2 * n - 1, janus_status::LengthMismatch),
+        (spoiled.as_ptr(), 2 * n, janus_status::NonFinite),
+    ] {
+        assert_eq!(set(resumed, &other, mobility, len), status);
+    }
     let (mut y2, mut t2) = (vec![0.0; n], vec![0.0; 2 * n]);
-    assert_eq!(
-        get(resumed, &mut y2, &mut t2, &mut has_y, &mut has_t),
-        janus_status::Ok
-    );
+    let status = get(resumed, &mut y2, &mut t2, &mut has_y, &mut has_t);
+    assert_eq!(status, janus_status::Ok);
+    assert_bits(&y2, &y);
     assert_bits(&t2, &t);
+    // a reader's short array is refused; NULL arrays are skipped, the flags set
+    let short = get(resumed, &mut y2[1..], &mut t2, &mut has_y, &mut has_t);
+    assert_eq!(short, janus_status::LengthMismatch);
+    let (null, flags) = (std::ptr::null_mut(), (&mut has_y, &mut has_t));
+    let status =
+        unsafe { janus_simulation_get_solver_guess(resumed, null, 0, flags.0, null, 0, flags.1) };
+    assert_eq!((status, has_y, has_t), (janus_status::Ok, 1, 1));
     for _ in 0..2 {
         step(sim);
         step(resumed);
@@ -772,20 +778,24 @@ fn warm_steps_and_their_guesses_match_the_rust_api() {
     assert_bits(&observe(resumed), &observe(sim));
     // set_state drops the guesses: flags 0, arrays zeros
     assert_eq!(set_state(resumed), janus_status::Ok);
-    assert_eq!(
-        get(resumed, &mut y2, &mut t2, &mut has_y, &mut has_t),
-        janus_status::Ok
-    );
-    assert_eq!((has_y, has_t), (0, 0));
+    let status = get(resumed, &mut y2, &mut t2, &mut has_y, &mut has_t);
+    assert_eq!((status, has_y, has_t), (janus_status::Ok, 0, 0));
     assert!(y2.iter().chain(&t2).all(|&v| v == 0.0));
-    // without hydrodynamics there is no mobility solve to start
-    let dry = create(&options(1, false));
-    let status =
-        unsafe { janus_simulation_set_solver_guess(dry, 0, std::ptr::null(), 1, t.as_ptr()) };
-    assert_eq!(status, janus_status::InvalidParameter);
+    // without hydrodynamics there is no mobility solve to start, and
+    // without the warm start no guess at all
+    let mut dry_options = options(1, false);
+    dry_options.warm_start = 1;
+    let (dry, cold) = (create(&dry_options), create(&options(1, true)));
+    for h in [dry, cold] {
+        let nt = 2 * n as i64;
+        let status = unsafe {
+            janus_simulation_set_solver_guess(h, 0, std::ptr::null(), 0, 1, t.as_ptr(), nt)
+        };
+        assert_eq!(status, janus_status::InvalidParameter);
+    }
     unsafe {
-        janus_simulation_free(sim);
-        janus_simulation_free(resumed);
-        janus_simulation_free(dry);
+        for h in [sim, resumed, dry, cold] {
+            janus_simulation_free(h);
+        }
     }
 }

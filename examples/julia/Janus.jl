@@ -168,24 +168,19 @@ function solver_guess(sim::Simulation)
     n = points(sim) * sim.nb
     y, t = Vector{Cdouble}(undef, n), Vector{Cdouble}(undef, 2n)
     has_y, has_t = Ref{Int64}(0), Ref{Int64}(0)
-    check(ABI.janus_simulation_get_solver_guess(sim.handle, y, has_y, t, has_t))
+    check(ABI.janus_simulation_get_solver_guess(sim.handle, y, Int64(n), has_y, t, Int64(2n), has_t))
     return (; hydrophobic = has_y[] != 0 ? y : nothing, mobility = has_t[] != 0 ? t : nothing)
 end
 
-"""Restores guesses returned by `solver_guess` (`nothing` drops one)."""
+"""Restores guesses returned by `solver_guess` (`nothing` drops one; the
+library checks the lengths)."""
 function set_solver_guess!(sim::Simulation, g)
-    n = points(sim) * sim.nb
-    lengths = (; hydrophobic = n, mobility = 2n)
-    arrays = map(keys(lengths)) do name
-        v = getfield(g, name)
-        v === nothing && return C_NULL
-        length(v) == lengths[name] ||
-            throw(DimensionMismatch("$name has $(length(v)) values, not $(lengths[name])"))
-        return Vector{Cdouble}(v)
+    args = map((g.hydrophobic, g.mobility)) do v
+        v === nothing && return (Int64(0), C_NULL, Int64(0))
+        a = Vector{Cdouble}(v)
+        return (Int64(1), a, Int64(length(a)))
     end
-    y, t = arrays
-    check(ABI.janus_simulation_set_solver_guess(sim.handle, Int64(y !== C_NULL), y,
-                                                Int64(t !== C_NULL), t))
+    check(ABI.janus_simulation_set_solver_guess(sim.handle, args[1]..., args[2]...))
     return sim
 end
 

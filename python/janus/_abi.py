@@ -1314,38 +1314,44 @@ PROTOTYPES: Dict[str, Tuple[Any, Tuple[Any, ...]]] = {
     # C: janus_status janus_simulation_set_state(struct janus_simulation *simulation, double time, int64_t steps, const double *x, const double *y, const double *theta, int64_t has_previous, double previous_dt, const double *previous_vx, const double *previous_vy, const double *previous_omega)
     "janus_simulation_set_state": (janus_status, (C.POINTER(janus_simulation), C.c_double, C.c_int64, C.POINTER(C.c_double), C.POINTER(C.c_double), C.POINTER(C.c_double), C.c_int64, C.c_double, C.POINTER(C.c_double), C.POINTER(C.c_double), C.POINTER(C.c_double),)),
     # Reads the solutions the next step's solves start from
-    # (`janus_options.warm_start`): `hydrophobic` (`points * nb` doubles, the
-    # screened-Laplace unknown at each particle's nodes, particle after
-    # particle) and `mobility` (`2 * points * nb` doubles, each particle's
-    # Stokes traces: the real parts at its nodes, then the imaginary ones),
-    # `points` as `janus_simulation_resolution` gives it; `*has_hydrophobic`
-    # and `*has_mobility` 1 when one is kept (else 0, and the array zeros:
-    # before the first step, after `janus_simulation_set_state`, without warm
-    # start, or without that solve). Saved with the state and set back after
-    # it (`janus_simulation_set_solver_guess`), a warm-started run continues
-    # bit for bit.
+    # (`janus_options.warm_start`): `hydrophobic`, the screened-Laplace unknown
+    # at each particle's nodes, particle after particle (`points * nb`
+    # doubles), and `mobility`, each particle's Stokes traces: the real parts
+    # at its nodes, then the imaginary ones (`2 * points * nb` doubles);
+    # `points` as `janus_simulation_resolution` gives it now (a refinement or
+    # adaptation changes it and drops the guesses). `hydrophobic_len` and
+    # `mobility_len` give the arrays' lengths, which must be those; an array
+    # may be NULL (its length is then not read), and is then not written.
+    # `*has_hydrophobic` and `*has_mobility` are 1 when one is kept (else 0,
+    # and the array zeros): 0 before the first step, after
+    # `janus_simulation_set_state` or a refinement, without warm start, or
+    # without that solve (hydrophobic attraction or hydrodynamics off). Saved
+    # with the state and set back after it (`janus_simulation_set_solver_guess`),
+    # a warm-started run continues bit for bit.
     #
-    # Errors: NULL_POINTER. Nothing is written on error.
+    # Errors: NULL_POINTER (a flag), LENGTH_MISMATCH (its detail naming the
+    # array and the length it needs). Nothing is written on error.
     #
     # # Safety
-    # `simulation` must be NULL or a live handle; the arrays NULL or writable
-    # for their lengths; the flags NULL or writable.
-    # C: janus_status janus_simulation_get_solver_guess(struct janus_simulation *simulation, double *hydrophobic, int64_t *has_hydrophobic, double *mobility, int64_t *has_mobility)
-    "janus_simulation_get_solver_guess": (janus_status, (C.POINTER(janus_simulation), C.POINTER(C.c_double), C.POINTER(C.c_int64), C.POINTER(C.c_double), C.POINTER(C.c_int64),)),
+    # `simulation` must be NULL or a live handle; each array NULL or writable
+    # for its given length; the flags NULL or writable.
+    # C: janus_status janus_simulation_get_solver_guess(struct janus_simulation *simulation, double *hydrophobic, int64_t hydrophobic_len, int64_t *has_hydrophobic, double *mobility, int64_t mobility_len, int64_t *has_mobility)
+    "janus_simulation_get_solver_guess": (janus_status, (C.POINTER(janus_simulation), C.POINTER(C.c_double), C.c_int64, C.POINTER(C.c_int64), C.POINTER(C.c_double), C.c_int64, C.POINTER(C.c_int64),)),
     # Replaces the solutions the next step's solves start from (arguments as
     # in `janus_simulation_get_solver_guess`, read): a flag 0 drops that one
-    # (its array is then not read and may be NULL). Call it after
-    # `janus_simulation_set_state`, which drops them.
+    # (its array and length are then not read; the array may be NULL). Call
+    # it after `janus_simulation_set_state`, which drops them.
     #
-    # Errors: NULL_POINTER, NON_FINITE, INVALID_PARAMETER (a guess of a solve
-    # the simulation does not make: hydrophobic attraction or hydrodynamics
-    # off). On error nothing changes.
+    # Errors: NULL_POINTER, LENGTH_MISMATCH, NON_FINITE, INVALID_PARAMETER (a
+    # guess without `janus_options.warm_start`, or of a solve the simulation
+    # does not make: hydrophobic attraction or hydrodynamics off). On error
+    # nothing changes.
     #
     # # Safety
     # `simulation` must be NULL or a live handle; each array whose flag is
-    # nonzero readable for its length.
-    # C: janus_status janus_simulation_set_solver_guess(struct janus_simulation *simulation, int64_t has_hydrophobic, const double *hydrophobic, int64_t has_mobility, const double *mobility)
-    "janus_simulation_set_solver_guess": (janus_status, (C.POINTER(janus_simulation), C.c_int64, C.POINTER(C.c_double), C.c_int64, C.POINTER(C.c_double),)),
+    # nonzero readable for its given length.
+    # C: janus_status janus_simulation_set_solver_guess(struct janus_simulation *simulation, int64_t has_hydrophobic, const double *hydrophobic, int64_t hydrophobic_len, int64_t has_mobility, const double *mobility, int64_t mobility_len)
+    "janus_simulation_set_solver_guess": (janus_status, (C.POINTER(janus_simulation), C.c_int64, C.POINTER(C.c_double), C.c_int64, C.c_int64, C.POINTER(C.c_double), C.c_int64,)),
     # Forces `fx, fy` (pN), torques (pN nm), velocities `vx, vy` (nm/ns) and
     # angular velocities `omega` (1/ns) at the current state, arrays of `nb`
     # doubles, and the free energy (eq. free_energy, pN) split into

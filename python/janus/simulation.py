@@ -325,7 +325,8 @@ class Simulation:
         has_y, has_t = ctypes.c_int64(), ctypes.c_int64()
         check(
             lib().janus_simulation_get_solver_guess(
-                self._live(), pointer(y), ctypes.byref(has_y), pointer(t), ctypes.byref(has_t)
+                self._live(), pointer(y), n, ctypes.byref(has_y), pointer(t), 2 * n,
+                ctypes.byref(has_t),
             )
         )
         return SolverGuess(y if has_y.value else None, t if has_t.value else None)
@@ -334,20 +335,12 @@ class Simulation:
         """Replaces the solutions the next step's solves start from by those
         ``solver_guess`` returned (``None`` drops one)."""
         handle = self._live()
-        n = self.resolution.points * self.nb
-        arrays = [
-            None if v is None else vector(name, v, length)
-            for name, v, length in (
-                ("hydrophobic", guess.hydrophobic, n),
-                ("mobility", guess.mobility, 2 * n),
-            )
-        ]
-        y, t = (None if a is None else pointer(a) for a in arrays)
-        check(
-            lib().janus_simulation_set_solver_guess(
-                handle, int(arrays[0] is not None), y, int(arrays[1] is not None), t
-            )
-        )
+        arrays = [None if v is None else vector(name, v)
+                  for name, v in (("hydrophobic", guess.hydrophobic), ("mobility", guess.mobility))]
+        args = []
+        for a in arrays:
+            args += [0, None, 0] if a is None else [1, pointer(a), a.shape[0]]
+        check(lib().janus_simulation_set_solver_guess(handle, *args))
 
     def set_reference(self) -> None:
         """Makes the current positions the reference of the strain ``E``."""

@@ -69,6 +69,10 @@ def test_a_warm_started_run_continues_bit_for_bit_with_its_guesses() -> None:
     with pytest.raises(janus.NonFiniteError):
         b.set_solver_guess(janus.SolverGuess(kept.hydrophobic, spoiled))
     assert_bits(b.solver_guess.mobility, kept.mobility, "unchanged after a refused guess")
+    # without the warm start no guess is taken
+    with pytest.raises(janus.InvalidParameterError):
+        cold.set_solver_guess(kept)
+    assert cold.solver_guess == janus.SolverGuess(None, None)
 
 
 def test_a_python_flow_equals_the_built_in_shear_bit_for_bit() -> None:

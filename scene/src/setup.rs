@@ -242,9 +242,11 @@ pub fn resumed(scene: &Scene, checkpoint: &Checkpoint) -> Result<Simulation, Str
     };
     sim.set_state(&checkpoint.state).map_err(restoring)?;
     // the solutions the next step's solves start from (after set_state,
-    // which drops them)
-    sim.set_solver_guess(checkpoint.guess.view())
-        .map_err(restoring)?;
+    // which drops them), when the scene still asks for the warm start
+    if scene.warm_start {
+        sim.set_solver_guess(checkpoint.guess.view())
+            .map_err(restoring)?;
+    }
     // the scene's external force, as at the start (equal to the
     // checkpoint's when the scene is unchanged)
     set_external(&mut sim, scene).map_err(restoring)?;

@@ -1,6 +1,11 @@
 //! The step's warm start ([`crate::Options::warm_start`]): each step's
 //! screened-Laplace and mobility solves start from the previous step's
-//! solutions ([`crate::numerics::solve::guess`]).
+//! solutions ([`crate::numerics::solve::guess`]). The solutions of the
+//! evaluation a step advances from become the next step's guesses when it
+//! advances ([`Simulation::commit_solver_guess`]): evaluations at one state
+//! (`dynamics`, `diagnostics`, a recomputation after
+//! `set_external_forces`, a step that failed) all start from the same
+//! guesses and change none, so observing a run leaves it as it was.
 //!
 //! The kept solutions are what a run needs beside its [`crate::State`] to
 //! continue bit for bit: [`Simulation::solver_guess`] reads them,
@@ -47,10 +52,16 @@ impl Simulation {
     /// [`Simulation::set_state`]); `None` drops one. Errors, nothing changed:
     /// `LengthMismatch` (`N Nb` and `2 N Nb` values), `NonFinite`,
     /// `InvalidParameter` for a guess of a solve the simulation does not
-    /// make.
+    /// make, or any guess without [`crate::Options::warm_start`].
     pub fn set_solver_guess(&mut self, guess: SolverGuess) -> Result<(), Error> {
         let (n, nb) = (self.options.points, self.len());
         let absent = |what: &'static str| Error::InvalidParameter { what };
+        let given = guess.hydrophobic.is_some() || guess.mobility.is_some();
+        if given && !self.options.warm_start {
+            return Err(absent(
+                "solver guess: the simulation does not start its solves from guesses (warm_start off)",
+            ));
+        }
         if let Some(y) = guess.hydrophobic {
             if self.yukawa.is_none() {
                 return Err(absent(
@@ -74,6 +85,17 @@ impl Simulation {
             m.guess_mut().set("mobility guess", guess.mobility)?;
         }
         Ok(())
+    }
+
+    /// Makes the solutions of the evaluation the step advanced from the
+    /// next step's guesses ([`crate::numerics::solve::Guess::commit`]).
+    pub(crate) fn commit_solver_guess(&mut self) {
+        if let Some(s) = self.yukawa.as_mut() {
+            s.guess_mut().commit();
+        }
+        if let Some(m) = self.mobility.as_mut() {
+            m.guess_mut().commit();
+        }
     }
 
     /// Drops the kept solutions (the state they were solved at is gone).

@@ -110,9 +110,12 @@ pub struct Options {
     /// to the solves' tolerance, in fewer iterations ([`SolverGuess`]). The
     /// guesses are part of what continues a run bit for bit:
     /// [`Simulation::solver_guess`] and [`Simulation::set_solver_guess`]
-    /// beside the [`State`]. Only the step reads or writes them: the parts
+    /// beside the [`State`]. Only the step's evaluation reads them, and
+    /// they change only when a step advances ([`crate::simulation::guess`]:
+    /// observing a run leaves it as it was); the parts
     /// ([`Simulation::hydrophobic_forces`], [`Simulation::mobility`], the
-    /// thermal noise's products) start cold. Default `false`.
+    /// thermal noise's products) start cold and keep nothing. Default
+    /// `false`.
     pub warm_start: bool,
 }
 

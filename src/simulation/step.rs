@@ -359,6 +359,7 @@ impl Simulation {
         next.steps = cur.steps + 1;
         core::mem::swap(&mut self.state, &mut self.scratch.next);
         self.fresh = false;
+        self.commit_solver_guess();
         Ok(rejected)
     }
 

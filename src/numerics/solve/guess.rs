@@ -7,11 +7,16 @@
 //! the residual from `||b - A x_prev||` down: when `A` and `b` change little
 //! from one solve to the next (a time step), that is most of them.
 //!
-//! A [`Guess`] holds the last solution of the solves that asked for it
-//! ([`Start::Previous`]) in a buffer allocated once; a solve from
-//! [`Start::RightHandSide`] neither reads nor writes it, so that other
-//! solves with the same workspace (another right-hand side) do not change
-//! the sequence's results.
+//! A [`Guess`] holds, in buffers allocated once, the solution the next
+//! solve from [`Start::Previous`] starts from (the *kept* one) and the last
+//! such solve's own solution (*pending*), which [`Guess::commit`] makes the
+//! kept one: a time step commits when it advances, so that solves repeated
+//! at one state (an observation before the step, a recomputation after
+//! the cached results were dropped, a step that failed) all start from the
+//! same guess, and a run's results do not depend on how often it was
+//! observed. A solve from [`Start::RightHandSide`] neither reads nor writes
+//! either, so that other solves with the same workspace (another right-hand
+//! side) do not change the sequence's results.
 
 use alloc::vec::Vec;
 
@@ -29,30 +34,35 @@ pub enum Start {
     Previous,
 }
 
-/// The kept solution (module doc).
+/// The kept and the pending solution (module doc).
 #[derive(Debug, Clone)]
 pub struct Guess {
     values: Vec<f64>,
     held: bool,
+    pending: Vec<f64>,
+    pending_held: bool,
 }
 
 impl Guess {
-    /// Room for a solution of `len` values (`None`: the size overflowed,
+    /// Room for two solutions of `len` values (`None`: the size overflowed,
     /// `OutOfMemory`), none held.
     pub fn new(len: Option<usize>) -> Result<Guess, Error> {
         Ok(Guess {
             values: zeros(len)?,
             held: false,
+            pending: zeros(len)?,
+            pending_held: false,
         })
     }
 
     /// The memory of [`Guess::new`] (closed form).
     pub fn footprint(len: usize) -> Option<Footprint> {
-        Footprint::of::<f64>(len)
+        Footprint::total([Footprint::of::<f64>(len), Footprint::of::<f64>(len)])
     }
 
     /// Sets `x` to the initial guess of a solve from `start` with
-    /// right-hand side `b` (same length as the guess).
+    /// right-hand side `b` (same length as the guess): the kept solution,
+    /// or `b`.
     pub fn start(&self, start: Start, b: &[f64], x: &mut [f64]) {
         match (start, self.held) {
             (Start::Previous, true) => x.copy_from_slice(&self.values),
@@ -60,11 +70,20 @@ impl Guess {
         }
     }
 
-    /// Keeps the converged solution `x` of a solve from `start`.
+    /// Holds the converged solution `x` of a solve from `start` as the
+    /// pending one.
     pub fn keep(&mut self, start: Start, x: &[f64]) {
         if start == Start::Previous {
-            self.values.copy_from_slice(x);
-            self.held = true;
+            self.pending.copy_from_slice(x);
+            self.pending_held = true;
+        }
+    }
+
+    /// Makes the pending solution, if any, the kept one (module doc).
+    pub fn commit(&mut self) {
+        if self.pending_held {
+            core::mem::swap(&mut self.values, &mut self.pending);
+            (self.held, self.pending_held) = (true, false);
         }
     }
 
@@ -73,23 +92,24 @@ impl Guess {
         self.held.then_some(&self.values[..])
     }
 
-    /// Replaces the kept solution by `values` (`None`: none held). Errors:
-    /// `LengthMismatch`, `NonFinite` (naming `what`), the guess unchanged.
+    /// Replaces the kept solution by `values` (`None`: none held) and drops
+    /// the pending one. Errors: `LengthMismatch`, `NonFinite` (naming
+    /// `what`), the guess unchanged.
     pub fn set(&mut self, what: &'static str, values: Option<&[f64]>) -> Result<(), Error> {
         match values {
             None => self.clear(),
             Some(v) => {
                 finite_of_length(what, v, self.values.len())?;
                 self.values.copy_from_slice(v);
-                self.held = true;
+                (self.held, self.pending_held) = (true, false);
             }
         }
         Ok(())
     }
 
-    /// Holds no solution any more.
+    /// Holds no solution, kept or pending, any more.
     pub fn clear(&mut self) {
-        self.held = false;
+        (self.held, self.pending_held) = (false, false);
     }
 }
 
@@ -104,19 +124,29 @@ mod tests {
         g.start(Start::Previous, &b, &mut x);
         assert_eq!(x, b, "nothing held yet: the right-hand side");
         g.keep(Start::RightHandSide, &[5.0, 6.0]);
+        g.commit();
         assert_eq!(g.get(), None);
         g.keep(Start::Previous, &[3.0, 4.0]);
+        g.start(Start::Previous, &b, &mut x);
+        assert_eq!(x, b, "pending until committed");
+        g.commit();
         g.start(Start::Previous, &b, &mut x);
         assert_eq!(x, [3.0, 4.0]);
         g.start(Start::RightHandSide, &b, &mut x);
         assert_eq!(x, b);
-        assert_eq!(g.get(), Some(&[3.0, 4.0][..]));
+        // a repeated solve replaces the pending one; committing twice keeps it
+        g.keep(Start::Previous, &[7.0, 8.0]);
+        g.keep(Start::Previous, &[9.0, 1.0]);
+        g.commit();
+        g.commit();
+        assert_eq!(g.get(), Some(&[9.0, 1.0][..]));
     }
 
     #[test]
     fn a_bad_guess_is_refused_and_the_kept_one_stays() {
         let mut g = Guess::new(Some(2)).unwrap();
         g.keep(Start::Previous, &[3.0, 4.0]);
+        g.commit();
         assert!(matches!(
             g.set("guess", Some(&[1.0])),
             Err(Error::LengthMismatch { .. })
