@@ -55,6 +55,22 @@ summary:
      ensemble: vesicle_tg_l4, point: amplitude0.1, quantity: a4, paper: "a rhomboid (no number)"}
   - {line: "vesicle on a stagnation point in Taylor–Green 0.2 nm/ns: `F` at 200 ns (kBT/nm)",
      ensemble: vesicle_tg_saddle, point: amplitude0.2, quantity: F_kBT_per_nm, paper: "a jump (no number)"}
+  - {line: "vesicle built of 52 particles (not 60) in shear 0.058 1/ns: fraction ruptured", ensemble: vesicle_shear_n52,
+     point: rate0.058, quantity: ruptured, paper: "— (critical rate in 0.05–0.066)"}
+  - {line: "vesicle built of 52 particles (not 60) in shear 0.066 1/ns: fraction ruptured", ensemble: vesicle_shear_n52,
+     point: rate0.066, quantity: ruptured, paper: "1 (ruptures)"}
+  - {line: "vesicle built of 68 particles (not 60) in shear 0.058 1/ns: fraction ruptured", ensemble: vesicle_shear_n68,
+     point: rate0.058, quantity: ruptured, paper: "— (critical rate in 0.05–0.066)"}
+  - {line: "vesicle built of 68 particles (not 60) in shear 0.066 1/ns: fraction ruptured", ensemble: vesicle_shear_n68,
+     point: rate0.066, quantity: ruptured, paper: "1 (ruptures)"}
+  - {line: "vesicle built with gaps of 0.3 nm (not 0.5) in shear 0.058 1/ns: fraction ruptured", ensemble: vesicle_shear_gap03,
+     point: rate0.058, quantity: ruptured, paper: "— (critical rate in 0.05–0.066)"}
+  - {line: "vesicle built with gaps of 0.3 nm (not 0.5) in shear 0.066 1/ns: fraction ruptured", ensemble: vesicle_shear_gap03,
+     point: rate0.066, quantity: ruptured, paper: "1 (ruptures)"}
+  - {line: "vesicle built with gaps of 0.7 nm (not 0.5) in shear 0.058 1/ns: fraction ruptured", ensemble: vesicle_shear_gap07,
+     point: rate0.058, quantity: ruptured, paper: "— (critical rate in 0.05–0.066)"}
+  - {line: "vesicle built with gaps of 0.7 nm (not 0.5) in shear 0.066 1/ns: fraction ruptured", ensemble: vesicle_shear_gap07,
+     point: rate0.066, quantity: ruptured, paper: "1 (ruptures)"}
   - {line: "multilamellar in shear 0.05 1/ns: `mu_asm`, strain fitted over 0-600 ns (mPa s)", ensemble: multilamellar_shear,
      point: rate0.05, quantity: mu_asm, paper: "401"}
   - {line: "multilamellar in shear 0.1 1/ns: `mu_asm`, 0-600 ns (mPa s)", ensemble: multilamellar_shear,
@@ -372,3 +388,63 @@ ensembles:
     windows: [[0, 600], [0, 100], [100, 600], [300, 600], [0, 300], [100, 200], [200, 300], [300, 400], [400, 500], [500, 600]]
     paper: {mu_asm: {rate0.05: 401, rate0.1: 66, rate0.15: 42}}
     runtime: 120
+  # The vesicle's construction (issue 15): the paper gives neither the
+  # count nor the gap of its vesicle, and ours (60 particles, 0.5 nm, a 20 ns
+  # relaxation) is a guess. Four constructions each relaxed from 8 seeded
+  # perturbations (as vesicle_relax_20) and sheared at our marginal rate
+  # 0.058 (5 of 8 of vesicle_shear rupture) and at the paper's 0.066 (7 of
+  # 8): does the rupture threshold move with the construction? Run in
+  # issue 15's eleventh session.
+  vesicle_relax_20_n52: &construction_relax
+    description: >-
+      vesicle_relax_20 built of 52 particles (gap 0.5 nm): a smaller,
+      more curved ring.
+    template: workflow/templates/vesicle_relax.toml
+    fixed: {count: 52, gap: 0.5, center: "[0.0, 0.0]", jitter: 0.1, steps: 100, numerics: "tolerance = 0.01"}
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+    quantities: [F_kBT_per_nm, S2_local, closest_gap_min, predicted_error_max]
+    series: [F, S2_local]
+    times: [0, 20]
+    free_energy: total
+    runtime: 10
+  vesicle_relax_20_n68:
+    <<: *construction_relax
+    description: >-
+      vesicle_relax_20 built of 68 particles (gap 0.5 nm): a larger,
+      flatter ring.
+    fixed: {count: 68, gap: 0.5, center: "[0.0, 0.0]", jitter: 0.1, steps: 100, numerics: "tolerance = 0.01"}
+  vesicle_relax_20_gap03:
+    <<: *construction_relax
+    description: vesicle_relax_20 built with gaps of 0.3 nm (60 particles).
+    fixed: {count: 60, gap: 0.3, center: "[0.0, 0.0]", jitter: 0.1, steps: 100, numerics: "tolerance = 0.01"}
+  vesicle_relax_20_gap07:
+    <<: *construction_relax
+    description: vesicle_relax_20 built with gaps of 0.7 nm (60 particles).
+    fixed: {count: 60, gap: 0.7, center: "[0.0, 0.0]", jitter: 0.1, steps: 100, numerics: "tolerance = 0.01"}
+  vesicle_shear_n52: &construction_shear
+    description: >-
+      The vesicles of vesicle_relax_20_n52 in shear at 0.058 and 0.066 1/ns
+      for 160 ns (as vesicle_shear).
+    template: workflow/templates/vesicle_shear.toml
+    start: vesicle_relax_20_n52
+    fixed: {t_end: 160.0, numerics: "tolerance = 0.01"}
+    vary: {rate: [0.058, 0.066]}
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+    quantities: [F_kBT_per_nm, S2_local, E, closest_gap_min, predicted_error_max]
+    series: [F, S2_local]
+    free_energy: total
+    rupture: true
+    paper: {ruptured: {rate0.066: 1}}
+    runtime: 30
+  vesicle_shear_n68:
+    <<: *construction_shear
+    description: The vesicles of vesicle_relax_20_n68 in shear at 0.058 and 0.066 1/ns for 160 ns.
+    start: vesicle_relax_20_n68
+  vesicle_shear_gap03:
+    <<: *construction_shear
+    description: The vesicles of vesicle_relax_20_gap03 in shear at 0.058 and 0.066 1/ns for 160 ns.
+    start: vesicle_relax_20_gap03
+  vesicle_shear_gap07:
+    <<: *construction_shear
+    description: The vesicles of vesicle_relax_20_gap07 in shear at 0.058 and 0.066 1/ns for 160 ns.
+    start: vesicle_relax_20_gap07
