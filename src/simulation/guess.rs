@@ -14,7 +14,7 @@
 //! they were solved at). Without them a restored run starts cold and agrees
 //! with the uninterrupted one to the solves' tolerance.
 
-use crate::numerics::solve::Start;
+use crate::numerics::solve::{Guess, Start};
 use crate::simulation::Simulation;
 use crate::Error;
 
@@ -54,7 +54,6 @@ impl Simulation {
     /// `InvalidParameter` for a guess of a solve the simulation does not
     /// make, or any guess without [`crate::Options::warm_start`].
     pub fn set_solver_guess(&mut self, guess: SolverGuess) -> Result<(), Error> {
-        let (n, nb) = (self.options.points, self.len());
         let absent = |what: &'static str| Error::InvalidParameter { what };
         let given = guess.hydrophobic.is_some() || guess.mobility.is_some();
         if given && !self.options.warm_start {
@@ -62,27 +61,22 @@ impl Simulation {
                 "solver guess: the simulation does not start its solves from guesses (warm_start off)",
             ));
         }
-        if let Some(y) = guess.hydrophobic {
-            if self.yukawa.is_none() {
-                return Err(absent(
-                    "hydrophobic guess: the simulation makes no screened-Laplace solve (hydrophobic attraction off)",
-                ));
+        let parts = [
+            (guess.hydrophobic, "hydrophobic guess", "hydrophobic guess: the simulation makes no screened-Laplace solve (hydrophobic attraction off)"),
+            (guess.mobility, "mobility guess", "mobility guess: the simulation makes no mobility solve (hydrodynamics off)"),
+        ];
+        // Every part checked before any is set: on error nothing changes.
+        for (kept, (values, what, missing)) in self.guesses_mut().into_iter().zip(parts) {
+            match (kept, values) {
+                (Some(g), Some(v)) => g.check(what, v)?,
+                (None, Some(_)) => return Err(absent(missing)),
+                (_, None) => {}
             }
-            crate::check::finite_of_length("hydrophobic guess", y, n * nb)?;
         }
-        if let Some(t) = guess.mobility {
-            if self.mobility.is_none() {
-                return Err(absent(
-                    "mobility guess: the simulation makes no mobility solve (hydrodynamics off)",
-                ));
+        for (kept, (values, what, _)) in self.guesses_mut().into_iter().zip(parts) {
+            if let Some(g) = kept {
+                g.set(what, values)?;
             }
-            crate::check::finite_of_length("mobility guess", t, 2 * n * nb)?;
-        }
-        if let Some(s) = self.yukawa.as_mut() {
-            s.guess_mut().set("hydrophobic guess", guess.hydrophobic)?;
-        }
-        if let Some(m) = self.mobility.as_mut() {
-            m.guess_mut().set("mobility guess", guess.mobility)?;
         }
         Ok(())
     }
@@ -90,21 +84,26 @@ impl Simulation {
     /// Makes the solutions of the evaluation the step advanced from the
     /// next step's guesses ([`crate::numerics::solve::Guess::commit`]).
     pub(crate) fn commit_solver_guess(&mut self) {
-        if let Some(s) = self.yukawa.as_mut() {
-            s.guess_mut().commit();
-        }
-        if let Some(m) = self.mobility.as_mut() {
-            m.guess_mut().commit();
-        }
+        self.guesses_mut()
+            .into_iter()
+            .flatten()
+            .for_each(Guess::commit);
     }
 
     /// Drops the kept solutions (the state they were solved at is gone).
     pub(crate) fn drop_solver_guess(&mut self) {
-        if let Some(s) = self.yukawa.as_mut() {
-            s.guess_mut().clear();
-        }
-        if let Some(m) = self.mobility.as_mut() {
-            m.guess_mut().clear();
-        }
+        self.guesses_mut()
+            .into_iter()
+            .flatten()
+            .for_each(Guess::clear);
+    }
+
+    /// The guesses of the screened-Laplace and the mobility solve, where the
+    /// simulation makes them.
+    fn guesses_mut(&mut self) -> [Option<&mut Guess>; 2] {
+        [
+            self.yukawa.as_mut().map(|s| s.guess_mut()),
+            self.mobility.as_mut().map(|m| m.guess_mut()),
+        ]
     }
 }

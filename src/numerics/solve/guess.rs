@@ -99,12 +99,18 @@ impl Guess {
         match values {
             None => self.clear(),
             Some(v) => {
-                finite_of_length(what, v, self.values.len())?;
+                self.check(what, v)?;
                 self.values.copy_from_slice(v);
                 (self.held, self.pending_held) = (true, false);
             }
         }
         Ok(())
+    }
+
+    /// Whether `values` could be the kept solution: its length, every value
+    /// finite. Errors: `LengthMismatch`, `NonFinite` (naming `what`).
+    pub fn check(&self, what: &'static str, values: &[f64]) -> Result<(), Error> {
+        finite_of_length(what, values, self.values.len())
     }
 
     /// Holds no solution, kept or pending, any more.
