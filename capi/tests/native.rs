@@ -759,6 +759,21 @@ fn warm_steps_and_their_guesses_match_the_rust_api() {
     ] {
         assert_eq!(set(resumed, &other, mobility, len), status);
     }
+    // negative and overflowing lengths, each a mismatch
+    for len in [-1, i64::MAX, i64::MIN] {
+        let status = unsafe {
+            janus_simulation_set_solver_guess(
+                resumed,
+                1,
+                other.as_ptr(),
+                len,
+                0,
+                std::ptr::null(),
+                0,
+            )
+        };
+        assert_eq!(status, janus_status::LengthMismatch, "length {len}");
+    }
     let (mut y2, mut t2) = (vec![0.0; n], vec![0.0; 2 * n]);
     let status = get(resumed, &mut y2, &mut t2, &mut has_y, &mut has_t);
     assert_eq!(status, janus_status::Ok);

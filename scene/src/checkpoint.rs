@@ -489,6 +489,18 @@ mod tests {
         assert!(Checkpoint::parse("format = \"other\"").is_err());
     }
 
+    /// A guess with a value no run writes (NaN) is refused, naming it.
+    #[test]
+    fn a_non_finite_guess_is_refused() {
+        let mut c = example();
+        c.guess.mobility.as_mut().unwrap()[2] = f64::NAN;
+        let e = Checkpoint::parse(&c.to_toml()).unwrap_err();
+        assert!(
+            e.contains("[guess] mobility[2]") && e.contains("finite"),
+            "{e}"
+        );
+    }
+
     /// The case: one bit of `x[0]` changed after writing.
     #[test]
     fn a_flipped_bit_is_refused() {
